@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadelab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHADELAB_TESTS "Build the tests" ON)
+
+# Every target of ours gets the same strict warnings; third-party headers are
+# included as SYSTEM so their warnings do not count against us.
+add_library(shadelab_warnings INTERFACE)
+target_compile_options(shadelab_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(SHADELAB_SANITIZE)
+    target_compile_options(shadelab_warnings INTERFACE -fsanitize=address,undefined
+                                                       -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(shadelab_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tinyobjloader REQUIRED)
+
+add_subdirectory(src)
+if(SHADELAB_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,39 @@
+# The two commands of the quick start are `make run` and `make test`.
+# Each installs what is missing, builds, and then renders or tests.
+BUILD_DIR ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?=
+
+.PHONY: all deps build run test bench sanitize format clean
+
+all: build
+
+deps:
+	@scripts/deps.sh
+
+$(BUILD_DIR)/CMakeCache.txt:
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+run: build
+	$(BUILD_DIR)/shadelab render four-spheres -o four-spheres.png
+
+test: build
+	scripts/run-tests.sh $(BUILD_DIR)
+
+bench: build
+	$(BUILD_DIR)/shadelab bench
+
+# The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+sanitize: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSHADELAB_SANITIZE=ON
+	cmake --build build-asan -j$(JOBS)
+	scripts/run-tests.sh build-asan
+
+format:
+	clang-format -i $$(git ls-files '*.cpp' '*.h')
+
+clean:
+	rm -rf $(BUILD_DIR) build-asan

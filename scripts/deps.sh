@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages that shadelab needs to build, test and run.
+# As root it installs what is missing with apt-get; otherwise it prints the exact
+# command to run and stops, so a user is never surprised by a sudo prompt.
+set -euo pipefail
+
+packages=(
+    build-essential cmake pkg-config make
+    libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libepoxy-dev
+    libglfw3-dev libimgui-dev libglm-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev
+    googletest libgtest-dev libgmock-dev libbenchmark-dev
+    xvfb xauth fonts-dejavu-core
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+
+if ((${#missing[@]} == 0)); then
+    echo "deps: all ${#packages[@]} packages are installed"
+    exit 0
+fi
+
+command="apt-get install -y --no-install-recommends ${missing[*]}"
+if [[ $(id -u) -ne 0 ]]; then
+    echo "deps: missing packages: ${missing[*]}" >&2
+    echo "deps: run this as root, then try again:" >&2
+    echo "    apt-get update && $command" >&2
+    exit 1
+fi
+
+echo "deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+# shellcheck disable=SC2086
+apt-get install -y -q --no-install-recommends ${missing[*]}

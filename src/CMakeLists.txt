@@ -1,0 +1,11 @@
+# One target per layer. Each links only the layers below it, PRIVATE where it can,
+# so an include that breaks the layering fails to compile (docs/architecture.md).
+add_subdirectory(geometry)
+add_subdirectory(lighting)
+add_subdirectory(scene)
+add_subdirectory(reference)
+add_subdirectory(io)
+add_subdirectory(gl)
+add_subdirectory(platform)
+add_subdirectory(render)
+add_subdirectory(app)

@@ -1,0 +1,35 @@
+#pragma once
+// The procedural meshes of SCENE_FORMAT.md, all centred at the origin, and the OBJ loader.
+
+#include <filesystem>
+
+#include "geometry/MeshData.h"
+
+namespace shadelab::geometry {
+
+struct SphereDesc {
+    int slices = 48; // around the y axis; with 31 stacks this gives the lecture's 2880 triangles
+    int stacks = 31; // from pole to pole
+};
+
+// The unit sphere. Triangle count is 2 * slices * (stacks - 1): the pole caps are fans.
+MeshData makeSphere(const SphereDesc& desc = {});
+// The square [-1,1] x {0} x [-1,1], facing +y.
+MeshData makePlane();
+// The cube [-1,1]^3 with one flat normal per face (24 vertices).
+MeshData makeCube();
+// The lecture's first triangle, in the z = 0 plane, facing +z.
+MeshData makeTriangle();
+
+// Loads a Wavefront OBJ file. Throws std::runtime_error naming the file on failure.
+// Missing normals are computed per face; tangents follow SCENE_FORMAT.md.
+MeshData loadObj(const std::filesystem::path& file);
+
+// The tangent rule for meshes without UV-derived tangents: normalize(cross(y, n)), and
+// (1,0,0) where that is degenerate. The sphere's rule (n.z, 0, -n.x) is the same vector.
+glm::vec3 fallbackTangent(const glm::vec3& normal);
+// Tangents from texture coordinates (per-triangle dPdu, accumulated per vertex and
+// orthogonalised against the normal); vertices whose UVs are degenerate use the fallback.
+void computeTangentsFromUvs(MeshData& mesh);
+
+} // namespace shadelab::geometry

@@ -1,0 +1,47 @@
+#pragma once
+// The registry of lighting models: the one table that names each model, its parameters,
+// its C++ reference function and its GLSL function. Adding a model is one entry here, one
+// function in lighting/Models.cpp and one in shaders/models.glsl (docs/architecture.md).
+
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include <glm/vec3.hpp>
+
+#include "lighting/Frame.h"
+#include "lighting/Material.h"
+
+namespace shadelab::lighting {
+
+// c(L) of LIGHTING.md for one light: what multiplies att * Li. Frame.L is that light's direction.
+using ReflectFunction = glm::dvec3 (*)(const Material&, const Frame&);
+// The ambient term A, given the scene's ambient intensity Ia.
+using AmbientFunction = glm::dvec3 (*)(const Material&, const glm::dvec3& ambientIntensity);
+
+struct ModelInfo {
+    std::string_view name;          // as written in scene files and on the command line
+    std::string_view summary;       // one line for `shadelab models`
+    std::string_view glslFunction;  // the function in shaders/models.glsl that computes c(L)
+    std::string_view glslAmbient;   // the function in shaders/models.glsl that computes A
+    std::span<const std::string_view> parameters; // scene-file keys the model reads
+    ReflectFunction reflect;
+    AmbientFunction ambient;
+    bool usesLights;                // false only for `constant`
+    bool reciprocal;                // Helmholtz reciprocity holds for the BRDF (tests check it)
+    bool needsTangents;             // anisotropic models read Frame.T and Frame.B
+};
+
+std::span<const ModelInfo> models();
+const ModelInfo& model(ModelId id);
+std::optional<ModelId> findModel(std::string_view name);
+ModelId defaultModel(); // phong
+
+std::string_view shadingName(Shading shading);
+std::optional<Shading> findShading(std::string_view name);
+inline constexpr Shading allShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+
+std::string_view distributionName(Distribution distribution);
+std::optional<Distribution> findDistribution(std::string_view name);
+
+} // namespace shadelab::lighting

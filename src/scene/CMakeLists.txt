@@ -1,0 +1,21 @@
+# Transform, Camera, Light, Scene and the scene-file loader. No GL at all.
+add_library(shadelab_scene STATIC
+    Transform.cpp Camera.cpp Lights.cpp Scene.cpp
+    SceneLoader.cpp BuiltinScenes.cpp)
+target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shadelab_scene
+    PUBLIC shadelab_lighting shadelab_geometry glm::glm
+    PRIVATE shadelab_warnings nlohmann_json::nlohmann_json)
+# The built-in scenes are the JSON files of scenes/, embedded at build time so the binary
+# needs no data directory and the files can never drift from what `render` uses.
+file(GLOB SHADELAB_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
+set(SHADELAB_EMBEDDED_SCENES ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedScenes.inc)
+add_custom_command(
+    OUTPUT ${SHADELAB_EMBEDDED_SCENES}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SHADELAB_EMBEDDED_SCENES}
+            "-DINPUTS=${SHADELAB_SCENE_FILES}"
+            -P ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+    DEPENDS ${SHADELAB_SCENE_FILES} ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+    COMMENT "Embedding the built-in scenes")
+target_sources(shadelab_scene PRIVATE ${SHADELAB_EMBEDDED_SCENES})
+target_include_directories(shadelab_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

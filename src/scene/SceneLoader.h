@@ -1,0 +1,44 @@
+#pragma once
+// The scene-file loader for format 1 (docs/scene-format.md).
+//
+// Every validation rule of the format is enforced. A failure throws SceneError, whose message
+// is one line: "FILE:LINE:COLUMN: PATH: what is wrong; how to fix it".
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scene/Scene.h"
+
+namespace shadelab::scene {
+
+class SceneError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Parses JSON text. `fileLabel` names it in messages; `baseDirectory` resolves mesh file paths.
+Scene parseScene(std::string_view json, const std::string& fileLabel,
+                 const std::filesystem::path& baseDirectory);
+
+// Reads and parses a scene file.
+Scene loadSceneFile(const std::filesystem::path& file);
+
+// The scenes compiled into the binary (scenes/*.json).
+struct BuiltinScene {
+    std::string_view name;  // the file's stem, e.g. "four-spheres"
+    std::string_view json;
+};
+const std::vector<BuiltinScene>& builtinScenes();
+Scene loadBuiltinScene(std::string_view name); // throws SceneError for an unknown name
+
+// SCENE may be a path to a file or the name of a built-in scene (SCENE_FORMAT.md).
+Scene loadScene(const std::string& pathOrName);
+
+// The largest texture or viewport size in pixels is checked by the renderer; the loader only
+// requires 1 <= size. This is the ceiling the loader applies before any GL exists.
+inline constexpr int maxImageDimension = 16384;
+
+} // namespace shadelab::scene
