@@ -16,6 +16,11 @@ option(SHADELAB_TESTS "Build the tests" ON)
 # included as SYSTEM so their warnings do not count against us.
 add_library(shadelab_warnings INTERFACE)
 target_compile_options(shadelab_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# GCC 12 reports false -Wrestrict errors inside libstdc++ for ordinary "literal" + std::string
+# at -O2 (GCC bug 105329); the diagnostic is unusable there, so it alone is switched off.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(shadelab_warnings INTERFACE -Wno-restrict)
+endif()
 if(SHADELAB_SANITIZE)
     target_compile_options(shadelab_warnings INTERFACE -fsanitize=address,undefined
                                                        -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -1,6 +1,7 @@
 # Writes each file of INPUTS into OUTPUT as an entry {"stem", R"(contents)"} of a C++
 # initializer list, so text files (scenes, GLSL) can be compiled into the binary.
 # A raw-string delimiter that no file contains keeps the contents verbatim.
+string(REPLACE "|" ";" INPUTS "${INPUTS}")
 set(content "")
 foreach(input IN LISTS INPUTS)
     get_filename_component(stem "${input}" NAME_WE)

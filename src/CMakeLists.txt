@@ -5,6 +5,7 @@ add_subdirectory(lighting)
 add_subdirectory(scene)
 add_subdirectory(reference)
 add_subdirectory(io)
+
 add_subdirectory(gl)
 add_subdirectory(platform)
 add_subdirectory(render)

@@ -3,10 +3,24 @@
 #include <cmath>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "lighting/Registry.h"
 
 namespace shadelab::lighting {
+
+SurfacePoint makeSurfacePoint(const glm::dvec3& N, const glm::dvec3& tangent, const glm::dvec3& V) {
+    glm::dvec3 T = tangent - N * glm::dot(N, tangent);
+    const double length2 = glm::dot(T, T);
+    if (length2 < 1e-12) {
+        const glm::dvec3 c = glm::cross(glm::dvec3(0.0, 1.0, 0.0), N);
+        T = glm::dot(c, c) < 1e-12 ? glm::dvec3(1.0, 0.0, 0.0) : c;
+        T = glm::normalize(T - N * glm::dot(N, T));
+    } else {
+        T /= std::sqrt(length2);
+    }
+    return {N, T, glm::cross(N, T), V};
+}
 
 glm::dvec3 evaluate(const Material& material, const SurfacePoint& point,
                     std::span<const LightSample> lights, const glm::dvec3& ambientIntensity) {

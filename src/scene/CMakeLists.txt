@@ -10,12 +10,14 @@ target_link_libraries(shadelab_scene
 # needs no data directory and the files can never drift from what `render` uses.
 file(GLOB SHADELAB_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
 set(SHADELAB_EMBEDDED_SCENES ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedScenes.inc)
+# A CMake list would be split by the shell; pass it joined with "|".
+string(REPLACE ";" "|" SHADELAB_SCENE_FILES_JOINED "${SHADELAB_SCENE_FILES}")
 add_custom_command(
     OUTPUT ${SHADELAB_EMBEDDED_SCENES}
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SHADELAB_EMBEDDED_SCENES}
-            "-DINPUTS=${SHADELAB_SCENE_FILES}"
+            "-DINPUTS=${SHADELAB_SCENE_FILES_JOINED}"
             -P ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
     DEPENDS ${SHADELAB_SCENE_FILES} ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
-    COMMENT "Embedding the built-in scenes")
+    COMMENT "Embedding the built-in scenes" VERBATIM)
 target_sources(shadelab_scene PRIVATE ${SHADELAB_EMBEDDED_SCENES})
 target_include_directories(shadelab_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -16,13 +16,17 @@ namespace shadelab::scene {
 class Subscription {
 public:
     Subscription() = default;
-    explicit Subscription(std::function<void()> cancel) : cancel_(std::move(cancel)) {}
+    // `subject` is the subject's lifetime: the token is active only while both live.
+    Subscription(std::weak_ptr<void> subject, std::function<void()> cancel)
+        : subject_(std::move(subject)), cancel_(std::move(cancel)) {}
     Subscription(const Subscription&) = delete;
     Subscription& operator=(const Subscription&) = delete;
-    Subscription(Subscription&& other) noexcept : cancel_(std::exchange(other.cancel_, {})) {}
+    Subscription(Subscription&& other) noexcept
+        : subject_(std::move(other.subject_)), cancel_(std::exchange(other.cancel_, {})) {}
     Subscription& operator=(Subscription&& other) noexcept {
         if (this != &other) {
             reset();
+            subject_ = std::move(other.subject_);
             cancel_ = std::exchange(other.cancel_, {});
         }
         return *this;
@@ -34,9 +38,12 @@ public:
             std::exchange(cancel_, {})();
         }
     }
-    bool isActive() const { return static_cast<bool>(cancel_); }
+    // False once reset, or once the subject is gone (so a new subject at the same address
+    // can never be mistaken for the old one).
+    bool isActive() const { return cancel_ && !subject_.expired(); }
 
 private:
+    std::weak_ptr<void> subject_;
     std::function<void()> cancel_;
 };
 
@@ -57,7 +64,7 @@ public:
         const std::uint64_t id = observers_->nextId++;
         observers_->entries.emplace_back(id, std::move(observer));
         std::weak_ptr<List> weak = observers_;
-        return Subscription([weak, id] {
+        return Subscription(observers_, [weak, id] {
             if (auto list = weak.lock()) {
                 std::erase_if(list->entries, [id](const auto& e) { return e.first == id; });
             }

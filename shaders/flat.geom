@@ -1,0 +1,28 @@
+// Flat shading: one evaluation per triangle, at its centroid, with the geometric face normal,
+// turned to agree with the vertex normals (so a mirroring transform cannot turn it inside out).
+
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+
+in vec3 vWorldPosition[];
+in vec3 vWorldNormal[];
+in vec3 vWorldTangent[];
+
+flat out vec3 gColor;
+
+void main() {
+    vec3 p0 = vWorldPosition[0], p1 = vWorldPosition[1], p2 = vWorldPosition[2];
+    vec3 faceNormal = normalize(cross(p1 - p0, p2 - p0));
+    if (dot(faceNormal, vWorldNormal[0] + vWorldNormal[1] + vWorldNormal[2]) < 0.0) {
+        faceNormal = -faceNormal;
+    }
+    vec3 centroid = (p0 + p1 + p2) / 3.0;
+    vec3 tangent = (vWorldTangent[0] + vWorldTangent[1] + vWorldTangent[2]) / 3.0;
+    vec3 color = shade(centroid, faceNormal, tangent);
+    for (int i = 0; i < 3; ++i) {
+        gl_Position = gl_in[i].gl_Position;
+        gColor = color;
+        EmitVertex();
+    }
+    EndPrimitive();
+}

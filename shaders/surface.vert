@@ -1,0 +1,35 @@
+// The vertex stage of every shading mode. Positions, normals and tangents go to world space;
+// in Gouraud mode the lighting is evaluated here, once per vertex.
+
+layout(location = ATTRIB_POSITION) in vec3 aPosition;
+layout(location = ATTRIB_NORMAL) in vec3 aNormal;
+layout(location = ATTRIB_TANGENT) in vec3 aTangent;
+
+uniform mat4 uModel;
+uniform mat3 uNormalMatrix; // transpose(inverse(mat3(uModel))), computed on the CPU
+uniform mat4 uView;
+uniform mat4 uProjection;
+
+#if defined(SHADING_GOURAUD)
+out vec3 vColor;
+#else
+out vec3 vWorldPosition;
+out vec3 vWorldNormal;
+out vec3 vWorldTangent;
+#endif
+
+void main() {
+    vec4 world = uModel * vec4(aPosition, 1.0);
+    // w = 0 for directions would still be wrong under non-uniform scale; the normal matrix
+    // keeps normals perpendicular to the surface.
+    vec3 normal = normalize(uNormalMatrix * aNormal);
+    vec3 tangent = mat3(uModel) * aTangent;
+    gl_Position = uProjection * uView * world;
+#if defined(SHADING_GOURAUD)
+    vColor = shade(world.xyz, normal, tangent);
+#else
+    vWorldPosition = world.xyz;
+    vWorldNormal = normal;
+    vWorldTangent = tangent;
+#endif
+}

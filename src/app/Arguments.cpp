@@ -1,0 +1,149 @@
+#include "app/Arguments.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numeric>
+
+#include "scene/SceneLoader.h"
+
+namespace shadelab::app {
+
+Arguments::Arguments(const std::string& command, const std::vector<std::string>& args,
+                     const std::vector<OptionSpec>& options, std::size_t maxPositionals) {
+    std::vector<std::string> names;
+    for (const OptionSpec& o : options) {
+        names.push_back(o.name);
+    }
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string arg = args[i];
+        if (arg == "-h" || arg == "--help") {
+            help_ = true;
+            continue;
+        }
+        if (arg.size() > 1 && arg[0] == '-') {
+            std::optional<std::string> inlineValue;
+            if (const auto eq = arg.find('='); eq != std::string::npos && arg.rfind("--", 0) == 0) {
+                inlineValue = arg.substr(eq + 1);
+                arg = arg.substr(0, eq);
+            }
+            const auto spec = std::find_if(options.begin(), options.end(), [&](const OptionSpec& o) {
+                return o.name == arg || (!o.alias.empty() && o.alias == arg);
+            });
+            if (spec == options.end()) {
+                std::string hint = names.empty() ? "" : "; did you mean " + nearest(arg, names) + "?";
+                throw UsageError(command + ": unknown option " + arg + hint + " (see shadelab " +
+                                 command + " --help)");
+            }
+            if (!spec->takesValue) {
+                values_[spec->name] = "";
+                continue;
+            }
+            if (!inlineValue) {
+                if (i + 1 >= args.size()) {
+                    throw UsageError(command + ": option " + spec->name + " needs a value");
+                }
+                inlineValue = args[++i];
+            }
+            values_[spec->name] = *inlineValue;
+            continue;
+        }
+        if (positionals_.size() >= maxPositionals) {
+            throw UsageError(command + ": unexpected argument '" + arg + "' (see shadelab " +
+                             command + " --help)");
+        }
+        positionals_.push_back(arg);
+    }
+}
+
+std::optional<std::string> Arguments::value(const std::string& name) const {
+    const auto it = values_.find(name);
+    if (it == values_.end()) {
+        return std::nullopt;
+    }
+    return it->second;
+}
+
+static std::optional<int> parseInt(std::string_view text) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size()) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+scene::ImageSize parseSize(const std::string& text, const std::string& option) {
+    const auto x = text.find('x');
+    const std::optional<int> width = x == std::string::npos ? std::nullopt : parseInt(text.substr(0, x));
+    const std::optional<int> height =
+        x == std::string::npos ? std::nullopt : parseInt(std::string_view(text).substr(x + 1));
+    if (!width || !height) {
+        throw UsageError(option + " '" + text + "' is not WIDTHxHEIGHT; write e.g. " + option +
+                         " 640x480");
+    }
+    if (*width < 1 || *height < 1 || *width > scene::maxImageDimension ||
+        *height > scene::maxImageDimension) {
+        throw UsageError(option + " " + text + " is out of range; each side must be 1 to " +
+                         std::to_string(scene::maxImageDimension) + " pixels");
+    }
+    return {*width, *height};
+}
+
+std::vector<std::string> splitList(const std::string& text, const std::string& option) {
+    std::vector<std::string> items;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', start);
+        std::string item = text.substr(start, comma == std::string::npos ? std::string::npos
+                                                                        : comma - start);
+        if (item.empty()) {
+            throw UsageError(option + " '" + text + "' has an empty item; write e.g. " + option +
+                             " a,b,c");
+        }
+        items.push_back(item);
+        if (comma == std::string::npos) {
+            return items;
+        }
+        start = comma + 1;
+    }
+}
+
+double parseNumber(const std::string& text, const std::string& option) {
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+        throw UsageError(option + " '" + text + "' is not a number");
+    }
+    return value;
+}
+
+static std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    std::iota(row.begin(), row.end(), 0);
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
+    std::string best;
+    std::size_t bestDistance = static_cast<std::size_t>(-1);
+    for (const std::string& c : candidates) {
+        const std::size_t d = editDistance(word, c);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = c;
+        }
+    }
+    return best;
+}
+
+} // namespace shadelab::app

@@ -1,0 +1,8 @@
+# The shadelab command line: the only code that knows every layer.
+find_package(benchmark REQUIRED)
+add_executable(shadelab
+    main.cpp Arguments.cpp SceneOptions.cpp RenderCommand.cpp ScenesCommand.cpp ModelsCommand.cpp BenchCommand.cpp)
+set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(shadelab PRIVATE
+    shadelab_render shadelab_platform shadelab_scene shadelab_lighting shadelab_io
+    benchmark::benchmark shadelab_warnings)

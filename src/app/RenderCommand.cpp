@@ -1,0 +1,57 @@
+// shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time T]
+// The contract is SCENE_FORMAT.md's: on any error, one line on stderr, a non-zero exit,
+// and no output file (an existing one is left as it was).
+
+#include <chrono>
+#include <cstdio>
+
+#include "app/Arguments.h"
+#include "app/Commands.h"
+#include "app/SceneOptions.h"
+#include "io/PngFile.h"
+#include "platform/HeadlessContext.h"
+#include "render/Renderer.h"
+
+namespace shadelab::app {
+
+static const char* renderHelp =
+    "usage: shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time T]\n"
+    "\n"
+    "Renders SCENE headless (EGL; no display or GPU needed) and writes an 8-bit RGBA PNG.\n"
+    "\n"
+    "  SCENE          a scene file (.json) or a built-in scene name (see shadelab scenes);\n"
+    "                 default: four-spheres, the lecture's light among four spheres\n"
+    "  -o OUT.png     output file; default: <scene name>.png in the working directory\n"
+    "  --size WxH     image size in pixels; default: the scene's \"size\"\n"
+    "  --model M      override every material's lighting model (see shadelab models)\n"
+    "  --shading S    override every material's shading: flat, gouraud or phong\n"
+    "  --time T       seconds, for the scene's spin steps; default 0\n"
+    "\n"
+    "On an error it prints one line, exits non-zero, and writes no file.\n";
+
+int renderCommand(const Args& args) {
+    const Arguments parsed("render", args, withSceneOptions({{"--output", "-o"}}), 1);
+    if (parsed.wantsHelp()) {
+        std::fputs(renderHelp, stdout);
+        return 0;
+    }
+    SceneRequest request = parseSceneRequest(parsed);
+    const std::string output = parsed.value("--output").value_or(request.scene.name + ".png");
+
+    const auto start = std::chrono::steady_clock::now();
+    platform::HeadlessContext context;
+    render::Renderer renderer;
+    const io::Image image =
+        render::renderOffscreen(renderer, request.scene, request.size, request.timeSeconds);
+    io::writePng(output, image);
+    const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::steady_clock::now() - start);
+
+    std::printf("shadelab: rendered %s at %dx%d in %lld ms on %s -> %s\n",
+                request.scene.name.c_str(), request.size.width, request.size.height,
+                static_cast<long long>(elapsed.count()), context.info().renderer.c_str(),
+                output.c_str());
+    return 0;
+}
+
+} // namespace shadelab::app

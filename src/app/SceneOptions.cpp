@@ -1,0 +1,68 @@
+#include "app/SceneOptions.h"
+
+#include "lighting/Registry.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab::app {
+
+std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra) {
+    for (const char* name : {"--size", "--model", "--shading", "--time"}) {
+        extra.push_back({name, "", true});
+    }
+    return extra;
+}
+
+lighting::ModelId parseModel(const std::string& name, const std::string& option) {
+    if (const auto id = lighting::findModel(name)) {
+        return *id;
+    }
+    std::vector<std::string> names;
+    std::string list;
+    for (const lighting::ModelInfo& m : lighting::models()) {
+        names.emplace_back(m.name);
+        list += (list.empty() ? "" : ", ") + std::string(m.name);
+    }
+    throw UsageError(option + " '" + name + "' is not a lighting model; did you mean '" +
+                     nearest(name, names) + "'? (models: " + list + ")");
+}
+
+lighting::Shading parseShading(const std::string& name, const std::string& option) {
+    if (const auto shading = lighting::findShading(name)) {
+        return *shading;
+    }
+    throw UsageError(option + " '" + name + "' is not a shading mode; did you mean '" +
+                     nearest(name, {"flat", "gouraud", "phong"}) + "'? (flat, gouraud, phong)");
+}
+
+SceneRequest parseSceneRequest(const Arguments& parsed) {
+    // Options are checked before the scene is loaded, so a typo costs no loading time.
+    std::optional<scene::ImageSize> size;
+    if (const auto text = parsed.value("--size")) {
+        size = parseSize(*text, "--size");
+    }
+    std::optional<lighting::ModelId> model;
+    if (const auto text = parsed.value("--model")) {
+        model = parseModel(*text, "--model");
+    }
+    std::optional<lighting::Shading> shading;
+    if (const auto text = parsed.value("--shading")) {
+        shading = parseShading(*text, "--shading");
+    }
+    double time = 0.0;
+    if (const auto text = parsed.value("--time")) {
+        time = parseNumber(*text, "--time");
+    }
+    const std::string name =
+        parsed.positionals().empty() ? std::string("four-spheres") : parsed.positionals()[0];
+    SceneRequest request{scene::loadScene(name), {}, time};
+    request.size = size.value_or(request.scene.size);
+    if (model) {
+        request.scene.overrideModel(*model);
+    }
+    if (shading) {
+        request.scene.overrideShading(*shading);
+    }
+    return request;
+}
+
+} // namespace shadelab::app

@@ -1,0 +1,26 @@
+// shadelab scenes: the built-in scenes, with their size and what they contain.
+
+#include <cstdio>
+
+#include "app/Arguments.h"
+#include "app/Commands.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab::app {
+
+int scenesCommand(const Args& args) {
+    const Arguments parsed("scenes", args, {}, 0);
+    if (parsed.wantsHelp()) {
+        std::puts("usage: shadelab scenes\n\nLists the scenes built into the binary. Their JSON "
+                  "twins live in scenes/; render one with 'shadelab render NAME'.");
+        return 0;
+    }
+    for (const scene::BuiltinScene& builtin : scene::builtinScenes()) {
+        const scene::Scene s = scene::loadBuiltinScene(builtin.name);
+        std::printf("%-18s %4dx%-4d %zu object(s), %zu light(s)\n", std::string(builtin.name).c_str(),
+                    s.size.width, s.size.height, s.objects.size(), s.lights.lights().size());
+    }
+    return 0;
+}
+
+} // namespace shadelab::app

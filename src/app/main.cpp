@@ -1,0 +1,73 @@
+// shadelab: the lighting and shading models of a computer-graphics course, rendered headless
+// to PNG or in an interactive window. This file only dispatches to the subcommands.
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/Arguments.h"
+#include "app/Commands.h"
+
+namespace {
+
+struct Command {
+    const char* name;
+    const char* summary;
+    int (*run)(const shadelab::app::Args&);
+};
+
+const std::vector<Command>& commandTable() {
+    using namespace shadelab::app;
+    static const std::vector<Command> table{
+        {"render", "render a scene to a PNG file, headless", renderCommand},
+        {"scenes", "list the built-in scenes", scenesCommand},
+        {"models", "list the lighting models, their parameters and defaults", modelsCommand},
+        {"bench", "measure frame times (Google Benchmark)", benchCommand},
+    };
+    return table;
+}
+
+void printHelp() {
+    std::printf("shadelab: classic lighting and shading models, rendered and checked\n\n"
+                "usage: shadelab COMMAND [OPTIONS]\n\ncommands:\n");
+    for (const Command& c : commandTable()) {
+        std::printf("  %-10s %s\n", c.name, c.summary);
+    }
+    std::printf("\nexamples:\n"
+                "  shadelab render                          the lecture's four spheres -> four-spheres.png\n"
+                "  shadelab render four-spheres --model blinn --shading gouraud -o blinn.png\n"
+                "  shadelab render scenes/triangle.json --size 320x240\n\n"
+                "Run 'shadelab COMMAND --help' for a command's options.\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const std::vector<std::string> all(argv + 1, argv + argc);
+    if (all.empty() || all[0] == "--help" || all[0] == "-h" || all[0] == "help") {
+        printHelp();
+        return all.empty() ? 2 : 0;
+    }
+    const std::vector<std::string> rest(all.begin() + 1, all.end());
+    for (const Command& c : commandTable()) {
+        if (all[0] == c.name) {
+            try {
+                return c.run(rest);
+            } catch (const shadelab::app::UsageError& e) {
+                std::fprintf(stderr, "shadelab %s\n", e.what());
+                return 2;
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "shadelab %s: error: %s\n", c.name, e.what());
+                return 1;
+            }
+        }
+    }
+    std::vector<std::string> names;
+    for (const Command& c : commandTable()) {
+        names.push_back(c.name);
+    }
+    std::fprintf(stderr, "shadelab: unknown command '%s'; did you mean '%s'? (see shadelab --help)\n",
+                 all[0].c_str(), shadelab::app::nearest(all[0], names).c_str());
+    return 2;
+}

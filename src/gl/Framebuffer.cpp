@@ -1,0 +1,69 @@
+#include "gl/Framebuffer.h"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "gl/Limits.h"
+
+namespace shadelab::gl {
+
+void detail::deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
+void detail::deleteRenderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
+
+static GLuint genFramebuffer() {
+    GLuint id = 0;
+    glGenFramebuffers(1, &id);
+    return id;
+}
+
+static GLuint makeRenderbuffer(GLenum format, int width, int height) {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    glBindRenderbuffer(GL_RENDERBUFFER, id);
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    return id;
+}
+
+Framebuffer::Framebuffer(int width, int height)
+    : framebuffer_(genFramebuffer()), width_(width), height_(height) {
+    checkImageSize(width, height);
+    color_ = Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_RGBA8, width, height));
+    depth_ = Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height));
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error("the " + std::to_string(width) + "x" + std::to_string(height) +
+                                 " framebuffer is incomplete (status 0x" +
+                                 std::to_string(status) + "); try a smaller --size");
+    }
+}
+
+void Framebuffer::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, width_, height_);
+}
+
+std::vector<std::uint8_t> readRgbaTopDown(GLuint framebuffer, int width, int height) {
+    const auto rowBytes = static_cast<std::size_t>(width) * 4;
+    std::vector<std::uint8_t> bottomUp(rowBytes * static_cast<std::size_t>(height));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    if (framebuffer == 0) {
+        glReadBuffer(GL_BACK); // the frame just drawn, before the swap
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    std::vector<std::uint8_t> topDown(bottomUp.size());
+    for (int y = 0; y < height; ++y) {
+        std::memcpy(&topDown[static_cast<std::size_t>(y) * rowBytes],
+                    &bottomUp[static_cast<std::size_t>(height - 1 - y) * rowBytes], rowBytes);
+    }
+    return topDown;
+}
+
+} // namespace shadelab::gl

@@ -1,0 +1,56 @@
+#include "gl/Program.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace shadelab::gl {
+
+void detail::deleteProgram(GLuint id) { glDeleteProgram(id); }
+
+static GLuint createProgram() {
+    const GLuint id = glCreateProgram();
+    if (id == 0) {
+        throw ShaderError("glCreateProgram failed");
+    }
+    return id;
+}
+
+Program::Program(std::initializer_list<const Shader*> shaders, const std::string& label)
+    : handle_(createProgram()) {
+    for (const Shader* shader : shaders) {
+        glAttachShader(handle_.id(), shader->id());
+    }
+    glLinkProgram(handle_.id());
+    for (const Shader* shader : shaders) {
+        glDetachShader(handle_.id(), shader->id());
+    }
+    GLint ok = GL_FALSE;
+    glGetProgramiv(handle_.id(), GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        GLint length = 0;
+        glGetProgramiv(handle_.id(), GL_INFO_LOG_LENGTH, &length);
+        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(handle_.id(), length, nullptr, log.data());
+        log.resize(std::strlen(log.c_str()));
+        std::replace(log.begin(), log.end(), '\n', ' ');
+        throw ShaderError("the program " + label + " failed to link: " + log);
+    }
+}
+
+GLint Program::uniformLocation(const std::string& name) const {
+    return glGetUniformLocation(handle_.id(), name.c_str());
+}
+
+void Program::set(GLint location, const glm::vec3& value) {
+    glUniform3fv(location, 1, glm::value_ptr(value));
+}
+void Program::set(GLint location, const glm::mat3& value) {
+    glUniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(value));
+}
+void Program::set(GLint location, const glm::mat4& value) {
+    glUniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(value));
+}
+
+} // namespace shadelab::gl

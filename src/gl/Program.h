@@ -1,0 +1,42 @@
+#pragma once
+// A linked program. Uniform locations are looked up once, after linking, by the typed
+// wrappers in render/; nothing here looks a name up per frame.
+
+#include <initializer_list>
+#include <string>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "gl/Shader.h"
+
+namespace shadelab::gl {
+
+namespace detail {
+void deleteProgram(GLuint id);
+}
+
+class Program {
+public:
+    // `label` names the program in a link error, e.g. "phong/gouraud".
+    Program(std::initializer_list<const Shader*> shaders, const std::string& label);
+
+    GLuint id() const { return handle_.id(); }
+    void use() const { glUseProgram(handle_.id()); }
+
+    // -1 for a uniform the driver optimised away; setting -1 is a harmless no-op in GL.
+    GLint uniformLocation(const std::string& name) const;
+
+    // Typed setters; the program must be in use.
+    static void set(GLint location, float value) { glUniform1f(location, value); }
+    static void set(GLint location, int value) { glUniform1i(location, value); }
+    static void set(GLint location, const glm::vec3& value);
+    static void set(GLint location, const glm::mat3& value);
+    static void set(GLint location, const glm::mat4& value);
+
+private:
+    Handle<detail::deleteProgram> handle_;
+};
+
+} // namespace shadelab::gl

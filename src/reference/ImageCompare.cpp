@@ -1,0 +1,54 @@
+#include "reference/ImageCompare.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace shadelab::reference {
+
+bool isInterior(const ReferenceImage& reference, int x, int y) {
+    const int id = reference.objectAt(x, y);
+    if (id < 0 || x == 0 || y == 0 || x + 1 >= reference.image.width() ||
+        y + 1 >= reference.image.height()) {
+        return false;
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+            if (reference.objectAt(x + dx, y + dy) != id) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference, int tolerance) {
+    if (gpu.width() != reference.image.width() || gpu.height() != reference.image.height()) {
+        throw std::invalid_argument("compareInterior: the images differ in size");
+    }
+    Comparison result;
+    for (int y = 0; y < gpu.height(); ++y) {
+        for (int x = 0; x < gpu.width(); ++x) {
+            if (!isInterior(reference, x, y)) {
+                continue;
+            }
+            const io::Rgba a = gpu.at(x, y), b = reference.image.at(x, y);
+            const int difference = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g),
+                                             std::abs(a.b - b.b)});
+            ++result.interiorPixels;
+            result.withinTolerance += difference <= tolerance ? 1 : 0;
+            result.maxDifference = std::max(result.maxDifference, difference);
+        }
+    }
+    return result;
+}
+
+std::string Comparison::summary() const {
+    char text[160];
+    std::snprintf(text, sizeof text, "%zu interior pixels, %.3f%% within tolerance, max %d/255",
+                  interiorPixels, 100.0 * fractionWithin(), maxDifference);
+    return text;
+}
+
+} // namespace shadelab::reference

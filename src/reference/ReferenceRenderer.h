@@ -1,0 +1,25 @@
+#pragma once
+// The CPU reference renderer. For every pixel it casts a ray through the pixel centre, finds
+// the nearest of the same triangles the GPU draws, interpolates with that triangle's
+// barycentrics at the hit point (which are the perspective-correct ones), and evaluates
+// LIGHTING.md in double precision. Flat and Gouraud shading are evaluated where the GPU
+// evaluates them: at the centroid with the face normal, and at the vertices.
+
+#include <vector>
+
+#include "io/Image.h"
+#include "scene/Scene.h"
+
+namespace shadelab::reference {
+
+struct ReferenceImage {
+    io::Image image;
+    // Per pixel, the index of the object seen there, or -1 for the background.
+    std::vector<int> objectIds;
+    int objectAt(int x, int y) const { return objectIds[static_cast<std::size_t>(y * image.width() + x)]; }
+};
+
+ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
+                               double timeSeconds = 0.0);
+
+} // namespace shadelab::reference

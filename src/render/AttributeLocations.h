@@ -1,0 +1,12 @@
+#pragma once
+// The one place that numbers the vertex attributes. The composer passes these to GLSL as
+// #defines (ATTRIB_POSITION, ...), so the shaders can never disagree with the buffers.
+
+#include <epoxy/gl.h>
+
+namespace shadelab::render::attribute {
+inline constexpr GLuint position = 0;
+inline constexpr GLuint normal = 1;
+inline constexpr GLuint tangent = 2;
+inline constexpr GLuint uv = 3;
+} // namespace shadelab::render::attribute

@@ -1,0 +1,23 @@
+# The Renderer and what it draws with: programs per model x shading, GPU meshes, targets.
+file(GLOB SHADELAB_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
+     ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.geom
+     ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(SHADELAB_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.inc)
+# A CMake list would be split by the shell; pass it joined with "|".
+string(REPLACE ";" "|" SHADELAB_SHADER_FILES_JOINED "${SHADELAB_SHADER_FILES}")
+add_custom_command(
+    OUTPUT ${SHADELAB_EMBEDDED_SHADERS}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SHADELAB_EMBEDDED_SHADERS}
+            "-DINPUTS=${SHADELAB_SHADER_FILES_JOINED}" -P ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+    DEPENDS ${SHADELAB_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+    COMMENT "Embedding the GLSL sources" VERBATIM)
+
+add_library(shadelab_render STATIC
+    ShaderSources.cpp ShaderComposer.cpp LightingProgram.cpp ProgramLibrary.cpp GpuMesh.cpp
+    RenderTarget.cpp Renderer.cpp ${SHADELAB_EMBEDDED_SHADERS})
+target_include_directories(shadelab_render PUBLIC ${PROJECT_SOURCE_DIR}/src
+                                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(shadelab_render PUBLIC SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_link_libraries(shadelab_render
+    PUBLIC shadelab_gl shadelab_scene shadelab_lighting shadelab_io
+    PRIVATE shadelab_warnings)

@@ -1,0 +1,25 @@
+#pragma once
+// MeshData on the GPU: one interleaved vertex buffer, one index buffer, one VAO.
+// It knows nothing of shaders; a program draws it.
+
+#include "geometry/MeshData.h"
+#include "gl/Buffer.h"
+#include "gl/VertexArray.h"
+
+namespace shadelab::render {
+
+class GpuMesh {
+public:
+    explicit GpuMesh(const geometry::MeshData& mesh);
+
+    void draw() const;
+    GLsizei indexCount() const { return indexCount_; }
+
+private:
+    gl::VertexArray vao_;
+    gl::Buffer vertices_;
+    gl::Buffer indices_;
+    GLsizei indexCount_;
+};
+
+} // namespace shadelab::render

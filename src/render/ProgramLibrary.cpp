@@ -1,0 +1,26 @@
+#include "render/ProgramLibrary.h"
+
+namespace shadelab::render {
+
+ProgramLibrary::ProgramLibrary(std::unique_ptr<ShaderSources> sources)
+    : sources_(std::move(sources)) {}
+
+LightingProgram& ProgramLibrary::get(lighting::ModelId model, lighting::Shading shading) {
+    auto& slot = programs_[{model, shading}];
+    if (!slot) {
+        try {
+            slot = std::make_unique<LightingProgram>(*sources_, model, shading);
+        } catch (...) {
+            programs_.erase({model, shading});
+            throw;
+        }
+    }
+    return *slot;
+}
+
+void ProgramLibrary::replaceSources(std::unique_ptr<ShaderSources> sources) {
+    programs_.clear();
+    sources_ = std::move(sources);
+}
+
+} // namespace shadelab::render

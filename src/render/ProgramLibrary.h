@@ -1,0 +1,38 @@
+#pragma once
+// model x shading -> LightingProgram. Each program is built once, when first needed, so a
+// render of one model never pays for compiling the other 23.
+
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "render/LightingProgram.h"
+#include "render/ShaderSources.h"
+
+namespace shadelab::render {
+
+class ProgramLibrary {
+public:
+    explicit ProgramLibrary(std::unique_ptr<ShaderSources> sources);
+
+    // Builds on first use; throws gl::ShaderError on a compile or link error.
+    LightingProgram& get(lighting::ModelId model, lighting::Shading shading);
+
+    // Drops every program, so the next get() recompiles from `sources` (the viewer's reload).
+    // On an error the caller keeps the old library; see app/ for that policy.
+    void replaceSources(std::unique_ptr<ShaderSources> sources);
+
+    std::size_t builtCount() const { return programs_.size(); }
+    template <typename Visit> void forEach(Visit visit) {
+        for (auto& [key, program] : programs_) {
+            visit(*program);
+        }
+    }
+
+private:
+    std::unique_ptr<ShaderSources> sources_;
+    std::map<std::pair<lighting::ModelId, lighting::Shading>, std::unique_ptr<LightingProgram>>
+        programs_;
+};
+
+} // namespace shadelab::render

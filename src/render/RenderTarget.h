@@ -1,0 +1,52 @@
+#pragma once
+// Where the Renderer draws: an offscreen framebuffer (PNG output, tests) or a window.
+// The target owns the size, so the camera's aspect ratio always comes from it.
+
+#include "gl/Framebuffer.h"
+#include "io/Image.h"
+
+namespace shadelab::render {
+
+class RenderTarget {
+public:
+    virtual ~RenderTarget() = default;
+    virtual int width() const = 0;
+    virtual int height() const = 0;
+    // Binds the target for drawing and sets the viewport to its full size.
+    virtual void bind() = 0;
+    float aspectRatio() const { return static_cast<float>(width()) / static_cast<float>(height()); }
+};
+
+class FramebufferTarget final : public RenderTarget {
+public:
+    // Throws std::invalid_argument for a size over the GL limit.
+    FramebufferTarget(int width, int height) : framebuffer_(width, height) {}
+    int width() const override { return framebuffer_.width(); }
+    int height() const override { return framebuffer_.height(); }
+    void bind() override { framebuffer_.bind(); }
+
+    // The pixels drawn so far, row 0 at the top.
+    io::Image readBack() const;
+
+private:
+    gl::Framebuffer framebuffer_;
+};
+
+// The default framebuffer of the current context (a window), sized by its owner.
+class DefaultFramebufferTarget final : public RenderTarget {
+public:
+    void resize(int width, int height) {
+        width_ = width;
+        height_ = height;
+    }
+    int width() const override { return width_; }
+    int height() const override { return height_; }
+    void bind() override;
+    io::Image readBack() const; // reads the back buffer before a swap
+
+private:
+    int width_ = 1;
+    int height_ = 1;
+};
+
+} // namespace shadelab::render

@@ -1,0 +1,65 @@
+#include "render/ShaderComposer.h"
+
+#include <string_view>
+
+#include "lighting/Registry.h"
+#include "render/AttributeLocations.h"
+
+namespace shadelab::render {
+
+std::vector<GLenum> stagesFor(lighting::Shading shading) {
+    if (shading == lighting::Shading::Flat) {
+        return {GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER};
+    }
+    return {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
+}
+
+static std::string_view stageFile(GLenum stage) {
+    switch (stage) {
+    case GL_VERTEX_SHADER:
+        return "surface.vert";
+    case GL_GEOMETRY_SHADER:
+        return "flat.geom";
+    default:
+        return "surface.frag";
+    }
+}
+
+static std::string_view shadingDefine(lighting::Shading shading) {
+    switch (shading) {
+    case lighting::Shading::Flat:
+        return "SHADING_FLAT";
+    case lighting::Shading::Gouraud:
+        return "SHADING_GOURAUD";
+    case lighting::Shading::Phong:
+        return "SHADING_PHONG";
+    }
+    return "SHADING_PHONG";
+}
+
+ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
+                            lighting::Shading shading, GLenum stage) {
+    const lighting::ModelInfo& info = lighting::model(model);
+    ComposedSource out;
+    // GLSL 3.30 core runs on every context we create (4.5 core or the 3.3 fallback).
+    out.text = "#version 330 core\n";
+    out.text += "#define " + std::string(shadingDefine(shading)) + "\n";
+    out.text += "#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
+    out.text += "#define ATTRIB_NORMAL " + std::to_string(attribute::normal) + "\n";
+    out.text += "#define ATTRIB_TANGENT " + std::to_string(attribute::tangent) + "\n";
+    out.text += "#define ATTRIB_UV " + std::to_string(attribute::uv) + "\n";
+    out.text += "#define REFLECT " + std::string(info.glslFunction) + "\n";
+    out.text += "#define AMBIENT " + std::string(info.glslAmbient) + "\n";
+    out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
+                              std::string(lighting::shadingName(shading)) + ">");
+    for (std::string_view file : {std::string_view("models.glsl"), std::string_view("lighting.glsl"),
+                                  stageFile(stage)}) {
+        out.text += "#line 1 " + std::to_string(out.sourceNames.size()) + "\n";
+        out.text += sources.read(file);
+        out.text += "\n";
+        out.sourceNames.push_back(sources.label(file));
+    }
+    return out;
+}
+
+} // namespace shadelab::render

@@ -1,0 +1,26 @@
+#pragma once
+// Builds the GLSL of one program stage from a handful of files and #defines: every
+// model x shading pair comes from the same four files, never from copies.
+
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+
+#include "lighting/Material.h"
+#include "render/ShaderSources.h"
+
+namespace shadelab::render {
+
+struct ComposedSource {
+    std::string text;
+    std::vector<std::string> sourceNames; // index K names the file of "#line 1 K"
+};
+
+// The stages a shading mode needs: flat adds a geometry stage.
+std::vector<GLenum> stagesFor(lighting::Shading shading);
+
+ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
+                            lighting::Shading shading, GLenum stage);
+
+} // namespace shadelab::render
