@@ -275,7 +275,17 @@ public:
                 message.erase(0, colon + 2);
             }
         }
-        const std::size_t offset = position == 0 ? 0 : position - 1;
+        // The lexer's "last read" text can span several tokens; the position says enough.
+        if (const std::size_t lastRead = message.find("; last read: ");
+            lastRead != std::string::npos) {
+            message.erase(lastRead);
+            if (message.find("invalid literal") != std::string::npos) {
+                message += "; a value is true, false, null, a number, a \"string\", [...] or {...}";
+            }
+        }
+        // `position` counts the characters read, up to the end of the offending token (and one
+        // past the end of the text at its end). Point at the token's first character.
+        const std::size_t offset = tokenStart(position == 0 ? 0 : position - 1, message);
         error = SyntaxError{offset, currentPath(), message + "; the file must be valid JSON"};
         return false;
     }
@@ -299,10 +309,6 @@ private:
 
     // The lexer reads one character past a number; walk back over it to the number's start.
     std::size_t numberStart() const {
-        auto isNumberChar = [](char c) {
-            return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' ||
-                   c == 'E';
-        };
         std::size_t at = consumed();
         while (at > 0 && !isNumberChar(text_[at - 1])) {
             --at;
@@ -313,9 +319,38 @@ private:
         return at;
     }
 
+    // Where the token that ends at `last` starts, for a syntax error.
+    std::size_t tokenStart(std::size_t last, const std::string& message) const {
+        if (last >= text_.size()) {
+            return text_.size();
+        }
+        auto isDelimiter = [](char c) {
+            return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '{' || c == '[' ||
+                   c == ':' || c == ',' || c == '"';
+        };
+        std::size_t at = last;
+        if (message.find("invalid literal") != std::string::npos) {
+            while (at > 0 && !isDelimiter(text_[at - 1])) {
+                --at;
+            }
+        } else if (text_[last] == '"') {
+            at = stringStart(last + 1);
+        } else if (isNumberChar(text_[last])) {
+            while (at > 0 && isNumberChar(text_[at - 1])) {
+                --at;
+            }
+        }
+        return at;
+    }
+
+    static bool isNumberChar(char c) {
+        return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+    }
+
     // The lexer stops right after the closing quote; find the opening one.
-    std::size_t stringStart() const {
-        std::size_t at = consumed();
+    std::size_t stringStart() const { return stringStart(consumed()); }
+    std::size_t stringStart(std::size_t end) const {
+        std::size_t at = end;
         if (at == 0) {
             return 0;
         }
@@ -622,7 +657,7 @@ private:
     glm::vec3 nonZeroVec3(const Node& node, const std::string& what) const {
         const glm::vec3 v = vec3(node);
         if (v == glm::vec3(0.0f)) {
-            fail(node, what + " must not be zero; give it a non-zero length, e.g. [0, 1, 0]");
+            fail(node, "must not be zero; give " + what + " a non-zero length, e.g. [0, 1, 0]");
         }
         return v;
     }
@@ -971,7 +1006,7 @@ Transform Loader::readTransform(const Node& node) const {
             if (arg.value.is_number()) {
                 factors = glm::vec3(toFloat(arg));
                 if (factors.x == 0.0f) {
-                    fail(arg, "a scale factor must not be 0");
+                    fail(arg, "a scale factor must not be 0; use 1 to leave an axis unscaled");
                 }
             } else {
                 if (!arg.value.is_array() || arg.value.size() != 3) {
@@ -981,7 +1016,7 @@ Transform Loader::readTransform(const Node& node) const {
                     const Node f = element(arg, static_cast<std::size_t>(c));
                     factors[c] = toFloat(f);
                     if (factors[c] == 0.0f) {
-                        fail(f, "a scale factor must not be 0");
+                        fail(f, "a scale factor must not be 0; use 1 to leave an axis unscaled");
                     }
                 }
             }
