@@ -2,5 +2,6 @@
 add_executable(scene_tests SceneLoaderTest.cpp SceneErrorsTest.cpp)
 target_link_libraries(scene_tests PRIVATE shadelab_scene GTest::gtest_main shadelab_warnings)
 target_compile_definitions(scene_tests PRIVATE
-    SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+    SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+    SHADELAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 gtest_discover_tests(scene_tests)

@@ -286,3 +286,35 @@ TEST(SceneLoader, SpinAtAGivenTime) {
 
 } // namespace
 } // namespace shadelab::scene
+
+namespace shadelab::scene {
+namespace {
+
+// Every complete scene shown in docs/scene-format.md (a ```json block that starts with "{" and
+// has "objects") must load, so the documentation cannot drift from the loader.
+TEST(SceneLoader, DocumentationExamplesLoad) {
+    std::ifstream in(std::filesystem::path(SHADELAB_DOCS_DIR) / "scene-format.md");
+    ASSERT_TRUE(in) << "docs/scene-format.md is missing";
+    std::string line;
+    std::string block;
+    bool inBlock = false;
+    int scenes = 0;
+    while (std::getline(in, line)) {
+        if (!inBlock && line == "```json") {
+            inBlock = true;
+            block.clear();
+        } else if (inBlock && line == "```") {
+            inBlock = false;
+            if (block.rfind("{", 0) == 0 && block.find("\"objects\"") != std::string::npos) {
+                ++scenes;
+                EXPECT_NO_THROW(parseScene(block, "doc example", ".")) << block;
+            }
+        } else if (inBlock) {
+            block += line + "\n";
+        }
+    }
+    EXPECT_GE(scenes, 2);
+}
+
+} // namespace
+} // namespace shadelab::scene
