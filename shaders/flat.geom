@@ -16,9 +16,9 @@ void main() {
     if (dot(faceNormal, vWorldNormal[0] + vWorldNormal[1] + vWorldNormal[2]) < 0.0) {
         faceNormal = -faceNormal;
     }
-    vec3 centroid = (p0 + p1 + p2) / 3.0;
+    vec3 center = (p0 + p1 + p2) / 3.0;
     vec3 tangent = (vWorldTangent[0] + vWorldTangent[1] + vWorldTangent[2]) / 3.0;
-    vec3 color = shade(centroid, faceNormal, tangent);
+    vec3 color = shade(center, faceNormal, tangent);
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
         gColor = color;

@@ -34,9 +34,16 @@ std::string describeCompileLog(const std::string& log, const std::vector<std::st
         }
         std::smatch m;
         if (std::regex_match(line, m, location)) {
-            const auto index = static_cast<std::size_t>(std::stoul(m[1]));
+            // A driver that ignores #line's source number (Mesa) still reports the line, which
+            // carries the file index as line / lineBlock.
+            const std::size_t rawLine = std::stoul(m[2]);
+            std::size_t index = std::stoul(m[1]);
+            if (index == 0 && rawLine > lineBlock) {
+                index = rawLine / lineBlock;
+            }
             const std::string file = index < sourceNames.size() ? sourceNames[index] : m[1].str();
-            out += (out.empty() ? "" : " | ") + file + ":" + m[2].str() + ": " + m[3].str();
+            out += (out.empty() ? "" : " | ") + file + ":" + std::to_string(rawLine % lineBlock) +
+                   ": " + m[3].str();
         } else {
             out += (out.empty() ? "" : " | ") + line;
         }

@@ -1,6 +1,7 @@
 #pragma once
 // One compiled shader stage. A failed compile throws; a live Shader is always a valid one.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,10 +21,13 @@ void deleteShader(GLuint id);
 
 std::string stageName(GLenum stage); // "vertex", "geometry", "fragment"
 
+// Composed sources number file K's lines from K * lineBlock + 1 (see describeCompileLog).
+inline constexpr std::size_t lineBlock = 100000;
+
 class Shader {
 public:
-    // `source` may contain `#line 1 K` directives; sourceNames[K] is then the file that the
-    // driver's "K:LINE" refers to, so an error names the right file and line.
+    // `source` may contain "#line K*lineBlock+1 K" directives; sourceNames[K] is then the file
+    // that a driver's line refers to, so an error names the right file and line.
     Shader(GLenum stage, const std::string& source, std::vector<std::string> sourceNames);
 
     GLuint id() const { return handle_.id(); }

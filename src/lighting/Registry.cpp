@@ -21,7 +21,7 @@ constexpr std::array ashikhminShirleyParams{"ra"sv, "rd"sv, "rs"sv, "nu"sv, "nv"
 // The order here is the order of `shadelab models`, of the viewer's keys 1-8, and of ModelId.
 const std::array<ModelInfo, 8> registry{{
     {"constant", "C = rd: one flat colour, no lights", "reflectConstant", "ambientNone",
-     constantParams, reflectConstant, ambientNone, false, true, false},
+     constantParams, reflectConstant, ambientNone, false, false, false},
     {"lambert", "ideal diffuse: rd (N.L)+", "reflectLambert", "ambientStandard", lambertParams,
      reflectLambert, ambientStandard, true, true, false},
     {"phong", "diffuse + rs ((R.V)+)^h", "reflectPhong", "ambientStandard", phongParams,

@@ -2,6 +2,7 @@
 
 #include <string_view>
 
+#include "gl/Shader.h"
 #include "lighting/Registry.h"
 #include "render/AttributeLocations.h"
 
@@ -54,7 +55,11 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
                               std::string(lighting::shadingName(shading)) + ">");
     for (std::string_view file : {std::string_view("models.glsl"), std::string_view("lighting.glsl"),
                                   stageFile(stage)}) {
-        out.text += "#line 1 " + std::to_string(out.sourceNames.size()) + "\n";
+        // Mesa ignores the source-string number of #line, so the file index is also carried in
+        // the line number itself: file K starts at line K * lineBlock + 1.
+        const std::size_t index = out.sourceNames.size();
+        out.text += "#line " + std::to_string(index * gl::lineBlock + 1) + " " +
+                    std::to_string(index) + "\n";
         out.text += sources.read(file);
         out.text += "\n";
         out.sourceNames.push_back(sources.label(file));

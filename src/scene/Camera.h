@@ -19,7 +19,7 @@ struct CameraState {
 };
 
 struct CameraDesc {
-    glm::vec3 eye{0.0f, 8.0f, 0.0f};
+    glm::vec3 eye{0.0f, 0.0f, 5.0f};
     glm::vec3 target{0.0f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};
     float fovYDegrees = 60.0f; // vertical field of view, strictly between 0 and 180

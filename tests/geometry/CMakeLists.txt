@@ -1,1 +1,3 @@
-# filled in below
+add_executable(geometry_tests MeshTest.cpp)
+target_link_libraries(geometry_tests PRIVATE shadelab_geometry GTest::gtest_main shadelab_warnings)
+gtest_discover_tests(geometry_tests)

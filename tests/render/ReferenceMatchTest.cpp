@@ -1,0 +1,87 @@
+// The GPU against the CPU reference, on interior pixels (3x3 neighbourhood on one object).
+// Targets from the core issue: >= 99.5% of them within 2/255, and none over 8/255.
+
+#include <algorithm>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "GlTestEnvironment.h"
+#include "lighting/Registry.h"
+#include "reference/ImageCompare.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab {
+namespace {
+
+constexpr scene::ImageSize testSize{128, 96};
+constexpr double minFractionWithin2 = 0.995;
+constexpr int maxAllowedDifference = 8;
+
+void expectMatchesReference(scene::Scene& scene, scene::ImageSize size, const std::string& label) {
+    const io::Image gpu = render::renderOffscreen(testing::sharedRenderer(), scene, size);
+    const reference::ReferenceImage cpu = reference::renderReference(scene, size);
+    const reference::Comparison c = reference::compareInterior(gpu, cpu, 2);
+    std::printf("[ reference ] %-32s %s\n", label.c_str(), c.summary().c_str());
+    EXPECT_GT(c.interiorPixels, 500u) << label << ": too few interior pixels to judge";
+    EXPECT_GE(c.fractionWithin(), minFractionWithin2) << label << ": " << c.summary();
+    EXPECT_LE(c.maxDifference, maxAllowedDifference) << label << ": " << c.summary();
+}
+
+class EveryModelAndShading
+    : public ::testing::TestWithParam<std::tuple<lighting::ModelId, lighting::Shading>> {};
+
+TEST_P(EveryModelAndShading, FourSpheresMatchTheReference) {
+    const auto [model, shading] = GetParam();
+    scene::Scene scene = testing::builtin("four-spheres");
+    scene.overrideModel(model);
+    scene.overrideShading(shading);
+    expectMatchesReference(scene, testSize,
+                           std::string(lighting::model(model).name) + "/" +
+                               std::string(lighting::shadingName(shading)));
+}
+
+std::vector<lighting::ModelId> allModels() {
+    std::vector<lighting::ModelId> ids;
+    for (std::size_t i = 0; i < lighting::models().size(); ++i) {
+        ids.push_back(static_cast<lighting::ModelId>(i));
+    }
+    return ids;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllPairs, EveryModelAndShading,
+    ::testing::Combine(::testing::ValuesIn(allModels()), ::testing::ValuesIn(lighting::allShadings)),
+    [](const auto& info) {
+        std::string name = std::string(lighting::model(std::get<0>(info.param)).name) + "_" +
+                           std::string(lighting::shadingName(std::get<1>(info.param)));
+        std::replace(name.begin(), name.end(), '-', '_');
+        return name;
+    });
+
+TEST(ReferenceMatch, TriangleSceneMatches) {
+    scene::Scene scene = testing::builtin("triangle");
+    expectMatchesReference(scene, testSize, "triangle");
+}
+
+TEST(ReferenceMatch, SrgbOutputMatches) {
+    scene::Scene scene = testing::builtin("four-spheres");
+    scene.colorSpace = scene::ColorSpace::Srgb;
+    expectMatchesReference(scene, testSize, "four-spheres srgb");
+}
+
+TEST(ReferenceMatch, NonUniformScaleUsesTheNormalMatrix) {
+    // A squashed, rotated sphere: normals transformed by the model matrix would visibly
+    // disagree with the reference, which uses transpose(inverse(mat3(M))).
+    scene::Scene scene = scene::parseScene(R"({
+      "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+      "lights": [{"type": "point", "position": [3, 3, 3]}],
+      "objects": [{"mesh": "sphere", "material": {"h": 20},
+                   "transform": [{"rotate": {"axis": [0, 0, 1], "degrees": 35}},
+                                 {"scale": [1.8, 0.6, 1.0]}]}]
+    })", "inline", ".");
+    expectMatchesReference(scene, testSize, "non-uniform scale");
+}
+
+} // namespace
+} // namespace shadelab
