@@ -52,7 +52,13 @@ float guardedPow(float base, float exponent) {
     return base > 0.0 ? pow(base, exponent) : 0.0;
 }
 
+#if defined(TEACHING_NO_FACING_GUARD)
+// Teaching path (d), the mistake: every point counts as lit, so specular terms reach surfaces
+// that face away from the light. Only `shadelab pitfalls` compiles this.
+bool isLit(Frame f) { return true; }
+#else
 bool isLit(Frame f) { return dot(f.N, f.L) > 0.0; }
+#endif
 bool isSeen(Frame f) { return dot(f.N, f.V) > 0.0; }
 // Rounding can put a dot product of unit vectors just outside [-1, 1]; pow and acos of such a
 // value are undefined, and the negative half is excluded by the lit/seen guards anyway.

@@ -22,7 +22,13 @@ void main() {
     vec4 world = uModel * vec4(aPosition, 1.0);
     // w = 0 for directions would still be wrong under non-uniform scale; the normal matrix
     // keeps normals perpendicular to the surface.
+#if defined(TEACHING_NORMALS_BY_MODEL_MATRIX_W1)
+    // Teaching path (b), the mistake: w = 1 lets translation into the normal, and mat3(M)
+    // tilts it under non-uniform scale.
+    vec3 normal = normalize((uModel * vec4(aNormal, 1.0)).xyz);
+#else
     vec3 normal = normalize(uNormalMatrix * aNormal);
+#endif
     vec3 tangent = mat3(uModel) * aTangent;
     gl_Position = uProjection * uView * world;
 #if defined(SHADING_GOURAUD)

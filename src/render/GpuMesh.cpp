@@ -8,7 +8,7 @@ namespace shadelab::render {
 
 using geometry::Vertex;
 
-GpuMesh::GpuMesh(const geometry::MeshData& mesh)
+GpuMesh::GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes)
     : vertices_(GL_ARRAY_BUFFER, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex)),
       indices_(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.data(),
                mesh.indices.size() * sizeof(std::uint32_t)),
@@ -16,7 +16,9 @@ GpuMesh::GpuMesh(const geometry::MeshData& mesh)
     vao_.setIndices(indices_);
     // Offsets are byte counts taken from the struct itself (offsetof), never hand-counted floats.
     vao_.setAttribute(vertices_, {attribute::position, 3, sizeof(Vertex), offsetof(Vertex, position)});
-    vao_.setAttribute(vertices_, {attribute::normal, 3, sizeof(Vertex), offsetof(Vertex, normal)});
+    // The teaching mistake passes 3 where 3 * sizeof(float) bytes were meant.
+    const std::size_t normalOffset = normalOffsetThreeBytes ? 3 : offsetof(Vertex, normal);
+    vao_.setAttribute(vertices_, {attribute::normal, 3, sizeof(Vertex), normalOffset});
     vao_.setAttribute(vertices_, {attribute::tangent, 3, sizeof(Vertex), offsetof(Vertex, tangent)});
     vao_.setAttribute(vertices_, {attribute::uv, 2, sizeof(Vertex), offsetof(Vertex, uv)});
 }

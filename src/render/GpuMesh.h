@@ -10,7 +10,8 @@ namespace shadelab::render {
 
 class GpuMesh {
 public:
-    explicit GpuMesh(const geometry::MeshData& mesh);
+    // `normalOffsetThreeBytes` is the (void*)3 teaching mistake (render/Teaching.h).
+    explicit GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes = false);
 
     void draw() const;
     GLsizei indexCount() const { return indexCount_; }

@@ -11,10 +11,11 @@
 namespace shadelab::render {
 namespace {
 
-gl::Program link(const ShaderSources& sources, lighting::ModelId model, lighting::Shading shading) {
+gl::Program link(const ShaderSources& sources, lighting::ModelId model, lighting::Shading shading,
+                 ShaderVariant variant) {
     std::vector<std::unique_ptr<gl::Shader>> shaders;
     for (GLenum stage : stagesFor(shading)) {
-        ComposedSource source = composeStage(sources, model, shading, stage);
+        ComposedSource source = composeStage(sources, model, shading, stage, variant);
         shaders.push_back(std::make_unique<gl::Shader>(stage, source.text, source.sourceNames));
     }
     const std::string label = std::string(lighting::model(model).name) + "/" +
@@ -28,8 +29,8 @@ gl::Program link(const ShaderSources& sources, lighting::ModelId model, lighting
 } // namespace
 
 LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId model,
-                                 lighting::Shading shading)
-    : program_(link(sources, model, shading)), model_(model), shading_(shading) {
+                                 lighting::Shading shading, ShaderVariant variant)
+    : program_(link(sources, model, shading, variant)), model_(model), shading_(shading) {
     const auto at = [this](const std::string& name) { return program_.uniformLocation(name); };
     modelMatrix_ = at("uModel");
     normalMatrix_ = at("uNormalMatrix");

@@ -14,6 +14,7 @@
 
 #include "gl/Program.h"
 #include "lighting/Material.h"
+#include "render/Teaching.h"
 #include "scene/Camera.h"
 #include "scene/Lights.h"
 
@@ -24,7 +25,8 @@ class ShaderSources;
 class LightingProgram {
 public:
     // Throws gl::ShaderError naming the stage, file and line on a compile or link error.
-    LightingProgram(const ShaderSources& sources, lighting::ModelId model, lighting::Shading shading);
+    LightingProgram(const ShaderSources& sources, lighting::ModelId model, lighting::Shading shading,
+                    ShaderVariant variant = {});
 
     lighting::ModelId model() const { return model_; }
     lighting::Shading shading() const { return shading_; }

@@ -5,13 +5,15 @@ namespace shadelab::render {
 ProgramLibrary::ProgramLibrary(std::unique_ptr<ShaderSources> sources)
     : sources_(std::move(sources)) {}
 
-LightingProgram& ProgramLibrary::get(lighting::ModelId model, lighting::Shading shading) {
-    auto& slot = programs_[{model, shading}];
+LightingProgram& ProgramLibrary::get(lighting::ModelId model, lighting::Shading shading,
+                                     ShaderVariant variant) {
+    const Key key{model, shading, variant};
+    auto& slot = programs_[key];
     if (!slot) {
         try {
-            slot = std::make_unique<LightingProgram>(*sources_, model, shading);
+            slot = std::make_unique<LightingProgram>(*sources_, model, shading, variant);
         } catch (...) {
-            programs_.erase({model, shading});
+            programs_.erase(key);
             throw;
         }
     }

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <memory>
+#include <tuple>
 #include <utility>
 
 #include "render/LightingProgram.h"
@@ -16,7 +17,8 @@ public:
     explicit ProgramLibrary(std::unique_ptr<ShaderSources> sources);
 
     // Builds on first use; throws gl::ShaderError on a compile or link error.
-    LightingProgram& get(lighting::ModelId model, lighting::Shading shading);
+    LightingProgram& get(lighting::ModelId model, lighting::Shading shading,
+                         ShaderVariant variant = {});
 
     // Drops every program, so the next get() recompiles from `sources` (the viewer's reload).
     // On an error the caller keeps the old library; see app/ for that policy.
@@ -31,8 +33,8 @@ public:
 
 private:
     std::unique_ptr<ShaderSources> sources_;
-    std::map<std::pair<lighting::ModelId, lighting::Shading>, std::unique_ptr<LightingProgram>>
-        programs_;
+    using Key = std::tuple<lighting::ModelId, lighting::Shading, ShaderVariant>;
+    std::map<Key, std::unique_ptr<LightingProgram>> programs_;
 };
 
 } // namespace shadelab::render

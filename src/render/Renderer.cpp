@@ -10,9 +10,11 @@ Renderer::Renderer(std::unique_ptr<ShaderSources> sources) : programs_(std::move
 
 const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
     CachedMesh& cached = meshes_[mesh.get()];
-    if (!cached.gpu || cached.source.lock() != mesh) {
-        cached.gpu = std::make_unique<GpuMesh>(*mesh);
+    const bool wrongOffset = mistakes_.normalOffsetThreeBytes;
+    if (!cached.gpu || cached.source.lock() != mesh || cached.normalOffsetThreeBytes != wrongOffset) {
+        cached.gpu = std::make_unique<GpuMesh>(*mesh, wrongOffset);
         cached.source = mesh;
+        cached.normalOffsetThreeBytes = wrongOffset;
     }
     return *cached.gpu;
 }
@@ -26,13 +28,17 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     const glm::dvec3 clear = lighting::toDisplay(glm::dvec3(scene.background), srgb);
     glClearColor(static_cast<float>(clear.r), static_cast<float>(clear.g),
                  static_cast<float>(clear.b), 1.0f);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    if (mistakes_.depthTestDisabled) {
+        glDisable(GL_DEPTH_TEST); // teaching path (a): the forgotten depth test
+    } else {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+    }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     for (const scene::Object& object : scene.objects) {
         LightingProgram& program =
-            programs_.get(object.material.model, object.material.shading);
+            programs_.get(object.material.model, object.material.shading, shaderVariantOf(mistakes_));
         program.observe(scene.camera, scene.lights);
         program.use();
         program.setOutputSrgb(srgb);

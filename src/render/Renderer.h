@@ -9,6 +9,7 @@
 #include "render/GpuMesh.h"
 #include "render/ProgramLibrary.h"
 #include "render/RenderTarget.h"
+#include "render/Teaching.h"
 #include "scene/Scene.h"
 
 namespace shadelab::render {
@@ -25,12 +26,19 @@ public:
 
     ProgramLibrary& programs() { return programs_; }
 
+    // Teaching paths for `shadelab pitfalls` only; the default is no mistake at all.
+    void setTeachingMistakes(const TeachingMistakes& mistakes) { mistakes_ = mistakes; }
+    const TeachingMistakes& teachingMistakes() const { return mistakes_; }
+
 private:
     const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
+
+    TeachingMistakes mistakes_;
 
     struct CachedMesh {
         std::weak_ptr<const geometry::MeshData> source; // detects a freed and reused address
         std::unique_ptr<GpuMesh> gpu;
+        bool normalOffsetThreeBytes = false;
     };
     ProgramLibrary programs_;
     std::map<const geometry::MeshData*, CachedMesh> meshes_;

@@ -39,7 +39,7 @@ static std::string_view shadingDefine(lighting::Shading shading) {
 }
 
 ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
-                            lighting::Shading shading, GLenum stage) {
+                            lighting::Shading shading, GLenum stage, ShaderVariant variant) {
     const lighting::ModelInfo& info = lighting::model(model);
     ComposedSource out;
     // GLSL 3.30 core runs on every context we create (4.5 core or the 3.3 fallback).
@@ -51,6 +51,13 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     out.text += "#define ATTRIB_UV " + std::to_string(attribute::uv) + "\n";
     out.text += "#define REFLECT " + std::string(info.glslFunction) + "\n";
     out.text += "#define AMBIENT " + std::string(info.glslAmbient) + "\n";
+    // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
+    if (variant.normalsByModelMatrixW1) {
+        out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
+    }
+    if (variant.specularWithoutFacingGuard) {
+        out.text += "#define TEACHING_NO_FACING_GUARD\n";
+    }
     out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
                               std::string(lighting::shadingName(shading)) + ">");
     for (std::string_view file : {std::string_view("models.glsl"), std::string_view("lighting.glsl"),
@@ -62,7 +69,14 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
                     std::to_string(index) + "\n";
         out.text += sources.read(file);
         out.text += "\n";
-        out.sourceNames.push_back(sources.label(file));
+        // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
+    if (variant.normalsByModelMatrixW1) {
+        out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
+    }
+    if (variant.specularWithoutFacingGuard) {
+        out.text += "#define TEACHING_NO_FACING_GUARD\n";
+    }
+    out.sourceNames.push_back(sources.label(file));
     }
     return out;
 }

@@ -9,6 +9,7 @@
 
 #include "lighting/Material.h"
 #include "render/ShaderSources.h"
+#include "render/Teaching.h"
 
 namespace shadelab::render {
 
@@ -21,6 +22,6 @@ struct ComposedSource {
 std::vector<GLenum> stagesFor(lighting::Shading shading);
 
 ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
-                            lighting::Shading shading, GLenum stage);
+                            lighting::Shading shading, GLenum stage, ShaderVariant variant = {});
 
 } // namespace shadelab::render

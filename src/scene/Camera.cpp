@@ -35,8 +35,16 @@ void Camera::setFovY(float fovYDegrees) {
     update();
 }
 
+void Camera::setProjectionOverride(std::optional<glm::mat4> projection) {
+    projectionOverride_ = projection;
+    update();
+}
+
 void Camera::update() {
-    const CameraState next = computeCameraState(desc_, aspectRatio_);
+    CameraState next = computeCameraState(desc_, aspectRatio_);
+    if (projectionOverride_) {
+        next.projection = *projectionOverride_;
+    }
     if (next.view == state_.view && next.projection == state_.projection &&
         next.eye == state_.eye) {
         return; // nothing changed, so nobody needs to upload anything

@@ -4,6 +4,8 @@
 // The projection's aspect ratio is not the camera's to choose: it comes from the render target
 // (setAspectRatio), so a resized window or a portrait PNG never deforms the picture.
 
+#include <optional>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -41,6 +43,10 @@ public:
     void lookAt(const glm::vec3& eye, const glm::vec3& target);
     void setFovY(float fovYDegrees);
 
+    // Teaching path for `shadelab pitfalls` only: a projection computed elsewhere (a fixed
+    // aspect ratio, degrees passed as radians) replaces the correct one until reset.
+    void setProjectionOverride(std::optional<glm::mat4> projection);
+
     [[nodiscard]] Subscription subscribe(Subject<CameraState>::Observer observer) {
         return subject_.subscribe(std::move(observer), state_);
     }
@@ -51,6 +57,7 @@ private:
 
     CameraDesc desc_;
     float aspectRatio_ = 16.0f / 9.0f;
+    std::optional<glm::mat4> projectionOverride_;
     CameraState state_;
     Subject<CameraState> subject_;
 };
