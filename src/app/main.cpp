@@ -8,6 +8,8 @@
 
 #include "app/Arguments.h"
 #include "app/Commands.h"
+#include "figures/FigureCommands.h"
+#include "viewer/ViewCommand.h"
 
 namespace {
 
@@ -23,6 +25,12 @@ const std::vector<Command>& commandTable() {
         {"render", "render a scene to a PNG file, headless", renderCommand},
         {"scenes", "list the built-in scenes", scenesCommand},
         {"models", "list the lighting models, their parameters and defaults", modelsCommand},
+        {"view", "open the interactive viewer (needs a display)", viewer::viewCommand},
+        {"compare", "render a grid of lighting models x shading modes to one PNG",
+         figures::compareCommand},
+        {"plot", "plot cos^h shininess curves or a BRDF lobe (SVG or PNG)", figures::plotCommand},
+        {"pitfalls", "render the lecture's classic mistakes beside their fixes",
+         figures::pitfallsCommand},
         {"bench", "measure frame times (Google Benchmark)", benchCommand},
     };
     return table;

@@ -1,0 +1,11 @@
+#pragma once
+// The figure commands: compare, plot and pitfalls.
+
+#include <string>
+#include <vector>
+
+namespace shadelab::figures {
+int compareCommand(const std::vector<std::string>& args);
+int plotCommand(const std::vector<std::string>& args);
+int pitfallsCommand(const std::vector<std::string>& args);
+} // namespace shadelab::figures
