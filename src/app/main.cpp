@@ -25,12 +25,12 @@ const std::vector<Command>& commandTable() {
         {"render", "render a scene to a PNG file, headless", renderCommand},
         {"scenes", "list the built-in scenes", scenesCommand},
         {"models", "list the lighting models, their parameters and defaults", modelsCommand},
-        {"view", "open the interactive viewer (needs a display)", viewer::viewCommand},
+        {"view", "open the interactive viewer (needs a display)", shadelab::viewer::viewCommand},
         {"compare", "render a grid of lighting models x shading modes to one PNG",
-         figures::compareCommand},
-        {"plot", "plot cos^h shininess curves or a BRDF lobe (SVG or PNG)", figures::plotCommand},
+         shadelab::figures::compareCommand},
+        {"plot", "plot cos^h shininess curves or a BRDF lobe (SVG or PNG)", shadelab::figures::plotCommand},
         {"pitfalls", "render the lecture's classic mistakes beside their fixes",
-         figures::pitfallsCommand},
+         shadelab::figures::pitfallsCommand},
         {"bench", "measure frame times (Google Benchmark)", benchCommand},
     };
     return table;
