@@ -1,0 +1,1 @@
+# figure tests: being written
