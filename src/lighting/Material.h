@@ -17,7 +17,7 @@ enum class Shading : std::uint8_t { Flat, Gouraud, Phong };
 enum class Distribution : std::uint8_t { Beckmann, Ggx };
 
 struct Material {
-    ModelId model = 2; // phong; see defaultModel() in Registry.h
+    ModelId model = 2; // phong: Registry.cpp asserts that entry 2 is phong (defaultModel())
     Shading shading = Shading::Phong;
 
     glm::vec3 ra{0.1f};                    // ambient reflectance

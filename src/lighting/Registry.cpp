@@ -1,6 +1,7 @@
 #include "lighting/Registry.h"
 
 #include <array>
+#include <stdexcept>
 
 #include "lighting/Models.h"
 
@@ -55,7 +56,14 @@ std::optional<ModelId> findModel(std::string_view name) {
     return std::nullopt;
 }
 
-ModelId defaultModel() { return *findModel("phong"); }
+ModelId defaultModel() {
+    static_assert(Material{}.model == 2, "Material's default model must be registry entry 2");
+    static const ModelId phong = *findModel("phong");
+    if (phong != Material{}.model) {
+        throw std::logic_error("registry entry 2 must be phong, Material's default model");
+    }
+    return phong;
+}
 
 std::string_view shadingName(Shading shading) {
     switch (shading) {

@@ -1,6 +1,6 @@
 # Transform, Camera, Light, Scene and the scene-file loader. No GL at all.
 add_library(shadelab_scene STATIC
-    Transform.cpp Camera.cpp Lights.cpp Scene.cpp
+    Transform.cpp Camera.cpp Lights.cpp Scene.cpp Suggestions.cpp
     SceneLoader.cpp BuiltinScenes.cpp)
 target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_scene

@@ -60,6 +60,9 @@ public:
 
     // The observer is called once at once with `current`, so it never starts stale.
     [[nodiscard]] Subscription subscribe(Observer observer, const State& current) {
+        if (!observers_) {
+            observers_ = std::make_shared<List>(); // a moved-from subject starts afresh
+        }
         observer(current);
         const std::uint64_t id = observers_->nextId++;
         observers_->entries.emplace_back(id, std::move(observer));
@@ -72,12 +75,15 @@ public:
     }
 
     void notify(const State& state) const {
+        if (!observers_) {
+            return; // moved from: its observers went with the move
+        }
         for (const auto& [id, observer] : observers_->entries) {
             observer(state);
         }
     }
 
-    std::size_t observerCount() const { return observers_->entries.size(); }
+    std::size_t observerCount() const { return observers_ ? observers_->entries.size() : 0; }
 
 private:
     struct List {

@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "geometry/Meshes.h"
+#include "scene/Suggestions.h"
 #include "lighting/Registry.h"
 
 namespace shadelab::scene {
@@ -58,63 +59,14 @@ std::string joinQuoted(const std::vector<std::string>& items) {
     return out;
 }
 
-std::string lower(std::string_view text) {
-    std::string out(text);
-    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) {
-        return static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    });
-    return out;
-}
-
-// Edit distance with adjacent transpositions (optimal string alignment), case-insensitive:
-// "materail" is one edit from "material", "FOVY" none from "fovY".
-std::size_t editDistance(std::string_view a0, std::string_view b0) {
-    const std::string a = lower(a0);
-    const std::string b = lower(b0);
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i) {
-        d[i][0] = i;
-    }
-    for (std::size_t j = 0; j <= b.size(); ++j) {
-        d[0][j] = j;
-    }
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-            }
-        }
-    }
-    return d[a.size()][b.size()];
-}
-
-// The nearest candidate, when it is near enough to be a plausible typo.
-std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& options) {
-    std::optional<std::string> best;
-    std::size_t bestDistance = std::numeric_limits<std::size_t>::max();
-    for (const std::string& option : options) {
-        const std::size_t distance = editDistance(word, option);
-        if (distance < bestDistance) {
-            bestDistance = distance;
-            best = option;
-        }
-    }
-    const std::size_t limit =
-        std::max<std::size_t>(2, std::min(word.size(), best ? best->size() : 0) / 2);
-    if (!best || bestDistance > limit) {
-        return std::nullopt;
-    }
-    return best;
-}
-
 // "did you mean 'x'? valid ones are: ..." as the hint after an unknown word.
 std::string suggestion(std::string_view word, const std::vector<std::string>& options,
                        std::string_view what) {
+    // SCENE_FORMAT.md promises the nearest valid word for every unknown one, even a far one;
+    // the full list follows, for when the nearest is not what was meant.
     std::string hint;
-    if (auto best = nearest(word, options)) {
-        hint = "did you mean " + inQuotes(*best) + "? ";
+    if (const std::string best = nearestWord(word, options); !best.empty()) {
+        hint = "did you mean " + inQuotes(best) + "? ";
     }
     return hint + std::string(what) + " are: " + joinQuoted(options);
 }

@@ -1,0 +1,177 @@
+#include "app/RawGlFrame.h"
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "lighting/Registry.h"
+#include "render/ShaderComposer.h"
+#include "scene/Transform.h"
+
+namespace shadelab::app {
+
+struct RawGlFrame::State {
+    GLuint framebuffer = 0, color = 0, depth = 0, program = 0;
+    int width = 0, height = 0;
+    struct Draw {
+        GLuint vao, vbo, ibo;
+        GLsizei count;
+        glm::mat4 model;
+        glm::mat3 normalMatrix;
+        lighting::Material material;
+    };
+    std::vector<Draw> draws;
+    GLint uModel = -1, uNormalMatrix = -1, uRa = -1, uRd = -1, uRs = -1, uH = -1;
+    glm::vec3 clear{0.0f};
+};
+
+static GLuint compile(GLenum stage, const std::string& text) {
+    const GLuint shader = glCreateShader(stage);
+    const char* source = text.c_str();
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        throw std::runtime_error("the raw-GL benchmark shader failed to compile");
+    }
+    return shader;
+}
+
+RawGlFrame::RawGlFrame(const scene::Scene& scene, int width, int height)
+    : state_(std::make_unique<State>()) {
+    State& s = *state_;
+    s.width = width;
+    s.height = height;
+    s.clear = scene.background;
+    glGenFramebuffers(1, &s.framebuffer);
+    glGenRenderbuffers(1, &s.color);
+    glGenRenderbuffers(1, &s.depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, s.color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, s.depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s.color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s.depth);
+
+    // The identical shader: the engine's composed GLSL for the first object's model/shading.
+    const lighting::Material& first = scene.objects.at(0).material;
+    const auto sources = render::embeddedShaderSources();
+    s.program = glCreateProgram();
+    std::vector<GLuint> shaders;
+    for (GLenum stage : render::stagesFor(first.shading)) {
+        shaders.push_back(
+            compile(stage, render::composeStage(*sources, first.model, first.shading, stage).text));
+        glAttachShader(s.program, shaders.back());
+    }
+    glLinkProgram(s.program);
+    for (GLuint shader : shaders) {
+        glDeleteShader(shader);
+    }
+    glUseProgram(s.program);
+    const auto at = [&](const char* name) { return glGetUniformLocation(s.program, name); };
+    s.uModel = at("uModel");
+    s.uNormalMatrix = at("uNormalMatrix");
+    s.uRa = at("uMaterial.ra");
+    s.uRd = at("uMaterial.rd");
+    s.uRs = at("uMaterial.rs");
+    s.uH = at("uMaterial.h");
+
+    // Camera and lights once: they do not change between frames.
+    const scene::CameraState camera =
+        scene::computeCameraState(scene.camera.desc(), static_cast<float>(width) / height);
+    glUniformMatrix4fv(at("uView"), 1, GL_FALSE, glm::value_ptr(camera.view));
+    glUniformMatrix4fv(at("uProjection"), 1, GL_FALSE, glm::value_ptr(camera.projection));
+    glUniform3fv(at("uEye"), 1, glm::value_ptr(camera.eye));
+    glUniform3fv(at("uAmbient"), 1, glm::value_ptr(scene.lights.ambient()));
+    glUniform1i(at("uUsesLights"), lighting::model(first.model).usesLights ? 1 : 0);
+    glUniform1i(at("uSrgb"), 0);
+    const auto& lights = scene.lights.lights();
+    glUniform1i(at("uLightCount"), static_cast<GLint>(lights.size()));
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const std::string index = "[" + std::to_string(i) + "]";
+        glUniform1i(at(("uLightType" + index).c_str()),
+                    lights[i].type == scene::LightType::Point ? 0 : 1);
+        glUniform3fv(at(("uLightPosition" + index).c_str()), 1, glm::value_ptr(lights[i].position));
+        glUniform3fv(at(("uLightDirection" + index).c_str()), 1,
+                     glm::value_ptr(lights[i].direction));
+        glUniform3fv(at(("uLightColor" + index).c_str()), 1, glm::value_ptr(lights[i].color));
+        glUniform3fv(at(("uLightAttenuation" + index).c_str()), 1,
+                     glm::value_ptr(lights[i].attenuation));
+    }
+
+    for (const scene::Object& object : scene.objects) {
+        State::Draw d{};
+        glGenVertexArrays(1, &d.vao);
+        glBindVertexArray(d.vao);
+        glGenBuffers(1, &d.vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, d.vbo);
+        glBufferData(GL_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(object.mesh->vertices.size() * sizeof(geometry::Vertex)),
+                     object.mesh->vertices.data(), GL_STATIC_DRAW);
+        glGenBuffers(1, &d.ibo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.ibo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(object.mesh->indices.size() * sizeof(std::uint32_t)),
+                     object.mesh->indices.data(), GL_STATIC_DRAW);
+        const GLsizei stride = sizeof(geometry::Vertex);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(offsetof(geometry::Vertex, position)));
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(offsetof(geometry::Vertex, normal)));
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(offsetof(geometry::Vertex, tangent)));
+        glBindVertexArray(0);
+        d.count = static_cast<GLsizei>(object.mesh->indices.size());
+        d.model = object.transform.matrix(0.0);
+        d.normalMatrix = scene::normalMatrix(d.model);
+        d.material = object.material;
+        s.draws.push_back(d);
+    }
+}
+
+RawGlFrame::~RawGlFrame() {
+    State& s = *state_;
+    for (const State::Draw& d : s.draws) {
+        glDeleteVertexArrays(1, &d.vao);
+        glDeleteBuffers(1, &d.vbo);
+        glDeleteBuffers(1, &d.ibo);
+    }
+    glDeleteProgram(s.program);
+    glDeleteRenderbuffers(1, &s.color);
+    glDeleteRenderbuffers(1, &s.depth);
+    glDeleteFramebuffers(1, &s.framebuffer);
+}
+
+void RawGlFrame::draw() {
+    State& s = *state_;
+    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+    glViewport(0, 0, s.width, s.height);
+    glClearColor(s.clear.r, s.clear.g, s.clear.b, 1.0f);
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glUseProgram(s.program);
+    for (const State::Draw& d : s.draws) {
+        // Per object, the same uniforms the engine sets: matrices and the material's colours.
+        glUniformMatrix4fv(s.uModel, 1, GL_FALSE, glm::value_ptr(d.model));
+        glUniformMatrix3fv(s.uNormalMatrix, 1, GL_FALSE, glm::value_ptr(d.normalMatrix));
+        glUniform3fv(s.uRa, 1, glm::value_ptr(d.material.ra));
+        glUniform3fv(s.uRd, 1, glm::value_ptr(d.material.rd));
+        glUniform3fv(s.uRs, 1, glm::value_ptr(d.material.rs));
+        glUniform1f(s.uH, d.material.h);
+        glBindVertexArray(d.vao);
+        glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+    glFinish();
+}
+
+} // namespace shadelab::app

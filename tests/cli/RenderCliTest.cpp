@@ -1,0 +1,64 @@
+// `shadelab render` and friends on good input.
+
+#include <gtest/gtest.h>
+
+#include "RunShadelab.h"
+#include "io/PngFile.h"
+
+namespace shadelab::testing {
+namespace {
+
+TEST(RenderCli, DefaultSceneWritesFourSpheresPngOfTheRequestedSize) {
+    Sandbox sandbox;
+    const RunResult r = sandbox.run({"render", "--size", "96x64"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("four-spheres.png"), std::string::npos) << r.out;
+    const io::Image image = io::readPng(sandbox.dir() / "four-spheres.png");
+    EXPECT_EQ(image.width(), 96);
+    EXPECT_EQ(image.height(), 64);
+    EXPECT_EQ(sandbox.files(), (std::vector<std::string>{"four-spheres.png"}));
+}
+
+TEST(RenderCli, EveryModelAndShadingRendersFromTheCommandLine) {
+    Sandbox sandbox;
+    for (const char* model : {"constant", "lambert", "phong", "blinn", "cook-torrance", "strauss",
+                              "ward", "ashikhmin-shirley"}) {
+        for (const char* shading : {"flat", "gouraud", "phong"}) {
+            const RunResult r = sandbox.run({"render", "--size", "32x24", "--model", model,
+                                             "--shading", shading, "-o", "x.png"});
+            EXPECT_EQ(r.exitCode, 0) << model << "/" << shading << ": " << r.err;
+        }
+    }
+}
+
+TEST(RenderCli, AnExistingOutputIsReplacedWhole) {
+    Sandbox sandbox;
+    sandbox.write("out.png", "old");
+    const RunResult r = sandbox.run({"render", "triangle", "--size", "40x30", "-o", "out.png"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(io::readPng(sandbox.dir() / "out.png").width(), 40);
+}
+
+TEST(RenderCli, HelpAndListingsAreUseful) {
+    Sandbox sandbox;
+    const RunResult help = sandbox.run({"--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_NE(help.out.find("render"), std::string::npos);
+    const RunResult renderHelp = sandbox.run({"render", "--help"});
+    EXPECT_EQ(renderHelp.exitCode, 0);
+    EXPECT_NE(renderHelp.out.find("--shading"), std::string::npos);
+    const RunResult scenes = sandbox.run({"scenes"});
+    EXPECT_NE(scenes.out.find("four-spheres"), std::string::npos);
+    EXPECT_NE(scenes.out.find("triangle"), std::string::npos);
+    const RunResult models = sandbox.run({"models"});
+    for (const char* name : {"cook-torrance", "strauss", "ward", "ashikhmin-shirley", "roughness",
+                             "alphaX", "nu"}) {
+        EXPECT_NE(models.out.find(name), std::string::npos) << name;
+    }
+    const RunResult unknown = sandbox.run({"rendr"});
+    EXPECT_NE(unknown.exitCode, 0);
+    EXPECT_NE(unknown.err.find("did you mean 'render'"), std::string::npos) << unknown.err;
+}
+
+} // namespace
+} // namespace shadelab::testing
