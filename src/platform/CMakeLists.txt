@@ -1,4 +1,4 @@
 # Where GL contexts come from: HeadlessContext (EGL) and Window (GLFW).
-add_library(shadelab_platform STATIC HeadlessContext.cpp DebugOutput.cpp)
+add_library(shadelab_platform STATIC HeadlessContext.cpp DebugOutput.cpp Window.cpp)
 target_include_directories(shadelab_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(shadelab_platform PUBLIC PkgConfig::EPOXY PRIVATE shadelab_warnings)
+target_link_libraries(shadelab_platform PUBLIC PkgConfig::EPOXY PRIVATE PkgConfig::GLFW shadelab_warnings)

@@ -1,6 +1,10 @@
 # The interactive viewer: a GLFW window, camera control, live switching, a Dear ImGui panel.
-add_library(shadelab_viewer STATIC ViewCommand.cpp)
+add_library(shadelab_viewer STATIC
+    InputEvent.cpp InputReplay.cpp CameraController.cpp KeyBindings.cpp FrameStats.cpp
+    SceneSession.cpp ImGuiLayer.cpp ViewerPanel.cpp Viewer.cpp ViewCommand.cpp)
 target_include_directories(shadelab_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# render and platform are PUBLIC: Viewer.h hands out the Renderer, the Window and images,
+# which the tests use.
 target_link_libraries(shadelab_viewer
-    PUBLIC shadelab_cli
-    PRIVATE shadelab_render shadelab_platform shadelab_io shadelab_warnings)
+    PUBLIC shadelab_cli shadelab_render shadelab_platform shadelab_io
+    PRIVATE PkgConfig::IMGUI PkgConfig::GLFW shadelab_warnings)

@@ -1,10 +1,89 @@
+// shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T] [--frames N]
+//               [--screenshot OUT.png] [--input FILE] [--shaders DIR] [--panel]
+// Arguments only; the loop is Viewer's.
+
 #include "viewer/ViewCommand.h"
 
 #include <cstdio>
 
+#include "app/Arguments.h"
+#include "app/SceneOptions.h"
+#include "viewer/Viewer.h"
+
 namespace shadelab::viewer {
-int viewCommand(const std::vector<std::string>&) {
-    std::fputs("shadelab view: the viewer is not built yet\n", stderr);
-    return 1;
+
+namespace {
+
+const char* const viewHelp =
+    "usage: shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T]\n"
+    "                     [--frames N --screenshot OUT.png] [--input FILE] [--shaders DIR] "
+    "[--panel]\n"
+    "\n"
+    "Opens SCENE in a window, drawn by the same renderer as `shadelab render` (docs/viewer.md).\n"
+    "\n"
+    "  SCENE              a scene file or built-in scene name; default four-spheres\n"
+    "  --size WxH         window size; default: the scene's \"size\"\n"
+    "  --model M          every material's lighting model (also for scenes loaded later)\n"
+    "  --shading S        every material's shading: flat, gouraud or phong\n"
+    "  --time T           scene time of the first frame, seconds (spin steps)\n"
+    "  --frames N         draw N frames (fixed 1/60 s steps), then exit\n"
+    "  --screenshot OUT   with --frames: save the last frame as a PNG; without: F12's file\n"
+    "  --input FILE       replay timed key and mouse events, e.g. '12 key W down'\n"
+    "  --shaders DIR      where R reloads the GLSL from; default: the source tree's shaders/\n"
+    "  --panel            draw the panel in --frames runs and in screenshots\n"
+    "\n"
+    "keys: WASD/QE move, drag to look, scroll zooms, 1-8 model, F/G/P shading, Tab next\n"
+    "scene, R reload scene and shaders, F12 screenshot, H panel, Esc quit.\n"
+    "Needs a display; without one, `shadelab render` makes the same picture headless.\n";
+
+int parseFrames(const std::string& text) {
+    const double value = app::parseNumber(text, "--frames");
+    if (value < 1.0 || value > 1e7 || value != static_cast<double>(static_cast<int>(value))) {
+        throw app::UsageError("view: --frames '" + text + "' should be a whole number >= 1");
+    }
+    return static_cast<int>(value);
 }
+
+} // namespace
+
+int viewCommand(const std::vector<std::string>& args) {
+    const app::Arguments parsed("view", args,
+                                app::withSceneOptions({{"--frames", ""},
+                                                       {"--screenshot", ""},
+                                                       {"--input", ""},
+                                                       {"--shaders", ""},
+                                                       {"--panel", "", false}}),
+                                1);
+    if (parsed.wantsHelp()) {
+        std::fputs(viewHelp, stdout);
+        return 0;
+    }
+    ViewerOptions options;
+    if (const auto text = parsed.value("--frames")) {
+        options.frames = parseFrames(*text);
+    }
+    if (const auto text = parsed.value("--model")) {
+        options.overrides.model = app::parseModel(*text, "--model");
+    }
+    if (const auto text = parsed.value("--shading")) {
+        options.overrides.shading = app::parseShading(*text, "--shading");
+    }
+    if (const auto text = parsed.value("--screenshot")) {
+        options.screenshot = *text;
+    }
+    if (const auto text = parsed.value("--input")) {
+        options.input = *text;
+    }
+    if (const auto text = parsed.value("--shaders")) {
+        options.shaderDirectory = *text;
+    }
+    options.panel = parsed.has("--panel");
+    app::SceneRequest request = app::parseSceneRequest(parsed);
+    options.windowSize = request.size;
+    options.startTimeSeconds = request.timeSeconds;
+
+    Viewer viewer(std::move(options), std::move(request.scene));
+    return viewer.run();
+}
+
 } // namespace shadelab::viewer

@@ -1,0 +1,162 @@
+#include "viewer/SceneSession.h"
+
+#include <algorithm>
+#include <exception>
+#include <set>
+#include <utility>
+
+#include "render/ShaderSources.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab::viewer {
+
+void SceneOverrides::applyTo(scene::Scene& scene) const {
+    if (model) {
+        scene.overrideModel(*model);
+    }
+    if (shading) {
+        scene.overrideShading(*shading);
+    }
+}
+
+SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
+                           std::filesystem::path shaderDirectory)
+    : overrides_(overrides), shaderDirectory_(std::move(shaderDirectory)),
+      scene_(std::make_unique<scene::Scene>(std::move(initial))),
+      renderer_(std::make_unique<render::Renderer>()) {
+    for (const scene::BuiltinScene& builtin : scene::builtinScenes()) {
+        sceneNames_.emplace_back(builtin.name);
+    }
+    if (scene_->sourceFile) {
+        sceneNames_.push_back(scene_->sourceFile->string());
+    }
+    overrides_.applyTo(*scene_);
+    prepare(*renderer_, *scene_); // a broken built-in shader is fatal here: nothing good to keep
+}
+
+void SceneSession::prepare(render::Renderer& renderer, const scene::Scene& scene) {
+    std::set<std::pair<lighting::ModelId, lighting::Shading>> needed;
+    for (const scene::Object& object : scene.objects) {
+        needed.emplace(object.material.model, object.material.shading);
+    }
+    for (const auto& [model, shading] : needed) {
+        renderer.programs().get(model, shading,
+                                render::shaderVariantOf(renderer.teachingMistakes()));
+    }
+}
+
+Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
+    for (std::size_t i = 0; i < scene_->objects.size(); ++i) {
+        lighting::Material material = scene_->objects[i].material;
+        material.model = model;
+        if (Failure failure = setMaterial(i, material)) {
+            return failure;
+        }
+    }
+    for (auto& [name, material] : scene_->materials) {
+        material.model = model;
+    }
+    return std::nullopt;
+}
+
+Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {
+    for (std::size_t i = 0; i < scene_->objects.size(); ++i) {
+        lighting::Material material = scene_->objects[i].material;
+        material.shading = shading;
+        if (Failure failure = setMaterial(i, material)) {
+            return failure;
+        }
+    }
+    for (auto& [name, material] : scene_->materials) {
+        material.shading = shading;
+    }
+    return std::nullopt;
+}
+
+Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Material& material) {
+    try {
+        // After a reload the programs come from disk, where a model's GLSL may not compile.
+        renderer_->programs().get(material.model, material.shading,
+                                  render::shaderVariantOf(renderer_->teachingMistakes()));
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    scene_->objects.at(objectIndex).material = material;
+    return std::nullopt;
+}
+
+Failure SceneSession::adopt(scene::Scene next) {
+    try {
+        overrides_.applyTo(next);
+        prepare(*renderer_, next);
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    // A new object, not an assignment into the old one, so no program can mistake the new
+    // camera for the one it observed (their addresses differ).
+    scene_ = std::make_unique<scene::Scene>(std::move(next));
+    ++generation_;
+    return std::nullopt;
+}
+
+Failure SceneSession::load(const std::string& pathOrName) {
+    try {
+        return adopt(scene::loadScene(pathOrName));
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+}
+
+Failure SceneSession::loadNextBuiltin() {
+    const auto& builtins = scene::builtinScenes();
+    if (builtins.empty()) {
+        return std::string("there are no built-in scenes");
+    }
+    const auto current = std::find_if(builtins.begin(), builtins.end(),
+                                      [&](const auto& b) { return b.name == scene_->name; });
+    // From a scene file (not built in), Tab starts at the first built-in scene.
+    const std::size_t index =
+        current == builtins.end()
+            ? 0
+            : (static_cast<std::size_t>(current - builtins.begin()) + 1) % builtins.size();
+    try {
+        return adopt(scene::loadBuiltinScene(builtins[index].name));
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+}
+
+std::filesystem::path SceneSession::reloadSource() const {
+    if (scene_->sourceFile) {
+        return *scene_->sourceFile;
+    }
+    // A built-in scene is compiled from the repository's scenes/NAME.json beside shaders/;
+    // reading that file lets R show edits to it without rebuilding.
+    const std::filesystem::path candidate =
+        shaderDirectory_.parent_path() / "scenes" / (scene_->name + ".json");
+    std::error_code error;
+    return std::filesystem::is_regular_file(candidate, error) ? candidate : std::filesystem::path();
+}
+
+Failure SceneSession::reload() {
+    try {
+        const std::filesystem::path source = reloadSource();
+        scene::Scene next =
+            source.empty() ? scene::loadBuiltinScene(scene_->name) : scene::loadSceneFile(source);
+        overrides_.applyTo(next);
+        next.camera.setDesc(scene_->camera.desc());
+        auto renderer =
+            std::make_unique<render::Renderer>(render::directoryShaderSources(shaderDirectory_));
+        renderer->setTeachingMistakes(renderer_->teachingMistakes());
+        prepare(*renderer, next);
+        // Everything worked: only now does anything on screen change.
+        scene_ = std::make_unique<scene::Scene>(std::move(next));
+        renderer_ = std::move(renderer);
+        usesDiskShaders_ = true;
+        return std::nullopt;
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+}
+
+} // namespace shadelab::viewer

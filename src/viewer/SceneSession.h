@@ -1,0 +1,75 @@
+#pragma once
+// The scene on screen and the Renderer that draws it, with every change that may fail:
+// switching a model or a scene, and R's reload of the scene file and shaders from disk.
+//
+// Each change is tried on the side first (the new scene loaded, its programs compiled into
+// a fresh ProgramLibrary) and swapped in only when all of it worked. So an error leaves the
+// last good state on screen, and the message goes to the panel.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lighting/Material.h"
+#include "render/Renderer.h"
+#include "scene/Scene.h"
+
+namespace shadelab::viewer {
+
+// --model / --shading: applied to every scene the session loads, as `render` applies them.
+struct SceneOverrides {
+    std::optional<lighting::ModelId> model;
+    std::optional<lighting::Shading> shading;
+    void applyTo(scene::Scene& scene) const;
+};
+
+// A failed change's one-line message; empty when it worked.
+using Failure = std::optional<std::string>;
+
+class SceneSession {
+public:
+    // Needs a current GL context. Draws with the GLSL built into the binary until the first
+    // reload, so the first picture is exactly what `shadelab render` makes.
+    SceneSession(scene::Scene initial, SceneOverrides overrides,
+                 std::filesystem::path shaderDirectory);
+
+    scene::Scene& scene() { return *scene_; }
+    const scene::Scene& scene() const { return *scene_; }
+    render::Renderer& renderer() { return *renderer_; }
+    bool usesDiskShaders() const { return usesDiskShaders_; }
+    const std::filesystem::path& shaderDirectory() const { return shaderDirectory_; }
+    // Counts loaded scenes (not reloads), so the viewer knows when to reset its camera.
+    int sceneGeneration() const { return generation_; }
+
+    [[nodiscard]] Failure setModelEverywhere(lighting::ModelId model);
+    [[nodiscard]] Failure setShadingEverywhere(lighting::Shading shading);
+    [[nodiscard]] Failure setMaterial(std::size_t objectIndex, const lighting::Material& material);
+
+    // A built-in scene's name or a scene file, as on the command line.
+    [[nodiscard]] Failure load(const std::string& pathOrName);
+    // Tab: the built-in scene after the current one, wrapping round.
+    [[nodiscard]] Failure loadNextBuiltin();
+    // R: the scene file and the shaders from disk. The camera stays where it was flown.
+    [[nodiscard]] Failure reload();
+
+    // What the panel lists: every built-in scene, then the file given on the command line.
+    const std::vector<std::string>& sceneNames() const { return sceneNames_; }
+
+private:
+    // Compiles every program the scene needs, so drawing it cannot fail later.
+    static void prepare(render::Renderer& renderer, const scene::Scene& scene);
+    [[nodiscard]] Failure adopt(scene::Scene next);
+    std::filesystem::path reloadSource() const;
+
+    SceneOverrides overrides_;
+    std::filesystem::path shaderDirectory_;
+    std::unique_ptr<scene::Scene> scene_;
+    std::unique_ptr<render::Renderer> renderer_;
+    bool usesDiskShaders_ = false;
+    int generation_ = 0;
+    std::vector<std::string> sceneNames_;
+};
+
+} // namespace shadelab::viewer

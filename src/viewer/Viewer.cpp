@@ -1,0 +1,328 @@
+#include "viewer/Viewer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <type_traits>
+#include <variant>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "io/PngFile.h"
+#include "viewer/ImGuiLayer.h"
+#include "viewer/KeyBindings.h"
+#include "viewer/ViewerPanel.h"
+
+namespace shadelab::viewer {
+
+namespace {
+
+Viewer& viewerOf(GLFWwindow* window) {
+    return *static_cast<Viewer*>(glfwGetWindowUserPointer(window));
+}
+
+InputReplay loadReplay(const std::optional<std::filesystem::path>& file) {
+    return file ? InputReplay::load(*file) : InputReplay();
+}
+
+} // namespace
+
+Viewer::Viewer(ViewerOptions options, scene::Scene scene)
+    : options_(std::move(options)), controller_(scene.camera.desc()),
+      replay_(loadReplay(options_.input)), time_(options_.startTimeSeconds) {
+    const bool batch = options_.frames > 0;
+    window_ = std::make_unique<platform::Window>(platform::Window::Options{
+        .width = options_.windowSize.width,
+        .height = options_.windowSize.height,
+        .title = "shadelab view: " + scene.name,
+        .vsync = !batch,
+    });
+    session_ = std::make_unique<SceneSession>(std::move(scene), options_.overrides,
+                                              options_.shaderDirectory);
+    sceneCamera_ = session_->scene().camera.desc();
+
+    GLFWwindow* handle = window_->handle();
+    glfwSetWindowUserPointer(handle, this);
+    // Installed before ImGui's, which then calls these after its own handling.
+    glfwSetKeyCallback(handle, keyCallback);
+    glfwSetMouseButtonCallback(handle, buttonCallback);
+    glfwSetCursorPosCallback(handle, cursorCallback);
+    glfwSetScrollCallback(handle, scrollCallback);
+    // A --frames run without --panel never draws ImGui, so it need not exist at all.
+    if (!batch || options_.panel) {
+        imgui_ = std::make_unique<ImGuiLayer>(handle);
+    }
+}
+
+Viewer::~Viewer() = default;
+
+void Viewer::keyCallback(GLFWwindow* window, int key, int, int action, int) {
+    if (action == GLFW_REPEAT) {
+        return; // held keys are tracked as held; repeats would re-trigger Tab or R
+    }
+    const bool pressed = action == GLFW_PRESS;
+    // A release always goes through, so a key pressed before the cursor entered the panel
+    // cannot stay held for ever.
+    if (pressed && ImGuiLayer::wantsKeyboard()) {
+        return;
+    }
+    viewerOf(window).pending_.push_back({.kind = InputKind::Key, .key = key, .pressed = pressed});
+}
+
+void Viewer::buttonCallback(GLFWwindow* window, int button, int action, int) {
+    const bool pressed = action == GLFW_PRESS;
+    if (pressed && ImGuiLayer::wantsMouse()) {
+        return;
+    }
+    viewerOf(window).pending_.push_back(
+        {.kind = InputKind::MouseButton, .button = button, .pressed = pressed});
+}
+
+void Viewer::cursorCallback(GLFWwindow* window, double x, double y) {
+    viewerOf(window).pending_.push_back({.kind = InputKind::CursorMove, .x = x, .y = y});
+}
+
+void Viewer::scrollCallback(GLFWwindow* window, double, double dy) {
+    if (ImGuiLayer::wantsMouse()) {
+        return;
+    }
+    viewerOf(window).pending_.push_back({.kind = InputKind::Scroll, .y = dy});
+}
+
+void Viewer::handle(const InputEvent& event) {
+    switch (event.kind) {
+    case InputKind::Key:
+        handleKey(event.key, event.pressed);
+        break;
+    case InputKind::MouseButton:
+        if (event.button == GLFW_MOUSE_BUTTON_LEFT || event.button == GLFW_MOUSE_BUTTON_RIGHT) {
+            dragging_ = event.pressed;
+        }
+        break;
+    case InputKind::CursorMove:
+        if (dragging_) {
+            controller_.drag(event.x - cursorX_, event.y - cursorY_);
+        }
+        cursorX_ = event.x;
+        cursorY_ = event.y;
+        break;
+    case InputKind::Scroll:
+        controller_.scroll(event.y);
+        break;
+    case InputKind::Resize:
+        window_->setSize(static_cast<int>(event.x), static_cast<int>(event.y));
+        break;
+    }
+}
+
+void Viewer::handleKey(int key, bool pressed) {
+    const std::optional<KeyCommand> command = commandForKey(key);
+    if (!command) {
+        return;
+    }
+    if (const auto* hold = std::get_if<HoldMove>(&*command)) {
+        controller_.setHeld(hold->move, pressed);
+        return;
+    }
+    if (!pressed) {
+        return; // every other command acts once, on the press
+    }
+    std::visit(
+        [this](const auto& c) {
+            using C = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<C, ChooseModel>) {
+                report(session_->setModelEverywhere(c.model));
+            } else if constexpr (std::is_same_v<C, ChooseShading>) {
+                report(session_->setShadingEverywhere(c.shading));
+            } else if constexpr (std::is_same_v<C, NextScene>) {
+                const int before = session_->sceneGeneration();
+                report(session_->loadNextBuiltin());
+                afterSceneChange(before);
+            } else if constexpr (std::is_same_v<C, Reload>) {
+                reload();
+            } else if constexpr (std::is_same_v<C, Screenshot>) {
+                screenshotRequested_ = true;
+            } else if constexpr (std::is_same_v<C, Quit>) {
+                quit_ = true;
+            } else if constexpr (std::is_same_v<C, TogglePanel>) {
+                showPanel_ = !showPanel_;
+            }
+        },
+        *command);
+}
+
+void Viewer::reload() {
+    const Failure failure = session_->reload();
+    report(failure);
+    if (!failure) {
+        error_.clear();
+        std::printf("shadelab view: reloaded %s and the shaders in %s\n",
+                    session_->scene().name.c_str(), session_->shaderDirectory().string().c_str());
+    }
+}
+
+void Viewer::report(const Failure& failure) {
+    if (failure) {
+        error_ = *failure;
+        std::fprintf(stderr, "shadelab view: %s (the last good state is kept)\n", error_.c_str());
+    }
+}
+
+void Viewer::afterSceneChange(int generationBefore) {
+    if (session_->sceneGeneration() != generationBefore) {
+        sceneCamera_ = session_->scene().camera.desc();
+        controller_.reset(sceneCamera_);
+        glfwSetWindowTitle(window_->handle(), ("shadelab view: " + session_->scene().name).c_str());
+    }
+}
+
+void Viewer::drawOverlay() {
+    const bool panel = options_.frames > 0 ? options_.panel : showPanel_;
+    const PanelRequests requests = panel ? drawPanel({.scene = session_->scene(),
+                                                      .camera = controller_,
+                                                      .stats = stats_,
+                                                      .sceneNames = session_->sceneNames(),
+                                                      .context = window_->info(),
+                                                      .framebuffer = window_->framebufferSize(),
+                                                      .diskShaders = session_->usesDiskShaders(),
+                                                      .error = error_})
+                                         : drawErrorOnly(error_);
+    if (requests.dismissError) {
+        error_.clear();
+    }
+    for (const auto& [index, material] : requests.materials) {
+        report(session_->setMaterial(index, material));
+    }
+    if (requests.loadScene) {
+        const int before = session_->sceneGeneration();
+        report(session_->load(*requests.loadScene));
+        afterSceneChange(before);
+    }
+    if (requests.reload) {
+        reload();
+    }
+    if (requests.resetCamera) {
+        controller_.reset(sceneCamera_);
+        scene().camera.setDesc(sceneCamera_);
+    }
+    if (requests.screenshot) {
+        screenshotRequested_ = true;
+    }
+}
+
+void Viewer::frame() {
+    const double now = glfwGetTime();
+    if (lastFrameClock_ >= 0.0) {
+        stats_.add(now - lastFrameClock_);
+    }
+    // A replay or a --frames run steps time by a fixed amount, so it gives the same camera
+    // path and the same pictures on any machine; a person gets the wall clock.
+    const bool fixedTime = options_.frames > 0 || options_.input.has_value();
+    const double dt = fixedTime || lastFrameClock_ < 0.0
+                          ? options_.fixedDtSeconds
+                          : std::min(now - lastFrameClock_, 0.1); // a stall must not teleport
+    lastFrameClock_ = now;
+
+    window_->pollEvents();
+    for (const InputEvent& event : replay_.take(frameIndex_)) {
+        pending_.push_back(event);
+    }
+    while (!pending_.empty()) {
+        const InputEvent event = pending_.front();
+        pending_.pop_front();
+        handle(event);
+    }
+    controller_.update(dt, session_->scene().camera);
+
+    const bool lastBatchFrame = options_.frames > 0 && frameIndex_ == options_.frames - 1;
+    const bool wantImage =
+        capture_ || screenshotRequested_ || (lastBatchFrame && options_.screenshot.has_value());
+    // The framebuffer size, not the window size: they differ on a HiDPI screen, and the
+    // picture must fill the pixels that exist.
+    const platform::FramebufferSize size = window_->framebufferSize();
+    if (size.width > 0 && size.height > 0) { // 0 x 0 while minimised
+        target_.resize(size.width, size.height);
+        try {
+            session_->renderer().render(session_->scene(), target_, time_);
+        } catch (const std::exception& e) {
+            report(std::string(e.what()));
+        }
+        if (wantImage && !options_.panel) {
+            captured_ = target_.readBack(); // before the panel, so it matches `render`
+        }
+        if (imgui_) {
+            imgui_->beginFrame();
+            drawOverlay();
+            imgui_->endFrame();
+        }
+        if (wantImage && options_.panel) {
+            captured_ = target_.readBack();
+        }
+        if (screenshotRequested_) {
+            screenshotRequested_ = false;
+            // F12 in a window writes --screenshot if given; in a --frames run that file is the
+            // last frame's, so F12 gets a numbered file of its own.
+            saveScreenshot(captured_, options_.frames == 0 && options_.screenshot
+                                          ? *options_.screenshot
+                                          : nextScreenshotPath());
+        }
+    }
+    window_->swapBuffers();
+    ++frameIndex_;
+    time_ += dt;
+}
+
+io::Image Viewer::captureFrame() {
+    capture_ = true;
+    frame();
+    capture_ = false;
+    return captured_;
+}
+
+bool Viewer::wantsToQuit() const {
+    return quit_ || window_->shouldClose();
+}
+
+std::filesystem::path Viewer::nextScreenshotPath() {
+    char suffix[32];
+    std::snprintf(suffix, sizeof suffix, "-%03d.png", ++screenshotsSaved_);
+    return session_->scene().name + "-view" + suffix;
+}
+
+void Viewer::saveScreenshot(const io::Image& image, const std::filesystem::path& path) {
+    try {
+        io::writePng(path, image);
+        std::printf("shadelab view: saved %s (%dx%d)\n", path.string().c_str(), image.width(),
+                    image.height());
+    } catch (const std::exception& e) {
+        report(std::string(e.what()));
+    }
+}
+
+int Viewer::run() {
+    if (options_.frames <= 0) {
+        while (!wantsToQuit()) {
+            frame();
+        }
+        return 0;
+    }
+    while (frameIndex_ < options_.frames && !wantsToQuit()) {
+        frame();
+    }
+    if (options_.screenshot) {
+        if (frameIndex_ < options_.frames) {
+            std::fprintf(stderr, "shadelab view: quit after %d of %d frames; no screenshot\n",
+                         frameIndex_, options_.frames);
+            return 1;
+        }
+        io::writePng(*options_.screenshot, captured_);
+        std::printf("shadelab view: %d frames of %s at %dx%d -> %s\n", frameIndex_,
+                    session_->scene().name.c_str(), captured_.width(), captured_.height(),
+                    options_.screenshot->string().c_str());
+    }
+    // A script must notice a reload or switch that failed, though the window kept going.
+    return error_.empty() ? 0 : 1;
+}
+
+} // namespace shadelab::viewer

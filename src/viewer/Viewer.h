@@ -1,0 +1,109 @@
+#pragma once
+// The viewer's loop: window events and replayed events in, camera and scene changes, one
+// frame through the same Renderer as `shadelab render`, the panel on top, swap.
+//
+// Tests drive it a frame at a time (frame(), handle()), and read the picture back with
+// captureFrame(); `shadelab view` calls run().
+
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "io/Image.h"
+#include "platform/Window.h"
+#include "render/RenderTarget.h"
+#include "scene/Scene.h"
+#include "viewer/CameraController.h"
+#include "viewer/FrameStats.h"
+#include "viewer/InputEvent.h"
+#include "viewer/InputReplay.h"
+#include "viewer/SceneSession.h"
+
+namespace shadelab::viewer {
+
+class ImGuiLayer;
+
+struct ViewerOptions {
+    scene::ImageSize windowSize; // screen coordinates; the picture follows the framebuffer
+    SceneOverrides overrides;    // --model, --shading
+    int frames = 0;              // --frames N: draw N frames, then stop; 0 = interactive
+    std::optional<std::filesystem::path> screenshot; // --screenshot: the last frame's PNG
+    std::optional<std::filesystem::path> input;      // --input: a replay file
+    std::filesystem::path shaderDirectory = SHADELAB_SOURCE_SHADER_DIR; // what R reloads
+    bool panel = false;                 // --panel: draw the panel in --frames mode and screenshots
+    double startTimeSeconds = 0.0;      // --time: the scene time of frame 0
+    double fixedDtSeconds = 1.0 / 60.0; // --frames mode's time step, for reproducible replays
+};
+
+class Viewer {
+public:
+    // Opens the window (throws platform::ContextError without a display) and prepares the
+    // scene's programs. A bad --input file throws ReplayError before the window opens.
+    Viewer(ViewerOptions options, scene::Scene scene);
+    ~Viewer();
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+
+    // Runs until --frames are drawn or the window closes; writes --screenshot. Returns the
+    // process exit code.
+    int run();
+
+    // One frame: events (window, then replay), camera, render, panel, swap.
+    void frame();
+    // The next frame, read back before the swap (without the panel unless --panel).
+    io::Image captureFrame();
+    // Feeds one event as if it had come from the window.
+    void handle(const InputEvent& event);
+
+    bool wantsToQuit() const;
+    int frameIndex() const { return frameIndex_; }
+    double timeSeconds() const { return time_; }
+    scene::Scene& scene() { return session_->scene(); }
+    render::Renderer& renderer() { return session_->renderer(); }
+    SceneSession& session() { return *session_; }
+    CameraController& camera() { return controller_; }
+    platform::Window& window() { return *window_; }
+    const std::string& error() const { return error_; }
+
+private:
+    static void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void buttonCallback(GLFWwindow* window, int button, int action, int mods);
+    static void cursorCallback(GLFWwindow* window, double x, double y);
+    static void scrollCallback(GLFWwindow* window, double dx, double dy);
+
+    void handleKey(int key, bool pressed);
+    void reload();
+    void report(const Failure& failure);
+    void afterSceneChange(int generationBefore);
+    void drawOverlay();
+    void saveScreenshot(const io::Image& image, const std::filesystem::path& path);
+    std::filesystem::path nextScreenshotPath();
+
+    ViewerOptions options_;
+    std::unique_ptr<platform::Window> window_;
+    std::unique_ptr<SceneSession> session_;
+    std::unique_ptr<ImGuiLayer> imgui_;
+    render::DefaultFramebufferTarget target_;
+    CameraController controller_;
+    scene::CameraDesc sceneCamera_; // the scene's own camera, for the panel's reset
+    InputReplay replay_;
+    FrameStats stats_;
+    std::deque<InputEvent> pending_; // from the window's callbacks, handled at frame start
+
+    int frameIndex_ = 0;
+    double time_ = 0.0;
+    double lastFrameClock_ = -1.0;
+    bool showPanel_ = true;
+    bool quit_ = false;
+    bool dragging_ = false;
+    double cursorX_ = 0.0, cursorY_ = 0.0;
+    bool screenshotRequested_ = false;
+    int screenshotsSaved_ = 0;
+    bool capture_ = false;
+    io::Image captured_;
+    std::string error_;
+};
+
+} // namespace shadelab::viewer

@@ -1,0 +1,281 @@
+#include "viewer/ViewerPanel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <imgui.h>
+
+#include "lighting/Registry.h"
+#include "viewer/KeyBindings.h"
+
+namespace shadelab::viewer {
+
+namespace {
+
+constexpr ImGuiColorEditFlags hdrColor = ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR;
+
+bool reads(const lighting::ModelInfo& info, std::string_view parameter) {
+    for (std::string_view p : info.parameters) {
+        if (p == parameter) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void errorBox(const std::string& error, PanelRequests& requests) {
+    if (error.empty()) {
+        return;
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", error.c_str());
+    ImGui::PopStyleColor();
+    ImGui::TextDisabled("the last good state is still shown");
+    if (ImGui::SmallButton("dismiss")) {
+        requests.dismissError = true;
+    }
+    ImGui::Separator();
+}
+
+void scenesSection(const PanelView& view, PanelRequests& requests) {
+    if (!ImGui::CollapsingHeader("Scenes", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    for (const std::string& name : view.sceneNames) {
+        const bool current = name == view.scene.name ||
+                             (view.scene.sourceFile && view.scene.sourceFile->string() == name);
+        if (ImGui::Selectable(name.c_str(), current) && !current) {
+            requests.loadScene = name;
+        }
+    }
+    if (ImGui::Button("Reload (R)")) {
+        requests.reload = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Screenshot (F12)")) {
+        requests.screenshot = true;
+    }
+    ImGui::TextDisabled("shaders: %s", view.diskShaders ? "from disk" : "built in");
+}
+
+// Only the parameters the chosen model reads, so a slider always changes the picture.
+void materialParameters(lighting::Material& m, const lighting::ModelInfo& info) {
+    if (reads(info, "ra")) {
+        ImGui::ColorEdit3("ra ambient", glm::value_ptr(m.ra), hdrColor);
+    }
+    if (reads(info, "rd")) {
+        ImGui::ColorEdit3("rd diffuse", glm::value_ptr(m.rd), hdrColor);
+    }
+    if (reads(info, "rs")) {
+        ImGui::ColorEdit3("rs specular", glm::value_ptr(m.rs), hdrColor);
+    }
+    if (reads(info, "h")) {
+        ImGui::SliderFloat("h shininess", &m.h, 0.0f, 512.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+    }
+    if (reads(info, "roughness")) {
+        ImGui::SliderFloat("roughness m", &m.roughness, 0.01f, 1.0f, "%.3f");
+    }
+    if (reads(info, "f0")) {
+        ImGui::ColorEdit3("f0 Fresnel", glm::value_ptr(m.f0), hdrColor);
+    }
+    if (reads(info, "distribution")) {
+        int d = static_cast<int>(m.distribution);
+        const char* names[] = {"beckmann", "ggx"};
+        if (ImGui::Combo("distribution", &d, names, 2)) {
+            m.distribution = static_cast<lighting::Distribution>(d);
+        }
+    }
+    if (reads(info, "smoothness")) {
+        ImGui::SliderFloat("smoothness", &m.smoothness, 0.0f, 1.0f);
+    }
+    if (reads(info, "metalness")) {
+        ImGui::SliderFloat("metalness", &m.metalness, 0.0f, 1.0f);
+    }
+    if (reads(info, "transparency")) {
+        ImGui::SliderFloat("transparency", &m.transparency, 0.0f, 1.0f);
+    }
+    if (reads(info, "alphaX")) {
+        ImGui::SliderFloat("alphaX", &m.alphaX, 0.01f, 1.0f, "%.3f");
+    }
+    if (reads(info, "alphaY")) {
+        ImGui::SliderFloat("alphaY", &m.alphaY, 0.01f, 1.0f, "%.3f");
+    }
+    if (reads(info, "nu")) {
+        ImGui::SliderFloat("nu", &m.nu, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+    }
+    if (reads(info, "nv")) {
+        ImGui::SliderFloat("nv", &m.nv, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+    }
+}
+
+void materialsSection(const PanelView& view, PanelRequests& requests) {
+    if (!ImGui::CollapsingHeader("Materials", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    const auto models = lighting::models();
+    for (std::size_t i = 0; i < view.scene.objects.size(); ++i) {
+        scene::Object& object = view.scene.objects[i];
+        ImGui::PushID(static_cast<int>(i));
+        const std::string label =
+            (object.name.empty() ? "object " + std::to_string(i) : object.name) + " (" +
+            object.meshLabel + ")";
+        if (ImGui::TreeNode("object", "%s", label.c_str())) {
+            lighting::Material& m = object.material;
+            std::optional<lighting::ModelId> newModel;
+            std::optional<lighting::Shading> newShading;
+            if (ImGui::BeginCombo("model", std::string(models[m.model].name).c_str())) {
+                for (std::size_t k = 0; k < models.size(); ++k) {
+                    const std::string name =
+                        std::to_string(k + 1) + " " + std::string(models[k].name);
+                    if (ImGui::Selectable(name.c_str(), m.model == k)) {
+                        newModel = static_cast<lighting::ModelId>(k);
+                    }
+                }
+                ImGui::EndCombo();
+            }
+            int shading = static_cast<int>(m.shading);
+            for (lighting::Shading s : lighting::allShadings) {
+                if (s != lighting::Shading::Flat) {
+                    ImGui::SameLine();
+                }
+                if (ImGui::RadioButton(std::string(lighting::shadingName(s)).c_str(), &shading,
+                                       static_cast<int>(s))) {
+                    newShading = s;
+                }
+            }
+            materialParameters(m, models[m.model]);
+            if (ImGui::SmallButton("apply to every object")) {
+                for (std::size_t k = 0; k < view.scene.objects.size(); ++k) {
+                    requests.materials.emplace_back(k, m);
+                }
+            }
+            if (newModel || newShading) {
+                lighting::Material wanted = m;
+                wanted.model = newModel.value_or(m.model);
+                wanted.shading = newShading.value_or(m.shading);
+                requests.materials.emplace_back(i, wanted);
+            }
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+}
+
+void lightsSection(const PanelView& view) {
+    if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    scene::LightSet& lights = view.scene.lights;
+    glm::vec3 ambient = lights.ambient();
+    if (ImGui::ColorEdit3("ambient Ia", glm::value_ptr(ambient), hdrColor)) {
+        lights.setAmbient(ambient);
+    }
+    for (std::size_t i = 0; i < lights.lights().size(); ++i) {
+        scene::Light light = lights.lights()[i];
+        ImGui::PushID(static_cast<int>(i) + 1000);
+        const bool point = light.type == scene::LightType::Point;
+        if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "light %zu (%s)", i,
+                              point ? "point" : "directional")) {
+            bool changed = false;
+            if (point) {
+                changed |= ImGui::DragFloat3("position", glm::value_ptr(light.position), 0.05f);
+                changed |= ImGui::DragFloat3("attenuation", glm::value_ptr(light.attenuation),
+                                             0.005f, 0.0f, 10.0f, "%.3f");
+            } else {
+                changed |= ImGui::DragFloat3("direction", glm::value_ptr(light.direction), 0.01f);
+            }
+            changed |= ImGui::ColorEdit3("colour Li", glm::value_ptr(light.color), hdrColor);
+            // kc = kl = kq = 0 would divide by zero in the shader; keep the sum positive.
+            if (light.attenuation.x + light.attenuation.y + light.attenuation.z <= 0.0f) {
+                light.attenuation.x = 1e-3f;
+            }
+            if (changed && (point || glm::length(light.direction) > 0.0f)) {
+                lights.set(i, light);
+            }
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+}
+
+void cameraSection(const PanelView& view, PanelRequests& requests) {
+    if (!ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    CameraController& camera = view.camera;
+    glm::vec3 eye = camera.eye();
+    if (ImGui::DragFloat3("eye", glm::value_ptr(eye), 0.05f)) {
+        camera.setEye(eye);
+    }
+    float yaw = camera.yawDegrees();
+    float pitch = camera.pitchDegrees();
+    const bool turned = ImGui::SliderFloat("yaw", &yaw, -180.0f, 180.0f, "%.1f deg");
+    if (ImGui::SliderFloat("pitch", &pitch, -89.0f, 89.0f, "%.1f deg") || turned) {
+        camera.setAngles(yaw, pitch);
+    }
+    float fov = camera.fovYDegrees();
+    if (ImGui::SliderFloat("fovY", &fov, camera.controls().minFovDegrees,
+                           camera.controls().maxFovDegrees, "%.1f deg")) {
+        camera.setFovY(fov);
+    }
+    ImGui::SliderFloat("speed", &camera.controls().speed, 0.1f, 20.0f, "%.2f units/s",
+                       ImGuiSliderFlags_Logarithmic);
+    if (ImGui::Button("reset to the scene's camera")) {
+        requests.resetCamera = true;
+    }
+}
+
+void framesSection(const PanelView& view) {
+    if (!ImGui::CollapsingHeader("Frames", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    const double ms = view.stats.averageMilliseconds();
+    ImGui::Text("%.2f ms  (%.0f FPS)  %dx%d", ms, view.stats.framesPerSecond(),
+                view.framebuffer.width, view.framebuffer.height);
+    ImGui::PlotLines("##frame times", view.stats.history(), view.stats.count(), view.stats.offset(),
+                     "frame ms", 0.0f, static_cast<float>(std::max(ms * 2.0, 1.0)),
+                     ImVec2(0.0f, 40.0f));
+    ImGui::TextDisabled("GL %d.%d on %s", view.context.majorVersion, view.context.minorVersion,
+                        view.context.renderer.c_str());
+}
+
+} // namespace
+
+PanelRequests drawPanel(const PanelView& view) {
+    PanelRequests requests;
+    ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Once);
+    ImGui::SetNextWindowSize(ImVec2(330.0f, static_cast<float>(view.framebuffer.height) - 16.0f),
+                             ImGuiCond_Once);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    if (ImGui::Begin("shadelab")) {
+        ImGui::TextWrapped("%s", std::string(keyHelp()).c_str());
+        ImGui::Separator();
+        errorBox(view.error, requests);
+        scenesSection(view, requests);
+        materialsSection(view, requests);
+        lightsSection(view);
+        cameraSection(view, requests);
+        framesSection(view);
+    }
+    ImGui::End();
+    return requests;
+}
+
+PanelRequests drawErrorOnly(const std::string& error) {
+    PanelRequests requests;
+    if (error.empty()) {
+        return requests;
+    }
+    ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    if (ImGui::Begin("error", nullptr,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+        errorBox(error, requests);
+    }
+    ImGui::End();
+    return requests;
+}
+
+} // namespace shadelab::viewer

@@ -1,0 +1,51 @@
+#pragma once
+// The Dear ImGui panel: scenes, materials, lights, camera, frame times and the last error.
+//
+// Parameter edits (colours, exponents, light positions) take effect at once: they write the
+// scene directly, and the Observer uploads them. A change of model or shading needs a
+// program that may not compile (after a reload from disk), so the panel only asks for it and
+// the viewer tries it through the SceneSession.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lighting/Material.h"
+#include "platform/Context.h"
+#include "platform/Window.h"
+#include "scene/Scene.h"
+#include "viewer/CameraController.h"
+#include "viewer/FrameStats.h"
+
+namespace shadelab::viewer {
+
+struct PanelView {
+    scene::Scene& scene;
+    CameraController& camera;
+    const FrameStats& stats;
+    const std::vector<std::string>& sceneNames;
+    const platform::ContextInfo& context;
+    platform::FramebufferSize framebuffer;
+    bool diskShaders = false;
+    const std::string& error; // empty when the last change worked
+};
+
+struct PanelRequests {
+    std::optional<std::string> loadScene;
+    bool reload = false;
+    bool resetCamera = false;
+    bool dismissError = false;
+    bool screenshot = false;
+    // (object index, material with a new model or shading) for the session to try.
+    std::vector<std::pair<std::size_t, lighting::Material>> materials;
+};
+
+// Builds the panel for this frame; call between ImGuiLayer::beginFrame() and endFrame().
+PanelRequests drawPanel(const PanelView& view);
+
+// The error alone, for when the panel is hidden: an error must never be invisible.
+PanelRequests drawErrorOnly(const std::string& error);
+
+} // namespace shadelab::viewer
