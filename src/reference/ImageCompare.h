@@ -20,7 +20,8 @@ struct Comparison {
 
 Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference, int tolerance = 2);
 
-// Whether pixel (x, y) and its 8 neighbours all show the same object (not the background).
+// Whether pixel (x, y) and its 8 neighbours all show the same object (not the background),
+// and the pixel is not a flat-shaded one on a triangle edge (ReferenceImage::edgeAmbiguous).
 bool isInterior(const ReferenceImage& reference, int x, int y);
 
 } // namespace shadelab::reference

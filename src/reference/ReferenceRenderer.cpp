@@ -80,11 +80,139 @@ bool intersect(const Ray& ray, const dvec3& p0, const dvec3& p1, const dvec3& p2
 }
 
 struct PixelHit {
-    double t = std::numeric_limits<double>::infinity();
+    double t = std::numeric_limits<double>::infinity(); // window depth of the nearest hit
     int object = -1;
     std::size_t triangle = 0; // index of the first of its three indices
     dvec3 barycentric{0.0};
+    // Pixels from the centre to the nearest edge of its triangle, where the GPU may have
+    // clipped that triangle; infinite otherwise.
+    double edgeDistance = std::numeric_limits<double>::infinity();
 };
+
+// A vertex in GL window coordinates (y up), as the rasteriser sees it.
+struct ScreenVertex {
+    double x = 0, y = 0; // snapped to 1/256 pixel
+    double depth = 0;    // window z in [0, 1]
+    double inverseW = 0; // for perspective-correct interpolation
+    bool inFront = false;
+};
+
+ScreenVertex toWindow(const glm::vec4& clip, int width, int height) {
+    ScreenVertex v;
+    if (clip.w <= 1e-6f) {
+        return v;
+    }
+    // The viewport transform in float, as the GPU computes it, then the subpixel snap.
+    const float x = (clip.x / clip.w + 1.0f) * 0.5f * static_cast<float>(width);
+    const float y = (clip.y / clip.w + 1.0f) * 0.5f * static_cast<float>(height);
+    v.x = std::round(static_cast<double>(x) * 256.0) / 256.0;
+    v.y = std::round(static_cast<double>(y) * 256.0) / 256.0;
+    v.depth = 0.5 * (static_cast<double>(clip.z) / clip.w + 1.0);
+    v.inverseW = 1.0 / static_cast<double>(clip.w);
+    v.inFront = true;
+    return v;
+}
+
+// The top-left rule in GL's y-up window space, for an edge a->b of a counter-clockwise
+// triangle: left edges run downwards, top edges run leftwards.
+bool ownsEdge(const ScreenVertex& a, const ScreenVertex& b) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    return dy < 0.0 || (dy == 0.0 && dx < 0.0);
+}
+
+void rasterise(const ScreenVertex* const v[3], int object, std::size_t triangle, int width,
+               int height, std::vector<PixelHit>& hits) {
+    const double area =
+        (v[1]->x - v[0]->x) * (v[2]->y - v[0]->y) - (v[2]->x - v[0]->x) * (v[1]->y - v[0]->y);
+    if (area == 0.0) {
+        return; // no pixel centre is strictly inside a degenerate triangle
+    }
+    // Walk the corners counter-clockwise; `corner[k]` keeps each corner's original index.
+    const int corner[3] = {0, area > 0 ? 1 : 2, area > 0 ? 2 : 1};
+    const ScreenVertex* c[3] = {v[corner[0]], v[corner[1]], v[corner[2]]};
+    const double signedArea = std::abs(area);
+    const double minX = std::min({c[0]->x, c[1]->x, c[2]->x});
+    const double maxX = std::max({c[0]->x, c[1]->x, c[2]->x});
+    const double minY = std::min({c[0]->y, c[1]->y, c[2]->y});
+    const double maxY = std::max({c[0]->y, c[1]->y, c[2]->y});
+    const int x0 = std::max(0, static_cast<int>(std::floor(minX - 0.5)));
+    const int x1 = std::min(width - 1, static_cast<int>(std::ceil(maxX - 0.5)));
+    const int y0 = std::max(0, static_cast<int>(std::floor(minY - 0.5)));
+    const int y1 = std::min(height - 1, static_cast<int>(std::ceil(maxY - 0.5)));
+    const bool owns[3] = {ownsEdge(*c[1], *c[2]), ownsEdge(*c[2], *c[0]), ownsEdge(*c[0], *c[1])};
+    // A triangle reaching outside the viewport is clipped by the GPU, whose new corners are
+    // rounded floats; only such triangles' edges can move, so only they record a distance.
+    bool mayBeClipped = false;
+    for (const ScreenVertex* corner3 : c) {
+        mayBeClipped = mayBeClipped || corner3->x < 0 || corner3->y < 0 || corner3->x > width ||
+                       corner3->y > height || corner3->depth < 0 || corner3->depth > 1;
+    }
+    for (int yUp = y0; yUp <= y1; ++yUp) {
+        const double py = yUp + 0.5;
+        for (int x = x0; x <= x1; ++x) {
+            const double px = x + 0.5;
+            double lambda[3], nearestEdge = std::numeric_limits<double>::infinity();
+            bool inside = true;
+            for (int k = 0; k < 3 && inside; ++k) {
+                // Edge opposite corner k; positive inside a counter-clockwise triangle.
+                const ScreenVertex& a = *c[(k + 1) % 3];
+                const ScreenVertex& b = *c[(k + 2) % 3];
+                const double e = (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
+                inside = e > 0.0 || (e == 0.0 && owns[k]);
+                lambda[k] = e / signedArea;
+                if (mayBeClipped) {
+                    nearestEdge = std::min(nearestEdge, e / std::hypot(b.x - a.x, b.y - a.y));
+                }
+            }
+            if (!inside) {
+                continue;
+            }
+            const double depth =
+                lambda[0] * c[0]->depth + lambda[1] * c[1]->depth + lambda[2] * c[2]->depth;
+            const int row = height - 1 - yUp; // PNG rows run top-down
+            PixelHit& hit = hits[static_cast<std::size_t>(row * width + x)];
+            if (!(depth < hit.t)) {
+                continue; // GL_LESS: the first of two equal depths stays
+            }
+            // Screen-space weights made perspective-correct, then put back in vertex order.
+            double perspective[3], sum = 0.0;
+            for (int k = 0; k < 3; ++k) {
+                perspective[k] = lambda[k] * c[k]->inverseW;
+                sum += perspective[k];
+            }
+            dvec3 barycentric(0.0);
+            for (int k = 0; k < 3; ++k) {
+                barycentric[corner[k]] = perspective[k] / sum;
+            }
+            hit = {depth, object, triangle, barycentric, nearestEdge};
+        }
+    }
+}
+
+template <typename RayThrough>
+void castRays(const RayThrough& rayThrough, const dvec3& p0, const dvec3& p1, const dvec3& p2,
+              int object, std::size_t triangle, int width, int height, std::vector<PixelHit>& hits,
+              const glm::dmat4& viewProjection) {
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            double t = 0.0;
+            dvec3 barycentric;
+            if (!intersect(rayThrough(x + 0.5, y + 0.5), p0, p1, p2, t, barycentric)) {
+                continue;
+            }
+            // Compare in window depth, as rasterised triangles are compared.
+            const dvec3 p = barycentric[0] * p0 + barycentric[1] * p1 + barycentric[2] * p2;
+            const glm::dvec4 clip = viewProjection * glm::dvec4(p, 1.0);
+            const double depth = 0.5 * (clip.z / clip.w + 1.0);
+            PixelHit& hit = hits[static_cast<std::size_t>(y * width + x)];
+            if (depth < hit.t) {
+                // Rays are only cast for triangles that cross the eye plane; treat their
+                // edges as far, since no clipper of ours could predict the GPU's there.
+                hit = {depth, object, triangle, barycentric, 1.0};
+            }
+        }
+    }
+}
 
 } // namespace
 
@@ -121,51 +249,42 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         }
     }
 
-    // Visibility: for each triangle, test the rays of the pixels its projection covers.
+    // Visibility. The ray through a pixel centre hits a triangle exactly when the centre lies
+    // inside the triangle's projection, so coverage is decided in window space, the way GL
+    // decides it: vertices in float, snapped to 1/256 pixel (8 subpixel bits), and the
+    // top-left rule for a centre that lies exactly on an edge. Only then do pixels on an edge
+    // shared by two triangles go to the same triangle as on the GPU, which matters wherever
+    // the colour jumps there (flat shading).
+    const glm::mat4 viewProjectionF = camera.projection * camera.view;
     std::vector<PixelHit> hits(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-        const auto& indices = scene.objects[o].mesh->indices;
+        const scene::Object& object = scene.objects[o];
+        const glm::mat4 model = object.transform.matrix(timeSeconds);
+        std::vector<ScreenVertex> screen;
+        screen.reserve(object.mesh->vertices.size());
+        for (const geometry::Vertex& v : object.mesh->vertices) {
+            screen.push_back(toWindow(viewProjectionF * (model * glm::vec4(v.position, 1.0f)),
+                                      width, height));
+        }
+        const auto& indices = object.mesh->indices;
         const auto& verts = worldVertices[o];
         for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
-            const dvec3& p0 = verts[indices[i]].position;
-            const dvec3& p1 = verts[indices[i + 1]].position;
-            const dvec3& p2 = verts[indices[i + 2]].position;
-            double minX = width, maxX = 0, minY = height, maxY = 0;
-            bool inFront = true;
-            for (const dvec3* p : {&p0, &p1, &p2}) {
-                const glm::dvec4 clip = viewProjection * glm::dvec4(*p, 1.0);
-                if (clip.w <= 1e-9) {
-                    inFront = false;
-                    break;
-                }
-                const double sx = (clip.x / clip.w + 1.0) * 0.5 * width;
-                const double sy = (1.0 - clip.y / clip.w) * 0.5 * height;
-                minX = std::min(minX, sx);
-                maxX = std::max(maxX, sx);
-                minY = std::min(minY, sy);
-                maxY = std::max(maxY, sy);
-            }
-            // A triangle reaching behind the eye: test every pixel rather than clip it.
-            const int x0 = inFront ? std::max(0, static_cast<int>(std::floor(minX - 1))) : 0;
-            const int x1 = inFront ? std::min(width - 1, static_cast<int>(std::ceil(maxX + 1))) : width - 1;
-            const int y0 = inFront ? std::max(0, static_cast<int>(std::floor(minY - 1))) : 0;
-            const int y1 = inFront ? std::min(height - 1, static_cast<int>(std::ceil(maxY + 1))) : height - 1;
-            for (int y = y0; y <= y1; ++y) {
-                for (int x = x0; x <= x1; ++x) {
-                    const Ray ray = rayThrough(x + 0.5, y + 0.5);
-                    double t = 0.0;
-                    dvec3 barycentric;
-                    PixelHit& hit = hits[static_cast<std::size_t>(y * width + x)];
-                    if (intersect(ray, p0, p1, p2, t, barycentric) && t < hit.t) {
-                        hit = {t, static_cast<int>(o), i, barycentric};
-                    }
-                }
+            const ScreenVertex* s3[3] = {&screen[indices[i]], &screen[indices[i + 1]],
+                                         &screen[indices[i + 2]]};
+            if (s3[0]->inFront && s3[1]->inFront && s3[2]->inFront) {
+                rasterise(s3, static_cast<int>(o), i, width, height, hits);
+            } else {
+                // A triangle reaching behind the eye would need clipping; test its rays instead.
+                castRays(rayThrough, verts[indices[i]].position, verts[indices[i + 1]].position,
+                         verts[indices[i + 2]].position, static_cast<int>(o), i, width, height,
+                         hits, viewProjection);
             }
         }
     }
 
     // Shading, once per pixel for Phong; per vertex or per face for the others.
-    ReferenceImage out{io::Image(width, height), std::vector<int>(hits.size(), -1)};
+    ReferenceImage out{io::Image(width, height), std::vector<int>(hits.size(), -1),
+                       std::vector<bool>(hits.size(), false)};
     const dvec3 background = lighting::toDisplay(dvec3(scene.background), srgb);
     auto quantise = [](const dvec3& c) {
         return io::Rgba{static_cast<std::uint8_t>(std::lround(255.0 * c.r)),
@@ -219,6 +338,13 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
             }
             out.image.set(x, y, quantise(lighting::toDisplay(color, srgb)));
             out.objectIds[static_cast<std::size_t>(y * width + x)] = hit.object;
+            // In flat shading the colour jumps across every edge. A centre this close to the
+            // edge of a clipped triangle is owned by whichever triangle the GPU's float
+            // clipping and 1/256-pixel snapping favour, which no reference predicts exactly,
+            // so it is not compared.
+            out.edgeAmbiguous[static_cast<std::size_t>(y * width + x)] =
+                object.material.shading == lighting::Shading::Flat &&
+                hit.edgeDistance < flatEdgeMargin;
         }
     }
     return out;

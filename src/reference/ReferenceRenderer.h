@@ -16,8 +16,15 @@ struct ReferenceImage {
     io::Image image;
     // Per pixel, the index of the object seen there, or -1 for the background.
     std::vector<int> objectIds;
+    // Per pixel: flat-shaded, with its centre within flatEdgeMargin of an edge of its triangle,
+    // and that triangle reaches outside the viewport, so the GPU clipped it.
+    std::vector<bool> edgeAmbiguous;
     int objectAt(int x, int y) const { return objectIds[static_cast<std::size_t>(y * image.width() + x)]; }
 };
+
+// 1/64 pixel: four times the GPU's 1/256-pixel vertex snap, so a snapped or clipped edge
+// cannot move past it.
+inline constexpr double flatEdgeMargin = 1.0 / 64.0;
 
 ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                double timeSeconds = 0.0);

@@ -49,15 +49,38 @@ std::vector<lighting::ModelId> allModels() {
     return ids;
 }
 
+std::string pairName(
+    const ::testing::TestParamInfo<std::tuple<lighting::ModelId, lighting::Shading>>& info) {
+    std::string name = std::string(lighting::model(std::get<0>(info.param)).name) + "_" +
+                       std::string(lighting::shadingName(std::get<1>(info.param)));
+    std::replace(name.begin(), name.end(), '-', '_');
+    return name;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     AllPairs, EveryModelAndShading,
     ::testing::Combine(::testing::ValuesIn(allModels()), ::testing::ValuesIn(lighting::allShadings)),
-    [](const auto& info) {
-        std::string name = std::string(lighting::model(std::get<0>(info.param)).name) + "_" +
-                           std::string(lighting::shadingName(std::get<1>(info.param)));
-        std::replace(name.begin(), name.end(), '-', '_');
-        return name;
-    });
+    pairName);
+
+// Eight lights at once (six point lights, each with its own attenuation, two directional)
+// over a sphere, a rotated cube and a scaled plane, so tangents come from three meshes.
+class EightLights : public EveryModelAndShading {};
+
+TEST_P(EightLights, MatchTheReference) {
+    const auto [model, shading] = GetParam();
+    scene::Scene scene = testing::builtin("eight-lights");
+    ASSERT_EQ(scene.lights.lights().size(), 8u);
+    scene.overrideModel(model);
+    scene.overrideShading(shading);
+    expectMatchesReference(scene, testSize,
+                           "eight-lights " + std::string(lighting::model(model).name) + "/" +
+                               std::string(lighting::shadingName(shading)));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllPairs, EightLights,
+    ::testing::Combine(::testing::ValuesIn(allModels()), ::testing::ValuesIn(lighting::allShadings)),
+    pairName);
 
 TEST(ReferenceMatch, TriangleSceneMatches) {
     scene::Scene scene = testing::builtin("triangle");
