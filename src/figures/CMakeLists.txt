@@ -1,6 +1,13 @@
 # Teaching figures: comparison grids, shininess and lobe plots, the lecture's pitfalls.
-add_library(shadelab_figures STATIC FigureCommands.cpp)
+# Plots are built as a Drawing and written by two back ends (SVG, raster); the grid and the
+# pitfalls are rendered with the ordinary Renderer and labelled with a Debian TrueType font.
+add_library(shadelab_figures STATIC
+    Drawing.cpp Font.cpp Raster.cpp SvgWriter.cpp PlotText.cpp
+    ShininessPlot.cpp LobePlot.cpp MaterialOptions.cpp
+    ContactSheet.cpp CompareFigure.cpp Pitfalls.cpp IndexHtml.cpp
+    CommandSupport.cpp CompareCommand.cpp PlotCommand.cpp PitfallsCommand.cpp)
 target_include_directories(shadelab_figures PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_figures
-    PUBLIC shadelab_cli
-    PRIVATE shadelab_render shadelab_platform shadelab_io shadelab_warnings)
+    PUBLIC shadelab_cli shadelab_render shadelab_io
+    PRIVATE shadelab_platform shadelab_scene shadelab_lighting PkgConfig::STB glm::glm
+            shadelab_warnings)

@@ -1,0 +1,30 @@
+#pragma once
+// Material parameters as command-line options (--h 40 --roughness 0.3 --rd 0.5,0.2,0.1 ...),
+// for `shadelab plot lobe`. The option names are the scene-file keys, with the same ranges
+// as docs/scene-format.md, so what works in a scene works here.
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "app/Arguments.h"
+#include "lighting/Material.h"
+
+namespace shadelab::figures {
+
+// One option per parameter of c(L); ra is left out because the ambient term is not part of
+// the reflected light a lobe shows.
+std::vector<app::OptionSpec> materialOptions();
+
+// Starts from the defaults of LIGHTING.md and applies the options given. Throws
+// app::UsageError naming the option, the allowed values and an example.
+lighting::Material parseMaterialOptions(const app::Arguments& parsed);
+
+// "h 32" or "alphaX 0.1, alphaY 0.4": the values of the parameters `model` reads other than
+// the colours, for legends.
+std::string describeParameters(lighting::ModelId model, const lighting::Material& material);
+// "0.5" for a grey, "(0.385, 0.647, 0.812)" otherwise.
+std::string describeColour(const glm::vec3& colour);
+
+} // namespace shadelab::figures

@@ -1,0 +1,290 @@
+#include "figures/Pitfalls.h"
+
+#include <functional>
+#include <optional>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "figures/ContactSheet.h"
+#include "figures/Raster.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab::figures {
+namespace {
+
+// A wrong projection for a panel: computed from the scene's camera and the panel's size.
+using ProjectionMistake = std::function<glm::mat4(const scene::CameraDesc&, scene::ImageSize)>;
+
+struct PanelSpec {
+    PanelRole role;
+    std::string label;
+    std::string sceneJson;
+    render::TeachingMistakes mistakes{};
+    ProjectionMistake projection{};
+};
+
+struct PitfallSpec {
+    char letter;
+    std::string slug, title, caption;
+    std::vector<PanelSpec> panels;
+};
+
+// Restores "no mistakes" however the render ends, so a teaching path can never leak into a
+// later figure.
+class MistakesInPlace {
+public:
+    MistakesInPlace(render::Renderer& renderer, const render::TeachingMistakes& mistakes)
+        : renderer_(renderer) {
+        renderer_.setTeachingMistakes(mistakes);
+    }
+    ~MistakesInPlace() { renderer_.setTeachingMistakes({}); }
+    MistakesInPlace(const MistakesInPlace&) = delete;
+    MistakesInPlace& operator=(const MistakesInPlace&) = delete;
+
+private:
+    render::Renderer& renderer_;
+};
+
+// (a): the near sphere is drawn first and the far cube last, so without the depth test the
+// cube wins everywhere they overlap.
+const char* depthScene = R"({
+  "background": [0.1, 0.1, 0.12],
+  "camera": {"eye": [0, 1.4, 6], "target": [0, 0, 0], "fovY": 40},
+  "lights": [{"type": "directional", "direction": [0.5, -0.6, -1]}],
+  "objects": [
+    {"name": "near sphere", "mesh": "sphere", "material": {"rd": [0.85, 0.25, 0.2], "h": 40},
+     "transform": [{"translate": [-0.55, 0, 1.2]}]},
+    {"name": "far cube", "mesh": "cube", "material": {"rd": [0.3, 0.5, 0.85], "h": 20},
+     "transform": [{"translate": [0.7, 0, -1.2]}, {"rotate": {"axis": [0, 1, 0], "degrees": 30}},
+                   {"scale": 1.1}]}
+  ]
+})";
+
+// (b): translated far from the origin and squashed, so both halves of the mistake show.
+const char* normalScene = R"({
+  "background": [0.1, 0.1, 0.12],
+  "camera": {"eye": [3, 0.6, 5], "target": [3, 0, 0], "fovY": 40},
+  "lights": [{"type": "directional", "direction": [0.6, -0.5, -0.7]}],
+  "objects": [
+    {"name": "ellipsoid", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
+     "material": {"h": 40}, "transform": [{"translate": [3, 0, 0]}, {"scale": [1.5, 0.75, 0.75]}]}
+  ]
+})";
+
+const char* offsetScene = R"({
+  "background": [0.1, 0.1, 0.12],
+  "camera": {"eye": [0, 1.5, 6], "target": [0, 0, 0], "fovY": 40},
+  "lights": [{"type": "directional", "direction": [0.5, -0.6, -1]}],
+  "objects": [
+    {"name": "sphere", "mesh": "sphere", "material": {"h": 40},
+     "transform": [{"translate": [-1.1, 0, 0]}]},
+    {"name": "cube", "mesh": "cube", "material": {"rd": [0.85, 0.55, 0.2], "h": 20},
+     "transform": [{"translate": [1.3, 0, 0]}, {"rotate": {"axis": [1, 1, 0], "degrees": 30}},
+                   {"scale": 0.8}]}
+  ]
+})";
+
+// (d): the lecture's Test 2, a light straight behind the sphere and h = 1.
+const char* behindScene = R"({
+  "background": [0, 0, 0],
+  "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+  "lights": [{"type": "point", "position": [0, 0, -5]}],
+  "objects": [{"name": "sphere", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
+               "material": {"model": "phong", "h": 1, "ra": 0.1, "rd": 0.8, "rs": 1}}]
+})";
+
+// (e), (f): round and square things, and a floor, so stretching and flipping are obvious.
+const char* shapesScene = R"({
+  "background": [0.1, 0.1, 0.12],
+  "camera": {"eye": [0, 2.2, 6], "target": [0, 0, 0], "fovY": 60},
+  "lights": [{"type": "directional", "direction": [0.5, -0.8, -0.6]}],
+  "objects": [
+    {"name": "floor", "mesh": "plane", "material": {"rd": [0.55, 0.55, 0.5], "rs": 0.2, "h": 8},
+     "transform": [{"translate": [0, -1, 0]}, {"scale": [4, 1, 2.5]}]},
+    {"name": "sphere", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
+     "material": {"rd": [0.85, 0.25, 0.2], "h": 40}, "transform": [{"translate": [-1.3, 0, 0]}]},
+    {"name": "cube", "mesh": "cube", "material": {"rd": [0.3, 0.5, 0.85], "h": 20},
+     "transform": [{"translate": [1.4, -0.25, 0]}, {"rotate": {"axis": [0, 1, 0], "degrees": 25}},
+                   {"scale": 0.75}]}
+  ]
+})";
+
+std::string highlightScene(const char* model, int h) {
+    return std::string(R"({
+  "background": [0.1, 0.1, 0.12],
+  "camera": {"eye": [0, 0, 4], "target": [0, 0, 0], "fovY": 40},
+  "lights": [{"type": "point", "position": [-5, 4, 6]}],
+  "objects": [{"name": "sphere", "mesh": {"type": "sphere", "slices": 96, "stacks": 48},
+               "material": {"model": ")") +
+           model + R"(", "h": )" + std::to_string(h) + "}}]\n}";
+}
+
+const std::vector<PitfallSpec>& pitfallSpecs() {
+    static const std::vector<PitfallSpec> specs{
+        {'a',
+         "a-no-depth-test",
+         "(a) The depth test is off",
+         "Without glEnable(GL_DEPTH_TEST) the last triangle drawn wins: the far cube, drawn "
+         "after the near sphere, paints over it, and the sphere's back faces show through.",
+         {{PanelRole::Mistake,
+           "no glEnable(GL_DEPTH_TEST)",
+           depthScene,
+           {.depthTestDisabled = true}},
+          {PanelRole::Fix, "glEnable(GL_DEPTH_TEST)", depthScene}}},
+        {'b',
+         "b-normals-by-model-matrix",
+         "(b) Normals multiplied by the model matrix, w = 1",
+         "(M * vec4(n, 1)).xyz adds M's translation to every normal and keeps the squash's "
+         "tilt; transpose(inverse(mat3(M))) transforms normals correctly.",
+         {{PanelRole::Mistake,
+           "(uModel * vec4(aNormal, 1.0)).xyz",
+           normalScene,
+           {.normalsByModelMatrixW1 = true}},
+          {PanelRole::Fix, "normal matrix: transpose(inverse(mat3(M)))", normalScene}}},
+        {'c',
+         "c-attribute-offset",
+         "(c) The normal attribute at byte offset 3",
+         "The offset of glVertexAttribPointer is in bytes: (void*)3 reads the normal from inside "
+         "the position's floats; the normal starts at (void*)(3 * sizeof(float)).",
+         {{PanelRole::Mistake,
+           "glVertexAttribPointer(..., (void*)3)",
+           offsetScene,
+           {.normalOffsetThreeBytes = true}},
+          {PanelRole::Fix, "(void*)(3 * sizeof(float))", offsetScene}}},
+        {'d',
+         "d-specular-facing-guard",
+         "(d) Specular light without the facing guard",
+         "The lecture's Test 2: light straight behind the sphere, h = 1. Without the [N\u00b7L > "
+         "0] "
+         "guard (R\u00b7V)^h still lights the front; with it only the ambient term remains.",
+         {{PanelRole::Mistake,
+           "rs * pow(max(dot(R, V), 0), h)",
+           behindScene,
+           {.specularWithoutFacingGuard = true}},
+          {PanelRole::Fix, "specular only where N\u00b7L > 0", behindScene}}},
+        {'e',
+         "e-fixed-aspect-ratio",
+         "(e) A fixed aspect ratio",
+         "A projection made once for a square window stretches the picture in any other target "
+         "(the lecture's Test 3); take the aspect ratio from the target, as a float division.",
+         {{PanelRole::Mistake,
+           "glm::perspective(fovY, 1.0f, ...)",
+           shapesScene,
+           {},
+           [](const scene::CameraDesc& c, scene::ImageSize) {
+               // The mistake: the aspect ratio of the square start-up window, never updated.
+               return glm::perspective(glm::radians(c.fovYDegrees), 1.0f, c.near, c.far);
+           }},
+          {PanelRole::Fix, "aspect = float(width) / float(height)", shapesScene}}},
+        {'f',
+         "f-degrees-as-radians",
+         "(f) Degrees passed where glm::perspective wants radians",
+         "glm::perspective(60.0f, ...) reads 60 radians: tan(30 rad) is about \u22126.4, so the "
+         "scene comes out tiny and upside down; pass glm::radians(60.0f).",
+         {{PanelRole::Mistake,
+           "glm::perspective(60.0f, ...)",
+           shapesScene,
+           {},
+           [](const scene::CameraDesc& c, scene::ImageSize size) {
+               // The mistake itself: the field of view in degrees where radians are expected.
+               return glm::perspective(c.fovYDegrees, size.aspectRatio(), c.near, c.far);
+           }},
+          {PanelRole::Fix, "glm::perspective(glm::radians(60.0f), ...)", shapesScene}}},
+        {'g',
+         "g-blinn-exponent",
+         "(g) Blinn-Phong given Phong's exponent",
+         "The half-vector angle is about half the mirror angle, so Blinn-Phong needs about 4\u00d7 "
+         "Phong's h for the same highlight: h = 32 is far too broad, h = 128 matches.",
+         {{PanelRole::Mistake, "blinn, h = 32 (Phong's value)", highlightScene("blinn", 32)},
+          {PanelRole::Fix, "blinn, h = 128 (about 4\u00d7)", highlightScene("blinn", 128)},
+          {PanelRole::Reference, "phong, h = 32: the look to match", highlightScene("phong", 32)}}},
+    };
+    return specs;
+}
+
+constexpr Color paper{255, 255, 255};
+constexpr Color ink{25, 25, 25};
+constexpr Color captionInk{70, 70, 70};
+constexpr int margin = 10, gap = 10, titleHeight = 30, labelHeight = 36, lineHeight = 17;
+constexpr double captionSize = 12.5;
+
+Color roleColor(PanelRole role) {
+    switch (role) {
+    case PanelRole::Mistake:
+        return {200, 35, 35};
+    case PanelRole::Fix:
+        return {25, 135, 55};
+    case PanelRole::Reference:
+        return {70, 90, 140};
+    }
+    return ink;
+}
+
+const char* roleName(PanelRole role) {
+    switch (role) {
+    case PanelRole::Mistake:
+        return "MISTAKE";
+    case PanelRole::Fix:
+        return "FIX";
+    case PanelRole::Reference:
+        return "FOR REFERENCE";
+    }
+    return "";
+}
+
+} // namespace
+
+io::Image composePitfall(const PitfallFigure& pitfall, const Font& font) {
+    const int panelWidth = pitfall.panels.front().image.width();
+    const int panelHeight = pitfall.panels.front().image.height();
+    const int count = static_cast<int>(pitfall.panels.size());
+    const int width = 2 * margin + count * panelWidth + (count - 1) * gap;
+    const std::vector<std::string> lines =
+        font.wrap(pitfall.caption, captionSize, width - 2.0 * margin);
+    const int height = margin + titleHeight + labelHeight + panelHeight + 8 +
+                       static_cast<int>(lines.size()) * lineHeight + margin;
+    io::Image image(width, height, toRgba(paper));
+    font.draw(image, pitfall.title, margin, margin + 19, 17, ink);
+    for (int i = 0; i < count; ++i) {
+        const PitfallPanel& panel = pitfall.panels[static_cast<std::size_t>(i)];
+        const int x = margin + i * (panelWidth + gap);
+        const int y = margin + titleHeight + labelHeight;
+        const Color color = roleColor(panel.role);
+        font.draw(image, roleName(panel.role), x, y - 21, 12, color);
+        drawFittedText(image, font, panel.label, {x - 3, y - 19, panelWidth + 6, 18}, 12.5, ink);
+        // A frame in the role's colour, so mistake and fix read apart even in a thumbnail.
+        fillRect(image, x - 3, y - 3, panelWidth + 6, panelHeight + 6, color);
+        image.blit(panel.image, x, y);
+    }
+    const int captionTop = margin + titleHeight + labelHeight + panelHeight + 8;
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+        font.draw(image, lines[l], margin, captionTop + 13 + static_cast<double>(l) * lineHeight,
+                  captionSize, captionInk);
+    }
+    return image;
+}
+
+std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font& font,
+                                          scene::ImageSize panelSize) {
+    std::vector<PitfallFigure> figures;
+    for (const PitfallSpec& spec : pitfallSpecs()) {
+        PitfallFigure figure{spec.letter, spec.slug, spec.title, spec.caption, {}, {}};
+        for (const PanelSpec& panel : spec.panels) {
+            scene::Scene scene = scene::parseScene(
+                panel.sceneJson, std::string("pitfall (") + spec.letter + ")", ".");
+            scene.name = spec.slug;
+            if (panel.projection) {
+                scene.camera.setProjectionOverride(
+                    panel.projection(scene.camera.desc(), panelSize));
+            }
+            const MistakesInPlace inPlace(renderer, panel.mistakes);
+            figure.panels.push_back(
+                {panel.role, panel.label, render::renderOffscreen(renderer, scene, panelSize)});
+        }
+        figure.figure = composePitfall(figure, font);
+        figures.push_back(std::move(figure));
+    }
+    return figures;
+}
+
+} // namespace shadelab::figures

@@ -1,0 +1,142 @@
+// shadelab pitfalls [-o DIR] [--size WxH]
+//
+// Everything is rendered in memory first. Only then is DIR created (if it does not exist) and
+// are the files written, each atomically. If a write fails, the files this run created are
+// removed again, and DIR too if this run created it, so a failure leaves nothing behind.
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+
+#include "figures/CommandSupport.h"
+#include "figures/FigureCommands.h"
+#include "figures/IndexHtml.h"
+#include "figures/Pitfalls.h"
+#include "io/PngFile.h"
+#include "platform/HeadlessContext.h"
+
+namespace shadelab::figures {
+namespace {
+
+const char* pitfallsHelp =
+    "usage: shadelab pitfalls [-o DIR] [--size WxH]\n"
+    "\n"
+    "Renders the lecture's classic mistakes, each beside its fix, with the mistake really in\n"
+    "place, and writes DIR/<letter>-<name>.png for (a)-(g) plus DIR/index.html:\n"
+    "  (a) no depth test            (b) normals by the model matrix with w = 1\n"
+    "  (c) (void*)3 attribute offset (d) specular without the facing guard\n"
+    "  (e) a fixed aspect ratio     (f) degrees passed as radians\n"
+    "  (g) Blinn-Phong with Phong's exponent\n"
+    "\n"
+    "  -o DIR       output directory, created if missing; default: pitfalls\n"
+    "  --size WxH   the size of each panel in pixels; default 300x210\n"
+    "\n"
+    "On an error it prints one line, exits non-zero, and leaves no file behind.\n";
+
+// Undoes a partly written output when a later write fails.
+class OutputRollback {
+public:
+    explicit OutputRollback(std::filesystem::path dir) : dir_(std::move(dir)) {
+        std::error_code ec;
+        createdDir_ = !std::filesystem::exists(dir_, ec);
+    }
+    void prepare() { std::filesystem::create_directories(dir_); }
+    void write(const std::string& name,
+               const std::function<void(const std::filesystem::path&)>& w) {
+        const std::filesystem::path file = dir_ / name;
+        std::error_code ec;
+        const bool existed = std::filesystem::exists(file, ec);
+        w(file);
+        if (!existed) {
+            created_.push_back(file);
+        }
+    }
+    void commit() { committed_ = true; }
+    ~OutputRollback() {
+        if (committed_) {
+            return;
+        }
+        std::error_code ec;
+        for (const auto& file : created_) {
+            std::filesystem::remove(file, ec);
+        }
+        if (createdDir_) {
+            std::filesystem::remove(dir_, ec); // only succeeds when it is empty again
+        }
+    }
+    OutputRollback(const OutputRollback&) = delete;
+    OutputRollback& operator=(const OutputRollback&) = delete;
+
+private:
+    std::filesystem::path dir_;
+    bool createdDir_ = false;
+    bool committed_ = false;
+    std::vector<std::filesystem::path> created_;
+};
+
+} // namespace
+
+int pitfallsCommand(const std::vector<std::string>& args) {
+    const std::string command = "pitfalls";
+    struct Parsed {
+        bool help = false;
+        std::string dir = "pitfalls";
+        scene::ImageSize panel = defaultPanelSize;
+    };
+    const Parsed p = checkArguments(command, [&] {
+        const app::Arguments parsed(command, args, {{"--output", "-o"}, {"--size", ""}}, 0);
+        Parsed r;
+        r.help = parsed.wantsHelp();
+        r.dir = parsed.value("--output").value_or(r.dir);
+        if (const auto text = parsed.value("--size")) {
+            r.panel = app::parseSize(*text, "--size");
+            if (r.panel.width < 64 || r.panel.height < 48 || r.panel.width > 4096 ||
+                r.panel.height > 4096) {
+                throw app::UsageError("--size " + *text +
+                                      " is out of range; panels must be 64x48 to 4096x4096, "
+                                      "e.g. --size 300x210");
+            }
+        }
+        std::error_code ec;
+        if (r.dir.empty()) {
+            throw app::UsageError("-o needs a directory name, e.g. -o pitfalls");
+        }
+        if (std::filesystem::exists(r.dir, ec) && !std::filesystem::is_directory(r.dir, ec)) {
+            throw app::UsageError("-o '" + r.dir +
+                                  "' is a file, not a directory; choose a directory, e.g. -o "
+                                  "pitfalls");
+        }
+        return r;
+    });
+    if (p.help) {
+        std::fputs(pitfallsHelp, stdout);
+        return 0;
+    }
+
+    const Font font;
+    platform::HeadlessContext context;
+    render::Renderer renderer;
+    const std::vector<PitfallFigure> figures = renderPitfalls(renderer, font, p.panel);
+
+    std::vector<IndexEntry> entries;
+    for (const PitfallFigure& f : figures) {
+        entries.push_back({f.slug + ".png", f.title, f.caption});
+    }
+    const std::string html =
+        indexHtml("shadelab: the lecture's pitfalls, each mistake beside its fix", entries);
+
+    OutputRollback output(p.dir);
+    output.prepare();
+    for (const PitfallFigure& f : figures) {
+        output.write(f.slug + ".png",
+                     [&](const std::filesystem::path& file) { io::writePng(file, f.figure); });
+    }
+    output.write("index.html",
+                 [&](const std::filesystem::path& file) { io::writeFileAtomically(file, html); });
+    output.commit();
+    std::printf("shadelab: rendered %zu pitfalls on %s -> %s/index.html\n", figures.size(),
+                context.info().renderer.c_str(), p.dir.c_str());
+    return 0;
+}
+
+} // namespace shadelab::figures

@@ -1,0 +1,16 @@
+#pragma once
+// The SVG back end for Drawing: one self-contained SVG 1.1 document.
+
+#include <string>
+#include <string_view>
+
+#include "figures/Drawing.h"
+
+namespace shadelab::figures {
+
+std::string toSvg(const Drawing& drawing);
+
+// &, <, >, " and ' as XML entities, for text and attribute values.
+std::string escapeXml(std::string_view text);
+
+} // namespace shadelab::figures
