@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build run test bench sanitize format clean
+.PHONY: all deps build run test bench figures sanitize format clean
 
 all: build
 
@@ -25,6 +25,10 @@ test: build
 
 bench: build
 	$(BUILD_DIR)/shadelab bench
+
+# Regenerates docs/gallery.md and its images (the compare grid, plots and pitfalls).
+figures: build
+	scripts/figures.sh $(BUILD_DIR)/shadelab
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps
