@@ -27,11 +27,13 @@ Arguments::Arguments(const std::string& command, const std::vector<std::string>&
                 inlineValue = arg.substr(eq + 1);
                 arg = arg.substr(0, eq);
             }
-            const auto spec = std::find_if(options.begin(), options.end(), [&](const OptionSpec& o) {
-                return o.name == arg || (!o.alias.empty() && o.alias == arg);
-            });
+            const auto spec =
+                std::find_if(options.begin(), options.end(), [&](const OptionSpec& o) {
+                    return o.name == arg || (!o.alias.empty() && o.alias == arg);
+                });
             if (spec == options.end()) {
-                std::string hint = names.empty() ? "" : "; did you mean " + nearest(arg, names) + "?";
+                std::string hint =
+                    names.empty() ? "" : "; did you mean " + nearest(arg, names) + "?";
                 throw UsageError(command + ": unknown option " + arg + hint + " (see shadelab " +
                                  command + " --help)");
             }
@@ -75,7 +77,8 @@ static std::optional<int> parseInt(std::string_view text) {
 
 scene::ImageSize parseSize(const std::string& text, const std::string& option) {
     const auto x = text.find('x');
-    const std::optional<int> width = x == std::string::npos ? std::nullopt : parseInt(text.substr(0, x));
+    const std::optional<int> width =
+        x == std::string::npos ? std::nullopt : parseInt(text.substr(0, x));
     const std::optional<int> height =
         x == std::string::npos ? std::nullopt : parseInt(std::string_view(text).substr(x + 1));
     if (!width || !height) {
@@ -95,8 +98,8 @@ std::vector<std::string> splitList(const std::string& text, const std::string& o
     std::size_t start = 0;
     while (true) {
         const std::size_t comma = text.find(',', start);
-        std::string item = text.substr(start, comma == std::string::npos ? std::string::npos
-                                                                        : comma - start);
+        std::string item =
+            text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         if (item.empty()) {
             throw UsageError(option + " '" + text + "' has an empty item; write e.g. " + option +
                              " a,b,c");

@@ -19,7 +19,7 @@ public:
 };
 
 struct OptionSpec {
-    std::string name;     // "--size"; a short alias may follow in `alias`, e.g. "-o"
+    std::string name; // "--size"; a short alias may follow in `alias`, e.g. "-o"
     std::string alias;
     bool takesValue = true;
 };

@@ -74,7 +74,9 @@ void runBenchmarks(int repetitions, double minTime, MedianCollector& collector) 
 
 int benchCommand(const Args& args) {
     const Arguments parsed("bench", args,
-                           {{"--models", "", false}, {"--size", "", true}, {"--repetitions", "", true},
+                           {{"--models", "", false},
+                            {"--size", "", true},
+                            {"--repetitions", "", true},
                             {"--min-time", "", true}},
                            0);
     if (parsed.wantsHelp()) {
@@ -82,7 +84,8 @@ int benchCommand(const Args& args) {
         return 0;
     }
     const scene::ImageSize size = parseSize(parsed.value("--size").value_or("1920x1080"), "--size");
-    const double repetitionsValue = parseNumber(parsed.value("--repetitions").value_or("9"), "--repetitions");
+    const double repetitionsValue =
+        parseNumber(parsed.value("--repetitions").value_or("9"), "--repetitions");
     const double minTime = parseNumber(parsed.value("--min-time").value_or("0.3"), "--min-time");
     if (repetitionsValue < 1 || repetitionsValue > 1000 || minTime <= 0 || minTime > 60) {
         throw UsageError("bench: --repetitions must be 1..1000 and --min-time 0..60 seconds");
@@ -92,27 +95,29 @@ int benchCommand(const Args& args) {
     platform::HeadlessContext context;
     render::Renderer renderer;
     render::FramebufferTarget target(size.width, size.height);
-    std::printf("shadelab bench: four-spheres at %dx%d on %s (GL %s), %d repetitions\n",
-                size.width, size.height, context.info().renderer.c_str(),
-                context.info().version.c_str(), repetitions);
+    std::printf("shadelab bench: four-spheres at %dx%d on %s (GL %s), %d repetitions\n", size.width,
+                size.height, context.info().renderer.c_str(), context.info().version.c_str(),
+                repetitions);
     MedianCollector collector;
 
     if (parsed.has("--models")) {
         std::vector<std::unique_ptr<scene::Scene>> scenes; // alive until the run ends
         for (const lighting::ModelInfo& model : lighting::models()) {
             for (lighting::Shading shading : lighting::allShadings) {
-                auto scene = std::make_unique<scene::Scene>(scene::loadBuiltinScene("four-spheres"));
+                auto scene =
+                    std::make_unique<scene::Scene>(scene::loadBuiltinScene("four-spheres"));
                 scene->overrideModel(*lighting::findModel(model.name));
                 scene->overrideShading(shading);
                 scene::Scene* s = scene.get();
                 const std::string name =
                     std::string(model.name) + "/" + std::string(lighting::shadingName(shading));
-                configure(benchmark::RegisterBenchmark(name.c_str(), [&, s](benchmark::State& state) {
-                    for (auto _ : state) {
-                        renderer.render(*s, target);
-                        glFinish();
-                    }
-                }));
+                configure(
+                    benchmark::RegisterBenchmark(name.c_str(), [&, s](benchmark::State& state) {
+                        for (auto _ : state) {
+                            renderer.render(*s, target);
+                            glFinish();
+                        }
+                    }));
                 scenes.push_back(std::move(scene));
             }
         }

@@ -24,15 +24,25 @@ std::string colorText(const glm::vec3& c) {
 std::string defaultOf(std::string_view parameter) {
     const lighting::Material m; // the defaults of LIGHTING.md
     std::ostringstream out;
-    if (parameter == "ra") return colorText(m.ra);
-    if (parameter == "rd") return colorText(m.rd);
-    if (parameter == "rs") return colorText(m.rs);
-    if (parameter == "f0") return colorText(m.f0);
-    if (parameter == "distribution") return std::string(lighting::distributionName(m.distribution));
-    const std::pair<std::string_view, float> scalars[] = {
-        {"h", m.h},           {"roughness", m.roughness}, {"smoothness", m.smoothness},
-        {"metalness", m.metalness}, {"transparency", m.transparency}, {"alphaX", m.alphaX},
-        {"alphaY", m.alphaY}, {"nu", m.nu},               {"nv", m.nv}};
+    if (parameter == "ra")
+        return colorText(m.ra);
+    if (parameter == "rd")
+        return colorText(m.rd);
+    if (parameter == "rs")
+        return colorText(m.rs);
+    if (parameter == "f0")
+        return colorText(m.f0);
+    if (parameter == "distribution")
+        return std::string(lighting::distributionName(m.distribution));
+    const std::pair<std::string_view, float> scalars[] = {{"h", m.h},
+                                                          {"roughness", m.roughness},
+                                                          {"smoothness", m.smoothness},
+                                                          {"metalness", m.metalness},
+                                                          {"transparency", m.transparency},
+                                                          {"alphaX", m.alphaX},
+                                                          {"alphaY", m.alphaY},
+                                                          {"nu", m.nu},
+                                                          {"nv", m.nv}};
     for (const auto& [name, value] : scalars) {
         if (name == parameter) {
             out << value;
@@ -57,7 +67,8 @@ int modelsCommand(const Args& args) {
                     std::string(info.summary).c_str());
         std::string line;
         for (std::string_view parameter : info.parameters) {
-            line += (line.empty() ? "" : ", ") + std::string(parameter) + " = " + defaultOf(parameter);
+            line +=
+                (line.empty() ? "" : ", ") + std::string(parameter) + " = " + defaultOf(parameter);
         }
         std::printf("   %-18s %s\n", "", line.c_str());
     }

@@ -111,9 +111,10 @@ RawGlFrame::RawGlFrame(const scene::Scene& scene, int width, int height)
         glBindVertexArray(d.vao);
         glGenBuffers(1, &d.vbo);
         glBindBuffer(GL_ARRAY_BUFFER, d.vbo);
-        glBufferData(GL_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(object.mesh->vertices.size() * sizeof(geometry::Vertex)),
-                     object.mesh->vertices.data(), GL_STATIC_DRAW);
+        glBufferData(
+            GL_ARRAY_BUFFER,
+            static_cast<GLsizeiptr>(object.mesh->vertices.size() * sizeof(geometry::Vertex)),
+            object.mesh->vertices.data(), GL_STATIC_DRAW);
         glGenBuffers(1, &d.ibo);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.ibo);
         glBufferData(GL_ELEMENT_ARRAY_BUFFER,

@@ -15,7 +15,8 @@
 namespace shadelab::app {
 
 static const char* renderHelp =
-    "usage: shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time T]\n"
+    "usage: shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time "
+    "T]\n"
     "\n"
     "Renders SCENE headless (EGL; no display or GPU needed) and writes an 8-bit RGBA PNG.\n"
     "\n"

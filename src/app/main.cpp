@@ -28,7 +28,8 @@ const std::vector<Command>& commandTable() {
         {"view", "open the interactive viewer (needs a display)", shadelab::viewer::viewCommand},
         {"compare", "render a grid of lighting models x shading modes to one PNG",
          shadelab::figures::compareCommand},
-        {"plot", "plot cos^h shininess curves or a BRDF lobe (SVG or PNG)", shadelab::figures::plotCommand},
+        {"plot", "plot cos^h shininess curves or a BRDF lobe (SVG or PNG)",
+         shadelab::figures::plotCommand},
         {"pitfalls", "render the lecture's classic mistakes beside their fixes",
          shadelab::figures::pitfallsCommand},
         {"bench", "measure frame times (Google Benchmark)", benchCommand},
@@ -43,7 +44,8 @@ void printHelp() {
         std::printf("  %-10s %s\n", c.name, c.summary);
     }
     std::printf("\nexamples:\n"
-                "  shadelab render                          the lecture's four spheres -> four-spheres.png\n"
+                "  shadelab render                          the lecture's four spheres -> "
+                "four-spheres.png\n"
                 "  shadelab render four-spheres --model blinn --shading gouraud -o blinn.png\n"
                 "  shadelab render scenes/triangle.json --size 320x240\n\n"
                 "Run 'shadelab COMMAND --help' for a command's options.\n");
@@ -75,7 +77,8 @@ int main(int argc, char** argv) {
     for (const Command& c : commandTable()) {
         names.push_back(c.name);
     }
-    std::fprintf(stderr, "shadelab: unknown command '%s'; did you mean '%s'? (see shadelab --help)\n",
+    std::fprintf(stderr,
+                 "shadelab: unknown command '%s'; did you mean '%s'? (see shadelab --help)\n",
                  all[0].c_str(), shadelab::app::nearest(all[0], names).c_str());
     return 2;
 }

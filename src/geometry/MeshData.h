@@ -15,7 +15,7 @@ namespace shadelab::geometry {
 
 struct Vertex {
     glm::vec3 position{0.0f};
-    glm::vec3 normal{0.0f, 1.0f, 0.0f}; // unit length, object space
+    glm::vec3 normal{0.0f, 1.0f, 0.0f};  // unit length, object space
     glm::vec3 tangent{1.0f, 0.0f, 0.0f}; // unit length, orthogonal to normal
     glm::vec2 uv{0.0f};
 };

@@ -19,8 +19,8 @@ MeshData loadObj(const std::filesystem::path& file) {
         while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) {
             why.pop_back();
         }
-        throw std::runtime_error(file.string() + ": cannot load OBJ: " +
-                                 (why.empty() ? "unreadable file" : why));
+        throw std::runtime_error(file.string() +
+                                 ": cannot load OBJ: " + (why.empty() ? "unreadable file" : why));
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     MeshData mesh;

@@ -23,7 +23,8 @@ MeshData makeSphere(const SphereDesc& desc) {
             v.position = n; // unit sphere: the position is its own normal
             v.normal = n;
             v.tangent = fallbackTangent(n); // (n.z, 0, -n.x) normalised, as SCENE_FORMAT.md says
-            v.uv = {static_cast<float>(slice) / desc.slices, static_cast<float>(stack) / desc.stacks};
+            v.uv = {static_cast<float>(slice) / desc.slices,
+                    static_cast<float>(stack) / desc.stacks};
             mesh.vertices.push_back(v);
         }
     }

@@ -19,7 +19,8 @@ glm::vec3 fallbackTangent(const glm::vec3& normal) {
 void computeTangentsFromUvs(MeshData& mesh) {
     std::vector<glm::vec3> accumulated(mesh.vertices.size(), glm::vec3(0.0f));
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-        const std::uint32_t ia = mesh.indices[i], ib = mesh.indices[i + 1], ic = mesh.indices[i + 2];
+        const std::uint32_t ia = mesh.indices[i], ib = mesh.indices[i + 1],
+                            ic = mesh.indices[i + 2];
         const Vertex& a = mesh.vertices[ia];
         const Vertex& b = mesh.vertices[ib];
         const Vertex& c = mesh.vertices[ic];
@@ -36,7 +37,8 @@ void computeTangentsFromUvs(MeshData& mesh) {
     }
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
         Vertex& vertex = mesh.vertices[v];
-        const glm::vec3 t = accumulated[v] - vertex.normal * glm::dot(vertex.normal, accumulated[v]);
+        const glm::vec3 t =
+            accumulated[v] - vertex.normal * glm::dot(vertex.normal, accumulated[v]);
         const float length = glm::length(t);
         vertex.tangent = length > 1e-6f ? t / length : fallbackTangent(vertex.normal);
     }

@@ -4,7 +4,9 @@
 
 namespace shadelab::gl {
 
-void detail::deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
+void detail::deleteBuffer(GLuint id) {
+    glDeleteBuffers(1, &id);
+}
 
 static GLuint createBuffer() {
     GLuint id = 0;

@@ -8,8 +8,12 @@
 
 namespace shadelab::gl {
 
-void detail::deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
-void detail::deleteRenderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
+void detail::deleteFramebuffer(GLuint id) {
+    glDeleteFramebuffers(1, &id);
+}
+void detail::deleteRenderbuffer(GLuint id) {
+    glDeleteRenderbuffers(1, &id);
+}
 
 static GLuint genFramebuffer() {
     GLuint id = 0;
@@ -30,7 +34,8 @@ Framebuffer::Framebuffer(int width, int height)
     : framebuffer_(genFramebuffer()), width_(width), height_(height) {
     checkImageSize(width, height);
     color_ = Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_RGBA8, width, height));
-    depth_ = Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height));
+    depth_ =
+        Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height));
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
@@ -38,8 +43,8 @@ Framebuffer::Framebuffer(int width, int height)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         throw std::runtime_error("the " + std::to_string(width) + "x" + std::to_string(height) +
-                                 " framebuffer is incomplete (status 0x" +
-                                 std::to_string(status) + "); try a smaller --size");
+                                 " framebuffer is incomplete (status 0x" + std::to_string(status) +
+                                 "); try a smaller --size");
     }
 }
 

@@ -23,8 +23,8 @@ void checkImageSize(int width, int height) {
     const int maxWidth = std::min(limits.maxRenderbufferSize, limits.maxViewportWidth);
     const int maxHeight = std::min(limits.maxRenderbufferSize, limits.maxViewportHeight);
     if (width < 1 || height < 1 || width > maxWidth || height > maxHeight) {
-        throw std::invalid_argument("size " + std::to_string(width) + "x" +
-                                    std::to_string(height) + " is outside what this GL driver renders (1x1 to " +
+        throw std::invalid_argument("size " + std::to_string(width) + "x" + std::to_string(height) +
+                                    " is outside what this GL driver renders (1x1 to " +
                                     std::to_string(maxWidth) + "x" + std::to_string(maxHeight) +
                                     "); choose a smaller --size");
     }

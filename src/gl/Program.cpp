@@ -7,7 +7,9 @@
 
 namespace shadelab::gl {
 
-void detail::deleteProgram(GLuint id) { glDeleteProgram(id); }
+void detail::deleteProgram(GLuint id) {
+    glDeleteProgram(id);
+}
 
 static GLuint createProgram() {
     const GLuint id = glCreateProgram();

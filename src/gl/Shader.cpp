@@ -7,7 +7,9 @@
 
 namespace shadelab::gl {
 
-void detail::deleteShader(GLuint id) { glDeleteShader(id); }
+void detail::deleteShader(GLuint id) {
+    glDeleteShader(id);
+}
 
 std::string stageName(GLenum stage) {
     switch (stage) {
@@ -22,7 +24,8 @@ std::string stageName(GLenum stage) {
     }
 }
 
-std::string describeCompileLog(const std::string& log, const std::vector<std::string>& sourceNames) {
+std::string describeCompileLog(const std::string& log,
+                               const std::vector<std::string>& sourceNames) {
     // Mesa writes "S:L(C): error: ..."; NVIDIA writes "S(L) : error ...". Both start with the
     // source-string number, which our #line directives make an index into sourceNames.
     static const std::regex location(R"(^\s*(\d+)[:(](\d+)[)(]?(?:\d+\))?\s*:?\s*(.*)$)");
@@ -72,8 +75,8 @@ Shader::Shader(GLenum stage, const std::string& source, std::vector<std::string>
         std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
         glGetShaderInfoLog(handle_.id(), length, nullptr, log.data());
         log.resize(std::strlen(log.c_str()));
-        throw ShaderError("the " + stageName(stage) + " shader failed to compile: " +
-                          describeCompileLog(log, sourceNames));
+        throw ShaderError("the " + stageName(stage) +
+                          " shader failed to compile: " + describeCompileLog(log, sourceNames));
     }
 }
 

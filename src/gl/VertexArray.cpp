@@ -5,7 +5,9 @@
 
 namespace shadelab::gl {
 
-void detail::deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
+void detail::deleteVertexArray(GLuint id) {
+    glDeleteVertexArrays(1, &id);
+}
 
 static GLuint createVertexArray() {
     GLuint id = 0;
@@ -23,9 +25,10 @@ void VertexArray::setAttribute(const Buffer& buffer, const AttributeLayout& layo
     glBindBuffer(GL_ARRAY_BUFFER, buffer.id());
     glEnableVertexAttribArray(layout.location);
     // GL takes the byte offset disguised as a pointer; it is a count of bytes, never of floats.
-    glVertexAttribPointer(layout.location, layout.components, GL_FLOAT, GL_FALSE,
-                          static_cast<GLsizei>(layout.strideInBytes),
-                          reinterpret_cast<const void*>(static_cast<std::uintptr_t>(layout.offsetInBytes)));
+    glVertexAttribPointer(
+        layout.location, layout.components, GL_FLOAT, GL_FALSE,
+        static_cast<GLsizei>(layout.strideInBytes),
+        reinterpret_cast<const void*>(static_cast<std::uintptr_t>(layout.offsetInBytes)));
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindVertexArray(0);
 }
@@ -36,6 +39,8 @@ void VertexArray::setIndices(const Buffer& indices) {
     glBindVertexArray(0);
 }
 
-void VertexArray::bind() const { glBindVertexArray(handle_.id()); }
+void VertexArray::bind() const {
+    glBindVertexArray(handle_.id());
+}
 
 } // namespace shadelab::gl

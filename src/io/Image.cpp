@@ -24,13 +24,15 @@ Image::Image(int width, int height, std::vector<std::uint8_t> rgba)
 
 Rgba Image::at(int x, int y) const {
     const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                           static_cast<std::size_t>(x)) * 4;
+                           static_cast<std::size_t>(x)) *
+                          4;
     return {rgba_[i], rgba_[i + 1], rgba_[i + 2], rgba_[i + 3]};
 }
 
 void Image::set(int x, int y, Rgba c) {
     const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                           static_cast<std::size_t>(x)) * 4;
+                           static_cast<std::size_t>(x)) *
+                          4;
     rgba_[i] = c.r;
     rgba_[i + 1] = c.g;
     rgba_[i + 2] = c.b;

@@ -38,8 +38,7 @@ void commit(const std::filesystem::path& temporary, const std::filesystem::path&
     std::filesystem::rename(temporary, file, ec);
     if (ec) {
         std::filesystem::remove(temporary, ec);
-        throw IoError(file.string() + ": cannot write: " + ec.message() +
-                      "; choose another -o");
+        throw IoError(file.string() + ": cannot write: " + ec.message() + "; choose another -o");
     }
 }
 

@@ -16,8 +16,8 @@ struct Frame {
 
 // A light as seen from P: direction, colour and attenuation already resolved.
 struct LightSample {
-    glm::dvec3 L;         // unit vector towards the light
-    glm::dvec3 radiance;  // att * Li
+    glm::dvec3 L;        // unit vector towards the light
+    glm::dvec3 radiance; // att * Li
 };
 
 } // namespace shadelab::lighting

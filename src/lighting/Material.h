@@ -20,24 +20,24 @@ struct Material {
     ModelId model = 2; // phong: Registry.cpp asserts that entry 2 is phong (defaultModel())
     Shading shading = Shading::Phong;
 
-    glm::vec3 ra{0.1f};                    // ambient reflectance
-    glm::vec3 rd{0.385f, 0.647f, 0.812f};  // diffuse: "the object's colour"
-    glm::vec3 rs{1.0f};                    // specular reflectance
-    float h = 32.0f;                       // Phong / Blinn shininess exponent, >= 0
+    glm::vec3 ra{0.1f};                   // ambient reflectance
+    glm::vec3 rd{0.385f, 0.647f, 0.812f}; // diffuse: "the object's colour"
+    glm::vec3 rs{1.0f};                   // specular reflectance
+    float h = 32.0f;                      // Phong / Blinn shininess exponent, >= 0
 
-    float roughness = 0.3f;                // Cook-Torrance m, > 0
-    glm::vec3 f0{0.04f};                   // Cook-Torrance Fresnel reflectance at normal incidence
+    float roughness = 0.3f; // Cook-Torrance m, > 0
+    glm::vec3 f0{0.04f};    // Cook-Torrance Fresnel reflectance at normal incidence
     Distribution distribution = Distribution::Beckmann;
 
-    float smoothness = 0.5f;               // Strauss s, in [0, 1]
-    float metalness = 0.0f;                // Strauss m, in [0, 1]
-    float transparency = 0.0f;             // Strauss t, in [0, 1]
+    float smoothness = 0.5f;   // Strauss s, in [0, 1]
+    float metalness = 0.0f;    // Strauss m, in [0, 1]
+    float transparency = 0.0f; // Strauss t, in [0, 1]
 
-    float alphaX = 0.1f;                   // Ward roughness along the tangent, > 0
-    float alphaY = 0.4f;                   // Ward roughness along the bitangent, > 0
+    float alphaX = 0.1f; // Ward roughness along the tangent, > 0
+    float alphaY = 0.4f; // Ward roughness along the bitangent, > 0
 
-    float nu = 10.0f;                      // Ashikhmin-Shirley exponent along the tangent, >= 0
-    float nv = 100.0f;                     // Ashikhmin-Shirley exponent along the bitangent, >= 0
+    float nu = 10.0f;  // Ashikhmin-Shirley exponent along the tangent, >= 0
+    float nv = 100.0f; // Ashikhmin-Shirley exponent along the bitangent, >= 0
 };
 
 } // namespace shadelab::lighting

@@ -13,8 +13,8 @@ using namespace std::string_view_literals;
 constexpr std::array constantParams{"rd"sv};
 constexpr std::array lambertParams{"ra"sv, "rd"sv};
 constexpr std::array phongParams{"ra"sv, "rd"sv, "rs"sv, "h"sv};
-constexpr std::array cookTorranceParams{"ra"sv, "rd"sv, "rs"sv, "roughness"sv, "f0"sv,
-                                        "distribution"sv};
+constexpr std::array cookTorranceParams{"ra"sv,        "rd"sv, "rs"sv,
+                                        "roughness"sv, "f0"sv, "distribution"sv};
 constexpr std::array straussParams{"rd"sv, "smoothness"sv, "metalness"sv, "transparency"sv};
 constexpr std::array wardParams{"ra"sv, "rd"sv, "rs"sv, "alphaX"sv, "alphaY"sv};
 constexpr std::array ashikhminShirleyParams{"ra"sv, "rd"sv, "rs"sv, "nu"sv, "nv"sv};
@@ -34,18 +34,22 @@ const std::array<ModelInfo, 8> registry{{
      false},
     {"strauss", "artist-friendly smoothness / metalness / transparency", "reflectStrauss",
      "ambientStrauss", straussParams, reflectStrauss, ambientStrauss, true, false, false},
-    {"ward", "anisotropic Gaussian lobe (Ward 1992)", "reflectWard", "ambientStandard",
-     wardParams, reflectWard, ambientStandard, true, true, true},
+    {"ward", "anisotropic Gaussian lobe (Ward 1992)", "reflectWard", "ambientStandard", wardParams,
+     reflectWard, ambientStandard, true, true, true},
     {"ashikhmin-shirley", "anisotropic Phong with Fresnel (Ashikhmin-Shirley 2000)",
-     "reflectAshikhminShirley", "ambientStandard", ashikhminShirleyParams,
-     reflectAshikhminShirley, ambientStandard, true, true, true},
+     "reflectAshikhminShirley", "ambientStandard", ashikhminShirleyParams, reflectAshikhminShirley,
+     ambientStandard, true, true, true},
 }};
 
 } // namespace
 
-std::span<const ModelInfo> models() { return registry; }
+std::span<const ModelInfo> models() {
+    return registry;
+}
 
-const ModelInfo& model(ModelId id) { return registry.at(id); }
+const ModelInfo& model(ModelId id) {
+    return registry.at(id);
+}
 
 std::optional<ModelId> findModel(std::string_view name) {
     for (std::size_t i = 0; i < registry.size(); ++i) {

@@ -20,16 +20,16 @@ using ReflectFunction = glm::dvec3 (*)(const Material&, const Frame&);
 using AmbientFunction = glm::dvec3 (*)(const Material&, const glm::dvec3& ambientIntensity);
 
 struct ModelInfo {
-    std::string_view name;          // as written in scene files and on the command line
-    std::string_view summary;       // one line for `shadelab models`
-    std::string_view glslFunction;  // the function in shaders/models.glsl that computes c(L)
-    std::string_view glslAmbient;   // the function in shaders/models.glsl that computes A
+    std::string_view name;         // as written in scene files and on the command line
+    std::string_view summary;      // one line for `shadelab models`
+    std::string_view glslFunction; // the function in shaders/models.glsl that computes c(L)
+    std::string_view glslAmbient;  // the function in shaders/models.glsl that computes A
     std::span<const std::string_view> parameters; // scene-file keys the model reads
     ReflectFunction reflect;
     AmbientFunction ambient;
-    bool usesLights;                // false only for `constant`
-    bool reciprocal;                // Helmholtz reciprocity holds for the BRDF (tests check it)
-    bool needsTangents;             // anisotropic models read Frame.T and Frame.B
+    bool usesLights;    // false only for `constant`
+    bool reciprocal;    // Helmholtz reciprocity holds for the BRDF (tests check it)
+    bool needsTangents; // anisotropic models read Frame.T and Frame.B
 };
 
 std::span<const ModelInfo> models();

@@ -64,8 +64,8 @@ EGLDisplay openSurfaceless() {
     if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
         return EGL_NO_DISPLAY;
     }
-    EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                                  nullptr);
+    EGLDisplay display =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) {
         return display;
     }
@@ -116,14 +116,15 @@ HeadlessContext::HeadlessContext(Options options) : egl_(std::make_unique<Egl>()
         info_.backend = "EGL surfaceless (Mesa)";
     }
     if (egl_->display == EGL_NO_DISPLAY) {
-        throw ContextError("no headless GL is available: EGL offers neither a GPU device nor Mesa's "
-                           "surfaceless platform; install libegl-mesa0 and libgl1-mesa-dri");
+        throw ContextError(
+            "no headless GL is available: EGL offers neither a GPU device nor Mesa's "
+            "surfaceless platform; install libegl-mesa0 and libgl1-mesa-dri");
     }
     if (!eglBindAPI(EGL_OPENGL_API)) {
         throw ContextError("EGL cannot bind desktop OpenGL on " + info_.backend);
     }
-    egl_->context = createContext(egl_->display, options.debug, info_.majorVersion,
-                                  info_.minorVersion);
+    egl_->context =
+        createContext(egl_->display, options.debug, info_.majorVersion, info_.minorVersion);
     if (egl_->context == EGL_NO_CONTEXT) {
         eglTerminate(egl_->display);
         throw ContextError("the EGL driver offers no OpenGL 3.3 core context on " + info_.backend +
@@ -149,6 +150,8 @@ void HeadlessContext::makeCurrent() {
     }
 }
 
-const ContextInfo& HeadlessContext::info() const { return info_; }
+const ContextInfo& HeadlessContext::info() const {
+    return info_;
+}
 
 } // namespace shadelab::platform

@@ -9,8 +9,9 @@ namespace shadelab::reference {
 
 bool isInterior(const ReferenceImage& reference, int x, int y) {
     const int id = reference.objectAt(x, y);
-    if (id < 0 || reference.edgeAmbiguous[static_cast<std::size_t>(y * reference.image.width() + x)] || x == 0 || y == 0 || x + 1 >= reference.image.width() ||
-        y + 1 >= reference.image.height()) {
+    if (id < 0 ||
+        reference.edgeAmbiguous[static_cast<std::size_t>(y * reference.image.width() + x)] ||
+        x == 0 || y == 0 || x + 1 >= reference.image.width() || y + 1 >= reference.image.height()) {
         return false;
     }
     for (int dy = -1; dy <= 1; ++dy) {
@@ -34,8 +35,8 @@ Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference
                 continue;
             }
             const io::Rgba a = gpu.at(x, y), b = reference.image.at(x, y);
-            const int difference = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g),
-                                             std::abs(a.b - b.b)});
+            const int difference =
+                std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
             ++result.interiorPixels;
             result.withinTolerance += difference <= tolerance ? 1 : 0;
             result.maxDifference = std::max(result.maxDifference, difference);

@@ -18,7 +18,8 @@ struct Comparison {
     std::string summary() const;
 };
 
-Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference, int tolerance = 2);
+Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference,
+                           int tolerance = 2);
 
 // Whether pixel (x, y) and its 8 neighbours all show the same object (not the background),
 // and the pixel is not a flat-shaded one on a triangle edge (ReferenceImage::edgeAmbiguous).

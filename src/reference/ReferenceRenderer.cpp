@@ -219,7 +219,8 @@ void castRays(const RayThrough& rayThrough, const dvec3& p0, const dvec3& p1, co
 ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                double timeSeconds) {
     const int width = size.width, height = size.height;
-    const scene::CameraState camera = scene::computeCameraState(scene.camera.desc(), size.aspectRatio());
+    const scene::CameraState camera =
+        scene::computeCameraState(scene.camera.desc(), size.aspectRatio());
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection) * glm::dmat4(camera.view);
     const glm::dmat4 inverseViewProjection = glm::inverse(viewProjection);
     const LightingContext ctx{scene, scene.lights.lights(), dvec3(camera.eye),
@@ -263,8 +264,8 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         std::vector<ScreenVertex> screen;
         screen.reserve(object.mesh->vertices.size());
         for (const geometry::Vertex& v : object.mesh->vertices) {
-            screen.push_back(toWindow(viewProjectionF * (model * glm::vec4(v.position, 1.0f)),
-                                      width, height));
+            screen.push_back(
+                toWindow(viewProjectionF * (model * glm::vec4(v.position, 1.0f)), width, height));
         }
         const auto& indices = object.mesh->indices;
         const auto& verts = worldVertices[o];
@@ -308,9 +309,10 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
             dvec3 color;
             switch (object.material.shading) {
             case lighting::Shading::Phong: {
-                const dvec3 P = b[0] * v[0]->position + b[1] * v[1]->position + b[2] * v[2]->position;
-                const dvec3 N = glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal +
-                                               b[2] * v[2]->normal);
+                const dvec3 P =
+                    b[0] * v[0]->position + b[1] * v[1]->position + b[2] * v[2]->position;
+                const dvec3 N =
+                    glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal);
                 const dvec3 T = b[0] * v[0]->tangent + b[1] * v[1]->tangent + b[2] * v[2]->tangent;
                 color = glm::clamp(shadeAt(ctx, object.material, P, N, T), 0.0, 1.0);
                 break;
@@ -325,14 +327,15 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                 break;
             }
             case lighting::Shading::Flat: {
-                dvec3 face = glm::normalize(glm::cross(v[1]->position - v[0]->position,
-                                                       v[2]->position - v[0]->position));
+                dvec3 face = glm::normalize(
+                    glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position));
                 if (glm::dot(face, v[0]->normal + v[1]->normal + v[2]->normal) < 0.0) {
                     face = -face;
                 }
                 const dvec3 centroid = (v[0]->position + v[1]->position + v[2]->position) / 3.0;
                 const dvec3 tangent = (v[0]->tangent + v[1]->tangent + v[2]->tangent) / 3.0;
-                color = glm::clamp(shadeAt(ctx, object.material, centroid, face, tangent), 0.0, 1.0);
+                color =
+                    glm::clamp(shadeAt(ctx, object.material, centroid, face, tangent), 0.0, 1.0);
                 break;
             }
             }

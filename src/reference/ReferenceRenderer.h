@@ -19,7 +19,9 @@ struct ReferenceImage {
     // Per pixel: flat-shaded, with its centre within flatEdgeMargin of an edge of its triangle,
     // and that triangle reaches outside the viewport, so the GPU clipped it.
     std::vector<bool> edgeAmbiguous;
-    int objectAt(int x, int y) const { return objectIds[static_cast<std::size_t>(y * image.width() + x)]; }
+    int objectAt(int x, int y) const {
+        return objectIds[static_cast<std::size_t>(y * image.width() + x)];
+    }
 };
 
 // 1/64 pixel: four times the GPU's 1/256-pixel vertex snap, so a snapped or clipped edge

@@ -15,11 +15,13 @@ GpuMesh::GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes)
       indexCount_(static_cast<GLsizei>(mesh.indices.size())) {
     vao_.setIndices(indices_);
     // Offsets are byte counts taken from the struct itself (offsetof), never hand-counted floats.
-    vao_.setAttribute(vertices_, {attribute::position, 3, sizeof(Vertex), offsetof(Vertex, position)});
+    vao_.setAttribute(vertices_,
+                      {attribute::position, 3, sizeof(Vertex), offsetof(Vertex, position)});
     // The teaching mistake passes 3 where 3 * sizeof(float) bytes were meant.
     const std::size_t normalOffset = normalOffsetThreeBytes ? 3 : offsetof(Vertex, normal);
     vao_.setAttribute(vertices_, {attribute::normal, 3, sizeof(Vertex), normalOffset});
-    vao_.setAttribute(vertices_, {attribute::tangent, 3, sizeof(Vertex), offsetof(Vertex, tangent)});
+    vao_.setAttribute(vertices_,
+                      {attribute::tangent, 3, sizeof(Vertex), offsetof(Vertex, tangent)});
     vao_.setAttribute(vertices_, {attribute::uv, 2, sizeof(Vertex), offsetof(Vertex, uv)});
 }
 

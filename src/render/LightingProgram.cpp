@@ -41,10 +41,12 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
     lightCount_ = at("uLightCount");
     usesLights_ = at("uUsesLights");
     srgb_ = at("uSrgb");
-    material_ = {at("uMaterial.ra"),           at("uMaterial.rd"),         at("uMaterial.rs"),
-                 at("uMaterial.h"),            at("uMaterial.roughness"),  at("uMaterial.f0"),
-                 at("uMaterial.distribution"), at("uMaterial.smoothness"), at("uMaterial.metalness"),
-                 at("uMaterial.transparency"), at("uMaterial.alphaX"),     at("uMaterial.alphaY"),
+    material_ = {at("uMaterial.ra"),           at("uMaterial.rd"),
+                 at("uMaterial.rs"),           at("uMaterial.h"),
+                 at("uMaterial.roughness"),    at("uMaterial.f0"),
+                 at("uMaterial.distribution"), at("uMaterial.smoothness"),
+                 at("uMaterial.metalness"),    at("uMaterial.transparency"),
+                 at("uMaterial.alphaX"),       at("uMaterial.alphaY"),
                  at("uMaterial.nu"),           at("uMaterial.nv")};
     for (std::size_t i = 0; i < lights_.size(); ++i) {
         const std::string index = "[" + std::to_string(i) + "]";

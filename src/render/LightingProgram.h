@@ -25,8 +25,8 @@ class ShaderSources;
 class LightingProgram {
 public:
     // Throws gl::ShaderError naming the stage, file and line on a compile or link error.
-    LightingProgram(const ShaderSources& sources, lighting::ModelId model, lighting::Shading shading,
-                    ShaderVariant variant = {});
+    LightingProgram(const ShaderSources& sources, lighting::ModelId model,
+                    lighting::Shading shading, ShaderVariant variant = {});
 
     lighting::ModelId model() const { return model_; }
     lighting::Shading shading() const { return shading_; }
@@ -60,8 +60,8 @@ private:
     lighting::ModelId model_;
     lighting::Shading shading_;
 
-    GLint modelMatrix_, normalMatrix_, view_, projection_, eye_, ambient_, lightCount_,
-        usesLights_, srgb_;
+    GLint modelMatrix_, normalMatrix_, view_, projection_, eye_, ambient_, lightCount_, usesLights_,
+        srgb_;
     MaterialLocations material_{};
     std::array<LightLocations, scene::maxLights> lights_{};
 

@@ -11,7 +11,8 @@ Renderer::Renderer(std::unique_ptr<ShaderSources> sources) : programs_(std::move
 const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
     CachedMesh& cached = meshes_[mesh.get()];
     const bool wrongOffset = mistakes_.normalOffsetThreeBytes;
-    if (!cached.gpu || cached.source.lock() != mesh || cached.normalOffsetThreeBytes != wrongOffset) {
+    if (!cached.gpu || cached.source.lock() != mesh ||
+        cached.normalOffsetThreeBytes != wrongOffset) {
         cached.gpu = std::make_unique<GpuMesh>(*mesh, wrongOffset);
         cached.source = mesh;
         cached.normalOffsetThreeBytes = wrongOffset;
@@ -37,8 +38,8 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     for (const scene::Object& object : scene.objects) {
-        LightingProgram& program =
-            programs_.get(object.material.model, object.material.shading, shaderVariantOf(mistakes_));
+        LightingProgram& program = programs_.get(object.material.model, object.material.shading,
+                                                 shaderVariantOf(mistakes_));
         program.observe(scene.camera, scene.lights);
         program.use();
         program.setOutputSrgb(srgb);

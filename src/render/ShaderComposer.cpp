@@ -60,8 +60,8 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     }
     out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
                               std::string(lighting::shadingName(shading)) + ">");
-    for (std::string_view file : {std::string_view("models.glsl"), std::string_view("lighting.glsl"),
-                                  stageFile(stage)}) {
+    for (std::string_view file :
+         {std::string_view("models.glsl"), std::string_view("lighting.glsl"), stageFile(stage)}) {
         // Mesa ignores the source-string number of #line, so the file index is also carried in
         // the line number itself: file K starts at line K * lineBlock + 1.
         const std::size_t index = out.sourceNames.size();
@@ -70,13 +70,13 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
         out.text += sources.read(file);
         out.text += "\n";
         // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
-    if (variant.normalsByModelMatrixW1) {
-        out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
-    }
-    if (variant.specularWithoutFacingGuard) {
-        out.text += "#define TEACHING_NO_FACING_GUARD\n";
-    }
-    out.sourceNames.push_back(sources.label(file));
+        if (variant.normalsByModelMatrixW1) {
+            out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
+        }
+        if (variant.specularWithoutFacingGuard) {
+            out.text += "#define TEACHING_NO_FACING_GUARD\n";
+        }
+        out.sourceNames.push_back(sources.label(file));
     }
     return out;
 }

@@ -54,7 +54,9 @@ private:
 
 } // namespace
 
-std::unique_ptr<ShaderSources> embeddedShaderSources() { return std::make_unique<EmbeddedSources>(); }
+std::unique_ptr<ShaderSources> embeddedShaderSources() {
+    return std::make_unique<EmbeddedSources>();
+}
 
 std::unique_ptr<ShaderSources> directoryShaderSources(std::filesystem::path directory) {
     return std::make_unique<DirectorySources>(std::move(directory));

@@ -5,10 +5,10 @@
 namespace shadelab::scene {
 
 CameraState computeCameraState(const CameraDesc& desc, float aspectRatio) {
-    return CameraState{glm::lookAt(desc.eye, desc.target, desc.up),
-                       glm::perspective(glm::radians(desc.fovYDegrees), aspectRatio, desc.near,
-                                        desc.far),
-                       desc.eye};
+    return CameraState{
+        glm::lookAt(desc.eye, desc.target, desc.up),
+        glm::perspective(glm::radians(desc.fovYDegrees), aspectRatio, desc.near, desc.far),
+        desc.eye};
 }
 
 Camera::Camera(const CameraDesc& desc)

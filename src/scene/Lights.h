@@ -14,9 +14,9 @@ enum class LightType { Point, Directional };
 
 struct Light {
     LightType type = LightType::Point;
-    glm::vec3 position{0.0f};            // point lights, world space
-    glm::vec3 direction{0.0f, -1.0f, 0.0f}; // directional lights: the way the light travels
-    glm::vec3 color{1.0f};               // Li, linear RGB
+    glm::vec3 position{0.0f};                // point lights, world space
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional lights: the way the light travels
+    glm::vec3 color{1.0f};                   // Li, linear RGB
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // [kc, kl, kq]: att = 1 / (kc + kl d + kq d^2)
 
     static Light point(const glm::vec3& position, const glm::vec3& color = glm::vec3(1.0f),

@@ -21,9 +21,9 @@ namespace shadelab::scene {
 enum class ColorSpace { Linear, Srgb };
 
 struct Object {
-    std::string name;                                  // optional, for messages and the UI
-    std::string meshLabel;                             // e.g. "sphere 48x31", for the UI
-    std::shared_ptr<const geometry::MeshData> mesh;    // shared between objects that reuse it
+    std::string name;                               // optional, for messages and the UI
+    std::string meshLabel;                          // e.g. "sphere 48x31", for the UI
+    std::shared_ptr<const geometry::MeshData> mesh; // shared between objects that reuse it
     lighting::Material material;
     Transform transform;
 };
@@ -45,7 +45,7 @@ public:
     LightSet lights;
     std::map<std::string, lighting::Material> materials; // the named materials of the file
     std::vector<Object> objects;
-    std::optional<std::filesystem::path> sourceFile;     // empty for a built-in scene
+    std::optional<std::filesystem::path> sourceFile; // empty for a built-in scene
 
     // --model / --shading: override every material.
     void overrideModel(lighting::ModelId model);

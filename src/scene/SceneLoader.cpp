@@ -29,8 +29,8 @@
 #include <nlohmann/json.hpp>
 
 #include "geometry/Meshes.h"
-#include "scene/Suggestions.h"
 #include "lighting/Registry.h"
+#include "scene/Suggestions.h"
 
 namespace shadelab::scene {
 namespace {

@@ -28,7 +28,7 @@ Scene loadSceneFile(const std::filesystem::path& file);
 
 // The scenes compiled into the binary (scenes/*.json).
 struct BuiltinScene {
-    std::string_view name;  // the file's stem, e.g. "four-spheres"
+    std::string_view name; // the file's stem, e.g. "four-spheres"
     std::string_view json;
 };
 const std::vector<BuiltinScene>& builtinScenes();

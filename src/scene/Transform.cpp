@@ -8,8 +8,12 @@
 
 namespace shadelab::scene {
 
-glm::mat4 Translate::matrix(double) const { return glm::translate(glm::mat4(1.0f), offset_); }
-std::unique_ptr<TransformStep> Translate::clone() const { return std::make_unique<Translate>(*this); }
+glm::mat4 Translate::matrix(double) const {
+    return glm::translate(glm::mat4(1.0f), offset_);
+}
+std::unique_ptr<TransformStep> Translate::clone() const {
+    return std::make_unique<Translate>(*this);
+}
 
 Rotate::Rotate(const glm::vec3& axis, float degrees) : axis_(axis), degrees_(degrees) {
     if (glm::length(axis) == 0.0f) {
@@ -19,10 +23,16 @@ Rotate::Rotate(const glm::vec3& axis, float degrees) : axis_(axis), degrees_(deg
 glm::mat4 Rotate::matrix(double) const {
     return glm::rotate(glm::mat4(1.0f), glm::radians(degrees_), glm::normalize(axis_));
 }
-std::unique_ptr<TransformStep> Rotate::clone() const { return std::make_unique<Rotate>(*this); }
+std::unique_ptr<TransformStep> Rotate::clone() const {
+    return std::make_unique<Rotate>(*this);
+}
 
-glm::mat4 Scale::matrix(double) const { return glm::scale(glm::mat4(1.0f), factors_); }
-std::unique_ptr<TransformStep> Scale::clone() const { return std::make_unique<Scale>(*this); }
+glm::mat4 Scale::matrix(double) const {
+    return glm::scale(glm::mat4(1.0f), factors_);
+}
+std::unique_ptr<TransformStep> Scale::clone() const {
+    return std::make_unique<Scale>(*this);
+}
 
 Spin::Spin(const glm::vec3& axis, float degreesPerSecond)
     : axis_(axis), degreesPerSecond_(degreesPerSecond) {
@@ -35,7 +45,9 @@ glm::mat4 Spin::matrix(double timeSeconds) const {
     return glm::rotate(glm::mat4(1.0f), static_cast<float>(glm::radians(degrees)),
                        glm::normalize(axis_));
 }
-std::unique_ptr<TransformStep> Spin::clone() const { return std::make_unique<Spin>(*this); }
+std::unique_ptr<TransformStep> Spin::clone() const {
+    return std::make_unique<Spin>(*this);
+}
 
 Transform::Transform(const Transform& other) {
     for (const auto& step : other.steps_) {
@@ -68,7 +80,9 @@ bool Transform::isDynamic() const {
     }
     return false;
 }
-std::unique_ptr<TransformStep> Transform::clone() const { return std::make_unique<Transform>(*this); }
+std::unique_ptr<TransformStep> Transform::clone() const {
+    return std::make_unique<Transform>(*this);
+}
 
 glm::mat3 normalMatrix(const glm::mat4& model) {
     return glm::transpose(glm::inverse(glm::mat3(model)));

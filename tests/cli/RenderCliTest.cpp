@@ -51,8 +51,8 @@ TEST(RenderCli, HelpAndListingsAreUseful) {
     EXPECT_NE(scenes.out.find("four-spheres"), std::string::npos);
     EXPECT_NE(scenes.out.find("triangle"), std::string::npos);
     const RunResult models = sandbox.run({"models"});
-    for (const char* name : {"cook-torrance", "strauss", "ward", "ashikhmin-shirley", "roughness",
-                             "alphaX", "nu"}) {
+    for (const char* name :
+         {"cook-torrance", "strauss", "ward", "ashikhmin-shirley", "roughness", "alphaX", "nu"}) {
         EXPECT_NE(models.out.find(name), std::string::npos) << name;
     }
     const RunResult unknown = sandbox.run({"rendr"});

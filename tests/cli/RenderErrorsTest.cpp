@@ -13,9 +13,10 @@ namespace shadelab::testing {
 namespace {
 
 // A valid scene with one line replaced, so each case breaks exactly one thing.
-std::string sceneWith(const std::string& objectsLine, const std::string& cameraLine =
-                          R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},)",
-                      const std::string& extraLine = "") {
+std::string
+sceneWith(const std::string& objectsLine,
+          const std::string& cameraLine = R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},)",
+          const std::string& extraLine = "") {
     return "{\n  \"format\": 1,\n  " + cameraLine + "\n  " + extraLine + "\n  " + objectsLine +
            "\n}\n";
 }
@@ -23,8 +24,8 @@ const std::string goodObjects = R"("objects": [{"mesh": "sphere", "material": {}
 
 struct BadInput {
     const char* name;
-    std::string sceneText;            // written to bad.json; empty: no file
-    std::vector<std::string> args;    // after "render"
+    std::string sceneText;             // written to bad.json; empty: no file
+    std::vector<std::string> args;     // after "render"
     std::vector<std::string> expected; // substrings of the one error line
 };
 
@@ -36,72 +37,155 @@ std::vector<BadInput> badInputs() {
         return a;
     };
     return {
-        {"SyntaxMissingBrace", "{\n  \"format\": 1,\n  \"camera\": {\"eye\": [0,0,5]\n", scene,
+        {"SyntaxMissingBrace",
+         "{\n  \"format\": 1,\n  \"camera\": {\"eye\": [0,0,5]\n",
+         scene,
          {"bad.json:", "syntax error"}},
         {"SyntaxTrailingComma", sceneWith(goodObjects + ","), scene, {"bad.json:6:1", "syntax"}},
         {"NotJsonAtAll", "hello", scene, {"bad.json:1:", "valid JSON"}},
-        {"WrongTypeFovY", sceneWith(goodObjects,
-                                    R"("camera": {"eye": [0,0,5], "target": [0,0,0], "fovY": "wide"},)"),
-         scene, {"bad.json:3:", "camera.fovY", "number"}},
-        {"FovYOutOfRange", sceneWith(goodObjects,
-                                     R"("camera": {"eye": [0,0,5], "target": [0,0,0], "fovY": 180},)"),
-         scene, {"bad.json:3:", "camera.fovY"}},
-        {"NearNotBelowFar", sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0], "near": 10, "far": 1},)"),
-         scene, {"bad.json:3:", "camera.far", "near"}},
-        {"EyeEqualsTarget", sceneWith(goodObjects, R"("camera": {"eye": [1,2,3], "target": [1,2,3]},)"),
-         scene, {"bad.json:3:", "camera.target"}},
-        {"UpParallelToView", sceneWith(goodObjects, R"("camera": {"eye": [0,5,0], "target": [0,0,0], "up": [0,1,0]},)"),
-         scene, {"bad.json:3:", "camera.up", "parallel"}},
-        {"MissingCamera", "{\n  \"objects\": [{\"mesh\": \"sphere\", \"material\": {}}]\n}\n", scene,
+        {"WrongTypeFovY",
+         sceneWith(goodObjects,
+                   R"("camera": {"eye": [0,0,5], "target": [0,0,0], "fovY": "wide"},)"),
+         scene,
+         {"bad.json:3:", "camera.fovY", "number"}},
+        {"FovYOutOfRange",
+         sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0], "fovY": 180},)"),
+         scene,
+         {"bad.json:3:", "camera.fovY"}},
+        {"NearNotBelowFar",
+         sceneWith(goodObjects,
+                   R"("camera": {"eye": [0,0,5], "target": [0,0,0], "near": 10, "far": 1},)"),
+         scene,
+         {"bad.json:3:", "camera.far", "near"}},
+        {"EyeEqualsTarget",
+         sceneWith(goodObjects, R"("camera": {"eye": [1,2,3], "target": [1,2,3]},)"),
+         scene,
+         {"bad.json:3:", "camera.target"}},
+        {"UpParallelToView",
+         sceneWith(goodObjects, R"("camera": {"eye": [0,5,0], "target": [0,0,0], "up": [0,1,0]},)"),
+         scene,
+         {"bad.json:3:", "camera.up", "parallel"}},
+        {"MissingCamera",
+         "{\n  \"objects\": [{\"mesh\": \"sphere\", \"material\": {}}]\n}\n",
+         scene,
          {"bad.json:1:1", "camera"}},
-        {"UnknownTopLevelKey", sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)", R"("backround": [0,0,0],)"),
-         scene, {"bad.json:4:", "backround", "did you mean 'background'"}},
-        {"UnknownMaterialKey", sceneWith(R"("objects": [{"mesh": "sphere", "material": {"shinyness": 3}}])"),
-         scene, {"bad.json:5:", "objects[0].material.shinyness", "did you mean"}},
-        {"UnknownModel", sceneWith(R"("objects": [{"mesh": "sphere", "material": {"model": "phongg"}}])"),
-         scene, {"bad.json:5:", "objects[0].material.model", "phong"}},
-        {"UnknownShading", sceneWith(R"("objects": [{"mesh": "sphere", "material": {"shading": "smooth"}}])"),
-         scene, {"bad.json:5:", "objects[0].material.shading"}},
-        {"NegativeShininess", sceneWith(R"("objects": [{"mesh": "sphere", "material": {"h": -3}}])"),
-         scene, {"bad.json:5:", "objects[0].material.h", "-3"}},
-        {"UnknownMeshName", sceneWith(R"("objects": [{"mesh": "sphear", "material": {}}])"),
-         scene, {"bad.json:5:", "objects[0].mesh", "sphere"}},
-        {"MissingMeshFile", sceneWith(R"("objects": [{"mesh": {"file": "models/none.obj"}, "material": {}}])"),
-         scene, {"bad.json:5:", "objects[0].mesh", "none.obj"}},
-        {"UnknownMaterialReference", sceneWith(R"("objects": [{"mesh": "sphere", "material": "gold"}])"),
-         scene, {"bad.json:5:", "objects[0].material", "gold"}},
+        {"UnknownTopLevelKey",
+         sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)",
+                   R"("backround": [0,0,0],)"),
+         scene,
+         {"bad.json:4:", "backround", "did you mean 'background'"}},
+        {"UnknownMaterialKey",
+         sceneWith(R"("objects": [{"mesh": "sphere", "material": {"shinyness": 3}}])"),
+         scene,
+         {"bad.json:5:", "objects[0].material.shinyness", "did you mean"}},
+        {"UnknownModel",
+         sceneWith(R"("objects": [{"mesh": "sphere", "material": {"model": "phongg"}}])"),
+         scene,
+         {"bad.json:5:", "objects[0].material.model", "phong"}},
+        {"UnknownShading",
+         sceneWith(R"("objects": [{"mesh": "sphere", "material": {"shading": "smooth"}}])"),
+         scene,
+         {"bad.json:5:", "objects[0].material.shading"}},
+        {"NegativeShininess",
+         sceneWith(R"("objects": [{"mesh": "sphere", "material": {"h": -3}}])"),
+         scene,
+         {"bad.json:5:", "objects[0].material.h", "-3"}},
+        {"UnknownMeshName",
+         sceneWith(R"("objects": [{"mesh": "sphear", "material": {}}])"),
+         scene,
+         {"bad.json:5:", "objects[0].mesh", "sphere"}},
+        {"MissingMeshFile",
+         sceneWith(R"("objects": [{"mesh": {"file": "models/none.obj"}, "material": {}}])"),
+         scene,
+         {"bad.json:5:", "objects[0].mesh", "none.obj"}},
+        {"UnknownMaterialReference",
+         sceneWith(R"("objects": [{"mesh": "sphere", "material": "gold"}])"),
+         scene,
+         {"bad.json:5:", "objects[0].material", "gold"}},
         {"NoObjects", sceneWith(R"("objects": [])"), scene, {"bad.json:5:", "objects"}},
-        {"ZeroScale", sceneWith(R"("objects": [{"mesh": "sphere", "material": {}, "transform": [{"scale": 0}]}])"),
-         scene, {"bad.json:5:", "objects[0].transform[0].scale"}},
-        {"ZeroRotationAxis", sceneWith(R"("objects": [{"mesh": "sphere", "material": {}, "transform": [{"rotate": {"axis": [0,0,0], "degrees": 5}}]}])"),
-         scene, {"bad.json:5:", "objects[0].transform[0].rotate.axis"}},
-        {"AllZeroAttenuation", sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)", R"("lights": [{"type": "point", "position": [0,0,0], "attenuation": [0,0,0]}],)"),
-         scene, {"bad.json:4:", "lights[0].attenuation"}},
-        {"ZeroLightDirection", sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)", R"("lights": [{"type": "directional", "direction": [0,0,0]}],)"),
-         scene, {"bad.json:4:", "lights[0].direction"}},
-        {"UnknownLightType", sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)", R"("lights": [{"type": "spott"}],)"),
-         scene, {"bad.json:4:", "lights[0].type"}},
-        {"UnknownFormatRevision", "{\n  \"format\": 2,\n  \"camera\": {\"eye\": [0,0,5], \"target\": [0,0,0]},\n  " + goodObjects + "\n}\n",
-         scene, {"bad.json:2:", "format"}},
-        {"SizeZero", sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)", R"("size": [0, 10],)"),
-         scene, {"bad.json:4:", "size"}},
-        {"MissingSceneFile", "", {"missing.json", "-o", "out.png"}, {"missing.json", "cannot read"}},
-        {"UnknownBuiltinScene", "", {"four-sphere", "-o", "out.png"}, {"four-sphere", "four-spheres"}},
-        {"OutputDirectoryMissing", sceneWith(goodObjects), {"bad.json", "-o", "no/such/dir/out.png", "--size", "8x8"},
+        {"ZeroScale",
+         sceneWith(
+             R"("objects": [{"mesh": "sphere", "material": {}, "transform": [{"scale": 0}]}])"),
+         scene,
+         {"bad.json:5:", "objects[0].transform[0].scale"}},
+        {"ZeroRotationAxis",
+         sceneWith(
+             R"("objects": [{"mesh": "sphere", "material": {}, "transform": [{"rotate": {"axis": [0,0,0], "degrees": 5}}]}])"),
+         scene,
+         {"bad.json:5:", "objects[0].transform[0].rotate.axis"}},
+        {"AllZeroAttenuation",
+         sceneWith(
+             goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)",
+             R"("lights": [{"type": "point", "position": [0,0,0], "attenuation": [0,0,0]}],)"),
+         scene,
+         {"bad.json:4:", "lights[0].attenuation"}},
+        {"ZeroLightDirection",
+         sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)",
+                   R"("lights": [{"type": "directional", "direction": [0,0,0]}],)"),
+         scene,
+         {"bad.json:4:", "lights[0].direction"}},
+        {"UnknownLightType",
+         sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)",
+                   R"("lights": [{"type": "spott"}],)"),
+         scene,
+         {"bad.json:4:", "lights[0].type"}},
+        {"UnknownFormatRevision",
+         "{\n  \"format\": 2,\n  \"camera\": {\"eye\": [0,0,5], \"target\": [0,0,0]},\n  " +
+             goodObjects + "\n}\n",
+         scene,
+         {"bad.json:2:", "format"}},
+        {"SizeZero",
+         sceneWith(goodObjects, R"("camera": {"eye": [0,0,5], "target": [0,0,0]},)",
+                   R"("size": [0, 10],)"),
+         scene,
+         {"bad.json:4:", "size"}},
+        {"MissingSceneFile",
+         "",
+         {"missing.json", "-o", "out.png"},
+         {"missing.json", "cannot read"}},
+        {"UnknownBuiltinScene",
+         "",
+         {"four-sphere", "-o", "out.png"},
+         {"four-sphere", "four-spheres"}},
+        {"OutputDirectoryMissing",
+         sceneWith(goodObjects),
+         {"bad.json", "-o", "no/such/dir/out.png", "--size", "8x8"},
          {"no/such/dir/out.png", "does not exist"}},
-        {"OutputIsADirectory", sceneWith(goodObjects), {"bad.json", "-o", ".", "--size", "8x8"},
+        {"OutputIsADirectory",
+         sceneWith(goodObjects),
+         {"bad.json", "-o", ".", "--size", "8x8"},
          {"cannot write"}},
-        {"BadSizeOption", sceneWith(goodObjects), withArgs({"--size", "64by48"}), {"--size", "WIDTHxHEIGHT"}},
-        {"SizeOverTheLimit", sceneWith(goodObjects), withArgs({"--size", "100000x10"}), {"--size", "out of range"}},
-        {"UnknownModelOption", sceneWith(goodObjects), withArgs({"--model", "blin"}), {"--model", "blinn"}},
-        {"UnknownShadingOption", sceneWith(goodObjects), withArgs({"--shading", "gourand"}), {"--shading", "gouraud"}},
-        {"UnknownOption", sceneWith(goodObjects), withArgs({"--colour", "red"}), {"--colour", "unknown option"}},
-        {"BadTimeOption", sceneWith(goodObjects), withArgs({"--time", "soon"}), {"--time", "not a number"}},
+        {"BadSizeOption",
+         sceneWith(goodObjects),
+         withArgs({"--size", "64by48"}),
+         {"--size", "WIDTHxHEIGHT"}},
+        {"SizeOverTheLimit",
+         sceneWith(goodObjects),
+         withArgs({"--size", "100000x10"}),
+         {"--size", "out of range"}},
+        {"UnknownModelOption",
+         sceneWith(goodObjects),
+         withArgs({"--model", "blin"}),
+         {"--model", "blinn"}},
+        {"UnknownShadingOption",
+         sceneWith(goodObjects),
+         withArgs({"--shading", "gourand"}),
+         {"--shading", "gouraud"}},
+        {"UnknownOption",
+         sceneWith(goodObjects),
+         withArgs({"--colour", "red"}),
+         {"--colour", "unknown option"}},
+        {"BadTimeOption",
+         sceneWith(goodObjects),
+         withArgs({"--time", "soon"}),
+         {"--time", "not a number"}},
     };
 }
 
 // Names the case in gtest's output instead of dumping its bytes.
-void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+void PrintTo(const BadInput& bad, std::ostream* os) {
+    *os << bad.name;
+}
 
 class RenderRejects : public ::testing::TestWithParam<BadInput> {};
 
@@ -131,7 +215,8 @@ INSTANTIATE_TEST_SUITE_P(BadInputs, RenderRejects, ::testing::ValuesIn(badInputs
 TEST(RenderErrors, AnExistingOutputIsLeftUntouched) {
     Sandbox sandbox;
     sandbox.write("out.png", "the old picture");
-    sandbox.write("bad.json", sceneWith(R"("objects": [{"mesh": "sphere", "material": {"h": -1}}])"));
+    sandbox.write("bad.json",
+                  sceneWith(R"("objects": [{"mesh": "sphere", "material": {"h": -1}}])"));
     const RunResult r = sandbox.run({"render", "bad.json", "-o", "out.png"});
     EXPECT_NE(r.exitCode, 0);
     EXPECT_EQ(sandbox.read("out.png"), "the old picture");

@@ -44,7 +44,9 @@ void Sandbox::write(const std::string& name, const std::string& contents) const 
     std::ofstream(dir_ / name, std::ios::binary) << contents;
 }
 
-std::string Sandbox::read(const std::string& name) const { return slurp(dir_ / name); }
+std::string Sandbox::read(const std::string& name) const {
+    return slurp(dir_ / name);
+}
 
 std::vector<std::string> Sandbox::files() const {
     std::vector<std::string> names;

@@ -17,7 +17,9 @@
 namespace shadelab {
 namespace {
 
-int maxChannel(io::Rgba c) { return std::max({c.r, c.g, c.b}); }
+int maxChannel(io::Rgba c) {
+    return std::max({c.r, c.g, c.b});
+}
 
 TEST(LectureTest1, EverySphereShowsAmbientDiffuseAndSpecular) {
     scene::Scene scene = testing::builtin("four-spheres");
@@ -75,7 +77,8 @@ TEST(LectureTest1, TheFourSpheresAreRotationsOfOneAnother) {
             ASSERT_TRUE(reference::isInterior(cpu, rx, ry) || cpu.objectAt(rx, ry) >= 0)
                 << "the turned pixel of (" << x << "," << y << ") is not on a sphere";
             const io::Rgba a = gpu.at(x, y), b = gpu.at(rx, ry);
-            worst = std::max({worst, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+            worst =
+                std::max({worst, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
             ++compared;
         }
     }
@@ -89,9 +92,11 @@ scene::Scene lightBehindSphere(const char* model) {
     return scene::parseScene(std::string(R"({
       "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
       "lights": [{"type": "point", "position": [0, 0, -5]}],
-      "objects": [{"mesh": "sphere", "material": {"model": ")") + model +
+      "objects": [{"mesh": "sphere", "material": {"model": ")") +
+                                 model +
                                  R"(", "h": 1, "ra": 0.1, "rd": 0.8, "rs": 1}}]
-    })", "test-2", ".");
+    })",
+                             "test-2", ".");
 }
 
 TEST(LectureTest2, NoSpecularShinesThroughASphereLitFromBehind) {
@@ -120,14 +125,15 @@ TEST(LectureTest2, NoSpecularShinesThroughASphereLitFromBehind) {
 }
 
 TEST(LectureTest3, ASphereStaysRoundAtAnyAspectRatio) {
-    for (const scene::ImageSize size : {scene::ImageSize{1280, 720}, scene::ImageSize{720, 1280},
-                                        scene::ImageSize{500, 500}}) {
+    for (const scene::ImageSize size :
+         {scene::ImageSize{1280, 720}, scene::ImageSize{720, 1280}, scene::ImageSize{500, 500}}) {
         scene::Scene scene = scene::parseScene(R"({
           "camera": {"eye": [0, 0, 6], "target": [0, 0, 0]},
           "lights": [{"type": "directional", "direction": [0, 0, -1]}],
           "objects": [{"mesh": {"type": "sphere", "slices": 96, "stacks": 48},
                        "material": {"model": "constant", "rd": 1}}]
-        })", "test-3", ".");
+        })",
+                                               "test-3", ".");
         const io::Image gpu = render::renderOffscreen(testing::sharedRenderer(), scene, size);
         int minX = size.width, maxX = -1, minY = size.height, maxY = -1;
         for (int y = 0; y < size.height; ++y) {

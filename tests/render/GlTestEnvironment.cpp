@@ -17,6 +17,8 @@ render::Renderer& sharedRenderer() {
     return renderer;
 }
 
-scene::Scene builtin(const char* name) { return scene::loadBuiltinScene(name); }
+scene::Scene builtin(const char* name) {
+    return scene::loadBuiltinScene(name);
+}
 
 } // namespace shadelab::testing

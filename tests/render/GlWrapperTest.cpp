@@ -18,7 +18,8 @@
 namespace shadelab {
 namespace {
 
-template <typename T> constexpr bool isMoveOnly =
+template <typename T>
+constexpr bool isMoveOnly =
     !std::is_copy_constructible_v<T> && !std::is_copy_assignable_v<T> &&
     std::is_nothrow_move_constructible_v<T> && std::is_nothrow_move_assignable_v<T>;
 
@@ -37,7 +38,8 @@ TEST(GlWrappers, ContextIsCoreProfile33OrLater) {
 
 TEST(GlWrappers, CompileErrorNamesStageFileAndLine) {
     testing::glContext();
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "shadelab-bad-shaders";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "shadelab-bad-shaders";
     std::filesystem::create_directories(dir);
     for (const auto& entry : std::filesystem::directory_iterator(SHADELAB_SOURCE_SHADER_DIR)) {
         std::filesystem::copy_file(entry.path(), dir / entry.path().filename(),
@@ -49,7 +51,8 @@ TEST(GlWrappers, CompileErrorNamesStageFileAndLine) {
     }
     auto sources = render::directoryShaderSources(dir);
     try {
-        render::LightingProgram program(*sources, lighting::defaultModel(), lighting::Shading::Phong);
+        render::LightingProgram program(*sources, lighting::defaultModel(),
+                                        lighting::Shading::Phong);
         FAIL() << "a broken shader compiled";
     } catch (const gl::ShaderError& e) {
         const std::string message = e.what();

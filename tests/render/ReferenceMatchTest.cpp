@@ -49,18 +49,18 @@ std::vector<lighting::ModelId> allModels() {
     return ids;
 }
 
-std::string pairName(
-    const ::testing::TestParamInfo<std::tuple<lighting::ModelId, lighting::Shading>>& info) {
+std::string
+pairName(const ::testing::TestParamInfo<std::tuple<lighting::ModelId, lighting::Shading>>& info) {
     std::string name = std::string(lighting::model(std::get<0>(info.param)).name) + "_" +
                        std::string(lighting::shadingName(std::get<1>(info.param)));
     std::replace(name.begin(), name.end(), '-', '_');
     return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllPairs, EveryModelAndShading,
-    ::testing::Combine(::testing::ValuesIn(allModels()), ::testing::ValuesIn(lighting::allShadings)),
-    pairName);
+INSTANTIATE_TEST_SUITE_P(AllPairs, EveryModelAndShading,
+                         ::testing::Combine(::testing::ValuesIn(allModels()),
+                                            ::testing::ValuesIn(lighting::allShadings)),
+                         pairName);
 
 // Eight lights at once (six point lights, each with its own attenuation, two directional)
 // over a sphere, a rotated cube and a scaled plane, so tangents come from three meshes.
@@ -77,10 +77,10 @@ TEST_P(EightLights, MatchTheReference) {
                                std::string(lighting::shadingName(shading)));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllPairs, EightLights,
-    ::testing::Combine(::testing::ValuesIn(allModels()), ::testing::ValuesIn(lighting::allShadings)),
-    pairName);
+INSTANTIATE_TEST_SUITE_P(AllPairs, EightLights,
+                         ::testing::Combine(::testing::ValuesIn(allModels()),
+                                            ::testing::ValuesIn(lighting::allShadings)),
+                         pairName);
 
 TEST(ReferenceMatch, TriangleSceneMatches) {
     scene::Scene scene = testing::builtin("triangle");
@@ -102,7 +102,8 @@ TEST(ReferenceMatch, NonUniformScaleUsesTheNormalMatrix) {
       "objects": [{"mesh": "sphere", "material": {"h": 20},
                    "transform": [{"rotate": {"axis": [0, 0, 1], "degrees": 35}},
                                  {"scale": [1.8, 0.6, 1.0]}]}]
-    })", "inline", ".");
+    })",
+                                           "inline", ".");
     expectMatchesReference(scene, testSize, "non-uniform scale");
 }
 
