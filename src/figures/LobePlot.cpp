@@ -17,11 +17,13 @@ constexpr Color lightInk{200, 120, 0};
 constexpr Color mutedInk{110, 110, 110};
 constexpr double radians = std::numbers::pi / 180.0;
 
+// The scale is set by the curves away from grazing: Ward's original form grows without bound
+// as N.V -> 0, and a spike there would flatten every other curve to nothing.
+constexpr double scaleLimitDegrees = 80.0;
+
 // A direction in the plane spanned by N and `along`, `degrees` from N towards `along`.
-// At exactly +-90 degrees the cosine is made 0, so that the models' [seen] guards apply.
 glm::dvec3 inPlane(const glm::dvec3& N, const glm::dvec3& along, double degrees) {
-    const double c = std::abs(degrees) == 90.0 ? 0.0 : std::cos(degrees * radians);
-    return c * N + std::sin(degrees * radians) * along;
+    return std::cos(degrees * radians) * N + std::sin(degrees * radians) * along;
 }
 
 // The smallest of 1, 2, 2.5, 5 times a power of ten that splits `maximum` into at most 5 rings.
@@ -35,6 +37,10 @@ double ringStep(double maximum) {
     return 10.0 * magnitude;
 }
 } // namespace
+
+double lobeSampleDegrees(int sample) {
+    return -89.875 + 0.25 * sample;
+}
 
 std::vector<double> sampleLobe(lighting::ModelId model, const lighting::Material& material,
                                double incidenceDegrees, LobePlane plane) {
@@ -51,7 +57,7 @@ std::vector<double> sampleLobe(lighting::ModelId model, const lighting::Material
     std::vector<double> radiance;
     radiance.reserve(lobeSamples);
     for (int i = 0; i < lobeSamples; ++i) {
-        frame.V = inPlane(frame.N, along, -90.0 + i * 0.25);
+        frame.V = inPlane(frame.N, along, lobeSampleDegrees(i));
         const glm::dvec3 c = info.reflect(m, frame);
         const double y = 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
         radiance.push_back(std::isfinite(y) ? std::max(y, 0.0) : 0.0);
@@ -76,8 +82,11 @@ Drawing lobePlot(const LobeRequest& request, const Font& font) {
         auto& perModel = curves.emplace_back();
         for (const lighting::ModelId id : request.models) {
             perModel.push_back(sampleLobe(id, request.material, request.incidenceDegrees, plane));
-            maximum = std::max(maximum,
-                               *std::max_element(perModel.back().begin(), perModel.back().end()));
+            for (int s = 0; s < lobeSamples; ++s) {
+                if (std::abs(lobeSampleDegrees(s)) <= scaleLimitDegrees) {
+                    maximum = std::max(maximum, perModel.back()[static_cast<std::size_t>(s)]);
+                }
+            }
         }
     }
     if (maximum <= 0.0) {
@@ -85,6 +94,14 @@ Drawing lobePlot(const LobeRequest& request, const Font& font) {
     }
     const double step = ringStep(maximum);
     const double outer = std::ceil(maximum / step - 1e-9) * step;
+    // Models whose grazing values run past the outer ring are drawn clipped to it, and say so.
+    std::vector<bool> clipped(request.models.size(), false);
+    for (const auto& perModel : curves) {
+        for (std::size_t m = 0; m < perModel.size(); ++m) {
+            clipped[m] = clipped[m] ||
+                         *std::max_element(perModel[m].begin(), perModel[m].end()) > outer * 1.0001;
+        }
+    }
 
     const double radius = 210, sideMargin = 64, panelWidth = 2 * radius + 2 * sideMargin;
     const double panelTop = 96; // above: the title, the subtitle and the panel title
@@ -95,10 +112,14 @@ Drawing lobePlot(const LobeRequest& request, const Font& font) {
     for (const lighting::ModelId id : request.models) {
         const std::string params = describeParameters(id, request.material);
         entries.push_back(std::string(lighting::model(id).name) +
-                          (params.empty() ? "" : " (" + params + ")"));
+                          (params.empty() ? "" : " (" + params + ")") +
+                          (clipped[entries.size()] ? ", clipped at the rim near grazing" : ""));
     }
     Drawing d;
-    d.width = static_cast<int>(panelWidth * static_cast<double>(planes.size()));
+    // One panel alone is too narrow for the title; it is centred in a wider figure then.
+    const double content = panelWidth * static_cast<double>(planes.size());
+    d.width = static_cast<int>(std::max(content, 780.0));
+    const double offsetX = (d.width - content) / 2;
     const double legendTop = originY + 58, entryGap = 26, rowHeight = 22;
     double legendX = 24, legendY = legendTop;
     std::vector<Point> entryAt;
@@ -128,7 +149,7 @@ Drawing lobePlot(const LobeRequest& request, const Font& font) {
                Anchor::Middle});
 
     for (std::size_t p = 0; p < planes.size(); ++p) {
-        const double cx = panelWidth * static_cast<double>(p) + panelWidth / 2;
+        const double cx = offsetX + panelWidth * static_cast<double>(p) + panelWidth / 2;
         auto at = [&](double degrees, double r) {
             return Point{cx + r * std::sin(degrees * radians),
                          originY - r * std::cos(degrees * radians)};
@@ -192,8 +213,8 @@ Drawing lobePlot(const LobeRequest& request, const Font& font) {
             Polyline curve{{}, curveColor(m), 2.2};
             const std::vector<double>& samples = curves[p][m];
             for (int s = 0; s < lobeSamples; ++s) {
-                curve.points.push_back(
-                    at(-90.0 + s * 0.25, radius * samples[static_cast<std::size_t>(s)] / outer));
+                const double value = std::min(samples[static_cast<std::size_t>(s)], outer);
+                curve.points.push_back(at(lobeSampleDegrees(s), radius * value / outer));
             }
             d.add(curve);
         }

@@ -20,10 +20,14 @@ struct LobeRequest {
 // anisotropic models (ModelInfo::needsTangents).
 enum class LobePlane { Tangent, Bitangent };
 
-inline constexpr int lobeSamples = 721; // V from -90 to +90 degrees in quarter degrees
+// V in quarter degrees from -89.875 to +89.875. The exact grazing directions are left out:
+// there the models' [seen] guards switch the specular term off, and a curve that jumps to
+// the diffuse value in its last sample would be an artefact of sampling, not of the model.
+inline constexpr int lobeSamples = 720;
+double lobeSampleDegrees(int sample);
 
-// Luminance (Rec. 709 weights) of c(L) for V at -90 + i/4 degrees, i = 0..720; positive
-// angles are on the mirror side, away from the light.
+// Luminance (Rec. 709 weights) of c(L) for V at lobeSampleDegrees(i); positive angles are on
+// the mirror side, away from the light.
 std::vector<double> sampleLobe(lighting::ModelId model, const lighting::Material& material,
                                double incidenceDegrees, LobePlane plane);
 
