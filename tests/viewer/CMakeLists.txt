@@ -1,1 +1,23 @@
-# viewer tests: being written
+# Viewer tests. The pure ones (replay parsing, the camera controller, key bindings) need
+# nothing; the GL ones open a real GLFW window and so need an X display. with-display.sh
+# uses the display it is given (scripts/run-tests.sh shares one Xvfb server) or starts its
+# own through xvfb-run; with neither, the GL tests fail: a skip would not be a pass.
+add_executable(viewer_tests
+    InputReplayTest.cpp CameraControllerTest.cpp KeyBindingsTest.cpp
+    ViewerTestSupport.cpp ViewerGlTest.cpp ViewerCliTest.cpp)
+target_link_libraries(viewer_tests PRIVATE
+    shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
+    GTest::gtest GTest::gtest_main shadelab_warnings)
+target_compile_definitions(viewer_tests PRIVATE
+    SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
+    SHADELAB_SOURCE_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
+# The CLI tests run the real binary (the no-display test must be a separate process).
+add_dependencies(viewer_tests shadelab)
+
+set(SHADELAB_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/with-display.sh)
+add_test(NAME viewer_unit_tests
+         COMMAND $<TARGET_FILE:viewer_tests> --gtest_filter=InputReplay*:CameraController*:KeyBindings*)
+add_test(NAME viewer_gl_tests
+         COMMAND ${SHADELAB_WITH_DISPLAY} $<TARGET_FILE:viewer_tests> --gtest_filter=ViewerGl*:ViewerCli*)
+set_tests_properties(viewer_unit_tests PROPERTIES LABELS viewer)
+set_tests_properties(viewer_gl_tests PROPERTIES LABELS "gl;viewer" TIMEOUT 180)

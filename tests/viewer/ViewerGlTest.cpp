@@ -1,0 +1,295 @@
+// The viewer in a real window (Xvfb here): what it shows is what `shadelab render` makes,
+// replayed input moves the camera as the controller says, keys switch models, the Observer
+// uploads only on change, a resize keeps spheres round, and R keeps the last good state.
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "ViewerTestSupport.h"
+#include "io/PngFile.h"
+#include "lighting/Registry.h"
+#include "reference/ImageCompare.h"
+#include "reference/ReferenceRenderer.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab {
+namespace {
+
+using testing::openViewer;
+using testing::smallSize;
+using viewer::InputEvent;
+using viewer::InputKind;
+
+InputEvent key(int code, bool pressed) {
+    return {.kind = InputKind::Key, .key = code, .pressed = pressed};
+}
+
+std::size_t cameraUploads(render::Renderer& renderer) {
+    std::size_t total = 0;
+    renderer.programs().forEach([&](render::LightingProgram& p) { total += p.cameraUploads(); });
+    return total;
+}
+
+TEST(ViewerGl, WindowScreenshotMatchesTheHeadlessRender) {
+    const std::filesystem::path dir = testing::scratchDirectory("match");
+    const testing::ProcessResult headless = testing::runShadelab(
+        "render four-spheres --size 256x192 -o '" + (dir / "headless.png").string() + "'");
+    ASSERT_EQ(headless.exitCode, 0) << headless.err;
+    const io::Image expected = io::readPng(dir / "headless.png");
+
+    auto viewer = openViewer("four-spheres");
+    viewer->frame(); // a first frame, so the second is a steady one
+    const io::Image shown = viewer->captureFrame();
+    ASSERT_EQ(shown.width(), smallSize.width);
+    ASSERT_EQ(shown.height(), smallSize.height);
+
+    // Interior pixels (3x3 on one object, by the reference renderer's object ids), as the
+    // render tests count them: silhouettes are the rasteriser's business.
+    const reference::ReferenceImage ids =
+        reference::renderReference(scene::loadScene("four-spheres"), smallSize);
+    std::size_t interior = 0, within = 0;
+    int maxDifference = 0;
+    for (int y = 0; y < shown.height(); ++y) {
+        for (int x = 0; x < shown.width(); ++x) {
+            if (!reference::isInterior(ids, x, y)) {
+                continue;
+            }
+            const io::Rgba p = shown.at(x, y), q = expected.at(x, y);
+            const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            maxDifference = std::max(maxDifference, d);
+            ++interior;
+            within += d <= 2 ? 1 : 0;
+        }
+    }
+    std::printf("[ measured ] window vs headless: %zu/%zu interior pixels within 2/255, max "
+                "difference %d/255, %zu of %d pixels differ at all\n",
+                within, interior, maxDifference, testing::countDifferent(shown, expected, 0),
+                shown.width() * shown.height());
+    EXPECT_GT(interior, 5000u) << "four spheres should cover many interior pixels";
+    EXPECT_EQ(within, interior);
+    EXPECT_LE(maxDifference, 2);
+    EXPECT_LE(testing::countDifferent(shown, expected, 2), 0.01 * shown.width() * shown.height())
+        << "silhouettes included, at most 1% of the pixels may differ";
+}
+
+TEST(ViewerGl, ReplayedInputMovesTheCameraAsExpected) {
+    const std::filesystem::path dir = testing::scratchDirectory("replay");
+    testing::writeText(dir / "moves.txt", "# W for frames 0-9, then a drag and a scroll\n"
+                                          "0 key W down\n"
+                                          "10 key W up\n"
+                                          "12 mouse move 100 100\n"
+                                          "13 mouse down left\n"
+                                          "14 mouse move 140 100\n"
+                                          "15 mouse up left\n"
+                                          "16 scroll 2\n");
+    viewer::ViewerOptions options;
+    options.input = dir / "moves.txt";
+    auto viewer = openViewer("four-spheres", std::move(options));
+    const glm::vec3 eye0 = viewer->scene().camera.desc().eye;
+    const float speed = viewer->camera().controls().speed;
+    for (int i = 0; i < 12; ++i) {
+        viewer->frame();
+    }
+    const glm::vec3 eye = viewer->scene().camera.desc().eye;
+    const float expectedDistance = speed * 10.0f / 60.0f; // speed * N * dt, N = 10 frames
+    std::printf("[ measured ] eye moved %.6f (expected speed %.2f * 10 * 1/60 = %.6f)\n",
+                glm::length(eye - eye0), speed, expectedDistance);
+    EXPECT_NEAR(eye.y, eye0.y - expectedDistance, 1e-5f) << "forward is down, -y";
+    EXPECT_NEAR(eye.x, eye0.x, 1e-6f);
+    EXPECT_NEAR(eye.z, eye0.z, 1e-6f);
+
+    for (int i = 0; i < 6; ++i) {
+        viewer->frame();
+    }
+    const float degreesPerPixel = viewer->camera().controls().degreesPerPixel;
+    EXPECT_FLOAT_EQ(viewer->camera().yawDegrees(), 40.0f * degreesPerPixel);
+    EXPECT_FLOAT_EQ(viewer->scene().camera.desc().fovYDegrees,
+                    60.0f - 2.0f * viewer->camera().controls().fovStepDegrees);
+    const glm::vec3 look = viewer->scene().camera.desc().target - viewer->scene().camera.desc().eye;
+    EXPECT_GT(look.x, 0.0f) << "dragging right turns right (+x in four-spheres)";
+    EXPECT_EQ(viewer->scene().camera.desc().eye, eye) << "looking around does not move the eye";
+}
+
+TEST(ViewerGl, SwitchingTheModelWithAKeyChangesThePicture) {
+    auto viewer = openViewer("four-spheres");
+    const io::Image phong = viewer->captureFrame();
+    viewer->handle(key(GLFW_KEY_2, true)); // 2 = lambert: the highlights go
+    viewer->handle(key(GLFW_KEY_2, false));
+    const io::Image lambert = viewer->captureFrame();
+    for (const scene::Object& object : viewer->scene().objects) {
+        EXPECT_EQ(lighting::model(object.material.model).name, "lambert");
+    }
+    const std::size_t changed = testing::countDifferent(phong, lambert, 2);
+    std::printf("[ measured ] phong -> lambert (key 2): %zu pixels changed by more than 2/255, "
+                "%zu by more than 32/255\n",
+                changed, testing::countDifferent(phong, lambert, 32));
+    // Lambert keeps the diffuse term and drops the highlights: exactly those pixels change.
+    EXPECT_GT(changed, 100u);
+    EXPECT_GT(testing::countDifferent(phong, lambert, 32), 40u) << "the highlights are gone";
+
+    viewer->handle(key(GLFW_KEY_F, true)); // flat shading: facets
+    const io::Image flat = viewer->captureFrame();
+    EXPECT_EQ(viewer->scene().objects[0].material.shading, lighting::Shading::Flat);
+    EXPECT_GT(testing::countDifferent(lambert, flat, 2), 200u);
+}
+
+TEST(ViewerGl, TheCameraIsUploadedOncePerProgramPerChange) {
+    auto viewer = openViewer("four-spheres");
+    viewer->frame();
+    ASSERT_EQ(viewer->renderer().programs().builtCount(), 1u) << "four phong spheres: 1 program";
+    const std::size_t first = cameraUploads(viewer->renderer());
+    EXPECT_EQ(first, 1u);
+    for (int i = 0; i < 10; ++i) {
+        viewer->frame();
+    }
+    EXPECT_EQ(cameraUploads(viewer->renderer()), first) << "ten still frames upload nothing";
+
+    viewer->handle(key(GLFW_KEY_W, true));
+    for (int i = 0; i < 3; ++i) {
+        viewer->frame();
+    }
+    viewer->handle(key(GLFW_KEY_W, false));
+    for (int i = 0; i < 5; ++i) {
+        viewer->frame();
+    }
+    std::printf("[ measured ] camera uploads: %zu after frame 1, %zu after 10 still frames, 3 "
+                "moving and 5 still\n",
+                first, cameraUploads(viewer->renderer()));
+    EXPECT_EQ(cameraUploads(viewer->renderer()), first + 3) << "one upload per moving frame";
+
+    // Two programs (half the spheres on Blinn): a move uploads once to each.
+    auto material = viewer->scene().objects[0].material;
+    material.model = *lighting::findModel("blinn");
+    ASSERT_FALSE(viewer->session().setMaterial(0, material));
+    viewer->frame();
+    const std::size_t twoPrograms = cameraUploads(viewer->renderer());
+    viewer->handle({.kind = InputKind::Scroll, .y = 1.0});
+    viewer->frame();
+    viewer->frame();
+    EXPECT_EQ(cameraUploads(viewer->renderer()), twoPrograms + 2);
+}
+
+TEST(ViewerGl, AResizeKeepsTheSpheresRound) {
+    auto viewer = openViewer("four-spheres");
+    const io::Image before = viewer->captureFrame();
+    // The north sphere, found walking down the middle column from the top.
+    const testing::Blob north0 = testing::blobFrom(before, before.width() / 2, 0, 0, 1);
+    ASSERT_GT(north0.width, 10);
+
+    viewer->handle({.kind = InputKind::Resize, .x = 384, .y = 192});
+    viewer->frame(); // the window system may take a frame to hand over the new size
+    const io::Image wide = viewer->captureFrame();
+    ASSERT_EQ(wide.width(), 384);
+    ASSERT_EQ(wide.height(), 192);
+    const testing::Blob north1 = testing::blobFrom(wide, wide.width() / 2, 0, 0, 1);
+
+    viewer->handle({.kind = InputKind::Resize, .x = 192, .y = 288});
+    viewer->frame();
+    const io::Image tall = viewer->captureFrame();
+    ASSERT_EQ(tall.width(), 192);
+    ASSERT_EQ(tall.height(), 288);
+    const testing::Blob north2 = testing::blobFrom(tall, tall.width() / 2, 0, 0, 1);
+
+    std::printf("[ measured ] north sphere width/height (from second moments): %.4f at 256x192 "
+                "(box %dx%d), %.4f at 384x192 (box %dx%d), %.4f at 192x288 (box %dx%d)\n",
+                north0.aspect(), north0.width, north0.height, north1.aspect(), north1.width,
+                north1.height, north2.aspect(), north2.width, north2.height);
+    // The sphere sits above the view axis, so perspective stretches it a little vertically
+    // (about 1/cos of its angle); that stretch is the same at any window shape, since fovY is
+    // fixed. A deformed picture would change the ratio with the aspect: 1.33 -> 2.0 -> 0.67.
+    EXPECT_NEAR(north1.aspect() / north0.aspect(), 1.0, 0.02);
+    EXPECT_NEAR(north2.aspect() / north0.aspect(), 1.0, 0.02);
+    EXPECT_NEAR(north0.aspect(), 1.0, 0.06);
+    EXPECT_NEAR(north1.height, north0.height, 1.0) << "same window height, same sphere height";
+    EXPECT_NEAR(north2.height, north0.height * 288.0 / 192.0, 2.0)
+        << "fovY is vertical: the sphere scales with the window's height";
+}
+
+TEST(ViewerGl, TabGoesToTheNextBuiltinScene) {
+    const auto& builtins = scene::builtinScenes();
+    ASSERT_GE(builtins.size(), 2u);
+    auto viewer = openViewer(std::string(builtins[0].name));
+    viewer->frame();
+    viewer->handle(key(GLFW_KEY_TAB, true));
+    viewer->frame();
+    EXPECT_EQ(viewer->scene().name, builtins[1].name);
+    EXPECT_EQ(viewer->scene().camera.desc().eye,
+              scene::loadBuiltinScene(builtins[1].name).camera.desc().eye)
+        << "a new scene brings its own camera";
+    for (std::size_t i = 1; i < builtins.size(); ++i) {
+        viewer->handle(key(GLFW_KEY_TAB, true));
+        viewer->frame();
+    }
+    EXPECT_EQ(viewer->scene().name, builtins[0].name) << "Tab wraps round";
+}
+
+TEST(ViewerGl, ReloadShowsEditsAndKeepsTheLastGoodStateOnAnError) {
+    const std::filesystem::path shaders = testing::scratchDirectory("shaders");
+    for (const auto& entry : std::filesystem::directory_iterator(SHADELAB_SOURCE_SHADER_DIR)) {
+        std::filesystem::copy_file(entry.path(), shaders / entry.path().filename());
+    }
+    const std::filesystem::path scenes = shaders.parent_path() / "shadelab-viewer-tests-scenes";
+    std::filesystem::create_directories(scenes);
+    std::filesystem::copy_file(SHADELAB_SOURCE_SCENE_DIR "/four-spheres.json",
+                               scenes / "four-spheres.json",
+                               std::filesystem::copy_options::overwrite_existing);
+    viewer::ViewerOptions options;
+    options.shaderDirectory = shaders;
+    auto viewer = openViewer((scenes / "four-spheres.json").string(), std::move(options));
+    const io::Image good = viewer->captureFrame();
+    viewer->handle(key(GLFW_KEY_W, true));
+    viewer->frame();
+    viewer->handle(key(GLFW_KEY_W, false));
+    const glm::vec3 flownEye = viewer->scene().camera.desc().eye;
+
+    // A syntax error in the GLSL: R reports it and changes nothing.
+    std::ofstream(shaders / "surface.frag", std::ios::app) << "\nthis is not GLSL;\n";
+    const render::Renderer* before = &viewer->renderer();
+    viewer->handle(key(GLFW_KEY_R, true));
+    const io::Image afterError = viewer->captureFrame();
+    std::printf("[ measured ] reload error shown: %s\n", viewer->error().c_str());
+    EXPECT_NE(viewer->error().find("surface.frag"), std::string::npos) << viewer->error();
+    EXPECT_EQ(&viewer->renderer(), before) << "the old renderer stays";
+    EXPECT_FALSE(viewer->session().usesDiskShaders());
+
+    // Fixed shaders and an edited scene file: R takes both, and the camera stays put.
+    std::filesystem::copy_file(SHADELAB_SOURCE_SHADER_DIR "/surface.frag", shaders / "surface.frag",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::string json;
+    {
+        std::ifstream in(scenes / "four-spheres.json");
+        json.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    json.replace(json.find("\"h\": 40"), 7, "\"h\": 4");
+    testing::writeText(scenes / "four-spheres.json", json);
+    viewer->handle(key(GLFW_KEY_R, true));
+    viewer->frame();
+    EXPECT_TRUE(viewer->error().empty()) << viewer->error();
+    EXPECT_TRUE(viewer->session().usesDiskShaders());
+    EXPECT_FLOAT_EQ(viewer->scene().objects[0].material.h, 4.0f);
+    EXPECT_EQ(viewer->scene().camera.desc().eye, flownEye);
+    (void)good;
+    (void)afterError;
+}
+
+TEST(ViewerGl, ThePanelIsOnlyInScreenshotsWhenAskedFor) {
+    viewer::ViewerOptions withPanel;
+    withPanel.panel = true;
+    withPanel.frames = 3;
+    auto viewer = openViewer("four-spheres", std::move(withPanel));
+    viewer->frame();
+    const io::Image panel = viewer->captureFrame();
+    viewer.reset();
+    auto plain = openViewer("four-spheres");
+    const io::Image scene = plain->captureFrame();
+    EXPECT_GT(testing::countDifferent(panel, scene, 8), 2000u) << "--panel draws the panel";
+}
+
+} // namespace
+} // namespace shadelab

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Runs a command with an X display: the one in $DISPLAY if there is one, else a private Xvfb.
+set -euo pipefail
+if [[ -n "${DISPLAY:-}" ]]; then
+    exec "$@"
+fi
+if ! command -v xvfb-run >/dev/null; then
+    echo "with-display: no DISPLAY and no xvfb-run; install xvfb (make deps)" >&2
+    exit 1
+fi
+exec xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
