@@ -121,7 +121,9 @@ void materialsSection(const PanelView& view, PanelRequests& requests) {
         const std::string label =
             (object.name.empty() ? "object " + std::to_string(i) : object.name) + " (" +
             object.meshLabel + ")";
-        if (ImGui::TreeNode("object", "%s", label.c_str())) {
+        // The first object starts open, so the panel shows at once what can be tuned.
+        if (ImGui::TreeNodeEx("object", i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s",
+                              label.c_str())) {
             lighting::Material& m = object.material;
             std::optional<lighting::ModelId> newModel;
             std::optional<lighting::Shading> newShading;
@@ -246,10 +248,12 @@ void framesSection(const PanelView& view) {
 PanelRequests drawPanel(const PanelView& view) {
     PanelRequests requests;
     ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Once);
-    ImGui::SetNextWindowSize(ImVec2(330.0f, static_cast<float>(view.framebuffer.height) - 16.0f),
+    ImGui::SetNextWindowSize(ImVec2(340.0f, static_cast<float>(view.framebuffer.height) - 16.0f),
                              ImGuiCond_Once);
     ImGui::SetNextWindowBgAlpha(0.85f);
     if (ImGui::Begin("shadelab")) {
+        // Room on the right for the labels, which name the scene-file keys (rd, h, ...).
+        ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);
         ImGui::TextWrapped("%s", std::string(keyHelp()).c_str());
         ImGui::Separator();
         errorBox(view.error, requests);
@@ -258,6 +262,7 @@ PanelRequests drawPanel(const PanelView& view) {
         lightsSection(view);
         cameraSection(view, requests);
         framesSection(view);
+        ImGui::PopItemWidth();
     }
     ImGui::End();
     return requests;
