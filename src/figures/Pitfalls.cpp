@@ -21,6 +21,9 @@ struct PanelSpec {
     std::string sceneJson;
     render::TeachingMistakes mistakes{};
     ProjectionMistake projection{};
+    // > 0: an inset that magnifies the panel's centre this many times, for a mistake whose
+    // picture is too small to read. It is a real render at that many times the resolution.
+    int insetMagnification = 0;
 };
 
 struct PitfallSpec {
@@ -60,14 +63,17 @@ const char* depthScene = R"({
   ]
 })";
 
-// (b): translated far from the origin and squashed, so both halves of the mistake show.
+// (b): two identical squashed spheres either side of the origin. With w = 1 the translation
+// tilts their normals apart, so the same object is lit differently depending on where it is.
 const char* normalScene = R"({
   "background": [0.1, 0.1, 0.12],
-  "camera": {"eye": [3, 0.6, 5], "target": [3, 0, 0], "fovY": 40},
-  "lights": [{"type": "directional", "direction": [0.6, -0.5, -0.7]}],
+  "camera": {"eye": [0, 0.6, 7], "target": [0, 0, 0], "fovY": 40},
+  "lights": [{"type": "directional", "direction": [-0.6, -0.4, -0.7]}],
   "objects": [
-    {"name": "ellipsoid", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
-     "material": {"h": 40}, "transform": [{"translate": [3, 0, 0]}, {"scale": [1.5, 0.75, 0.75]}]}
+    {"name": "left", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
+     "material": {"h": 40}, "transform": [{"translate": [-1.6, 0, 0]}, {"scale": [1.2, 0.6, 0.6]}]},
+    {"name": "right", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
+     "material": {"h": 40}, "transform": [{"translate": [1.6, 0, 0]}, {"scale": [1.2, 0.6, 0.6]}]}
   ]
 })";
 
@@ -134,8 +140,9 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
         {'b',
          "b-normals-by-model-matrix",
          "(b) Normals multiplied by the model matrix, w = 1",
-         "(M * vec4(n, 1)).xyz adds M's translation to every normal and keeps the squash's "
-         "tilt; transpose(inverse(mat3(M))) transforms normals correctly.",
+         "Two identical squashed spheres, lit from the right: (M * vec4(n, 1)).xyz adds each "
+         "one's translation to its normals, turning the right one to the light and the left one "
+         "away; the normal matrix lights them alike.",
          {{PanelRole::Mistake,
            "(uModel * vec4(aNormal, 1.0)).xyz",
            normalScene,
@@ -188,13 +195,14 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
            [](const scene::CameraDesc& c, scene::ImageSize size) {
                // The mistake itself: the field of view in degrees where radians are expected.
                return glm::perspective(c.fovYDegrees, size.aspectRatio(), c.near, c.far);
-           }},
+           },
+           4},
           {PanelRole::Fix, "glm::perspective(glm::radians(60.0f), ...)", shapesScene}}},
         {'g',
          "g-blinn-exponent",
          "(g) Blinn-Phong given Phong's exponent",
-         "The half-vector angle is about half the mirror angle, so Blinn-Phong needs about 4\u00d7 "
-         "Phong's h for the same highlight: h = 32 is far too broad, h = 128 matches.",
+         "Blinn-Phong's half-vector angle is about half Phong's mirror angle, so it needs about "
+         "4\u00d7 the exponent: h = 32 is far too broad, h = 128 looks like Phong's h = 32.",
          {{PanelRole::Mistake, "blinn, h = 32 (Phong's value)", highlightScene("blinn", 32)},
           {PanelRole::Fix, "blinn, h = 128 (about 4\u00d7)", highlightScene("blinn", 128)},
           {PanelRole::Reference, "phong, h = 32: the look to match", highlightScene("phong", 32)}}},
@@ -205,7 +213,7 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
 constexpr Color paper{255, 255, 255};
 constexpr Color ink{25, 25, 25};
 constexpr Color captionInk{70, 70, 70};
-constexpr int margin = 10, gap = 10, titleHeight = 30, labelHeight = 36, lineHeight = 17;
+constexpr int margin = 10, gap = 10, titleHeight = 30, labelHeight = 24, lineHeight = 17;
 constexpr double captionSize = 12.5;
 
 Color roleColor(PanelRole role) {
@@ -250,8 +258,13 @@ io::Image composePitfall(const PitfallFigure& pitfall, const Font& font) {
         const int x = margin + i * (panelWidth + gap);
         const int y = margin + titleHeight + labelHeight;
         const Color color = roleColor(panel.role);
-        font.draw(image, roleName(panel.role), x, y - 21, 12, color);
-        drawFittedText(image, font, panel.label, {x - 3, y - 19, panelWidth + 6, 18}, 12.5, ink);
+        const double roleWidth = font.width(roleName(panel.role), 12) + 8;
+        font.draw(image, roleName(panel.role), x - 3, y - 12, 12, color);
+        double size = 12.5;
+        while (size > 8.0 && font.width(panel.label, size) > panelWidth + 3 - roleWidth) {
+            size -= 0.5; // long code lines shrink rather than run into the next panel
+        }
+        font.draw(image, panel.label, x - 3 + roleWidth, y - 12, size, ink);
         // A frame in the role's colour, so mistake and fix read apart even in a thumbnail.
         fillRect(image, x - 3, y - 3, panelWidth + 6, panelHeight + 6, color);
         image.blit(panel.image, x, y);
@@ -264,22 +277,50 @@ io::Image composePitfall(const PitfallFigure& pitfall, const Font& font) {
     return image;
 }
 
+namespace {
+
+scene::Scene panelScene(const PitfallSpec& spec, const PanelSpec& panel, scene::ImageSize size) {
+    scene::Scene scene =
+        scene::parseScene(panel.sceneJson, std::string("pitfall (") + spec.letter + ")", ".");
+    scene.name = spec.slug;
+    if (panel.projection) {
+        scene.camera.setProjectionOverride(panel.projection(scene.camera.desc(), size));
+    }
+    return scene;
+}
+
+io::Image renderPanel(render::Renderer& renderer, const Font& font, const PitfallSpec& spec,
+                      const PanelSpec& panel, scene::ImageSize size) {
+    const MistakesInPlace inPlace(renderer, panel.mistakes);
+    scene::Scene scene = panelScene(spec, panel, size);
+    io::Image image = render::renderOffscreen(renderer, scene, size);
+    if (panel.insetMagnification > 0) {
+        const int m = panel.insetMagnification;
+        const scene::ImageSize large{size.width * m, size.height * m};
+        scene::Scene again = panelScene(spec, panel, large);
+        const io::Image big = render::renderOffscreen(renderer, again, large);
+        const int w = size.width * 2 / 5, h = size.height * 2 / 5;
+        io::Image inset(w, h);
+        inset.blit(big, -(large.width - w) / 2, -(large.height - h) / 2);
+        const int x = size.width - w - 8, y = size.height - h - 8;
+        fillRect(image, x - 1, y - 1, w + 2, h + 2, {230, 230, 230});
+        image.blit(inset, x, y);
+        font.draw(image, "centre, " + std::to_string(m) + "\u00d7 magnified", x + w, y - 6, 11,
+                  {230, 230, 230}, Anchor::End);
+    }
+    return image;
+}
+
+} // namespace
+
 std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font& font,
                                           scene::ImageSize panelSize) {
     std::vector<PitfallFigure> figures;
     for (const PitfallSpec& spec : pitfallSpecs()) {
         PitfallFigure figure{spec.letter, spec.slug, spec.title, spec.caption, {}, {}};
         for (const PanelSpec& panel : spec.panels) {
-            scene::Scene scene = scene::parseScene(
-                panel.sceneJson, std::string("pitfall (") + spec.letter + ")", ".");
-            scene.name = spec.slug;
-            if (panel.projection) {
-                scene.camera.setProjectionOverride(
-                    panel.projection(scene.camera.desc(), panelSize));
-            }
-            const MistakesInPlace inPlace(renderer, panel.mistakes);
             figure.panels.push_back(
-                {panel.role, panel.label, render::renderOffscreen(renderer, scene, panelSize)});
+                {panel.role, panel.label, renderPanel(renderer, font, spec, panel, panelSize)});
         }
         figure.figure = composePitfall(figure, font);
         figures.push_back(std::move(figure));
