@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tests that make a GL context run with leak detection off under the sanitizers: Mesa's
+# driver allocates a few bytes it never frees and is dlclose()d by eglTerminate, so LeakSanitizer
+# can neither symbolise nor suppress those reports. AddressSanitizer and UBSan stay fully on;
+# the tests without GL (lighting, scene, geometry) keep leak detection too.
+set(SHADELAB_GL_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
 # Each folder holds the tests of one layer; GL tests (which need a context) are in gl/.
 add_subdirectory(lighting)
 add_subdirectory(scene)

@@ -6,4 +6,4 @@ add_executable(render_gl_tests
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)
-gtest_discover_tests(render_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+gtest_discover_tests(render_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)
