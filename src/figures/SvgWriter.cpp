@@ -23,7 +23,7 @@ std::string escapeXml(std::string_view text) {
             out += "&quot;";
             break;
         case '\'':
-            out += "&apos;";
+            out += "&#39;"; // valid in XML and in every HTML version, unlike &apos;
             break;
         default:
             out += c;

@@ -10,7 +10,7 @@ namespace shadelab::figures {
 
 std::string toSvg(const Drawing& drawing);
 
-// &, <, >, " and ' as XML entities, for text and attribute values.
+// &, <, >, " and ' as XML character references, for text and attribute values (HTML too).
 std::string escapeXml(std::string_view text);
 
 } // namespace shadelab::figures
