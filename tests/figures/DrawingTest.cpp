@@ -102,7 +102,7 @@ TEST(Font, MeasuresDrawsAndWraps) {
     EXPECT_GT(font().width("shadelab", 14), 40.0);
     EXPECT_NEAR(font().width("ab", 28), 2 * font().width("ab", 14), 0.5);
     EXPECT_GT(font().ascent(20), 10.0);
-    io::Image image(120, 30, {255, 255, 255, 255});
+    io::Image image(120, 30, io::Rgba{255, 255, 255, 255});
     font().draw(image, "Phong \u03b8", 4, 20, 16, {0, 0, 0});
     int dark = 0;
     for (int y = 0; y < 30; ++y) {
@@ -138,7 +138,7 @@ TEST(Drawing, DashesCoverAboutHalfOfALine) {
 }
 
 TEST(Raster, StrokesAreAntiAliased) {
-    io::Image image(40, 40, {255, 255, 255, 255});
+    io::Image image(40, 40, io::Rgba{255, 255, 255, 255});
     strokePolyline(image, Polyline{{{5, 5}, {35, 20}}, {0, 0, 0}, 1.5});
     int black = 0, grey = 0;
     for (int y = 0; y < 40; ++y) {

@@ -2,11 +2,14 @@
 // Good arguments write exactly the files named; bad ones print one line naming the option,
 // exit non-zero and leave the directory empty.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
+
+#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
@@ -22,7 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct RunResult {
     int exitCode = -1;
     std::string out, err;
 };
@@ -61,7 +64,7 @@ public:
 
     fs::path work() const { return root_ / "work"; }
 
-    Run run(const std::vector<std::string>& args) const {
+    RunResult run(const std::vector<std::string>& args) const {
         std::string command = "cd " + quote(work().string()) + " && " + quote(SHADELAB_BINARY);
         for (const std::string& a : args) {
             command += " " + quote(a);
@@ -69,7 +72,7 @@ public:
         command += " > " + quote((root_ / "capture" / "out").string()) + " 2> " +
                    quote((root_ / "capture" / "err").string());
         const int status = std::system(command.c_str());
-        Run r;
+        RunResult r;
         r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
         r.out = readFile(root_ / "capture" / "out");
         r.err = readFile(root_ / "capture" / "err");
@@ -103,7 +106,7 @@ class BadArguments : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadArguments, OneLineNonZeroAndNoFiles) {
     const Sandbox box;
-    const Run r = box.run(GetParam().args);
+    const RunResult r = box.run(GetParam().args);
     EXPECT_NE(r.exitCode, 0);
     EXPECT_TRUE(isOneLine(r.err)) << r.err;
     EXPECT_NE(r.err.find(GetParam().mentions), std::string::npos) << r.err;
@@ -152,7 +155,7 @@ TEST(FigureCommands, ErrorsNameTheCommand) {
 TEST(FigureCommands, PitfallsIntoAFileIsAnErrorAndLeavesTheFile) {
     const Sandbox box;
     std::ofstream(box.work() / "taken") << "keep me";
-    const Run r = box.run({"pitfalls", "-o", "taken"});
+    const RunResult r = box.run({"pitfalls", "-o", "taken"});
     EXPECT_NE(r.exitCode, 0);
     EXPECT_TRUE(isOneLine(r.err)) << r.err;
     EXPECT_NE(r.err.find("-o 'taken'"), std::string::npos) << r.err;
@@ -162,7 +165,7 @@ TEST(FigureCommands, PitfallsIntoAFileIsAnErrorAndLeavesTheFile) {
 
 TEST(FigureCommands, PlotShininessWritesExactlyTheNamedSvgOrPng) {
     const Sandbox box;
-    Run r = box.run({"plot", "shininess", "-o", "curves.svg", "--h", "1,8,64"});
+    RunResult r = box.run({"plot", "shininess", "-o", "curves.svg", "--h", "1,8,64"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(box.entries(), std::vector<std::string>{"curves.svg"});
     const std::string svg = readFile(box.work() / "curves.svg");
@@ -179,15 +182,15 @@ TEST(FigureCommands, PlotShininessWritesExactlyTheNamedSvgOrPng) {
 
 TEST(FigureCommands, PlotShininessDefaultsToShininessSvg) {
     const Sandbox box;
-    const Run r = box.run({"plot", "shininess"});
+    const RunResult r = box.run({"plot", "shininess"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(box.entries(), std::vector<std::string>{"shininess.svg"});
 }
 
 TEST(FigureCommands, PlotLobeWritesSvgAndPng) {
     const Sandbox box;
-    Run r = box.run({"plot", "lobe", "--model", "phong,ward", "--h", "40", "--alphaX", "0.2",
-                     "--incidence", "30", "-o", "lobe.svg"});
+    RunResult r = box.run({"plot", "lobe", "--model", "phong,ward", "--h", "40", "--alphaX", "0.2",
+                           "--incidence", "30", "-o", "lobe.svg"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string svg = readFile(box.work() / "lobe.svg");
     EXPECT_EQ(testing::xmlProblem(svg), "");
@@ -202,8 +205,8 @@ TEST(FigureCommands, PlotLobeWritesSvgAndPng) {
 
 TEST(FigureCommands, CompareWritesOneGridOfTheRequestedShape) {
     const Sandbox box;
-    const Run r = box.run({"compare", "--models", "lambert,phong", "--shadings", "flat,phong",
-                           "--size", "64x48", "-o", "grid.png"});
+    const RunResult r = box.run({"compare", "--models", "lambert,phong", "--shadings", "flat,phong",
+                                 "--size", "64x48", "-o", "grid.png"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(box.entries(), std::vector<std::string>{"grid.png"});
     const io::Image grid = io::readPng(box.work() / "grid.png");
@@ -215,8 +218,8 @@ TEST(FigureCommands, CompareWritesOneGridOfTheRequestedShape) {
 
 TEST(FigureCommands, CompareRendersAGivenSceneFile) {
     const Sandbox box;
-    const Run r = box.run({"compare", "four-spheres", "--models", "phong", "--shadings", "gouraud",
-                           "--size", "64x36"});
+    const RunResult r = box.run({"compare", "four-spheres", "--models", "phong", "--shadings",
+                                 "gouraud", "--size", "64x36"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(box.entries(), std::vector<std::string>{"compare.png"});
     EXPECT_NE(r.out.find("four-spheres"), std::string::npos) << r.out;
@@ -224,7 +227,7 @@ TEST(FigureCommands, CompareRendersAGivenSceneFile) {
 
 TEST(FigureCommands, PitfallsWritesSevenFiguresAndAnIndex) {
     const Sandbox box;
-    const Run r = box.run({"pitfalls", "-o", "out/pitfalls", "--size", "96x64"});
+    const RunResult r = box.run({"pitfalls", "-o", "out/pitfalls", "--size", "96x64"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::vector<std::string> expected{"out",
                                             "out/pitfalls",
@@ -251,7 +254,7 @@ TEST(FigureCommands, HelpForEachCommand) {
                                                  {"plot", "--help"},
                                                  {"plot", "lobe", "--help"},
                                                  {"pitfalls", "--help"}}) {
-        const Run r = box.run(args);
+        const RunResult r = box.run(args);
         EXPECT_EQ(r.exitCode, 0) << args[0];
         EXPECT_NE(r.out.find("usage: shadelab"), std::string::npos) << args[0];
     }

@@ -1,7 +1,9 @@
 // The rendered figures, through headless EGL: the compare grid's geometry and labels, cells
 // that differ where the models or modes differ, and every pitfall's mistake against its fix.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -150,11 +152,22 @@ TEST(PitfallsTest, EveryMistakeVisiblyDiffersFromItsFix) {
             fix = p.role == PanelRole::Fix ? &p : fix;
         }
         ASSERT_TRUE(mistake && fix) << f.slug;
-        const PixelRect whole{0, 0, 160, 112};
-        const double difference = meanDifference(mistake->image, whole, fix->image, whole);
-        std::printf("[ pitfall ] %s: mistake vs fix differ by %.2f/255 on average\n",
-                    f.slug.c_str(), difference);
-        EXPECT_GT(difference, 2.0) << f.slug;
+        // A visible difference: a good share of the pixels change by more than an eighth of
+        // the range in some channel (backgrounds dilute a plain mean).
+        int changed = 0;
+        for (int y = 0; y < 112; ++y) {
+            for (int x = 0; x < 160; ++x) {
+                const io::Rgba p = mistake->image.at(x, y), q = fix->image.at(x, y);
+                changed +=
+                    std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)}) > 32
+                        ? 1
+                        : 0;
+            }
+        }
+        const double share = changed / (160.0 * 112.0);
+        std::printf("[ pitfall ] %s: %.1f%% of the pixels differ visibly\n", f.slug.c_str(),
+                    100 * share);
+        EXPECT_GT(share, 0.01) << f.slug;
         // The labelled figure holds all panels side by side, with room for the labels.
         EXPECT_GT(f.figure.width(), static_cast<int>(f.panels.size()) * 160);
         EXPECT_GT(f.figure.height(), 112 + 40);
