@@ -20,4 +20,6 @@ add_test(NAME viewer_unit_tests
 add_test(NAME viewer_gl_tests
          COMMAND ${SHADELAB_WITH_DISPLAY} $<TARGET_FILE:viewer_tests> --gtest_filter=ViewerGl*:ViewerCli*)
 set_tests_properties(viewer_unit_tests PROPERTIES LABELS viewer)
-set_tests_properties(viewer_gl_tests PROPERTIES LABELS "gl;viewer" TIMEOUT 180)
+# The child processes (shadelab render, shadelab view) inherit the same environment.
+set_tests_properties(viewer_gl_tests PROPERTIES LABELS "gl;viewer" TIMEOUT 180
+                     ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}")
