@@ -33,22 +33,36 @@ const char* pitfallsHelp =
     "\n"
     "On an error it prints one line, exits non-zero, and leaves no file behind.\n";
 
-// Undoes a partly written output when a later write fails.
+// Undoes a partly written output when a later write fails: the files this run created, then
+// the directories it created (each only if empty, so nothing of anyone else's goes).
 class OutputRollback {
 public:
     explicit OutputRollback(std::filesystem::path dir) : dir_(std::move(dir)) {
         std::error_code ec;
-        createdDir_ = !std::filesystem::exists(dir_, ec);
+        for (std::filesystem::path p = dir_; !p.empty() && !std::filesystem::exists(p, ec);
+             p = p.parent_path()) {
+            createdDirs_.push_back(p); // leaf first
+            if (p == p.parent_path()) {
+                break;
+            }
+        }
     }
-    void prepare() { std::filesystem::create_directories(dir_); }
+    void prepare() {
+        std::error_code ec;
+        std::filesystem::create_directories(dir_, ec);
+        if (ec) {
+            throw io::IoError(dir_.string() + ": cannot create the directory: " + ec.message() +
+                              "; choose another -o");
+        }
+    }
     void write(const std::string& name,
-               const std::function<void(const std::filesystem::path&)>& w) {
+               const std::function<void(const std::filesystem::path&)>& write) {
         const std::filesystem::path file = dir_ / name;
         std::error_code ec;
         const bool existed = std::filesystem::exists(file, ec);
-        w(file);
+        write(file);
         if (!existed) {
-            created_.push_back(file);
+            createdFiles_.push_back(file);
         }
     }
     void commit() { committed_ = true; }
@@ -57,11 +71,11 @@ public:
             return;
         }
         std::error_code ec;
-        for (const auto& file : created_) {
+        for (const auto& file : createdFiles_) {
             std::filesystem::remove(file, ec);
         }
-        if (createdDir_) {
-            std::filesystem::remove(dir_, ec); // only succeeds when it is empty again
+        for (const auto& dir : createdDirs_) {
+            std::filesystem::remove(dir, ec); // fails, harmlessly, unless empty
         }
     }
     OutputRollback(const OutputRollback&) = delete;
@@ -69,9 +83,9 @@ public:
 
 private:
     std::filesystem::path dir_;
-    bool createdDir_ = false;
+    std::vector<std::filesystem::path> createdDirs_;
+    std::vector<std::filesystem::path> createdFiles_;
     bool committed_ = false;
-    std::vector<std::filesystem::path> created_;
 };
 
 } // namespace
