@@ -9,7 +9,7 @@ packages=(
     libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libepoxy-dev
     libglfw3-dev libimgui-dev libglm-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev
     googletest libgtest-dev libgmock-dev libbenchmark-dev
-    xvfb xauth fonts-dejavu-core
+    xvfb xauth fonts-dejavu-core libxml2-utils
 )
 
 missing=()
