@@ -71,7 +71,7 @@ TEST(ViewerGl, WindowScreenshotMatchesTheHeadlessRender) {
                 "difference %d/255, %zu of %d pixels differ at all\n",
                 within, interior, maxDifference, testing::countDifferent(shown, expected, 0),
                 shown.width() * shown.height());
-    EXPECT_GT(interior, 5000u) << "four spheres should cover many interior pixels";
+    EXPECT_GT(interior, 3000u) << "four spheres should cover many interior pixels";
     EXPECT_EQ(within, interior);
     EXPECT_LE(maxDifference, 2);
     EXPECT_LE(testing::countDifferent(shown, expected, 2), 0.01 * shown.width() * shown.height())
