@@ -1,0 +1,21 @@
+#pragma once
+// The JSON path syntax that names a value in messages and in the position map, e.g.
+// "objects[2].material.h". The parser records positions under these paths and the validator
+// looks them up, so both must spell a path the same way: through these functions.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace shadelab::scene::loader {
+
+// `parent.key`, or `parent["key"]` when the key is not a plain identifier.
+std::string memberPath(const std::string& parent, std::string_view key);
+
+// `parent[index]`.
+std::string elementPath(const std::string& parent, std::size_t index);
+
+// The path as a message shows it: the root has the empty path, shown as "(top level)".
+std::string displayPath(const std::string& path);
+
+} // namespace shadelab::scene::loader

@@ -1,0 +1,112 @@
+// Reading and sharing an object's mesh (see MeshReader.h).
+
+#include "scene/loader/MeshReader.h"
+
+#include <algorithm>
+#include <exception>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "geometry/Meshes.h"
+#include "scene/loader/Messages.h"
+
+namespace shadelab::scene::loader {
+
+std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& check, const Node& node,
+                                                           std::string& label) {
+    const std::vector<std::string> builtins{"sphere", "plane", "cube", "triangle"};
+    std::string type;
+    geometry::SphereDesc sphere;
+    std::filesystem::path file;
+    if (node.value.is_object()) {
+        if (check.has(node, "file")) {
+            check.checkKeys(node, {"file"}, " in a file mesh");
+            const Node fileNode = check.member(node, "file");
+            const std::string name = check.string(fileNode);
+            if (name.empty()) {
+                check.fail(fileNode, "must not be empty; give the path of an OBJ file");
+            }
+            file = std::filesystem::path(name);
+            if (file.is_relative()) {
+                file = base_ / file;
+            }
+            file = file.lexically_normal();
+            std::error_code ec;
+            if (!std::filesystem::is_regular_file(file, ec)) {
+                check.fail(fileNode,
+                           "mesh file not found: " + file.string() +
+                               "; check the path, which is relative to the scene file's folder");
+            }
+            const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+            const std::string key = "file:" + (ec ? file.string() : canonical.string());
+            label = name;
+            if (auto it = meshes_.find(key); it != meshes_.end()) {
+                return it->second;
+            }
+            try {
+                auto mesh = std::make_shared<const geometry::MeshData>(geometry::loadObj(file));
+                meshes_.emplace(key, mesh);
+                return mesh;
+            } catch (const std::exception& ex) {
+                std::string reason = ex.what();
+                std::replace(reason.begin(), reason.end(), '\n', ' ');
+                check.fail(fileNode, "cannot load mesh file " + file.string() + ": " + reason +
+                                         "; check that it is a valid Wavefront OBJ file");
+            }
+        }
+    } else if (!node.value.is_string()) {
+        check.wrongType(node, "a mesh: a built-in name such as \"sphere\", {\"type\": \"sphere\", "
+                              "\"slices\": S, \"stacks\": T} or {\"file\": \"model.obj\"}");
+    }
+    const Node typeNode =
+        node.value.is_string()
+            ? node
+            : check.require(node, "type",
+                            "add \"type\": \"sphere\" (or plane, cube, triangle), or use the file "
+                            "form {\"file\": \"model.obj\"}");
+    type = check.string(typeNode);
+    if (std::find(builtins.begin(), builtins.end(), type) == builtins.end()) {
+        check.fail(typeNode, "unknown mesh " + inQuotes(type) + "; " +
+                                 suggestion(type, builtins, "built-in meshes") +
+                                 " (or use {\"file\": \"model.obj\"})");
+    }
+    if (node.value.is_object()) {
+        if (type == "sphere") {
+            check.checkKeys(node, {"type", "slices", "stacks"}, " in a sphere mesh");
+            if (check.has(node, "slices")) {
+                sphere.slices =
+                    static_cast<int>(check.integer(check.member(node, "slices"), 3, 4096));
+            }
+            if (check.has(node, "stacks")) {
+                sphere.stacks =
+                    static_cast<int>(check.integer(check.member(node, "stacks"), 2, 4096));
+            }
+        } else {
+            check.checkKeys(node, {"type"}, " (the " + type + " mesh takes no parameters)");
+        }
+    }
+    std::string key = type;
+    if (type == "sphere") {
+        key = "sphere " + std::to_string(sphere.slices) + "x" + std::to_string(sphere.stacks);
+    }
+    label = key;
+    if (auto it = meshes_.find(key); it != meshes_.end()) {
+        return it->second;
+    }
+    geometry::MeshData data;
+    if (type == "sphere") {
+        data = geometry::makeSphere(sphere);
+    } else if (type == "plane") {
+        data = geometry::makePlane();
+    } else if (type == "cube") {
+        data = geometry::makeCube();
+    } else {
+        data = geometry::makeTriangle();
+    }
+    auto mesh = std::make_shared<const geometry::MeshData>(std::move(data));
+    meshes_.emplace(key, mesh);
+    return mesh;
+}
+
+} // namespace shadelab::scene::loader

@@ -1,0 +1,11 @@
+#pragma once
+// Reading an object's "transform": the list of translate, scale, rotate and spin steps.
+
+#include "scene/Transform.h"
+#include "scene/loader/Validator.h"
+
+namespace shadelab::scene::loader {
+
+Transform readTransform(const Validator& check, const Node& node);
+
+} // namespace shadelab::scene::loader

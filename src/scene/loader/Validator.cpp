@@ -1,0 +1,165 @@
+// Typed reads of the document and the position-carrying error messages (see Validator.h).
+
+#include "scene/loader/Validator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene/SceneLoader.h"
+#include "scene/loader/JsonPaths.h"
+
+namespace shadelab::scene::loader {
+
+Validator::Validator(std::string fileLabel, std::string_view text, Positions positions)
+    : label_(std::move(fileLabel)), lines_(text), positions_(std::move(positions)) {}
+
+void Validator::failAt(std::size_t offset, const std::string& path,
+                       const std::string& message) const {
+    const auto [line, column] = lines_.lineColumn(offset);
+    throw SceneError(label_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                     displayPath(path) + ": " + message);
+}
+
+void Validator::fail(const Node& node, const std::string& message) const {
+    failAt(valueOffset(node.path), node.path, message);
+}
+
+void Validator::failKey(const std::string& path, const std::string& message) const {
+    const auto it = positions_.key.find(path);
+    failAt(it != positions_.key.end() ? it->second : valueOffset(path), path, message);
+}
+
+std::size_t Validator::valueOffset(const std::string& path) const {
+    const auto it = positions_.value.find(path);
+    return it != positions_.value.end() ? it->second : 0;
+}
+
+void Validator::wrongType(const Node& node, const std::string& expected) const {
+    fail(node, "expected " + expected + ", got " + typeName(node.value));
+}
+
+Node Validator::member(const Node& object, std::string_view key) const {
+    return Node{object.value.at(std::string(key)), memberPath(object.path, key)};
+}
+
+Node Validator::element(const Node& array, std::size_t index) const {
+    return Node{array.value.at(index), elementPath(array.path, index)};
+}
+
+bool Validator::has(const Node& object, std::string_view key) const {
+    return object.value.contains(std::string(key));
+}
+
+void Validator::requireObject(const Node& node, const std::string& what) const {
+    if (!node.value.is_object()) {
+        wrongType(node, what);
+    }
+}
+
+void Validator::requireArray(const Node& node, const std::string& what) const {
+    if (!node.value.is_array()) {
+        wrongType(node, what);
+    }
+}
+
+Node Validator::require(const Node& object, std::string_view key, const std::string& hint) const {
+    if (!has(object, key)) {
+        fail(object, "missing required key " + inQuotes(key) + "; " + hint);
+    }
+    return member(object, key);
+}
+
+void Validator::checkKeys(const Node& object, const std::vector<std::string>& allowed,
+                          const std::string& context) const {
+    for (const auto& item : object.value.items()) {
+        if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
+            failKey(memberPath(object.path, item.key()),
+                    "unknown key" + context + "; " +
+                        suggestion(item.key(), allowed, "valid keys here"));
+        }
+    }
+}
+
+double Validator::number(const Node& node) const {
+    if (!node.value.is_number()) {
+        wrongType(node, "a number");
+    }
+    const double value = node.value.get<double>();
+    if (!std::isfinite(value)) {
+        fail(node, "must be a finite number, got " + formatNumber(value));
+    }
+    return value;
+}
+
+float Validator::toFloat(const Node& node) const {
+    const double value = number(node);
+    if (std::abs(value) > static_cast<double>(std::numeric_limits<float>::max())) {
+        fail(node, "is too large, got " + formatNumber(value) + "; use a value below 3.4e38");
+    }
+    return static_cast<float>(value);
+}
+
+float Validator::ranged(const Node& node, double min, bool minExclusive, double max) const {
+    // The range applies to the float the renderer will use, not the double that was written.
+    const float value = toFloat(node);
+    const double v = value;
+    const bool tooLow = minExclusive ? !(v > min) : !(v >= min);
+    if (tooLow || v > max) {
+        fail(node,
+             rangeText(min, minExclusive, max) + ", got " + formatNumber(node.value.get<double>()));
+    }
+    return value;
+}
+
+long long Validator::integer(const Node& node, long long min, long long max) const {
+    if (!node.value.is_number()) {
+        wrongType(node, "an integer");
+    }
+    const double value = node.value.get<double>();
+    if (!std::isfinite(value) || std::floor(value) != value) {
+        fail(node, "must be a whole number, got " + formatNumber(value));
+    }
+    if (value < static_cast<double>(min) || value > static_cast<double>(max)) {
+        fail(node, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                       formatNumber(value));
+    }
+    return static_cast<long long>(value);
+}
+
+std::string Validator::string(const Node& node) const {
+    if (!node.value.is_string()) {
+        wrongType(node, "a string");
+    }
+    return node.value.get<std::string>();
+}
+
+glm::vec3 Validator::vec3(const Node& node) const {
+    if (!node.value.is_array() || node.value.size() != 3) {
+        wrongType(node, "an array of 3 numbers [x, y, z]");
+    }
+    return {toFloat(element(node, 0)), toFloat(element(node, 1)), toFloat(element(node, 2))};
+}
+
+glm::vec3 Validator::nonZeroVec3(const Node& node, const std::string& what) const {
+    const glm::vec3 v = vec3(node);
+    if (v == glm::vec3(0.0f)) {
+        fail(node, "must not be zero; give " + what + " a non-zero length, e.g. [0, 1, 0]");
+    }
+    return v;
+}
+
+glm::vec3 Validator::color(const Node& node, double min, double max) const {
+    if (node.value.is_number()) {
+        return glm::vec3(ranged(node, min, false, max));
+    }
+    if (!node.value.is_array() || node.value.size() != 3) {
+        wrongType(node, "a colour: [r, g, b] or one number");
+    }
+    glm::vec3 c;
+    for (int i = 0; i < 3; ++i) {
+        c[i] = ranged(element(node, static_cast<std::size_t>(i)), min, false, max);
+    }
+    return c;
+}
+
+} // namespace shadelab::scene::loader
