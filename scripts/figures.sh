@@ -23,6 +23,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 # Sizes are kept modest so the committed images stay small.
 "$bin" compare --size 160x120 -o "$tmp/compare-grid.png"
+"$bin" compare four-spheres --size 240x135 -o "$tmp/models.png"
 "$bin" plot shininess -o "$tmp/shininess.svg"
 "$bin" plot shininess -o "$tmp/shininess.png"
 "$bin" plot lobe --model phong,blinn,cook-torrance,strauss --incidence 45 \
@@ -67,6 +68,14 @@ its three cells are identical.
 
 ![Every lighting model in flat, Gouraud and Phong shading](images/compare-grid.png)
 
+`shadelab compare four-spheres --size 240x135 -o models.png`: the same 24 combinations on the
+lecture's scene, a light at the origin among four spheres seen from above. Each sphere is lit
+on the side that faces the light; the rest shows only the ambient term (Strauss's ambient term
+is rd·(1 − s³)(1 − t), so with the scene's ambient intensity 1 it is bright). The GL tests
+compare every one of these 24 pictures with the CPU reference.
+
+![The four-spheres scene under every lighting model and shading mode](images/models.png)
+
 ## Shininess: cos(θ)^h
 
 `shadelab plot shininess -o shininess.svg` (also as [PNG](images/shininess.png)): Phong's
@@ -105,7 +114,7 @@ MD
 
 rm -rf "$images/pitfalls"
 mv "$tmp/pitfalls" "$images/pitfalls"
-for f in compare-grid.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png; do
+for f in compare-grid.png models.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png; do
     mv "$tmp/$f" "$images/$f"
 done
 mv "$tmp/gallery.md" "$root/docs/gallery.md"
