@@ -7,7 +7,7 @@ add_executable(viewer_tests
     ViewerTestSupport.cpp ViewerGlTest.cpp ViewerCliTest.cpp)
 target_link_libraries(viewer_tests PRIVATE
     shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
-    GTest::gtest GTest::gtest_main shadelab_warnings)
+    GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)
 target_compile_definitions(viewer_tests PRIVATE
     SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
     SHADELAB_SOURCE_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -6,14 +6,37 @@
 #include <sstream>
 #include <vector>
 
+#include <dlfcn.h>
 #include <sys/wait.h>
 
 #include "scene/SceneLoader.h"
 
 namespace shadelab::testing {
 
+namespace {
+// An X server resets when its last client disconnects, and a connection attempted during that
+// reset fails ("Failed to open display"). Each Viewer's glfwTerminate closes its connection,
+// so the tests keep one more open for the life of the process and the server never resets
+// between them. libX11 is loaded at run time (GLFW needs it anyway), so the tests need no X11
+// headers; where it cannot be opened, the Window's own error fails the test loudly.
+void keepTheDisplayAwake() {
+    static const bool once = [] {
+        void* x11 = dlopen("libX11.so.6", RTLD_NOW | RTLD_GLOBAL);
+        if (x11 != nullptr) {
+            using OpenDisplay = void* (*)(const char*);
+            if (auto open = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"))) {
+                (void)open(nullptr); // never closed: the process's exit closes it
+            }
+        }
+        return true;
+    }();
+    (void)once;
+}
+} // namespace
+
 std::unique_ptr<viewer::Viewer> openViewer(const std::string& sceneName,
                                            viewer::ViewerOptions options) {
+    keepTheDisplayAwake();
     if (options.windowSize == scene::ImageSize{}) {
         options.windowSize = smallSize;
     }

@@ -8,4 +8,5 @@ if ! command -v xvfb-run >/dev/null; then
     echo "with-display: no DISPLAY and no xvfb-run; install xvfb (make deps)" >&2
     exit 1
 fi
-exec xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
+# -noreset: the server must not reset when one test's window closes and the next is opening.
+exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"
