@@ -38,15 +38,24 @@ const char* benchHelp =
 // Keeps the median of every benchmark while the console reporter prints as usual.
 class MedianCollector : public benchmark::ConsoleReporter {
 public:
+    // Plain text: the table is meant to be pasted into docs and notes.
+    MedianCollector() : ConsoleReporter(OO_None) {}
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& run : runs) {
-            if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
+            if (run.run_type != Run::RT_Aggregate) {
+                continue;
+            }
+            if (run.aggregate_name == "median") {
                 medians[run.run_name.function_name] = run.GetAdjustedRealTime();
+            } else if (run.aggregate_name == "cv") {
+                // Google Benchmark reports the coefficient of variation as a fraction.
+                variation[run.run_name.function_name] = run.real_accumulated_time;
             }
         }
         ConsoleReporter::ReportRuns(runs);
     }
-    std::map<std::string, double> medians; // milliseconds
+    std::map<std::string, double> medians;   // milliseconds
+    std::map<std::string, double> variation; // coefficient of variation, 0.05 = 5%
 };
 
 void configure(benchmark::internal::Benchmark* b) {
@@ -58,8 +67,7 @@ void runBenchmarks(int repetitions, double minTime, MedianCollector& collector) 
                                    "--benchmark_repetitions=" + std::to_string(repetitions),
                                    "--benchmark_min_time=" + std::to_string(minTime),
                                    "--benchmark_enable_random_interleaving=true",
-                                   "--benchmark_report_aggregates_only=true",
-                                   "--benchmark_color=false"};
+                                   "--benchmark_report_aggregates_only=true"};
     std::vector<char*> argv;
     for (std::string& f : flags) {
         argv.push_back(f.data());
@@ -122,15 +130,16 @@ int benchCommand(const Args& args) {
             }
         }
         runBenchmarks(repetitions, minTime, collector);
-        std::printf("\nmedian ms per frame, four-spheres %dx%d (%s)\n\n", size.width, size.height,
-                    context.info().renderer.c_str());
+        std::printf("\nmedian ms per frame (coefficient of variation), four-spheres %dx%d (%s)\n\n",
+                    size.width, size.height, context.info().renderer.c_str());
         std::printf("| model | flat | gouraud | phong |\n|---|---:|---:|---:|\n");
         for (const lighting::ModelInfo& model : lighting::models()) {
             std::printf("| %s |", std::string(model.name).c_str());
             for (lighting::Shading shading : lighting::allShadings) {
                 const std::string name =
                     std::string(model.name) + "/" + std::string(lighting::shadingName(shading));
-                std::printf(" %.2f |", collector.medians[name]);
+                std::printf(" %.2f (%.0f%%) |", collector.medians[name],
+                            100.0 * collector.variation[name]);
             }
             std::printf("\n");
         }
