@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -47,9 +48,10 @@ void stbWrite(void* context, void* data, int size) {
     out->write(static_cast<const char*>(data), size);
 }
 
-} // namespace
-
-void writePng(const std::filesystem::path& file, const Image& image) {
+// The one way files get written: into a temporary file beside the target, then renamed over
+// it. `writeBody` returns false when it could not produce the contents.
+void writeAtomically(const std::filesystem::path& file, const char* what,
+                     const std::function<bool(std::ofstream&)>& writeBody) {
     checkDirectory(file);
     const std::filesystem::path temporary = temporaryBeside(file);
     {
@@ -58,38 +60,32 @@ void writePng(const std::filesystem::path& file, const Image& image) {
             throw IoError(file.string() + ": cannot write: " + std::strerror(errno) +
                           "; check the directory's permissions or choose another -o");
         }
-        const int ok = stbi_write_png_to_func(stbWrite, &out, image.width(), image.height(), 4,
-                                              image.bytes().data(), image.width() * 4);
+        const bool ok = writeBody(out);
         out.flush();
         if (!ok || !out) {
             out.close();
             std::error_code ec;
             std::filesystem::remove(temporary, ec);
-            throw IoError(file.string() + ": cannot write the PNG (disk full?)");
+            throw IoError(file.string() + ": cannot write the " + what + " (disk full?)");
         }
     }
     commit(temporary, file);
 }
 
+} // namespace
+
+void writePng(const std::filesystem::path& file, const Image& image) {
+    writeAtomically(file, "PNG", [&](std::ofstream& out) {
+        return stbi_write_png_to_func(stbWrite, &out, image.width(), image.height(), 4,
+                                      image.bytes().data(), image.width() * 4) != 0;
+    });
+}
+
 void writeFileAtomically(const std::filesystem::path& file, const std::string& contents) {
-    checkDirectory(file);
-    const std::filesystem::path temporary = temporaryBeside(file);
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        if (!out) {
-            throw IoError(file.string() + ": cannot write: " + std::strerror(errno) +
-                          "; check the directory's permissions or choose another -o");
-        }
+    writeAtomically(file, "file", [&](std::ofstream& out) {
         out << contents;
-        out.flush();
-        if (!out) {
-            out.close();
-            std::error_code ec;
-            std::filesystem::remove(temporary, ec);
-            throw IoError(file.string() + ": cannot write (disk full?)");
-        }
-    }
-    commit(temporary, file);
+        return static_cast<bool>(out);
+    });
 }
 
 Image readPng(const std::filesystem::path& file) {
