@@ -48,10 +48,10 @@ int renderCommand(const Args& args) {
     const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - start);
 
-    std::printf("shadelab: rendered %s at %dx%d in %lld ms on %s -> %s\n",
+    std::printf("shadelab: rendered %s at %dx%d in %lld ms on %s (GL %d.%d core) -> %s\n",
                 request.scene.name.c_str(), request.size.width, request.size.height,
                 static_cast<long long>(elapsed.count()), context.info().renderer.c_str(),
-                output.c_str());
+                context.info().majorVersion, context.info().minorVersion, output.c_str());
     return 0;
 }
 

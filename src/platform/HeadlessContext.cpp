@@ -1,5 +1,7 @@
 #include "platform/HeadlessContext.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -72,7 +74,19 @@ EGLDisplay openSurfaceless() {
     return EGL_NO_DISPLAY;
 }
 
+// SHADELAB_GL_VERSION=3.3 caps the version asked for, so the 3.3 fallback can be exercised
+// (and tested) on a driver that offers 4.5. Returns e.g. 33; 99 when unset.
+int requestedMaxVersion() {
+    const char* text = std::getenv("SHADELAB_GL_VERSION");
+    int major = 0, minor = 0;
+    if (text == nullptr || std::sscanf(text, "%d.%d", &major, &minor) != 2) {
+        return 99;
+    }
+    return major * 10 + minor;
+}
+
 EGLContext createContext(EGLDisplay display, bool debug, int& major, int& minor) {
+    const int maxVersion = requestedMaxVersion();
     const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint configCount = 0;
@@ -82,6 +96,9 @@ EGLContext createContext(EGLDisplay display, bool debug, int& major, int& minor)
     // 4.5 core where the driver has it (Mesa gives 4.5, not 4.6), else the 3.3 core minimum.
     const int versions[][2] = {{4, 5}, {3, 3}};
     for (const auto& version : versions) {
+        if (version[0] * 10 + version[1] > maxVersion) {
+            continue; // SHADELAB_GL_VERSION asked for an older context
+        }
         const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
                                      version[0],
                                      EGL_CONTEXT_MINOR_VERSION,

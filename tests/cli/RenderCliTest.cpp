@@ -1,5 +1,7 @@
 // `shadelab render` and friends on good input.
 
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include "RunShadelab.h"
@@ -29,6 +31,21 @@ TEST(RenderCli, EveryModelAndShadingRendersFromTheCommandLine) {
             EXPECT_EQ(r.exitCode, 0) << model << "/" << shading << ": " << r.err;
         }
     }
+}
+
+TEST(RenderCli, TheGl33FallbackRendersTheSamePicture) {
+    // SHADELAB_GL_VERSION=3.3 makes the context fall back to 3.3 core, as on an older driver.
+    Sandbox sandbox;
+    const RunResult modern = sandbox.run({"render", "--size", "64x48", "-o", "modern.png"});
+    ASSERT_EQ(modern.exitCode, 0) << modern.err;
+    EXPECT_NE(modern.out.find("GL 4.5 core"), std::string::npos) << modern.out;
+    ::setenv("SHADELAB_GL_VERSION", "3.3", 1);
+    const RunResult fallback = sandbox.run({"render", "--size", "64x48", "-o", "fallback.png"});
+    ::unsetenv("SHADELAB_GL_VERSION");
+    ASSERT_EQ(fallback.exitCode, 0) << fallback.err;
+    EXPECT_NE(fallback.out.find("GL 3.3 core"), std::string::npos) << fallback.out;
+    EXPECT_EQ(io::readPng(sandbox.dir() / "modern.png").bytes(),
+              io::readPng(sandbox.dir() / "fallback.png").bytes());
 }
 
 TEST(RenderCli, AnExistingOutputIsReplacedWhole) {
