@@ -9,4 +9,5 @@ target_link_libraries(figures_tests PRIVATE
     shadelab_io shadelab_cli GTest::gtest GTest::gtest_main shadelab_warnings)
 # The command-line tests run the binary, so it must be built first.
 add_dependencies(figures_tests shadelab)
-gtest_discover_tests(figures_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "figures;gl")
+gtest_discover_tests(figures_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS "figures;gl")
