@@ -33,7 +33,8 @@ const std::vector<BuiltinScene>& builtinScenes() {
 Scene loadBuiltinScene(std::string_view name) {
     for (const BuiltinScene& scene : builtinScenes()) {
         if (scene.name == name) {
-            return parseScene(scene.json, "built-in scene '" + std::string(name) + "'", ".");
+            // Named after the file it was embedded from, so a message points at scenes/.
+            return parseScene(scene.json, "built-in scenes/" + std::string(name) + ".json", ".");
         }
     }
     std::string known;

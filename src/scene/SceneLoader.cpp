@@ -37,12 +37,9 @@ using loader::suggestion;
 using loader::unbounded;
 using loader::Validator;
 
-// A scene without "name" is called after its file, or after the built-in scene it is.
+// A scene without "name" is called after its file's stem (a built-in scene's label is the
+// path of the file it was embedded from).
 std::string defaultName(const std::string& label) {
-    const std::string prefix = "built-in scene '";
-    if (label.rfind(prefix, 0) == 0 && label.size() > prefix.size() && label.back() == '\'') {
-        return label.substr(prefix.size(), label.size() - prefix.size() - 1);
-    }
     std::string stem = std::filesystem::path(label).stem().string();
     return stem.empty() ? "scene" : stem;
 }
