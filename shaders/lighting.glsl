@@ -14,7 +14,6 @@ uniform vec3 uLightPosition[MAX_LIGHTS];
 uniform vec3 uLightDirection[MAX_LIGHTS]; // the way the light travels
 uniform vec3 uLightColor[MAX_LIGHTS];
 uniform vec3 uLightAttenuation[MAX_LIGHTS]; // kc, kl, kq
-uniform bool uUsesLights; // false for `constant`
 uniform bool uSrgb;       // encode the output with the sRGB transfer function
 
 // The tangent frame of SCENE_FORMAT.md: T orthogonalised against N, and B = cross(N, T).
@@ -41,9 +40,12 @@ Frame makeFrame(vec3 N, vec3 tangent, vec3 V) {
 // Linear colour in, unclamped: the lighting sum at world point P.
 vec3 shadeUnclamped(vec3 P, vec3 N, vec3 tangent) {
     Frame f = makeFrame(N, tangent, normalize(uEye - P));
-    if (!uUsesLights) {
-        return REFLECT(uMaterial, f);
-    }
+#if !MODEL_USES_LIGHTS
+    // Decided when the program is composed, not by a uniform. With a uniform test here,
+    // constant/phong measured about 1.3x slower than phong/phong on llvmpipe: the early
+    // return did not spare it the light loop. Compiled out, it is the cheapest program.
+    return REFLECT(uMaterial, f);
+#else
     vec3 color = AMBIENT(uMaterial, uAmbient);
     for (int i = 0; i < uLightCount; ++i) {
         vec3 radiance = uLightColor[i];
@@ -59,6 +61,7 @@ vec3 shadeUnclamped(vec3 P, vec3 N, vec3 tangent) {
         color += radiance * REFLECT(uMaterial, f);
     }
     return color;
+#endif
 }
 
 vec3 shade(vec3 P, vec3 N, vec3 tangent) { return clamp(shadeUnclamped(P, N, tangent), 0.0, 1.0); }

@@ -58,16 +58,23 @@ public:
     std::map<std::string, double> variation; // coefficient of variation, 0.05 = 5%
 };
 
+// Draws a few frames before timing starts, so that compiling the program and llvmpipe's
+// first-use work (JIT of shader variants, thread start-up) fall outside every measurement.
+template <typename DrawFrame> void warmUp(DrawFrame&& draw) {
+    for (int i = 0; i < 5; ++i) {
+        draw();
+    }
+}
+
 void configure(benchmark::internal::Benchmark* b) {
     b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
 void runBenchmarks(int repetitions, double minTime, MedianCollector& collector) {
-    std::vector<std::string> flags{"shadelab-bench",
-                                   "--benchmark_repetitions=" + std::to_string(repetitions),
-                                   "--benchmark_min_time=" + std::to_string(minTime),
-                                   "--benchmark_enable_random_interleaving=true",
-                                   "--benchmark_report_aggregates_only=true"};
+    std::vector<std::string> flags{
+        "shadelab-bench", "--benchmark_repetitions=" + std::to_string(repetitions),
+        "--benchmark_min_time=" + std::to_string(minTime),
+        "--benchmark_enable_random_interleaving=true", "--benchmark_report_aggregates_only=true"};
     std::vector<char*> argv;
     for (std::string& f : flags) {
         argv.push_back(f.data());
@@ -117,6 +124,10 @@ int benchCommand(const Args& args) {
                 scene->overrideModel(*lighting::findModel(model.name));
                 scene->overrideShading(shading);
                 scene::Scene* s = scene.get();
+                warmUp([&] {
+                    renderer.render(*s, target);
+                    glFinish();
+                });
                 const std::string name =
                     std::string(model.name) + "/" + std::string(lighting::shadingName(shading));
                 configure(
@@ -149,6 +160,11 @@ int benchCommand(const Args& args) {
     scene::Scene engineScene = scene::loadBuiltinScene("four-spheres");
     const scene::Scene rawScene = scene::loadBuiltinScene("four-spheres");
     RawGlFrame raw(rawScene, size.width, size.height);
+    warmUp([&] {
+        renderer.render(engineScene, target);
+        glFinish();
+        raw.draw();
+    });
     configure(benchmark::RegisterBenchmark("engine", [&](benchmark::State& state) {
         for (auto _ : state) {
             renderer.render(engineScene, target);

@@ -89,7 +89,6 @@ RawGlFrame::RawGlFrame(const scene::Scene& scene, int width, int height)
     glUniformMatrix4fv(at("uProjection"), 1, GL_FALSE, glm::value_ptr(camera.projection));
     glUniform3fv(at("uEye"), 1, glm::value_ptr(camera.eye));
     glUniform3fv(at("uAmbient"), 1, glm::value_ptr(scene.lights.ambient()));
-    glUniform1i(at("uUsesLights"), lighting::model(first.model).usesLights ? 1 : 0);
     glUniform1i(at("uSrgb"), 0);
     const auto& lights = scene.lights.lights();
     glUniform1i(at("uLightCount"), static_cast<GLint>(lights.size()));

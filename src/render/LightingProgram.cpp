@@ -39,7 +39,6 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
     eye_ = at("uEye");
     ambient_ = at("uAmbient");
     lightCount_ = at("uLightCount");
-    usesLights_ = at("uUsesLights");
     srgb_ = at("uSrgb");
     material_ = {at("uMaterial.ra"),           at("uMaterial.rd"),
                  at("uMaterial.rs"),           at("uMaterial.h"),
@@ -54,8 +53,6 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
                       at("uLightDirection" + index), at("uLightColor" + index),
                       at("uLightAttenuation" + index)};
     }
-    program_.use();
-    gl::Program::set(usesLights_, lighting::model(model).usesLights ? 1 : 0);
 }
 
 void LightingProgram::observe(scene::Camera& camera, scene::LightSet& lights) {

@@ -60,8 +60,7 @@ private:
     lighting::ModelId model_;
     lighting::Shading shading_;
 
-    GLint modelMatrix_, normalMatrix_, view_, projection_, eye_, ambient_, lightCount_, usesLights_,
-        srgb_;
+    GLint modelMatrix_, normalMatrix_, view_, projection_, eye_, ambient_, lightCount_, srgb_;
     MaterialLocations material_{};
     std::array<LightLocations, scene::maxLights> lights_{};
 

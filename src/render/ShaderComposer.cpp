@@ -51,6 +51,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     out.text += "#define ATTRIB_UV " + std::to_string(attribute::uv) + "\n";
     out.text += "#define REFLECT " + std::string(info.glslFunction) + "\n";
     out.text += "#define AMBIENT " + std::string(info.glslAmbient) + "\n";
+    out.text += std::string("#define MODEL_USES_LIGHTS ") + (info.usesLights ? "1" : "0") + "\n";
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
         out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
