@@ -25,7 +25,7 @@ Arguments::Arguments(const std::string& command, const std::vector<std::string>&
             std::optional<std::string> inlineValue;
             if (const auto eq = arg.find('='); eq != std::string::npos && arg.rfind("--", 0) == 0) {
                 inlineValue = arg.substr(eq + 1);
-                arg = arg.substr(0, eq);
+                arg.resize(eq);
             }
             const auto spec =
                 std::find_if(options.begin(), options.end(), [&](const OptionSpec& o) {

@@ -62,7 +62,7 @@ static GLuint createShader(GLenum stage) {
     return id;
 }
 
-Shader::Shader(GLenum stage, const std::string& source, std::vector<std::string> sourceNames)
+Shader::Shader(GLenum stage, const std::string& source, const std::vector<std::string>& sourceNames)
     : handle_(createShader(stage)), stage_(stage) {
     const char* text = source.c_str();
     glShaderSource(handle_.id(), 1, &text, nullptr);

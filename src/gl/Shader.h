@@ -28,7 +28,7 @@ class Shader {
 public:
     // `source` may contain "#line K*lineBlock+1 K" directives; sourceNames[K] is then the file
     // that a driver's line refers to, so an error names the right file and line.
-    Shader(GLenum stage, const std::string& source, std::vector<std::string> sourceNames);
+    Shader(GLenum stage, const std::string& source, const std::vector<std::string>& sourceNames);
 
     GLuint id() const { return handle_.id(); }
     GLenum stage() const { return stage_; }
