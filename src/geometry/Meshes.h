@@ -21,7 +21,8 @@ MeshData makeCube();
 // The lecture's first triangle, in the z = 0 plane, facing +z.
 MeshData makeTriangle();
 
-// Loads a Wavefront OBJ file. Throws std::runtime_error naming the file on failure.
+// Loads a Wavefront OBJ file. Throws std::runtime_error saying what is wrong (the caller names
+// the file): unreadable, an index the file does not define, or no triangle with area.
 // Missing normals are computed per face; tangents follow SCENE_FORMAT.md.
 MeshData loadObj(const std::filesystem::path& file);
 

@@ -1,5 +1,6 @@
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -8,6 +9,25 @@
 #include "geometry/Meshes.h"
 
 namespace shadelab::geometry {
+namespace {
+
+// OBJ indices are counted from 1 in the file; tinyobjloader gives them from 0, and -1 for
+// "none". A file may name an index it never defines, so every one is checked before use.
+void checkIndex(int index, std::size_t count, const char* what, std::size_t face, bool optional) {
+    if ((optional && index == -1) || (index >= 0 && static_cast<std::size_t>(index) < count)) {
+        return;
+    }
+    throw std::runtime_error("face " + std::to_string(face + 1) + " uses " + what + " " +
+                             std::to_string(index + 1) + ", but the file defines " +
+                             std::to_string(count));
+}
+
+glm::vec3 at3(const std::vector<tinyobj::real_t>& values, int index) {
+    const auto i = static_cast<std::size_t>(index) * 3;
+    return {values[i], values[i + 1], values[i + 2]};
+}
+
+} // namespace
 
 MeshData loadObj(const std::filesystem::path& file) {
     tinyobj::ObjReaderConfig config;
@@ -19,45 +39,50 @@ MeshData loadObj(const std::filesystem::path& file) {
         while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) {
             why.pop_back();
         }
-        throw std::runtime_error(file.string() +
-                                 ": cannot load OBJ: " + (why.empty() ? "unreadable file" : why));
+        throw std::runtime_error(why.empty() ? "unreadable file" : why);
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    const std::size_t positionCount = attrib.vertices.size() / 3;
+    const std::size_t normalCount = attrib.normals.size() / 3;
+    const std::size_t uvCount = attrib.texcoords.size() / 2;
     MeshData mesh;
-    bool hasUvs = !attrib.texcoords.empty();
+    bool hasUvs = uvCount > 0;
     // OBJ indexes position, normal and uv separately; one GPU vertex per distinct triple.
     std::map<std::tuple<int, int, int>, std::uint32_t> seen;
+    std::size_t face = 0;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         const auto& ids = shape.mesh.indices;
-        for (std::size_t i = 0; i + 2 < ids.size(); i += 3) {
+        for (std::size_t i = 0; i + 2 < ids.size(); i += 3, ++face) {
             glm::vec3 p[3];
             for (int k = 0; k < 3; ++k) {
-                const int vi = ids[i + k].vertex_index;
-                p[k] = {attrib.vertices[3 * vi], attrib.vertices[3 * vi + 1],
-                        attrib.vertices[3 * vi + 2]};
+                const tinyobj::index_t& id = ids[i + k];
+                checkIndex(id.vertex_index, positionCount, "vertex", face, false);
+                checkIndex(id.normal_index, normalCount, "normal", face, true);
+                checkIndex(id.texcoord_index, uvCount, "texture coordinate", face, true);
+                p[k] = at3(attrib.vertices, id.vertex_index);
             }
-            const glm::vec3 faceNormal = glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]));
+            const glm::vec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+            if (glm::length(cross) == 0.0f) {
+                continue; // a face without area covers no pixel and has no normal
+            }
+            const glm::vec3 faceNormal = glm::normalize(cross);
             for (int k = 0; k < 3; ++k) {
                 const tinyobj::index_t& id = ids[i + k];
                 // A face without normals gets its own vertices so its face normal stays flat.
                 const int normalKey =
-                    id.normal_index >= 0 ? id.normal_index : -1 - static_cast<int>(i);
+                    id.normal_index >= 0 ? id.normal_index : -1 - static_cast<int>(face);
                 const auto key = std::make_tuple(id.vertex_index, normalKey, id.texcoord_index);
                 auto [it, inserted] = seen.try_emplace(key, 0);
                 if (inserted) {
                     Vertex v;
                     v.position = p[k];
-                    if (id.normal_index >= 0) {
-                        const int ni = id.normal_index;
-                        v.normal = glm::normalize(glm::vec3(attrib.normals[3 * ni],
-                                                            attrib.normals[3 * ni + 1],
-                                                            attrib.normals[3 * ni + 2]));
-                    } else {
-                        v.normal = faceNormal;
-                    }
+                    const glm::vec3 n =
+                        id.normal_index >= 0 ? at3(attrib.normals, id.normal_index) : faceNormal;
+                    // A zero normal in the file cannot be normalised; the face's own serves.
+                    v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : faceNormal;
                     if (id.texcoord_index >= 0) {
-                        const int ti = id.texcoord_index;
-                        v.uv = {attrib.texcoords[2 * ti], attrib.texcoords[2 * ti + 1]};
+                        const auto ti = static_cast<std::size_t>(id.texcoord_index) * 2;
+                        v.uv = {attrib.texcoords[ti], attrib.texcoords[ti + 1]};
                     } else {
                         hasUvs = false;
                     }
@@ -69,7 +94,7 @@ MeshData loadObj(const std::filesystem::path& file) {
         }
     }
     if (mesh.indices.empty()) {
-        throw std::runtime_error(file.string() + ": the OBJ file has no triangles");
+        throw std::runtime_error("the OBJ file has no triangles with area");
     }
     if (hasUvs) {
         computeTangentsFromUvs(mesh);

@@ -98,6 +98,10 @@ std::vector<BadInput> badInputs() {
          sceneWith(R"("objects": [{"mesh": {"file": "models/none.obj"}, "material": {}}])"),
          scene,
          {"bad.json:5:", "objects[0].mesh", "none.obj"}},
+        {"MeshFileIndexOutOfRange",
+         sceneWith(R"("objects": [{"mesh": {"file": "broken.obj"}, "material": {}}])"),
+         scene,
+         {"bad.json:5:", "objects[0].mesh", "broken.obj", "face 1 uses vertex 200000"}},
         {"UnknownMaterialReference",
          sceneWith(R"("objects": [{"mesh": "sphere", "material": "gold"}])"),
          scene,
@@ -194,6 +198,7 @@ TEST_P(RenderRejects, WithOneClearLineAndNoFile) {
     Sandbox sandbox;
     if (!bad.sceneText.empty()) {
         sandbox.write("bad.json", bad.sceneText);
+        sandbox.write("broken.obj", "v 0 0 0\nf 1 200000 300000\n");
     }
     const std::vector<std::string> before = sandbox.files();
     std::vector<std::string> args{"render"};

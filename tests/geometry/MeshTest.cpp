@@ -1,6 +1,9 @@
 // The procedural meshes: counts, winding, normals and tangents.
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -70,6 +73,57 @@ TEST(Tangents, FallbackIsCrossOfUpAndNormal) {
     EXPECT_EQ(fallbackTangent({0, 1, 0}), glm::vec3(1, 0, 0)); // degenerate case
     const glm::vec3 t = fallbackTangent({1, 0, 0});
     EXPECT_NEAR(t.z, -1.0f, 1e-6f);
+}
+
+} // namespace
+} // namespace shadelab::geometry
+
+namespace shadelab::geometry {
+namespace {
+
+std::filesystem::path writeObj(const std::string& name, const std::string& text) {
+    const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+TEST(ObjLoader, LoadsTrianglesWithTangentsFromUvs) {
+    const auto path = writeObj("shadelab-quad.obj", "v -1 0 -1\nv -1 0 1\nv 1 0 1\nv 1 0 -1\n"
+                                                    "vt 0 0\nvt 0 1\nvt 1 1\nvt 1 0\n"
+                                                    "f 1/1 2/2 3/3 4/4\n");
+    const MeshData mesh = loadObj(path);
+    EXPECT_EQ(mesh.triangleCount(), 2u);
+    expectOutwardWinding(mesh);
+    for (const Vertex& v : mesh.vertices) {
+        EXPECT_NEAR(v.tangent.x, 1.0f, 1e-5f); // dP/du runs along +x
+    }
+}
+
+TEST(ObjLoader, AnIndexThatTheFileNeverDefinesIsAnError) {
+    const auto path = writeObj("shadelab-bad-index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 300000\n");
+    try {
+        loadObj(path);
+        FAIL() << "an out-of-range vertex index loaded";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("face 1 uses vertex 300000"), std::string::npos)
+            << e.what();
+    }
+    const auto normals = writeObj("shadelab-bad-normal.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                                             "vn 0 0 1\nf 1//1 2//1 3//7\n");
+    EXPECT_THROW(loadObj(normals), std::runtime_error);
+}
+
+TEST(ObjLoader, FacesWithoutAreaAreDropped) {
+    const auto path = writeObj("shadelab-degenerate.obj",
+                               "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
+    const MeshData mesh = loadObj(path);
+    EXPECT_EQ(mesh.triangleCount(), 1u);
+    for (const Vertex& v : mesh.vertices) {
+        EXPECT_FALSE(std::isnan(v.normal.x));
+    }
+    const auto flat =
+        writeObj("shadelab-all-degenerate.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+    EXPECT_THROW(loadObj(flat), std::runtime_error);
 }
 
 } // namespace
