@@ -99,11 +99,16 @@ int benchCommand(const Args& args) {
         return 0;
     }
     const scene::ImageSize size = parseSize(parsed.value("--size").value_or("1920x1080"), "--size");
+    // Google Benchmark computes a median only from two repetitions or more.
     const double repetitionsValue =
         parseNumber(parsed.value("--repetitions").value_or("9"), "--repetitions");
     const double minTime = parseNumber(parsed.value("--min-time").value_or("0.3"), "--min-time");
-    if (repetitionsValue < 1 || repetitionsValue > 1000 || minTime <= 0 || minTime > 60) {
-        throw UsageError("bench: --repetitions must be 1..1000 and --min-time 0..60 seconds");
+    if (repetitionsValue < 2 || repetitionsValue > 1000 ||
+        repetitionsValue != static_cast<int>(repetitionsValue)) {
+        throw UsageError("bench: --repetitions must be a whole number from 2 to 1000");
+    }
+    if (minTime <= 0 || minTime > 60) {
+        throw UsageError("bench: --min-time must be more than 0 and at most 60 seconds");
     }
     const int repetitions = static_cast<int>(repetitionsValue);
 

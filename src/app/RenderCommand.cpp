@@ -2,8 +2,10 @@
 // The contract is SCENE_FORMAT.md's: on any error, one line on stderr, a non-zero exit,
 // and no output file (an existing one is left as it was).
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/Arguments.h"
 #include "app/Commands.h"
@@ -30,6 +32,22 @@ static const char* renderHelp =
     "\n"
     "On an error it prints one line, exits non-zero, and writes no file.\n";
 
+// `render` writes PNG only; a name that says otherwise is more likely a slip than a wish.
+static void checkPngName(const std::string& output) {
+    std::string extension = std::filesystem::path(output).extension().string();
+    for (char& c : extension) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    if (std::filesystem::is_directory(output)) {
+        // Checked before rendering, so a slip costs no render time.
+        throw io::IoError(output + ": is a directory; give a file name, e.g. -o " +
+                          (std::filesystem::path(output) / "picture.png").string());
+    }
+    if (extension != ".png") {
+        throw UsageError("-o '" + output + "' must end in .png; render writes PNG files");
+    }
+}
+
 int renderCommand(const Args& args) {
     const Arguments parsed("render", args, withSceneOptions({{"--output", "-o"}}), 1);
     if (parsed.wantsHelp()) {
@@ -38,6 +56,7 @@ int renderCommand(const Args& args) {
     }
     SceneRequest request = parseSceneRequest(parsed);
     const std::string output = parsed.value("--output").value_or(request.scene.name + ".png");
+    checkPngName(output);
 
     const auto start = std::chrono::steady_clock::now();
     platform::HeadlessContext context;

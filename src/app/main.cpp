@@ -65,7 +65,14 @@ int main(int argc, char** argv) {
             try {
                 return c.run(rest);
             } catch (const shadelab::app::UsageError& e) {
-                std::fprintf(stderr, "shadelab %s\n", e.what());
+                // Every usage message reads "shadelab COMMAND: ..."; helpers shared by several
+                // commands cannot know which one they serve, so the name is added here.
+                const std::string message = e.what();
+                const std::string name = c.name;
+                const bool named = message.rfind(name, 0) == 0 && message.size() > name.size() &&
+                                   (message[name.size()] == ':' || message[name.size()] == ' ');
+                std::fprintf(stderr, "shadelab %s%s\n", named ? "" : (name + ": ").c_str(),
+                             message.c_str());
                 return 2;
             } catch (const std::exception& e) {
                 std::fprintf(stderr, "shadelab %s: error: %s\n", c.name, e.what());
