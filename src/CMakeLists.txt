@@ -1,5 +1,5 @@
-# One target per layer. Each links only the layers below it, PRIVATE where it can,
-# so an include that breaks the layering fails to compile (docs/architecture.md).
+# One target per layer. Each links only the layers below it, PRIVATE where it can; the
+# `layering` test checks that includes keep to the same rules (docs/architecture.md).
 add_subdirectory(geometry)
 add_subdirectory(lighting)
 add_subdirectory(scene)

@@ -148,8 +148,9 @@ int pitfallsCommand(const std::vector<std::string>& args) {
     output.write("index.html",
                  [&](const std::filesystem::path& file) { io::writeFileAtomically(file, html); });
     output.commit();
-    std::printf("shadelab: rendered %zu pitfalls on %s -> %s/index.html\n", figures.size(),
-                context.info().renderer.c_str(), p.dir.c_str());
+    std::printf("shadelab: rendered %zu pitfalls on %s -> %s\n", figures.size(),
+                context.info().renderer.c_str(),
+                (std::filesystem::path(p.dir) / "index.html").lexically_normal().string().c_str());
     return 0;
 }
 

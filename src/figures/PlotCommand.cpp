@@ -147,8 +147,9 @@ int plotLobe(const std::vector<std::string>& args) {
     }
     const Font font;
     writeDrawing(lobePlot(request.lobe, font), request.output, request.format, font);
-    std::printf("shadelab: plotted the lobes of %zu models at %g degrees -> %s\n",
-                request.lobe.models.size(), request.lobe.incidenceDegrees, request.output.c_str());
+    const std::size_t count = request.lobe.models.size();
+    std::printf("shadelab: plotted the lobes of %zu model%s at %g degrees -> %s\n", count,
+                count == 1 ? "" : "s", request.lobe.incidenceDegrees, request.output.c_str());
     return 0;
 }
 

@@ -144,6 +144,11 @@ HeadlessContext::HeadlessContext(Options options) : egl_(std::make_unique<Egl>()
         createContext(egl_->display, options.debug, info_.majorVersion, info_.minorVersion);
     if (egl_->context == EGL_NO_CONTEXT) {
         eglTerminate(egl_->display);
+        if (requestedMaxVersion() < 33) {
+            throw ContextError("SHADELAB_GL_VERSION asks for GL " +
+                               std::string(std::getenv("SHADELAB_GL_VERSION")) +
+                               ", below the 3.3 core that shadelab needs; unset it or use 3.3");
+        }
         throw ContextError("the EGL driver offers no OpenGL 3.3 core context on " + info_.backend +
                            "; shadelab needs GL 3.3 or later");
     }

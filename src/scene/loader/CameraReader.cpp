@@ -2,9 +2,28 @@
 
 #include "scene/loader/CameraReader.h"
 
+#include <string>
+#include <utility>
+
 #include <glm/geometric.hpp>
 
 namespace shadelab::scene::loader {
+
+namespace {
+
+// An up vector worth suggesting: the first of y, -z and x that is not parallel to the view.
+std::string suggestedUp(const glm::vec3& view) {
+    const std::pair<glm::vec3, const char*> candidates[] = {
+        {{0, 1, 0}, "[0, 1, 0]"}, {{0, 0, -1}, "[0, 0, -1]"}, {{1, 0, 0}, "[1, 0, 0]"}};
+    for (const auto& [up, text] : candidates) {
+        if (glm::length(glm::cross(up, view)) > 0.5f) {
+            return text;
+        }
+    }
+    return "[1, 0, 0]";
+}
+
+} // namespace
 
 void readCamera(const Validator& check, const Node& node, Scene& scene) {
     check.requireObject(node, "an object with the camera's \"eye\" and \"target\"");
@@ -25,14 +44,16 @@ void readCamera(const Validator& check, const Node& node, Scene& scene) {
         if (glm::length(glm::cross(glm::normalize(desc.up), view)) < 1e-6f) {
             check.fail(up,
                        "is parallel to the viewing direction (target - eye); choose an up vector "
-                       "that is not, e.g. [0, 0, -1] for a camera looking straight down");
+                       "that is not, e.g. " +
+                           suggestedUp(view));
         }
     } else {
         const glm::vec3 view = glm::normalize(desc.target - desc.eye);
         if (glm::length(glm::cross(desc.up, view)) < 1e-6f) {
             check.fail(target,
                        "the default up [0, 1, 0] is parallel to the viewing direction; add an "
-                       "\"up\" vector to the camera, e.g. [0, 0, -1]");
+                       "\"up\" vector to the camera, e.g. " +
+                           suggestedUp(view));
         }
     }
     if (check.has(node, "fovY")) {
