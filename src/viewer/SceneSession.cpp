@@ -1,5 +1,7 @@
 #include "viewer/SceneSession.h"
 
+#include <functional>
+
 #include <algorithm>
 #include <exception>
 #include <set>
@@ -45,32 +47,26 @@ void SceneSession::prepare(render::Renderer& renderer, const scene::Scene& scene
     }
 }
 
-Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
+Failure SceneSession::changeEverywhere(const std::function<void(lighting::Material&)>& change) {
     for (std::size_t i = 0; i < scene_->objects.size(); ++i) {
         lighting::Material material = scene_->objects[i].material;
-        material.model = model;
+        change(material);
         if (Failure failure = setMaterial(i, material)) {
             return failure;
         }
     }
     for (auto& [name, material] : scene_->materials) {
-        material.model = model;
+        change(material);
     }
     return std::nullopt;
 }
 
+Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
+    return changeEverywhere([model](lighting::Material& m) { m.model = model; });
+}
+
 Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {
-    for (std::size_t i = 0; i < scene_->objects.size(); ++i) {
-        lighting::Material material = scene_->objects[i].material;
-        material.shading = shading;
-        if (Failure failure = setMaterial(i, material)) {
-            return failure;
-        }
-    }
-    for (auto& [name, material] : scene_->materials) {
-        material.shading = shading;
-    }
-    return std::nullopt;
+    return changeEverywhere([shading](lighting::Material& m) { m.shading = shading; });
 }
 
 Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Material& material) {

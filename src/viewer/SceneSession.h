@@ -7,6 +7,7 @@
 // last good state on screen, and the message goes to the panel.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -58,6 +59,8 @@ public:
     const std::vector<std::string>& sceneNames() const { return sceneNames_; }
 
 private:
+    // Applies `change` to every object's material (through setMaterial) and every named one.
+    [[nodiscard]] Failure changeEverywhere(const std::function<void(lighting::Material&)>& change);
     // Compiles every program the scene needs, so drawing it cannot fail later.
     static void prepare(render::Renderer& renderer, const scene::Scene& scene);
     [[nodiscard]] Failure adopt(scene::Scene next);
