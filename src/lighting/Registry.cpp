@@ -2,6 +2,7 @@
 
 #include <array>
 #include <stdexcept>
+#include <string>
 
 #include "lighting/Models.h"
 
@@ -20,7 +21,8 @@ constexpr std::array wardParams{"ra"sv, "rd"sv, "rs"sv, "alphaX"sv, "alphaY"sv};
 constexpr std::array ashikhminShirleyParams{"ra"sv, "rd"sv, "rs"sv, "nu"sv, "nv"sv};
 
 // The order here is the order of `shadelab models`, of the viewer's keys 1-8, and of ModelId.
-const std::array<ModelInfo, 8> registry{{
+// The size follows the entries, so a new model is one more entry and nothing else.
+const ModelInfo registry[] = {
     {"constant", "C = rd: one flat colour, no lights", "reflectConstant", "ambientNone",
      constantParams, reflectConstant, ambientNone, false, false, false},
     {"lambert", "ideal diffuse: rd (N.L)+", "reflectLambert", "ambientStandard", lambertParams,
@@ -39,7 +41,7 @@ const std::array<ModelInfo, 8> registry{{
     {"ashikhmin-shirley", "anisotropic Phong with Fresnel (Ashikhmin-Shirley 2000)",
      "reflectAshikhminShirley", "ambientStandard", ashikhminShirleyParams, reflectAshikhminShirley,
      ambientStandard, true, true, true},
-}};
+};
 
 } // namespace
 
@@ -48,11 +50,14 @@ std::span<const ModelInfo> models() {
 }
 
 const ModelInfo& model(ModelId id) {
-    return registry.at(id);
+    if (id >= std::size(registry)) {
+        throw std::out_of_range("no lighting model has id " + std::to_string(id));
+    }
+    return registry[id];
 }
 
 std::optional<ModelId> findModel(std::string_view name) {
-    for (std::size_t i = 0; i < registry.size(); ++i) {
+    for (std::size_t i = 0; i < std::size(registry); ++i) {
         if (registry[i].name == name) {
             return static_cast<ModelId>(i);
         }
