@@ -27,8 +27,7 @@ struct Ray {
 };
 
 struct LightingContext {
-    const scene::Scene& scene;
-    std::vector<scene::Light> lights;
+    const std::vector<scene::Light>& lights;
     dvec3 eye;
     dvec3 ambient;
 };
@@ -223,7 +222,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         scene::computeCameraState(scene.camera.desc(), size.aspectRatio());
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection) * glm::dmat4(camera.view);
     const glm::dmat4 inverseViewProjection = glm::inverse(viewProjection);
-    const LightingContext ctx{scene, scene.lights.lights(), dvec3(camera.eye),
+    const LightingContext ctx{scene.lights.lights(), dvec3(camera.eye),
                               dvec3(scene.lights.ambient())};
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
 
@@ -237,12 +236,18 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         return Ray{a, glm::normalize(b - a)};
     };
 
+    // Each object's model matrix at time t, once: shading and visibility both use it.
+    std::vector<glm::mat4> models;
+    for (const scene::Object& object : scene.objects) {
+        models.push_back(object.transform.matrix(timeSeconds));
+    }
+
     // Every object's vertices in world space, as the vertex stage computes them.
     std::vector<std::vector<WorldVertex>> worldVertices(scene.objects.size());
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const scene::Object& object = scene.objects[o];
-        const glm::dmat4 model(object.transform.matrix(timeSeconds));
-        const glm::dmat3 normalMatrix(scene::normalMatrix(object.transform.matrix(timeSeconds)));
+        const glm::dmat4 model(models[o]);
+        const glm::dmat3 normalMatrix(scene::normalMatrix(models[o]));
         for (const geometry::Vertex& v : object.mesh->vertices) {
             worldVertices[o].push_back({dvec3(model * glm::dvec4(dvec3(v.position), 1.0)),
                                         glm::normalize(normalMatrix * dvec3(v.normal)),
@@ -260,7 +265,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
     std::vector<PixelHit> hits(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const scene::Object& object = scene.objects[o];
-        const glm::mat4 model = object.transform.matrix(timeSeconds);
+        const glm::mat4& model = models[o];
         std::vector<ScreenVertex> screen;
         screen.reserve(object.mesh->vertices.size());
         for (const geometry::Vertex& v : object.mesh->vertices) {
