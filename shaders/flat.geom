@@ -8,7 +8,15 @@ in vec3 vWorldPosition[];
 in vec3 vWorldNormal[];
 in vec3 vWorldTangent[];
 
+#if defined(TEXTURED)
+// The face's K and S of C = t (.) K + S; the texel is sampled per fragment at gUv.
+in vec2 vUv[];
+flat out vec3 gK;
+flat out vec3 gS;
+out vec2 gUv;
+#else
 flat out vec3 gColor;
+#endif
 
 void main() {
     vec3 p0 = vWorldPosition[0], p1 = vWorldPosition[1], p2 = vWorldPosition[2];
@@ -18,10 +26,21 @@ void main() {
     }
     vec3 center = (p0 + p1 + p2) / 3.0;
     vec3 tangent = (vWorldTangent[0] + vWorldTangent[1] + vWorldTangent[2]) / 3.0;
+#if defined(TEXTURED)
+    vec3 K, S;
+    shadeAffine(center, faceNormal, tangent, K, S);
+#else
     vec3 color = shade(center, faceNormal, tangent);
+#endif
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
+#if defined(TEXTURED)
+        gK = K;
+        gS = S;
+        gUv = vUv[i];
+#else
         gColor = color;
+#endif
         EmitVertex();
     }
     EndPrimitive();

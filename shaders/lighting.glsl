@@ -4,6 +4,7 @@
 #define MAX_LIGHTS 16
 #define LIGHT_POINT 0
 #define LIGHT_DIRECTIONAL 1
+#define LIGHT_SPOT 2 // spot lights and the flashlight, which the CPU places at the eye
 
 uniform MaterialParams uMaterial;
 uniform vec3 uEye;        // camera position, world space
@@ -14,7 +15,8 @@ uniform vec3 uLightPosition[MAX_LIGHTS];
 uniform vec3 uLightDirection[MAX_LIGHTS]; // the way the light travels
 uniform vec3 uLightColor[MAX_LIGHTS];
 uniform vec3 uLightAttenuation[MAX_LIGHTS]; // kc, kl, kq
-uniform bool uSrgb;       // encode the output with the sRGB transfer function
+uniform float uLightCosInner[MAX_LIGHTS];   // spot: cos of the inner half-angle
+uniform float uLightCosOuter[MAX_LIGHTS];   // spot: cos of the outer half-angle
 
 // The tangent frame of SCENE_FORMAT.md: T orthogonalised against N, and B = cross(N, T).
 Frame makeFrame(vec3 N, vec3 tangent, vec3 V) {
@@ -37,40 +39,70 @@ Frame makeFrame(vec3 N, vec3 tangent, vec3 V) {
     return f;
 }
 
-// Linear colour in, unclamped: the lighting sum at world point P.
-vec3 shadeUnclamped(vec3 P, vec3 N, vec3 tangent) {
+// The cone factor of LIGHTING.md; inner == outer (equal cosines) is a hard edge.
+float spotFactor(int i, vec3 L) {
+    float cosTheta = dot(-L, normalize(uLightDirection[i]));
+    float cosInner = uLightCosInner[i];
+    float cosOuter = uLightCosOuter[i];
+    if (cosInner > cosOuter) {
+        return clamp((cosTheta - cosOuter) / (cosInner - cosOuter), 0.0, 1.0);
+    }
+    return cosTheta >= cosOuter ? 1.0 : 0.0;
+}
+
+// Linear colour in, unclamped: the lighting sum at world point P for material m.
+vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
     Frame f = makeFrame(N, tangent, normalize(uEye - P));
 #if !MODEL_USES_LIGHTS
     // Decided when the program is composed, not by a uniform. With a uniform test here,
     // constant/phong measured about 1.3x slower than phong/phong on llvmpipe: the early
     // return did not spare it the light loop. Compiled out, it is the cheapest program.
-    return REFLECT(uMaterial, f);
+    return REFLECT(m, f);
 #else
-    vec3 color = AMBIENT(uMaterial, uAmbient);
+    vec3 color = AMBIENT(m, uAmbient);
     for (int i = 0; i < uLightCount; ++i) {
         vec3 radiance = uLightColor[i];
-        if (uLightType[i] == LIGHT_POINT) {
+        if (uLightType[i] == LIGHT_DIRECTIONAL) {
+            f.L = -normalize(uLightDirection[i]);
+        } else {
             vec3 toLight = uLightPosition[i] - P;
             float d = length(toLight);
             f.L = toLight / d;
             vec3 k = uLightAttenuation[i];
             radiance /= k.x + k.y * d + k.z * d * d;
-        } else {
-            f.L = -normalize(uLightDirection[i]);
+            if (uLightType[i] == LIGHT_SPOT) {
+                radiance *= spotFactor(i, f.L);
+            }
         }
-        color += radiance * REFLECT(uMaterial, f);
+        color += radiance * REFLECT(m, f);
     }
     return color;
 #endif
 }
 
-vec3 shade(vec3 P, vec3 N, vec3 tangent) { return clamp(shadeUnclamped(P, N, tangent), 0.0, 1.0); }
+vec3 shadeUnclamped(vec3 P, vec3 N, vec3 tangent) { return shadeWith(uMaterial, P, N, tangent); }
 
-vec3 encodeOutput(vec3 c) {
-    if (!uSrgb) {
-        return c;
-    }
-    vec3 low = 12.92 * c;
-    vec3 high = 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
-    return mix(high, low, vec3(lessThanEqual(c, vec3(0.0031308))));
+#if defined(TEXTURED)
+uniform sampler2D uTexture; // unit 0, set once after linking
+uniform vec2 uUvScale;
+
+// LIGHTING.md, "With a texture": every model is affine in the texel t, C = t (.) K + S.
+// S is the colour with rd = ra = 0, and K what rd and ra add to it.
+void shadeAffine(vec3 P, vec3 N, vec3 tangent, out vec3 K, out vec3 S) {
+    MaterialParams untextured = uMaterial;
+    untextured.rd = vec3(0.0);
+    untextured.ra = vec3(0.0);
+    S = shadeWith(untextured, P, N, tangent);
+    K = shadeWith(uMaterial, P, N, tangent) - S;
 }
+
+// Per fragment: rd and ra take the texel's colour before the formula is evaluated.
+vec3 shadeTextured(vec3 texel, vec3 P, vec3 N, vec3 tangent) {
+    MaterialParams m = uMaterial;
+    m.rd *= texel;
+    m.ra *= texel;
+    return clamp(shadeWith(m, P, N, tangent), 0.0, 1.0);
+}
+#endif
+
+vec3 shade(vec3 P, vec3 N, vec3 tangent) { return clamp(shadeUnclamped(P, N, tangent), 0.0, 1.0); }

@@ -4,18 +4,26 @@
 layout(location = ATTRIB_POSITION) in vec3 aPosition;
 layout(location = ATTRIB_NORMAL) in vec3 aNormal;
 layout(location = ATTRIB_TANGENT) in vec3 aTangent;
+layout(location = ATTRIB_UV) in vec2 aUv;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix; // transpose(inverse(mat3(uModel))), computed on the CPU
 uniform mat4 uView;
 uniform mat4 uProjection;
 
-#if defined(SHADING_GOURAUD)
+#if defined(SHADING_GOURAUD) && defined(TEXTURED)
+// The texel is known only per fragment, so the two parts of C = t (.) K + S travel unclamped.
+out vec3 vK;
+out vec3 vS;
+#elif defined(SHADING_GOURAUD)
 out vec3 vColor;
 #else
 out vec3 vWorldPosition;
 out vec3 vWorldNormal;
 out vec3 vWorldTangent;
+#endif
+#if defined(TEXTURED)
+out vec2 vUv;
 #endif
 
 void main() {
@@ -31,7 +39,12 @@ void main() {
 #endif
     vec3 tangent = mat3(uModel) * aTangent;
     gl_Position = uProjection * uView * world;
-#if defined(SHADING_GOURAUD)
+#if defined(TEXTURED)
+    vUv = aUv * uUvScale;
+#endif
+#if defined(SHADING_GOURAUD) && defined(TEXTURED)
+    shadeAffine(world.xyz, normal, tangent, vK, vS);
+#elif defined(SHADING_GOURAUD)
     vColor = shade(world.xyz, normal, tangent);
 #else
     vWorldPosition = world.xyz;

@@ -23,8 +23,10 @@ MeshData makeSphere(const SphereDesc& desc) {
             v.position = n; // unit sphere: the position is its own normal
             v.normal = n;
             v.tangent = fallbackTangent(n); // (n.z, 0, -n.x) normalised, as SCENE_FORMAT.md says
+            // SCENE_FORMAT.md: u = atan2(x, z) / 2 pi, so u = 0 on the +z meridian and grows
+            // towards +x; v = 1 - theta / pi, so the north pole is the image's top row.
             v.uv = {static_cast<float>(slice) / desc.slices,
-                    static_cast<float>(stack) / desc.stacks};
+                    1.0f - static_cast<float>(stack) / desc.stacks};
             mesh.vertices.push_back(v);
         }
     }

@@ -45,6 +45,9 @@ GLint Program::uniformLocation(const std::string& name) const {
     return glGetUniformLocation(handle_.id(), name.c_str());
 }
 
+void Program::set(GLint location, const glm::vec2& value) {
+    glUniform2fv(location, 1, glm::value_ptr(value));
+}
 void Program::set(GLint location, const glm::vec3& value) {
     glUniform3fv(location, 1, glm::value_ptr(value));
 }

@@ -7,6 +7,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "gl/Shader.h"
@@ -31,6 +32,7 @@ public:
     // Typed setters; the program must be in use.
     static void set(GLint location, float value) { glUniform1f(location, value); }
     static void set(GLint location, int value) { glUniform1i(location, value); }
+    static void set(GLint location, const glm::vec2& value);
     static void set(GLint location, const glm::vec3& value);
     static void set(GLint location, const glm::mat3& value);
     static void set(GLint location, const glm::mat4& value);

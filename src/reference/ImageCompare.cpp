@@ -24,14 +24,32 @@ bool isInterior(const ReferenceImage& reference, int x, int y) {
     return true;
 }
 
-Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference, int tolerance) {
+namespace {
+
+bool isOpenSky(const ReferenceImage& reference, int x, int y) {
+    for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = x + dx, ny = y + dy;
+            if (nx < 0 || ny < 0 || nx >= reference.image.width() ||
+                ny >= reference.image.height() || reference.objectAt(nx, ny) >= 0) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+// Compares the pixels `counts` selects.
+template <typename Select>
+Comparison compareWhere(const io::Image& gpu, const ReferenceImage& reference, int tolerance,
+                        const Select& counts) {
     if (gpu.width() != reference.image.width() || gpu.height() != reference.image.height()) {
         throw std::invalid_argument("compareInterior: the images differ in size");
     }
     Comparison result;
     for (int y = 0; y < gpu.height(); ++y) {
         for (int x = 0; x < gpu.width(); ++x) {
-            if (!isInterior(reference, x, y)) {
+            if (!counts(reference, x, y)) {
                 continue;
             }
             const io::Rgba a = gpu.at(x, y), b = reference.image.at(x, y);
@@ -43,6 +61,17 @@ Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference
         }
     }
     return result;
+}
+
+} // namespace
+
+Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference, int tolerance) {
+    return compareWhere(gpu, reference, tolerance, isInterior);
+}
+
+Comparison compareBackground(const io::Image& gpu, const ReferenceImage& reference,
+                             int tolerance) {
+    return compareWhere(gpu, reference, tolerance, isOpenSky);
 }
 
 std::string Comparison::summary() const {

@@ -21,6 +21,10 @@ struct Comparison {
 Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference,
                            int tolerance = 2);
 
+// The same on the sky: pixels whose 3x3 neighbourhood shows no object at all.
+Comparison compareBackground(const io::Image& gpu, const ReferenceImage& reference,
+                             int tolerance = 2);
+
 // Whether pixel (x, y) and its 8 neighbours all show the same object (not the background),
 // and the pixel is not a flat-shaded one on a triangle edge (ReferenceImage::edgeAmbiguous).
 bool isInterior(const ReferenceImage& reference, int x, int y);

@@ -6,8 +6,11 @@
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "lighting/Evaluate.h"
+#include "lighting/Spot.h"
+#include "reference/TextureSampling.h"
 #include "scene/Transform.h"
 
 namespace shadelab::reference {
@@ -20,17 +23,51 @@ struct WorldVertex {
     dvec3 position;
     dvec3 normal;  // normalize(normalMatrix * n), as the vertex shader writes it
     dvec3 tangent; // mat3(M) * t, not yet orthogonalised
+    glm::dvec2 uv; // times the material's uvScale, as the vertex stage passes it on
 };
 
 struct Ray {
     dvec3 origin, direction;
 };
 
+// A light as the reference evaluates it: in double, a flashlight already at the eye.
+struct PlacedLight {
+    scene::LightType type;
+    dvec3 position, direction, color, attenuation;
+    double cosInner, cosOuter;
+};
+
 struct LightingContext {
-    const std::vector<scene::Light>& lights;
+    std::vector<PlacedLight> lights; // only those switched on
     dvec3 eye;
     dvec3 ambient;
 };
+
+// The scene's lights with every flashlight placed at the camera: at the eye, pointing at the
+// target. Computed here from the camera itself, not taken from the light set, which the
+// renderer's Observer keeps current: the two ways must agree.
+std::vector<PlacedLight> placeLights(const scene::Scene& scene) {
+    const scene::CameraDesc& camera = scene.camera.desc();
+    std::vector<PlacedLight> placed;
+    for (const scene::Light& light : scene.lights.lights()) {
+        if (!light.enabled) {
+            continue;
+        }
+        PlacedLight p{light.type,
+                      dvec3(light.position),
+                      dvec3(light.direction),
+                      dvec3(light.color),
+                      dvec3(light.attenuation),
+                      std::cos(glm::radians(static_cast<double>(light.innerDegrees))),
+                      std::cos(glm::radians(static_cast<double>(light.outerDegrees)))};
+        if (light.type == scene::LightType::Flashlight) {
+            p.position = dvec3(camera.eye);
+            p.direction = dvec3(camera.target) - dvec3(camera.eye);
+        }
+        placed.push_back(p);
+    }
+    return placed;
+}
 
 // LIGHTING.md's C at world point P, unclamped.
 dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, const dvec3& P,
@@ -39,18 +76,40 @@ dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, co
         lighting::makeSurfacePoint(N, tangent, glm::normalize(ctx.eye - P));
     std::vector<lighting::LightSample> samples;
     samples.reserve(ctx.lights.size());
-    for (const scene::Light& light : ctx.lights) {
-        const dvec3 color(light.color);
-        if (light.type == scene::LightType::Point) {
-            const dvec3 toLight = dvec3(light.position) - P;
-            const double d = glm::length(toLight);
-            const dvec3 k(light.attenuation);
-            samples.push_back({toLight / d, color / (k.x + k.y * d + k.z * d * d)});
-        } else {
-            samples.push_back({-glm::normalize(dvec3(light.direction)), color});
+    for (const PlacedLight& light : ctx.lights) {
+        if (light.type == scene::LightType::Directional) {
+            samples.push_back({-glm::normalize(light.direction), light.color});
+            continue;
         }
+        const dvec3 toLight = light.position - P;
+        const double d = glm::length(toLight);
+        const dvec3 L = toLight / d;
+        const dvec3& k = light.attenuation;
+        double factor = 1.0 / (k.x + k.y * d + k.z * d * d);
+        if (light.type == scene::LightType::Spot || light.type == scene::LightType::Flashlight) {
+            const double cosTheta = glm::dot(-L, glm::normalize(light.direction));
+            factor *= lighting::spotFactor(cosTheta, light.cosInner, light.cosOuter);
+        }
+        samples.push_back({L, light.color * factor});
     }
     return lighting::evaluate(material, point, samples, ctx.ambient);
+}
+
+// LIGHTING.md, "With a texture": C = t (.) K + S, with S the colour at rd = ra = 0 and K
+// what rd and ra add. Every mode evaluates K and S where it evaluates C and combines them with
+// the texel per pixel; Phong shading too, here, which the GPU computes as C(rd t, ra t)
+// instead, so the affine form itself is under test.
+struct AffineColor {
+    dvec3 K{0.0}, S{0.0};
+};
+
+AffineColor shadeAffine(const LightingContext& ctx, const lighting::Material& material,
+                        const dvec3& P, const dvec3& N, const dvec3& tangent) {
+    lighting::Material untextured = material;
+    untextured.rd = glm::vec3(0.0f);
+    untextured.ra = glm::vec3(0.0f);
+    const dvec3 S = shadeAt(ctx, untextured, P, N, tangent);
+    return {shadeAt(ctx, material, P, N, tangent) - S, S};
 }
 
 // Möller-Trumbore. Returns the ray parameter and the barycentrics (b0, b1, b2) of the hit.
@@ -213,6 +272,67 @@ void castRays(const RayThrough& rayThrough, const dvec3& p0, const dvec3& p1, co
     }
 }
 
+// The colour of one pixel of a triangle, unclamped, where each mode evaluates it: per pixel
+// (Phong), at the vertices and interpolated (Gouraud), or at the centroid with the face
+// normal (flat). `b` holds the perspective-correct barycentrics of the pixel centre.
+dvec3 shadePixel(const LightingContext& ctx, const scene::Object& object,
+                 const WorldVertex* const v[3], const dvec3& b) {
+    const lighting::Material& material = object.material;
+    const bool textured = static_cast<bool>(object.texture);
+    AffineColor affine;
+    switch (material.shading) {
+    case lighting::Shading::Phong: {
+        const dvec3 P = b[0] * v[0]->position + b[1] * v[1]->position + b[2] * v[2]->position;
+        const dvec3 N =
+            glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal);
+        const dvec3 T = b[0] * v[0]->tangent + b[1] * v[1]->tangent + b[2] * v[2]->tangent;
+        if (!textured) {
+            return shadeAt(ctx, material, P, N, T);
+        }
+        affine = shadeAffine(ctx, material, P, N, T);
+        break;
+    }
+    case lighting::Shading::Gouraud: {
+        // Untextured, the vertex stage clamps its colour before interpolation; textured, it
+        // passes K and S on unclamped, and the fragment clamps t K + S.
+        dvec3 color(0.0);
+        for (int k = 0; k < 3; ++k) {
+            if (textured) {
+                const AffineColor at =
+                    shadeAffine(ctx, material, v[k]->position, v[k]->normal, v[k]->tangent);
+                affine.K += b[k] * at.K;
+                affine.S += b[k] * at.S;
+            } else {
+                color += b[k] * glm::clamp(shadeAt(ctx, material, v[k]->position, v[k]->normal,
+                                                   v[k]->tangent),
+                                           0.0, 1.0);
+            }
+        }
+        if (!textured) {
+            return color;
+        }
+        break;
+    }
+    case lighting::Shading::Flat: {
+        dvec3 face = glm::normalize(
+            glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position));
+        if (glm::dot(face, v[0]->normal + v[1]->normal + v[2]->normal) < 0.0) {
+            face = -face;
+        }
+        const dvec3 centroid = (v[0]->position + v[1]->position + v[2]->position) / 3.0;
+        const dvec3 tangent = (v[0]->tangent + v[1]->tangent + v[2]->tangent) / 3.0;
+        if (!textured) {
+            return glm::clamp(shadeAt(ctx, material, centroid, face, tangent), 0.0, 1.0);
+        }
+        affine = shadeAffine(ctx, material, centroid, face, tangent);
+        break;
+    }
+    }
+    const glm::dvec2 uv = b[0] * v[0]->uv + b[1] * v[1]->uv + b[2] * v[2]->uv;
+    const dvec3 texel = sampleSurface(object.texture.texture->image, uv);
+    return texel * affine.K + affine.S;
+}
+
 } // namespace
 
 ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
@@ -222,7 +342,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         scene::computeCameraState(scene.camera.desc(), size.aspectRatio());
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection) * glm::dmat4(camera.view);
     const glm::dmat4 inverseViewProjection = glm::inverse(viewProjection);
-    const LightingContext ctx{scene.lights.lights(), dvec3(camera.eye),
+    const LightingContext ctx{placeLights(scene), dvec3(camera.eye),
                               dvec3(scene.lights.ambient())};
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
 
@@ -248,10 +368,12 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         const scene::Object& object = scene.objects[o];
         const glm::dmat4 model(models[o]);
         const glm::dmat3 normalMatrix(scene::normalMatrix(models[o]));
+        const glm::dvec2 uvScale(object.texture.uvScale);
         for (const geometry::Vertex& v : object.mesh->vertices) {
             worldVertices[o].push_back({dvec3(model * glm::dvec4(dvec3(v.position), 1.0)),
                                         glm::normalize(normalMatrix * dvec3(v.normal)),
-                                        glm::dmat3(model) * dvec3(v.tangent)});
+                                        glm::dmat3(model) * dvec3(v.tangent),
+                                        glm::dvec2(v.uv) * uvScale});
         }
     }
 
@@ -301,7 +423,12 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         for (int x = 0; x < width; ++x) {
             const PixelHit& hit = hits[static_cast<std::size_t>(y * width + x)];
             if (hit.object < 0) {
-                out.image.set(x, y, quantise(background));
+                if (scene.sky) {
+                    const dvec3 d = rayThrough(x + 0.5, y + 0.5).direction;
+                    out.image.set(x, y, quantise(lighting::toDisplay(skyColor(*scene.sky, d), srgb)));
+                } else {
+                    out.image.set(x, y, quantise(background));
+                }
                 continue;
             }
             const scene::Object& object = scene.objects[static_cast<std::size_t>(hit.object)];
@@ -311,39 +438,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                        &verts[indices[hit.triangle + 1]],
                                        &verts[indices[hit.triangle + 2]]};
             const dvec3& b = hit.barycentric;
-            dvec3 color;
-            switch (object.material.shading) {
-            case lighting::Shading::Phong: {
-                const dvec3 P =
-                    b[0] * v[0]->position + b[1] * v[1]->position + b[2] * v[2]->position;
-                const dvec3 N =
-                    glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal);
-                const dvec3 T = b[0] * v[0]->tangent + b[1] * v[1]->tangent + b[2] * v[2]->tangent;
-                color = glm::clamp(shadeAt(ctx, object.material, P, N, T), 0.0, 1.0);
-                break;
-            }
-            case lighting::Shading::Gouraud: {
-                color = dvec3(0.0);
-                for (int k = 0; k < 3; ++k) {
-                    color += b[k] * glm::clamp(shadeAt(ctx, object.material, v[k]->position,
-                                                       v[k]->normal, v[k]->tangent),
-                                               0.0, 1.0);
-                }
-                break;
-            }
-            case lighting::Shading::Flat: {
-                dvec3 face = glm::normalize(
-                    glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position));
-                if (glm::dot(face, v[0]->normal + v[1]->normal + v[2]->normal) < 0.0) {
-                    face = -face;
-                }
-                const dvec3 centroid = (v[0]->position + v[1]->position + v[2]->position) / 3.0;
-                const dvec3 tangent = (v[0]->tangent + v[1]->tangent + v[2]->tangent) / 3.0;
-                color =
-                    glm::clamp(shadeAt(ctx, object.material, centroid, face, tangent), 0.0, 1.0);
-                break;
-            }
-            }
+            const dvec3 color = glm::clamp(shadePixel(ctx, object, v, b), 0.0, 1.0);
             out.image.set(x, y, quantise(lighting::toDisplay(color, srgb)));
             out.objectIds[static_cast<std::size_t>(y * width + x)] = hit.object;
             // In flat shading the colour jumps across every edge. A centre this close to the

@@ -1,8 +1,11 @@
 #include "render/LightingProgram.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <glm/trigonometric.hpp>
 
 #include "lighting/Registry.h"
 #include "render/ShaderComposer.h"
@@ -26,11 +29,27 @@ gl::Program link(const ShaderSources& sources, lighting::ModelId model, lighting
     return gl::Program({shaders[0].get(), shaders[1].get()}, label);
 }
 
+// LIGHT_POINT, LIGHT_DIRECTIONAL and LIGHT_SPOT of lighting.glsl. A flashlight is a spot
+// whose position and direction the light set already took from the camera.
+int glslLightType(scene::LightType type) {
+    switch (type) {
+    case scene::LightType::Point:
+        return 0;
+    case scene::LightType::Directional:
+        return 1;
+    case scene::LightType::Spot:
+    case scene::LightType::Flashlight:
+        return 2;
+    }
+    return 0;
+}
+
 } // namespace
 
 LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId model,
                                  lighting::Shading shading, ShaderVariant variant)
-    : program_(link(sources, model, shading, variant)), model_(model), shading_(shading) {
+    : program_(link(sources, model, shading, variant)), model_(model), shading_(shading),
+      textured_(variant.textured) {
     const auto at = [this](const std::string& name) { return program_.uniformLocation(name); };
     modelMatrix_ = at("uModel");
     normalMatrix_ = at("uNormalMatrix");
@@ -40,6 +59,12 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
     ambient_ = at("uAmbient");
     lightCount_ = at("uLightCount");
     srgb_ = at("uSrgb");
+    uvScale_ = at("uUvScale");
+    if (textured_) {
+        // The sampler's unit is the program's own business, fixed once like its attributes.
+        program_.use();
+        gl::Program::set(at("uTexture"), static_cast<int>(textureUnit));
+    }
     material_ = {at("uMaterial.ra"),           at("uMaterial.rd"),
                  at("uMaterial.rs"),           at("uMaterial.h"),
                  at("uMaterial.roughness"),    at("uMaterial.f0"),
@@ -51,7 +76,8 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
         const std::string index = "[" + std::to_string(i) + "]";
         lights_[i] = {at("uLightType" + index), at("uLightPosition" + index),
                       at("uLightDirection" + index), at("uLightColor" + index),
-                      at("uLightAttenuation" + index)};
+                      at("uLightAttenuation" + index), at("uLightCosInner" + index),
+                      at("uLightCosOuter" + index)};
     }
 }
 
@@ -89,16 +115,22 @@ void LightingProgram::uploadCamera(const scene::CameraState& state) {
 
 void LightingProgram::uploadLights(const scene::LightsState& state) {
     gl::Program::set(ambient_, state.ambient);
-    gl::Program::set(lightCount_, static_cast<int>(state.lights.size()));
-    for (std::size_t i = 0; i < state.lights.size() && i < lights_.size(); ++i) {
-        const scene::Light& light = state.lights[i];
-        const LightLocations& at = lights_[i];
-        gl::Program::set(at.type, light.type == scene::LightType::Point ? 0 : 1);
+    // Lights that are switched off are not sent at all, so the shader loops over lit ones.
+    std::size_t count = 0;
+    for (const scene::Light& light : state.lights) {
+        if (!light.enabled || count == lights_.size()) {
+            continue;
+        }
+        const LightLocations& at = lights_[count++];
+        gl::Program::set(at.type, glslLightType(light.type));
         gl::Program::set(at.position, light.position);
         gl::Program::set(at.direction, light.direction);
         gl::Program::set(at.color, light.color);
         gl::Program::set(at.attenuation, light.attenuation);
+        gl::Program::set(at.cosInner, std::cos(glm::radians(light.innerDegrees)));
+        gl::Program::set(at.cosOuter, std::cos(glm::radians(light.outerDegrees)));
     }
+    gl::Program::set(lightCount_, static_cast<int>(count));
     ++lightUploads_;
 }
 
@@ -129,6 +161,11 @@ void LightingProgram::setMaterial(const lighting::Material& m) {
     gl::Program::set(material_.alphaY, m.alphaY);
     gl::Program::set(material_.nu, m.nu);
     gl::Program::set(material_.nv, m.nv);
+}
+
+void LightingProgram::setTexture(const gl::Texture& texture, const glm::vec2& uvScale) {
+    texture.bind(textureUnit);
+    gl::Program::set(uvScale_, uvScale);
 }
 
 } // namespace shadelab::render

@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "gl/Program.h"
+#include "gl/Texture.h"
 #include "lighting/Material.h"
 #include "render/Teaching.h"
 #include "scene/Camera.h"
@@ -39,6 +40,12 @@ public:
     void setOutputSrgb(bool srgb);
     void setModelMatrix(const glm::mat4& model);
     void setMaterial(const lighting::Material& material);
+    // Textured programs only: binds `texture` to the program's own unit, and the uv scale.
+    void setTexture(const gl::Texture& texture, const glm::vec2& uvScale);
+    bool isTextured() const { return textured_; }
+
+    // The unit a textured program samples its surface texture from (set once, after linking).
+    static constexpr GLuint textureUnit = 0;
 
     // How many times camera / light data went to the GPU (for tests of the Observer).
     std::size_t cameraUploads() const { return cameraUploads_; }
@@ -50,7 +57,7 @@ private:
             alphaX, alphaY, nu, nv;
     };
     struct LightLocations {
-        GLint type, position, direction, color, attenuation;
+        GLint type, position, direction, color, attenuation, cosInner, cosOuter;
     };
 
     void uploadCamera(const scene::CameraState& state);
@@ -59,8 +66,10 @@ private:
     gl::Program program_;
     lighting::ModelId model_;
     lighting::Shading shading_;
+    bool textured_;
 
-    GLint modelMatrix_, normalMatrix_, view_, projection_, eye_, ambient_, lightCount_, srgb_;
+    GLint modelMatrix_, normalMatrix_, view_, projection_, eye_, ambient_, lightCount_, srgb_,
+        uvScale_;
     MaterialLocations material_{};
     std::array<LightLocations, scene::maxLights> lights_{};
 

@@ -25,6 +25,8 @@ public:
     void replaceSources(std::unique_ptr<ShaderSources> sources);
 
     std::size_t builtCount() const { return programs_.size(); }
+    // Where the GLSL comes from now; the sky's programs are composed from the same files.
+    const ShaderSources& sources() const { return *sources_; }
     template <typename Visit> void forEach(Visit visit) {
         for (auto& [key, program] : programs_) {
             visit(*program);

@@ -38,14 +38,23 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     for (const scene::Object& object : scene.objects) {
+        const bool textured = static_cast<bool>(object.texture);
         LightingProgram& program = programs_.get(object.material.model, object.material.shading,
-                                                 shaderVariantOf(mistakes_));
+                                                 shaderVariantOf(mistakes_, textured));
         program.observe(scene.camera, scene.lights);
         program.use();
         program.setOutputSrgb(srgb);
         program.setModelMatrix(object.transform.matrix(timeSeconds));
         program.setMaterial(object.material);
+        if (textured) {
+            program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);
+        }
         gpuMesh(object.mesh).draw();
+    }
+    // Last, so the sky costs only the pixels that no object covered.
+    if (scene.sky) {
+        sky_.draw(programs_.sources(), *scene.sky, scene.camera.state(), srgb, skyAnchor_,
+                  textures_);
     }
 }
 

@@ -9,6 +9,8 @@
 #include "render/GpuMesh.h"
 #include "render/ProgramLibrary.h"
 #include "render/RenderTarget.h"
+#include "render/SkyPass.h"
+#include "render/TextureCache.h"
 #include "render/Teaching.h"
 #include "scene/Scene.h"
 
@@ -30,6 +32,12 @@ public:
     void setTeachingMistakes(const TeachingMistakes& mistakes) { mistakes_ = mistakes; }
     const TeachingMistakes& teachingMistakes() const { return mistakes_; }
 
+    // The viewer's K key: the sky stops following the camera and shows as a cube.
+    void setSkyAnchor(const SkyAnchor& anchor) { skyAnchor_ = anchor; }
+    const SkyAnchor& skyAnchor() const { return skyAnchor_; }
+
+    const TextureCache& textures() const { return textures_; }
+
 private:
     const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
 
@@ -42,6 +50,9 @@ private:
     };
     ProgramLibrary programs_;
     std::map<const geometry::MeshData*, CachedMesh> meshes_;
+    TextureCache textures_;
+    SkyPass sky_;
+    SkyAnchor skyAnchor_;
 };
 
 // Renders into a new offscreen framebuffer of `size` and reads it back.

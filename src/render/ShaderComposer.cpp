@@ -38,6 +38,18 @@ static std::string_view shadingDefine(lighting::Shading shading) {
     return "SHADING_PHONG";
 }
 
+// Appends one file, numbered so that a driver's "0:LINE" names it (see below).
+static void appendFile(ComposedSource& out, const ShaderSources& sources, std::string_view file) {
+    // Mesa ignores the source-string number of #line, so the file index is also carried in
+    // the line number itself: file K starts at line K * lineBlock + 1.
+    const std::size_t index = out.sourceNames.size();
+    out.text += "#line " + std::to_string(index * gl::lineBlock + 1) + " " +
+                std::to_string(index) + "\n";
+    out.text += sources.read(file);
+    out.text += "\n";
+    out.sourceNames.push_back(sources.label(file));
+}
+
 ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
                             lighting::Shading shading, GLenum stage, ShaderVariant variant) {
     const lighting::ModelInfo& info = lighting::model(model);
@@ -52,6 +64,9 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     out.text += "#define REFLECT " + std::string(info.glslFunction) + "\n";
     out.text += "#define AMBIENT " + std::string(info.glslAmbient) + "\n";
     out.text += std::string("#define MODEL_USES_LIGHTS ") + (info.usesLights ? "1" : "0") + "\n";
+    if (variant.textured) {
+        out.text += "#define TEXTURED\n";
+    }
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
         out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
@@ -62,14 +77,9 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
                               std::string(lighting::shadingName(shading)) + ">");
     for (std::string_view file :
-         {std::string_view("models.glsl"), std::string_view("lighting.glsl"), stageFile(stage)}) {
-        // Mesa ignores the source-string number of #line, so the file index is also carried in
-        // the line number itself: file K starts at line K * lineBlock + 1.
-        const std::size_t index = out.sourceNames.size();
-        out.text += "#line " + std::to_string(index * gl::lineBlock + 1) + " " +
-                    std::to_string(index) + "\n";
-        out.text += sources.read(file);
-        out.text += "\n";
+         {std::string_view("models.glsl"), std::string_view("output.glsl"),
+          std::string_view("lighting.glsl"), stageFile(stage)}) {
+        appendFile(out, sources, file);
         // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
         if (variant.normalsByModelMatrixW1) {
             out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
@@ -77,8 +87,29 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
         if (variant.specularWithoutFacingGuard) {
             out.text += "#define TEACHING_NO_FACING_GUARD\n";
         }
-        out.sourceNames.push_back(sources.label(file));
     }
+    return out;
+}
+
+ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind kind, GLenum stage) {
+    ComposedSource out;
+    out.text = "#version 330 core\n";
+    switch (kind) {
+    case scene::Sky::Kind::Gradient:
+        out.text += "#define SKY_GRADIENT\n";
+        break;
+    case scene::Sky::Kind::Cubemap:
+        out.text += "#define SKY_CUBEMAP\n";
+        break;
+    case scene::Sky::Kind::Dome:
+        out.text += "#define SKY_DOME\n";
+        break;
+    }
+    out.sourceNames.push_back("<defines for the sky>");
+    if (stage == GL_FRAGMENT_SHADER) {
+        appendFile(out, sources, "output.glsl");
+    }
+    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "sky.vert" : "sky.frag");
     return out;
 }
 

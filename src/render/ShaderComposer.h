@@ -1,6 +1,6 @@
 #pragma once
 // Builds the GLSL of one program stage from a handful of files and #defines: every
-// model x shading pair comes from the same four files, never from copies.
+// model x shading pair comes from the same few files, never from copies; so does the sky.
 
 #include <string>
 #include <vector>
@@ -10,6 +10,7 @@
 #include "lighting/Material.h"
 #include "render/ShaderSources.h"
 #include "render/Teaching.h"
+#include "scene/Texture.h"
 
 namespace shadelab::render {
 
@@ -23,5 +24,12 @@ std::vector<GLenum> stagesFor(lighting::Shading shading);
 
 ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
                             lighting::Shading shading, GLenum stage, ShaderVariant variant = {});
+
+} // namespace shadelab::render
+
+namespace shadelab::render {
+
+// The sky's two stages (sky.vert, and output.glsl + sky.frag) for one kind of sky.
+ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind kind, GLenum stage);
 
 } // namespace shadelab::render

@@ -27,15 +27,17 @@ struct TeachingMistakes {
     }
 };
 
-// The mistakes that live in the GLSL, as a key for the program library.
+// What else, beside the model and the shading mode, changes a program's GLSL: the mistakes
+// that live there, and whether the surface samples a texture. A key for the program library.
 struct ShaderVariant {
     bool normalsByModelMatrixW1 = false;
     bool specularWithoutFacingGuard = false;
+    bool textured = false;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 
-inline ShaderVariant shaderVariantOf(const TeachingMistakes& m) {
-    return {m.normalsByModelMatrixW1, m.specularWithoutFacingGuard};
+inline ShaderVariant shaderVariantOf(const TeachingMistakes& m, bool textured = false) {
+    return {m.normalsByModelMatrixW1, m.specularWithoutFacingGuard, textured};
 }
 
 } // namespace shadelab::render

@@ -34,7 +34,8 @@ Scene loadBuiltinScene(std::string_view name) {
     for (const BuiltinScene& scene : builtinScenes()) {
         if (scene.name == name) {
             // Named after the file it was embedded from, so a message points at scenes/.
-            return parseScene(scene.json, "built-in scenes/" + std::string(name) + ".json", ".");
+            return parseScene(scene.json, "built-in scenes/" + std::string(name) + ".json", ".",
+                              loader::AssetSource::Embedded);
         }
     }
     std::string known;

@@ -1,5 +1,6 @@
 #include "scene/Camera.h"
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace shadelab::scene {
@@ -8,7 +9,7 @@ CameraState computeCameraState(const CameraDesc& desc, float aspectRatio) {
     return CameraState{
         glm::lookAt(desc.eye, desc.target, desc.up),
         glm::perspective(glm::radians(desc.fovYDegrees), aspectRatio, desc.near, desc.far),
-        desc.eye};
+        desc.eye, glm::normalize(desc.target - desc.eye)};
 }
 
 Camera::Camera(const CameraDesc& desc)
@@ -46,7 +47,7 @@ void Camera::update() {
         next.projection = *projectionOverride_;
     }
     if (next.view == state_.view && next.projection == state_.projection &&
-        next.eye == state_.eye) {
+        next.eye == state_.eye && next.forward == state_.forward) {
         return; // nothing changed, so nobody needs to upload anything
     }
     state_ = next;

@@ -18,6 +18,7 @@ struct CameraState {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
     glm::vec3 eye{0.0f};
+    glm::vec3 forward{0.0f, 0.0f, -1.0f}; // normalize(target - eye): where a flashlight points
 };
 
 struct CameraDesc {

@@ -1,6 +1,9 @@
 #include "scene/Lights.h"
 
 #include <stdexcept>
+#include <string>
+
+#include <glm/geometric.hpp>
 
 namespace shadelab::scene {
 
@@ -22,25 +25,75 @@ Light Light::directional(const glm::vec3& direction, const glm::vec3& color) {
     return l;
 }
 
-static bool operator==(const Light& a, const Light& b) {
-    return a.type == b.type && a.position == b.position && a.direction == b.direction &&
-           a.color == b.color && a.attenuation == b.attenuation;
+Light Light::spot(const glm::vec3& position, const glm::vec3& direction, float innerDegrees,
+                  float outerDegrees, const glm::vec3& color, const glm::vec3& attenuation) {
+    Light l = point(position, color, attenuation);
+    l.type = LightType::Spot;
+    l.direction = direction;
+    l.innerDegrees = innerDegrees;
+    l.outerDegrees = outerDegrees;
+    return l;
+}
+
+Light Light::flashlight(float innerDegrees, float outerDegrees, const glm::vec3& color,
+                        const glm::vec3& attenuation) {
+    Light l = spot(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, innerDegrees, outerDegrees, color,
+                   attenuation);
+    l.type = LightType::Flashlight;
+    return l;
+}
+
+Light placedFlashlight(const Light& flashlight, const glm::vec3& eye, const glm::vec3& forward) {
+    Light placed = flashlight;
+    placed.position = eye;
+    placed.direction = forward;
+    return placed;
+}
+
+LightSet::LightSet(LightSet&& other) noexcept
+    : state_(std::move(other.state_)), subject_(std::move(other.subject_)),
+      self_(std::move(other.self_)), cameraSubscription_(std::move(other.cameraSubscription_)),
+      lastCamera_(std::move(other.lastCamera_)) {
+    *self_ = this;
+    other.self_ = std::make_shared<LightSet*>(&other);
+}
+
+LightSet& LightSet::operator=(LightSet&& other) noexcept {
+    if (this != &other) {
+        cameraSubscription_.reset();
+        state_ = std::move(other.state_);
+        subject_ = std::move(other.subject_);
+        self_ = std::move(other.self_);
+        cameraSubscription_ = std::move(other.cameraSubscription_);
+        lastCamera_ = std::move(other.lastCamera_);
+        *self_ = this;
+        other.self_ = std::make_shared<LightSet*>(&other);
+    }
+    return *this;
 }
 
 void LightSet::set(std::size_t index, const Light& light) {
     Light& current = state_.lights.at(index);
-    if (current == light) {
+    Light next = light;
+    if (next.type == LightType::Flashlight && lastCamera_) {
+        next = placedFlashlight(next, lastCamera_->eye, lastCamera_->forward);
+    }
+    if (current == next) {
         return;
     }
-    current = light;
+    current = next;
     subject_.notify(state_);
 }
 
 void LightSet::add(const Light& light) {
     if (state_.lights.size() >= maxLights) {
-        throw std::length_error("a scene holds at most 16 lights");
+        throw std::length_error("a scene holds at most " + std::to_string(maxLights) + " lights");
     }
-    state_.lights.push_back(light);
+    Light next = light;
+    if (next.type == LightType::Flashlight && lastCamera_) {
+        next = placedFlashlight(next, lastCamera_->eye, lastCamera_->forward);
+    }
+    state_.lights.push_back(next);
     subject_.notify(state_);
 }
 
@@ -54,7 +107,42 @@ void LightSet::setAmbient(const glm::vec3& ambient) {
 
 void LightSet::setAll(LightsState state) {
     state_ = std::move(state);
+    if (lastCamera_) {
+        for (Light& light : state_.lights) {
+            if (light.type == LightType::Flashlight) {
+                light = placedFlashlight(light, lastCamera_->eye, lastCamera_->forward);
+            }
+        }
+    }
     subject_.notify(state_);
+}
+
+void LightSet::carryFlashlights(Camera& camera) {
+    std::weak_ptr<LightSet*> where = self_;
+    // The camera calls at once with its current state, which places every flashlight.
+    cameraSubscription_ = camera.subscribe([where](const CameraState& state) {
+        if (auto self = where.lock()) {
+            (*self)->followCamera(state);
+        }
+    });
+}
+
+void LightSet::followCamera(const CameraState& camera) {
+    lastCamera_ = camera;
+    bool moved = false;
+    for (Light& light : state_.lights) {
+        if (light.type != LightType::Flashlight) {
+            continue;
+        }
+        const Light placed = placedFlashlight(light, camera.eye, camera.forward);
+        if (!(placed == light)) {
+            light = placed;
+            moved = true;
+        }
+    }
+    if (moved) {
+        subject_.notify(state_);
+    }
 }
 
 } // namespace shadelab::scene

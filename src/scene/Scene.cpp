@@ -7,7 +7,7 @@ void Scene::overrideModel(lighting::ModelId model) {
         object.material.model = model;
     }
     for (auto& [name, material] : materials) {
-        material.model = model;
+        material.params.model = model;
     }
 }
 
@@ -16,7 +16,7 @@ void Scene::overrideShading(lighting::Shading shading) {
         object.material.shading = shading;
     }
     for (auto& [name, material] : materials) {
-        material.shading = shading;
+        material.params.shading = shading;
     }
 }
 

@@ -14,6 +14,7 @@
 #include "lighting/Material.h"
 #include "scene/Camera.h"
 #include "scene/Lights.h"
+#include "scene/Texture.h"
 #include "scene/Transform.h"
 
 namespace shadelab::scene {
@@ -25,7 +26,14 @@ struct Object {
     std::string meshLabel;                          // e.g. "sphere 48x31", for the UI
     std::shared_ptr<const geometry::MeshData> mesh; // shared between objects that reuse it
     lighting::Material material;
+    SurfaceTexture texture; // optional: the texel multiplies rd and ra
     Transform transform;
+};
+
+// A named material of the file: the lighting parameters and, optionally, a texture.
+struct SurfaceMaterial {
+    lighting::Material params;
+    SurfaceTexture texture;
 };
 
 struct ImageSize {
@@ -43,9 +51,13 @@ public:
     ColorSpace colorSpace = ColorSpace::Linear;
     Camera camera;
     LightSet lights;
-    std::map<std::string, lighting::Material> materials; // the named materials of the file
+    std::optional<Sky> sky; // drawn where no object is, instead of the background
+    std::map<std::string, SurfaceMaterial> materials; // the named materials of the file
     std::vector<Object> objects;
     std::optional<std::filesystem::path> sourceFile; // empty for a built-in scene
+
+    // Keeps every flashlight at the camera (LightSet::carryFlashlights); the loader calls it.
+    void carryFlashlights() { lights.carryFlashlights(camera); }
 
     // --model / --shading: override every material.
     void overrideModel(lighting::ModelId model);

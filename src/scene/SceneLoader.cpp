@@ -23,6 +23,7 @@
 #include "scene/loader/MeshReader.h"
 #include "scene/loader/Messages.h"
 #include "scene/loader/PositionedJson.h"
+#include "scene/loader/TextureReader.h"
 #include "scene/loader/TransformReader.h"
 #include "scene/loader/Validator.h"
 
@@ -31,7 +32,10 @@ namespace {
 
 using loader::formatNumber;
 using loader::inQuotes;
+using loader::AssetReader;
+using loader::AssetSource;
 using loader::MeshReader;
+using loader::TextureReader;
 using loader::Node;
 using loader::suggestion;
 using loader::unbounded;
@@ -59,15 +63,21 @@ void readFormat(const Validator& check, const Node& root) {
     }
 }
 
-Object readObject(const Validator& check, MeshReader& meshes, const Node& node,
-                  const std::map<std::string, lighting::Material>& named) {
+// The readers that share what they load between the objects of one scene.
+struct Readers {
+    MeshReader meshes;
+    TextureReader textures;
+};
+
+Object readObject(const Validator& check, Readers& readers, const Node& node,
+                  const std::map<std::string, SurfaceMaterial>& named) {
     check.requireObject(node, "an object with a \"mesh\" and a \"material\"");
     check.checkKeys(node, {"name", "mesh", "material", "transform"}, " in an object");
     Object object;
     if (check.has(node, "name")) {
         object.name = check.string(check.member(node, "name"));
     }
-    object.mesh = meshes.read(
+    object.mesh = readers.meshes.read(
         check,
         check.require(node, "mesh",
                       "add \"mesh\": \"sphere\" (or plane, cube, triangle, a parametric "
@@ -91,9 +101,12 @@ Object readObject(const Validator& check, MeshReader& meshes, const Node& node,
             check.fail(materialNode, "unknown material " + inQuotes(name) + "; " +
                                          suggestion(name, names, "the named materials"));
         }
-        object.material = it->second;
+        object.material = it->second.params;
+        object.texture = it->second.texture;
     } else {
-        object.material = readMaterial(check, materialNode);
+        SurfaceMaterial material = readMaterial(check, materialNode, readers.textures);
+        object.material = material.params;
+        object.texture = material.texture;
     }
     if (check.has(node, "transform")) {
         object.transform = readTransform(check, check.member(node, "transform"));
@@ -102,7 +115,7 @@ Object readObject(const Validator& check, MeshReader& meshes, const Node& node,
 }
 
 // Converts the parsed document into a Scene, checking every rule of the format.
-Scene readScene(const Validator& check, MeshReader& meshes, const Node& root,
+Scene readScene(const Validator& check, Readers& readers, const Node& root,
                 const std::string& fileLabel) {
     if (!root.value.is_object()) {
         check.wrongType(root, "a JSON object { ... } at the top level of the scene file");
@@ -110,7 +123,7 @@ Scene readScene(const Validator& check, MeshReader& meshes, const Node& root,
     readFormat(check, root);
     check.checkKeys(root,
                     {"format", "name", "size", "background", "colorSpace", "ambient", "camera",
-                     "lights", "materials", "objects"},
+                     "lights", "materials", "objects", "sky"},
                     " at the top level");
 
     Scene scene;
@@ -166,7 +179,8 @@ Scene readScene(const Validator& check, MeshReader& meshes, const Node& root,
                             "an object of named materials, e.g. {\"blue\": {\"rd\": [0, 0, 1]}}");
         for (const auto& item : materials.value.items()) {
             scene.materials.emplace(item.key(),
-                                    readMaterial(check, check.member(materials, item.key())));
+                                    readMaterial(check, check.member(materials, item.key()),
+                                                 readers.textures));
         }
     }
     const Node objects = check.require(
@@ -179,15 +193,19 @@ Scene readScene(const Validator& check, MeshReader& meshes, const Node& root,
     }
     for (std::size_t i = 0; i < objects.value.size(); ++i) {
         scene.objects.push_back(
-            readObject(check, meshes, check.element(objects, i), scene.materials));
+            readObject(check, readers, check.element(objects, i), scene.materials));
     }
+    if (check.has(root, "sky")) {
+        scene.sky = readers.textures.readSky(check, check.member(root, "sky"));
+    }
+    scene.carryFlashlights();
     return scene;
 }
 
 } // namespace
 
 Scene parseScene(std::string_view json, const std::string& fileLabel,
-                 const std::filesystem::path& baseDirectory) {
+                 const std::filesystem::path& baseDirectory, loader::AssetSource assets) {
     // Stage 1: parse, recording positions.
     loader::PositionedJson parsed = loader::parsePositionedJson(json);
     const Validator check(fileLabel, json, std::move(parsed.positions));
@@ -195,8 +213,8 @@ Scene parseScene(std::string_view json, const std::string& fileLabel,
         check.failAt(parsed.error->offset, parsed.error->path, parsed.error->message);
     }
     // Stage 2: validate and convert.
-    MeshReader meshes(baseDirectory);
-    return readScene(check, meshes, Node{parsed.document, ""}, fileLabel);
+    Readers readers{MeshReader(baseDirectory), TextureReader(AssetReader(baseDirectory, assets))};
+    return readScene(check, readers, Node{parsed.document, ""}, fileLabel);
 }
 
 Scene loadSceneFile(const std::filesystem::path& file) {

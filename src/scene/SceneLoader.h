@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scene/Scene.h"
+#include "scene/loader/AssetReader.h"
 
 namespace shadelab::scene {
 
@@ -19,9 +20,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Parses JSON text. `fileLabel` names it in messages; `baseDirectory` resolves mesh file paths.
+// Parses JSON text. `fileLabel` names it in messages; `baseDirectory` resolves mesh file paths,
+// and texture paths too, which a built-in scene finds among the embedded files instead.
 Scene parseScene(std::string_view json, const std::string& fileLabel,
-                 const std::filesystem::path& baseDirectory);
+                 const std::filesystem::path& baseDirectory,
+                 loader::AssetSource assets = loader::AssetSource::Disk);
 
 // Reads and parses a scene file.
 Scene loadSceneFile(const std::filesystem::path& file);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <exception>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "render/ShaderSources.h"
@@ -37,13 +38,14 @@ SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
 }
 
 void SceneSession::prepare(render::Renderer& renderer, const scene::Scene& scene) {
-    std::set<std::pair<lighting::ModelId, lighting::Shading>> needed;
+    std::set<std::tuple<lighting::ModelId, lighting::Shading, bool>> needed;
     for (const scene::Object& object : scene.objects) {
-        needed.emplace(object.material.model, object.material.shading);
+        needed.emplace(object.material.model, object.material.shading,
+                       static_cast<bool>(object.texture));
     }
-    for (const auto& [model, shading] : needed) {
+    for (const auto& [model, shading, textured] : needed) {
         renderer.programs().get(model, shading,
-                                render::shaderVariantOf(renderer.teachingMistakes()));
+                                render::shaderVariantOf(renderer.teachingMistakes(), textured));
     }
 }
 
@@ -56,7 +58,7 @@ Failure SceneSession::changeEverywhere(const std::function<void(lighting::Materi
         }
     }
     for (auto& [name, material] : scene_->materials) {
-        change(material);
+        change(material.params);
     }
     return std::nullopt;
 }
@@ -72,8 +74,9 @@ Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {
 Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Material& material) {
     try {
         // After a reload the programs come from disk, where a model's GLSL may not compile.
+        const bool textured = static_cast<bool>(scene_->objects.at(objectIndex).texture);
         renderer_->programs().get(material.model, material.shading,
-                                  render::shaderVariantOf(renderer_->teachingMistakes()));
+                                  render::shaderVariantOf(renderer_->teachingMistakes(), textured));
     } catch (const std::exception& e) {
         return std::string(e.what());
     }

@@ -1,5 +1,4 @@
-// The GPU against the CPU reference, on interior pixels (3x3 neighbourhood on one object).
-// Targets from the core issue: >= 99.5% of them within 2/255, and none over 8/255.
+// The GPU against the CPU reference for the lecture's models and modes (ReferenceCheck.h).
 
 #include <algorithm>
 #include <cstdio>
@@ -7,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "GlTestEnvironment.h"
+#include "ReferenceCheck.h"
 #include "lighting/Registry.h"
 #include "reference/ImageCompare.h"
 #include "scene/SceneLoader.h"
@@ -14,19 +14,8 @@
 namespace shadelab {
 namespace {
 
-constexpr scene::ImageSize testSize{128, 96};
-constexpr double minFractionWithin2 = 0.995;
-constexpr int maxAllowedDifference = 8;
-
-void expectMatchesReference(scene::Scene& scene, scene::ImageSize size, const std::string& label) {
-    const io::Image gpu = render::renderOffscreen(testing::sharedRenderer(), scene, size);
-    const reference::ReferenceImage cpu = reference::renderReference(scene, size);
-    const reference::Comparison c = reference::compareInterior(gpu, cpu, 2);
-    std::printf("[ reference ] %-32s %s\n", label.c_str(), c.summary().c_str());
-    EXPECT_GT(c.interiorPixels, 500u) << label << ": too few interior pixels to judge";
-    EXPECT_GE(c.fractionWithin(), minFractionWithin2) << label << ": " << c.summary();
-    EXPECT_LE(c.maxDifference, maxAllowedDifference) << label << ": " << c.summary();
-}
+using testing::expectMatchesReference;
+constexpr scene::ImageSize testSize = testing::referenceTestSize;
 
 class EveryModelAndShading
     : public ::testing::TestWithParam<std::tuple<lighting::ModelId, lighting::Shading>> {};

@@ -3,64 +3,159 @@
 #include "scene/loader/LightReader.h"
 
 #include <algorithm>
+#include <string_view>
 
 #include "scene/loader/JsonPaths.h"
 #include "scene/loader/Messages.h"
 
 namespace shadelab::scene::loader {
+namespace {
+
+struct LightKind {
+    std::string_view name;
+    LightType type;
+    std::vector<std::string> keys; // every key a light of this kind may have
+};
+
+const std::vector<LightKind>& lightKinds() {
+    static const std::vector<LightKind> kinds{
+        {"point", LightType::Point, {"type", "position", "color", "attenuation"}},
+        {"directional", LightType::Directional, {"type", "direction", "color"}},
+        {"spot",
+         LightType::Spot,
+         {"type", "position", "direction", "color", "attenuation", "innerDegrees",
+          "outerDegrees"}},
+        {"flashlight",
+         LightType::Flashlight,
+         {"type", "color", "attenuation", "innerDegrees", "outerDegrees"}},
+    };
+    return kinds;
+}
+
+const LightKind& kindOf(LightType type) {
+    for (const LightKind& kind : lightKinds()) {
+        if (kind.type == type) {
+            return kind;
+        }
+    }
+    return lightKinds().front();
+}
+
+bool contains(const std::vector<std::string>& keys, const std::string& key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+// An unknown key names the light types it belongs to, since a key of the wrong type is the
+// usual mistake (a direction on a point light, a position on the flashlight).
+void checkLightKeys(const Validator& check, const Node& node, const LightKind& kind) {
+    for (const auto& item : node.value.items()) {
+        if (contains(kind.keys, item.key())) {
+            continue;
+        }
+        const std::string path = memberPath(node.path, item.key());
+        if (kind.type == LightType::Flashlight &&
+            (item.key() == "position" || item.key() == "direction")) {
+            check.failKey(path, "a flashlight has no " + inQuotes(item.key()) +
+                                    ": the camera carries it, at the eye, pointing at the target; "
+                                    "use a \"spot\" light for a fixed one");
+        }
+        std::vector<std::string> owners;
+        for (const LightKind& other : lightKinds()) {
+            if (contains(other.keys, item.key())) {
+                owners.emplace_back(other.name);
+            }
+        }
+        if (!owners.empty()) {
+            std::string list;
+            for (const std::string& owner : owners) {
+                list += (list.empty() ? "" : ", ") + owner;
+            }
+            check.failKey(path, "unknown key for a " + std::string(kind.name) + " light; " +
+                                    inQuotes(item.key()) + " belongs to " + list +
+                                    " lights; valid keys here are: " + joinQuoted(kind.keys));
+        }
+        check.failKey(path,
+                      "unknown key; " + suggestion(item.key(), kind.keys, "valid keys here"));
+    }
+}
+
+glm::vec3 readAttenuation(const Validator& check, const Node& att) {
+    if (!att.value.is_array() || att.value.size() != 3) {
+        check.wrongType(att, "an array of 3 numbers [kc, kl, kq]");
+    }
+    glm::vec3 k(0.0f);
+    for (int i = 0; i < 3; ++i) {
+        k[i] = check.ranged(check.element(att, static_cast<std::size_t>(i)), 0.0, false, unbounded);
+    }
+    if (k == glm::vec3(0.0f)) {
+        check.fail(att, "kc, kl and kq must not all be 0; use [1, 0, 0] for no attenuation");
+    }
+    return k;
+}
+
+// The cone of LIGHTING.md: 0 <= inner <= outer < 90 and outer > 0.
+void readCone(const Validator& check, const Node& node, Light& light) {
+    if (check.has(node, "outerDegrees")) {
+        const Node outer = check.member(node, "outerDegrees");
+        light.outerDegrees = check.ranged(outer, 0.0, true, 90.0);
+        if (light.outerDegrees >= 90.0f) {
+            check.fail(outer, "must be < 90, got " + formatNumber(light.outerDegrees) +
+                                  "; a cone of 90 degrees or more lights a whole half-space, "
+                                  "so use a point light");
+        }
+    }
+    if (check.has(node, "innerDegrees")) {
+        light.innerDegrees = check.ranged(check.member(node, "innerDegrees"), 0.0, false, 90.0);
+    }
+    if (light.innerDegrees > light.outerDegrees) {
+        const Node at = check.has(node, "innerDegrees") ? check.member(node, "innerDegrees")
+                                                        : check.member(node, "outerDegrees");
+        check.fail(at, "innerDegrees " + formatNumber(light.innerDegrees) +
+                           " is more than outerDegrees " + formatNumber(light.outerDegrees) +
+                           "; the full-intensity cone lies inside the outer one, so make inner "
+                           "<= outer (equal gives a hard edge)");
+    }
+}
+
+} // namespace
 
 Light readLight(const Validator& check, const Node& node) {
     check.requireObject(node,
                         "a light object, e.g. {\"type\": \"point\", \"position\": [0, 0, 0]}");
-    const Node typeNode = check.require(node, "type", "add \"type\": \"point\" or \"directional\"");
-    const LightType type = check.choice<LightType>(
-        typeNode, {{"point", LightType::Point}, {"directional", LightType::Directional}},
-        "light type");
-    const std::vector<std::string> pointKeys{"type", "position", "color", "attenuation"};
-    const std::vector<std::string> directionalKeys{"type", "direction", "color"};
-    const auto& allowed = type == LightType::Point ? pointKeys : directionalKeys;
-    const auto& other = type == LightType::Point ? directionalKeys : pointKeys;
-    for (const auto& item : node.value.items()) {
-        if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) {
-            continue;
-        }
-        const std::string path = memberPath(node.path, item.key());
-        if (std::find(other.begin(), other.end(), item.key()) != other.end()) {
-            check.failKey(path,
-                          "unknown key for a " +
-                              std::string(type == LightType::Point ? "point" : "directional") +
-                              " light; " + inQuotes(item.key()) + " belongs to " +
-                              (type == LightType::Point ? "directional" : "point") +
-                              " lights; valid keys here are: " + joinQuoted(allowed));
-        }
-        check.failKey(path, "unknown key; " + suggestion(item.key(), allowed, "valid keys here"));
+    const Node typeNode = check.require(
+        node, "type", "add \"type\": \"point\", \"directional\", \"spot\" or \"flashlight\"");
+    std::vector<std::pair<std::string, LightType>> options;
+    for (const LightKind& kind : lightKinds()) {
+        options.emplace_back(std::string(kind.name), kind.type);
     }
-    Light light;
+    const LightType type = check.choice<LightType>(typeNode, options, "light type");
+    const LightKind& kind = kindOf(type);
+    checkLightKeys(check, node, kind);
+
+    Light light; // a spot's and a flashlight's cone defaults are Light's: 15 and 20 degrees
     light.type = type;
     if (check.has(node, "color")) {
         light.color = check.color(check.member(node, "color"), 0.0, unbounded);
     }
-    if (type == LightType::Point) {
+    if (type == LightType::Point || type == LightType::Spot) {
         light.position = check.vec3(check.require(node, "position", "add \"position\": [x, y, z]"));
-        if (check.has(node, "attenuation")) {
-            const Node att = check.member(node, "attenuation");
-            if (!att.value.is_array() || att.value.size() != 3) {
-                check.wrongType(att, "an array of 3 numbers [kc, kl, kq]");
-            }
-            for (int i = 0; i < 3; ++i) {
-                light.attenuation[i] = check.ranged(check.element(att, static_cast<std::size_t>(i)),
-                                                    0.0, false, unbounded);
-            }
-            if (light.attenuation == glm::vec3(0.0f)) {
-                check.fail(att,
-                           "kc, kl and kq must not all be 0; use [1, 0, 0] for no attenuation");
-            }
-        }
-    } else {
+    }
+    if (type == LightType::Directional) {
         light.direction = check.nonZeroVec3(
             check.require(node, "direction",
                           "add \"direction\": [x, y, z], the way the light travels"),
             "direction");
+    }
+    if (type == LightType::Spot) {
+        light.direction = check.nonZeroVec3(
+            check.require(node, "direction", "add \"direction\": [x, y, z], where the spot points"),
+            "direction");
+    }
+    if (light.isPositional() && check.has(node, "attenuation")) {
+        light.attenuation = readAttenuation(check, check.member(node, "attenuation"));
+    }
+    if (light.hasCone()) {
+        readCone(check, node, light);
     }
     return light;
 }

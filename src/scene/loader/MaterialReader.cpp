@@ -54,7 +54,7 @@ const ParamSpec* findParameter(std::string_view key) {
 // The keys a material may have: model, shading and every parameter of every model.
 const std::vector<std::string>& materialKeys() {
     static const std::vector<std::string> keys = [] {
-        std::vector<std::string> list{"model", "shading"};
+        std::vector<std::string> list{"model", "shading", "texture", "uvScale"};
         for (const lighting::ModelInfo& info : lighting::models()) {
             for (std::string_view parameter : info.parameters) {
                 if (std::find(list.begin(), list.end(), parameter) == list.end()) {
@@ -69,7 +69,7 @@ const std::vector<std::string>& materialKeys() {
 
 } // namespace
 
-lighting::Material readMaterial(const Validator& check, const Node& node) {
+SurfaceMaterial readMaterial(const Validator& check, const Node& node, TextureReader& textures) {
     check.requireObject(node, "a material object, e.g. {\"model\": \"phong\", \"rd\": 0.8}, or the "
                               "name of a material");
     check.checkKeys(node, materialKeys(), " in a material");
@@ -91,7 +91,8 @@ lighting::Material readMaterial(const Validator& check, const Node& node) {
         material.shading = check.choice(check.member(node, "shading"), options, "shading");
     }
     for (const auto& item : node.value.items()) {
-        if (item.key() == "model" || item.key() == "shading") {
+        if (item.key() == "model" || item.key() == "shading" || item.key() == "texture" ||
+            item.key() == "uvScale") {
             continue;
         }
         const ParamSpec* spec = findParameter(item.key());
@@ -117,7 +118,18 @@ lighting::Material readMaterial(const Validator& check, const Node& node) {
         }
         }
     }
-    return material;
+    SurfaceMaterial surface{material, {}};
+    if (check.has(node, "texture")) {
+        surface.texture.texture = textures.readTexture(check, check.member(node, "texture"));
+        // SCENE_FORMAT.md: a textured material's rd defaults to 1, so the texture shows as it is.
+        if (!check.has(node, "rd")) {
+            surface.params.rd = glm::vec3(1.0f);
+        }
+    }
+    if (check.has(node, "uvScale")) {
+        surface.texture.uvScale = textures.readUvScale(check, check.member(node, "uvScale"));
+    }
+    return surface;
 }
 
 } // namespace shadelab::scene::loader

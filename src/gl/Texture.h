@@ -1,0 +1,41 @@
+#pragma once
+// A texture object: a 2D image or a cube map, sRGB-encoded 8-bit RGBA, so the driver decodes
+// each texel to linear before it filters (filtering in sRGB would darken every edge).
+//
+// Move-only, like every wrapper here. It is bound by the program that samples it, to that
+// program's unit (bind), never left bound as global state by whoever made it.
+
+#include <array>
+#include <cstdint>
+
+#include "gl/Handle.h"
+
+namespace shadelab::gl {
+
+namespace detail {
+void deleteTexture(GLuint id);
+}
+
+enum class Wrap { Repeat, ClampToEdge };
+
+class Texture {
+public:
+    // rgba holds width x height texels, the first row being t = 0 (the bottom of a picture).
+    // Mipmaps are generated; filtering is trilinear.
+    static Texture srgb2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT);
+    // Six square faces of `side` texels in GL's order (+x, -x, +y, -y, +z, -z); each face's
+    // first row is t = 0 in GL's cube-map convention. Clamped at the face edges.
+    static Texture srgbCube(int side, const std::array<const std::uint8_t*, 6>& faces);
+
+    GLuint id() const { return handle_.id(); }
+    GLenum target() const { return target_; }
+    // glActiveTexture(GL_TEXTURE0 + unit), then bind.
+    void bind(GLuint unit) const;
+
+private:
+    Texture(GLenum target);
+    Handle<detail::deleteTexture> handle_;
+    GLenum target_;
+};
+
+} // namespace shadelab::gl

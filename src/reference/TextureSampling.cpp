@@ -1,0 +1,110 @@
+#include "reference/TextureSampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/common.hpp>
+
+namespace shadelab::reference {
+namespace {
+
+enum class Wrap { Repeat, Clamp };
+
+int wrapIndex(int i, int size, Wrap wrap) {
+    if (wrap == Wrap::Clamp) {
+        return std::clamp(i, 0, size - 1);
+    }
+    const int m = i % size;
+    return m < 0 ? m + size : m;
+}
+
+glm::dvec3 texel(const io::Image& image, int x, int row) {
+    const io::Rgba c = image.at(x, row);
+    return {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)};
+}
+
+// GL_LINEAR at texture coordinate (s, t) in [0, 1]: texel centres sit at (i + 0.5) / size.
+// `topRowIsT0` says which image row holds t = 0: the top for cube faces, the bottom for 2D
+// textures (whose rows go up bottom first).
+glm::dvec3 bilinear(const io::Image& image, double s, double t, Wrap wrapS, Wrap wrapT,
+                    bool topRowIsT0) {
+    const int w = image.width(), h = image.height();
+    const double x = s * w - 0.5, y = t * h - 0.5;
+    const double x0f = std::floor(x), y0f = std::floor(y);
+    const double fx = x - x0f, fy = y - y0f;
+    const int x0 = static_cast<int>(x0f), y0 = static_cast<int>(y0f);
+    auto at = [&](int i, int j) {
+        const int col = wrapIndex(i, w, wrapS);
+        const int glRow = wrapIndex(j, h, wrapT);
+        return texel(image, col, topRowIsT0 ? glRow : h - 1 - glRow);
+    };
+    return (1 - fx) * (1 - fy) * at(x0, y0) + fx * (1 - fy) * at(x0 + 1, y0) +
+           (1 - fx) * fy * at(x0, y0 + 1) + fx * fy * at(x0 + 1, y0 + 1);
+}
+
+} // namespace
+
+double srgbToLinear(std::uint8_t encoded) {
+    const double c = encoded / 255.0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+glm::dvec3 sampleSurface(const io::Image& image, const glm::dvec2& uv) {
+    return bilinear(image, uv.x, uv.y, Wrap::Repeat, Wrap::Repeat, false);
+}
+
+glm::dvec3 sampleDome(const io::Image& image, const glm::dvec2& uv) {
+    return bilinear(image, uv.x, uv.y, Wrap::Repeat, Wrap::Clamp, false);
+}
+
+glm::dvec3 sampleCube(const std::array<const io::Image*, 6>& faces, const glm::dvec3& d) {
+    const glm::dvec3 a = glm::abs(d);
+    int face = 0;
+    double sc = 0, tc = 0, ma = 0;
+    // The major axis, then the table of the GL specification ("Cube Map Texture Selection").
+    if (a.x >= a.y && a.x >= a.z) {
+        face = d.x > 0 ? 0 : 1;
+        ma = a.x;
+        sc = d.x > 0 ? -d.z : d.z;
+        tc = -d.y;
+    } else if (a.y >= a.z) {
+        face = d.y > 0 ? 2 : 3;
+        ma = a.y;
+        sc = d.x;
+        tc = d.y > 0 ? d.z : -d.z;
+    } else {
+        face = d.z > 0 ? 4 : 5;
+        ma = a.z;
+        sc = d.z > 0 ? d.x : -d.x;
+        tc = -d.y;
+    }
+    const double s = 0.5 * (sc / ma + 1.0), t = 0.5 * (tc / ma + 1.0);
+    return bilinear(*faces[static_cast<std::size_t>(face)], s, t, Wrap::Clamp, Wrap::Clamp, true);
+}
+
+glm::dvec3 skyColor(const scene::Sky& sky, const glm::dvec3& d) {
+    switch (sky.kind) {
+    case scene::Sky::Kind::Gradient: {
+        const glm::dvec3 horizon(sky.horizon);
+        return d.y >= 0 ? horizon + (glm::dvec3(sky.zenith) - horizon) * d.y
+                        : horizon + (glm::dvec3(sky.nadir) - horizon) * (-d.y);
+    }
+    case scene::Sky::Kind::Cubemap: {
+        std::array<const io::Image*, 6> faces{};
+        for (std::size_t i = 0; i < 6; ++i) {
+            faces[i] = &sky.faces[i]->image;
+        }
+        return sampleCube(faces, d);
+    }
+    case scene::Sky::Kind::Dome: {
+        double u = std::atan2(d.x, d.z) / (2.0 * std::numbers::pi);
+        u = u < 0 ? u + 1.0 : u;
+        const double v = 1.0 - std::acos(std::clamp(d.y, -1.0, 1.0)) / std::numbers::pi;
+        return sampleDome(sky.dome->image, {u, v});
+    }
+    }
+    return glm::dvec3(0.0);
+}
+
+} // namespace shadelab::reference

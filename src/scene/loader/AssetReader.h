@@ -1,0 +1,48 @@
+#pragma once
+// The bytes of a file that a scene names (a texture image), found relative to the scene file's
+// folder on disk, or, for a built-in scene, among the files compiled into the binary
+// (scenes/textures/), so the binary needs no data directory.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene/loader/Validator.h"
+
+namespace shadelab::scene::loader {
+
+enum class AssetSource { Disk, Embedded };
+
+// The largest file a scene may name, checked before it is read: far above any texture a
+// course uses, and small enough that a device node or a huge file cannot exhaust memory.
+inline constexpr std::uintmax_t maxAssetBytes = 64u * 1024u * 1024u;
+
+class AssetReader {
+public:
+    AssetReader(std::filesystem::path baseDirectory, AssetSource source)
+        : base_(std::move(baseDirectory)), source_(source) {}
+
+    struct Asset {
+        std::string key; // the canonical path (or embedded name): equal keys, same file
+        std::vector<std::uint8_t> bytes;
+    };
+
+    // Reads the file that the string at `fileNode` names. Fails at that node, saying what is
+    // true: not found, not a regular file, too large, unreadable.
+    Asset read(const Validator& check, const Node& fileNode, const std::string& what) const;
+
+    // The key read() would give, without reading: so a shared file is read only once.
+    std::string keyOf(const Validator& check, const Node& fileNode) const;
+
+private:
+    std::filesystem::path resolve(const Validator& check, const Node& fileNode) const;
+
+    std::filesystem::path base_;
+    AssetSource source_;
+};
+
+// The files compiled into the binary, by their path relative to scenes/ ("textures/x.png").
+const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath);
+
+} // namespace shadelab::scene::loader

@@ -1,0 +1,41 @@
+#pragma once
+// Reading a material's "texture" and "uvScale", and the scene's "sky". Every image is decoded
+// here, at load time, so a missing or corrupt file is reported at its place in the scene file.
+// Materials that name the same file share one Texture, and so one GL texture object.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "scene/Texture.h"
+#include "scene/loader/AssetReader.h"
+#include "scene/loader/Validator.h"
+
+namespace shadelab::scene::loader {
+
+// The largest texture side accepted, checked from the file's header before it is decoded.
+inline constexpr int maxTextureDimension = 8192;
+// The most checker squares along u or v.
+inline constexpr int maxCheckerSquares = 1024;
+
+class TextureReader {
+public:
+    explicit TextureReader(AssetReader assets) : assets_(std::move(assets)) {}
+
+    // A material's "texture": {"file": ...} or {"checker": {...}}.
+    std::shared_ptr<const Texture> readTexture(const Validator& check, const Node& node);
+    // A material's "uvScale": [su, sv], each > 0.
+    glm::vec2 readUvScale(const Validator& check, const Node& node) const;
+    // The top-level "sky": {"gradient": ...}, {"cubemap": ...} or {"dome": ...}.
+    Sky readSky(const Validator& check, const Node& node);
+
+private:
+    std::shared_ptr<const Texture> readFile(const Validator& check, const Node& fileNode,
+                                            const std::string& what);
+    std::shared_ptr<const Texture> readChecker(const Validator& check, const Node& node) const;
+
+    AssetReader assets_;
+    std::map<std::string, std::shared_ptr<const Texture>> files_; // by AssetReader key
+};
+
+} // namespace shadelab::scene::loader
