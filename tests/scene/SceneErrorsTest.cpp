@@ -282,9 +282,9 @@ TEST(SceneErrors, EyeComponentWrongType) {
 // --- lights ----------------------------------------------------------------------------------
 
 TEST(SceneErrors, UnknownLightType) {
-    const std::string text = withLights(R"([{"type": "spot", "position": [0, 0, 0]}])");
-    expectError(text, at(text, "\"spot\""), "lights[0].type",
-                {"unknown light type 'spot'", "'point', 'directional'"});
+    const std::string text = withLights(R"([{"type": "spotlight", "position": [0, 0, 0]}])");
+    expectError(text, at(text, "\"spotlight\""), "lights[0].type",
+                {"unknown light type 'spotlight'", "did you mean 'spot'"});
 }
 
 TEST(SceneErrors, LightWithoutType) {
@@ -303,7 +303,7 @@ TEST(SceneErrors, DirectionOnAPointLight) {
     const std::string text =
         withLights(R"([{"type": "point", "position": [0, 0, 0], "direction": [0, -1, 0]}])");
     expectError(text, at(text, "\"direction\""), "lights[0].direction",
-                {"unknown key for a point light", "belongs to directional lights"});
+                {"unknown key for a point light", "belongs to directional and spot lights"});
 }
 
 TEST(SceneErrors, AttenuationAllZero) {

@@ -67,8 +67,8 @@ void checkLightKeys(const Validator& check, const Node& node, const LightKind& k
         }
         if (!owners.empty()) {
             std::string list;
-            for (const std::string& owner : owners) {
-                list += (list.empty() ? "" : ", ") + owner;
+            for (std::size_t i = 0; i < owners.size(); ++i) {
+                list += (i == 0 ? "" : i + 1 == owners.size() ? " and " : ", ") + owners[i];
             }
             check.failKey(path, "unknown key for a " + std::string(kind.name) + " light; " +
                                     inQuotes(item.key()) + " belongs to " + list +
