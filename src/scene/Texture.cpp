@@ -39,4 +39,16 @@ std::shared_ptr<const Texture> makeChecker(const CheckerDesc& desc) {
     return std::make_shared<const Texture>(std::move(texture));
 }
 
+const char* skyKindName(Sky::Kind kind) {
+    switch (kind) {
+    case Sky::Kind::Gradient:
+        return "gradient";
+    case Sky::Kind::Cubemap:
+        return "cubemap";
+    case Sky::Kind::Dome:
+        return "dome";
+    }
+    return "gradient";
+}
+
 } // namespace shadelab::scene

@@ -50,4 +50,7 @@ struct Sky {
     std::shared_ptr<const Texture> dome; // dome: one equirectangular image
 };
 
+// "gradient", "cubemap" or "dome", as the scene file names it.
+const char* skyKindName(Sky::Kind kind);
+
 } // namespace shadelab::scene
