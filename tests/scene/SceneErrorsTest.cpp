@@ -9,56 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include "ErrorTestSupport.h"
 #include "scene/SceneLoader.h"
 
 namespace shadelab::scene {
 namespace {
-
-// "LINE:COLUMN" of the first character of the `occurrence`-th `needle` in `text` (1-based).
-std::string at(const std::string& text, const std::string& needle, int occurrence = 1) {
-    std::size_t offset = std::string::npos;
-    for (int i = 0; i < occurrence; ++i) {
-        offset = text.find(needle, offset == std::string::npos ? 0 : offset + 1);
-        if (offset == std::string::npos) {
-            ADD_FAILURE() << "test bug: " << needle << " not in the scene text";
-            return "?";
-        }
-    }
-    std::size_t line = 1;
-    std::size_t column = 1;
-    for (std::size_t i = 0; i < offset; ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
-            ++column;
-        }
-    }
-    return std::to_string(line) + ":" + std::to_string(column);
-}
-
-std::string errorOf(const std::string& text, const std::filesystem::path& base = ".") {
-    try {
-        parseScene(text, "t.json", base);
-    } catch (const SceneError& error) {
-        return error.what();
-    }
-    ADD_FAILURE() << "the scene loaded, but an error was expected:\n" << text;
-    return "";
-}
-
-// Checks the "t.json:LINE:COLUMN: PATH: " prefix and that the message holds every fragment.
-void expectError(const std::string& text, const std::string& where, const std::string& path,
-                 std::initializer_list<std::string> fragments) {
-    const std::string message = errorOf(text);
-    const std::string prefix = "t.json:" + where + ": " + path + ": ";
-    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
-    for (const std::string& fragment : fragments) {
-        EXPECT_NE(message.find(fragment), std::string::npos)
-            << "missing '" << fragment << "' in: " << message;
-    }
-    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-}
 
 const std::string camera = R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]})";
 const std::string sphere = R"({"mesh": "sphere", "material": {}})";
@@ -282,9 +237,9 @@ TEST(SceneErrors, EyeComponentWrongType) {
 // --- lights ----------------------------------------------------------------------------------
 
 TEST(SceneErrors, UnknownLightType) {
-    const std::string text = withLights(R"([{"type": "spotlight", "position": [0, 0, 0]}])");
-    expectError(text, at(text, "\"spotlight\""), "lights[0].type",
-                {"unknown light type 'spotlight'", "did you mean 'spot'"});
+    const std::string text = withLights(R"([{"type": "spott", "position": [0, 0, 0]}])");
+    expectError(text, at(text, "\"spott\""), "lights[0].type",
+                {"unknown light type 'spott'", "did you mean 'spot'"});
 }
 
 TEST(SceneErrors, LightWithoutType) {
