@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "geometry/MeshData.h"
+#include "geometry/Plants.h" // tree, bush
+#include "geometry/Shapes.h" // cylinder, cone, torus, icosphere, teapot
 
 namespace shadelab::geometry {
 

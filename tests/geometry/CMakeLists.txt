@@ -1,3 +1,3 @@
-add_executable(geometry_tests MeshTest.cpp)
+add_executable(geometry_tests MeshTest.cpp ShapesTest.cpp TeapotTest.cpp PlantsTest.cpp)
 target_link_libraries(geometry_tests PRIVATE shadelab_geometry GTest::gtest_main shadelab_warnings)
 gtest_discover_tests(geometry_tests)

@@ -1,0 +1,127 @@
+#include "geometry/PlantParts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "geometry/Frustum.h"
+#include "geometry/Meshes.h"
+#include "geometry/Plants.h"
+#include "geometry/SphericalSurface.h"
+
+namespace shadelab::geometry::plants {
+namespace {
+
+// Moves v from [0, 1] into the atlas band [low, high]. An affine map with a positive scale
+// keeps dP/du, so the tangents computed before stay right.
+void intoBand(MeshData& mesh, float low, float high) {
+    for (Vertex& v : mesh.vertices) {
+        v.uv.y = low + (high - low) * v.uv.y;
+    }
+}
+
+// A rotation that takes +y to `up` (unit), about the axis perpendicular to both.
+glm::mat3 turnUpTo(const glm::vec3& up) {
+    const glm::vec3 y(0.0f, 1.0f, 0.0f);
+    const glm::vec3 axis = glm::cross(y, up);
+    const float s = glm::length(axis), c = glm::dot(y, up);
+    if (s < 1e-6f) {
+        return glm::mat3(1.0f); // (stems never point down)
+    }
+    const glm::vec3 k = axis / s;
+    const glm::mat3 cross(0.0f, k.z, -k.y, -k.z, 0.0f, k.x, k.y, -k.x, 0.0f); // columns
+    return glm::mat3(1.0f) + s * cross + (1.0f - c) * cross * cross;          // Rodrigues
+}
+
+} // namespace
+
+MeshData stem(const glm::vec3& base, const glm::vec3& up, float height, float bottomRadius,
+              float topRadius, int slices) {
+    MeshData part = makeFrustum({.slices = slices,
+                                 .bottomY = 0.0f,
+                                 .topY = height,
+                                 .bottomRadius = bottomRadius,
+                                 .topRadius = topRadius,
+                                 .capBottom = true,
+                                 .capTop = true});
+    intoBand(part, trunkVMin, trunkVMax);
+    // A rotation carries normals and tangents as it carries positions.
+    const glm::mat3 turn = turnUpTo(up);
+    for (Vertex& v : part.vertices) {
+        v.position = base + turn * v.position;
+        v.normal = glm::normalize(turn * v.normal);
+        v.tangent = glm::normalize(turn * v.tangent);
+    }
+    return part;
+}
+
+MeshData crown(Random& random, const glm::vec3& centre, const glm::vec3& radii, int subdivisions) {
+    const IndexedSurface sphere = subdividedIcosahedron(subdivisions);
+    // The bulge: three random waves over the direction, together at most +-16% of the radius,
+    // so the surface stays star-shaped and every slope stays gentle.
+    struct Wave {
+        glm::vec3 direction;
+        float frequency, phase, amplitude;
+    };
+    Wave waves[3];
+    for (Wave& w : waves) {
+        const float z = random.between(-1.0, 1.0);
+        const float angle = random.between(0.0, 2.0 * std::numbers::pi);
+        const float r = std::sqrt(1.0f - z * z);
+        w = {{r * std::cos(angle), z, r * std::sin(angle)},
+             random.between(2.0, 4.0),
+             random.between(0.0, 2.0 * std::numbers::pi),
+             random.between(0.03, 0.055)};
+    }
+    IndexedSurface lumpy = sphere;
+    for (glm::vec3& p : lumpy.positions) {
+        float bulge = 1.0f;
+        for (const Wave& w : waves) {
+            bulge += w.amplitude * std::sin(w.frequency * glm::dot(p, w.direction) + w.phase);
+        }
+        p = centre + radii * (bulge * p);
+    }
+    MeshData part = withSphericalUvs(sphere, lumpy.positions, areaWeightedNormals(lumpy),
+                                     canopyVMin, canopyVMax);
+    return part;
+}
+
+MeshData tier(float baseY, float height, float radius, int slices) {
+    MeshData part = makeFrustum({.slices = slices,
+                                 .bottomY = baseY,
+                                 .topY = baseY + height,
+                                 .bottomRadius = radius,
+                                 .topRadius = 0.0f,
+                                 .capBottom = true,
+                                 .capTop = false});
+    intoBand(part, canopyVMin, canopyVMax);
+    return part;
+}
+
+void append(MeshData& mesh, const MeshData& part) {
+    const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+    mesh.vertices.insert(mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
+    for (std::uint32_t i : part.indices) {
+        mesh.indices.push_back(base + i);
+    }
+}
+
+void standInUnitCube(MeshData& mesh) {
+    float bottom = mesh.vertices.front().position.y, top = bottom, reach = 0.0f;
+    for (const Vertex& v : mesh.vertices) {
+        bottom = std::min(bottom, v.position.y);
+        top = std::max(top, v.position.y);
+        reach = std::max({reach, std::abs(v.position.x), std::abs(v.position.z)});
+    }
+    // Uniform, so normals and tangents are unchanged.
+    const float scale = std::min(2.0f / (top - bottom), 1.0f / reach);
+    for (Vertex& v : mesh.vertices) {
+        v.position = glm::vec3(v.position.x, v.position.y - bottom, v.position.z) * scale;
+        v.position.y -= 1.0f;
+    }
+}
+
+} // namespace shadelab::geometry::plants

@@ -1,0 +1,71 @@
+// Trees: a broadleaf (lumpy crowns on a trunk) or a conifer (stacked cones), chosen by the seed.
+
+#include <numbers>
+
+#include "geometry/PlantParts.h"
+#include "geometry/Plants.h"
+
+namespace shadelab::geometry {
+namespace {
+
+void broadleaf(Random& random, MeshData& tree) {
+    const float trunkHeight = random.between(0.9, 1.4);
+    const float trunkRadius = random.between(0.07, 0.11);
+    const float crownRadius = random.between(0.5, 0.7);
+    // The trunk goes on into the crown, so no gap shows between them.
+    plants::append(tree, plants::stem({0, 0, 0}, {0, 1, 0}, trunkHeight + 0.4f * crownRadius,
+                                      trunkRadius, 0.6f * trunkRadius, 10));
+    const glm::vec3 top(0.0f, trunkHeight + 0.55f * crownRadius, 0.0f);
+    plants::append(tree,
+                   plants::crown(random, top,
+                                 crownRadius * glm::vec3(1.0f, random.between(0.8, 1.0), 1.0f), 2));
+    const int extra = random.integer(2, 3);
+    for (int i = 0; i < extra; ++i) {
+        // Spread round the trunk, a turn apart with some wobble, so no two crowns coincide.
+        const float angle =
+            static_cast<float>(2.0 * std::numbers::pi * i / extra) + random.between(-0.5, 0.5);
+        const float distance = crownRadius * random.between(0.45, 0.7);
+        const float height = trunkHeight + crownRadius * random.between(0.1, 0.7);
+        const float radius = crownRadius * random.between(0.55, 0.75);
+        const glm::vec3 centre(distance * std::sin(angle), height, distance * std::cos(angle));
+        plants::append(tree,
+                       plants::crown(random, centre,
+                                     radius * glm::vec3(1.0f, random.between(0.8, 1.0), 1.0f), 2));
+    }
+}
+
+void conifer(Random& random, MeshData& tree) {
+    const float trunkHeight = random.between(0.25, 0.45);
+    const float trunkRadius = random.between(0.06, 0.09);
+    const float canopyHeight = random.between(1.6, 2.2);
+    const float baseRadius = random.between(0.55, 0.75);
+    const int tiers = random.integer(3, 5);
+    const float step = canopyHeight / static_cast<float>(tiers + 1);
+    plants::append(tree, plants::stem({0, 0, 0}, {0, 1, 0}, trunkHeight + 0.5f * step, trunkRadius,
+                                      0.7f * trunkRadius, 10));
+    for (int i = 0; i < tiers; ++i) {
+        // Each cone is two steps tall, so it overlaps the next and hides its base.
+        const float shrink = static_cast<float>(tiers - i) / static_cast<float>(tiers);
+        const float radius = baseRadius * (0.25f + 0.75f * shrink) * random.between(0.9, 1.05);
+        const float baseY = trunkHeight + static_cast<float>(i) * step;
+        plants::append(tree,
+                       plants::tier(baseY, 2.0f * step * random.between(0.9, 1.1), radius, 20));
+    }
+}
+
+} // namespace
+
+MeshData makeTree(const TreeDesc& desc) {
+    Random random(desc.seed);
+    MeshData tree;
+    // About a third of the trees are conifers, which makes a forest look like one.
+    if (random.unit() < 0.35) {
+        conifer(random, tree);
+    } else {
+        broadleaf(random, tree);
+    }
+    plants::standInUnitCube(tree);
+    return tree;
+}
+
+} // namespace shadelab::geometry
