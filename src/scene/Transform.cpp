@@ -49,6 +49,16 @@ std::unique_ptr<TransformStep> Spin::clone() const {
     return std::make_unique<Spin>(*this);
 }
 
+glm::mat4 FollowBezier::matrix(double timeSeconds) const {
+    const double s = path_.parameterAt(timeSeconds);
+    glm::mat4 m = align_ ? glm::mat4(glm::mat3(path_.frame(s))) : glm::mat4(1.0f);
+    m[3] = glm::vec4(glm::vec3(path_.position(s)), 1.0f);
+    return m;
+}
+std::unique_ptr<TransformStep> FollowBezier::clone() const {
+    return std::make_unique<FollowBezier>(*this);
+}
+
 Transform::Transform(const Transform& other) {
     for (const auto& step : other.steps_) {
         steps_.push_back(step->clone());

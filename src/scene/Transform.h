@@ -6,10 +6,13 @@
 // as chained glm::translate / glm::rotate / glm::scale calls (SCENE_FORMAT.md).
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+
+#include "scene/BezierPath.h"
 
 namespace shadelab::scene {
 
@@ -64,6 +67,21 @@ public:
 private:
     glm::vec3 axis_;
     float degreesPerSecond_;
+};
+
+// A translation to the point of a Bezier path at time t; with `align`, also the rotation that
+// turns the object's +z along the path's tangent (BezierPath::frame).
+class FollowBezier final : public TransformStep {
+public:
+    FollowBezier(BezierPath path, bool align) : path_(std::move(path)), align_(align) {}
+    glm::mat4 matrix(double timeSeconds) const override;
+    bool isDynamic() const override { return true; }
+    std::unique_ptr<TransformStep> clone() const override;
+    const BezierPath& path() const { return path_; }
+
+private:
+    BezierPath path_;
+    bool align_;
 };
 
 class Transform final : public TransformStep {

@@ -470,8 +470,9 @@ TEST(SceneErrors, UnknownMeshName) {
 }
 
 TEST(SceneErrors, UnknownParametricMeshType) {
-    const std::string text = scene("", R"([{"mesh": {"type": "torus"}, "material": {}}])");
-    expectError(text, at(text, "\"torus\""), "objects[0].mesh.type", {"unknown mesh 'torus'"});
+    const std::string text = scene("", R"([{"mesh": {"type": "dodecahedron"}, "material": {}}])");
+    expectError(text, at(text, "\"dodecahedron\""), "objects[0].mesh.type",
+                {"unknown mesh 'dodecahedron'"});
 }
 
 TEST(SceneErrors, TooFewSlices) {

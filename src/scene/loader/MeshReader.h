@@ -1,5 +1,5 @@
 #pragma once
-// Reading an object's "mesh": a built-in mesh by name, a parametric sphere or an OBJ file.
+// Reading an object's "mesh": a built-in mesh by name, its parametric form or an OBJ file.
 // Objects that name the same mesh share one MeshData, so each is built or loaded only once.
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// Reading an object's "transform": the list of translate, scale, rotate and spin steps.
+// Reading an object's "transform": the list of translate, scale, rotate, spin and bezier steps.
 
 #include "scene/Transform.h"
 #include "scene/loader/Validator.h"
