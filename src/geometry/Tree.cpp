@@ -9,9 +9,9 @@ namespace shadelab::geometry {
 namespace {
 
 void broadleaf(Random& random, MeshData& tree) {
-    const float trunkHeight = random.between(0.9, 1.4);
+    const float trunkHeight = random.between(0.55, 0.9);
     const float trunkRadius = random.between(0.07, 0.11);
-    const float crownRadius = random.between(0.5, 0.7);
+    const float crownRadius = random.between(0.55, 0.75);
     // The trunk goes on into the crown, so no gap shows between them.
     plants::append(tree, plants::stem({0, 0, 0}, {0, 1, 0}, trunkHeight + 0.4f * crownRadius,
                                       trunkRadius, 0.6f * trunkRadius, 10));
