@@ -1,6 +1,7 @@
 #include "geometry/PlantParts.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -66,7 +67,7 @@ MeshData crown(Random& random, const glm::vec3& centre, const glm::vec3& radii, 
         glm::vec3 direction;
         float frequency, phase, amplitude;
     };
-    Wave waves[3];
+    std::array<Wave, 3> waves{};
     for (Wave& w : waves) {
         const float z = random.between(-1.0, 1.0);
         const float angle = random.between(0.0, 2.0 * std::numbers::pi);

@@ -48,10 +48,10 @@ struct TeapotDesc {
     int tessellation = 8; // quads per side of each of the 32 Bezier patches, >= 2
 };
 // The Utah teapot (Newell, 1975) from its 32 bicubic patches, spout towards +x, lid up, scaled
-// so its longest side (spout tip to handle) spans [-1, 1] and centred on its bounding box of
-// control points. 64 * n^2 - 8 * n triangles for tessellation n: the 8 patches that close in a
-// point (lid knob, bottom) lose their n degenerate triangles. Each patch spans the whole
-// texture, as glutSolidTeapot's do.
+// so the box of its control points spans [-1, 1] along x (the handle's back is at x = -1, the
+// spout's tip at 0.97) and centred on that box: y in [-0.48, 0.48], z in [-0.61, 0.61]. 64 * n^2 -
+// 8 * n triangles for tessellation n: the 8 patches that close in a point (lid knob, bottom) lose
+// their n degenerate triangles. Each patch spans the whole texture, as glutSolidTeapot's do.
 MeshData makeTeapot(const TeapotDesc& desc = {});
 
 } // namespace shadelab::geometry

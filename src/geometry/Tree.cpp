@@ -1,5 +1,6 @@
 // Trees: a broadleaf (lumpy crowns on a trunk) or a conifer (stacked cones), chosen by the seed.
 
+#include <cmath>
 #include <numbers>
 
 #include "geometry/PlantParts.h"
