@@ -96,10 +96,12 @@ BuiltinMesh readBuiltinMesh(const Validator& check, const Node& node, const std:
     }
     if (type == "cylinder" || type == "cone") {
         const Parameters p(check, node, type, {"slices", "capped"});
-        const int slices = p.integer("slices", CylinderDesc{}.slices, 3, 4096);
-        const bool capped = p.boolean("capped", true);
+        const bool cone = type == "cone";
+        const int slices =
+            p.integer("slices", cone ? ConeDesc{}.slices : CylinderDesc{}.slices, 3, 4096);
+        const bool capped = p.boolean("capped", cone ? ConeDesc{}.capped : CylinderDesc{}.capped);
         const std::string key = type + " " + std::to_string(slices) + (capped ? "" : " open");
-        if (type == "cone") {
+        if (cone) {
             return {key, [=] { return makeCone({.slices = slices, .capped = capped}); }};
         }
         return {key, [=] { return makeCylinder({.slices = slices, .capped = capped}); }};
@@ -135,7 +137,7 @@ BuiltinMesh readBuiltinMesh(const Validator& check, const Node& node, const std:
     }
     if (type == "tree" || type == "bush") {
         const Parameters p(check, node, type, {"seed"});
-        const std::uint32_t seed = p.seed("seed", 1);
+        const std::uint32_t seed = p.seed("seed", TreeDesc{}.seed);
         const std::string key = type + " seed " + std::to_string(seed);
         if (type == "bush") {
             return {key, [seed] { return makeBush({.seed = seed}); }};
@@ -205,7 +207,7 @@ std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& chec
                             "add \"type\": \"sphere\" (or another built-in mesh), or use the "
                             "file form {\"file\": \"model.obj\"}");
     type = check.string(typeNode);
-    const std::vector<std::string> builtins = builtinMeshNames();
+    const std::vector<std::string>& builtins = builtinMeshNames();
     if (std::find(builtins.begin(), builtins.end(), type) == builtins.end()) {
         check.fail(typeNode, "unknown mesh " + inQuotes(type) + "; " +
                                  suggestion(type, builtins, "built-in meshes") +
