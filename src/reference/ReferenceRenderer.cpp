@@ -357,15 +357,15 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
     };
 
     // Each object's model matrix at time t, once: shading and visibility both use it.
-    std::vector<glm::mat4> models;
-    for (const scene::Object& object : scene.objects) {
-        models.push_back(object.transform.matrix(timeSeconds));
-    }
+    const std::vector<glm::mat4> models = scene.worldMatrices(timeSeconds);
 
     // Every object's vertices in world space, as the vertex stage computes them.
     std::vector<std::vector<WorldVertex>> worldVertices(scene.objects.size());
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const scene::Object& object = scene.objects[o];
+        if (!object.mesh) {
+            continue; // a group draws nothing
+        }
         const glm::dmat4 model(models[o]);
         const glm::dmat3 normalMatrix(scene::normalMatrix(models[o]));
         const glm::dvec2 uvScale(object.texture.uvScale);
@@ -387,6 +387,9 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
     std::vector<PixelHit> hits(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const scene::Object& object = scene.objects[o];
+        if (!object.mesh) {
+            continue;
+        }
         const glm::mat4& model = models[o];
         std::vector<ScreenVertex> screen;
         screen.reserve(object.mesh->vertices.size());

@@ -37,14 +37,20 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    for (const scene::Object& object : scene.objects) {
+    // Each model matrix once a frame, parents before children.
+    const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const scene::Object& object = scene.objects[i];
+        if (!object.mesh) {
+            continue; // a group: it only carries its children
+        }
         const bool textured = static_cast<bool>(object.texture);
         LightingProgram& program = programs_.get(object.material.model, object.material.shading,
                                                  shaderVariantOf(mistakes_, textured));
         program.observe(scene.camera, scene.lights);
         program.use();
         program.setOutputSrgb(srgb);
-        program.setModelMatrix(object.transform.matrix(timeSeconds));
+        program.setModelMatrix(world[i]);
         program.setMaterial(object.material);
         if (textured) {
             program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);

@@ -2,6 +2,18 @@
 
 namespace shadelab::scene {
 
+std::vector<glm::mat4> Scene::worldMatrices(double timeSeconds) const {
+    std::vector<glm::mat4> world;
+    world.reserve(objects.size());
+    for (const Object& object : objects) {
+        const glm::mat4 own = object.transform.matrix(timeSeconds);
+        // Depth-first order puts every parent before its children.
+        world.push_back(object.parent >= 0 ? world[static_cast<std::size_t>(object.parent)] * own
+                                           : own);
+    }
+    return world;
+}
+
 void Scene::overrideModel(lighting::ModelId model) {
     for (Object& object : objects) {
         object.material.model = model;

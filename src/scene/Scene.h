@@ -21,10 +21,14 @@ namespace shadelab::scene {
 
 enum class ColorSpace { Linear, Srgb };
 
+// Objects are kept flat, in the scene file's depth-first order (a parent, then its children,
+// then the next object), which is also the numbering picking reports. A child names its
+// parent by index; a group has no mesh and draws nothing.
 struct Object {
     std::string name;                               // optional, for messages and the UI
+    int parent = -1;                                // index into Scene::objects, -1 for none
     std::string meshLabel;                          // e.g. "sphere 48x31", for the UI
-    std::shared_ptr<const geometry::MeshData> mesh; // shared between objects that reuse it
+    std::shared_ptr<const geometry::MeshData> mesh; // shared between objects; empty for a group
     lighting::Material material;
     SurfaceTexture texture; // optional: the texel multiplies rd and ra
     Transform transform;
@@ -58,6 +62,10 @@ public:
 
     // Keeps every flashlight at the camera (LightSet::carryFlashlights); the loader calls it.
     void carryFlashlights() { lights.carryFlashlights(camera); }
+
+    // Every object's model matrix at time t, computed once, parents first:
+    // M = M_parent * S1 * ... * Sn. Index i is objects[i]'s.
+    std::vector<glm::mat4> worldMatrices(double timeSeconds) const;
 
     // --model / --shading: override every material.
     void overrideModel(lighting::ModelId model);
