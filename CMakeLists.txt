@@ -38,6 +38,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(tools)
 if(SHADELAB_TESTS)
     enable_testing()
     add_subdirectory(tests)

@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build run test bench figures sanitize format clean
+.PHONY: all deps build run test bench figures textures sanitize format clean
 
 all: build
 
@@ -29,6 +29,10 @@ bench: build
 # Regenerates docs/gallery.md and its images (the compare grid, plots and pitfalls).
 figures: build
 	scripts/figures.sh $(BUILD_DIR)/shadelab
+
+# Regenerates the built-in scenes' images (scenes/textures/) from tools/TextureGenerator.cpp.
+textures: build
+	$(BUILD_DIR)/tools/make-textures scenes
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps

@@ -1,0 +1,7 @@
+# Tools that make the repository's own data: the built-in scenes' textures (`make textures`).
+add_library(shadelab_texture_generator STATIC TextureGenerator.cpp)
+target_include_directories(shadelab_texture_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadelab_texture_generator PUBLIC shadelab_io glm::glm PRIVATE shadelab_warnings)
+
+add_executable(make-textures make-textures.cpp)
+target_link_libraries(make-textures PRIVATE shadelab_texture_generator shadelab_io shadelab_warnings)
