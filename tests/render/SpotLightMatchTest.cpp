@@ -139,3 +139,19 @@ TEST(Flashlight, SwitchedOffLightsNothing) {
 
 } // namespace
 } // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// The built-in `lights` scene: every light type and the flashlight at once, in each mode.
+TEST(BuiltinLightsScene, MatchesTheReferenceInEveryMode) {
+    for (lighting::Shading shading : lighting::allShadings) {
+        scene::Scene scene = testing::builtin("lights");
+        scene.overrideShading(shading);
+        expectMatchesReference(scene, referenceTestSize,
+                               "lights scene " + std::string(lighting::shadingName(shading)));
+    }
+}
+
+} // namespace
+} // namespace shadelab
