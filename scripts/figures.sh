@@ -31,6 +31,8 @@ trap 'rm -rf "$tmp"' EXIT
 "$bin" plot lobe --model ward,ashikhmin-shirley,lambert --incidence 30 \
     -o "$tmp/lobe-anisotropic.png"
 "$bin" pitfalls -o "$tmp/pitfalls"
+"$bin" render lights --size 640x360 -o "$tmp/scene-lights.png"
+"$bin" render textures --size 640x360 -o "$tmp/scene-textures.png"
 
 # One caption per pitfall, taken from the index page so that the gallery and the page can
 # never disagree: "<img src=...>" gives the file, "<figcaption>" the text.
@@ -102,6 +104,28 @@ bound at grazing angles, so its curve is clipped at the rim there.
 
 ![Anisotropic lobes in the tangent and bitangent planes](images/lobe-anisotropic.png)
 
+## Lights: point, directional, spot and the flashlight
+
+`shadelab render lights --size 640x360 -o scene-lights.png`: every kind of light over a floor.
+An orange point light at the left fades with distance. A blue spot above the teapot has a soft
+edge: full light inside 14 degrees, fading to none at 22. A white spot above the column has a
+hard edge (16 = 16 degrees), the course's reflector. The small warm disc in the middle is the
+flashlight: the camera carries it, so it lights whatever the camera looks at (the viewer's L
+key switches it). A dim directional light gives every surface a little light from above.
+
+![Point, directional, soft and hard spot lights, and the flashlight](images/scene-lights.png)
+
+## Textures and a sky
+
+`shadelab render textures --size 640x360 -o scene-textures.png`: every kind of mesh textured
+with the project's own images (`scenes/textures/`, made by `make textures`). The grass repeats
+8 times across the ground (`uvScale`); the board under the crate is the procedural `checker`;
+the Earth is an equirectangular map on the sphere, upright, north at the top; bricks on the
+cube and the column, wood on the teapot, and one bark-and-leaves image on the tree and the bush.
+The sky is a cube map of six images; it turns with the camera and never moves with it.
+
+![Textured meshes under a cube-map sky](images/scene-textures.png)
+
 ## The lecture's pitfalls, each beside its fix
 
 `shadelab pitfalls -o pitfalls` renders each mistake for real, through the teaching paths of
@@ -114,7 +138,8 @@ MD
 
 rm -rf "$images/pitfalls"
 mv "$tmp/pitfalls" "$images/pitfalls"
-for f in compare-grid.png models.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png; do
+for f in compare-grid.png models.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png \
+    scene-lights.png scene-textures.png; do
     mv "$tmp/$f" "$images/$f"
 done
 mv "$tmp/gallery.md" "$root/docs/gallery.md"

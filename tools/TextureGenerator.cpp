@@ -91,7 +91,8 @@ dvec3 wood(double u, double v) {
     const double r = 8.0 * u + 1.2 * fractal(u, v, 4, 3, 5);
     const double ring = 0.5 + 0.5 * std::sin(2 * pi * r);
     const double grain = fractal(u, v, 16, 2, 9);
-    return mixColor({0.18, 0.08, 0.03}, {0.48, 0.26, 0.11}, 0.35 + 0.5 * ring + 0.3 * (grain - 0.5));
+    return mixColor({0.18, 0.08, 0.03}, {0.48, 0.26, 0.11},
+                    0.35 + 0.5 * ring + 0.3 * (grain - 0.5));
 }
 
 dvec3 bricks(double u, double v) {
@@ -175,8 +176,8 @@ dvec3 skyInDirection(const dvec3& d) {
 dvec3 domeSky(double u, double v) {
     // The inverse of the sphere mapping: u = atan2(x, z) / 2 pi, v = 1 - acos(y) / pi.
     const double phi = 2 * pi * u, theta = pi * (1 - v);
-    return skyInDirection({std::sin(theta) * std::sin(phi), std::cos(theta),
-                           std::sin(theta) * std::cos(phi)});
+    return skyInDirection(
+        {std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi)});
 }
 
 // One cube-map face, as GL reads it: row 0 is t = 0 (the file's top row), and the face's
@@ -188,12 +189,24 @@ io::Image cubeFace(int face, int side) {
             const double sc = 2.0 * (x + 0.5) / side - 1.0, tc = 2.0 * (row + 0.5) / side - 1.0;
             dvec3 d;
             switch (face) {
-            case 0: d = {1, -tc, -sc}; break;
-            case 1: d = {-1, -tc, sc}; break;
-            case 2: d = {sc, 1, tc}; break;
-            case 3: d = {sc, -1, -tc}; break;
-            case 4: d = {sc, -tc, 1}; break;
-            default: d = {-sc, -tc, -1}; break;
+            case 0:
+                d = {1, -tc, -sc};
+                break;
+            case 1:
+                d = {-1, -tc, sc};
+                break;
+            case 2:
+                d = {sc, 1, tc};
+                break;
+            case 3:
+                d = {sc, -1, -tc};
+                break;
+            case 4:
+                d = {sc, -tc, 1};
+                break;
+            default:
+                d = {-sc, -tc, -1};
+                break;
             }
             const dvec3 c = skyInDirection(glm::normalize(d));
             image.set(x, row, {toByte(c.r), toByte(c.g), toByte(c.b), 255});
@@ -220,8 +233,9 @@ const std::vector<GeneratedTexture>& generatedTextures() {
         };
         const std::array<const char*, 6> faces{"px", "nx", "py", "ny", "pz", "nz"};
         for (int i = 0; i < 6; ++i) {
-            list.push_back({std::string("textures/sky-") + faces[static_cast<std::size_t>(i)] + ".png",
-                            [i] { return cubeFace(i, 64); }});
+            list.push_back(
+                {std::string("textures/sky-") + faces[static_cast<std::size_t>(i)] + ".png",
+                 [i] { return cubeFace(i, 64); }});
         }
         return list;
     }();

@@ -37,8 +37,7 @@ ImageInfo imageInfo(std::span<const std::uint8_t> bytes) {
     int channels = 0;
     if (stbi_info_from_memory(bytes.data(), byteCount(bytes), &info.width, &info.height,
                               &channels) == 0) {
-        throw IoError(std::string("corrupt ") + format + " header (" + stbi_failure_reason() +
-                      ")");
+        throw IoError(std::string("corrupt ") + format + " header (" + stbi_failure_reason() + ")");
     }
     return info;
 }

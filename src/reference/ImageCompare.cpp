@@ -69,8 +69,7 @@ Comparison compareInterior(const io::Image& gpu, const ReferenceImage& reference
     return compareWhere(gpu, reference, tolerance, isInterior);
 }
 
-Comparison compareBackground(const io::Image& gpu, const ReferenceImage& reference,
-                             int tolerance) {
+Comparison compareBackground(const io::Image& gpu, const ReferenceImage& reference, int tolerance) {
     return compareWhere(gpu, reference, tolerance, isOpenSky);
 }
 

@@ -342,8 +342,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         scene::computeCameraState(scene.camera.desc(), size.aspectRatio());
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection) * glm::dmat4(camera.view);
     const glm::dmat4 inverseViewProjection = glm::inverse(viewProjection);
-    const LightingContext ctx{placeLights(scene), dvec3(camera.eye),
-                              dvec3(scene.lights.ambient())};
+    const LightingContext ctx{placeLights(scene), dvec3(camera.eye), dvec3(scene.lights.ambient())};
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
 
     // Rays through pixel centres; row 0 is the top of the image.
@@ -428,7 +427,8 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
             if (hit.object < 0) {
                 if (scene.sky) {
                     const dvec3 d = rayThrough(x + 0.5, y + 0.5).direction;
-                    out.image.set(x, y, quantise(lighting::toDisplay(skyColor(*scene.sky, d), srgb)));
+                    out.image.set(x, y,
+                                  quantise(lighting::toDisplay(skyColor(*scene.sky, d), srgb)));
                 } else {
                     out.image.set(x, y, quantise(background));
                 }

@@ -74,8 +74,8 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
                  at("uMaterial.nu"),           at("uMaterial.nv")};
     for (std::size_t i = 0; i < lights_.size(); ++i) {
         const std::string index = "[" + std::to_string(i) + "]";
-        lights_[i] = {at("uLightType" + index), at("uLightPosition" + index),
-                      at("uLightDirection" + index), at("uLightColor" + index),
+        lights_[i] = {at("uLightType" + index),        at("uLightPosition" + index),
+                      at("uLightDirection" + index),   at("uLightColor" + index),
                       at("uLightAttenuation" + index), at("uLightCosInner" + index),
                       at("uLightCosOuter" + index)};
     }

@@ -10,8 +10,8 @@
 #include "render/ProgramLibrary.h"
 #include "render/RenderTarget.h"
 #include "render/SkyPass.h"
-#include "render/TextureCache.h"
 #include "render/Teaching.h"
+#include "render/TextureCache.h"
 #include "scene/Scene.h"
 
 namespace shadelab::render {

@@ -24,9 +24,7 @@ SkyPass::SkyProgram& SkyPass::programFor(const ShaderSources& sources, scene::Sk
         const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
         const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
         auto built = std::make_unique<SkyProgram>(SkyProgram{gl::Program({&vs, &fs}, "sky")});
-        const auto at = [&built](const char* name) {
-            return built->program.uniformLocation(name);
-        };
+        const auto at = [&built](const char* name) { return built->program.uniformLocation(name); };
         built->inverseViewProjection = at("uInverseViewProjection");
         built->anchored = at("uAnchored");
         built->eye = at("uEye");

@@ -29,9 +29,8 @@ public:
     // The view without its translation: how the sky is seen, for the CPU reference too.
     static glm::mat4 inverseSkyViewProjection(const scene::CameraState& camera);
 
-    void draw(const ShaderSources& sources, const scene::Sky& sky,
-              const scene::CameraState& camera, bool srgb, const SkyAnchor& anchor,
-              TextureCache& textures);
+    void draw(const ShaderSources& sources, const scene::Sky& sky, const scene::CameraState& camera,
+              bool srgb, const SkyAnchor& anchor, TextureCache& textures);
 
 private:
     struct SkyProgram {
@@ -43,7 +42,8 @@ private:
 
     std::map<scene::Sky::Kind, std::unique_ptr<SkyProgram>> programs_;
     const ShaderSources* builtFrom_ = nullptr; // new sources (the viewer's reload) rebuild them
-    std::unique_ptr<gl::VertexArray> empty_; // core profile draws need a VAO, even with no attributes
+    std::unique_ptr<gl::VertexArray>
+        empty_; // core profile draws need a VAO, even with no attributes
 };
 
 } // namespace shadelab::render

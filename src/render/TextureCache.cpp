@@ -15,9 +15,9 @@ std::vector<std::uint8_t> bottomRowFirst(const io::Image& image) {
         const auto from = image.bytes().begin() +
                           static_cast<std::ptrdiff_t>(static_cast<std::size_t>(row) * rowBytes);
         std::copy(from, from + static_cast<std::ptrdiff_t>(rowBytes),
-                  flipped.begin() + static_cast<std::ptrdiff_t>(
-                                        static_cast<std::size_t>(image.height() - 1 - row) *
-                                        rowBytes));
+                  flipped.begin() +
+                      static_cast<std::ptrdiff_t>(
+                          static_cast<std::size_t>(image.height() - 1 - row) * rowBytes));
     }
     return flipped;
 }
@@ -39,9 +39,9 @@ const gl::Texture& TextureCache::surface(const std::shared_ptr<const scene::Text
     }
     const std::vector<std::uint8_t> rows = bottomRowFirst(texture->image);
     Entry& entry = textures_[{texture.get(), Use::Surface}];
-    entry = {texture, std::make_unique<gl::Texture>(gl::Texture::srgb2D(
-                          texture->image.width(), texture->image.height(), rows.data(),
-                          gl::Wrap::Repeat, gl::Wrap::Repeat))};
+    entry = {texture, std::make_unique<gl::Texture>(
+                          gl::Texture::srgb2D(texture->image.width(), texture->image.height(),
+                                              rows.data(), gl::Wrap::Repeat, gl::Wrap::Repeat))};
     return *entry.texture;
 }
 

@@ -37,8 +37,8 @@ Light Light::spot(const glm::vec3& position, const glm::vec3& direction, float i
 
 Light Light::flashlight(float innerDegrees, float outerDegrees, const glm::vec3& color,
                         const glm::vec3& attenuation) {
-    Light l = spot(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, innerDegrees, outerDegrees, color,
-                   attenuation);
+    Light l =
+        spot(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, innerDegrees, outerDegrees, color, attenuation);
     l.type = LightType::Flashlight;
     return l;
 }

@@ -20,13 +20,14 @@ enum class LightType { Point, Directional, Spot, Flashlight };
 
 struct Light {
     LightType type = LightType::Point;
-    glm::vec3 position{0.0f};                // point and spot lights, world space
-    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: the way the light travels; spot: where it points
-    glm::vec3 color{1.0f};                   // Li, linear RGB
+    glm::vec3 position{0.0f}; // point and spot lights, world space
+    glm::vec3 direction{0.0f, -1.0f,
+                        0.0f}; // directional: the way the light travels; spot: where it points
+    glm::vec3 color{1.0f};     // Li, linear RGB
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // [kc, kl, kq]: att = 1 / (kc + kl d + kq d^2)
     float innerDegrees = 15.0f;              // spot: full intensity inside this half-angle
-    float outerDegrees = 20.0f;              // spot: no light outside it; inner == outer is a hard edge
-    bool enabled = true;                     // the viewer's L key turns a flashlight off
+    float outerDegrees = 20.0f; // spot: no light outside it; inner == outer is a hard edge
+    bool enabled = true;        // the viewer's L key turns a flashlight off
 
     static Light point(const glm::vec3& position, const glm::vec3& color = glm::vec3(1.0f),
                        const glm::vec3& attenuation = {1.0f, 0.0f, 0.0f});

@@ -30,14 +30,14 @@
 namespace shadelab::scene {
 namespace {
 
-using loader::formatNumber;
-using loader::inQuotes;
 using loader::AssetReader;
 using loader::AssetSource;
+using loader::formatNumber;
+using loader::inQuotes;
 using loader::MeshReader;
-using loader::TextureReader;
 using loader::Node;
 using loader::suggestion;
+using loader::TextureReader;
 using loader::unbounded;
 using loader::Validator;
 
@@ -178,9 +178,9 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
         check.requireObject(materials,
                             "an object of named materials, e.g. {\"blue\": {\"rd\": [0, 0, 1]}}");
         for (const auto& item : materials.value.items()) {
-            scene.materials.emplace(item.key(),
-                                    readMaterial(check, check.member(materials, item.key()),
-                                                 readers.textures));
+            scene.materials.emplace(
+                item.key(),
+                readMaterial(check, check.member(materials, item.key()), readers.textures));
         }
     }
     const Node objects = check.require(

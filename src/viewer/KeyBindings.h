@@ -24,9 +24,11 @@ struct Reload {};
 struct Screenshot {};
 struct Quit {};
 struct TogglePanel {};
+struct ToggleFlashlight {}; // L: the camera's flashlight on and off (F is flat shading)
+struct ToggleSkyAnchor {};  // K: the sky stops following the camera and shows as a cube
 
 using KeyCommand = std::variant<HoldMove, ChooseModel, ChooseShading, NextScene, Reload, Screenshot,
-                                Quit, TogglePanel>;
+                                Quit, TogglePanel, ToggleFlashlight, ToggleSkyAnchor>;
 
 // The command bound to a GLFW key code, if any.
 std::optional<KeyCommand> commandForKey(int key);

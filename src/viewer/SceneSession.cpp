@@ -63,6 +63,23 @@ Failure SceneSession::changeEverywhere(const std::function<void(lighting::Materi
     return std::nullopt;
 }
 
+void SceneSession::toggleFlashlight() {
+    scene::LightSet& lights = scene_->lights;
+    bool found = false;
+    for (std::size_t i = 0; i < lights.lights().size(); ++i) {
+        scene::Light light = lights.lights()[i];
+        if (light.type == scene::LightType::Flashlight) {
+            light.enabled = !light.enabled;
+            lights.set(i, light);
+            found = true;
+        }
+    }
+    if (!found && lights.lights().size() < scene::maxLights) {
+        lights.add(scene::Light::flashlight());
+        scene_->carryFlashlights(); // places it at the eye at once, and from now on
+    }
+}
+
 Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
     return changeEverywhere([model](lighting::Material& m) { m.model = model; });
 }

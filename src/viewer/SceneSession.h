@@ -38,6 +38,9 @@ public:
 
     scene::Scene& scene() { return *scene_; }
     const scene::Scene& scene() const { return *scene_; }
+    // L: every flashlight of the scene on or off; a scene without one gets one, switched on.
+    void toggleFlashlight();
+
     render::Renderer& renderer() { return *renderer_; }
     bool usesDiskShaders() const { return usesDiskShaders_; }
     const std::filesystem::path& shaderDirectory() const { return shaderDirectory_; }

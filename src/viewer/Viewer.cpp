@@ -147,6 +147,12 @@ void Viewer::handleKey(int key, bool pressed) {
                 quit_ = true;
             } else if constexpr (std::is_same_v<C, TogglePanel>) {
                 showPanel_ = !showPanel_;
+            } else if constexpr (std::is_same_v<C, ToggleFlashlight>) {
+                session_->toggleFlashlight();
+            } else if constexpr (std::is_same_v<C, ToggleSkyAnchor>) {
+                render::SkyAnchor anchor = session_->renderer().skyAnchor();
+                anchor.anchored = !anchor.anchored;
+                session_->renderer().setSkyAnchor(anchor);
             }
         },
         *command);

@@ -31,10 +31,10 @@ const Vertex& nearestTo(const MeshData& mesh, const glm::vec3& position, const g
 }
 
 void expectUv(const Vertex& v, float u, float vv) {
-    EXPECT_NEAR(v.uv.x, u, kTolerance) << "at " << v.position.x << "," << v.position.y << ","
-                                       << v.position.z;
-    EXPECT_NEAR(v.uv.y, vv, kTolerance) << "at " << v.position.x << "," << v.position.y << ","
-                                        << v.position.z;
+    EXPECT_NEAR(v.uv.x, u, kTolerance)
+        << "at " << v.position.x << "," << v.position.y << "," << v.position.z;
+    EXPECT_NEAR(v.uv.y, vv, kTolerance)
+        << "at " << v.position.x << "," << v.position.y << "," << v.position.z;
 }
 
 // u = atan2(x, z) / 2 pi in [0, 1) (1 on the seam's duplicate column), v = 1 - acos(y) / pi.
@@ -58,12 +58,13 @@ TEST(UvMapping, SphereFollowsTheFormula) {
 TEST(UvMapping, SphereLandmarks) {
     const MeshData sphere = makeSphere({.slices = 48, .stacks = 32});
     expectUv(nearestTo(sphere, {0, 1, 0}, {0, 1, 0}), nearestTo(sphere, {0, 1, 0}, {0, 1, 0}).uv.x,
-             1.0f);                                                     // north pole: top row
-    expectUv(nearestTo(sphere, {0, -1, 0}, {0, -1, 0}), nearestTo(sphere, {0, -1, 0}, {0, -1, 0}).uv.x,
-             0.0f);                                                     // south pole: bottom row
-    expectUv(nearestTo(sphere, {1, 0, 0}, {1, 0, 0}), 0.25f, 0.5f);     // +x: a quarter round
-    expectUv(nearestTo(sphere, {-1, 0, 0}, {-1, 0, 0}), 0.75f, 0.5f);   // -x: three quarters
-    expectUv(nearestTo(sphere, {0, 0, -1}, {0, 0, -1}), 0.5f, 0.5f);    // -z: half way
+             1.0f); // north pole: top row
+    expectUv(nearestTo(sphere, {0, -1, 0}, {0, -1, 0}),
+             nearestTo(sphere, {0, -1, 0}, {0, -1, 0}).uv.x,
+             0.0f);                                                   // south pole: bottom row
+    expectUv(nearestTo(sphere, {1, 0, 0}, {1, 0, 0}), 0.25f, 0.5f);   // +x: a quarter round
+    expectUv(nearestTo(sphere, {-1, 0, 0}, {-1, 0, 0}), 0.75f, 0.5f); // -x: three quarters
+    expectUv(nearestTo(sphere, {0, 0, -1}, {0, 0, -1}), 0.5f, 0.5f);  // -z: half way
 }
 
 // u = (x + 1) / 2, v = (1 - z) / 2: seen from above with -z up, the image is upright.
@@ -84,12 +85,12 @@ TEST(UvMapping, CubeFacesAreUprightFromOutside) {
         glm::vec3 normal, topLeft, bottomRight;
     };
     const Face faces[] = {
-        {{0, 0, 1}, {-1, 1, 1}, {1, -1, 1}},     // +z, seen from +z: +x to the right
-        {{0, 0, -1}, {1, 1, -1}, {-1, -1, -1}},  // -z, seen from -z: -x to the right
-        {{1, 0, 0}, {1, 1, 1}, {1, -1, -1}},     // +x, seen from +x: -z to the right
-        {{-1, 0, 0}, {-1, 1, -1}, {-1, -1, 1}},  // -x, seen from -x: +z to the right
-        {{0, 1, 0}, {-1, 1, -1}, {1, 1, 1}},     // +y, from above with -z up
-        {{0, -1, 0}, {-1, -1, 1}, {1, -1, -1}},  // -y, from below with +z up
+        {{0, 0, 1}, {-1, 1, 1}, {1, -1, 1}},    // +z, seen from +z: +x to the right
+        {{0, 0, -1}, {1, 1, -1}, {-1, -1, -1}}, // -z, seen from -z: -x to the right
+        {{1, 0, 0}, {1, 1, 1}, {1, -1, -1}},    // +x, seen from +x: -z to the right
+        {{-1, 0, 0}, {-1, 1, -1}, {-1, -1, 1}}, // -x, seen from -x: +z to the right
+        {{0, 1, 0}, {-1, 1, -1}, {1, 1, 1}},    // +y, from above with -z up
+        {{0, -1, 0}, {-1, -1, 1}, {1, -1, -1}}, // -y, from below with +z up
     };
     for (const Face& f : faces) {
         expectUv(nearestTo(cube, f.topLeft, f.normal), 0, 1);

@@ -44,7 +44,8 @@ void writeCubeFaces() {
 
 scene::Scene skyScene(const std::string& sky, const std::string& eye, const std::string& target) {
     return scene::parseScene(R"({
-      "camera": {"eye": )" + eye + R"(, "target": )" + target + R"(, "fovY": 75},
+      "camera": {"eye": )" + eye +
+                                 R"(, "target": )" + target + R"(, "fovY": 75},
       "lights": [{"type": "directional", "direction": [-1, -2, -1]}],
       "sky": )" + sky + R"(,
       "objects": [{"mesh": "sphere", "material": {"model": "lambert"}}]
@@ -65,8 +66,10 @@ protected:
         io::Image equirect(16, 8);
         for (int y = 0; y < 8; ++y) {
             for (int x = 0; x < 16; ++x) {
-                equirect.set(x, y, {static_cast<std::uint8_t>(x * 16), static_cast<std::uint8_t>(255 - y * 30),
-                                    static_cast<std::uint8_t>((x + y) % 2 * 120), 255});
+                equirect.set(x, y,
+                             {static_cast<std::uint8_t>(x * 16),
+                              static_cast<std::uint8_t>(255 - y * 30),
+                              static_cast<std::uint8_t>((x + y) % 2 * 120), 255});
             }
         }
         testing::writeAsset("dome.png", equirect);
@@ -93,11 +96,14 @@ INSTANTIATE_TEST_SUITE_P(Kinds, EverySky, ::testing::Values(gradient, cubemap, d
 TEST(Sky, DoesNotMoveWhenTheCameraTranslates) {
     writeCubeFaces();
     scene::Scene scene = skyScene(cubemap, "[0, 0, 5]", "[0, 0, 0]");
-    const io::Image before = render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
+    const io::Image before =
+        render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
     const reference::ReferenceImage where = reference::renderReference(scene, referenceTestSize);
     scene.camera.lookAt({1.5f, 0.8f, 5.0f}, {1.5f, 0.8f, 0.0f});
-    const io::Image after = render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
-    const reference::ReferenceImage whereAfter = reference::renderReference(scene, referenceTestSize);
+    const io::Image after =
+        render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
+    const reference::ReferenceImage whereAfter =
+        reference::renderReference(scene, referenceTestSize);
     std::size_t compared = 0, equal = 0;
     for (int y = 0; y < before.height(); ++y) {
         for (int x = 0; x < before.width(); ++x) {
@@ -117,9 +123,11 @@ TEST(Sky, DoesNotMoveWhenTheCameraTranslates) {
 TEST(Sky, TurnsWithTheCamera) {
     writeCubeFaces();
     scene::Scene scene = skyScene(cubemap, "[0, 0, 5]", "[0, 0, 0]");
-    const io::Image before = render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
+    const io::Image before =
+        render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
     scene.camera.lookAt({0.0f, 0.0f, 5.0f}, {3.0f, 0.0f, 0.0f});
-    const io::Image after = render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
+    const io::Image after =
+        render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
     EXPECT_NE(before.at(5, 5), after.at(5, 5));
 }
 

@@ -33,8 +33,10 @@ scene::Scene spotScene(const std::string& model, const std::string& shading) {
          "innerDegrees": 20, "outerDegrees": 20, "color": [0.6, 0.8, 1],
          "attenuation": [1, 0, 0.02]}],
       "objects": [
-        {"mesh": "plane", "material": )" + material + R"(, "transform": [{"scale": 3}]},
-        {"mesh": "sphere", "material": )" + material + R"(,
+        {"mesh": "plane", "material": )" +
+                                 material + R"(, "transform": [{"scale": 3}]},
+        {"mesh": "sphere", "material": )" +
+                                 material + R"(,
          "transform": [{"translate": [0, 0.8, 1.2]}, {"scale": 0.8}]}]
     })",
                              "spots", ".");
@@ -103,14 +105,14 @@ TEST(Flashlight, FollowsACameraMove) {
                                            "flashlight", ".");
     const testing::ReferenceCheck first =
         expectMatchesReference(scene, referenceTestSize, "flashlight before the move");
-    const io::Image before = render::renderOffscreen(testing::sharedRenderer(), scene,
-                                                     referenceTestSize);
+    const io::Image before =
+        render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
     scene.camera.lookAt({4, 2, 3}, {1.5, 0.7, 0});
     ASSERT_EQ(scene.lights.lights()[0].position, glm::vec3(4, 2, 3))
         << "the flashlight did not follow the camera";
     expectMatchesReference(scene, referenceTestSize, "flashlight after the move");
-    const io::Image after = render::renderOffscreen(testing::sharedRenderer(), scene,
-                                                    referenceTestSize);
+    const io::Image after =
+        render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
     EXPECT_NE(before.bytes(), after.bytes());
     EXPECT_GT(first.objects.interiorPixels, 0u);
 }

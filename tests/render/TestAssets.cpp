@@ -11,7 +11,8 @@ namespace {
 struct TemporaryFolder {
     std::filesystem::path path;
     TemporaryFolder() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "shadelab-assets-XXXXXX").string();
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "shadelab-assets-XXXXXX").string();
         if (mkdtemp(pattern.data()) == nullptr) {
             throw std::runtime_error("cannot create a temporary folder for test images");
         }

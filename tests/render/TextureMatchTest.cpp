@@ -41,8 +41,7 @@ public:
         testing::writeAsset("coarse-checker.png", scene::makeChecker(coarseCheckerDesc(2))->image);
     }
 };
-const auto* const coarseCheckerFile =
-    ::testing::AddGlobalTestEnvironment(new WithCoarseChecker);
+const auto* const coarseCheckerFile = ::testing::AddGlobalTestEnvironment(new WithCoarseChecker);
 
 class TexturedEveryShading : public ::testing::TestWithParam<const char*> {};
 
@@ -56,15 +55,17 @@ TEST_P(TexturedEveryShading, SphereCubeAndPlaneMatchTheReference) {
                      {"type": "spot", "position": [-2, 3, 2], "direction": [1, -1.2, -1],
                       "innerDegrees": 10, "outerDegrees": 30, "color": 0.6}],)";
     for (const char* model : {"lambert", "phong", "strauss", "ward"}) {
-        const std::string material = std::string(R"({"model": ")") + model +
-                                     R"(", "shading": ")" + GetParam() +
-                                     R"(", "texture": )" + coarseChecker + "}";
+        const std::string material = std::string(R"({"model": ")") + model + R"(", "shading": ")" +
+                                     GetParam() + R"(", "texture": )" + coarseChecker + "}";
         scene::Scene objects = parseWithAssets(R"({
-          "camera": {"eye": [0, 0.9, 5], "target": [0, 0.8, 0]},)" + lights + R"(
+          "camera": {"eye": [0, 0.9, 5], "target": [0, 0.8, 0]},)" +
+                                                   lights + R"(
           "objects": [
-            {"mesh": "sphere", "material": )" + material + R"(,
+            {"mesh": "sphere", "material": )" + material +
+                                                   R"(,
              "transform": [{"translate": [-1.1, 0.9, 0]}, {"rotate": {"axis": [0, 1, 0], "degrees": 30}}]},
-            {"mesh": "cube", "material": )" + material + R"(,
+            {"mesh": "cube", "material": )" + material +
+                                                   R"(,
              "transform": [{"translate": [1.2, 0.7, 0]}, {"rotate": {"axis": [0, 1, 0], "degrees": 35}},
                            {"scale": 0.8}]}]
         })",
@@ -73,13 +74,16 @@ TEST_P(TexturedEveryShading, SphereCubeAndPlaneMatchTheReference) {
         // a pixel or more.
         expectMatchesReference(objects, {192, 144},
                                std::string("textured ") + model + "/" + GetParam());
-        scene::Scene floor = parseWithAssets(R"({
-          "camera": {"eye": [0, 6, 2], "target": [0, 0, 0]},)" + lights + R"(
+        scene::Scene floor =
+            parseWithAssets(R"({
+          "camera": {"eye": [0, 6, 2], "target": [0, 0, 0]},)" +
+                                lights + R"(
           "objects": [
-            {"mesh": "plane", "material": )" + material.substr(0, material.size() - 1) +
-                                                 R"(, "uvScale": [2, 2]}, "transform": [{"scale": 2.5}]}]
+            {"mesh": "plane", "material": )" +
+                                material.substr(0, material.size() - 1) +
+                                R"(, "uvScale": [2, 2]}, "transform": [{"scale": 2.5}]}]
         })",
-                                             "textured-floor");
+                            "textured-floor");
         expectMatchesReference(floor, referenceTestSize,
                                std::string("textured floor ") + model + "/" + GetParam());
     }
@@ -165,7 +169,8 @@ TEST(TextureOrientation, PlaneIsUprightFromAbove) {
 TEST(TextureOrientation, SphereIsUprightAndNotMirrored) {
     testing::writeAsset("quadrants.png", testing::quadrants(16));
     const auto seenFrom = [](const char* eye) {
-        return parseWithAssets(std::string(R"({"camera": {"eye": )") + eye + R"(, "target": [0, 0, 0]},
+        return parseWithAssets(std::string(R"({"camera": {"eye": )") + eye +
+                                   R"(, "target": [0, 0, 0]},
           "objects": [{"mesh": "sphere", "material": {"model": "constant", "texture": {"file": "quadrants.png"}}}]
         })",
                                "sphere-orientation");

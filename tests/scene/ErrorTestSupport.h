@@ -47,8 +47,8 @@ inline std::string errorOf(const std::string& text, const std::filesystem::path&
 
 // Checks the "t.json:LINE:COLUMN: PATH: " prefix and that the message holds every fragment.
 inline void expectError(const std::string& text, const std::string& where, const std::string& path,
-                 std::initializer_list<std::string> fragments,
-                 const std::filesystem::path& base = ".") {
+                        std::initializer_list<std::string> fragments,
+                        const std::filesystem::path& base = ".") {
     const std::string message = errorOf(text, base);
     const std::string prefix = "t.json:" + where + ": " + path + ": ";
     EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;

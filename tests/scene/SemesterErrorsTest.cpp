@@ -17,8 +17,8 @@ namespace {
 // a "PNG" that is not one, and a directory with an image's name.
 const std::filesystem::path& imageFolder() {
     static const std::filesystem::path folder = [] {
-        const std::filesystem::path dir =
-            std::filesystem::temp_directory_path() / ("shadelab-scene-errors-" + std::to_string(::getpid()));
+        const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                          ("shadelab-scene-errors-" + std::to_string(::getpid()));
         std::filesystem::create_directories(dir / "folder.png");
         io::writePng(dir / "good.png", io::Image(4, 4, io::Rgba{200, 100, 50, 255}));
         io::writePng(dir / "small.png", io::Image(2, 2));
@@ -123,7 +123,9 @@ TEST(SemesterErrors, TextureOfUnknownKind) {
 }
 
 TEST(SemesterErrors, NonPositiveUvScale) {
-    const std::string text = head + R"("objects": [{"mesh": "plane", "material": {"texture": {"checker": {}}, "uvScale": [4, 0]}}]})";
+    const std::string text =
+        head +
+        R"("objects": [{"mesh": "plane", "material": {"texture": {"checker": {}}, "uvScale": [4, 0]}}]})";
     expectError(text, at(text, "0]}}"), "objects[0].material.uvScale[1]", {"must be > 0"});
 }
 
@@ -166,8 +168,9 @@ TEST(SemesterErrors, GradientColourOutOfRange) {
 
 // The flashlight takes its place from the camera at once, and follows it.
 TEST(SemesterLoading, FlashlightSitsAtTheEye) {
-    Scene scene = parseScene(withLight(R"({"type": "flashlight", "innerDegrees": 5, "outerDegrees": 9})"),
-                             "t.json", ".");
+    Scene scene =
+        parseScene(withLight(R"({"type": "flashlight", "innerDegrees": 5, "outerDegrees": 9})"),
+                   "t.json", ".");
     const Light& light = scene.lights.lights().at(0);
     EXPECT_EQ(light.type, LightType::Flashlight);
     EXPECT_EQ(light.position, glm::vec3(0, 0, 5));
@@ -184,10 +187,11 @@ TEST(SemesterLoading, FlashlightSitsAtTheEye) {
 
 // Defaults: a spot's cone is 15 to 20 degrees; a textured material's rd is 1.
 TEST(SemesterLoading, Defaults) {
-    Scene scene = parseScene(head + R"("lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0]}],
+    Scene scene = parseScene(
+        head + R"("lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0]}],
       "objects": [{"mesh": "sphere", "material": {"texture": {"checker": {}}}},
                   {"mesh": "sphere", "material": {"rd": 0.5, "texture": {"checker": {}}, "uvScale": [3, 2]}}]})",
-                             "t.json", ".");
+        "t.json", ".");
     EXPECT_EQ(scene.lights.lights()[0].innerDegrees, 15.0f);
     EXPECT_EQ(scene.lights.lights()[0].outerDegrees, 20.0f);
     EXPECT_EQ(scene.objects[0].material.rd, glm::vec3(1.0f));

@@ -33,6 +33,8 @@ TEST(KeyBindings, LettersAndSpecialKeys) {
     EXPECT_TRUE(std::holds_alternative<Reload>(*commandForKey(GLFW_KEY_R)));
     EXPECT_TRUE(std::holds_alternative<Screenshot>(*commandForKey(GLFW_KEY_F12)));
     EXPECT_TRUE(std::holds_alternative<Quit>(*commandForKey(GLFW_KEY_ESCAPE)));
+    EXPECT_TRUE(std::holds_alternative<ToggleFlashlight>(*commandForKey(GLFW_KEY_L)));
+    EXPECT_TRUE(std::holds_alternative<ToggleSkyAnchor>(*commandForKey(GLFW_KEY_K)));
     EXPECT_FALSE(commandForKey(GLFW_KEY_Z));
 }
 

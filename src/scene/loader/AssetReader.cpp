@@ -24,7 +24,8 @@ const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath) 
     static const std::map<std::string, std::vector<std::uint8_t>> assets = [] {
         std::map<std::string, std::vector<std::uint8_t>> map;
         for (const EmbeddedAsset& asset : embeddedAssets) {
-            map.emplace(asset.name, std::vector<std::uint8_t>(asset.bytes, asset.bytes + asset.size));
+            map.emplace(asset.name,
+                        std::vector<std::uint8_t>(asset.bytes, asset.bytes + asset.size));
         }
         return map;
     }();

@@ -23,8 +23,7 @@ const std::vector<LightKind>& lightKinds() {
         {"directional", LightType::Directional, {"type", "direction", "color"}},
         {"spot",
          LightType::Spot,
-         {"type", "position", "direction", "color", "attenuation", "innerDegrees",
-          "outerDegrees"}},
+         {"type", "position", "direction", "color", "attenuation", "innerDegrees", "outerDegrees"}},
         {"flashlight",
          LightType::Flashlight,
          {"type", "color", "attenuation", "innerDegrees", "outerDegrees"}},
@@ -74,8 +73,7 @@ void checkLightKeys(const Validator& check, const Node& node, const LightKind& k
                                     inQuotes(item.key()) + " belongs to " + list +
                                     " lights; valid keys here are: " + joinQuoted(kind.keys));
         }
-        check.failKey(path,
-                      "unknown key; " + suggestion(item.key(), kind.keys, "valid keys here"));
+        check.failKey(path, "unknown key; " + suggestion(item.key(), kind.keys, "valid keys here"));
     }
 }
 

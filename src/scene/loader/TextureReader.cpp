@@ -14,17 +14,17 @@ namespace {
 
 // The one member of an object that must have exactly one of `kinds`, e.g. a texture's "file"
 // or "checker"; fails with the valid kinds otherwise.
-std::string onlyKind(const Validator& check, const Node& node, const std::vector<std::string>& kinds,
-                     const std::string& what, const std::string& example) {
+std::string onlyKind(const Validator& check, const Node& node,
+                     const std::vector<std::string>& kinds, const std::string& what,
+                     const std::string& example) {
     check.requireObject(node, what + ", e.g. " + example);
     if (node.value.size() != 1) {
         check.fail(node, "must have exactly one of " + joinQuoted(kinds) + ", e.g. " + example);
     }
     const std::string key = node.value.begin().key();
     if (std::find(kinds.begin(), kinds.end(), key) == kinds.end()) {
-        check.failKey(memberPath(node.path, key),
-                      "unknown " + what + " type " + inQuotes(key) + "; " +
-                          suggestion(key, kinds, "valid types"));
+        check.failKey(memberPath(node.path, key), "unknown " + what + " type " + inQuotes(key) +
+                                                      "; " + suggestion(key, kinds, "valid types"));
     }
     return key;
 }
@@ -67,8 +67,8 @@ std::shared_ptr<const Texture> TextureReader::readChecker(const Validator& check
             check.wrongType(squares, "an array of 2 integers [along u, along v]");
         }
         for (std::size_t i = 0; i < 2; ++i) {
-            desc.squares[static_cast<int>(i)] = static_cast<int>(
-                check.integer(check.element(squares, i), 1, maxCheckerSquares));
+            desc.squares[static_cast<int>(i)] =
+                static_cast<int>(check.integer(check.element(squares, i), 1, maxCheckerSquares));
         }
     }
     if (check.has(node, "colors")) {
@@ -105,9 +105,8 @@ glm::vec2 TextureReader::readUvScale(const Validator& check, const Node& node) c
 }
 
 Sky TextureReader::readSky(const Validator& check, const Node& node) {
-    const std::string kind =
-        onlyKind(check, node, {"gradient", "cubemap", "dome"}, "sky",
-                 "{\"gradient\": {\"zenith\": [0.1, 0.3, 0.8]}}");
+    const std::string kind = onlyKind(check, node, {"gradient", "cubemap", "dome"}, "sky",
+                                      "{\"gradient\": {\"zenith\": [0.1, 0.3, 0.8]}}");
     const Node body = check.member(node, kind);
     Sky sky;
     if (kind == "gradient") {
@@ -128,9 +127,9 @@ Sky TextureReader::readSky(const Validator& check, const Node& node) {
         sky.kind = Sky::Kind::Dome;
         check.requireObject(body, "a dome, e.g. {\"file\": \"sky/dome.png\"}");
         check.checkKeys(body, {"file"}, " in a dome sky");
-        sky.dome = readFile(check,
-                            check.require(body, "file", "add \"file\": an equirectangular image"),
-                            "dome image");
+        sky.dome =
+            readFile(check, check.require(body, "file", "add \"file\": an equirectangular image"),
+                     "dome image");
     } else {
         sky.kind = Sky::Kind::Cubemap;
         const std::vector<std::string> faces{"px", "nx", "py", "ny", "pz", "nz"};
@@ -140,8 +139,9 @@ Sky TextureReader::readSky(const Validator& check, const Node& node) {
         std::string firstFace;
         for (std::size_t i = 0; i < faces.size(); ++i) {
             const Node face = check.require(body, faces[i],
-                                            "add \"" + faces[i] + "\": the image of that face; a "
-                                            "cubemap needs all six: px, nx, py, ny, pz, nz");
+                                            "add \"" + faces[i] +
+                                                "\": the image of that face; a "
+                                                "cubemap needs all six: px, nx, py, ny, pz, nz");
             sky.faces[i] = readFile(check, face, "cubemap face");
             const io::Image& image = sky.faces[i]->image;
             if (image.width() != image.height()) {
@@ -156,8 +156,8 @@ Sky TextureReader::readSky(const Validator& check, const Node& node) {
             } else if (image.width() != side) {
                 check.fail(face, "the cubemap face " + sky.faces[i]->label + " is " +
                                      std::to_string(image.width()) + "x" +
-                                     std::to_string(image.height()) + " but " + firstFace +
-                                     " is " + std::to_string(side) + "x" + std::to_string(side) +
+                                     std::to_string(image.height()) + " but " + firstFace + " is " +
+                                     std::to_string(side) + "x" + std::to_string(side) +
                                      "; all six faces must be the same size");
             }
         }
