@@ -32,8 +32,8 @@ Arguments::Arguments(const std::string& command, const std::vector<std::string>&
                     return o.name == arg || (!o.alias.empty() && o.alias == arg);
                 });
             if (spec == options.end()) {
-                std::string hint =
-                    names.empty() ? "" : "; did you mean " + nearest(arg, names) + "?";
+                const std::string best = nearest(arg, names);
+                std::string hint = best.empty() ? "" : "; did you mean " + best + "?";
                 throw UsageError(command + ": unknown option " + arg + hint + " (see shadelab " +
                                  command + " --help)");
             }

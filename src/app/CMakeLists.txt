@@ -8,6 +8,7 @@ target_link_libraries(shadelab_cli PUBLIC shadelab_scene shadelab_lighting PRIVA
 add_executable(shadelab
     main.cpp RenderCommand.cpp ScenesCommand.cpp ModelsCommand.cpp BenchCommand.cpp RawGlFrame.cpp)
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shadelab PRIVATE
     shadelab_cli shadelab_viewer shadelab_figures
     shadelab_render shadelab_platform shadelab_scene shadelab_lighting shadelab_io

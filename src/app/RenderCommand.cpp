@@ -13,6 +13,9 @@
 #include "io/PngFile.h"
 #include "platform/HeadlessContext.h"
 #include "render/Renderer.h"
+#include "scene/FiniteCheck.h"
+#include "scene/OutputName.h"
+#include "scene/Text.h"
 
 namespace shadelab::app {
 
@@ -55,8 +58,11 @@ int renderCommand(const Args& args) {
         return 0;
     }
     SceneRequest request = parseSceneRequest(parsed);
-    const std::string output = parsed.value("--output").value_or(request.scene.name + ".png");
+    // The scene's name is untrusted text; the default file name keeps only safe characters.
+    const std::string output =
+        parsed.value("--output").value_or(scene::defaultOutputName(request.scene.name, ".png"));
     checkPngName(output);
+    scene::requireFiniteMatrices(request.scene, request.size, request.timeSeconds);
 
     const auto start = std::chrono::steady_clock::now();
     platform::HeadlessContext context;
@@ -68,9 +74,10 @@ int renderCommand(const Args& args) {
         std::chrono::steady_clock::now() - start);
 
     std::printf("shadelab: rendered %s at %dx%d in %lld ms on %s (GL %d.%d core) -> %s\n",
-                request.scene.name.c_str(), request.size.width, request.size.height,
-                static_cast<long long>(elapsed.count()), context.info().renderer.c_str(),
-                context.info().majorVersion, context.info().minorVersion, output.c_str());
+                scene::printableWord(request.scene.name).c_str(), request.size.width,
+                request.size.height, static_cast<long long>(elapsed.count()),
+                context.info().renderer.c_str(), context.info().majorVersion,
+                context.info().minorVersion, scene::escapeControls(output).c_str());
     return 0;
 }
 

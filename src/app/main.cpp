@@ -9,6 +9,7 @@
 #include "app/Arguments.h"
 #include "app/Commands.h"
 #include "figures/FigureCommands.h"
+#include "scene/Text.h"
 #include "viewer/ViewCommand.h"
 
 namespace {
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
         printHelp();
         return all.empty() ? 2 : 0;
     }
+    if (all[0] == "--version" || all[0] == "-V" || all[0] == "version") {
+        std::printf("shadelab %s\n", SHADELAB_VERSION);
+        return 0;
+    }
     const std::vector<std::string> rest(all.begin() + 1, all.end());
     for (const Command& c : commandTable()) {
         if (all[0] == c.name) {
@@ -72,10 +77,13 @@ int main(int argc, char** argv) {
                 const bool named = message.rfind(name, 0) == 0 && message.size() > name.size() &&
                                    (message[name.size()] == ':' || message[name.size()] == ' ');
                 std::fprintf(stderr, "shadelab %s%s\n", named ? "" : (name + ": ").c_str(),
-                             message.c_str());
+                             shadelab::scene::escapeControls(message).c_str());
                 return 2;
             } catch (const std::exception& e) {
-                std::fprintf(stderr, "shadelab %s: error: %s\n", c.name, e.what());
+                // Messages quote input (names, paths, words); whatever they hold, the terminal
+                // gets one line of printable text.
+                std::fprintf(stderr, "shadelab %s: error: %s\n", c.name,
+                             shadelab::scene::escapeControls(e.what()).c_str());
                 return 1;
             }
         }
@@ -84,8 +92,9 @@ int main(int argc, char** argv) {
     for (const Command& c : commandTable()) {
         names.push_back(c.name);
     }
-    std::fprintf(stderr,
-                 "shadelab: unknown command '%s'; did you mean '%s'? (see shadelab --help)\n",
-                 all[0].c_str(), shadelab::app::nearest(all[0], names).c_str());
+    const std::string best = shadelab::app::nearest(all[0], names);
+    const std::string hint = best.empty() ? "" : "did you mean '" + best + "'? ";
+    std::fprintf(stderr, "shadelab: unknown command '%s'; %s(see shadelab --help)\n",
+                 shadelab::scene::printableWord(all[0]).c_str(), hint.c_str());
     return 2;
 }

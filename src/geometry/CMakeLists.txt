@@ -1,4 +1,4 @@
 add_library(shadelab_geometry STATIC
-    Sphere.cpp Plane.cpp Cube.cpp Triangle.cpp Tangents.cpp ObjLoader.cpp)
+    Sphere.cpp Plane.cpp Cube.cpp Triangle.cpp Tangents.cpp ObjLoader.cpp ObjText.cpp RegularFile.cpp)
 target_include_directories(shadelab_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_geometry PUBLIC glm::glm PRIVATE shadelab_warnings tinyobjloader::tinyobjloader)

@@ -22,9 +22,13 @@ MeshData makeCube();
 MeshData makeTriangle();
 
 // Loads a Wavefront OBJ file. Throws std::runtime_error saying what is wrong (the caller names
-// the file): unreadable, an index the file does not define, or no triangle with area.
+// the file): unreadable (FileReadError), refused by sanitizeObj (ObjText.h), an index the file
+// does not define, or no triangle with area.
 // Missing normals are computed per face; tangents follow SCENE_FORMAT.md.
 MeshData loadObj(const std::filesystem::path& file);
+// The same from text already made safe; a caller that checks a budget first uses this.
+struct ObjText;
+MeshData loadObj(const ObjText& obj);
 
 // The tangent rule for meshes without UV-derived tangents: normalize(cross(y, n)), and
 // (1,0,0) where that is degenerate. The sphere's rule (n.z, 0, -n.x) is the same vector.

@@ -7,6 +7,8 @@
 #include <tiny_obj_loader.h>
 
 #include "geometry/Meshes.h"
+#include "geometry/ObjText.h"
+#include "geometry/RegularFile.h"
 
 namespace shadelab::geometry {
 namespace {
@@ -30,11 +32,18 @@ glm::vec3 at3(const std::vector<tinyobj::real_t>& values, int index) {
 } // namespace
 
 MeshData loadObj(const std::filesystem::path& file) {
+    return loadObj(sanitizeObj(readRegularFile(file, maxObjFileBytes)));
+}
+
+MeshData loadObj(const ObjText& obj) {
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
+    config.mtl_search_path = "";
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(file.string(), config)) {
+    // From memory, with an empty material text: tinyobjloader opens no file at all (and the
+    // text has no mtllib left to name one, see ObjText.h).
+    if (!reader.ParseFromString(obj.text, std::string(), config)) {
         std::string why = reader.Error();
         while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) {
             why.pop_back();

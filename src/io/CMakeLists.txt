@@ -1,4 +1,4 @@
 # Images in memory, and PNG files written atomically. No GL.
-add_library(shadelab_io STATIC PngFile.cpp Image.cpp)
+add_library(shadelab_io STATIC PngFile.cpp Image.cpp AtomicFile.cpp)
 target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_io PRIVATE shadelab_warnings PkgConfig::STB)

@@ -1,11 +1,11 @@
 #include "io/PngFile.h"
 
+#include "io/AtomicFile.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <functional>
-#include <random>
 #include <string>
 
 #include <stb_image.h>
@@ -13,16 +13,6 @@
 
 namespace shadelab::io {
 namespace {
-
-std::filesystem::path temporaryBeside(const std::filesystem::path& file) {
-    std::random_device random;
-    // Appending step by step sidesteps a GCC 12 false -Wrestrict on "." + std::string.
-    std::string name(".");
-    name += file.filename().string();
-    name += ".tmp";
-    name += std::to_string(random() % 1000000);
-    return file.parent_path() / name;
-}
 
 void checkDirectory(const std::filesystem::path& file) {
     const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
@@ -37,59 +27,30 @@ void checkDirectory(const std::filesystem::path& file) {
     }
 }
 
-// Moves the finished temporary file into place, or removes it and throws.
-void commit(const std::filesystem::path& temporary, const std::filesystem::path& file) {
-    std::error_code ec;
-    std::filesystem::rename(temporary, file, ec);
-    if (ec) {
-        std::filesystem::remove(temporary, ec);
-        throw IoError(file.string() + ": cannot write: " + ec.message() + "; choose another -o");
-    }
-}
-
 void stbWrite(void* context, void* data, int size) {
-    auto* out = static_cast<std::ofstream*>(context);
-    out->write(static_cast<const char*>(data), size);
+    static_cast<FileSink*>(context)->write(data, static_cast<std::size_t>(size));
 }
 
-// The one way files get written: into a temporary file beside the target, then renamed over
-// it. `writeBody` returns false when it could not produce the contents.
-void writeAtomically(const std::filesystem::path& file, const char* what,
-                     const std::function<bool(std::ofstream&)>& writeBody) {
+// The one way files get written (AtomicFile.h), after the checks that give the clearest
+// messages for the common mistakes.
+void writeChecked(const std::filesystem::path& file, const char* what,
+                  const std::function<bool(FileSink&)>& body) {
     checkDirectory(file);
-    const std::filesystem::path temporary = temporaryBeside(file);
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        if (!out) {
-            throw IoError(file.string() + ": cannot write: " + std::strerror(errno) +
-                          "; check the directory's permissions or choose another -o");
-        }
-        const bool ok = writeBody(out);
-        out.flush();
-        if (!ok || !out) {
-            out.close();
-            std::error_code ec;
-            std::filesystem::remove(temporary, ec);
-            throw IoError(file.string() + ": cannot write the " + what + " (disk full?)");
-        }
-    }
-    commit(temporary, file);
+    writeAtomically(file, what, body);
 }
 
 } // namespace
 
 void writePng(const std::filesystem::path& file, const Image& image) {
-    writeAtomically(file, "PNG", [&](std::ofstream& out) {
+    writeChecked(file, "PNG", [&](FileSink& out) {
         return stbi_write_png_to_func(stbWrite, &out, image.width(), image.height(), 4,
                                       image.bytes().data(), image.width() * 4) != 0;
     });
 }
 
 void writeFileAtomically(const std::filesystem::path& file, const std::string& contents) {
-    writeAtomically(file, "file", [&](std::ofstream& out) {
-        out << contents;
-        return static_cast<bool>(out);
-    });
+    writeChecked(file, "file",
+                 [&](FileSink& out) { return out.write(contents.data(), contents.size()); });
 }
 
 Image readPng(const std::filesystem::path& file) {

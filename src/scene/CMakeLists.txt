@@ -1,6 +1,7 @@
 # Transform, Camera, Light, Scene and the scene-file loader. No GL at all.
 add_library(shadelab_scene STATIC
-    Transform.cpp Camera.cpp Lights.cpp Scene.cpp Suggestions.cpp
+    Transform.cpp Camera.cpp Lights.cpp Scene.cpp Suggestions.cpp Text.cpp Budget.cpp
+    OutputName.cpp FiniteCheck.cpp
     SceneLoader.cpp BuiltinScenes.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp

@@ -10,13 +10,13 @@
 #include "scene/SceneLoader.h"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "geometry/RegularFile.h"
+#include "scene/Text.h"
 #include "scene/loader/CameraReader.h"
 #include "scene/loader/LightReader.h"
 #include "scene/loader/MaterialReader.h"
@@ -151,10 +151,7 @@ Scene readScene(const Validator& check, MeshReader& meshes, const Node& root,
     if (check.has(root, "lights")) {
         const Node list = check.member(root, "lights");
         check.requireArray(list, "a list of lights");
-        if (list.value.size() > maxLights) {
-            check.fail(list, "has " + std::to_string(list.value.size()) + " lights, at most " +
-                                 std::to_string(maxLights) + " are supported; remove some");
-        }
+        check.charge(list, Resource::Lights, list.value.size());
         for (std::size_t i = 0; i < list.value.size(); ++i) {
             lights.lights.push_back(readLight(check, check.element(list, i)));
         }
@@ -172,6 +169,7 @@ Scene readScene(const Validator& check, MeshReader& meshes, const Node& root,
     const Node objects = check.require(
         root, "objects", "add \"objects\": [{\"mesh\": \"sphere\", \"material\": ...}]");
     check.requireArray(objects, "a list of objects");
+    check.charge(objects, Resource::Objects, objects.value.size());
     if (objects.value.empty()) {
         check.fail(objects,
                    "must hold at least one object; add {\"mesh\": \"sphere\", \"material\": "
@@ -188,6 +186,11 @@ Scene readScene(const Validator& check, MeshReader& meshes, const Node& root,
 
 Scene parseScene(std::string_view json, const std::string& fileLabel,
                  const std::filesystem::path& baseDirectory) {
+    if (json.size() > maxSceneFileBytes) {
+        throw SceneError(fileLabel + ": cannot read scene file: is larger than " +
+                         std::to_string(maxSceneFileBytes / (1024 * 1024)) +
+                         " MiB, the limit for a scene file; split it or use fewer objects");
+    }
     // Stage 1: parse, recording positions.
     loader::PositionedJson parsed = loader::parsePositionedJson(json);
     const Validator check(fileLabel, json, std::move(parsed.positions));
@@ -196,27 +199,30 @@ Scene parseScene(std::string_view json, const std::string& fileLabel,
     }
     // Stage 2: validate and convert.
     MeshReader meshes(baseDirectory);
-    return readScene(check, meshes, Node{parsed.document, ""}, fileLabel);
+    const Node root{parsed.document, "", loader::Positions::root};
+    try {
+        return readScene(check, meshes, root, fileLabel);
+    } catch (const nlohmann::json::exception& ex) {
+        // Every check reads the document through typed, checked accessors, so this means a
+        // check is missing; it is still reported as one located line, never as a bare
+        // library message.
+        check.fail(root, std::string("cannot read this scene (") + ex.what() +
+                             "); please report it with the file");
+    }
 }
 
 Scene loadSceneFile(const std::filesystem::path& file) {
     const std::string label = file.string();
-    std::error_code ec;
-    if (std::filesystem::is_directory(file, ec)) {
-        throw SceneError(label + ": cannot read scene file: it is a directory; check the path");
+    std::string contents;
+    try {
+        contents = geometry::readRegularFile(file, maxSceneFileBytes);
+    } catch (const geometry::FileReadError& ex) {
+        using Reason = geometry::FileReadError::Reason;
+        const std::string fix =
+            ex.reason() == Reason::TooLarge ? "split it or use fewer objects" : "check the path";
+        throw SceneError(label + ": cannot read scene file: " + ex.what() + "; " + fix);
     }
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        const std::string reason =
-            std::filesystem::exists(file, ec) ? "permission denied" : "no such file";
-        throw SceneError(label + ": cannot read scene file: " + reason + "; check the path");
-    }
-    std::ostringstream contents;
-    contents << in.rdbuf();
-    if (in.bad()) {
-        throw SceneError(label + ": cannot read scene file: read error; check the path");
-    }
-    Scene scene = parseScene(contents.str(), label, file.parent_path());
+    Scene scene = parseScene(contents, label, file.parent_path());
     scene.sourceFile = file;
     return scene;
 }
@@ -224,7 +230,9 @@ Scene loadSceneFile(const std::filesystem::path& file) {
 Scene loadScene(const std::string& pathOrName) {
     std::error_code ec;
     const std::filesystem::path path(pathOrName);
-    if (std::filesystem::exists(path, ec) || path.extension() == ".json") {
+    // An error other than "not found" (a symlink loop, a name too long) is the file's to
+    // report, in its own words.
+    if (std::filesystem::exists(path, ec) || ec || path.extension() == ".json") {
         return loadSceneFile(path);
     }
     for (const BuiltinScene& builtin : builtinScenes()) {
@@ -236,7 +244,8 @@ Scene loadScene(const std::string& pathOrName) {
     for (const BuiltinScene& builtin : builtinScenes()) {
         names.emplace_back(builtin.name);
     }
-    throw SceneError(pathOrName + ": neither a scene file nor a built-in scene; " +
+    throw SceneError(printableWord(pathOrName, 256) +
+                     ": neither a scene file nor a built-in scene; " +
                      suggestion(pathOrName, names, "the built-in scenes") +
                      " (or give the path of a .json file)");
 }

@@ -4,6 +4,7 @@
 // Every validation rule of the format is enforced. A failure throws SceneError, whose message
 // is one line: "FILE:LINE:COLUMN: PATH: what is wrong; how to fix it".
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -40,5 +41,9 @@ Scene loadScene(const std::string& pathOrName);
 // The largest texture or viewport size in pixels is checked by the renderer; the loader only
 // requires 1 <= size. This is the ceiling the loader applies before any GL exists.
 inline constexpr int maxImageDimension = 16384;
+
+// The largest scene file read, in bytes. Parsing costs memory linear in the file, a few times
+// its size; this keeps that bounded, with room for tens of thousands of objects.
+inline constexpr std::size_t maxSceneFileBytes = 16u * 1024u * 1024u;
 
 } // namespace shadelab::scene

@@ -4,14 +4,70 @@
 #include <limits>
 
 namespace shadelab::scene {
+namespace {
 
-static std::string lower(std::string_view text) {
+std::string lower(std::string_view text) {
     std::string out(text);
     std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) {
         return static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
     });
     return out;
 }
+
+// Words from other tools and textbooks for what the format spells differently. Spelling
+// distance cannot find these ("shininess" is far from "h"), so they are looked up first. Each
+// lists its meanings in order of preference; the first that is a candidate is suggested, so
+// "intensity" is 'color' on a light and 'rd' in a material.
+struct Synonym {
+    std::string_view word;
+    std::vector<std::string_view> meanings;
+    std::string_view note;
+};
+
+const std::vector<Synonym>& synonyms() {
+    static const std::vector<Synonym> table{
+        {"shininess", {"h"}, "the shininess exponent is called 'h'"},
+        {"exponent", {"h"}, "the shininess exponent is called 'h'"},
+        {"intensity", {"color", "rd"}, ""},
+        {"colour", {"color", "rd"}, ""},
+        {"diffuse", {"rd"}, "the diffuse reflectance is 'rd'"},
+        {"specular", {"rs"}, "the specular reflectance is 'rs'"},
+        {"ambient", {"ra"}, "the ambient reflectance of a material is 'ra'"},
+        {"position", {"eye"}, "a camera's position is its 'eye'"},
+        {"lookat", {"target"}, ""},
+        {"angle", {"degrees"}, ""},
+        {"fov", {"fovY"}, ""},
+        {"ggx", {"cook-torrance"}, "write \"model\": \"cook-torrance\", \"distribution\": \"ggx\""},
+        {"beckmann",
+         {"cook-torrance"},
+         "write \"model\": \"cook-torrance\", \"distribution\": \"beckmann\""},
+        {"blinn-phong", {"blinn"}, ""},
+        {"smooth",
+         {"gouraud", "phong"},
+         "smooth shading is 'gouraud' (per vertex) or 'phong' (per pixel)"},
+        {"pixel", {"phong"}, "per-pixel shading is 'phong'"},
+        {"vertex", {"gouraud"}, "per-vertex shading is 'gouraud'"},
+    };
+    return table;
+}
+
+std::optional<Suggestion> synonymFor(std::string_view word,
+                                     const std::vector<std::string>& candidates) {
+    const std::string key = lower(word);
+    for (const Synonym& synonym : synonyms()) {
+        if (synonym.word != key) {
+            continue;
+        }
+        for (std::string_view meaning : synonym.meanings) {
+            if (std::find(candidates.begin(), candidates.end(), meaning) != candidates.end()) {
+                return Suggestion{std::string(meaning), std::string(synonym.note)};
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+} // namespace
 
 std::size_t editDistance(std::string_view a0, std::string_view b0) {
     const std::string a = lower(a0);
@@ -35,17 +91,36 @@ std::size_t editDistance(std::string_view a0, std::string_view b0) {
     return d[a.size()][b.size()];
 }
 
-std::string nearestWord(std::string_view word, const std::vector<std::string>& candidates) {
-    std::string best;
+std::optional<Suggestion> suggest(std::string_view word,
+                                  const std::vector<std::string>& candidates) {
+    if (candidates.empty() || word.size() > maxSuggestedWordBytes) {
+        return std::nullopt;
+    }
+    if (std::optional<Suggestion> synonym = synonymFor(word, candidates)) {
+        return synonym;
+    }
+    const std::string* best = nullptr;
     std::size_t bestDistance = std::numeric_limits<std::size_t>::max();
     for (const std::string& candidate : candidates) {
+        // A candidate longer than the cap is never a mistyping of a short word worth the time.
+        if (candidate.size() > maxSuggestedWordBytes) {
+            continue;
+        }
         const std::size_t distance = editDistance(word, candidate);
         if (distance < bestDistance) {
             bestDistance = distance;
-            best = candidate;
+            best = &candidate;
         }
     }
-    return best;
+    if (best == nullptr) {
+        return std::nullopt;
+    }
+    return Suggestion{*best, ""};
+}
+
+std::string nearestWord(std::string_view word, const std::vector<std::string>& candidates) {
+    const std::optional<Suggestion> s = suggest(word, candidates);
+    return s ? s->word : std::string();
 }
 
 } // namespace shadelab::scene

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/Text.h"
+
 namespace shadelab::scene::loader {
 namespace {
 
@@ -23,10 +25,14 @@ bool isPlainKey(std::string_view key) {
 } // namespace
 
 std::string memberPath(const std::string& parent, std::string_view key) {
+    // A path names a place for a reader, so a long key is cut ("…"); positions are found
+    // through Positions, never by matching path text.
+    const std::string shown = truncateUtf8(key, quotedWordBytes);
     if (isPlainKey(key)) {
-        return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+        return parent.empty() ? shown : parent + "." + shown;
     }
-    return parent + "[" + nlohmann::json(std::string(key)).dump() + "]";
+    using nlohmann::json;
+    return parent + "[" + json(shown).dump(-1, ' ', false, json::error_handler_t::replace) + "]";
 }
 
 std::string elementPath(const std::string& parent, std::size_t index) {

@@ -1,7 +1,7 @@
 #pragma once
 // The JSON path syntax that names a value in messages and in the position map, e.g.
-// "objects[2].material.h". The parser records positions under these paths and the validator
-// looks them up, so both must spell a path the same way: through these functions.
+// "objects[2].material.h". Every message spells a path through these functions. Paths are for
+// people only: positions are kept in a tree (Positions), not under path text.
 
 #include <cstddef>
 #include <string>

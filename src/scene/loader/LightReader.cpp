@@ -24,16 +24,16 @@ Light readLight(const Validator& check, const Node& node) {
         if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) {
             continue;
         }
-        const std::string path = memberPath(node.path, item.key());
         if (std::find(other.begin(), other.end(), item.key()) != other.end()) {
-            check.failKey(path,
+            check.failKey(node, item.key(),
                           "unknown key for a " +
                               std::string(type == LightType::Point ? "point" : "directional") +
                               " light; " + inQuotes(item.key()) + " belongs to " +
                               (type == LightType::Point ? "directional" : "point") +
                               " lights; valid keys here are: " + joinQuoted(allowed));
         }
-        check.failKey(path, "unknown key; " + suggestion(item.key(), allowed, "valid keys here"));
+        check.failKey(node, item.key(),
+                      "unknown key; " + suggestion(item.key(), allowed, "valid keys here"));
     }
     Light light;
     light.type = type;

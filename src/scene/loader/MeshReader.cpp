@@ -3,12 +3,17 @@
 #include "scene/loader/MeshReader.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <exception>
 #include <system_error>
 #include <utility>
 #include <vector>
 
 #include "geometry/Meshes.h"
+#include "geometry/ObjText.h"
+#include "geometry/RegularFile.h"
+#include "scene/SceneLoader.h"
+#include "scene/Text.h"
 #include "scene/loader/Messages.h"
 
 namespace shadelab::scene::loader {
@@ -32,26 +37,46 @@ std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& chec
                 file = base_ / file;
             }
             file = file.lexically_normal();
+            const std::string shownFile = printableWord(file.string(), 256);
             std::error_code ec;
-            if (!std::filesystem::is_regular_file(file, ec)) {
-                check.fail(fileNode,
-                           "mesh file not found: " + file.string() +
-                               "; check the path, which is relative to the scene file's folder");
-            }
             const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
             const std::string key = "file:" + (ec ? file.string() : canonical.string());
             label = name;
             if (auto it = meshes_.find(key); it != meshes_.end()) {
+                check.charge(node, Resource::Triangles, it->second->indices.size() / 3);
                 return it->second;
             }
+            // Read here, with a size cap and only if it is a regular file, so the OBJ parser
+            // never opens anything itself (geometry/RegularFile.h, ObjText.h).
+            std::string text;
             try {
-                auto mesh = std::make_shared<const geometry::MeshData>(geometry::loadObj(file));
+                text = geometry::readRegularFile(file, geometry::maxObjFileBytes);
+            } catch (const geometry::FileReadError& ex) {
+                using Reason = geometry::FileReadError::Reason;
+                if (ex.reason() == Reason::NotFound) {
+                    check.fail(fileNode, "mesh file not found: " + shownFile +
+                                             "; check the path, which is relative to the scene "
+                                             "file's folder");
+                }
+                if (ex.reason() == Reason::NotRegular) {
+                    check.fail(fileNode, "mesh file " + shownFile + " " + ex.what() +
+                                             "; give the path of an OBJ file");
+                }
+                check.fail(fileNode, "cannot read mesh file " + shownFile + ": " + ex.what() +
+                                         "; check the path");
+            }
+            try {
+                const geometry::ObjText obj = geometry::sanitizeObj(text);
+                text = std::string(); // the rewritten copy is all the parser needs
+                check.charge(node, Resource::Triangles, obj.triangles);
+                auto mesh = std::make_shared<const geometry::MeshData>(geometry::loadObj(obj));
                 meshes_.emplace(key, mesh);
                 return mesh;
+            } catch (const SceneError&) {
+                throw;
             } catch (const std::exception& ex) {
-                std::string reason = ex.what();
-                std::replace(reason.begin(), reason.end(), '\n', ' ');
-                check.fail(fileNode, "cannot load mesh file " + file.string() + ": " + reason +
+                check.fail(fileNode, "cannot load mesh file " + shownFile + ": " +
+                                         escapeControls(ex.what()) +
                                          "; check that it is a valid Wavefront OBJ file");
             }
         }
@@ -92,17 +117,25 @@ std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& chec
     }
     label = key;
     if (auto it = meshes_.find(key); it != meshes_.end()) {
+        check.charge(node, Resource::Triangles, it->second->indices.size() / 3);
         return it->second;
     }
     geometry::MeshData data;
     if (type == "sphere") {
+        // Charged before it is built: the largest sphere is 33 million triangles.
+        check.charge(node, Resource::Triangles,
+                     2ull * static_cast<std::uint64_t>(sphere.slices) *
+                         static_cast<std::uint64_t>(sphere.stacks - 1));
         data = geometry::makeSphere(sphere);
-    } else if (type == "plane") {
-        data = geometry::makePlane();
-    } else if (type == "cube") {
-        data = geometry::makeCube();
     } else {
-        data = geometry::makeTriangle();
+        if (type == "plane") {
+            data = geometry::makePlane();
+        } else if (type == "cube") {
+            data = geometry::makeCube();
+        } else {
+            data = geometry::makeTriangle();
+        }
+        check.charge(node, Resource::Triangles, data.indices.size() / 3);
     }
     auto mesh = std::make_shared<const geometry::MeshData>(std::move(data));
     meshes_.emplace(key, mesh);

@@ -5,10 +5,12 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "scene/Suggestions.h"
+#include "scene/Text.h"
 
 namespace shadelab::scene::loader {
 
@@ -21,7 +23,8 @@ std::string formatNumber(double value) {
 }
 
 std::string inQuotes(std::string_view text) {
-    return "'" + std::string(text) + "'";
+    // Quoted words come from the file: cut and escaped, so a message stays one short line.
+    return "'" + printableWord(text) + "'";
 }
 
 std::string joinQuoted(const std::vector<std::string>& items) {
@@ -35,10 +38,14 @@ std::string joinQuoted(const std::vector<std::string>& items) {
 std::string suggestion(std::string_view word, const std::vector<std::string>& options,
                        std::string_view what) {
     // SCENE_FORMAT.md promises the nearest valid word for every unknown one, even a far one;
-    // the full list follows, for when the nearest is not what was meant.
+    // the full list follows, for when the nearest is not what was meant. A word too long to be
+    // a slip gets only the list (Suggestions.h).
     std::string hint;
-    if (const std::string best = nearestWord(word, options); !best.empty()) {
-        hint = "did you mean " + inQuotes(best) + "? ";
+    if (const std::optional<Suggestion> best = suggest(word, options)) {
+        hint = "did you mean " + inQuotes(best->word) + "? ";
+        if (!best->note.empty()) {
+            hint += "(" + best->note + ") ";
+        }
     }
     return hint + std::string(what) + " are: " + joinQuoted(options);
 }
@@ -50,11 +57,9 @@ std::string typeName(const json& value) {
     case json::value_t::boolean:
         return value.get<bool>() ? "true" : "false";
     case json::value_t::string: {
-        std::string text = value.get<std::string>();
-        if (text.size() > 40) {
-            text = text.substr(0, 37) + "...";
-        }
-        return "a string (" + json(text).dump() + ")";
+        // Cut between characters: a cut inside one is invalid UTF-8, which dump() refuses.
+        const std::string text = truncateUtf8(value.get<std::string>(), 40);
+        return "a string (" + json(text).dump(-1, ' ', false, json::error_handler_t::replace) + ")";
     }
     case json::value_t::array:
         return "an array of " + std::to_string(value.size()) +

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <iterator>
-#include <set>
 
 #include "scene/loader/JsonPaths.h"
 #include "scene/loader/Messages.h"
@@ -72,14 +71,13 @@ public:
     bool key(json::string_t& key) {
         Frame& frame = stack_.back();
         const std::size_t at = stringStart();
-        const std::string path = memberPath(frame.path, key);
-        if (!frame.keys.insert(key).second) {
-            error = SyntaxError{at, path,
+        if (positions.member(frame.id, key)) {
+            error = SyntaxError{at, memberPath(positions.path(frame.id), key),
                                 "duplicate key " + inQuotes(key) +
                                     "; each key may appear only once in an object"};
             return false;
         }
-        positions.key[path] = at;
+        frame.pending = positions.addMember(frame.id, key, at);
         frame.key = key;
         frame.hasKey = true;
         return true;
@@ -118,12 +116,12 @@ public:
 private:
     struct Frame {
         json* value;
-        std::string path;
+        std::size_t id; // in positions
         bool isArray;
         std::size_t index = 0;
-        std::string key;
+        std::string key;         // the member being read, which json needs to place the value
+        std::size_t pending = 0; // its entry in positions
         bool hasKey = false;
-        std::set<std::string> keys;
     };
 
     std::size_t consumed() const { return static_cast<std::size_t>(*cursor_ - text_.data()); }
@@ -200,46 +198,53 @@ private:
             return "";
         }
         const Frame& frame = stack_.back();
+        const std::string parent = positions.path(frame.id);
         if (frame.isArray) {
-            return elementPath(frame.path, frame.index);
+            return elementPath(parent, frame.index);
         }
-        return frame.hasKey ? memberPath(frame.path, frame.key) : frame.path;
+        return frame.hasKey ? memberPath(parent, frame.key) : parent;
     }
 
-    // Places a new value in its parent and returns where it lives, recording its path.
-    json* place(json value, std::size_t at, std::string& path) {
+    // Places a new value in its parent and returns where it lives, recording its position.
+    json* place(json value, std::size_t at, std::size_t& id) {
         if (stack_.empty()) {
-            path.clear();
-            positions.value[path] = at;
+            id = positions.addRoot(at);
             document = std::move(value);
             return &document;
         }
         Frame& frame = stack_.back();
         if (frame.isArray) {
-            path = elementPath(frame.path, frame.index++);
-            positions.value[path] = at;
+            ++frame.index;
+            id = positions.addElement(frame.id, at);
             frame.value->push_back(std::move(value));
             return &frame.value->back();
         }
-        path = memberPath(frame.path, frame.key);
+        id = frame.pending;
+        positions.setValueOffset(id, at);
         frame.hasKey = false;
-        positions.value[path] = at;
         json& slot = (*frame.value)[frame.key];
         slot = std::move(value);
         return &slot;
     }
 
     bool scalar(json value, std::size_t at) {
-        std::string path;
-        place(std::move(value), at, path);
+        std::size_t id = 0;
+        place(std::move(value), at, id);
         return true;
     }
 
     bool open(json container, std::size_t at) {
+        if (stack_.size() >= maxNestingDepth) {
+            error = SyntaxError{at, currentPath(),
+                                "nested deeper than " + std::to_string(maxNestingDepth) +
+                                    " levels; a scene needs only a few, so remove the extra "
+                                    "brackets"};
+            return false;
+        }
         const bool isArray = container.is_array();
-        std::string path;
-        json* slot = place(std::move(container), at, path);
-        stack_.push_back(Frame{slot, path, isArray, 0, {}, false, {}});
+        std::size_t id = 0;
+        json* slot = place(std::move(container), at, id);
+        stack_.push_back(Frame{slot, id, isArray, 0, {}, 0, false});
         return true;
     }
 
@@ -254,6 +259,84 @@ private:
 };
 
 } // namespace
+
+std::string Positions::memberKey(std::size_t parent, std::string_view key) {
+    std::string out = std::to_string(parent);
+    out += ':';
+    out += key;
+    return out;
+}
+
+std::optional<std::size_t> Positions::member(std::size_t parent, std::string_view key) const {
+    const auto it = members_.find(memberKey(parent, key));
+    if (it == members_.end()) {
+        return std::nullopt;
+    }
+    return it->second;
+}
+
+std::optional<std::size_t> Positions::element(std::size_t parent, std::size_t index) const {
+    if (parent >= entries_.size() || entries_[parent].array == 0) {
+        return std::nullopt;
+    }
+    const std::vector<std::uint32_t>& elements = arrays_[entries_[parent].array - 1];
+    if (index >= elements.size()) {
+        return std::nullopt;
+    }
+    return elements[index];
+}
+
+std::string Positions::path(std::size_t id) const {
+    // Walk up to the root, then spell the path from the top down.
+    std::vector<std::size_t> chain;
+    for (std::size_t at = id; at != root && at < entries_.size(); at = entries_[at].parent) {
+        chain.push_back(at);
+    }
+    std::string out;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+        const Entry& entry = entries_[*it];
+        out = entry.isMember ? memberPath(out, keys_[entry.index]) : elementPath(out, entry.index);
+    }
+    return out;
+}
+
+std::size_t Positions::addRoot(std::size_t valueOffset) {
+    entries_.clear();
+    keys_.clear();
+    arrays_.clear();
+    members_.clear();
+    const auto at = static_cast<std::uint32_t>(valueOffset);
+    entries_.push_back(Entry{root, at, at, 0, 0, false});
+    return root;
+}
+
+std::size_t Positions::addMember(std::size_t parent, std::string key, std::size_t keyOffset) {
+    const auto id = static_cast<std::uint32_t>(entries_.size());
+    const auto at = static_cast<std::uint32_t>(keyOffset);
+    members_.emplace(memberKey(parent, key), id);
+    entries_.push_back(Entry{static_cast<std::uint32_t>(parent), at, at,
+                             static_cast<std::uint32_t>(keys_.size()), 0, true});
+    keys_.push_back(std::move(key));
+    return id;
+}
+
+std::size_t Positions::addElement(std::size_t parent, std::size_t valueOffset) {
+    const auto id = static_cast<std::uint32_t>(entries_.size());
+    if (entries_.at(parent).array == 0) {
+        arrays_.emplace_back();
+        entries_[parent].array = static_cast<std::uint32_t>(arrays_.size());
+    }
+    std::vector<std::uint32_t>& elements = arrays_[entries_[parent].array - 1];
+    const auto index = static_cast<std::uint32_t>(elements.size());
+    elements.push_back(id);
+    const auto at = static_cast<std::uint32_t>(valueOffset);
+    entries_.push_back(Entry{static_cast<std::uint32_t>(parent), at, at, index, 0, false});
+    return id;
+}
+
+void Positions::setValueOffset(std::size_t id, std::size_t offset) {
+    entries_.at(id).valueOffset = static_cast<std::uint32_t>(offset);
+}
 
 PositionedJson parsePositionedJson(std::string_view text) {
     // The SAX parser reports no offsets for values, only for errors, so the builder watches

@@ -10,8 +10,10 @@
 
 namespace shadelab::scene::loader {
 
-Validator::Validator(std::string fileLabel, std::string_view text, Positions positions)
-    : label_(std::move(fileLabel)), lines_(text), positions_(std::move(positions)) {}
+Validator::Validator(std::string fileLabel, std::string_view text, Positions positions,
+                     Budget budget)
+    : label_(std::move(fileLabel)), lines_(text), positions_(std::move(positions)), meter_(budget) {
+}
 
 void Validator::failAt(std::size_t offset, const std::string& path,
                        const std::string& message) const {
@@ -21,17 +23,20 @@ void Validator::failAt(std::size_t offset, const std::string& path,
 }
 
 void Validator::fail(const Node& node, const std::string& message) const {
-    failAt(valueOffset(node.path), node.path, message);
+    failAt(positions_.valueOffset(node.at), node.path, message);
 }
 
-void Validator::failKey(const std::string& path, const std::string& message) const {
-    const auto it = positions_.key.find(path);
-    failAt(it != positions_.key.end() ? it->second : valueOffset(path), path, message);
+void Validator::failKey(const Node& object, std::string_view key,
+                        const std::string& message) const {
+    const std::optional<std::size_t> at = positions_.member(object.at, key);
+    failAt(at ? positions_.keyOffset(*at) : positions_.valueOffset(object.at),
+           memberPath(object.path, key), message);
 }
 
-std::size_t Validator::valueOffset(const std::string& path) const {
-    const auto it = positions_.value.find(path);
-    return it != positions_.value.end() ? it->second : 0;
+void Validator::charge(const Node& node, Resource what, std::uint64_t amount) const {
+    if (const std::optional<std::string> over = meter_.spend(what, amount)) {
+        fail(node, *over);
+    }
 }
 
 void Validator::wrongType(const Node& node, const std::string& expected) const {
@@ -39,11 +44,13 @@ void Validator::wrongType(const Node& node, const std::string& expected) const {
 }
 
 Node Validator::member(const Node& object, std::string_view key) const {
-    return Node{object.value.at(std::string(key)), memberPath(object.path, key)};
+    return Node{object.value.at(std::string(key)), memberPath(object.path, key),
+                positions_.member(object.at, key).value_or(object.at)};
 }
 
 Node Validator::element(const Node& array, std::size_t index) const {
-    return Node{array.value.at(index), elementPath(array.path, index)};
+    return Node{array.value.at(index), elementPath(array.path, index),
+                positions_.element(array.at, index).value_or(array.at)};
 }
 
 bool Validator::has(const Node& object, std::string_view key) const {
@@ -73,7 +80,7 @@ void Validator::checkKeys(const Node& object, const std::vector<std::string>& al
                           const std::string& context) const {
     for (const auto& item : object.value.items()) {
         if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end()) {
-            failKey(memberPath(object.path, item.key()),
+            failKey(object, item.key(),
                     "unknown key" + context + "; " +
                         suggestion(item.key(), allowed, "valid keys here"));
         }

@@ -4,6 +4,7 @@
 // The section readers (camera, lights, materials, meshes, transforms) are built on these checks.
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -13,6 +14,7 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "scene/Budget.h"
 #include "scene/loader/Messages.h"
 #include "scene/loader/PositionedJson.h"
 
@@ -24,22 +26,25 @@ inline constexpr double unbounded = std::numeric_limits<double>::infinity();
 // A value of the document together with its path, so every check can say where it failed.
 struct Node {
     const nlohmann::json& value;
-    std::string path;
+    std::string path;   // for messages
+    std::size_t at = 0; // its entry in Positions, for the line and column
 };
 
 // Every check either returns the value or throws SceneError; none returns a bad value.
 // Keeps a view of the text, which must outlive it.
 class Validator {
 public:
-    Validator(std::string fileLabel, std::string_view text, Positions positions);
+    Validator(std::string fileLabel, std::string_view text, Positions positions,
+              Budget budget = Budget::fromEnvironment());
 
     // -- errors --------------------------------------------------------------------------------
     [[noreturn]] void failAt(std::size_t offset, const std::string& path,
                              const std::string& message) const;
     // At the node's value.
     [[noreturn]] void fail(const Node& node, const std::string& message) const;
-    // At the key of the member at `path`, for a message about the key itself.
-    [[noreturn]] void failKey(const std::string& path, const std::string& message) const;
+    // At the key `key` of `object`, for a message about the key itself.
+    [[noreturn]] void failKey(const Node& object, std::string_view key,
+                              const std::string& message) const;
     // "expected EXPECTED, got WHAT IT IS".
     [[noreturn]] void wrongType(const Node& node, const std::string& expected) const;
 
@@ -82,12 +87,19 @@ public:
                        suggestion(name, names, "valid " + what + "s"));
     }
 
-private:
-    std::size_t valueOffset(const std::string& path) const;
+    // -- budget (Budget.h) -----------------------------------------------------------------
+    // Counts `amount` of `what` against the scene's budget; over it, fails at `node` with a
+    // message that names the budget and how to raise it. Call it before allocating.
+    void charge(const Node& node, Resource what, std::uint64_t amount) const;
+    const Budget& budget() const { return meter_.budget(); }
 
+private:
     std::string label_;
     LineMap lines_;
     Positions positions_;
+    // What the scene has asked for so far: the one thing reading a scene accumulates, so it is
+    // mutable in an otherwise read-only checker.
+    mutable BudgetMeter meter_;
 };
 
 } // namespace shadelab::scene::loader
