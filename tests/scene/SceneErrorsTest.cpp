@@ -329,7 +329,9 @@ TEST(SceneErrors, TooManyLights) {
         lights += std::string(i == 0 ? "" : ", ") + R"({"type": "point", "position": [0, 0, 0]})";
     }
     const std::string text = withLights(lights + "]");
-    expectError(text, at(text, "[{"), "lights", {"has 17 lights, at most 16"});
+    expectError(
+        text, at(text, "[{"), "lights",
+        {"over the lights budget: this asks for 17 lights, and the scene may use 16 in all"});
 }
 
 // --- materials -------------------------------------------------------------------------------

@@ -23,6 +23,13 @@ std::string suggestedUp(const glm::vec3& view) {
     return "[1, 0, 0]";
 }
 
+// In double: target - eye of two floats near the float limit overflows in float, and its
+// normalised form would be zero, which reads as "parallel" and misleads. (Whether the camera's
+// float matrices are finite is checked when rendering, FiniteCheck.h.)
+glm::vec3 viewDirection(const CameraDesc& desc) {
+    return glm::vec3(glm::normalize(glm::dvec3(desc.target) - glm::dvec3(desc.eye)));
+}
+
 } // namespace
 
 void readCamera(const Validator& check, const Node& node, Scene& scene) {
@@ -40,7 +47,7 @@ void readCamera(const Validator& check, const Node& node, Scene& scene) {
     if (check.has(node, "up")) {
         const Node up = check.member(node, "up");
         desc.up = check.nonZeroVec3(up, "up");
-        const glm::vec3 view = glm::normalize(desc.target - desc.eye);
+        const glm::vec3 view = viewDirection(desc);
         if (glm::length(glm::cross(glm::normalize(desc.up), view)) < 1e-6f) {
             check.fail(up,
                        "is parallel to the viewing direction (target - eye); choose an up vector "
@@ -48,7 +55,7 @@ void readCamera(const Validator& check, const Node& node, Scene& scene) {
                            suggestedUp(view));
         }
     } else {
-        const glm::vec3 view = glm::normalize(desc.target - desc.eye);
+        const glm::vec3 view = viewDirection(desc);
         if (glm::length(glm::cross(desc.up, view)) < 1e-6f) {
             check.fail(target,
                        "the default up [0, 1, 0] is parallel to the viewing direction; add an "
