@@ -11,6 +11,7 @@ endif()
 
 option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADELAB_TESTS "Build the tests" ON)
+option(SHADELAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; make fuzz)" OFF)
 
 # Every target of ours gets the same strict warnings; third-party headers are
 # included as SYSTEM so their warnings do not count against us.
@@ -27,6 +28,17 @@ if(SHADELAB_SANITIZE)
     target_link_options(shadelab_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The fuzz build instruments every library for libFuzzer's coverage feedback, with ASan and
+# UBSan, so a finding in any layer the input reaches is reported where it happens.
+if(SHADELAB_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "SHADELAB_FUZZ needs clang: CXX=clang++ CC=clang (make fuzz does it)")
+    endif()
+    target_compile_options(shadelab_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                       -fno-omit-frame-pointer -fno-sanitize-recover=all -g)
+    target_link_options(shadelab_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
@@ -38,7 +50,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 
 add_subdirectory(src)
-if(SHADELAB_TESTS)
+if(SHADELAB_FUZZ)
+    add_subdirectory(tests/fuzz)
+elseif(SHADELAB_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()

@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build run test bench figures sanitize format clean
+.PHONY: all deps build run test bench figures sanitize fuzz format clean
 
 all: build
 
@@ -36,8 +36,13 @@ sanitize: deps
 	cmake --build build-asan -j$(JOBS)
 	scripts/run-tests.sh build-asan
 
+# The libFuzzer targets of tests/fuzz (clang, ASan + UBSan), each for FUZZ_SECONDS seconds.
+FUZZ_SECONDS ?= 300
+fuzz: deps
+	JOBS=$(JOBS) scripts/fuzz.sh $(FUZZ_SECONDS)
+
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')
 
 clean:
-	rm -rf $(BUILD_DIR) build-asan
+	rm -rf $(BUILD_DIR) build-asan build-fuzz

@@ -10,6 +10,7 @@ packages=(
     libglfw3-dev libimgui-dev libglm-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev
     googletest libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth fonts-dejavu-core libxml2-utils
+    clang
 )
 
 missing=()

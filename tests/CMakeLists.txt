@@ -16,6 +16,7 @@ add_subdirectory(cli)
 add_subdirectory(viewer)
 add_subdirectory(figures)
 add_subdirectory(hostile)
+add_subdirectory(fuzz)
 
 # Includes must keep to the layers of docs/architecture.md.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tests/layering/check-layering.sh
