@@ -10,6 +10,7 @@
 #include <GLFW/glfw3.h>
 
 #include "io/PngFile.h"
+#include "scene/OutputName.h"
 #include "viewer/ImGuiLayer.h"
 #include "viewer/KeyBindings.h"
 #include "viewer/ViewerPanel.h"
@@ -287,7 +288,8 @@ bool Viewer::wantsToQuit() const {
 std::filesystem::path Viewer::nextScreenshotPath() {
     char suffix[32];
     std::snprintf(suffix, sizeof suffix, "-%03d.png", ++screenshotsSaved_);
-    return session_->scene().name + "-view" + suffix;
+    // The scene's name is untrusted text: only its safe characters make the file name.
+    return scene::outputStem(session_->scene().name) + "-view" + suffix;
 }
 
 void Viewer::saveScreenshot(const io::Image& image, const std::filesystem::path& path) {
