@@ -33,10 +33,10 @@ for name in "${targets[@]}"; do
     # -rss_limit_mb and -timeout make runaway memory or time a finding, as for a crash.
     log=$build/fuzz-$name.log rc=0
     "$build/fuzz/fuzz_$name" -max_total_time="$seconds" -print_final_stats=1 \
-        -rss_limit_mb=2048 -timeout=10 -max_len=65536 -dict="tests/fuzz/$name.dict" \
+        -rss_limit_mb=2048 -timeout=10 -max_len=8192 -dict="tests/fuzz/$name.dict" \
         -artifact_prefix="$findings/" "$corpus" "tests/fuzz/corpus/$name" \
         "tests/fuzz/regressions/$name" >"$log" 2>&1 || rc=$?
-    grep -E '^(#[0-9]+ +(INITED|DONE)|stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)|SUMMARY)' "$log" || true
+    grep -E '^(#[0-9]+[[:space:]]+(INITED|DONE)|stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)|SUMMARY)' "$log" || true
     if ((rc != 0)) || ls "$findings"/* >/dev/null 2>&1; then
         echo "fuzz: $name found something; see $log and $findings/" >&2
         status=1

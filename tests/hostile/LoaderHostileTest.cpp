@@ -190,6 +190,16 @@ TEST(Suggestions, SpellingStillWorks) {
     EXPECT_EQ(scene::nearestWord(std::string(64, 'm'), {"material"}), "material");
 }
 
+TEST(Suggestions, AThousandNamedMaterialsAreNotAllListed) {
+    std::string materials = "\"materials\": {";
+    for (int i = 0; i < 1000; ++i) {
+        materials += std::string(i == 0 ? "" : ",") + "\"m" + std::to_string(i) + "\": {}";
+    }
+    const std::string message =
+        loadError(sceneWith(R"([{"mesh": "sphere", "material": "m10000"}])", materials + "}"));
+    expectMessage(message, "bad.json:3:", {"unknown material 'm10000'", "and 976 more"});
+}
+
 // -- 5. UTF-8 and control characters in messages -----------------------------------------------
 
 TEST(Utf8, AStringCutInsideACharacterIsStillLocated) {

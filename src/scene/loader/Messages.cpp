@@ -28,9 +28,14 @@ std::string inQuotes(std::string_view text) {
 }
 
 std::string joinQuoted(const std::vector<std::string>& items) {
+    // A file can define thousands of named materials; the list stays a readable line.
+    constexpr std::size_t shown = 24;
     std::string out;
-    for (std::size_t i = 0; i < items.size(); ++i) {
+    for (std::size_t i = 0; i < items.size() && i < shown; ++i) {
         out += (i == 0 ? "" : ", ") + inQuotes(items[i]);
+    }
+    if (items.size() > shown) {
+        out += " and " + std::to_string(items.size() - shown) + " more";
     }
     return out;
 }

@@ -16,7 +16,7 @@ std::string formatNumber(double value);
 // 'text'
 std::string inQuotes(std::string_view text);
 
-// 'a', 'b', 'c'
+// 'a', 'b', 'c' (the first 24, then "and N more")
 std::string joinQuoted(const std::vector<std::string>& items);
 
 // "did you mean 'x'? valid ones are: ..." as the hint after an unknown word; `what` names the
