@@ -120,21 +120,24 @@ std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& chec
         check.charge(node, Resource::Triangles, it->second->indices.size() / 3);
         return it->second;
     }
-    geometry::MeshData data;
+    // Charged before it is built: the largest sphere is 33 million triangles. The small
+    // fixed meshes are charged once built.
     if (type == "sphere") {
-        // Charged before it is built: the largest sphere is 33 million triangles.
         check.charge(node, Resource::Triangles,
                      2ull * static_cast<std::uint64_t>(sphere.slices) *
                          static_cast<std::uint64_t>(sphere.stacks - 1));
+    }
+    geometry::MeshData data;
+    if (type == "sphere") {
         data = geometry::makeSphere(sphere);
+    } else if (type == "plane") {
+        data = geometry::makePlane();
+    } else if (type == "cube") {
+        data = geometry::makeCube();
     } else {
-        if (type == "plane") {
-            data = geometry::makePlane();
-        } else if (type == "cube") {
-            data = geometry::makeCube();
-        } else {
-            data = geometry::makeTriangle();
-        }
+        data = geometry::makeTriangle();
+    }
+    if (type != "sphere") {
         check.charge(node, Resource::Triangles, data.indices.size() / 3);
     }
     auto mesh = std::make_shared<const geometry::MeshData>(std::move(data));
