@@ -300,6 +300,48 @@ std::string Positions::path(std::size_t id) const {
     return out;
 }
 
+std::size_t Positions::find(std::string_view path) const {
+    std::size_t at = root;
+    std::size_t i = 0;
+    while (i < path.size()) {
+        std::optional<std::size_t> next;
+        if (path[i] == '.') {
+            ++i;
+            continue;
+        }
+        if (path[i] == '[' && i + 1 < path.size() && path[i + 1] == '"') {
+            // ["a key"]: a JSON string, then ']'.
+            std::size_t end = i + 2;
+            while (end < path.size() && path[end] != '"') {
+                end += path[end] == '\\' ? 2 : 1;
+            }
+            const json key = json::parse(path.substr(i + 1, end - i), nullptr, false);
+            if (key.is_discarded() || !key.is_string()) {
+                return at;
+            }
+            next = member(at, key.get<std::string>());
+            i = end + 2;
+        } else if (path[i] == '[') {
+            std::size_t index = 0;
+            std::size_t end = i + 1;
+            for (; end < path.size() && path[end] >= '0' && path[end] <= '9'; ++end) {
+                index = index * 10 + static_cast<std::size_t>(path[end] - '0');
+            }
+            next = element(at, index);
+            i = end + 1;
+        } else {
+            const std::size_t end = std::min(path.find_first_of(".[", i), path.size());
+            next = member(at, path.substr(i, end - i));
+            i = end;
+        }
+        if (!next) {
+            return at;
+        }
+        at = *next;
+    }
+    return at;
+}
+
 std::size_t Positions::addRoot(std::size_t valueOffset) {
     entries_.clear();
     keys_.clear();

@@ -38,6 +38,9 @@ public:
     std::size_t keyOffset(std::size_t id) const { return entries_.at(id).keyOffset; }
     // The JSON path of an entry, e.g. "objects[2].material.h" ("" for the root).
     std::string path(std::size_t id) const;
+    // The entry a path written by JsonPaths.h names; where part of it is not found (a key cut
+    // for display), the deepest entry found. Costs one walk down the path.
+    std::size_t find(std::string_view path) const;
 
     // -- building (PositionedJson.cpp) ---------------------------------------------------------
     std::size_t addRoot(std::size_t valueOffset);

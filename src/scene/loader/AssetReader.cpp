@@ -1,0 +1,106 @@
+// Reading the files a scene names (see AssetReader.h).
+
+#include "scene/loader/AssetReader.h"
+
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <system_error>
+
+#include "geometry/RegularFile.h"
+#include "scene/Text.h"
+
+namespace shadelab::scene::loader {
+namespace {
+
+struct EmbeddedAsset {
+    const char* name;
+    const unsigned char* bytes;
+    std::size_t size;
+};
+
+#include "EmbeddedAssets.inc" // defines embeddedAssets[], made by cmake/EmbedBinary.cmake
+
+} // namespace
+
+const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath) {
+    static const std::map<std::string, std::vector<std::uint8_t>> assets = [] {
+        std::map<std::string, std::vector<std::uint8_t>> map;
+        for (const EmbeddedAsset& asset : embeddedAssets) {
+            map.emplace(asset.name,
+                        std::vector<std::uint8_t>(asset.bytes, asset.bytes + asset.size));
+        }
+        return map;
+    }();
+    const auto it = assets.find(relativePath);
+    return it == assets.end() ? nullptr : &it->second;
+}
+
+std::filesystem::path AssetReader::resolve(const Validator& check, const Node& fileNode) const {
+    const std::string name = check.string(fileNode);
+    if (name.empty()) {
+        check.fail(fileNode, "must not be empty; give the path of a PNG or JPEG file");
+    }
+    std::filesystem::path file(name);
+    if (source_ == AssetSource::Embedded) {
+        return file.lexically_normal();
+    }
+    if (file.is_relative()) {
+        file = base_ / file;
+    }
+    return file.lexically_normal();
+}
+
+std::string AssetReader::keyOf(const Validator& check, const Node& fileNode) const {
+    const std::filesystem::path file = resolve(check, fileNode);
+    if (source_ == AssetSource::Embedded) {
+        return "embedded:" + file.generic_string();
+    }
+    std::error_code ec;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+    return "file:" + (ec ? file.string() : canonical.string());
+}
+
+AssetReader::Asset AssetReader::read(const Validator& check, const Node& fileNode,
+                                     const std::string& what) const {
+    const std::filesystem::path file = resolve(check, fileNode);
+    Asset asset{keyOf(check, fileNode), {}};
+    if (source_ == AssetSource::Embedded) {
+        const std::vector<std::uint8_t>* bytes = embeddedAsset(file.generic_string());
+        if (bytes == nullptr) {
+            check.fail(fileNode, what + " not found among the built-in scenes' files: " +
+                                     file.generic_string());
+        }
+        asset.bytes = *bytes;
+        return asset;
+    }
+    // One bounded read of a regular file (geometry/RegularFile.h): no FIFO can hang it, no
+    // file can grow past the cap while it is read, and each refusal says what is true.
+    std::string bytes;
+    try {
+        bytes = geometry::readRegularFile(file, maxAssetBytes);
+    } catch (const geometry::FileReadError& error) {
+        using Reason = geometry::FileReadError::Reason;
+        const std::string shown = printableWord(file.string(), 256);
+        switch (error.reason()) {
+        case Reason::NotFound:
+            check.fail(fileNode, what + " not found: " + shown +
+                                     "; check the path, which is relative to the scene file's "
+                                     "folder");
+        case Reason::NotRegular:
+            check.fail(fileNode, what + " " + shown + " " + error.what() +
+                                     "; give the path of a PNG or JPEG file");
+        case Reason::TooLarge:
+            check.fail(fileNode, what + " " + shown + " is larger than " +
+                                     std::to_string(maxAssetBytes / (1024 * 1024)) +
+                                     " MiB; use a smaller image");
+        default:
+            check.fail(fileNode, "cannot read " + what + " " + shown + ": " + error.what() +
+                                     "; check the path");
+        }
+    }
+    asset.bytes.assign(bytes.begin(), bytes.end());
+    return asset;
+}
+
+} // namespace shadelab::scene::loader
