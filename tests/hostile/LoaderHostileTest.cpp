@@ -299,6 +299,19 @@ TEST(Budget, TexelsAreMeteredForTextures) {
     EXPECT_TRUE(fresh.spend(scene::Resource::Triangles, UINT64_MAX - 5));
 }
 
+TEST(Budget, TextureTexelsAreChargedBeforeTheImageIsMade) {
+    const std::string checker =
+        R"([{"mesh": "cube", "material": {"texture": {"checker": {"squares": [8, 8]}}}}])";
+    {
+        const WithVariable budget("SHADELAB_MAX_TEXELS", "4096");
+        EXPECT_NO_THROW(scene::parseScene(sceneWith(checker), "ok.json", "."));
+    }
+    const WithVariable budget("SHADELAB_MAX_TEXELS", "4095");
+    expectMessage(loadError(sceneWith(checker)),
+                  "bad.json:2:66: objects[0].material.texture.checker: over the texels budget",
+                  {"asks for 4096 texels", "SHADELAB_MAX_TEXELS=N"});
+}
+
 TEST(Budget, ABadVariableIsNamed) {
     const WithVariable budget("SHADELAB_MAX_OBJECTS", "lots");
     try {
@@ -333,6 +346,22 @@ TEST(Wording, FilesThatAreNotRegularFiles) {
                   {"\u2026: file name too long; check the path"});
     expectMessage(loadError(objScene("none.obj"), dir.path()),
                   prefix + "mesh file not found: ", {"none.obj; check the path"});
+}
+
+TEST(Wording, TextureFilesThatAreNotRegularFiles) {
+    ScratchDir dir;
+    ASSERT_EQ(::mkfifo((dir.path() / "fifo.png").c_str(), 0600), 0);
+    std::filesystem::create_symlink("loop.png", dir.path() / "loop.png");
+    const auto textured = [](const std::string& file) {
+        return sceneWith(R"([{"mesh": "cube", "material": {"texture": {"file": ")" + file +
+                         R"("}}}])");
+    };
+    expectMessage(loadError(textured("fifo.png"), dir.path()),
+                  "bad.json:2:63: objects[0].material.texture.file: texture ",
+                  {"fifo.png is not a regular file (a FIFO)"});
+    expectMessage(loadError(textured("loop.png"), dir.path()),
+                  "bad.json:2:63: objects[0].material.texture.file: cannot read texture ",
+                  {"loop.png: too many levels of symbolic links"});
 }
 
 TEST(Wording, SceneFilesThatAreNotRegularFiles) {
