@@ -1,7 +1,8 @@
-#include <map>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 
 #include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
@@ -23,6 +24,21 @@ void checkIndex(int index, std::size_t count, const char* what, std::size_t face
                              std::to_string(index + 1) + ", but the file defines " +
                              std::to_string(count));
 }
+
+// A hash for the (position, normal, uv) index triples: a hash table keeps the cost per vertex
+// constant, where an ordered map's cache misses made a large file take many seconds.
+struct TripleHash {
+    std::size_t operator()(const std::tuple<int, int, int>& key) const {
+        const auto [a, b, c] = key;
+        // splitmix64's finaliser over the packed indices: every input bit reaches every bucket bit.
+        std::uint64_t h = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) ^
+                          static_cast<std::uint32_t>(b) ^
+                          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c)) << 17);
+        h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+        h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+        return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+};
 
 glm::vec3 at3(const std::vector<tinyobj::real_t>& values, int index) {
     const auto i = static_cast<std::size_t>(index) * 3;
@@ -57,7 +73,13 @@ MeshData loadObj(const ObjText& obj) {
     MeshData mesh;
     bool hasUvs = uvCount > 0;
     // OBJ indexes position, normal and uv separately; one GPU vertex per distinct triple.
-    std::map<std::tuple<int, int, int>, std::uint32_t> seen;
+    std::unordered_map<std::tuple<int, int, int>, std::uint32_t, TripleHash> seen;
+    std::size_t indexCount = 0;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        indexCount += shape.mesh.indices.size();
+    }
+    mesh.vertices.reserve(indexCount);
+    mesh.indices.reserve(indexCount);
     std::size_t face = 0;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         const auto& ids = shape.mesh.indices;
@@ -77,28 +99,33 @@ MeshData loadObj(const ObjText& obj) {
             const glm::vec3 faceNormal = glm::normalize(cross);
             for (int k = 0; k < 3; ++k) {
                 const tinyobj::index_t& id = ids[i + k];
-                // A face without normals gets its own vertices so its face normal stays flat.
-                const int normalKey =
-                    id.normal_index >= 0 ? id.normal_index : -1 - static_cast<int>(face);
-                const auto key = std::make_tuple(id.vertex_index, normalKey, id.texcoord_index);
-                auto [it, inserted] = seen.try_emplace(key, 0);
-                if (inserted) {
-                    Vertex v;
-                    v.position = p[k];
-                    const glm::vec3 n =
-                        id.normal_index >= 0 ? at3(attrib.normals, id.normal_index) : faceNormal;
-                    // A zero normal in the file cannot be normalised; the face's own serves.
-                    v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : faceNormal;
-                    if (id.texcoord_index >= 0) {
-                        const auto ti = static_cast<std::size_t>(id.texcoord_index) * 2;
-                        v.uv = {attrib.texcoords[ti], attrib.texcoords[ti + 1]};
-                    } else {
-                        hasUvs = false;
-                    }
-                    it->second = static_cast<std::uint32_t>(mesh.vertices.size());
-                    mesh.vertices.push_back(v);
+                // A face without normals gets its own vertices so its face normal stays flat;
+                // those are never shared, so only vertices with a normal are looked up.
+                const bool shared = id.normal_index >= 0;
+                const auto key =
+                    std::make_tuple(id.vertex_index, id.normal_index, id.texcoord_index);
+                const auto found = shared ? seen.find(key) : seen.end();
+                if (found != seen.end()) {
+                    mesh.indices.push_back(found->second);
+                    continue;
                 }
-                mesh.indices.push_back(it->second);
+                Vertex v;
+                v.position = p[k];
+                const glm::vec3 n = shared ? at3(attrib.normals, id.normal_index) : faceNormal;
+                // A zero normal in the file cannot be normalised; the face's own serves.
+                v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : faceNormal;
+                if (id.texcoord_index >= 0) {
+                    const auto ti = static_cast<std::size_t>(id.texcoord_index) * 2;
+                    v.uv = {attrib.texcoords[ti], attrib.texcoords[ti + 1]};
+                } else {
+                    hasUvs = false;
+                }
+                const auto index = static_cast<std::uint32_t>(mesh.vertices.size());
+                if (shared) {
+                    seen.emplace(key, index);
+                }
+                mesh.vertices.push_back(v);
+                mesh.indices.push_back(index);
             }
         }
     }
