@@ -7,6 +7,9 @@
 #include <map>
 #include <system_error>
 
+#include "geometry/RegularFile.h"
+#include "scene/Text.h"
+
 namespace shadelab::scene::loader {
 namespace {
 
@@ -71,31 +74,32 @@ AssetReader::Asset AssetReader::read(const Validator& check, const Node& fileNod
         asset.bytes = *bytes;
         return asset;
     }
-    std::error_code ec;
-    const std::filesystem::file_status status = std::filesystem::status(file, ec);
-    if (!std::filesystem::exists(status)) {
-        check.fail(fileNode, what + " not found: " + file.string() +
-                                 "; check the path, which is relative to the scene file's folder");
+    // One bounded read of a regular file (geometry/RegularFile.h): no FIFO can hang it, no
+    // file can grow past the cap while it is read, and each refusal says what is true.
+    std::string bytes;
+    try {
+        bytes = geometry::readRegularFile(file, maxAssetBytes);
+    } catch (const geometry::FileReadError& error) {
+        using Reason = geometry::FileReadError::Reason;
+        const std::string shown = printableWord(file.string(), 256);
+        switch (error.reason()) {
+        case Reason::NotFound:
+            check.fail(fileNode, what + " not found: " + shown +
+                                     "; check the path, which is relative to the scene file's "
+                                     "folder");
+        case Reason::NotRegular:
+            check.fail(fileNode, what + " " + shown + " " + error.what() +
+                                     "; give the path of a PNG or JPEG file");
+        case Reason::TooLarge:
+            check.fail(fileNode, what + " " + shown + " is larger than " +
+                                     std::to_string(maxAssetBytes / (1024 * 1024)) +
+                                     " MiB; use a smaller image");
+        default:
+            check.fail(fileNode, "cannot read " + what + " " + shown + ": " + error.what() +
+                                     "; check the path");
+        }
     }
-    if (!std::filesystem::is_regular_file(status)) {
-        check.fail(fileNode, what + " " + file.string() +
-                                 " is not a regular file; give the path of a PNG or JPEG file");
-    }
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    if (ec || size > maxAssetBytes) {
-        check.fail(fileNode, what + " " + file.string() + " is larger than " +
-                                 std::to_string(maxAssetBytes / (1024 * 1024)) +
-                                 " MiB; use a smaller image");
-    }
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        check.fail(fileNode, "cannot read " + what + " " + file.string() +
-                                 ": permission denied; check the file's permissions");
-    }
-    asset.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (in.bad()) {
-        check.fail(fileNode, "cannot read " + what + " " + file.string() + ": read error");
-    }
+    asset.bytes.assign(bytes.begin(), bytes.end());
     return asset;
 }
 

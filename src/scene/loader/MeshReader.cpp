@@ -12,6 +12,10 @@
 #include <vector>
 
 #include "geometry/Meshes.h"
+#include "geometry/ObjText.h"
+#include "geometry/RegularFile.h"
+#include "scene/SceneLoader.h"
+#include "scene/Text.h"
 #include "scene/loader/Messages.h"
 
 namespace shadelab::scene::loader {
@@ -23,6 +27,7 @@ namespace {
 struct BuiltinMesh {
     std::string key;
     std::function<geometry::MeshData()> make;
+    std::uint64_t mostTriangles; // known before it is built, so the budget is checked first
 };
 
 const std::vector<std::string>& builtinMeshNames() {
@@ -92,7 +97,9 @@ BuiltinMesh readBuiltinMesh(const Validator& check, const Node& node, const std:
         const SphereDesc d{.slices = p.integer("slices", SphereDesc{}.slices, 3, 4096),
                            .stacks = p.integer("stacks", SphereDesc{}.stacks, 2, 4096)};
         return {"sphere " + std::to_string(d.slices) + "x" + std::to_string(d.stacks),
-                [d] { return makeSphere(d); }};
+                [d] { return makeSphere(d); },
+                2ull * static_cast<std::uint64_t>(d.slices) *
+                    static_cast<std::uint64_t>(d.stacks - 1)};
     }
     if (type == "cylinder" || type == "cone") {
         const Parameters p(check, node, type, {"slices", "capped"});
@@ -101,10 +108,11 @@ BuiltinMesh readBuiltinMesh(const Validator& check, const Node& node, const std:
             p.integer("slices", cone ? ConeDesc{}.slices : CylinderDesc{}.slices, 3, 4096);
         const bool capped = p.boolean("capped", cone ? ConeDesc{}.capped : CylinderDesc{}.capped);
         const std::string key = type + " " + std::to_string(slices) + (capped ? "" : " open");
+        const auto most = static_cast<std::uint64_t>(slices) * 4u;
         if (cone) {
-            return {key, [=] { return makeCone({.slices = slices, .capped = capped}); }};
+            return {key, [=] { return makeCone({.slices = slices, .capped = capped}); }, most};
         }
-        return {key, [=] { return makeCylinder({.slices = slices, .capped = capped}); }};
+        return {key, [=] { return makeCylinder({.slices = slices, .capped = capped}); }, most};
     }
     if (type == "torus") {
         const Parameters p(check, node, type, {"majorRadius", "minorRadius", "rings", "sides"});
@@ -120,38 +128,43 @@ BuiltinMesh readBuiltinMesh(const Validator& check, const Node& node, const std:
         }
         return {"torus " + std::to_string(d.rings) + "x" + std::to_string(d.sides) + " " +
                     text(d.majorRadius) + "/" + text(d.minorRadius),
-                [d] { return makeTorus(d); }};
+                [d] { return makeTorus(d); },
+                2ull * static_cast<std::uint64_t>(d.rings) * static_cast<std::uint64_t>(d.sides)};
     }
     if (type == "icosphere") {
         const Parameters p(check, node, type, {"subdivisions"});
         // 7 is 327680 triangles; one more step quadruples that.
         const IcosphereDesc d{.subdivisions =
                                   p.integer("subdivisions", IcosphereDesc{}.subdivisions, 0, 7)};
-        return {"icosphere " + std::to_string(d.subdivisions), [d] { return makeIcosphere(d); }};
+        return {"icosphere " + std::to_string(d.subdivisions), [d] { return makeIcosphere(d); },
+                20ull << (2 * d.subdivisions)};
     }
     if (type == "teapot") {
         const Parameters p(check, node, type, {"tessellation"});
         const TeapotDesc d{.tessellation =
                                p.integer("tessellation", TeapotDesc{}.tessellation, 2, 64)};
-        return {"teapot " + std::to_string(d.tessellation), [d] { return makeTeapot(d); }};
+        return {"teapot " + std::to_string(d.tessellation), [d] { return makeTeapot(d); },
+                64ull * static_cast<std::uint64_t>(d.tessellation) *
+                    static_cast<std::uint64_t>(d.tessellation)};
     }
     if (type == "tree" || type == "bush") {
         const Parameters p(check, node, type, {"seed"});
         const std::uint32_t seed = p.seed("seed", TreeDesc{}.seed);
         const std::string key = type + " seed " + std::to_string(seed);
+        // The largest of 2000 seeds measured: 712 and 1320 triangles (geometry/Plants.h).
         if (type == "bush") {
-            return {key, [seed] { return makeBush({.seed = seed}); }};
+            return {key, [seed] { return makeBush({.seed = seed}); }, 800};
         }
-        return {key, [seed] { return makeTree({.seed = seed}); }};
+        return {key, [seed] { return makeTree({.seed = seed}); }, 1500};
     }
     const Parameters p(check, node, type, {});
     if (type == "plane") {
-        return {type, [] { return makePlane(); }};
+        return {type, [] { return makePlane(); }, 2};
     }
     if (type == "cube") {
-        return {type, [] { return makeCube(); }};
+        return {type, [] { return makeCube(); }, 12};
     }
-    return {type, [] { return makeTriangle(); }};
+    return {type, [] { return makeTriangle(); }, 1};
 }
 
 } // namespace
@@ -173,26 +186,46 @@ std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& chec
                 file = base_ / file;
             }
             file = file.lexically_normal();
+            const std::string shownFile = printableWord(file.string(), 256);
             std::error_code ec;
-            if (!std::filesystem::is_regular_file(file, ec)) {
-                check.fail(fileNode,
-                           "mesh file not found: " + file.string() +
-                               "; check the path, which is relative to the scene file's folder");
-            }
             const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
             const std::string key = "file:" + (ec ? file.string() : canonical.string());
             label = name;
             if (auto it = meshes_.find(key); it != meshes_.end()) {
+                check.charge(node, Resource::Triangles, it->second->indices.size() / 3);
                 return it->second;
             }
+            // Read here, with a size cap and only if it is a regular file, so the OBJ parser
+            // never opens anything itself (geometry/RegularFile.h, ObjText.h).
+            std::string text;
             try {
-                auto mesh = std::make_shared<const geometry::MeshData>(geometry::loadObj(file));
+                text = geometry::readRegularFile(file, geometry::maxObjFileBytes);
+            } catch (const geometry::FileReadError& ex) {
+                using Reason = geometry::FileReadError::Reason;
+                if (ex.reason() == Reason::NotFound) {
+                    check.fail(fileNode, "mesh file not found: " + shownFile +
+                                             "; check the path, which is relative to the scene "
+                                             "file's folder");
+                }
+                if (ex.reason() == Reason::NotRegular) {
+                    check.fail(fileNode, "mesh file " + shownFile + " " + ex.what() +
+                                             "; give the path of an OBJ file");
+                }
+                check.fail(fileNode, "cannot read mesh file " + shownFile + ": " + ex.what() +
+                                         "; check the path");
+            }
+            try {
+                const geometry::ObjText obj = geometry::sanitizeObj(text);
+                text = std::string(); // the rewritten copy is all the parser needs
+                check.charge(node, Resource::Triangles, obj.triangles);
+                auto mesh = std::make_shared<const geometry::MeshData>(geometry::loadObj(obj));
                 meshes_.emplace(key, mesh);
                 return mesh;
+            } catch (const SceneError&) {
+                throw;
             } catch (const std::exception& ex) {
-                std::string reason = ex.what();
-                std::replace(reason.begin(), reason.end(), '\n', ' ');
-                check.fail(fileNode, "cannot load mesh file " + file.string() + ": " + reason +
+                check.fail(fileNode, "cannot load mesh file " + shownFile + ": " +
+                                         escapeControls(ex.what()) +
                                          "; check that it is a valid Wavefront OBJ file");
             }
         }
@@ -219,8 +252,11 @@ std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& chec
     BuiltinMesh builtin = readBuiltinMesh(check, parametric, type);
     label = builtin.key;
     if (auto it = meshes_.find(builtin.key); it != meshes_.end()) {
+        check.charge(node, Resource::Triangles, it->second->indices.size() / 3);
         return it->second;
     }
+    // Charged before it is built: the largest sphere is 33 million triangles.
+    check.charge(node, Resource::Triangles, builtin.mostTriangles);
     geometry::MeshData data = builtin.make();
     auto mesh = std::make_shared<const geometry::MeshData>(std::move(data));
     meshes_.emplace(builtin.key, mesh);

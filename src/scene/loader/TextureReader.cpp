@@ -3,6 +3,7 @@
 #include "scene/loader/TextureReader.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "io/ImageDecode.h"
 #include "io/PngFile.h"
@@ -47,6 +48,10 @@ std::shared_ptr<const Texture> TextureReader::readFile(const Validator& check, c
                                      std::to_string(maxTextureDimension) +
                                      " pixels on a side; scale it down");
         }
+        // Charged from the header, before the pixels are decoded (scene/Budget.h).
+        check.charge(fileNode, Resource::Texels,
+                     static_cast<std::uint64_t>(info.width) *
+                         static_cast<std::uint64_t>(info.height));
         auto texture = std::make_shared<const Texture>(Texture{name, io::decodeImage(asset.bytes)});
         files_.emplace(key, texture);
         return texture;
@@ -83,6 +88,10 @@ std::shared_ptr<const Texture> TextureReader::readChecker(const Validator& check
     // Up to 8 texels a square, fewer for many squares, so the image stays within 2048 pixels.
     const int most = std::max(desc.squares.x, desc.squares.y);
     desc.texelsPerSquare = std::clamp(2048 / most, 1, 8);
+    // Every checker is an image of its own; each is charged before it is made.
+    check.charge(node, Resource::Texels,
+                 static_cast<std::uint64_t>(desc.squares.x * desc.texelsPerSquare) *
+                     static_cast<std::uint64_t>(desc.squares.y * desc.texelsPerSquare));
     return makeChecker(desc);
 }
 
