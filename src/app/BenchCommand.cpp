@@ -13,9 +13,9 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
-#include "app/Arguments.h"
 #include "app/Commands.h"
 #include "app/RawGlFrame.h"
+#include "cli/Arguments.h"
 #include "lighting/Registry.h"
 #include "platform/HeadlessContext.h"
 #include "render/Renderer.h"
@@ -88,27 +88,29 @@ void runBenchmarks(int repetitions, double minTime, MedianCollector& collector) 
 } // namespace
 
 int benchCommand(const Args& args) {
-    const Arguments parsed("bench", args,
-                           {{"--models", "", false},
-                            {"--size", "", true},
-                            {"--repetitions", "", true},
-                            {"--min-time", "", true}},
-                           0);
+    const cli::Arguments parsed("bench", args,
+                                {{"--models", "", false},
+                                 {"--size", "", true},
+                                 {"--repetitions", "", true},
+                                 {"--min-time", "", true}},
+                                0);
     if (parsed.wantsHelp()) {
         std::fputs(benchHelp, stdout);
         return 0;
     }
-    const scene::ImageSize size = parseSize(parsed.value("--size").value_or("1920x1080"), "--size");
+    const scene::ImageSize size =
+        cli::parseSize(parsed.value("--size").value_or("1920x1080"), "--size");
     // Google Benchmark computes a median only from two repetitions or more.
     const double repetitionsValue =
-        parseNumber(parsed.value("--repetitions").value_or("9"), "--repetitions");
-    const double minTime = parseNumber(parsed.value("--min-time").value_or("0.3"), "--min-time");
+        cli::parseNumber(parsed.value("--repetitions").value_or("9"), "--repetitions");
+    const double minTime =
+        cli::parseNumber(parsed.value("--min-time").value_or("0.3"), "--min-time");
     if (repetitionsValue < 2 || repetitionsValue > 1000 ||
         repetitionsValue != static_cast<int>(repetitionsValue)) {
-        throw UsageError("bench: --repetitions must be a whole number from 2 to 1000");
+        throw cli::UsageError("bench: --repetitions must be a whole number from 2 to 1000");
     }
     if (minTime <= 0 || minTime > 60) {
-        throw UsageError("bench: --min-time must be more than 0 and at most 60 seconds");
+        throw cli::UsageError("bench: --min-time must be more than 0 and at most 60 seconds");
     }
     const int repetitions = static_cast<int>(repetitionsValue);
 

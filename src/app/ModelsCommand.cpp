@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include "app/Arguments.h"
 #include "app/Commands.h"
+#include "cli/Arguments.h"
 #include "lighting/Registry.h"
 
 namespace shadelab::app {
@@ -54,7 +54,7 @@ std::string defaultOf(std::string_view parameter) {
 } // namespace
 
 int modelsCommand(const Args& args) {
-    const Arguments parsed("models", args, {}, 0);
+    const cli::Arguments parsed("models", args, {}, 0);
     if (parsed.wantsHelp()) {
         std::puts("usage: shadelab models\n\nLists the lighting models, what each computes, and "
                   "the material parameters it reads with their defaults. Use a name with "

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/Arguments.h"
 #include "app/Commands.h"
-#include "app/SceneOptions.h"
+#include "cli/Arguments.h"
+#include "cli/SceneOptions.h"
 #include "io/PngFile.h"
 #include "platform/HeadlessContext.h"
 #include "render/Renderer.h"
@@ -44,17 +44,17 @@ static void checkPngName(const std::string& output) {
                           (std::filesystem::path(output) / "picture.png").string());
     }
     if (extension != ".png") {
-        throw UsageError("-o '" + output + "' must end in .png; render writes PNG files");
+        throw cli::UsageError("-o '" + output + "' must end in .png; render writes PNG files");
     }
 }
 
 int renderCommand(const Args& args) {
-    const Arguments parsed("render", args, withSceneOptions({{"--output", "-o"}}), 1);
+    const cli::Arguments parsed("render", args, cli::withSceneOptions({{"--output", "-o"}}), 1);
     if (parsed.wantsHelp()) {
         std::fputs(renderHelp, stdout);
         return 0;
     }
-    SceneRequest request = parseSceneRequest(parsed);
+    cli::SceneRequest request = cli::parseSceneRequest(parsed);
     const std::string output = parsed.value("--output").value_or(request.scene.name + ".png");
     checkPngName(output);
 

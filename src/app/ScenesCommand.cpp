@@ -2,14 +2,14 @@
 
 #include <cstdio>
 
-#include "app/Arguments.h"
 #include "app/Commands.h"
+#include "cli/Arguments.h"
 #include "scene/SceneLoader.h"
 
 namespace shadelab::app {
 
 int scenesCommand(const Args& args) {
-    const Arguments parsed("scenes", args, {}, 0);
+    const cli::Arguments parsed("scenes", args, {}, 0);
     if (parsed.wantsHelp()) {
         std::puts("usage: shadelab scenes\n\nLists the scenes built into the binary. Their JSON "
                   "twins live in scenes/; render one with 'shadelab render NAME'.");

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/Arguments.h"
 #include "app/Commands.h"
+#include "cli/Arguments.h"
 #include "figures/FigureCommands.h"
 #include "viewer/ViewCommand.h"
 
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
         if (all[0] == c.name) {
             try {
                 return c.run(rest);
-            } catch (const shadelab::app::UsageError& e) {
+            } catch (const shadelab::cli::UsageError& e) {
                 // Every usage message reads "shadelab COMMAND: ..."; helpers shared by several
                 // commands cannot know which one they serve, so the name is added here.
                 const std::string message = e.what();
@@ -86,6 +86,6 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr,
                  "shadelab: unknown command '%s'; did you mean '%s'? (see shadelab --help)\n",
-                 all[0].c_str(), shadelab::app::nearest(all[0], names).c_str());
+                 all[0].c_str(), shadelab::cli::nearest(all[0], names).c_str());
     return 2;
 }

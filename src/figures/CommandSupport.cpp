@@ -18,7 +18,7 @@ FileFormat outputFormat(const std::string& file, const std::string& option, bool
     }
     const std::string stem = std::filesystem::path(file).stem().string();
     const std::string example = stem.empty() ? "figure" : stem;
-    throw app::UsageError(option + " '" + file + "' must end in " +
+    throw cli::UsageError(option + " '" + file + "' must end in " +
                           (allowSvg ? ".svg or .png, e.g. " + option + " " + example + ".svg"
                                     : ".png, e.g. " + option + " " + example + ".png"));
 }

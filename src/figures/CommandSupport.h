@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "app/Arguments.h"
+#include "cli/Arguments.h"
 
 namespace shadelab::figures {
 
@@ -16,12 +16,12 @@ namespace shadelab::figures {
 template <class Parse> auto checkArguments(const std::string& command, Parse&& parse) {
     try {
         return std::forward<Parse>(parse)();
-    } catch (const app::UsageError& e) {
+    } catch (const cli::UsageError& e) {
         const std::string message = e.what();
         if (message.rfind(command + ":", 0) == 0) {
             throw;
         }
-        throw app::UsageError(command + ": " + message);
+        throw cli::UsageError(command + ": " + message);
     }
 }
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <iterator>
 
-#include "app/SceneOptions.h"
+#include "cli/SceneOptions.h"
 #include "figures/CommandSupport.h"
 #include "figures/CompareFigure.h"
 #include "figures/FigureCommands.h"
@@ -45,7 +45,7 @@ int compareCommand(const std::vector<std::string>& args) {
         CompareRequest request;
     };
     const Parsed p = checkArguments(command, [&] {
-        const app::Arguments parsed(command, args,
+        const cli::Arguments parsed(command, args,
                                     {{"--output", "-o"},
                                      {"--models", ""},
                                      {"--shadings", ""},
@@ -60,8 +60,8 @@ int compareCommand(const std::vector<std::string>& args) {
         r.output = parsed.value("--output").value_or("compare.png");
         outputFormat(r.output, "-o", false);
         if (const auto text = parsed.value("--models")) {
-            for (const std::string& name : app::splitList(*text, "--models")) {
-                r.request.models.push_back(app::parseModel(name, "--models"));
+            for (const std::string& name : cli::splitList(*text, "--models")) {
+                r.request.models.push_back(cli::parseModel(name, "--models"));
             }
         } else {
             for (std::size_t i = 0; i < lighting::models().size(); ++i) {
@@ -69,24 +69,24 @@ int compareCommand(const std::vector<std::string>& args) {
             }
         }
         if (const auto text = parsed.value("--shadings")) {
-            for (const std::string& name : app::splitList(*text, "--shadings")) {
-                r.request.shadings.push_back(app::parseShading(name, "--shadings"));
+            for (const std::string& name : cli::splitList(*text, "--shadings")) {
+                r.request.shadings.push_back(cli::parseShading(name, "--shadings"));
             }
         } else {
             r.request.shadings.assign(std::begin(lighting::allShadings),
                                       std::end(lighting::allShadings));
         }
         if (const auto text = parsed.value("--size")) {
-            r.request.cell = app::parseSize(*text, "--size");
+            r.request.cell = cli::parseSize(*text, "--size");
         }
         if (const auto text = parsed.value("--time")) {
-            r.request.timeSeconds = app::parseNumber(*text, "--time");
+            r.request.timeSeconds = cli::parseNumber(*text, "--time");
         }
         const auto columns = static_cast<long long>(r.request.shadings.size());
         const auto rows = static_cast<long long>(r.request.models.size());
         if (columns * r.request.cell.width > maxSheetPixels ||
             rows * r.request.cell.height > maxSheetPixels) {
-            throw app::UsageError("--size " + std::to_string(r.request.cell.width) + "x" +
+            throw cli::UsageError("--size " + std::to_string(r.request.cell.width) + "x" +
                                   std::to_string(r.request.cell.height) +
                                   " makes the grid larger than " + std::to_string(maxSheetPixels) +
                                   " pixels; choose smaller cells, e.g. --size 240x180");

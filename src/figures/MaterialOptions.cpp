@@ -82,15 +82,15 @@ bool inRange(const Parameter& p, double v) {
 
 } // namespace
 
-std::vector<app::OptionSpec> materialOptions() {
-    std::vector<app::OptionSpec> options;
+std::vector<cli::OptionSpec> materialOptions() {
+    std::vector<cli::OptionSpec> options;
     for (const Parameter& p : parameters()) {
         options.push_back({std::string("--") + p.key, "", true});
     }
     return options;
 }
 
-lighting::Material parseMaterialOptions(const app::Arguments& parsed) {
+lighting::Material parseMaterialOptions(const cli::Arguments& parsed) {
     lighting::Material material;
     for (const Parameter& p : parameters()) {
         const std::string option = std::string("--") + p.key;
@@ -103,23 +103,23 @@ lighting::Material parseMaterialOptions(const app::Arguments& parsed) {
         if (p.kind == Kind::Distribution) {
             const auto d = lighting::findDistribution(*text);
             if (!d) {
-                throw app::UsageError(prefix + "is not a distribution; use beckmann or ggx");
+                throw cli::UsageError(prefix + "is not a distribution; use beckmann or ggx");
             }
             value.x = *d == lighting::Distribution::Ggx ? 1.0f : 0.0f;
         } else {
-            const std::vector<std::string> items = app::splitList(*text, option);
+            const std::vector<std::string> items = cli::splitList(*text, option);
             const bool colour = p.kind == Kind::Colour;
             if (items.size() != 1 && !(colour && items.size() == 3)) {
-                throw app::UsageError(
+                throw cli::UsageError(
                     prefix + (colour
                                   ? "must be one number (a grey) or three, e.g. " + option +
                                         " 0.5 or " + option + " 0.8,0.4,0.1"
                                   : "must be one number, e.g. " + option + " " + p.show(material)));
             }
             for (std::size_t i = 0; i < 3; ++i) {
-                const double v = app::parseNumber(items[items.size() == 1 ? 0 : i], option);
+                const double v = cli::parseNumber(items[items.size() == 1 ? 0 : i], option);
                 if (!inRange(p, v)) {
-                    throw app::UsageError(prefix + "is out of range; " + p.key + " must be " +
+                    throw cli::UsageError(prefix + "is out of range; " + p.key + " must be " +
                                           p.allowed);
                 }
                 value[static_cast<glm::length_t>(i)] = static_cast<float>(v);

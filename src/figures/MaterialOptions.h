@@ -8,18 +8,18 @@
 
 #include <glm/vec3.hpp>
 
-#include "app/Arguments.h"
+#include "cli/Arguments.h"
 #include "lighting/Material.h"
 
 namespace shadelab::figures {
 
 // One option per parameter of c(L); ra is left out because the ambient term is not part of
 // the reflected light a lobe shows.
-std::vector<app::OptionSpec> materialOptions();
+std::vector<cli::OptionSpec> materialOptions();
 
 // Starts from the defaults of LIGHTING.md and applies the options given. Throws
-// app::UsageError naming the option, the allowed values and an example.
-lighting::Material parseMaterialOptions(const app::Arguments& parsed);
+// cli::UsageError naming the option, the allowed values and an example.
+lighting::Material parseMaterialOptions(const cli::Arguments& parsed);
 
 // "h 32" or "alphaX 0.1, alphaY 0.4": the values of the parameters `model` reads other than
 // the colours, for legends.

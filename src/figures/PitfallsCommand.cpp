@@ -98,25 +98,25 @@ int pitfallsCommand(const std::vector<std::string>& args) {
         scene::ImageSize panel = defaultPanelSize;
     };
     const Parsed p = checkArguments(command, [&] {
-        const app::Arguments parsed(command, args, {{"--output", "-o"}, {"--size", ""}}, 0);
+        const cli::Arguments parsed(command, args, {{"--output", "-o"}, {"--size", ""}}, 0);
         Parsed r;
         r.help = parsed.wantsHelp();
         r.dir = parsed.value("--output").value_or(r.dir);
         if (const auto text = parsed.value("--size")) {
-            r.panel = app::parseSize(*text, "--size");
+            r.panel = cli::parseSize(*text, "--size");
             if (r.panel.width < 64 || r.panel.height < 48 || r.panel.width > 4096 ||
                 r.panel.height > 4096) {
-                throw app::UsageError("--size " + *text +
+                throw cli::UsageError("--size " + *text +
                                       " is out of range; panels must be 64x48 to 4096x4096, "
                                       "e.g. --size 300x210");
             }
         }
         std::error_code ec;
         if (r.dir.empty()) {
-            throw app::UsageError("-o needs a directory name, e.g. -o pitfalls");
+            throw cli::UsageError("-o needs a directory name, e.g. -o pitfalls");
         }
         if (std::filesystem::exists(r.dir, ec) && !std::filesystem::is_directory(r.dir, ec)) {
-            throw app::UsageError("-o '" + r.dir +
+            throw cli::UsageError("-o '" + r.dir +
                                   "' is a file, not a directory; choose a directory, e.g. -o "
                                   "pitfalls");
         }

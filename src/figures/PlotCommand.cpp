@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "app/SceneOptions.h"
+#include "cli/SceneOptions.h"
 #include "figures/CommandSupport.h"
 #include "figures/FigureCommands.h"
 #include "figures/Font.h"
@@ -55,7 +55,7 @@ int plotShininess(const std::vector<std::string>& args) {
         bool help = false;
     };
     const Request request = checkArguments(command, [&] {
-        const app::Arguments parsed(command, args, {{"--output", "-o"}, {"--h", ""}}, 0);
+        const cli::Arguments parsed(command, args, {{"--output", "-o"}, {"--h", ""}}, 0);
         Request r{parsed.value("--output").value_or("shininess.svg"), FileFormat::Svg,
                   defaultExponents, parsed.wantsHelp()};
         if (r.help) {
@@ -64,16 +64,16 @@ int plotShininess(const std::vector<std::string>& args) {
         r.format = outputFormat(r.output, "-o", true);
         if (const auto text = parsed.value("--h")) {
             r.exponents.clear();
-            for (const std::string& item : app::splitList(*text, "--h")) {
-                const double h = app::parseNumber(item, "--h");
+            for (const std::string& item : cli::splitList(*text, "--h")) {
+                const double h = cli::parseNumber(item, "--h");
                 if (h < 0.0) {
-                    throw app::UsageError("--h " + item +
+                    throw cli::UsageError("--h " + item +
                                           " is negative; shininess must be >= 0, e.g. --h 1,8,64");
                 }
                 r.exponents.push_back(h);
             }
             if (r.exponents.size() > maxCurves) {
-                throw app::UsageError("--h has " + std::to_string(r.exponents.size()) +
+                throw cli::UsageError("--h has " + std::to_string(r.exponents.size()) +
                                       " values; give at most " + std::to_string(maxCurves) +
                                       ", e.g. --h 1,4,16,64");
             }
@@ -100,11 +100,11 @@ int plotLobe(const std::vector<std::string>& args) {
         bool help = false;
     };
     const Request request = checkArguments(command, [&] {
-        std::vector<app::OptionSpec> options = materialOptions();
+        std::vector<cli::OptionSpec> options = materialOptions();
         options.push_back({"--output", "-o"});
         options.push_back({"--model", ""});
         options.push_back({"--incidence", ""});
-        const app::Arguments parsed(command, args, options, 0);
+        const cli::Arguments parsed(command, args, options, 0);
         Request r{
             parsed.value("--output").value_or("lobe.svg"), FileFormat::Svg, {}, parsed.wantsHelp()};
         if (r.help) {
@@ -113,26 +113,26 @@ int plotLobe(const std::vector<std::string>& args) {
         r.format = outputFormat(r.output, "-o", true);
         const auto models = parsed.value("--model");
         if (!models) {
-            throw app::UsageError("--model is required; name one or more lit models, e.g. "
+            throw cli::UsageError("--model is required; name one or more lit models, e.g. "
                                   "--model phong,blinn,cook-torrance");
         }
-        for (const std::string& name : app::splitList(*models, "--model")) {
-            const lighting::ModelId id = app::parseModel(name, "--model");
+        for (const std::string& name : cli::splitList(*models, "--model")) {
+            const lighting::ModelId id = cli::parseModel(name, "--model");
             if (!lighting::model(id).usesLights) {
-                throw app::UsageError("--model " + name +
+                throw cli::UsageError("--model " + name +
                                       " reflects no light (C = rd), so it has no lobe; choose a "
                                       "lit model, e.g. --model phong");
             }
             r.lobe.models.push_back(id);
         }
         if (r.lobe.models.size() > maxCurves) {
-            throw app::UsageError("--model names " + std::to_string(r.lobe.models.size()) +
+            throw cli::UsageError("--model names " + std::to_string(r.lobe.models.size()) +
                                   " models; overlay at most " + std::to_string(maxCurves));
         }
         if (const auto text = parsed.value("--incidence")) {
-            const double degrees = app::parseNumber(*text, "--incidence");
+            const double degrees = cli::parseNumber(*text, "--incidence");
             if (degrees < 0.0 || degrees >= 90.0) {
-                throw app::UsageError("--incidence " + *text +
+                throw cli::UsageError("--incidence " + *text +
                                       " is out of range; the angle between N and L must be at "
                                       "least 0 and below 90 degrees, e.g. --incidence 45");
             }
@@ -157,7 +157,7 @@ int plotLobe(const std::vector<std::string>& args) {
 
 int plotCommand(const std::vector<std::string>& args) {
     if (args.empty()) {
-        throw app::UsageError("plot: say what to plot: shadelab plot shininess or shadelab plot "
+        throw cli::UsageError("plot: say what to plot: shadelab plot shininess or shadelab plot "
                               "lobe --model phong (see shadelab plot --help)");
     }
     if (args[0] == "--help" || args[0] == "-h") {
@@ -171,8 +171,8 @@ int plotCommand(const std::vector<std::string>& args) {
     if (args[0] == "lobe") {
         return plotLobe(rest);
     }
-    throw app::UsageError("plot: unknown plot '" + args[0] + "'; did you mean '" +
-                          app::nearest(args[0], {"shininess", "lobe"}) +
+    throw cli::UsageError("plot: unknown plot '" + args[0] + "'; did you mean '" +
+                          cli::nearest(args[0], {"shininess", "lobe"}) +
                           "'? (shadelab plot shininess | lobe)");
 }
 

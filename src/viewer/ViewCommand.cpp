@@ -6,8 +6,8 @@
 
 #include <cstdio>
 
-#include "app/Arguments.h"
-#include "app/SceneOptions.h"
+#include "cli/Arguments.h"
+#include "cli/SceneOptions.h"
 #include "viewer/Viewer.h"
 
 namespace shadelab::viewer {
@@ -37,9 +37,9 @@ const char* const viewHelp =
     "Needs a display; without one, `shadelab render` makes the same picture headless.\n";
 
 int parseFrames(const std::string& text) {
-    const double value = app::parseNumber(text, "--frames");
+    const double value = cli::parseNumber(text, "--frames");
     if (value < 1.0 || value > 1e7 || value != static_cast<double>(static_cast<int>(value))) {
-        throw app::UsageError("view: --frames '" + text + "' should be a whole number >= 1");
+        throw cli::UsageError("view: --frames '" + text + "' should be a whole number >= 1");
     }
     return static_cast<int>(value);
 }
@@ -47,8 +47,8 @@ int parseFrames(const std::string& text) {
 } // namespace
 
 int viewCommand(const std::vector<std::string>& args) {
-    const app::Arguments parsed("view", args,
-                                app::withSceneOptions({{"--frames", ""},
+    const cli::Arguments parsed("view", args,
+                                cli::withSceneOptions({{"--frames", ""},
                                                        {"--screenshot", ""},
                                                        {"--input", ""},
                                                        {"--shaders", ""},
@@ -63,10 +63,10 @@ int viewCommand(const std::vector<std::string>& args) {
         options.frames = parseFrames(*text);
     }
     if (const auto text = parsed.value("--model")) {
-        options.overrides.model = app::parseModel(*text, "--model");
+        options.overrides.model = cli::parseModel(*text, "--model");
     }
     if (const auto text = parsed.value("--shading")) {
-        options.overrides.shading = app::parseShading(*text, "--shading");
+        options.overrides.shading = cli::parseShading(*text, "--shading");
     }
     if (const auto text = parsed.value("--screenshot")) {
         options.screenshot = *text;
@@ -78,7 +78,7 @@ int viewCommand(const std::vector<std::string>& args) {
         options.shaderDirectory = *text;
     }
     options.panel = parsed.has("--panel");
-    app::SceneRequest request = app::parseSceneRequest(parsed);
+    cli::SceneRequest request = cli::parseSceneRequest(parsed);
     options.windowSize = request.size;
     options.startTimeSeconds = request.timeSeconds;
 

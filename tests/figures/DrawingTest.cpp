@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "XmlCheck.h"
-#include "app/Arguments.h"
+#include "cli/Arguments.h"
 #include "figures/CommandSupport.h"
 #include "figures/Font.h"
 #include "figures/GridLayout.h"
@@ -281,8 +281,8 @@ TEST(LobePlot, AnisotropicModelsGetTwoPanels) {
     }
 }
 
-app::Arguments lobeArguments(const std::vector<std::string>& args) {
-    return app::Arguments("plot lobe", args, materialOptions(), 0);
+cli::Arguments lobeArguments(const std::vector<std::string>& args) {
+    return cli::Arguments("plot lobe", args, materialOptions(), 0);
 }
 
 TEST(MaterialOptions, SetParametersAndNameTheOptionOnError) {
@@ -301,7 +301,7 @@ TEST(MaterialOptions, SetParametersAndNameTheOptionOnError) {
         try {
             parseMaterialOptions(lobeArguments(args));
             ADD_FAILURE() << "no error for " << args[0] << " " << args[1];
-        } catch (const app::UsageError& e) {
+        } catch (const cli::UsageError& e) {
             EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
         }
     }
@@ -310,9 +310,9 @@ TEST(MaterialOptions, SetParametersAndNameTheOptionOnError) {
 TEST(OutputFormat, ExtensionChoosesTheFormat) {
     EXPECT_EQ(outputFormat("a.svg", "-o", true), FileFormat::Svg);
     EXPECT_EQ(outputFormat("dir/b.PNG", "-o", true), FileFormat::Png);
-    EXPECT_THROW(outputFormat("a.svg", "-o", false), app::UsageError);
-    EXPECT_THROW(outputFormat("a.jpg", "-o", true), app::UsageError);
-    EXPECT_THROW(outputFormat("noextension", "-o", true), app::UsageError);
+    EXPECT_THROW(outputFormat("a.svg", "-o", false), cli::UsageError);
+    EXPECT_THROW(outputFormat("a.jpg", "-o", true), cli::UsageError);
+    EXPECT_THROW(outputFormat("noextension", "-o", true), cli::UsageError);
 }
 
 TEST(IndexHtml, ListsEveryFigureWithItsCaption) {

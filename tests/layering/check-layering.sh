@@ -13,9 +13,10 @@ declare -A allowed=(
     [scene]="scene geometry lighting"
     [reference]="reference scene geometry lighting io"
     [render]="render gl scene geometry lighting io"
-    [viewer]="viewer app render platform scene geometry lighting io"
-    [figures]="figures app render platform scene geometry lighting io"
-    [app]="app viewer figures render platform reference scene geometry lighting io gl"
+    [cli]="cli scene geometry lighting"
+    [viewer]="viewer cli render platform scene geometry lighting io"
+    [figures]="figures cli render platform scene geometry lighting io"
+    [app]="app cli viewer figures render platform reference scene geometry lighting io gl"
 )
 
 status=0

@@ -11,7 +11,7 @@
 
 #include "scene/Scene.h"
 
-namespace shadelab::app {
+namespace shadelab::cli {
 
 class UsageError : public std::runtime_error {
 public:
@@ -51,4 +51,4 @@ double parseNumber(const std::string& text, const std::string& option);
 // Nearest of `candidates` to `word` by edit distance, for "did you mean".
 std::string nearest(const std::string& word, const std::vector<std::string>& candidates);
 
-} // namespace shadelab::app
+} // namespace shadelab::cli

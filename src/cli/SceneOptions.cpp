@@ -1,9 +1,9 @@
-#include "app/SceneOptions.h"
+#include "cli/SceneOptions.h"
 
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 
-namespace shadelab::app {
+namespace shadelab::cli {
 
 std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra) {
     for (const char* name : {"--size", "--model", "--shading", "--time"}) {
@@ -65,4 +65,4 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     return request;
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::cli

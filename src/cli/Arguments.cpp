@@ -1,4 +1,4 @@
-#include "app/Arguments.h"
+#include "cli/Arguments.h"
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include "scene/SceneLoader.h"
 #include "scene/Suggestions.h"
 
-namespace shadelab::app {
+namespace shadelab::cli {
 
 Arguments::Arguments(const std::string& command, const std::vector<std::string>& args,
                      const std::vector<OptionSpec>& options, std::size_t maxPositionals) {
@@ -125,4 +125,4 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
     return scene::nearestWord(word, candidates);
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::cli

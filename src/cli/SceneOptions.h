@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "app/Arguments.h"
+#include "cli/Arguments.h"
 #include "scene/Scene.h"
 
-namespace shadelab::app {
+namespace shadelab::cli {
 
 struct SceneRequest {
     scene::Scene scene;
@@ -27,4 +27,4 @@ SceneRequest parseSceneRequest(const Arguments& parsed);
 lighting::ModelId parseModel(const std::string& name, const std::string& option);
 lighting::Shading parseShading(const std::string& name, const std::string& option);
 
-} // namespace shadelab::app
+} // namespace shadelab::cli
