@@ -21,8 +21,7 @@ std::string colorText(const glm::vec3& c) {
     return out.str();
 }
 
-std::string defaultOf(std::string_view parameter) {
-    const lighting::Material m; // the defaults of LIGHTING.md
+std::string valueOf(std::string_view parameter, const lighting::Material& m) {
     std::ostringstream out;
     if (parameter == "ra")
         return colorText(m.ra);
@@ -61,16 +60,36 @@ int modelsCommand(const Args& args) {
                   "'render --model' or in a scene file's \"model\" key.");
         return 0;
     }
-    int key = 1;
-    for (const lighting::ModelInfo& info : lighting::models()) {
-        std::printf("%d  %-18s %s\n", key++, std::string(info.name).c_str(),
+    const auto all = lighting::models();
+    for (std::size_t id = 0; id < all.size(); ++id) {
+        const lighting::ModelInfo& info = all[id];
+        std::printf("%zu  %-18s %s\n", id + 1, std::string(info.name).c_str(),
                     std::string(info.summary).c_str());
         std::string line;
         for (std::string_view parameter : info.parameters) {
-            line +=
-                (line.empty() ? "" : ", ") + std::string(parameter) + " = " + defaultOf(parameter);
+            line += (line.empty() ? "" : ", ") + std::string(parameter) + " = " +
+                    valueOf(parameter, lighting::Material{}); // LIGHTING.md's defaults
         }
         std::printf("   %-18s %s\n", "", line.c_str());
+        // The preset, as what it changes from the defaults above (lighting::Preset).
+        lighting::Material defaults;
+        defaults.model = static_cast<lighting::ModelId>(id);
+        const lighting::Material preset = lighting::withPreset(defaults);
+        std::string changes;
+        for (std::string_view parameter : info.parameters) {
+            const std::string value = valueOf(parameter, preset);
+            if (value != valueOf(parameter, defaults)) {
+                changes += (changes.empty() ? "" : ", ") + std::string(parameter) + " = " + value;
+            }
+        }
+        if (info.preset.ambient) {
+            std::ostringstream ambient;
+            ambient << *info.preset.ambient;
+            changes +=
+                (changes.empty() ? "" : ", ") + std::string("scene ambient = ") + ambient.str();
+        }
+        std::printf("   %-18s --preset: %s\n", "",
+                    changes.empty() ? "the defaults" : changes.c_str());
     }
     std::puts("\nshading modes: flat (per face), gouraud (per vertex), phong (per fragment)");
     return 0;

@@ -9,6 +9,7 @@ std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra) {
     for (const char* name : {"--size", "--model", "--shading", "--time"}) {
         extra.push_back({name, "", true});
     }
+    extra.push_back({"--preset", "", false});
     return extra;
 }
 
@@ -61,6 +62,10 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     }
     if (shading) {
         request.scene.overrideShading(*shading);
+    }
+    if (parsed.has("--preset")) {
+        // After --model, so that the preset is the one of the model the picture shows.
+        request.scene.applyPresets(request.scene.lights.ambient());
     }
     return request;
 }

@@ -19,6 +19,16 @@ using ReflectFunction = glm::dvec3 (*)(const Material&, const Frame&);
 // The ambient term A, given the scene's ambient intensity Ia.
 using AmbientFunction = glm::dvec3 (*)(const Material&, const glm::dvec3& ambientIntensity);
 
+// A model's preset: the parameters that show it at its best on the compare sphere and on
+// four-spheres, where LIGHTING.md's defaults (the defaults of a scene file) do not. Only the
+// parameters the model reads are taken from `material`, and never rd, the object's colour.
+// `ambient` replaces the scene's Ia only for a model whose look depends on it (Strauss, whose
+// ambient term is rd (1 - s^3)(1 - t) and washes the shadow side out at the default Ia = 1).
+struct Preset {
+    Material material;
+    std::optional<float> ambient; // Ia as a grey; empty: the scene's own
+};
+
 struct ModelInfo {
     std::string_view name;         // as written in scene files and on the command line
     std::string_view summary;      // one line for `shadelab models`
@@ -30,12 +40,16 @@ struct ModelInfo {
     bool usesLights;    // false only for `constant`
     bool reciprocal;    // Helmholtz reciprocity holds for the BRDF (tests check it)
     bool needsTangents; // anisotropic models read Frame.T and Frame.B
+    Preset preset;      // --preset and the viewer's model keys
 };
 
 std::span<const ModelInfo> models();
 const ModelInfo& model(ModelId id);
 std::optional<ModelId> findModel(std::string_view name);
 ModelId defaultModel(); // phong
+
+// `material` with the preset of its model: every parameter the model reads but rd.
+Material withPreset(const Material& material);
 
 std::string_view shadingName(Shading shading);
 std::optional<Shading> findShading(std::string_view name);

@@ -50,6 +50,10 @@ public:
     // --model / --shading: override every material.
     void overrideModel(lighting::ModelId model);
     void overrideShading(lighting::Shading shading);
+    // --preset: every material takes its model's preset (lighting::withPreset), keeping its rd.
+    // Ia becomes the preset's ambient when every object's model has the same one (a scene
+    // switched to Strauss), and `ambientOtherwise` (normally the file's Ia) when not.
+    void applyPresets(const glm::vec3& ambientOtherwise);
 };
 
 } // namespace shadelab::scene

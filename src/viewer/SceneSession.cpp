@@ -7,6 +7,7 @@
 #include <set>
 #include <utility>
 
+#include "lighting/Registry.h"
 #include "render/ShaderSources.h"
 #include "scene/SceneLoader.h"
 
@@ -18,6 +19,9 @@ void SceneOverrides::applyTo(scene::Scene& scene) const {
     }
     if (shading) {
         scene.overrideShading(*shading);
+    }
+    if (preset) {
+        scene.applyPresets(scene.lights.ambient());
     }
 }
 
@@ -32,6 +36,7 @@ SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
     if (scene_->sourceFile) {
         sceneNames_.push_back(scene_->sourceFile->string());
     }
+    fileAmbient_ = scene_->lights.ambient();
     overrides_.applyTo(*scene_);
     prepare(*renderer_, *scene_); // a broken built-in shader is fatal here: nothing good to keep
 }
@@ -62,7 +67,14 @@ Failure SceneSession::changeEverywhere(const std::function<void(lighting::Materi
 }
 
 Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
-    return changeEverywhere([model](lighting::Material& m) { m.model = model; });
+    if (Failure failure = changeEverywhere([model](lighting::Material& m) {
+            m.model = model;
+            m = lighting::withPreset(m);
+        })) {
+        return failure;
+    }
+    scene_->applyPresets(fileAmbient_); // the materials have theirs; this settles Ia
+    return std::nullopt;
 }
 
 Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {
@@ -82,12 +94,14 @@ Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Mater
 }
 
 Failure SceneSession::adopt(scene::Scene next) {
+    const glm::vec3 ambient = next.lights.ambient();
     try {
         overrides_.applyTo(next);
         prepare(*renderer_, next);
     } catch (const std::exception& e) {
         return std::string(e.what());
     }
+    fileAmbient_ = ambient;
     // A new object, not an assignment into the old one, so no program can mistake the new
     // camera for the one it observed (their addresses differ).
     scene_ = std::make_unique<scene::Scene>(std::move(next));
@@ -139,6 +153,7 @@ Failure SceneSession::reload() {
         const std::filesystem::path source = reloadSource();
         scene::Scene next =
             source.empty() ? scene::loadBuiltinScene(scene_->name) : scene::loadSceneFile(source);
+        const glm::vec3 ambient = next.lights.ambient();
         overrides_.applyTo(next);
         next.camera.setDesc(scene_->camera.desc());
         auto renderer =
@@ -148,6 +163,7 @@ Failure SceneSession::reload() {
         // Everything worked: only now does anything on screen change.
         scene_ = std::make_unique<scene::Scene>(std::move(next));
         renderer_ = std::move(renderer);
+        fileAmbient_ = ambient;
         usesDiskShaders_ = true;
         return std::nullopt;
     } catch (const std::exception& e) {

@@ -19,10 +19,12 @@
 
 namespace shadelab::viewer {
 
-// --model / --shading: applied to every scene the session loads, as `render` applies them.
+// --model / --shading / --preset: applied to every scene the session loads, as `render`
+// applies them.
 struct SceneOverrides {
     std::optional<lighting::ModelId> model;
     std::optional<lighting::Shading> shading;
+    bool preset = false;
     void applyTo(scene::Scene& scene) const;
 };
 
@@ -44,6 +46,8 @@ public:
     // Counts loaded scenes (not reloads), so the viewer knows when to reset its camera.
     int sceneGeneration() const { return generation_; }
 
+    // The model keys: every material switches to `model` with its preset (lighting::Preset),
+    // so each model looks like itself; Ia follows the preset and returns to the file's after.
     [[nodiscard]] Failure setModelEverywhere(lighting::ModelId model);
     [[nodiscard]] Failure setShadingEverywhere(lighting::Shading shading);
     [[nodiscard]] Failure setMaterial(std::size_t objectIndex, const lighting::Material& material);
@@ -72,6 +76,7 @@ private:
     std::unique_ptr<render::Renderer> renderer_;
     bool usesDiskShaders_ = false;
     int generation_ = 0;
+    glm::vec3 fileAmbient_{1.0f}; // the loaded scene's own Ia, which presets may replace
     std::vector<std::string> sceneNames_;
 };
 
