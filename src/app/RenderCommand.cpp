@@ -29,6 +29,8 @@ static const char* renderHelp =
     "  --model M      override every material's lighting model (see shadelab models)\n"
     "  --shading S    override every material's shading: flat, gouraud or phong\n"
     "  --time T       seconds, for the scene's spin steps; default 0\n"
+    "  --preset       each material takes its model's preset (shadelab models lists them)\n"
+    "  --samples N    MSAA samples per pixel, 1 to 16; default 1, the reference's pixels\n"
     "\n"
     "On an error it prints one line, exits non-zero, and writes no file.\n";
 
@@ -49,11 +51,14 @@ static void checkPngName(const std::string& output) {
 }
 
 int renderCommand(const Args& args) {
-    const cli::Arguments parsed("render", args, cli::withSceneOptions({{"--output", "-o"}}), 1);
+    const cli::Arguments parsed("render", args,
+                                cli::withSceneOptions({{"--output", "-o"}, {"--samples", ""}}), 1);
     if (parsed.wantsHelp()) {
         std::fputs(renderHelp, stdout);
         return 0;
     }
+    // 1 sample by default: these are the pixels the reference tests hold to the CPU renderer.
+    const int samples = cli::parseSamples(parsed.value("--samples"), 1);
     cli::SceneRequest request = cli::parseSceneRequest(parsed);
     const std::string output = parsed.value("--output").value_or(request.scene.name + ".png");
     checkPngName(output);
@@ -61,8 +66,8 @@ int renderCommand(const Args& args) {
     const auto start = std::chrono::steady_clock::now();
     platform::HeadlessContext context;
     render::Renderer renderer;
-    const io::Image image =
-        render::renderOffscreen(renderer, request.scene, request.size, request.timeSeconds);
+    const io::Image image = render::renderOffscreen(renderer, request.scene, request.size,
+                                                    request.timeSeconds, samples);
     io::writePng(output, image);
     const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - start);

@@ -28,6 +28,8 @@ const std::vector<Command>& commandTable() {
         {"view", "open the interactive viewer (needs a display)", shadelab::viewer::viewCommand},
         {"compare", "render a grid of lighting models x shading modes to one PNG",
          shadelab::figures::compareCommand},
+        {"sweep", "render one model with one parameter at several values, in a row",
+         shadelab::figures::sweepCommand},
         {"plot", "plot cos^h shininess curves or a BRDF lobe (SVG or PNG)",
          shadelab::figures::plotCommand},
         {"pitfalls", "render the lecture's classic mistakes beside their fixes",

@@ -121,6 +121,35 @@ double parseNumber(const std::string& text, const std::string& option) {
     return value;
 }
 
+int parseWholeNumber(const std::string& text, const std::string& option, int min, int max) {
+    const double value = parseNumber(text, option);
+    if (value < min || value > max || value != std::floor(value)) {
+        throw UsageError(option + " '" + text + "' should be a whole number from " +
+                         std::to_string(min) + " to " + std::to_string(max));
+    }
+    return static_cast<int>(value);
+}
+
+std::string choice(const std::string& text, const std::string& option,
+                   const std::vector<std::string>& allowed) {
+    for (const std::string& a : allowed) {
+        if (a == text) {
+            return a;
+        }
+    }
+    std::string list;
+    for (const std::string& a : allowed) {
+        list += (list.empty() ? "" : ", ") + a;
+    }
+    throw UsageError(option + " '" + text + "' is not one of " + list + "; did you mean '" +
+                     nearest(text, allowed) + "'?");
+}
+
+int parseSamples(const std::optional<std::string>& text, int defaultSamples) {
+    // 1 to 16 covers every driver's MSAA; the framebuffer checks this GL's own limit.
+    return text ? parseWholeNumber(*text, "--samples", 1, 16) : defaultSamples;
+}
+
 std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
     return scene::nearestWord(word, candidates);
 }

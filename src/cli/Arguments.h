@@ -48,6 +48,15 @@ std::vector<std::string> splitList(const std::string& text, const std::string& o
 // A finite number, else UsageError naming the option.
 double parseNumber(const std::string& text, const std::string& option);
 
+// A whole number in [min, max], else UsageError naming the option and the range.
+int parseWholeNumber(const std::string& text, const std::string& option, int min, int max);
+// `text` if it is one of `allowed`, else UsageError listing them, with a did-you-mean.
+std::string choice(const std::string& text, const std::string& option,
+                   const std::vector<std::string>& allowed);
+// --samples N (MSAA), or `defaultSamples` when not given: 4 for figures and the viewer, 1
+// for `render`, whose pixels are the ones the reference tests hold to the CPU renderer.
+int parseSamples(const std::optional<std::string>& text, int defaultSamples);
+
 // Nearest of `candidates` to `word` by edit distance, for "did you mean".
 std::string nearest(const std::string& word, const std::vector<std::string>& candidates);
 

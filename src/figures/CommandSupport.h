@@ -27,6 +27,8 @@ template <class Parse> auto checkArguments(const std::string& command, Parse&& p
 
 enum class FileFormat { Png, Svg };
 
+inline constexpr int maxSheetPixels = 16384; // keeps a figure a size that PNG viewers open
+
 // The format that `file`'s extension names: .png, or .svg where allowed; otherwise UsageError.
 FileFormat outputFormat(const std::string& file, const std::string& option, bool allowSvg);
 

@@ -1,13 +1,16 @@
 // shadelab compare [SCENE] [-o grid.png] [--models a,b] [--shadings x,y] [--size WxH] [--time T]
+//                  [--layout L] [--preset] [--h 40 ...] [--labels params] [--theme T] [--samples N]
 
 #include <chrono>
 #include <cstdio>
 #include <iterator>
+#include <utility>
 
 #include "cli/SceneOptions.h"
 #include "figures/CommandSupport.h"
 #include "figures/CompareFigure.h"
 #include "figures/FigureCommands.h"
+#include "figures/MaterialOptions.h"
 #include "io/PngFile.h"
 #include "lighting/Registry.h"
 #include "platform/HeadlessContext.h"
@@ -18,22 +21,30 @@ namespace {
 
 const char* compareHelp =
     "usage: shadelab compare [SCENE] [-o FILE.png] [--models a,b,...] [--shadings x,y,...]\n"
-    "                        [--size WxH] [--time T]\n"
+    "                        [--size WxH] [--time T] [--layout portrait|landscape] [--preset]\n"
+    "                        [--h H --rs RS ...] [--labels names|params] [--theme dark|light]\n"
+    "                        [--samples N]\n"
     "\n"
-    "Renders SCENE headless under each lighting model (a row each) in each shading mode (a\n"
-    "column each) and writes one labelled PNG grid.\n"
+    "Renders SCENE headless under each lighting model in each shading mode and writes one\n"
+    "labelled PNG grid.\n"
     "\n"
-    "  SCENE            a scene file or built-in scene name; default: compare-sphere, one\n"
-    "                   coarse sphere lit from the upper left (built into this command)\n"
+    "  SCENE            a scene file or built-in scene name; default compare-sphere, one\n"
+    "                   coarse sphere lit from the upper left\n"
     "  -o FILE.png      output; default compare.png\n"
-    "  --models LIST    rows, e.g. lambert,phong,blinn; default: all 8 models\n"
-    "  --shadings LIST  columns, e.g. flat,phong; default: flat,gouraud,phong\n"
-    "  --size WxH       the size of one cell in pixels; default 240x180\n"
+    "  --models LIST    e.g. lambert,phong,blinn; default: all 8 models\n"
+    "  --shadings LIST  e.g. flat,phong; default: flat,gouraud,phong\n"
+    "  --size WxH       the size of one cell in pixels; default 240x180; text grows with it\n"
     "  --time T         seconds, for the scene's spin steps; default 0\n"
+    "  --layout L       portrait: a row per model (default); landscape: a column per model\n"
+    "  --preset         each model with its preset material (shadelab models lists them)\n"
+    "  --rd, --rs, --h, --roughness, --f0, --distribution, --smoothness, --metalness,\n"
+    "  --transparency, --alphaX, --alphaY, --nu, --nv\n"
+    "                   set that parameter of every material, after --preset\n"
+    "  --labels L       names: each cell's model and mode (default); params: its parameters\n"
+    "  --theme T        dark: the scene's background (default); light: white, for white slides\n"
+    "  --samples N      MSAA samples per pixel, 1 to 16; default 4\n"
     "\n"
     "On an error it prints one line, exits non-zero, and writes no file.\n";
-
-constexpr int maxSheetPixels = 16384; // keeps the sheet a size that PNG viewers open
 
 } // namespace
 
@@ -45,13 +56,14 @@ int compareCommand(const std::vector<std::string>& args) {
         CompareRequest request;
     };
     const Parsed p = checkArguments(command, [&] {
-        const cli::Arguments parsed(command, args,
-                                    {{"--output", "-o"},
-                                     {"--models", ""},
-                                     {"--shadings", ""},
-                                     {"--size", ""},
-                                     {"--time", ""}},
-                                    1);
+        std::vector<cli::OptionSpec> options = materialOptions();
+        for (const char* name : {"--models", "--shadings", "--size", "--time", "--layout",
+                                 "--labels", "--theme", "--samples"}) {
+            options.push_back({name, "", true});
+        }
+        options.push_back({"--output", "-o", true});
+        options.push_back({"--preset", "", false});
+        const cli::Arguments parsed(command, args, options, 1);
         Parsed r;
         r.help = parsed.wantsHelp();
         if (r.help) {
@@ -82,8 +94,29 @@ int compareCommand(const std::vector<std::string>& args) {
         if (const auto text = parsed.value("--time")) {
             r.request.timeSeconds = cli::parseNumber(*text, "--time");
         }
-        const auto columns = static_cast<long long>(r.request.shadings.size());
-        const auto rows = static_cast<long long>(r.request.models.size());
+        if (const auto text = parsed.value("--layout")) {
+            r.request.layout =
+                cli::choice(*text, "--layout", {"portrait", "landscape"}) == "landscape"
+                    ? Layout::Landscape
+                    : Layout::Portrait;
+        }
+        if (const auto text = parsed.value("--labels")) {
+            r.request.parameterLabels =
+                cli::choice(*text, "--labels", {"names", "params"}) == "params";
+        }
+        if (const auto text = parsed.value("--theme")) {
+            r.request.theme = cli::choice(*text, "--theme", {"dark", "light"}) == "light"
+                                  ? Theme::Light
+                                  : Theme::Dark;
+        }
+        r.request.samples = cli::parseSamples(parsed.value("--samples"), 4);
+        r.request.materials.preset = parsed.has("--preset");
+        r.request.materials.edit = parseMaterialEdit(parsed);
+        auto columns = static_cast<long long>(r.request.shadings.size());
+        auto rows = static_cast<long long>(r.request.models.size());
+        if (r.request.layout == Layout::Landscape) {
+            std::swap(columns, rows);
+        }
         if (columns * r.request.cell.width > maxSheetPixels ||
             rows * r.request.cell.height > maxSheetPixels) {
             throw cli::UsageError("--size " + std::to_string(r.request.cell.width) + "x" +
@@ -108,10 +141,11 @@ int compareCommand(const std::vector<std::string>& args) {
     io::writePng(p.output, sheet);
     const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - start);
-    std::printf("shadelab: compared %zu models x %zu shadings of %s (%dx%d) in %lld ms -> %s\n",
-                p.request.models.size(), p.request.shadings.size(), scene.name.c_str(),
-                sheet.width(), sheet.height(), static_cast<long long>(elapsed.count()),
-                p.output.c_str());
+    const std::size_t models = p.request.models.size(), shadings = p.request.shadings.size();
+    std::printf("shadelab: compared %zu model%s x %zu shading%s of %s (%dx%d) in %lld ms -> %s\n",
+                models, models == 1 ? "" : "s", shadings, shadings == 1 ? "" : "s",
+                scene.name.c_str(), sheet.width(), sheet.height(),
+                static_cast<long long>(elapsed.count()), p.output.c_str());
     return 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <stdexcept>
 
 #include "lighting/Registry.h"
 
@@ -90,44 +91,98 @@ std::vector<cli::OptionSpec> materialOptions() {
     return options;
 }
 
-lighting::Material parseMaterialOptions(const cli::Arguments& parsed) {
-    lighting::Material material;
+static const Parameter* findParameter(const std::string& key) {
+    for (const Parameter& p : parameters()) {
+        if (key == p.key) {
+            return &p;
+        }
+    }
+    return nullptr;
+}
+
+MaterialEdit parseParameterEdit(const std::string& key, const std::string& text,
+                                const std::string& option) {
+    const Parameter* found = findParameter(key);
+    if (!found) {
+        throw std::logic_error("parseParameterEdit: no parameter " + key);
+    }
+    const Parameter& p = *found;
+    const std::string prefix = option + " '" + text + "' ";
+    glm::vec3 value(0.0f);
+    if (p.kind == Kind::Distribution) {
+        const auto d = lighting::findDistribution(text);
+        if (!d) {
+            throw cli::UsageError(prefix + "is not a distribution; use beckmann or ggx");
+        }
+        value.x = *d == lighting::Distribution::Ggx ? 1.0f : 0.0f;
+    } else {
+        const std::vector<std::string> items = cli::splitList(text, option);
+        const bool colour = p.kind == Kind::Colour;
+        if (items.size() != 1 && !(colour && items.size() == 3)) {
+            throw cli::UsageError(prefix + (colour
+                                                ? "must be one number (a grey) or three, e.g. " +
+                                                      option + " 0.5 or " + option + " 0.8,0.4,0.1"
+                                                : "must be one number, e.g. " + option + " " +
+                                                      p.show(lighting::Material{})));
+        }
+        for (std::size_t i = 0; i < 3; ++i) {
+            const double v = cli::parseNumber(items[items.size() == 1 ? 0 : i], option);
+            if (!inRange(p, v)) {
+                throw cli::UsageError(prefix + "is out of range; " + p.key + " must be " +
+                                      p.allowed);
+            }
+            value[static_cast<glm::length_t>(i)] = static_cast<float>(v);
+        }
+    }
+    return [set = p.set, value](lighting::Material& m) { set(m, value); };
+}
+
+bool isMaterialParameter(const std::string& key) {
+    return findParameter(key) != nullptr;
+}
+
+std::vector<std::string> materialParameterNames() {
+    std::vector<std::string> names;
+    for (const Parameter& p : parameters()) {
+        names.emplace_back(p.key);
+    }
+    return names;
+}
+
+MaterialEdit parseMaterialEdit(const cli::Arguments& parsed) {
+    std::vector<MaterialEdit> edits;
     for (const Parameter& p : parameters()) {
         const std::string option = std::string("--") + p.key;
-        const auto text = parsed.value(option);
-        if (!text) {
+        if (const auto text = parsed.value(option)) {
+            edits.push_back(parseParameterEdit(p.key, *text, option));
+        }
+    }
+    return [edits](lighting::Material& m) {
+        for (const MaterialEdit& edit : edits) {
+            edit(m);
+        }
+    };
+}
+
+lighting::Material parseMaterialOptions(const cli::Arguments& parsed) {
+    lighting::Material material;
+    parseMaterialEdit(parsed)(material);
+    return material;
+}
+
+std::string describeKeyParameters(lighting::ModelId model, const lighting::Material& material) {
+    std::string text;
+    for (const std::string_view key : lighting::model(model).parameters) {
+        if (key == "ra" || key == "rd") {
             continue;
         }
-        const std::string prefix = option + " '" + *text + "' ";
-        glm::vec3 value(0.0f);
-        if (p.kind == Kind::Distribution) {
-            const auto d = lighting::findDistribution(*text);
-            if (!d) {
-                throw cli::UsageError(prefix + "is not a distribution; use beckmann or ggx");
-            }
-            value.x = *d == lighting::Distribution::Ggx ? 1.0f : 0.0f;
-        } else {
-            const std::vector<std::string> items = cli::splitList(*text, option);
-            const bool colour = p.kind == Kind::Colour;
-            if (items.size() != 1 && !(colour && items.size() == 3)) {
-                throw cli::UsageError(
-                    prefix + (colour
-                                  ? "must be one number (a grey) or three, e.g. " + option +
-                                        " 0.5 or " + option + " 0.8,0.4,0.1"
-                                  : "must be one number, e.g. " + option + " " + p.show(material)));
-            }
-            for (std::size_t i = 0; i < 3; ++i) {
-                const double v = cli::parseNumber(items[items.size() == 1 ? 0 : i], option);
-                if (!inRange(p, v)) {
-                    throw cli::UsageError(prefix + "is out of range; " + p.key + " must be " +
-                                          p.allowed);
-                }
-                value[static_cast<glm::length_t>(i)] = static_cast<float>(v);
-            }
+        if (const Parameter* p = findParameter(std::string(key))) {
+            // "beckmann" says what "distribution beckmann" says, in a third of the caption.
+            const std::string name = key == "distribution" ? "" : std::string(key) + " ";
+            text += (text.empty() ? "" : ", ") + name + p->show(material);
         }
-        p.set(material, value);
     }
-    return material;
+    return text;
 }
 
 std::string describeColour(const glm::vec3& colour) {

@@ -21,24 +21,20 @@ static GLuint genFramebuffer() {
     return id;
 }
 
-static GLuint makeRenderbuffer(GLenum format, int width, int height) {
+static GLuint makeRenderbuffer(GLenum format, int width, int height, int samples) {
     GLuint id = 0;
     glGenRenderbuffers(1, &id);
     glBindRenderbuffer(GL_RENDERBUFFER, id);
-    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    if (samples > 1) {
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+    } else {
+        glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    }
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     return id;
 }
 
-Framebuffer::Framebuffer(int width, int height)
-    : framebuffer_(genFramebuffer()), width_(width), height_(height) {
-    checkImageSize(width, height);
-    color_ = Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_RGBA8, width, height));
-    depth_ =
-        Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height));
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+static void checkComplete(int width, int height) {
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -46,6 +42,52 @@ Framebuffer::Framebuffer(int width, int height)
                                  " framebuffer is incomplete (status 0x" + std::to_string(status) +
                                  "); try a smaller --size");
     }
+}
+
+static void checkSamples(int samples) {
+    GLint maxSamples = 1;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (samples < 1 || samples > maxSamples) {
+        throw std::invalid_argument("--samples " + std::to_string(samples) +
+                                    " is outside what this GL driver renders (1 to " +
+                                    std::to_string(maxSamples) + ")");
+    }
+}
+
+Framebuffer::Framebuffer(int width, int height, int samples)
+    : framebuffer_(genFramebuffer()), width_(width), height_(height), samples_(samples) {
+    checkImageSize(width, height);
+    checkSamples(samples);
+    color_ = Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_RGBA8, width, height, samples));
+    depth_ = Handle<detail::deleteRenderbuffer>(
+        makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height, samples));
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    checkComplete(width, height);
+    if (samples > 1) {
+        resolveFramebuffer_ = Handle<detail::deleteFramebuffer>(genFramebuffer());
+        resolveColor_ =
+            Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_RGBA8, width, height, 1));
+        glBindFramebuffer(GL_FRAMEBUFFER, resolveFramebuffer_.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                  resolveColor_.id());
+        checkComplete(width, height);
+    }
+}
+
+std::vector<std::uint8_t> Framebuffer::readRgba() const {
+    if (samples_ == 1) {
+        return readRgbaTopDown(framebuffer_.id(), width_, height_);
+    }
+    // A multisampled buffer cannot be read directly; the blit averages its samples.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.id());
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    return readRgbaTopDown(resolveFramebuffer_.id(), width_, height_);
 }
 
 void Framebuffer::bind() const {

@@ -1,5 +1,7 @@
 #pragma once
 // An offscreen framebuffer: an RGBA8 colour renderbuffer and a 24-bit depth renderbuffer.
+// With samples > 1 both are multisampled (MSAA), and reading resolves them first into a
+// single-sample colour buffer; samples = 1 is the plain framebuffer the reference tests use.
 
 #include <cstdint>
 #include <vector>
@@ -19,23 +21,28 @@ std::vector<std::uint8_t> readRgbaTopDown(GLuint framebuffer, int width, int hei
 
 class Framebuffer {
 public:
-    // Throws when the size is over the GL limits or the driver cannot complete it.
-    Framebuffer(int width, int height);
+    // Throws when the size or the sample count is over the GL limits, or the driver cannot
+    // complete it.
+    Framebuffer(int width, int height, int samples = 1);
 
     void bind() const;
     int width() const { return width_; }
     int height() const { return height_; }
+    int samples() const { return samples_; }
 
-    std::vector<std::uint8_t> readRgba() const {
-        return readRgbaTopDown(framebuffer_.id(), width_, height_);
-    }
+    // The pixels drawn so far, multisampled ones resolved (averaged) first.
+    std::vector<std::uint8_t> readRgba() const;
 
 private:
     Handle<detail::deleteFramebuffer> framebuffer_;
     Handle<detail::deleteRenderbuffer> color_;
     Handle<detail::deleteRenderbuffer> depth_;
+    // Only with samples > 1: where the multisampled colour is resolved before reading.
+    Handle<detail::deleteFramebuffer> resolveFramebuffer_;
+    Handle<detail::deleteRenderbuffer> resolveColor_;
     int width_;
     int height_;
+    int samples_;
 };
 
 } // namespace shadelab::gl

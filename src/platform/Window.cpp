@@ -34,13 +34,13 @@ GLFWwindow* createWindow(const Window::Options& options, int major, int minor) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, options.debug ? GLFW_TRUE : GLFW_FALSE);
-    // The same 8-bit RGBA + 24-bit depth as the offscreen framebuffer, and no multisampling,
-    // so a window screenshot compares with a headless render pixel for pixel.
+    // The same 8-bit RGBA + 24-bit depth as the offscreen framebuffer, and with samples = 1 no
+    // multisampling, so a window screenshot compares with a headless render pixel for pixel.
     glfwWindowHint(GLFW_RED_BITS, 8);
     glfwWindowHint(GLFW_GREEN_BITS, 8);
     glfwWindowHint(GLFW_BLUE_BITS, 8);
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
-    glfwWindowHint(GLFW_SAMPLES, 0);
+    glfwWindowHint(GLFW_SAMPLES, options.samples > 1 ? options.samples : 0);
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
     return glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
 }

@@ -26,6 +26,7 @@ public:
         std::string title = "shadelab";
         bool vsync = true;  // off for --frames, where waiting for the screen is wasted time
         bool debug = false; // KHR_debug messages to stderr; on by default in debug builds
+        int samples = 1;    // MSAA samples of the default framebuffer; 1 = none
     };
 
     // Throws ContextError with a one-line message when there is no display or no suitable

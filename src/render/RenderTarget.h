@@ -19,8 +19,10 @@ public:
 
 class FramebufferTarget final : public RenderTarget {
 public:
-    // Throws std::invalid_argument for a size over the GL limit.
-    FramebufferTarget(int width, int height) : framebuffer_(width, height) {}
+    // Throws std::invalid_argument for a size or sample count over the GL limit. samples > 1
+    // is MSAA, for figures; what is compared with the CPU reference keeps 1.
+    FramebufferTarget(int width, int height, int samples = 1)
+        : framebuffer_(width, height, samples) {}
     int width() const override { return framebuffer_.width(); }
     int height() const override { return framebuffer_.height(); }
     void bind() override { framebuffer_.bind(); }

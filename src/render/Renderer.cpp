@@ -50,8 +50,8 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
 }
 
 io::Image renderOffscreen(Renderer& renderer, scene::Scene& scene, scene::ImageSize size,
-                          double timeSeconds) {
-    FramebufferTarget target(size.width, size.height);
+                          double timeSeconds, int samples) {
+    FramebufferTarget target(size.width, size.height, samples);
     renderer.render(scene, target, timeSeconds);
     return target.readBack();
 }

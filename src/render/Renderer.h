@@ -44,8 +44,8 @@ private:
     std::map<const geometry::MeshData*, CachedMesh> meshes_;
 };
 
-// Renders into a new offscreen framebuffer of `size` and reads it back.
+// Renders into a new offscreen framebuffer of `size` (MSAA with samples > 1) and reads it back.
 io::Image renderOffscreen(Renderer& renderer, scene::Scene& scene, scene::ImageSize size,
-                          double timeSeconds = 0.0);
+                          double timeSeconds = 0.0, int samples = 1);
 
 } // namespace shadelab::render

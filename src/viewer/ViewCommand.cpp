@@ -4,7 +4,9 @@
 
 #include "viewer/ViewCommand.h"
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/Arguments.h"
 #include "cli/SceneOptions.h"
@@ -26,11 +28,13 @@ const char* const viewHelp =
     "  --model M          every material's lighting model (also for scenes loaded later)\n"
     "  --shading S        every material's shading: flat, gouraud or phong\n"
     "  --time T           scene time of the first frame, seconds (spin steps)\n"
+    "  --preset           each material takes its model's preset (as keys 1-8 do)\n"
     "  --frames N         draw N frames (fixed 1/60 s steps), then exit\n"
     "  --screenshot OUT   with --frames: save the last frame as a PNG; without: F12's file\n"
     "  --input FILE       replay timed key and mouse events, e.g. '12 key W down'\n"
     "  --shaders DIR      where R reloads the GLSL from; default: the source tree's shaders/\n"
     "  --panel            draw the panel in --frames runs and in screenshots\n"
+    "  --samples N        MSAA samples per pixel, 1 to 16; default 4 (1: render's pixels)\n"
     "\n"
     "keys: WASD/QE move, drag to look, scroll zooms, 1-8 model, F/G/P shading, Tab next\n"
     "scene, R reload scene and shaders, F12 screenshot, H panel, Esc quit.\n"
@@ -44,6 +48,24 @@ int parseFrames(const std::string& text) {
     return static_cast<int>(value);
 }
 
+// Checked before the window opens, so a slip costs no frames; render's -o has the same rule.
+void checkScreenshotName(const std::string& file) {
+    std::string extension = std::filesystem::path(file).extension().string();
+    for (char& c : extension) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    if (extension != ".png") {
+        const std::string stem = std::filesystem::path(file).stem().string();
+        throw cli::UsageError("view: --screenshot '" + file +
+                              "' must end in .png; view writes PNG screenshots, e.g. "
+                              "--screenshot " +
+                              (stem.empty() ? "frame" : stem) + ".png");
+    }
+    if (std::filesystem::is_directory(file)) {
+        throw cli::UsageError("view: --screenshot '" + file + "' is a directory; give a file name");
+    }
+}
+
 } // namespace
 
 int viewCommand(const std::vector<std::string>& args) {
@@ -52,6 +74,7 @@ int viewCommand(const std::vector<std::string>& args) {
                                                        {"--screenshot", ""},
                                                        {"--input", ""},
                                                        {"--shaders", ""},
+                                                       {"--samples", ""},
                                                        {"--panel", "", false}}),
                                 1);
     if (parsed.wantsHelp()) {
@@ -69,6 +92,7 @@ int viewCommand(const std::vector<std::string>& args) {
         options.overrides.shading = cli::parseShading(*text, "--shading");
     }
     if (const auto text = parsed.value("--screenshot")) {
+        checkScreenshotName(*text);
         options.screenshot = *text;
     }
     if (const auto text = parsed.value("--input")) {
@@ -78,6 +102,8 @@ int viewCommand(const std::vector<std::string>& args) {
         options.shaderDirectory = *text;
     }
     options.panel = parsed.has("--panel");
+    options.overrides.preset = parsed.has("--preset");
+    options.samples = cli::parseSamples(parsed.value("--samples"), 4);
     cli::SceneRequest request = cli::parseSceneRequest(parsed);
     options.windowSize = request.size;
     options.startTimeSeconds = request.timeSeconds;

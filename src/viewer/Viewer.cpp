@@ -37,6 +37,7 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
         .height = options_.windowSize.height,
         .title = "shadelab view: " + scene.name,
         .vsync = !batch,
+        .samples = options_.samples,
     });
     session_ = std::make_unique<SceneSession>(std::move(scene), options_.overrides,
                                               options_.shaderDirectory);

@@ -35,6 +35,9 @@ struct ViewerOptions {
     bool panel = false;                 // --panel: draw the panel in --frames mode and screenshots
     double startTimeSeconds = 0.0;      // --time: the scene time of frame 0
     double fixedDtSeconds = 1.0 / 60.0; // --frames mode's time step, for reproducible replays
+    // --samples: MSAA of the window. `view` asks for 4; 1 here keeps the window's pixels
+    // those of `render`, which the window tests compare against.
+    int samples = 1;
 };
 
 class Viewer {

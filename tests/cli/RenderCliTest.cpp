@@ -1,6 +1,7 @@
 // `shadelab render` and friends on good input.
 
 #include <cstdlib>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -48,6 +49,42 @@ TEST(RenderCli, TheGl33FallbackRendersTheSamePicture) {
               io::readPng(sandbox.dir() / "fallback.png").bytes());
 }
 
+TEST(RenderCli, PresetChangesOnlyTheModelsThatNeedOne) {
+    Sandbox sandbox;
+    const auto render = [&](const std::vector<std::string>& extra, const std::string& out) {
+        std::vector<std::string> args{"render", "compare-sphere", "--size", "64x48", "-o", out};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult r = sandbox.run(args);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return io::readPng(sandbox.dir() / out).bytes();
+    };
+    // Phong's preset is its defaults; Strauss's is not, and includes the scene's ambient.
+    EXPECT_EQ(render({"--model", "phong"}, "a.png"),
+              render({"--model", "phong", "--preset"}, "b.png"));
+    EXPECT_NE(render({"--model", "strauss"}, "c.png"),
+              render({"--model", "strauss", "--preset"}, "d.png"));
+}
+
+TEST(RenderCli, SamplesAreOneByDefaultAndFourBlendTheEdges) {
+    Sandbox sandbox;
+    for (const auto& [out, samples] :
+         {std::pair{"default.png", ""}, {"one.png", "1"}, {"four.png", "4"}}) {
+        std::vector<std::string> args{"render",  "compare-sphere", "--size", "64x48",
+                                      "--model", "constant",       "-o",     out};
+        if (*samples) {
+            args.insert(args.end(), {"--samples", samples});
+        }
+        const RunResult r = sandbox.run(args);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    const auto bytes = [&](const char* f) { return io::readPng(sandbox.dir() / f).bytes(); };
+    EXPECT_EQ(bytes("default.png"), bytes("one.png"));
+    EXPECT_NE(bytes("four.png"), bytes("one.png"));
+    const RunResult bad = sandbox.run({"render", "--samples", "3.5", "-o", "x.png"});
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.err.find("--samples"), std::string::npos) << bad.err;
+}
+
 TEST(RenderCli, AnExistingOutputIsReplacedWhole) {
     Sandbox sandbox;
     sandbox.write("out.png", "old");
@@ -67,11 +104,14 @@ TEST(RenderCli, HelpAndListingsAreUseful) {
     const RunResult scenes = sandbox.run({"scenes"});
     EXPECT_NE(scenes.out.find("four-spheres"), std::string::npos);
     EXPECT_NE(scenes.out.find("triangle"), std::string::npos);
+    EXPECT_NE(scenes.out.find("compare-sphere"), std::string::npos);
     const RunResult models = sandbox.run({"models"});
     for (const char* name :
          {"cook-torrance", "strauss", "ward", "ashikhmin-shirley", "roughness", "alphaX", "nu"}) {
         EXPECT_NE(models.out.find(name), std::string::npos) << name;
     }
+    EXPECT_NE(models.out.find("--preset: rs = 0.05"), std::string::npos) << models.out;
+    EXPECT_NE(models.out.find("scene ambient = 0.2"), std::string::npos) << models.out;
     const RunResult unknown = sandbox.run({"rendr"});
     EXPECT_NE(unknown.exitCode, 0);
     EXPECT_NE(unknown.err.find("did you mean 'render'"), std::string::npos) << unknown.err;

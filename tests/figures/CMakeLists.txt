@@ -2,7 +2,7 @@
 # the compare grid and the pitfalls through headless EGL, and the commands run as a user would
 # run them, as subprocesses of the built binary.
 add_executable(figures_tests
-    XmlCheck.cpp DrawingTest.cpp FiguresGlTest.cpp FiguresCliTest.cpp)
+    XmlCheck.cpp DrawingTest.cpp FiguresGlTest.cpp SlideFiguresGlTest.cpp FiguresCliTest.cpp)
 target_compile_definitions(figures_tests PRIVATE SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
 target_link_libraries(figures_tests PRIVATE
     shadelab_figures shadelab_render shadelab_platform shadelab_scene shadelab_lighting

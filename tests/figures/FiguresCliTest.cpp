@@ -141,6 +141,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{{"plot", "lobe", "--model", "cook-torrance", "--distribution", "gauss"},
                 "--distribution"},
         BadCase{{"plot", "lobe", "--model", "phong", "-o", "lobe.txt"}, "-o 'lobe.txt'"},
+        BadCase{{"compare", "--layout", "wide"}, "--layout"},
+        BadCase{{"compare", "--labels", "all"}, "--labels"},
+        BadCase{{"compare", "--theme", "white"}, "--theme"},
+        BadCase{{"compare", "--samples", "0"}, "--samples"},
+        BadCase{{"compare", "--roughness", "0"}, "--roughness"},
+        BadCase{{"sweep", "--model", "phong", "--param", "h"}, "--values"},
+        BadCase{{"sweep", "--model", "phong", "--param", "roughness", "--values", "0.1"},
+                "roughness"},
+        BadCase{{"sweep", "--model", "phong", "--param", "h", "--values", "1,-4"}, "--values"},
+        BadCase{{"sweep", "--model", "phong", "--param", "h", "--values", "1", "-o", "s.jpg"},
+                "-o 's.jpg'"},
         BadCase{{"pitfalls", "--size", "10x10"}, "--size"},
         BadCase{{"pitfalls", "--size", "axb"}, "--size"}, BadCase{{"pitfalls", "extra"}, "extra"}));
 
@@ -216,6 +227,27 @@ TEST(FigureCommands, CompareWritesOneGridOfTheRequestedShape) {
     EXPECT_GT(grid.height(), 2 * 48 + 40);
 }
 
+TEST(FigureCommands, CompareSaysOneModelAndOneShadingInTheSingular) {
+    const Sandbox box;
+    const RunResult r = box.run({"compare", "--models", "phong", "--shadings", "phong", "--size",
+                                 "32x24", "--preset", "--layout", "landscape", "--labels", "params",
+                                 "--theme", "light", "--samples", "2", "--h", "8"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("compared 1 model x 1 shading of compare-sphere"), std::string::npos)
+        << r.out;
+}
+
+TEST(FigureCommands, SweepWritesOneRow) {
+    const Sandbox box;
+    const RunResult r = box.run(
+        {"sweep", "--model", "phong", "--param", "h", "--values", "1,4,16", "--size", "48x36"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(box.entries(), std::vector<std::string>{"sweep.png"});
+    const io::Image row = io::readPng(box.work() / "sweep.png");
+    EXPECT_GT(row.width(), 3 * 48);
+    EXPECT_LT(row.height(), 48 + 100) << "one row of cells";
+}
+
 TEST(FigureCommands, CompareRendersAGivenSceneFile) {
     const Sandbox box;
     const RunResult r = box.run({"compare", "four-spheres", "--models", "phong", "--shadings",
@@ -253,7 +285,8 @@ TEST(FigureCommands, HelpForEachCommand) {
     for (const std::vector<std::string>& args : {std::vector<std::string>{"compare", "--help"},
                                                  {"plot", "--help"},
                                                  {"plot", "lobe", "--help"},
-                                                 {"pitfalls", "--help"}}) {
+                                                 {"pitfalls", "--help"},
+                                                 {"sweep", "--help"}}) {
         const RunResult r = box.run(args);
         EXPECT_EQ(r.exitCode, 0) << args[0];
         EXPECT_NE(r.out.find("usage: shadelab"), std::string::npos) << args[0];

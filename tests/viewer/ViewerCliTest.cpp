@@ -46,6 +46,17 @@ TEST(ViewerCli, ABadInputFileNamesFileAndLine) {
 TEST(ViewerCli, BadArgumentsAreUsageErrors) {
     EXPECT_EQ(testing::runShadelab("view --frames 0").exitCode, 2);
     EXPECT_EQ(testing::runShadelab("view --model nope").exitCode, 2);
+    // Refused before a window opens, naming view's own option, as render -o refuses them.
+    for (const char* name : {"x.jpg", "shot"}) {
+        const testing::ProcessResult bad =
+            testing::runShadelab(std::string("view --frames 2 --screenshot ") + name);
+        EXPECT_EQ(bad.exitCode, 2) << name;
+        EXPECT_NE(bad.err.find("--screenshot '" + std::string(name) + "' must end in .png"),
+                  std::string::npos)
+            << bad.err;
+        EXPECT_EQ(bad.err.find("-o"), std::string::npos) << bad.err;
+    }
+    EXPECT_EQ(testing::runShadelab("view --samples 99").exitCode, 2);
     const testing::ProcessResult help = testing::runShadelab("view --help");
     EXPECT_EQ(help.exitCode, 0);
     EXPECT_NE(help.out.find("--screenshot"), std::string::npos);
