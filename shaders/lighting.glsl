@@ -15,6 +15,8 @@ uniform vec3 uLightDirection[MAX_LIGHTS]; // the way the light travels
 uniform vec3 uLightColor[MAX_LIGHTS];
 uniform vec3 uLightAttenuation[MAX_LIGHTS]; // kc, kl, kq
 uniform bool uSrgb;       // encode the output with the sRGB transfer function
+uniform float uExposureEv; // --exposure in stops; 0 (also a never-set uniform's value) is none
+uniform int uToneMap;         // --tonemap: 0 none, 1 reinhard, 2 aces (lighting::ToneMap)
 
 // The tangent frame of SCENE_FORMAT.md: T orthogonalised against N, and B = cross(N, T).
 Frame makeFrame(vec3 N, vec3 tangent, vec3 V) {
@@ -64,7 +66,24 @@ vec3 shadeUnclamped(vec3 P, vec3 N, vec3 tangent) {
 #endif
 }
 
-vec3 shade(vec3 P, vec3 N, vec3 tangent) { return clamp(shadeUnclamped(P, N, tangent), 0.0, 1.0); }
+// After lighting and before the clamp: exposure, then the tone curve (lighting::exposeAndToneMap).
+vec3 exposeAndToneMap(vec3 c) {
+    if (uToneMap == 0 && uExposureEv == 0.0) {
+        return c; // exactly LIGHTING.md's C
+    }
+    vec3 x = max(c, 0.0) * exp2(uExposureEv);
+    if (uToneMap == 1) {
+        return x / (1.0 + x);
+    }
+    if (uToneMap == 2) {
+        return (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14);
+    }
+    return x;
+}
+
+vec3 shade(vec3 P, vec3 N, vec3 tangent) {
+    return clamp(exposeAndToneMap(shadeUnclamped(P, N, tangent)), 0.0, 1.0);
+}
 
 vec3 encodeOutput(vec3 c) {
     if (!uSrgb) {

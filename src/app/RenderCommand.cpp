@@ -31,6 +31,9 @@ static const char* renderHelp =
     "  --time T       seconds, for the scene's spin steps; default 0\n"
     "  --preset       each material takes its model's preset (shadelab models lists them)\n"
     "  --samples N    MSAA samples per pixel, 1 to 16; default 1, the reference's pixels\n"
+    "  --exposure EV  scale the lit colour by 2^EV before the clamp; default 0\n"
+    "  --tonemap T    none (default), reinhard x/(1+x) or aces (Narkowicz's fit), after\n"
+    "                 --exposure and before the sRGB encode (docs/lighting.md)\n"
     "\n"
     "On an error it prints one line, exits non-zero, and writes no file.\n";
 

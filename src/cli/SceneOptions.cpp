@@ -1,12 +1,14 @@
 #include "cli/SceneOptions.h"
 
+#include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 
 namespace shadelab::cli {
 
 std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra) {
-    for (const char* name : {"--size", "--model", "--shading", "--time"}) {
+    for (const char* name :
+         {"--size", "--model", "--shading", "--time", "--exposure", "--tonemap"}) {
         extra.push_back({name, "", true});
     }
     extra.push_back({"--preset", "", false});
@@ -53,10 +55,23 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     if (const auto text = parsed.value("--time")) {
         time = parseNumber(*text, "--time");
     }
+    lighting::DisplayTransform display;
+    if (const auto text = parsed.value("--exposure")) {
+        display.exposureEv = parseNumber(*text, "--exposure");
+        if (display.exposureEv < -20.0 || display.exposureEv > 20.0) {
+            throw UsageError("--exposure " + *text +
+                             " is out of range; give stops from -20 to 20, e.g. --exposure 1");
+        }
+    }
+    if (const auto text = parsed.value("--tonemap")) {
+        display.toneMap =
+            *lighting::findToneMap(choice(*text, "--tonemap", {"none", "reinhard", "aces"}));
+    }
     const std::string name =
         parsed.positionals().empty() ? std::string("four-spheres") : parsed.positionals()[0];
     SceneRequest request{scene::loadScene(name), {}, time};
     request.size = size.value_or(request.scene.size);
+    request.scene.display = display;
     if (model) {
         request.scene.overrideModel(*model);
     }

@@ -1,6 +1,6 @@
 #pragma once
 // The options that choose and adjust a scene, shared by render, view, compare and bench:
-// SCENE, --size, --model, --shading, --time, --preset.
+// SCENE, --size, --model, --shading, --time, --preset, --exposure, --tonemap.
 
 #include <string>
 #include <vector>
@@ -16,7 +16,8 @@ struct SceneRequest {
     double timeSeconds = 0.0;
 };
 
-// `extra` plus --size, --model, --shading, --time and --preset (a flag: lighting::Preset).
+// `extra` plus --size, --model, --shading, --time, --exposure, --tonemap and --preset (a flag:
+// lighting::Preset).
 std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra);
 
 // Loads positional SCENE (default four-spheres) and applies the options. Throws UsageError

@@ -40,8 +40,53 @@ static double srgbEncode(double linear) {
     return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
-glm::dvec3 toDisplay(const glm::dvec3& color, bool srgb) {
-    glm::dvec3 c = glm::clamp(color, 0.0, 1.0);
+static double toneMapChannel(double x, ToneMap toneMap) {
+    switch (toneMap) {
+    case ToneMap::None:
+        return x;
+    case ToneMap::Reinhard:
+        return x / (1.0 + x); // Reinhard et al. 2002, the simple global operator
+    case ToneMap::Aces:
+        // Narkowicz's 2015 fit of the ACES filmic curve; it maps 0 to 0 and saturates near 1.
+        return (x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14);
+    }
+    return x;
+}
+
+glm::dvec3 exposeAndToneMap(const glm::dvec3& color, const DisplayTransform& transform) {
+    const glm::dvec3 exposed = glm::max(color, 0.0) * std::exp2(transform.exposureEv);
+    return {toneMapChannel(exposed.r, transform.toneMap),
+            toneMapChannel(exposed.g, transform.toneMap),
+            toneMapChannel(exposed.b, transform.toneMap)};
+}
+
+std::string_view toneMapName(ToneMap toneMap) {
+    switch (toneMap) {
+    case ToneMap::Reinhard:
+        return "reinhard";
+    case ToneMap::Aces:
+        return "aces";
+    case ToneMap::None:
+        break;
+    }
+    return "none";
+}
+
+std::optional<ToneMap> findToneMap(std::string_view name) {
+    for (const ToneMap t : {ToneMap::None, ToneMap::Reinhard, ToneMap::Aces}) {
+        if (toneMapName(t) == name) {
+            return t;
+        }
+    }
+    return std::nullopt;
+}
+
+glm::dvec3 toDisplay(const glm::dvec3& color, bool srgb, const DisplayTransform& transform) {
+    // Without a transform C stays exactly as it was, negative values included, so the clamp
+    // below is LIGHTING.md's and every existing output is unchanged.
+    const glm::dvec3 mapped =
+        transform == DisplayTransform{} ? color : exposeAndToneMap(color, transform);
+    glm::dvec3 c = glm::clamp(mapped, 0.0, 1.0);
     if (srgb) {
         c = {srgbEncode(c.r), srgbEncode(c.g), srgbEncode(c.b)};
     }

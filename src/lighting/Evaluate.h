@@ -1,7 +1,10 @@
 #pragma once
 // C = A + sum over lights of att * Li (.) c(L), then clamp(C, 0, 1): LIGHTING.md in double.
 
+#include <cstdint>
+#include <optional>
 #include <span>
+#include <string_view>
 
 #include "lighting/Frame.h"
 #include "lighting/Material.h"
@@ -22,7 +25,21 @@ SurfacePoint makeSurfacePoint(const glm::dvec3& N, const glm::dvec3& tangent, co
 glm::dvec3 evaluate(const Material& material, const SurfacePoint& point,
                     std::span<const LightSample> lights, const glm::dvec3& ambientIntensity);
 
-// clamp(C, 0, 1), then optionally the sRGB transfer function.
-glm::dvec3 toDisplay(const glm::dvec3& color, bool srgb);
+// --exposure and --tonemap: what happens to C after lighting and before the clamp and the
+// sRGB encode (docs/lighting.md, "Exposure and tone mapping"). The defaults change nothing,
+// so LIGHTING.md's output rule holds as written.
+enum class ToneMap : std::uint8_t { None, Reinhard, Aces };
+struct DisplayTransform {
+    double exposureEv = 0.0; // C is scaled by 2^EV
+    ToneMap toneMap = ToneMap::None;
+    bool operator==(const DisplayTransform&) const = default;
+};
+// 2^EV * C, then the tone curve, per channel; unclamped.
+glm::dvec3 exposeAndToneMap(const glm::dvec3& color, const DisplayTransform& transform);
+std::string_view toneMapName(ToneMap toneMap);
+std::optional<ToneMap> findToneMap(std::string_view name);
+
+// exposeAndToneMap, clamp(C, 0, 1), then optionally the sRGB transfer function.
+glm::dvec3 toDisplay(const glm::dvec3& color, bool srgb, const DisplayTransform& transform = {});
 
 } // namespace shadelab::lighting

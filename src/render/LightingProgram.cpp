@@ -40,6 +40,8 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
     ambient_ = at("uAmbient");
     lightCount_ = at("uLightCount");
     srgb_ = at("uSrgb");
+    exposureEv_ = at("uExposureEv");
+    toneMap_ = at("uToneMap");
     material_ = {at("uMaterial.ra"),           at("uMaterial.rd"),
                  at("uMaterial.rs"),           at("uMaterial.h"),
                  at("uMaterial.roughness"),    at("uMaterial.f0"),
@@ -106,6 +108,14 @@ void LightingProgram::setOutputSrgb(bool srgb) {
     if (currentSrgb_ != srgb) {
         gl::Program::set(srgb_, srgb ? 1 : 0);
         currentSrgb_ = srgb;
+    }
+}
+
+void LightingProgram::setDisplayTransform(const lighting::DisplayTransform& transform) {
+    if (currentTransform_ != transform) {
+        gl::Program::set(exposureEv_, static_cast<float>(transform.exposureEv));
+        gl::Program::set(toneMap_, static_cast<int>(transform.toneMap));
+        currentTransform_ = transform;
     }
 }
 

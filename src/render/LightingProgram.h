@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "gl/Program.h"
+#include "lighting/Evaluate.h"
 #include "lighting/Material.h"
 #include "render/Teaching.h"
 #include "scene/Camera.h"
@@ -37,6 +38,7 @@ public:
     // glUseProgram, then any pending camera or light upload.
     void use();
     void setOutputSrgb(bool srgb);
+    void setDisplayTransform(const lighting::DisplayTransform& transform);
     void setModelMatrix(const glm::mat4& model);
     void setMaterial(const lighting::Material& material);
 
@@ -61,6 +63,7 @@ private:
     lighting::Shading shading_;
 
     GLint modelMatrix_, normalMatrix_, view_, projection_, eye_, ambient_, lightCount_, srgb_;
+    GLint exposureEv_, toneMap_;
     MaterialLocations material_{};
     std::array<LightLocations, scene::maxLights> lights_{};
 
@@ -71,6 +74,7 @@ private:
     std::optional<scene::CameraState> pendingCamera_;
     std::optional<scene::LightsState> pendingLights_;
     std::optional<bool> currentSrgb_;
+    std::optional<lighting::DisplayTransform> currentTransform_;
     std::size_t cameraUploads_ = 0;
     std::size_t lightUploads_ = 0;
 };

@@ -43,6 +43,7 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
         program.observe(scene.camera, scene.lights);
         program.use();
         program.setOutputSrgb(srgb);
+        program.setDisplayTransform(scene.display);
         program.setModelMatrix(object.transform.matrix(timeSeconds));
         program.setMaterial(object.material);
         gpuMesh(object.mesh).draw();

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/MeshData.h"
+#include "lighting/Evaluate.h"
 #include "lighting/Material.h"
 #include "scene/Camera.h"
 #include "scene/Lights.h"
@@ -41,6 +42,7 @@ public:
     ImageSize size;
     glm::vec3 background{0.0f};
     ColorSpace colorSpace = ColorSpace::Linear;
+    lighting::DisplayTransform display; // --exposure, --tonemap; not in scene files (yet)
     Camera camera;
     LightSet lights;
     std::map<std::string, lighting::Material> materials; // the named materials of the file

@@ -29,6 +29,7 @@ const char* const viewHelp =
     "  --shading S        every material's shading: flat, gouraud or phong\n"
     "  --time T           scene time of the first frame, seconds (spin steps)\n"
     "  --preset           each material takes its model's preset (as keys 1-8 do)\n"
+    "  --exposure EV      scale the lit colour by 2^EV; --tonemap none|reinhard|aces\n"
     "  --frames N         draw N frames (fixed 1/60 s steps), then exit\n"
     "  --screenshot OUT   with --frames: save the last frame as a PNG; without: F12's file\n"
     "  --input FILE       replay timed key and mouse events, e.g. '12 key W down'\n"

@@ -2,7 +2,7 @@
 # with the CPU reference renderer.
 add_executable(render_gl_tests
     GlTestEnvironment.cpp ReferenceMatchTest.cpp AcceptanceTest.cpp ObserverUploadTest.cpp
-    GlWrapperTest.cpp)
+    GlWrapperTest.cpp ToneMapGlTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)
