@@ -10,7 +10,8 @@
 namespace shadelab::cli {
 
 Arguments::Arguments(const std::string& command, const std::vector<std::string>& args,
-                     const std::vector<OptionSpec>& options, std::size_t maxPositionals) {
+                     const std::vector<OptionSpec>& options, std::size_t maxPositionals)
+    : command_(command) {
     std::vector<std::string> names;
     for (const OptionSpec& o : options) {
         names.push_back(o.name);

@@ -1,5 +1,6 @@
 #include "cli/SceneOptions.h"
 
+#include "cli/SceneWarnings.h"
 #include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
@@ -72,6 +73,7 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     SceneRequest request{scene::loadScene(name), {}, time};
     request.size = size.value_or(request.scene.size);
     request.scene.display = display;
+    warnAboutScene(request.scene, parsed.command());
     if (model) {
         request.scene.overrideModel(*model);
     }

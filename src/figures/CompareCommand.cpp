@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "cli/SceneOptions.h"
+#include "cli/SceneWarnings.h"
 #include "figures/CommandSupport.h"
 #include "figures/CompareFigure.h"
 #include "figures/FigureCommands.h"
@@ -132,6 +133,7 @@ int compareCommand(const std::vector<std::string>& args) {
         return 0;
     }
     scene::Scene scene = p.sceneName.empty() ? compareSphereScene() : scene::loadScene(p.sceneName);
+    cli::warnAboutScene(scene, command);
 
     const auto start = std::chrono::steady_clock::now();
     const Font font;

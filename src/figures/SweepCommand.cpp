@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "cli/SceneOptions.h"
+#include "cli/SceneWarnings.h"
 #include "figures/CommandSupport.h"
 #include "figures/FigureCommands.h"
 #include "figures/MaterialOptions.h"
@@ -135,6 +136,7 @@ int sweepCommand(const std::vector<std::string>& args) {
         return 0;
     }
     scene::Scene scene = scene::loadScene(p.sceneName);
+    cli::warnAboutScene(scene, command);
 
     const auto start = std::chrono::steady_clock::now();
     const Font font;

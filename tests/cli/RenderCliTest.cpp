@@ -1,5 +1,6 @@
 // `shadelab render` and friends on good input.
 
+#include <algorithm>
 #include <cstdlib>
 #include <utility>
 
@@ -83,6 +84,39 @@ TEST(RenderCli, SamplesAreOneByDefaultAndFourBlendTheEdges) {
     const RunResult bad = sandbox.run({"render", "--samples", "3.5", "-o", "x.png"});
     EXPECT_NE(bad.exitCode, 0);
     EXPECT_NE(bad.err.find("--samples"), std::string::npos) << bad.err;
+}
+
+int lines(const std::string& text) {
+    return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(RenderCli, SuspiciousScenesGetOneWarningLineAndStillRender) {
+    Sandbox sandbox;
+    const std::string light = R"("lights": [{"type": "point", "position": [0, 5, 5]}], )";
+    sandbox.write("radians.json", std::string("{") + light +
+                                      R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0],
+                                         "fovY": 1.05}, "objects": [{"mesh": "sphere", "material": {}}]})");
+    sandbox.write("dark.json", R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+                                   "objects": [{"mesh": "sphere", "material": {}}]})");
+    sandbox.write("flat.json", R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+                                   "objects": [{"mesh": "sphere", "material": {"model": "constant"}}]})");
+    const RunResult radians =
+        sandbox.run({"render", "radians.json", "--size", "32x24", "-o", "r.png"});
+    EXPECT_EQ(radians.exitCode, 0) << radians.err;
+    EXPECT_EQ(lines(radians.err), 1) << radians.err;
+    EXPECT_NE(radians.err.find("warning: radians.json: camera.fovY is 1.05 degrees"),
+              std::string::npos)
+        << radians.err;
+    const RunResult dark = sandbox.run({"render", "dark.json", "--size", "32x24", "-o", "d.png"});
+    EXPECT_EQ(dark.exitCode, 0) << dark.err;
+    EXPECT_EQ(lines(dark.err), 1) << dark.err;
+    EXPECT_NE(dark.err.find("no lights"), std::string::npos) << dark.err;
+    // The constant model needs no light, so a scene of it without any is not suspicious.
+    const RunResult flat = sandbox.run({"render", "flat.json", "--size", "32x24", "-o", "f.png"});
+    EXPECT_EQ(flat.exitCode, 0) << flat.err;
+    EXPECT_EQ(flat.err, "");
+    const RunResult lecture = sandbox.run({"render", "--size", "32x24", "-o", "l.png"});
+    EXPECT_EQ(lecture.err, "") << "the built-in scenes are above suspicion";
 }
 
 TEST(RenderCli, AnExistingOutputIsReplacedWhole) {

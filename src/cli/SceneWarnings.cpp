@@ -1,0 +1,45 @@
+#include "cli/SceneWarnings.h"
+
+#include <cstdio>
+
+#include "lighting/Registry.h"
+
+namespace shadelab::cli {
+
+namespace {
+// Below this a lens is a telescope; 1.05 is 60 degrees in radians, the usual slip.
+constexpr float minPlausibleFovYDegrees = 5.0f;
+} // namespace
+
+std::vector<std::string> sceneWarnings(const scene::Scene& scene) {
+    std::vector<std::string> warnings;
+    const std::string where =
+        scene.sourceFile ? scene.sourceFile->string() : "built-in scene " + scene.name;
+    const float fovY = scene.camera.desc().fovYDegrees;
+    if (fovY < minPlausibleFovYDegrees) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", static_cast<double>(fovY));
+        warnings.push_back(where + ": camera.fovY is " + value +
+                           " degrees, a very narrow view; fovY is in degrees, not radians "
+                           "(60 degrees is 1.047 radians)");
+    }
+    bool everyModelLit = !scene.objects.empty();
+    for (const scene::Object& object : scene.objects) {
+        everyModelLit = everyModelLit && lighting::model(object.material.model).usesLights;
+    }
+    if (scene.lights.lights().empty() && everyModelLit) {
+        warnings.push_back(where +
+                           ": the scene has no lights, so every object shows only its ambient "
+                           "term; add one to \"lights\", e.g. {\"type\": \"point\", "
+                           "\"position\": [0, 5, 5]}");
+    }
+    return warnings;
+}
+
+void warnAboutScene(const scene::Scene& scene, const std::string& command) {
+    for (const std::string& warning : sceneWarnings(scene)) {
+        std::fprintf(stderr, "shadelab %s: warning: %s\n", command.c_str(), warning.c_str());
+    }
+}
+
+} // namespace shadelab::cli
