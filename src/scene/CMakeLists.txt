@@ -1,7 +1,7 @@
 # Transform, Camera, Light, Scene and the scene-file loader. No GL at all.
 add_library(shadelab_scene STATIC
     Transform.cpp Camera.cpp Lights.cpp Scene.cpp Suggestions.cpp
-    SceneLoader.cpp BuiltinScenes.cpp
+    SceneLoader.cpp SceneWriter.cpp BuiltinScenes.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp
     loader/MeshReader.cpp loader/TransformReader.cpp)

@@ -1,0 +1,151 @@
+#include "scene/SceneWriter.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "lighting/Registry.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab::scene {
+namespace {
+
+using nlohmann::ordered_json;
+
+// The shortest decimal that reads back as the same float: "0.385", not 0.38499999046325684.
+double shortest(float value) {
+    char text[32];
+    for (int digits = 6; digits <= 9; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(value));
+        if (std::strtof(text, nullptr) == value) {
+            break;
+        }
+    }
+    return std::strtod(text, nullptr);
+}
+
+ordered_json vec(const glm::vec3& v) {
+    return ordered_json::array({shortest(v.x), shortest(v.y), shortest(v.z)});
+}
+
+ordered_json colour(const glm::vec3& c) {
+    return c.r == c.g && c.g == c.b ? ordered_json(shortest(c.r)) : vec(c);
+}
+
+std::string sourceText(const Scene& scene) {
+    if (scene.sourceFile) {
+        std::ifstream in(*scene.sourceFile, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        if (!in) {
+            throw SceneError(scene.sourceFile->string() +
+                             ": cannot be read again to save the scene; was it moved?");
+        }
+        return text.str();
+    }
+    for (const BuiltinScene& builtin : builtinScenes()) {
+        if (builtin.name == scene.name) {
+            return std::string(builtin.json);
+        }
+    }
+    throw SceneError("scene '" + scene.name + "' has neither a file nor a built-in source to save");
+}
+
+// Every parameter, whether or not the model reads it: the material then switches models in
+// the file exactly as it did in the viewer.
+ordered_json material(const lighting::Material& m) {
+    return {{"model", std::string(lighting::model(m.model).name)},
+            {"shading", std::string(lighting::shadingName(m.shading))},
+            {"ra", colour(m.ra)},
+            {"rd", colour(m.rd)},
+            {"rs", colour(m.rs)},
+            {"h", shortest(m.h)},
+            {"roughness", shortest(m.roughness)},
+            {"f0", colour(m.f0)},
+            {"distribution", std::string(lighting::distributionName(m.distribution))},
+            {"smoothness", shortest(m.smoothness)},
+            {"metalness", shortest(m.metalness)},
+            {"transparency", shortest(m.transparency)},
+            {"alphaX", shortest(m.alphaX)},
+            {"alphaY", shortest(m.alphaY)},
+            {"nu", shortest(m.nu)},
+            {"nv", shortest(m.nv)}};
+}
+
+// The fields this build's Light has, written over the file's light of the same index, so a
+// key added to lights later (a spot's cone) survives the round trip.
+void writeLight(ordered_json& out, const Light& light) {
+    if (light.type == LightType::Point) {
+        out["type"] = "point";
+        out["position"] = vec(light.position);
+        out["attenuation"] = vec(light.attenuation);
+        out.erase("direction");
+    } else if (light.type == LightType::Directional) {
+        out["type"] = "directional";
+        out["direction"] = vec(light.direction);
+        out.erase("position");
+        out.erase("attenuation");
+    }
+    out["color"] = colour(light.color);
+}
+
+} // namespace
+
+std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size) {
+    ordered_json root = ordered_json::parse(sourceText(scene));
+    const std::filesystem::path base =
+        scene.sourceFile ? std::filesystem::absolute(*scene.sourceFile).parent_path()
+                         : std::filesystem::current_path();
+    root["format"] = 1;
+    root["name"] = scene.name;
+    if (size) {
+        root["size"] = {size->width, size->height};
+    }
+    root["ambient"] = colour(scene.lights.ambient());
+
+    const CameraDesc& camera = scene.camera.desc();
+    ordered_json& cameraJson = root["camera"];
+    cameraJson["eye"] = vec(camera.eye);
+    cameraJson["target"] = vec(camera.target);
+    cameraJson["up"] = vec(camera.up);
+    cameraJson["fovY"] = shortest(camera.fovYDegrees);
+    cameraJson["near"] = shortest(camera.near);
+    cameraJson["far"] = shortest(camera.far);
+
+    const auto& lights = scene.lights.lights();
+    ordered_json lightsJson = root.contains("lights") ? root["lights"] : ordered_json::array();
+    while (lightsJson.size() > lights.size()) {
+        lightsJson.erase(lightsJson.size() - 1);
+    }
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        if (i == lightsJson.size()) {
+            lightsJson.push_back(ordered_json::object());
+        }
+        writeLight(lightsJson[i], lights[i]);
+    }
+    root["lights"] = lightsJson;
+
+    ordered_json& objects = root["objects"];
+    if (!objects.is_array() || objects.size() != scene.objects.size()) {
+        throw SceneError("the scene's source no longer has its " +
+                         std::to_string(scene.objects.size()) +
+                         " objects; reload it (R) before saving");
+    }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        ordered_json& object = objects[i];
+        object["material"] = material(scene.objects[i].material);
+        if (object["mesh"].is_object() && object["mesh"].contains("file") &&
+            object["mesh"]["file"].is_string()) {
+            const std::filesystem::path file = object["mesh"]["file"].get<std::string>();
+            if (file.is_relative()) {
+                object["mesh"]["file"] = (base / file).lexically_normal().string();
+            }
+        }
+    }
+    return root.dump(2) + "\n";
+}
+
+} // namespace shadelab::scene

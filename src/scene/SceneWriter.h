@@ -1,0 +1,23 @@
+#pragma once
+// Writes a Scene back as a format-1 scene file (the viewer's Ctrl+S), which the loader reads
+// back to the same picture.
+//
+// The writer starts from the JSON the scene was loaded from (its file, or the built-in scene's
+// text) and writes the current camera, ambient, lights and every object's material over it.
+// So meshes, transforms and any key it does not itself know (a sky, a newer light's cone) are
+// kept exactly as written, and only what the viewer can change is rewritten.
+
+#include <optional>
+#include <string>
+
+#include "scene/Scene.h"
+
+namespace shadelab::scene {
+
+// The scene file's text. `size`, when given, replaces "size" (the window's framebuffer, so
+// that `render` of the file makes the picture the window shows). A relative mesh "file" path
+// becomes absolute, so the file may be saved anywhere. Throws SceneError when the scene's
+// source JSON cannot be read, or its objects no longer match the scene's.
+std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size = std::nullopt);
+
+} // namespace shadelab::scene

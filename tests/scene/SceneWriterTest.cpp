@@ -1,0 +1,64 @@
+// sceneToJson: what the viewer saves reads back as the scene it was, and keeps what it does
+// not itself rewrite (meshes, transforms, names).
+
+#include <gtest/gtest.h>
+
+#include "lighting/Registry.h"
+#include "scene/SceneLoader.h"
+#include "scene/SceneWriter.h"
+
+namespace shadelab::scene {
+namespace {
+
+TEST(SceneWriter, ATunedSceneReadsBackAsItWas) {
+    Scene scene = loadBuiltinScene("four-spheres");
+    scene.objects[1].material.model = *lighting::findModel("strauss");
+    scene.objects[1].material.smoothness = 0.7f;
+    scene.objects[2].material.rd = glm::vec3(0.9f, 0.1f, 0.2f);
+    scene.objects[3].material.shading = lighting::Shading::Flat;
+    CameraDesc camera = scene.camera.desc();
+    camera.eye = {1.5f, 7.0f, 0.25f};
+    camera.target = {0.1f, 0.0f, -0.2f};
+    camera.up = {0.0f, 0.0f, -1.0f};
+    camera.fovYDegrees = 47.5f;
+    scene.camera.setDesc(camera);
+    scene.lights.setAmbient(glm::vec3(0.2f));
+
+    const std::string json = sceneToJson(scene, ImageSize{320, 200});
+    const Scene back = parseScene(json, "saved.json", ".");
+    EXPECT_EQ(back.name, "four-spheres");
+    EXPECT_EQ(back.size, (ImageSize{320, 200}));
+    EXPECT_EQ(back.lights.ambient(), glm::vec3(0.2f));
+    EXPECT_EQ(back.camera.desc().eye, camera.eye);
+    EXPECT_EQ(back.camera.desc().target, camera.target);
+    EXPECT_EQ(back.camera.desc().up, camera.up);
+    EXPECT_EQ(back.camera.desc().fovYDegrees, 47.5f);
+    ASSERT_EQ(back.objects.size(), scene.objects.size());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const lighting::Material &a = scene.objects[i].material, &b = back.objects[i].material;
+        EXPECT_EQ(a.model, b.model) << i;
+        EXPECT_EQ(a.shading, b.shading) << i;
+        EXPECT_EQ(a.rd, b.rd) << i;
+        EXPECT_EQ(a.smoothness, b.smoothness) << i;
+        EXPECT_EQ(a.h, b.h) << i;
+        EXPECT_EQ(back.objects[i].transform.matrix(0.0), scene.objects[i].transform.matrix(0.0))
+            << "transforms are kept as written";
+        EXPECT_EQ(back.objects[i].mesh->indices.size(), scene.objects[i].mesh->indices.size());
+    }
+    ASSERT_EQ(back.lights.lights().size(), 1u);
+    EXPECT_EQ(back.lights.lights()[0].position, scene.lights.lights()[0].position);
+    // Numbers are written as the shortest decimal of their float, for a file people read.
+    EXPECT_NE(json.find("0.385"), std::string::npos);
+    EXPECT_EQ(json.find("0.38499"), std::string::npos);
+}
+
+TEST(SceneWriter, ASavedSceneSavesAgainToTheSameText) {
+    const Scene scene = loadBuiltinScene("eight-lights");
+    const std::string once = sceneToJson(scene);
+    const Scene back = parseScene(once, "once.json", ".");
+    EXPECT_EQ(back.lights.lights().size(), scene.lights.lights().size());
+    EXPECT_EQ(sceneToJson(back), once) << "nothing drifts from one save to the next";
+}
+
+} // namespace
+} // namespace shadelab::scene
