@@ -34,6 +34,9 @@ void CameraController::reset(const scene::CameraDesc& desc) {
     pitchDegrees_ =
         std::clamp(pitchDegrees_, -controls_.maxPitchDegrees, controls_.maxPitchDegrees);
     held_.fill(false);
+    centre_ = desc.target;
+    distance_ = std::clamp(glm::length(desc.target - desc.eye), controls_.minDistance,
+                           controls_.maxDistance);
     changed_ = false; // the scene's camera is already right; writing it back would notify
 }
 
@@ -50,7 +53,45 @@ void CameraController::drag(double dxPixels, double dyPixels) {
 }
 
 void CameraController::scroll(double offset) {
-    setFovY(fovYDegrees_ - static_cast<float>(offset) * controls_.fovStepDegrees);
+    if (mode_ == CameraMode::Fly) {
+        setFovY(fovYDegrees_ - static_cast<float>(offset) * controls_.fovStepDegrees);
+        return;
+    }
+    distance_ = std::clamp(distance_ * std::pow(controls_.zoomPerNotch, static_cast<float>(offset)),
+                           controls_.minDistance, controls_.maxDistance);
+    placeEyeOnOrbit();
+}
+
+void CameraController::pan(double dxPixels, double dyPixels) {
+    // Grab-the-scene convention: the scene follows the cursor, so the eye moves against it.
+    const glm::vec3 screenUp = glm::cross(right(), direction());
+    const glm::vec3 shift =
+        (-static_cast<float>(dxPixels) * right() + static_cast<float>(dyPixels) * screenUp) *
+        (controls_.panPerPixel * distance_);
+    eye_ += shift;
+    centre_ += shift;
+    changed_ = true;
+}
+
+void CameraController::setMode(CameraMode mode) {
+    if (mode == mode_) {
+        return;
+    }
+    mode_ = mode;
+    if (mode == CameraMode::Orbit) {
+        // Orbit what is straight ahead, as far away as the last orbit (or the scene's target).
+        centre_ = eye_ + direction() * distance_;
+    }
+    changed_ = true;
+}
+
+glm::vec3 CameraController::target() const {
+    return mode_ == CameraMode::Orbit ? centre_ : eye_ + direction();
+}
+
+void CameraController::placeEyeOnOrbit() {
+    eye_ = centre_ - direction() * distance_;
+    changed_ = true;
 }
 
 void CameraController::setEye(const glm::vec3& eye) {
@@ -61,6 +102,27 @@ void CameraController::setEye(const glm::vec3& eye) {
 void CameraController::setAngles(float yawDegrees, float pitchDegrees) {
     yawDegrees_ = std::remainder(yawDegrees, 360.0f);
     pitchDegrees_ = std::clamp(pitchDegrees, -controls_.maxPitchDegrees, controls_.maxPitchDegrees);
+    changed_ = true;
+    if (mode_ == CameraMode::Orbit) {
+        placeEyeOnOrbit();
+    }
+}
+
+void CameraController::lookAt(const glm::vec3& eye, const glm::vec3& target) {
+    if (glm::length(target - eye) < 1e-6f) {
+        return; // no direction to look in; the panel's fields are mid-edit
+    }
+    scene::CameraDesc desc;
+    desc.eye = eye;
+    desc.target = target;
+    desc.up = up_;
+    desc.fovYDegrees = fovYDegrees_;
+    const CameraMode mode = mode_;
+    const auto held = held_;
+    mode_ = CameraMode::Fly; // reset() is mode-free; the mode comes back below
+    reset(desc);
+    mode_ = mode;
+    held_ = held;
     changed_ = true;
 }
 
@@ -88,7 +150,9 @@ void CameraController::update(double dtSeconds, scene::Camera& camera) {
     if (velocity != glm::vec3(0.0f)) {
         // Not normalised: W+D moves faster along the diagonal, as in the course's code, and a
         // single key moves exactly speed * dt, which the replay tests rely on.
-        eye_ += velocity * controls_.speed * static_cast<float>(dtSeconds);
+        const glm::vec3 step = velocity * controls_.speed * static_cast<float>(dtSeconds);
+        eye_ += step;
+        centre_ += step; // orbit mode carries its centre along
         changed_ = true;
     }
     if (!changed_) {
@@ -97,7 +161,7 @@ void CameraController::update(double dtSeconds, scene::Camera& camera) {
     changed_ = false;
     scene::CameraDesc desc = camera.desc();
     desc.eye = eye_;
-    desc.target = eye_ + direction();
+    desc.target = target();
     desc.up = up_;
     desc.fovYDegrees = fovYDegrees_;
     camera.setDesc(desc);

@@ -13,8 +13,15 @@ namespace {
 
 const std::vector<std::pair<std::string_view, int>>& namedKeys() {
     static const std::vector<std::pair<std::string_view, int>> keys{
-        {"TAB", GLFW_KEY_TAB},     {"ESCAPE", GLFW_KEY_ESCAPE}, {"ESC", GLFW_KEY_ESCAPE},
-        {"SPACE", GLFW_KEY_SPACE}, {"ENTER", GLFW_KEY_ENTER},   {"LEFT_SHIFT", GLFW_KEY_LEFT_SHIFT},
+        {"TAB", GLFW_KEY_TAB},
+        {"ESCAPE", GLFW_KEY_ESCAPE},
+        {"ESC", GLFW_KEY_ESCAPE},
+        {"SPACE", GLFW_KEY_SPACE},
+        {"ENTER", GLFW_KEY_ENTER},
+        {"LEFT_SHIFT", GLFW_KEY_LEFT_SHIFT},
+        {"LEFT_CONTROL", GLFW_KEY_LEFT_CONTROL},
+        {"RIGHT_CONTROL", GLFW_KEY_RIGHT_CONTROL},
+        {"CTRL", GLFW_KEY_LEFT_CONTROL},
     };
     return keys;
 }

@@ -7,7 +7,15 @@
 
 namespace shadelab::viewer {
 
-std::optional<KeyCommand> commandForKey(int key) {
+bool isControlKey(int key) {
+    return key == GLFW_KEY_LEFT_CONTROL || key == GLFW_KEY_RIGHT_CONTROL;
+}
+
+std::optional<KeyCommand> commandForKey(int key, bool control) {
+    if (control) {
+        // With Ctrl held only Ctrl+S means anything; Ctrl+W must not also fly forward.
+        return key == GLFW_KEY_S ? std::optional<KeyCommand>(SaveScene{}) : std::nullopt;
+    }
     switch (key) {
     case GLFW_KEY_W:
         return HoldMove{Move::Forward};
@@ -37,6 +45,8 @@ std::optional<KeyCommand> commandForKey(int key) {
         return Quit{};
     case GLFW_KEY_H:
         return TogglePanel{};
+    case GLFW_KEY_O:
+        return ToggleCameraMode{};
     default:
         break;
     }
@@ -50,8 +60,9 @@ std::optional<KeyCommand> commandForKey(int key) {
 }
 
 std::string_view keyHelp() {
-    return "WASD/QE move, drag to look, scroll zooms | 1-8 model, F/G/P shading | "
-           "Tab next scene, R reload, F12 screenshot, H panel, Esc quit";
+    return "WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly | 1-8 model "
+           "(preset), F/G/P shading | Tab next scene, R reload, F12 screenshot, Ctrl+S save "
+           "scene, H panel, Esc quit";
 }
 
 } // namespace shadelab::viewer

@@ -24,12 +24,16 @@ struct Reload {};
 struct Screenshot {};
 struct Quit {};
 struct TogglePanel {};
+struct ToggleCameraMode {}; // O: orbit about the target, or fly
+struct SaveScene {};        // Ctrl+S (S alone is a HoldMove)
 
 using KeyCommand = std::variant<HoldMove, ChooseModel, ChooseShading, NextScene, Reload, Screenshot,
-                                Quit, TogglePanel>;
+                                Quit, TogglePanel, ToggleCameraMode, SaveScene>;
 
-// The command bound to a GLFW key code, if any.
-std::optional<KeyCommand> commandForKey(int key);
+// The command bound to a GLFW key code, if any; `control` is whether a Ctrl key is held.
+std::optional<KeyCommand> commandForKey(int key, bool control = false);
+// Whether `key` is one of the Ctrl keys, which the viewer tracks for Ctrl+S.
+bool isControlKey(int key);
 
 // One line for the panel, e.g. "WASD QE move, drag look, ...".
 std::string_view keyHelp();

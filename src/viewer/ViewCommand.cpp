@@ -36,9 +36,11 @@ const char* const viewHelp =
     "  --shaders DIR      where R reloads the GLSL from; default: the source tree's shaders/\n"
     "  --panel            draw the panel in --frames runs and in screenshots\n"
     "  --samples N        MSAA samples per pixel, 1 to 16; default 4 (1: render's pixels)\n"
+    "  --save FILE.json   where Ctrl+S saves the scene; default <scene name>-view.json\n"
     "\n"
-    "keys: WASD/QE move, drag to look, scroll zooms, 1-8 model, F/G/P shading, Tab next\n"
-    "scene, R reload scene and shaders, F12 screenshot, H panel, Esc quit.\n"
+    "keys: WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly, 1-8 model\n"
+    "with its preset, F/G/P shading, Tab next scene, R reload scene and shaders, F12\n"
+    "screenshot, Ctrl+S save the scene, H panel, Esc quit.\n"
     "Needs a display; without one, `shadelab render` makes the same picture headless.\n";
 
 int parseFrames(const std::string& text) {
@@ -76,6 +78,7 @@ int viewCommand(const std::vector<std::string>& args) {
                                                        {"--input", ""},
                                                        {"--shaders", ""},
                                                        {"--samples", ""},
+                                                       {"--save", ""},
                                                        {"--panel", "", false}}),
                                 1);
     if (parsed.wantsHelp()) {
@@ -105,6 +108,13 @@ int viewCommand(const std::vector<std::string>& args) {
     options.panel = parsed.has("--panel");
     options.overrides.preset = parsed.has("--preset");
     options.samples = cli::parseSamples(parsed.value("--samples"), 4);
+    if (const auto text = parsed.value("--save")) {
+        if (std::filesystem::path(*text).extension() != ".json") {
+            throw cli::UsageError("view: --save '" + *text +
+                                  "' must end in .json; Ctrl+S writes a scene file");
+        }
+        options.saveScene = *text;
+    }
     cli::SceneRequest request = cli::parseSceneRequest(parsed);
     options.windowSize = request.size;
     options.startTimeSeconds = request.timeSeconds;

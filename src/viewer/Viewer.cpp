@@ -10,6 +10,7 @@
 #include <GLFW/glfw3.h>
 
 #include "io/PngFile.h"
+#include "scene/SceneWriter.h"
 #include "viewer/ImGuiLayer.h"
 #include "viewer/KeyBindings.h"
 #include "viewer/ViewerPanel.h"
@@ -99,11 +100,15 @@ void Viewer::handle(const InputEvent& event) {
     case InputKind::MouseButton:
         if (event.button == GLFW_MOUSE_BUTTON_LEFT || event.button == GLFW_MOUSE_BUTTON_RIGHT) {
             dragging_ = event.pressed;
+        } else if (event.button == GLFW_MOUSE_BUTTON_MIDDLE) {
+            panning_ = event.pressed;
         }
         break;
     case InputKind::CursorMove:
         if (dragging_) {
             controller_.drag(event.x - cursorX_, event.y - cursorY_);
+        } else if (panning_) {
+            controller_.pan(event.x - cursorX_, event.y - cursorY_);
         }
         cursorX_ = event.x;
         cursorY_ = event.y;
@@ -118,7 +123,12 @@ void Viewer::handle(const InputEvent& event) {
 }
 
 void Viewer::handleKey(int key, bool pressed) {
-    const std::optional<KeyCommand> command = commandForKey(key);
+    if (isControlKey(key)) {
+        controlHeld_ = pressed;
+        return;
+    }
+    // A key let go is released whatever Ctrl is doing, so nothing stays held for ever.
+    const std::optional<KeyCommand> command = commandForKey(key, controlHeld_ && pressed);
     if (!command) {
         return;
     }
@@ -148,6 +158,11 @@ void Viewer::handleKey(int key, bool pressed) {
                 quit_ = true;
             } else if constexpr (std::is_same_v<C, TogglePanel>) {
                 showPanel_ = !showPanel_;
+            } else if constexpr (std::is_same_v<C, ToggleCameraMode>) {
+                controller_.setMode(controller_.mode() == CameraMode::Orbit ? CameraMode::Fly
+                                                                            : CameraMode::Orbit);
+            } else if constexpr (std::is_same_v<C, SaveScene>) {
+                saveSceneRequested_ = true;
             }
         },
         *command);
@@ -210,6 +225,9 @@ void Viewer::drawOverlay() {
     if (requests.screenshot) {
         screenshotRequested_ = true;
     }
+    if (requests.saveScene) {
+        saveSceneRequested_ = true;
+    }
 }
 
 void Viewer::frame() {
@@ -235,6 +253,10 @@ void Viewer::frame() {
         handle(event);
     }
     controller_.update(dt, session_->scene().camera);
+    if (saveSceneRequested_) {
+        saveSceneRequested_ = false;
+        saveScene();
+    }
 
     const bool lastBatchFrame = options_.frames > 0 && frameIndex_ == options_.frames - 1;
     const bool wantImage =
@@ -283,6 +305,26 @@ io::Image Viewer::captureFrame() {
 
 bool Viewer::wantsToQuit() const {
     return quit_ || window_->shouldClose();
+}
+
+std::filesystem::path Viewer::savePath() const {
+    return options_.saveScene ? *options_.saveScene
+                              : std::filesystem::path(session_->scene().name + "-view.json");
+}
+
+void Viewer::saveScene() {
+    // After the camera's update, so the file has the view of the frame about to be drawn;
+    // at the framebuffer's size, so `render` of it makes exactly this frame.
+    const platform::FramebufferSize size = window_->framebufferSize();
+    const std::filesystem::path path = savePath();
+    try {
+        io::writeFileAtomically(
+            path, scene::sceneToJson(session_->scene(), scene::ImageSize{size.width, size.height}));
+        std::printf("shadelab view: saved the scene to %s; shadelab render %s reproduces it\n",
+                    path.string().c_str(), path.string().c_str());
+    } catch (const std::exception& e) {
+        report(std::string(e.what()));
+    }
 }
 
 std::filesystem::path Viewer::nextScreenshotPath() {

@@ -38,6 +38,8 @@ struct ViewerOptions {
     // --samples: MSAA of the window. `view` asks for 4; 1 here keeps the window's pixels
     // those of `render`, which the window tests compare against.
     int samples = 1;
+    // --save: where Ctrl+S writes the scene; default <scene name>-view.json.
+    std::optional<std::filesystem::path> saveScene;
 };
 
 class Viewer {
@@ -82,6 +84,8 @@ private:
     void afterSceneChange(int generationBefore);
     void drawOverlay();
     void saveScreenshot(const io::Image& image, const std::filesystem::path& path);
+    void saveScene();
+    std::filesystem::path savePath() const;
     std::filesystem::path nextScreenshotPath();
 
     ViewerOptions options_;
@@ -101,6 +105,9 @@ private:
     bool showPanel_ = true;
     bool quit_ = false;
     bool dragging_ = false;
+    bool panning_ = false;     // middle button down
+    bool controlHeld_ = false; // for Ctrl+S
+    bool saveSceneRequested_ = false;
     double cursorX_ = 0.0, cursorY_ = 0.0;
     bool screenshotRequested_ = false;
     int screenshotsSaved_ = 0;

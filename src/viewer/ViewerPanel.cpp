@@ -57,6 +57,10 @@ void scenesSection(const PanelView& view, PanelRequests& requests) {
     if (ImGui::Button("Screenshot (F12)")) {
         requests.screenshot = true;
     }
+    ImGui::SameLine();
+    if (ImGui::Button("Save scene (Ctrl+S)")) {
+        requests.saveScene = true;
+    }
     ImGui::TextDisabled("shaders: %s", view.diskShaders ? "from disk" : "built in");
 }
 
@@ -207,10 +211,22 @@ void cameraSection(const PanelView& view, PanelRequests& requests) {
         return;
     }
     CameraController& camera = view.camera;
-    glm::vec3 eye = camera.eye();
-    if (ImGui::DragFloat3("eye", glm::value_ptr(eye), 0.05f)) {
-        camera.setEye(eye);
+    int mode = camera.mode() == CameraMode::Orbit ? 1 : 0;
+    const bool fly = ImGui::RadioButton("fly", &mode, 0);
+    ImGui::SameLine();
+    if (ImGui::RadioButton("orbit (O)", &mode, 1) || fly) {
+        camera.setMode(mode == 1 ? CameraMode::Orbit : CameraMode::Fly);
     }
+    // Eye, target and up as a scene file's camera has them, so a view can be copied out.
+    glm::vec3 eye = camera.eye();
+    glm::vec3 target = camera.target();
+    const bool eyeMoved = ImGui::DragFloat3("eye", glm::value_ptr(eye), 0.05f);
+    if (ImGui::DragFloat3("target", glm::value_ptr(target), 0.05f) || eyeMoved) {
+        camera.lookAt(eye, target);
+    }
+    const glm::vec3& up = camera.up();
+    ImGui::Text("up      [%.3g, %.3g, %.3g]", static_cast<double>(up.x), static_cast<double>(up.y),
+                static_cast<double>(up.z));
     float yaw = camera.yawDegrees();
     float pitch = camera.pitchDegrees();
     const bool turned = ImGui::SliderFloat("yaw", &yaw, -180.0f, 180.0f, "%.1f deg");

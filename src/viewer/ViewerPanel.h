@@ -38,6 +38,7 @@ struct PanelRequests {
     bool resetCamera = false;
     bool dismissError = false;
     bool screenshot = false;
+    bool saveScene = false;
     // (object index, material with a new model or shading) for the session to try.
     std::vector<std::pair<std::size_t, lighting::Material>> materials;
 };

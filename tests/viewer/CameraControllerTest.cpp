@@ -95,5 +95,54 @@ TEST(CameraController, LookingAlongUpStillHasADirection) {
     EXPECT_LT(c.direction().y, -0.99f);
 }
 
+TEST(CameraController, OrbitTurnsAboutTheTargetAtAFixedDistance) {
+    CameraController c(topDown);
+    scene::Camera camera(topDown);
+    c.setMode(CameraMode::Orbit);
+    expectNear(c.target(), {0, 0, 0});
+    c.drag(300, -120); // 45 degrees of yaw, 18 of pitch
+    c.update(1.0 / 60, camera);
+    EXPECT_NEAR(glm::length(camera.desc().eye - camera.desc().target), 8.0f, 1e-4f);
+    expectNear(camera.desc().target, {0, 0, 0});
+    EXPECT_GT(glm::length(camera.desc().eye - topDown.eye), 1.0f) << "the eye went round";
+    expectNear(glm::normalize(camera.desc().target - camera.desc().eye), c.direction());
+}
+
+TEST(CameraController, OrbitScrollMovesNearerAndPanMovesBothTogether) {
+    CameraController c(topDown);
+    c.setMode(CameraMode::Orbit);
+    const float fov = c.fovYDegrees();
+    c.scroll(2);
+    EXPECT_NEAR(c.distance(), 8.0f * 0.81f, 1e-4f);
+    EXPECT_FLOAT_EQ(c.fovYDegrees(), fov) << "orbit zooms by distance, not by lens";
+    const glm::vec3 eye = c.eye(), target = c.target();
+    c.pan(100, 0); // the scene follows the cursor to the right: the eye moves left, -x
+    expectNear(c.eye() - eye, c.target() - target);
+    EXPECT_LT(c.eye().x, eye.x);
+    EXPECT_NEAR(glm::length(c.eye() - eye), 100 * 0.002f * c.distance(), 1e-4f);
+}
+
+TEST(CameraController, SwitchingToOrbitKeepsTheView) {
+    CameraController c(topDown);
+    c.setAngles(30.0f, 10.0f);
+    const glm::vec3 eye = c.eye(), direction = c.direction();
+    c.setMode(CameraMode::Orbit);
+    expectNear(c.eye(), eye);
+    expectNear(c.direction(), direction);
+    expectNear(c.target(), eye + direction * 8.0f, 1e-4f);
+    c.setMode(CameraMode::Fly);
+    expectNear(c.eye(), eye);
+}
+
+TEST(CameraController, LookAtPointsTheCameraAndKeepsTheMode) {
+    CameraController c(topDown);
+    c.setMode(CameraMode::Orbit);
+    c.lookAt({3, 4, 0}, {0, 0, 0});
+    EXPECT_EQ(c.mode(), CameraMode::Orbit);
+    expectNear(c.eye(), {3, 4, 0});
+    expectNear(c.direction(), glm::normalize(glm::vec3(-3, -4, 0)));
+    EXPECT_NEAR(c.distance(), 5.0f, 1e-5f);
+}
+
 } // namespace
 } // namespace shadelab::viewer

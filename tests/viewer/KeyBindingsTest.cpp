@@ -34,6 +34,12 @@ TEST(KeyBindings, LettersAndSpecialKeys) {
     EXPECT_TRUE(std::holds_alternative<Screenshot>(*commandForKey(GLFW_KEY_F12)));
     EXPECT_TRUE(std::holds_alternative<Quit>(*commandForKey(GLFW_KEY_ESCAPE)));
     EXPECT_FALSE(commandForKey(GLFW_KEY_Z));
+    EXPECT_TRUE(std::holds_alternative<ToggleCameraMode>(*commandForKey(GLFW_KEY_O)));
+    // Ctrl+S saves; with Ctrl held nothing else acts, so Ctrl+W does not also fly.
+    EXPECT_TRUE(std::holds_alternative<SaveScene>(*commandForKey(GLFW_KEY_S, true)));
+    EXPECT_TRUE(std::holds_alternative<HoldMove>(*commandForKey(GLFW_KEY_S, false)));
+    EXPECT_FALSE(commandForKey(GLFW_KEY_W, true));
+    EXPECT_TRUE(isControlKey(GLFW_KEY_LEFT_CONTROL));
 }
 
 } // namespace

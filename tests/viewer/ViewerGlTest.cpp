@@ -78,6 +78,75 @@ TEST(ViewerGl, WindowScreenshotMatchesTheHeadlessRender) {
         << "silhouettes included, at most 1% of the pixels may differ";
 }
 
+TEST(ViewerGl, ASavedSceneRendersAsTheWindowShowedIt) {
+    const std::filesystem::path dir = testing::scratchDirectory("save");
+    viewer::ViewerOptions options;
+    options.saveScene = dir / "tuned.json";
+    auto viewer = openViewer("four-spheres", std::move(options));
+    viewer->frame();
+    // Tune it: Strauss with its preset (Ia 0.2), orbit a quarter turn, zoom in, pan a little.
+    viewer->handle(key(GLFW_KEY_6, true));
+    viewer->handle(key(GLFW_KEY_6, false));
+    viewer->handle(key(GLFW_KEY_O, true));
+    viewer->handle(key(GLFW_KEY_O, false));
+    const auto mouse = [&](InputKind kind, int button, bool pressed, double x, double y) {
+        viewer->handle({.kind = kind, .button = button, .pressed = pressed, .x = x, .y = y});
+    };
+    mouse(InputKind::CursorMove, 0, false, 100, 100);
+    mouse(InputKind::MouseButton, GLFW_MOUSE_BUTTON_LEFT, true, 0, 0);
+    mouse(InputKind::CursorMove, 0, false, 160, 140);
+    mouse(InputKind::MouseButton, GLFW_MOUSE_BUTTON_LEFT, false, 0, 0);
+    mouse(InputKind::MouseButton, GLFW_MOUSE_BUTTON_MIDDLE, true, 0, 0);
+    mouse(InputKind::CursorMove, 0, false, 170, 130);
+    mouse(InputKind::MouseButton, GLFW_MOUSE_BUTTON_MIDDLE, false, 0, 0);
+    viewer->handle({.kind = InputKind::Scroll, .y = 2});
+    viewer->frame();
+    viewer->handle(key(GLFW_KEY_LEFT_CONTROL, true));
+    viewer->handle(key(GLFW_KEY_S, true));
+    viewer->handle(key(GLFW_KEY_S, false));
+    viewer->handle(key(GLFW_KEY_LEFT_CONTROL, false));
+    const io::Image shown = viewer->captureFrame(); // saves, then draws the same frame
+    ASSERT_TRUE(std::filesystem::exists(dir / "tuned.json")) << viewer->error();
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(0.2f));
+    EXPECT_EQ(viewer->camera().mode(), viewer::CameraMode::Orbit);
+
+    const testing::ProcessResult rendered =
+        testing::runShadelab("render '" + (dir / "tuned.json").string() + "' -o '" +
+                             (dir / "render.png").string() + "'");
+    ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
+    const io::Image expected = io::readPng(dir / "render.png");
+    ASSERT_EQ(expected.width(), shown.width()) << "the file has the window's size";
+    ASSERT_EQ(expected.height(), shown.height());
+    const reference::ReferenceImage ids = reference::renderReference(
+        scene::loadScene((dir / "tuned.json").string()), {shown.width(), shown.height()});
+    std::size_t interior = 0, within = 0;
+    int maxDifference = 0;
+    for (int y = 0; y < shown.height(); ++y) {
+        for (int x = 0; x < shown.width(); ++x) {
+            if (!reference::isInterior(ids, x, y)) {
+                continue;
+            }
+            const io::Rgba p = shown.at(x, y), q = expected.at(x, y);
+            const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            maxDifference = std::max(maxDifference, d);
+            ++interior;
+            within += d <= 2 ? 1 : 0;
+        }
+    }
+    std::printf("[ measured ] window vs render of the saved file: %zu/%zu interior pixels within "
+                "2/255, max difference %d/255, %zu of %d pixels differ at all\n",
+                within, interior, maxDifference, testing::countDifferent(shown, expected, 0),
+                shown.width() * shown.height());
+    EXPECT_GT(interior, 2000u) << "the tuned view should still show the spheres";
+    EXPECT_EQ(within, interior);
+    EXPECT_LE(testing::countDifferent(shown, expected, 2), 0.01 * shown.width() * shown.height());
+    // And the tuning is really in the picture: the scene's own view differs.
+    const testing::ProcessResult original = testing::runShadelab(
+        "render four-spheres --size 256x192 -o '" + (dir / "original.png").string() + "'");
+    ASSERT_EQ(original.exitCode, 0) << original.err;
+    EXPECT_GT(testing::countDifferent(io::readPng(dir / "original.png"), expected, 8), 1000u);
+}
+
 TEST(ViewerGl, ReplayedInputMovesTheCameraAsExpected) {
     const std::filesystem::path dir = testing::scratchDirectory("replay");
     testing::writeText(dir / "moves.txt", "# W for frames 0-9, then a drag and a scroll\n"
