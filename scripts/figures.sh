@@ -24,6 +24,10 @@ trap 'rm -rf "$tmp"' EXIT
 # Sizes are kept modest so the committed images stay small.
 "$bin" compare --size 160x120 -o "$tmp/compare-grid.png"
 "$bin" compare four-spheres --size 240x135 -o "$tmp/models.png"
+"$bin" compare --layout landscape --preset --labels params --size 200x150 -o "$tmp/compare-slide.png"
+"$bin" sweep --model phong --param h --values 1,4,16,64,128 --size 200x150 -o "$tmp/sweep-phong-h.png"
+"$bin" sweep --model cook-torrance --param roughness --values 0.05,0.1,0.2,0.3,0.5 --size 200x150 \
+    -o "$tmp/sweep-cook-torrance-roughness.png"
 "$bin" plot shininess -o "$tmp/shininess.svg"
 "$bin" plot shininess -o "$tmp/shininess.png"
 "$bin" plot lobe --model phong,blinn,cook-torrance,strauss --incidence 45 \
@@ -76,6 +80,31 @@ compare every one of these 24 pictures with the CPU reference.
 
 ![The four-spheres scene under every lighting model and shading mode](images/models.png)
 
+Both grids are anti-aliased with 4 samples per pixel (`--samples`, default 4 for figures; the
+renders the tests compare with the CPU reference keep 1).
+
+## For a slide: landscape, presets and parameter labels
+
+`shadelab compare --layout landscape --preset --labels params --size 200x150 -o compare-slide.png`:
+one column per model, each with its preset material (docs/lighting.md), and each cell's
+parameters under it. With the presets Cook-Torrance has a visible highlight, Strauss a shadow
+side, and Ashikhmin-Shirley its diffuse colour. Text grows with `--size` above 180 pixels a
+cell; `--theme light` renders on white for white slides.
+
+![Every model with its preset, in landscape, with parameter labels](images/compare-slide.png)
+
+## Sweeps: one parameter, one row
+
+`shadelab sweep --model phong --param h --values 1,4,16,64,128 --size 200x150 -o sweep-phong-h.png`:
+the lecture's shininess slide, rendered.
+
+![Phong's h from 1 to 128](images/sweep-phong-h.png)
+
+`shadelab sweep --model cook-torrance --param roughness --values 0.05,0.1,0.2,0.3,0.5 ...`: the
+microfacet highlight spreads and fades as the roughness grows.
+
+![Cook-Torrance's roughness from 0.05 to 0.5](images/sweep-cook-torrance-roughness.png)
+
 ## Shininess: cos(θ)^h
 
 `shadelab plot shininess -o shininess.svg` (also as [PNG](images/shininess.png)): Phong's
@@ -114,7 +143,8 @@ MD
 
 rm -rf "$images/pitfalls"
 mv "$tmp/pitfalls" "$images/pitfalls"
-for f in compare-grid.png models.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png; do
+for f in compare-grid.png models.png compare-slide.png sweep-phong-h.png \
+    sweep-cook-torrance-roughness.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png; do
     mv "$tmp/$f" "$images/$f"
 done
 mv "$tmp/gallery.md" "$root/docs/gallery.md"
