@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build run test bench figures sanitize format clean
+.PHONY: all deps build run test bench figures docs sanitize format clean
 
 all: build
 
@@ -29,6 +29,11 @@ bench: build
 # Regenerates docs/gallery.md and its images (the compare grid, plots and pitfalls).
 figures: build
 	scripts/figures.sh $(BUILD_DIR)/shadelab
+
+# The UML class diagram of docs/architecture.md, from its text source (Graphviz dot).
+docs:
+	@scripts/deps.sh docs
+	dot -Tsvg docs/uml/core-classes.dot -o docs/images/core-classes.svg
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps

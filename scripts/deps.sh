@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that shadelab needs to build, test and run.
+#   scripts/deps.sh        what `make build` and `make test` need
+#   scripts/deps.sh docs   that and graphviz, for `make docs` (the UML diagram) only
 # As root it installs what is missing with apt-get; otherwise it prints the exact
 # command to run and stops, so a user is never surprised by a sudo prompt.
 set -euo pipefail
@@ -11,6 +13,9 @@ packages=(
     googletest libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth fonts-dejavu-core libxml2-utils
 )
+if [[ ${1:-} == docs ]]; then
+    packages+=(graphviz)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -19,3 +19,7 @@ add_subdirectory(figures)
 # Includes must keep to the layers of docs/architecture.md.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tests/layering/check-layering.sh
                                ${PROJECT_SOURCE_DIR}/src)
+
+# The UML diagram of docs/architecture.md names only classes that exist.
+add_test(NAME uml COMMAND ${PROJECT_SOURCE_DIR}/tests/docs/check-uml.sh
+                          ${PROJECT_SOURCE_DIR}/docs/uml/core-classes.dot ${PROJECT_SOURCE_DIR}/src)
