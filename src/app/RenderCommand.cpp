@@ -10,6 +10,7 @@
 #include "app/Commands.h"
 #include "cli/Arguments.h"
 #include "cli/SceneOptions.h"
+#include "cli/SceneWarnings.h"
 #include "io/PngFile.h"
 #include "platform/HeadlessContext.h"
 #include "render/Renderer.h"
@@ -75,6 +76,7 @@ int renderCommand(const Args& args) {
     const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - start);
 
+    cli::printWarnings(request.warnings, "render");
     std::printf("shadelab: rendered %s at %dx%d in %lld ms on %s (GL %d.%d core) -> %s\n",
                 request.scene.name.c_str(), request.size.width, request.size.height,
                 static_cast<long long>(elapsed.count()), context.info().renderer.c_str(),

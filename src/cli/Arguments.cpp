@@ -10,8 +10,7 @@
 namespace shadelab::cli {
 
 Arguments::Arguments(const std::string& command, const std::vector<std::string>& args,
-                     const std::vector<OptionSpec>& options, std::size_t maxPositionals)
-    : command_(command) {
+                     const std::vector<OptionSpec>& options, std::size_t maxPositionals) {
     std::vector<std::string> names;
     for (const OptionSpec& o : options) {
         names.push_back(o.name);

@@ -34,10 +34,8 @@ public:
     std::optional<std::string> value(const std::string& name) const;
     const std::vector<std::string>& positionals() const { return positionals_; }
     bool wantsHelp() const { return help_; }
-    const std::string& command() const { return command_; }
 
 private:
-    std::string command_;
     std::map<std::string, std::string> values_;
     std::vector<std::string> positionals_;
     bool help_ = false;

@@ -70,10 +70,10 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     }
     const std::string name =
         parsed.positionals().empty() ? std::string("four-spheres") : parsed.positionals()[0];
-    SceneRequest request{scene::loadScene(name), {}, time};
+    SceneRequest request{scene::loadScene(name), {}, time, {}};
     request.size = size.value_or(request.scene.size);
     request.scene.display = display;
-    warnAboutScene(request.scene, parsed.command());
+    request.warnings = sceneWarnings(request.scene);
     if (model) {
         request.scene.overrideModel(*model);
     }

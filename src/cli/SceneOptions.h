@@ -14,6 +14,7 @@ struct SceneRequest {
     scene::Scene scene;
     scene::ImageSize size;
     double timeSeconds = 0.0;
+    std::vector<std::string> warnings; // sceneWarnings(), to print once the command worked
 };
 
 // `extra` plus --size, --model, --shading, --time, --exposure, --tonemap and --preset (a flag:

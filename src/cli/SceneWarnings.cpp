@@ -36,8 +36,8 @@ std::vector<std::string> sceneWarnings(const scene::Scene& scene) {
     return warnings;
 }
 
-void warnAboutScene(const scene::Scene& scene, const std::string& command) {
-    for (const std::string& warning : sceneWarnings(scene)) {
+void printWarnings(const std::vector<std::string>& warnings, const std::string& command) {
+    for (const std::string& warning : warnings) {
         std::fprintf(stderr, "shadelab %s: warning: %s\n", command.c_str(), warning.c_str());
     }
 }

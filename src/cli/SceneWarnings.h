@@ -13,7 +13,8 @@ namespace shadelab::cli {
 // for degrees?), and no lights while every object's model is lit (only ambient would show).
 std::vector<std::string> sceneWarnings(const scene::Scene& scene);
 
-// Prints each of sceneWarnings() as "shadelab COMMAND: warning: ..." on stderr.
-void warnAboutScene(const scene::Scene& scene, const std::string& command);
+// Prints each as "shadelab COMMAND: warning: ..." on stderr. Commands call it once they have
+// succeeded, so a failing command still says exactly one line, its error.
+void printWarnings(const std::vector<std::string>& warnings, const std::string& command);
 
 } // namespace shadelab::cli

@@ -133,7 +133,7 @@ int compareCommand(const std::vector<std::string>& args) {
         return 0;
     }
     scene::Scene scene = p.sceneName.empty() ? compareSphereScene() : scene::loadScene(p.sceneName);
-    cli::warnAboutScene(scene, command);
+    const std::vector<std::string> warnings = cli::sceneWarnings(scene);
 
     const auto start = std::chrono::steady_clock::now();
     const Font font;
@@ -143,6 +143,7 @@ int compareCommand(const std::vector<std::string>& args) {
     io::writePng(p.output, sheet);
     const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - start);
+    cli::printWarnings(warnings, command);
     const std::size_t models = p.request.models.size(), shadings = p.request.shadings.size();
     std::printf("shadelab: compared %zu model%s x %zu shading%s of %s (%dx%d) in %lld ms -> %s\n",
                 models, models == 1 ? "" : "s", shadings, shadings == 1 ? "" : "s",

@@ -136,7 +136,7 @@ int sweepCommand(const std::vector<std::string>& args) {
         return 0;
     }
     scene::Scene scene = scene::loadScene(p.sceneName);
-    cli::warnAboutScene(scene, command);
+    const std::vector<std::string> warnings = cli::sceneWarnings(scene);
 
     const auto start = std::chrono::steady_clock::now();
     const Font font;
@@ -146,6 +146,7 @@ int sweepCommand(const std::vector<std::string>& args) {
     io::writePng(p.output, sheet);
     const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - start);
+    cli::printWarnings(warnings, command);
     std::printf("shadelab: swept %s's %s over %zu value%s of %s (%dx%d) in %lld ms -> %s\n",
                 std::string(lighting::model(p.request.model).name).c_str(),
                 p.request.parameter.c_str(), p.request.values.size(),

@@ -33,9 +33,19 @@ ImGuiLayer::~ImGuiLayer() {
     ImGui::DestroyContext();
 }
 
-void ImGuiLayer::beginFrame() {
+void ImGuiLayer::beginFrame(const Pointer* replayed) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    if (replayed) {
+        // ImGui 1.86's GLFW backend has just polled the real cursor; the replay overrides it
+        // before NewFrame() reads it, so a scripted click lands where the script says.
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(static_cast<float>(replayed->x), static_cast<float>(replayed->y));
+        for (int i = 0; i < 3; ++i) {
+            io.MouseDown[i] = replayed->down[i];
+        }
+        io.MouseWheel += static_cast<float>(replayed->wheel);
+    }
     ImGui::NewFrame();
 }
 

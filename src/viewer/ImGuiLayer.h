@@ -13,7 +13,15 @@ public:
     ImGuiLayer(const ImGuiLayer&) = delete;
     ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
-    void beginFrame();
+    // Where a replay has put the pointer, for --frames runs: ImGui then sees the replayed
+    // cursor and buttons instead of the real (absent) user's.
+    struct Pointer {
+        double x = 0.0, y = 0.0; // window coordinates
+        bool down[3] = {};       // GLFW's left, right, middle
+        double wheel = 0.0;      // notches since the last frame
+    };
+
+    void beginFrame(const Pointer* replayed = nullptr);
     // Draws what was built since beginFrame() into the bound (default) framebuffer.
     void endFrame();
 

@@ -10,6 +10,7 @@
 
 #include "cli/Arguments.h"
 #include "cli/SceneOptions.h"
+#include "cli/SceneWarnings.h"
 #include "viewer/Viewer.h"
 
 namespace shadelab::viewer {
@@ -120,6 +121,7 @@ int viewCommand(const std::vector<std::string>& args) {
     options.startTimeSeconds = request.timeSeconds;
 
     Viewer viewer(std::move(options), std::move(request.scene));
+    cli::printWarnings(request.warnings, "view"); // the window is open: nothing failed
     return viewer.run();
 }
 

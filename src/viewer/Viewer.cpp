@@ -51,10 +51,14 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
     glfwSetMouseButtonCallback(handle, buttonCallback);
     glfwSetCursorPosCallback(handle, cursorCallback);
     glfwSetScrollCallback(handle, scrollCallback);
-    // A --frames run without --panel never draws ImGui, so it need not exist at all.
-    if (!batch || options_.panel) {
+    // A --frames run draws ImGui with --panel, or when its replay may open the panel (H) or
+    // click it; without either, ImGui need not exist at all.
+    if (!batch || options_.panel || options_.input) {
         imgui_ = std::make_unique<ImGuiLayer>(handle);
     }
+    // In a --frames run H shows and hides the panel as in a window; it starts as --panel says.
+    showPanel_ = batch ? options_.panel : true;
+    routeReplayToPanel_ = batch && options_.input.has_value();
 }
 
 Viewer::~Viewer() = default;
@@ -119,6 +123,32 @@ void Viewer::handle(const InputEvent& event) {
     case InputKind::Resize:
         window_->setSize(static_cast<int>(event.x), static_cast<int>(event.y));
         break;
+    }
+}
+
+void Viewer::trackReplayedPointer(const InputEvent& event) {
+    if (event.kind == InputKind::CursorMove) {
+        replayedPointer_.x = event.x;
+        replayedPointer_.y = event.y;
+    } else if (event.kind == InputKind::MouseButton && event.button >= 0 && event.button < 3) {
+        replayedPointer_.down[event.button] = event.pressed;
+    } else if (event.kind == InputKind::Scroll) {
+        replayedPointer_.wheel += event.y;
+    }
+}
+
+bool Viewer::panelTakes(const InputEvent& event) const {
+    // The same rule as the window's callbacks: presses and scrolls over the panel, and keys
+    // while a text field has focus, are the panel's; releases always reach the camera.
+    switch (event.kind) {
+    case InputKind::MouseButton:
+        return event.pressed && ImGuiLayer::wantsMouse();
+    case InputKind::Scroll:
+        return ImGuiLayer::wantsMouse();
+    case InputKind::Key:
+        return event.pressed && ImGuiLayer::wantsKeyboard();
+    default:
+        return false;
     }
 }
 
@@ -194,7 +224,7 @@ void Viewer::afterSceneChange(int generationBefore) {
 }
 
 void Viewer::drawOverlay() {
-    const bool panel = options_.frames > 0 ? options_.panel : showPanel_;
+    const bool panel = showPanel_;
     const PanelRequests requests = panel ? drawPanel({.scene = session_->scene(),
                                                       .camera = controller_,
                                                       .stats = stats_,
@@ -244,7 +274,14 @@ void Viewer::frame() {
     lastFrameClock_ = now;
 
     window_->pollEvents();
+    replayedPointer_.wheel = 0.0;
     for (const InputEvent& event : replay_.take(frameIndex_)) {
+        if (routeReplayToPanel_) {
+            trackReplayedPointer(event);
+            if (panelTakes(event)) {
+                continue; // the panel has it, as a person's click on the panel would be
+            }
+        }
         pending_.push_back(event);
     }
     while (!pending_.empty()) {
@@ -271,15 +308,18 @@ void Viewer::frame() {
         } catch (const std::exception& e) {
             report(std::string(e.what()));
         }
-        if (wantImage && !options_.panel) {
+        // A --frames run's screenshot has the panel when it is shown (--panel, or H in the
+        // replay); a window's F12 only with --panel, so it matches `render` by default.
+        const bool panelInImage = options_.frames > 0 ? showPanel_ : options_.panel;
+        if (wantImage && !panelInImage) {
             captured_ = target_.readBack(); // before the panel, so it matches `render`
         }
         if (imgui_) {
-            imgui_->beginFrame();
+            imgui_->beginFrame(routeReplayToPanel_ ? &replayedPointer_ : nullptr);
             drawOverlay();
             imgui_->endFrame();
         }
-        if (wantImage && options_.panel) {
+        if (wantImage && panelInImage) {
             captured_ = target_.readBack();
         }
         if (screenshotRequested_) {

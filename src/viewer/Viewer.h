@@ -17,13 +17,12 @@
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
 #include "viewer/FrameStats.h"
+#include "viewer/ImGuiLayer.h"
 #include "viewer/InputEvent.h"
 #include "viewer/InputReplay.h"
 #include "viewer/SceneSession.h"
 
 namespace shadelab::viewer {
-
-class ImGuiLayer;
 
 struct ViewerOptions {
     scene::ImageSize windowSize; // screen coordinates; the picture follows the framebuffer
@@ -108,6 +107,12 @@ private:
     bool panning_ = false;     // middle button down
     bool controlHeld_ = false; // for Ctrl+S
     bool saveSceneRequested_ = false;
+    // --frames runs: the replay's pointer, which ImGui sees (ImGuiLayer::Pointer).
+    bool routeReplayToPanel_ = false;
+    ImGuiLayer::Pointer replayedPointer_;
+    // Whether a replayed event goes to the panel rather than to the camera.
+    bool panelTakes(const InputEvent& event) const;
+    void trackReplayedPointer(const InputEvent& event);
     double cursorX_ = 0.0, cursorY_ = 0.0;
     bool screenshotRequested_ = false;
     int screenshotsSaved_ = 0;

@@ -360,5 +360,81 @@ TEST(ViewerGl, ThePanelIsOnlyInScreenshotsWhenAskedFor) {
     EXPECT_GT(testing::countDifferent(panel, scene, 8), 2000u) << "--panel draws the panel";
 }
 
+TEST(ViewerGl, HInAFramesRunShowsThePanel) {
+    const std::filesystem::path dir = testing::scratchDirectory("h-key");
+    testing::writeText(dir / "h.txt", "0 key H down\n1 key H up\n");
+    viewer::ViewerOptions options;
+    options.frames = 3;
+    options.input = dir / "h.txt";
+    auto viewer = openViewer("four-spheres", std::move(options));
+    viewer->frame();
+    viewer->frame();
+    const io::Image withPanel = viewer->captureFrame();
+    viewer.reset();
+    auto plain = openViewer("four-spheres");
+    const io::Image scene = plain->captureFrame();
+    EXPECT_GT(testing::countDifferent(withPanel, scene, 8), 2000u) << "H opened the panel";
+}
+
+// The yaw after a replayed drag from (100, 100) to (160, 100), in a --frames run.
+float yawAfterReplayedDrag(bool panel) {
+    const std::filesystem::path dir = testing::scratchDirectory(panel ? "drag-panel" : "drag");
+    testing::writeText(dir / "drag.txt", "0 mouse move 100 100\n"
+                                         "2 mouse down left\n"
+                                         "3 mouse move 160 100\n"
+                                         "4 mouse up left\n");
+    viewer::ViewerOptions options;
+    options.frames = 6;
+    options.panel = panel;
+    options.input = dir / "drag.txt";
+    auto viewer = openViewer("four-spheres", std::move(options));
+    for (int i = 0; i < 6; ++i) {
+        viewer->frame();
+    }
+    return viewer->camera().yawDegrees();
+}
+
+TEST(ViewerGl, ReplayedMouseEventsReachThePanel) {
+    // Without the panel the drag turns the camera 60 px * 0.15 deg/px; with the panel under
+    // the cursor (it covers the small window's left 348 pixels), ImGui takes the press.
+    const float free = yawAfterReplayedDrag(false);
+    const float overPanel = yawAfterReplayedDrag(true);
+    std::printf("[ measured ] yaw after a replayed drag: %.2f deg (no panel), %.2f deg (over "
+                "the panel)\n",
+                free, overPanel);
+    EXPECT_NEAR(free, 9.0f, 1e-3f);
+    EXPECT_FLOAT_EQ(overPanel, 0.0f);
+}
+
+TEST(ViewerGl, AReplayedClickOnThePanelsArrowFoldsIt) {
+    // The panel's window starts at (8, 8); its title bar's fold arrow is about 10 px further
+    // in. A click there, replayed in a --frames run, must fold the panel as a person's would.
+    const std::filesystem::path dir = testing::scratchDirectory("fold");
+    testing::writeText(dir / "click.txt", "0 mouse move 18 17\n2 mouse down left\n"
+                                          "3 mouse up left\n");
+    testing::writeText(dir / "none.txt", "0 mouse move 18 17\n");
+    const auto run = [&](const char* input) {
+        viewer::ViewerOptions options;
+        options.frames = 6;
+        options.panel = true;
+        options.input = dir / input;
+        auto viewer = openViewer("four-spheres", std::move(options));
+        for (int i = 0; i < 5; ++i) {
+            viewer->frame();
+        }
+        return viewer->captureFrame();
+    };
+    const io::Image open = run("none.txt");
+    const io::Image folded = run("click.txt");
+    auto plain = openViewer("four-spheres");
+    const io::Image scene = plain->captureFrame();
+    const std::size_t panelPixels = testing::countDifferent(open, scene, 8);
+    const std::size_t foldedPixels = testing::countDifferent(folded, scene, 8);
+    std::printf("[ measured ] pixels the panel changes: %zu open, %zu after the replayed click\n",
+                panelPixels, foldedPixels);
+    EXPECT_GT(panelPixels, 2000u);
+    EXPECT_LT(foldedPixels, panelPixels / 4) << "only the folded title bar is left";
+}
+
 } // namespace
 } // namespace shadelab
