@@ -206,6 +206,24 @@ void lightsSection(const PanelView& view) {
     }
 }
 
+// Exposure and tone mapping (docs/lighting.md): scene data the renderer reads every frame, so
+// an edit shows on the next one; 0 EV and "none" are LIGHTING.md's output exactly.
+void displaySection(const PanelView& view) {
+    if (!ImGui::CollapsingHeader("Display")) {
+        return;
+    }
+    lighting::DisplayTransform& display = view.scene.display;
+    float ev = static_cast<float>(display.exposureEv);
+    if (ImGui::SliderFloat("exposure", &ev, -4.0f, 4.0f, "%.2f EV")) {
+        display.exposureEv = ev;
+    }
+    int toneMap = static_cast<int>(display.toneMap);
+    const char* names[] = {"none", "reinhard", "aces"};
+    if (ImGui::Combo("tone map", &toneMap, names, 3)) {
+        display.toneMap = static_cast<lighting::ToneMap>(toneMap);
+    }
+}
+
 void cameraSection(const PanelView& view, PanelRequests& requests) {
     if (!ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
@@ -276,6 +294,7 @@ PanelRequests drawPanel(const PanelView& view) {
         scenesSection(view, requests);
         materialsSection(view, requests);
         lightsSection(view);
+        displaySection(view);
         cameraSection(view, requests);
         framesSection(view);
         ImGui::PopItemWidth();
