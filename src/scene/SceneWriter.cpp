@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <regex>
+
 #include <nlohmann/json.hpp>
 
 #include "lighting/Registry.h"
@@ -92,6 +94,22 @@ void writeLight(ordered_json& out, const Light& light) {
     out["color"] = colour(light.color);
 }
 
+// dump(2) puts every number of a vector on its own line; a scene file is for people to read
+// and edit, so [x, y, z] and [w, h] go back on one line, as the shipped scenes write them.
+std::string compactNumberArrays(const std::string& json) {
+    static const std::regex numbers(R"(\[\s*(-?[0-9][0-9.eE+-]*(?:,\s*-?[0-9][0-9.eE+-]*)*)\s*\])");
+    static const std::regex spaces(R"(,\s+)");
+    std::string out;
+    auto last = json.cbegin();
+    for (std::sregex_iterator it(json.begin(), json.end(), numbers), end; it != end; ++it) {
+        out.append(last, json.cbegin() + it->position());
+        out += "[" + std::regex_replace((*it)[1].str(), spaces, ", ") + "]";
+        last = json.cbegin() + it->position() + it->length();
+    }
+    out.append(last, json.cend());
+    return out;
+}
+
 } // namespace
 
 std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size) {
@@ -145,7 +163,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size) {
             }
         }
     }
-    return root.dump(2) + "\n";
+    return compactNumberArrays(root.dump(2)) + "\n";
 }
 
 } // namespace shadelab::scene

@@ -50,6 +50,9 @@ TEST(SceneWriter, ATunedSceneReadsBackAsItWas) {
     // Numbers are written as the shortest decimal of their float, for a file people read.
     EXPECT_NE(json.find("0.385"), std::string::npos);
     EXPECT_EQ(json.find("0.38499"), std::string::npos);
+    // Vectors stay on one line, as people write them.
+    EXPECT_NE(json.find("\"up\": [0.0, 0.0, -1.0]"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"size\": [320, 200]"), std::string::npos) << json;
 }
 
 TEST(SceneWriter, ASavedSceneSavesAgainToTheSameText) {
