@@ -119,6 +119,20 @@ TEST(RenderCli, SuspiciousScenesGetOneWarningLineAndStillRender) {
     EXPECT_EQ(lecture.err, "") << "the built-in scenes are above suspicion";
 }
 
+TEST(RenderCli, ChoicesListTheirValuesAndGuessOnlyWhenClose) {
+    Sandbox sandbox;
+    const RunResult far = sandbox.run({"render", "--tonemap", "filmic", "-o", "x.png"});
+    EXPECT_NE(far.exitCode, 0);
+    EXPECT_EQ(lines(far.err), 1) << far.err;
+    EXPECT_NE(far.err.find("none, reinhard, aces"), std::string::npos) << far.err;
+    EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << "filmic is nothing like none";
+    const RunResult near = sandbox.run({"render", "--tonemap", "reinhart", "-o", "x.png"});
+    EXPECT_NE(near.err.find("did you mean 'reinhard'"), std::string::npos) << near.err;
+    const RunResult range = sandbox.run({"render", "--exposure", "30", "-o", "x.png"});
+    EXPECT_NE(range.err.find("--exposure 30 is out of range"), std::string::npos) << range.err;
+    EXPECT_EQ(sandbox.files(), std::vector<std::string>{});
+}
+
 TEST(RenderCli, AnExistingOutputIsReplacedWhole) {
     Sandbox sandbox;
     sandbox.write("out.png", "old");
