@@ -177,6 +177,12 @@ std::string describeKeyParameters(lighting::ModelId model, const lighting::Mater
             continue;
         }
         if (const Parameter* p = findParameter(std::string(key))) {
+            // A parameter whose default is 0 and that is still 0 is a feature left off
+            // (Strauss's metalness, transparency): naming it only crowds the caption.
+            const lighting::Material defaults;
+            if (p->show(material) == "0" && p->show(defaults) == "0") {
+                continue;
+            }
             // "beckmann" says what "distribution beckmann" says, in a third of the caption.
             const std::string name = key == "distribution" ? "" : std::string(key) + " ";
             text += (text.empty() ? "" : ", ") + name + p->show(material);

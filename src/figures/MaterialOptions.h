@@ -39,7 +39,8 @@ lighting::Material parseMaterialOptions(const cli::Arguments& parsed);
 // the colours, for legends.
 std::string describeParameters(lighting::ModelId model, const lighting::Material& material);
 // What a figure's cell label shows (--labels params): every parameter `model` reads but the
-// ambient and diffuse colours, e.g. "rs 0.05, nu 10, nv 100".
+// ambient and diffuse colours, e.g. "rs 0.05, nu 10, nv 100"; one that is 0 by default and
+// still 0 (a feature left off) is left out.
 std::string describeKeyParameters(lighting::ModelId model, const lighting::Material& material);
 // "0.5" for a grey, "(0.385, 0.647, 0.812)" otherwise.
 std::string describeColour(const glm::vec3& colour);

@@ -119,6 +119,11 @@ TEST(SlideFigures, ParameterLabelsNameWhatThePresetSet) {
     m.model = id("cook-torrance");
     EXPECT_EQ(describeKeyParameters(m.model, lighting::withPreset(m)),
               "rs 1, roughness 0.1, f0 0.04, beckmann");
+    m.model = id("strauss");
+    EXPECT_EQ(describeKeyParameters(m.model, lighting::withPreset(m)), "smoothness 0.8")
+        << "metalness and transparency 0 are features left off";
+    m.metalness = 0.5f;
+    EXPECT_EQ(describeKeyParameters(m.model, m), "smoothness 0.5, metalness 0.5");
 }
 
 TEST(SlideFigures, TheLightThemeRendersOnWhite) {
