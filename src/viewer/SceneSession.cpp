@@ -38,6 +38,7 @@ SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
     }
     fileAmbient_ = scene_->lights.ambient();
     overrides_.applyTo(*scene_);
+    notePresetAmbient();
     prepare(*renderer_, *scene_); // a broken built-in shader is fatal here: nothing good to keep
 }
 
@@ -66,6 +67,11 @@ Failure SceneSession::changeEverywhere(const std::function<void(lighting::Materi
     return std::nullopt;
 }
 
+void SceneSession::notePresetAmbient() {
+    // After --preset the scene's Ia is a preset's exactly when it differs from the file's.
+    presetAmbient_ = overrides_.preset && scene_ && scene_->lights.ambient() != fileAmbient_;
+}
+
 Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
     if (Failure failure = changeEverywhere([model](lighting::Material& m) {
             m.model = model;
@@ -73,7 +79,8 @@ Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
         })) {
         return failure;
     }
-    scene_->applyPresets(fileAmbient_); // the materials have theirs; this settles Ia
+    scene_->applyPresets(presetAmbient_ ? fileAmbient_ : scene_->lights.ambient());
+    presetAmbient_ = lighting::model(model).preset.ambient.has_value();
     return std::nullopt;
 }
 
@@ -105,6 +112,7 @@ Failure SceneSession::adopt(scene::Scene next) {
     // A new object, not an assignment into the old one, so no program can mistake the new
     // camera for the one it observed (their addresses differ).
     scene_ = std::make_unique<scene::Scene>(std::move(next));
+    notePresetAmbient();
     ++generation_;
     return std::nullopt;
 }
@@ -164,6 +172,7 @@ Failure SceneSession::reload() {
         scene_ = std::make_unique<scene::Scene>(std::move(next));
         renderer_ = std::move(renderer);
         fileAmbient_ = ambient;
+        notePresetAmbient();
         usesDiskShaders_ = true;
         return std::nullopt;
     } catch (const std::exception& e) {

@@ -77,6 +77,10 @@ private:
     bool usesDiskShaders_ = false;
     int generation_ = 0;
     glm::vec3 fileAmbient_{1.0f}; // the loaded scene's own Ia, which presets may replace
+    // Whether Ia is now a preset's (Strauss's): only then does a model key put the file's back,
+    // so an ambient set in the panel survives switching between models that leave Ia alone.
+    bool presetAmbient_ = false;
+    void notePresetAmbient();
     std::vector<std::string> sceneNames_;
 };
 

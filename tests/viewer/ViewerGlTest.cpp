@@ -436,5 +436,24 @@ TEST(ViewerGl, AReplayedClickOnThePanelsArrowFoldsIt) {
     EXPECT_LT(foldedPixels, panelPixels / 4) << "only the folded title bar is left";
 }
 
+TEST(ViewerGl, ModelKeysUsePresetsAndGiveTheAmbientBack) {
+    auto viewer = openViewer("four-spheres");
+    const auto press = [&](int code) {
+        viewer->handle(key(code, true));
+        viewer->handle(key(code, false));
+    };
+    press(GLFW_KEY_8); // ashikhmin-shirley: rs 0.05, Ia untouched
+    EXPECT_EQ(viewer->scene().objects[0].material.rs, glm::vec3(0.05f));
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(1.0f));
+    press(GLFW_KEY_6); // strauss: Ia 0.2 with it
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(0.2f));
+    EXPECT_FLOAT_EQ(viewer->scene().objects[2].material.smoothness, 0.8f);
+    press(GLFW_KEY_3); // phong: the scene's own Ia comes back
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(1.0f));
+    viewer->scene().lights.setAmbient(glm::vec3(0.5f)); // as the panel would
+    press(GLFW_KEY_2);
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(0.5f)) << "a panel edit survives";
+}
+
 } // namespace
 } // namespace shadelab
