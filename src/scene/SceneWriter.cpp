@@ -154,7 +154,21 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size) {
     }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         ordered_json& object = objects[i];
-        object["material"] = material(scene.objects[i].material);
+        // Written over the material as the file had it (inline, or the named one it used), so a
+        // key this writer does not know (a texture) stays with the object.
+        ordered_json written = ordered_json::object();
+        const ordered_json& before = object["material"];
+        if (before.is_object()) {
+            written = before;
+        } else if (before.is_string() && root.contains("materials") &&
+                   root["materials"].contains(before.get<std::string>())) {
+            written = root["materials"][before.get<std::string>()];
+        }
+        const ordered_json current = material(scene.objects[i].material);
+        for (const auto& [key, value] : current.items()) {
+            written[key] = value;
+        }
+        object["material"] = written;
         if (object["mesh"].is_object() && object["mesh"].contains("file") &&
             object["mesh"]["file"].is_string()) {
             const std::filesystem::path file = object["mesh"]["file"].get<std::string>();

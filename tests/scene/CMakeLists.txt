@@ -1,6 +1,7 @@
 # Loader-level tests of the scene format: the happy path and malformed scenes.
 add_executable(scene_tests SceneLoaderTest.cpp SceneErrorsTest.cpp PresetSceneTest.cpp SceneWriterTest.cpp)
-target_link_libraries(scene_tests PRIVATE shadelab_scene GTest::gtest_main shadelab_warnings)
+target_link_libraries(scene_tests PRIVATE shadelab_scene GTest::gtest_main shadelab_warnings
+                                          nlohmann_json::nlohmann_json)
 target_compile_definitions(scene_tests PRIVATE
     SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
     SHADELAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

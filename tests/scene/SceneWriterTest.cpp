@@ -1,7 +1,11 @@
 // sceneToJson: what the viewer saves reads back as the scene it was, and keeps what it does
 // not itself rewrite (meshes, transforms, names).
 
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
@@ -53,6 +57,32 @@ TEST(SceneWriter, ATunedSceneReadsBackAsItWas) {
     // Vectors stay on one line, as people write them.
     EXPECT_NE(json.find("\"up\": [0.0, 0.0, -1.0]"), std::string::npos) << json;
     EXPECT_NE(json.find("\"size\": [320, 200]"), std::string::npos) << json;
+}
+
+TEST(SceneWriter, KeysItDoesNotKnowStayWithTheirObjects) {
+    const auto file = std::filesystem::temp_directory_path() / "shadelab-writer-test.json";
+    const auto write = [&](const std::string& materialExtra) {
+        std::ofstream(file) << R"({"format": 1, "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+            "materials": {"shiny": {"model": "blinn", "h": 90}},
+            "objects": [{"mesh": "sphere", "material": "shiny"},
+                        {"mesh": "cube", "material": {"model": "lambert")"
+                            << materialExtra << R"(},
+                         "transform": [{"translate": [2, 0, 0]}]}]})";
+    };
+    write("");
+    Scene scene = loadSceneFile(file);
+    scene.objects[0].material.h = 12.0f;
+    // The source gains a key this build does not know (as a later one's "texture" would be):
+    // the writer reads the source again and must carry the key along.
+    write(R"(, "texture": "wood.png")");
+    const nlohmann::json saved = nlohmann::json::parse(sceneToJson(scene));
+    std::filesystem::remove(file);
+    EXPECT_EQ(saved["objects"][0]["material"]["h"], 12.0) << "the named material, inlined";
+    EXPECT_EQ(saved["objects"][0]["material"]["model"], "blinn");
+    EXPECT_EQ(saved["objects"][1]["material"]["texture"], "wood.png");
+    EXPECT_EQ(saved["objects"][1]["material"]["model"], "lambert");
+    EXPECT_EQ(saved["objects"][1]["transform"][0]["translate"][0], 2);
+    EXPECT_EQ(saved["materials"]["shiny"]["h"], 90) << "the file's own table is kept";
 }
 
 TEST(SceneWriter, ASavedSceneSavesAgainToTheSameText) {
