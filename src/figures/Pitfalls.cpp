@@ -290,15 +290,15 @@ scene::Scene panelScene(const PitfallSpec& spec, const PanelSpec& panel, scene::
 }
 
 io::Image renderPanel(render::Renderer& renderer, const Font& font, const PitfallSpec& spec,
-                      const PanelSpec& panel, scene::ImageSize size) {
+                      const PanelSpec& panel, scene::ImageSize size, int samples) {
     const MistakesInPlace inPlace(renderer, panel.mistakes);
     scene::Scene scene = panelScene(spec, panel, size);
-    io::Image image = render::renderOffscreen(renderer, scene, size);
+    io::Image image = render::renderOffscreen(renderer, scene, size, 0.0, samples);
     if (panel.insetMagnification > 0) {
         const int m = panel.insetMagnification;
         const scene::ImageSize large{size.width * m, size.height * m};
         scene::Scene again = panelScene(spec, panel, large);
-        const io::Image big = render::renderOffscreen(renderer, again, large);
+        const io::Image big = render::renderOffscreen(renderer, again, large, 0.0, samples);
         const int w = size.width * 2 / 5, h = size.height * 2 / 5;
         io::Image inset(w, h);
         inset.blit(big, -(large.width - w) / 2, -(large.height - h) / 2);
@@ -314,13 +314,13 @@ io::Image renderPanel(render::Renderer& renderer, const Font& font, const Pitfal
 } // namespace
 
 std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font& font,
-                                          scene::ImageSize panelSize) {
+                                          scene::ImageSize panelSize, int samples) {
     std::vector<PitfallFigure> figures;
     for (const PitfallSpec& spec : pitfallSpecs()) {
         PitfallFigure figure{spec.letter, spec.slug, spec.title, spec.caption, {}, {}};
         for (const PanelSpec& panel : spec.panels) {
-            figure.panels.push_back(
-                {panel.role, panel.label, renderPanel(renderer, font, spec, panel, panelSize)});
+            figure.panels.push_back({panel.role, panel.label,
+                                     renderPanel(renderer, font, spec, panel, panelSize, samples)});
         }
         figure.figure = composePitfall(figure, font);
         figures.push_back(std::move(figure));

@@ -31,10 +31,11 @@ struct PitfallFigure {
 
 inline constexpr scene::ImageSize defaultPanelSize{300, 210};
 
-// Renders all seven. The renderer's teaching mistakes are back to none afterwards, also when
-// a render throws.
+// Renders all seven, with `samples` MSAA samples per pixel. The renderer's teaching mistakes
+// are back to none afterwards, also when a render throws.
 std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font& font,
-                                          scene::ImageSize panelSize = defaultPanelSize);
+                                          scene::ImageSize panelSize = defaultPanelSize,
+                                          int samples = 4);
 
 // The panels side by side under the title, each labelled with its role, the caption below.
 io::Image composePitfall(const PitfallFigure& pitfall, const Font& font);

@@ -1,4 +1,4 @@
-// shadelab pitfalls [-o DIR] [--size WxH]
+// shadelab pitfalls [-o DIR] [--size WxH] [--samples N]
 //
 // Everything is rendered in memory first. Only then is DIR created (if it does not exist) and
 // are the files written, each atomically. If a write fails, the files this run created are
@@ -19,7 +19,7 @@ namespace shadelab::figures {
 namespace {
 
 const char* pitfallsHelp =
-    "usage: shadelab pitfalls [-o DIR] [--size WxH]\n"
+    "usage: shadelab pitfalls [-o DIR] [--size WxH] [--samples N]\n"
     "\n"
     "Renders the lecture's classic mistakes, each beside its fix, with the mistake really in\n"
     "place, and writes DIR/<letter>-<name>.png for (a)-(g) plus DIR/index.html:\n"
@@ -30,6 +30,7 @@ const char* pitfallsHelp =
     "\n"
     "  -o DIR       output directory, created if missing; default: pitfalls\n"
     "  --size WxH   the size of each panel in pixels; default 300x210\n"
+    "  --samples N  MSAA samples per pixel, 1 to 16; default 4\n"
     "\n"
     "On an error it prints one line, exits non-zero, and leaves no file behind.\n";
 
@@ -96,9 +97,11 @@ int pitfallsCommand(const std::vector<std::string>& args) {
         bool help = false;
         std::string dir = "pitfalls";
         scene::ImageSize panel = defaultPanelSize;
+        int samples = 4;
     };
     const Parsed p = checkArguments(command, [&] {
-        const cli::Arguments parsed(command, args, {{"--output", "-o"}, {"--size", ""}}, 0);
+        const cli::Arguments parsed(command, args,
+                                    {{"--output", "-o"}, {"--size", ""}, {"--samples", ""}}, 0);
         Parsed r;
         r.help = parsed.wantsHelp();
         r.dir = parsed.value("--output").value_or(r.dir);
@@ -111,6 +114,7 @@ int pitfallsCommand(const std::vector<std::string>& args) {
                                       "e.g. --size 300x210");
             }
         }
+        r.samples = cli::parseSamples(parsed.value("--samples"), 4);
         std::error_code ec;
         if (r.dir.empty()) {
             throw cli::UsageError("-o needs a directory name, e.g. -o pitfalls");
@@ -130,7 +134,7 @@ int pitfallsCommand(const std::vector<std::string>& args) {
     const Font font;
     platform::HeadlessContext context;
     render::Renderer renderer;
-    const std::vector<PitfallFigure> figures = renderPitfalls(renderer, font, p.panel);
+    const std::vector<PitfallFigure> figures = renderPitfalls(renderer, font, p.panel, p.samples);
 
     std::vector<IndexEntry> entries;
     for (const PitfallFigure& f : figures) {
