@@ -1,4 +1,5 @@
 // shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time T]
+//                 [--preset] [--samples N] [--exposure EV] [--tonemap T]
 // The contract is SCENE_FORMAT.md's: on any error, one line on stderr, a non-zero exit,
 // and no output file (an existing one is left as it was).
 
@@ -20,6 +21,7 @@ namespace shadelab::app {
 static const char* renderHelp =
     "usage: shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time "
     "T]\n"
+    "                       [--preset] [--samples N] [--exposure EV] [--tonemap T]\n"
     "\n"
     "Renders SCENE headless (EGL; no display or GPU needed) and writes an 8-bit RGBA PNG.\n"
     "\n"
