@@ -1,5 +1,6 @@
 // shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T] [--frames N]
-//               [--screenshot OUT.png] [--input FILE] [--shaders DIR] [--panel]
+//               [--screenshot OUT.png] [--input FILE] [--shaders DIR] [--panel] [--preset]
+//               [--exposure EV] [--tonemap T] [--samples N] [--save FILE.json]
 // Arguments only; the loop is Viewer's.
 
 #include "viewer/ViewCommand.h"
@@ -19,6 +20,7 @@ namespace {
 
 const char* const viewHelp =
     "usage: shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T]\n"
+    "                     [--preset] [--exposure EV] [--tonemap T] [--samples N] [--save F.json]\n"
     "                     [--frames N --screenshot OUT.png] [--input FILE] [--shaders DIR] "
     "[--panel]\n"
     "\n"
