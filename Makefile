@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build run test bench figures textures sanitize fuzz format clean
+.PHONY: all deps build run test bench figures textures docs sanitize fuzz format clean
 
 all: build
 
@@ -33,6 +33,11 @@ figures: build
 # Regenerates the built-in scenes' images (scenes/textures/) from tools/TextureGenerator.cpp.
 textures: build
 	$(BUILD_DIR)/tools/make-textures scenes
+
+# The UML class diagram of docs/architecture.md, from its text source (Graphviz dot).
+docs:
+	@scripts/deps.sh docs
+	dot -Tsvg docs/uml/core-classes.dot -o docs/images/core-classes.svg
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps

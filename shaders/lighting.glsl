@@ -101,8 +101,11 @@ vec3 shadeTextured(vec3 texel, vec3 P, vec3 N, vec3 tangent) {
     MaterialParams m = uMaterial;
     m.rd *= texel;
     m.ra *= texel;
-    return clamp(shadeWith(m, P, N, tangent), 0.0, 1.0);
+    return clamp(exposeAndToneMap(shadeWith(m, P, N, tangent)), 0.0, 1.0);
 }
 #endif
 
-vec3 shade(vec3 P, vec3 N, vec3 tangent) { return clamp(shadeUnclamped(P, N, tangent), 0.0, 1.0); }
+// The displayed colour of a lit point: exposure and tone curve (output.glsl), then the clamp.
+vec3 shade(vec3 P, vec3 N, vec3 tangent) {
+    return clamp(exposeAndToneMap(shadeUnclamped(P, N, tangent)), 0.0, 1.0);
+}

@@ -36,11 +36,11 @@ void main() {
 #elif defined(SHADING_PHONG)
     vec3 color = shade(vWorldPosition, normalize(vWorldNormal), vWorldTangent);
 #elif defined(SHADING_GOURAUD) && defined(TEXTURED)
-    vec3 color = clamp(texel * vK + vS, 0.0, 1.0);
+    vec3 color = clamp(exposeAndToneMap(texel * vK + vS), 0.0, 1.0);
 #elif defined(SHADING_GOURAUD)
     vec3 color = vColor;
 #elif defined(TEXTURED)
-    vec3 color = clamp(texel * gK + gS, 0.0, 1.0);
+    vec3 color = clamp(exposeAndToneMap(texel * gK + gS), 0.0, 1.0);
 #else
     vec3 color = gColor;
 #endif

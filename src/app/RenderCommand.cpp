@@ -1,4 +1,5 @@
 // shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time T]
+//                 [--preset] [--samples N] [--exposure EV] [--tonemap T]
 // The contract is SCENE_FORMAT.md's: on any error, one line on stderr, a non-zero exit,
 // and no output file (an existing one is left as it was).
 
@@ -7,9 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/Arguments.h"
 #include "app/Commands.h"
-#include "app/SceneOptions.h"
+#include "cli/Arguments.h"
+#include "cli/SceneOptions.h"
+#include "cli/SceneWarnings.h"
 #include "io/PngFile.h"
 #include "platform/HeadlessContext.h"
 #include "render/Renderer.h"
@@ -22,6 +24,7 @@ namespace shadelab::app {
 static const char* renderHelp =
     "usage: shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time "
     "T]\n"
+    "                       [--preset] [--samples N] [--exposure EV] [--tonemap T]\n"
     "\n"
     "Renders SCENE headless (EGL; no display or GPU needed) and writes an 8-bit RGBA PNG.\n"
     "\n"
@@ -32,6 +35,11 @@ static const char* renderHelp =
     "  --model M      override every material's lighting model (see shadelab models)\n"
     "  --shading S    override every material's shading: flat, gouraud or phong\n"
     "  --time T       seconds, for the scene's spin steps; default 0\n"
+    "  --preset       each material takes its model's preset (shadelab models lists them)\n"
+    "  --samples N    MSAA samples per pixel, 1 to 16; default 1, the reference's pixels\n"
+    "  --exposure EV  scale the lit colour by 2^EV before the clamp; default 0\n"
+    "  --tonemap T    none (default), reinhard x/(1+x) or aces (Narkowicz's fit), after\n"
+    "                 --exposure and before the sRGB encode (docs/lighting.md)\n"
     "\n"
     "On an error it prints one line, exits non-zero, and writes no file.\n";
 
@@ -47,17 +55,20 @@ static void checkPngName(const std::string& output) {
                           (std::filesystem::path(output) / "picture.png").string());
     }
     if (extension != ".png") {
-        throw UsageError("-o '" + output + "' must end in .png; render writes PNG files");
+        throw cli::UsageError("-o '" + output + "' must end in .png; render writes PNG files");
     }
 }
 
 int renderCommand(const Args& args) {
-    const Arguments parsed("render", args, withSceneOptions({{"--output", "-o"}}), 1);
+    const cli::Arguments parsed("render", args,
+                                cli::withSceneOptions({{"--output", "-o"}, {"--samples", ""}}), 1);
     if (parsed.wantsHelp()) {
         std::fputs(renderHelp, stdout);
         return 0;
     }
-    SceneRequest request = parseSceneRequest(parsed);
+    // 1 sample by default: these are the pixels the reference tests hold to the CPU renderer.
+    const int samples = cli::parseSamples(parsed.value("--samples"), 1);
+    cli::SceneRequest request = cli::parseSceneRequest(parsed);
     // The scene's name is untrusted text; the default file name keeps only safe characters.
     const std::string output =
         parsed.value("--output").value_or(scene::defaultOutputName(request.scene.name, ".png"));
@@ -67,12 +78,13 @@ int renderCommand(const Args& args) {
     const auto start = std::chrono::steady_clock::now();
     platform::HeadlessContext context;
     render::Renderer renderer;
-    const io::Image image =
-        render::renderOffscreen(renderer, request.scene, request.size, request.timeSeconds);
+    const io::Image image = render::renderOffscreen(renderer, request.scene, request.size,
+                                                    request.timeSeconds, samples);
     io::writePng(output, image);
     const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
         std::chrono::steady_clock::now() - start);
 
+    cli::printWarnings(request.warnings, "render");
     std::printf("shadelab: rendered %s at %dx%d in %lld ms on %s (GL %d.%d core) -> %s\n",
                 scene::printableWord(request.scene.name).c_str(), request.size.width,
                 request.size.height, static_cast<long long>(elapsed.count()),

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/Arguments.h"
 #include "app/Commands.h"
+#include "cli/Arguments.h"
 #include "figures/FigureCommands.h"
 #include "scene/Text.h"
 #include "viewer/ViewCommand.h"
@@ -29,6 +29,8 @@ const std::vector<Command>& commandTable() {
         {"view", "open the interactive viewer (needs a display)", shadelab::viewer::viewCommand},
         {"compare", "render a grid of lighting models x shading modes to one PNG",
          shadelab::figures::compareCommand},
+        {"sweep", "render one model with one parameter at several values, in a row",
+         shadelab::figures::sweepCommand},
         {"plot", "plot cos^h shininess curves or a BRDF lobe (SVG or PNG)",
          shadelab::figures::plotCommand},
         {"pitfalls", "render the lecture's classic mistakes beside their fixes",
@@ -69,7 +71,7 @@ int main(int argc, char** argv) {
         if (all[0] == c.name) {
             try {
                 return c.run(rest);
-            } catch (const shadelab::app::UsageError& e) {
+            } catch (const shadelab::cli::UsageError& e) {
                 // Every usage message reads "shadelab COMMAND: ..."; helpers shared by several
                 // commands cannot know which one they serve, so the name is added here.
                 const std::string message = e.what();
@@ -92,7 +94,7 @@ int main(int argc, char** argv) {
     for (const Command& c : commandTable()) {
         names.push_back(c.name);
     }
-    const std::string best = shadelab::app::nearest(all[0], names);
+    const std::string best = shadelab::cli::nearest(all[0], names);
     const std::string hint = best.empty() ? "" : "did you mean '" + best + "'? ";
     std::fprintf(stderr, "shadelab: unknown command '%s'; %s(see shadelab --help)\n",
                  shadelab::scene::printableWord(all[0]).c_str(), hint.c_str());

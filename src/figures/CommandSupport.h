@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "app/Arguments.h"
+#include "cli/Arguments.h"
 
 namespace shadelab::figures {
 
@@ -16,16 +16,18 @@ namespace shadelab::figures {
 template <class Parse> auto checkArguments(const std::string& command, Parse&& parse) {
     try {
         return std::forward<Parse>(parse)();
-    } catch (const app::UsageError& e) {
+    } catch (const cli::UsageError& e) {
         const std::string message = e.what();
         if (message.rfind(command + ":", 0) == 0) {
             throw;
         }
-        throw app::UsageError(command + ": " + message);
+        throw cli::UsageError(command + ": " + message);
     }
 }
 
 enum class FileFormat { Png, Svg };
+
+inline constexpr int maxSheetPixels = 16384; // keeps a figure a size that PNG viewers open
 
 // The format that `file`'s extension names: .png, or .svg where allowed; otherwise UsageError.
 FileFormat outputFormat(const std::string& file, const std::string& option, bool allowSvg);

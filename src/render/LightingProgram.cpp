@@ -60,6 +60,8 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
     lightCount_ = at("uLightCount");
     srgb_ = at("uSrgb");
     uvScale_ = at("uUvScale");
+    exposureEv_ = at("uExposureEv");
+    toneMap_ = at("uToneMap");
     if (textured_) {
         // The sampler's unit is the program's own business, fixed once like its attributes.
         program_.use();
@@ -138,6 +140,14 @@ void LightingProgram::setOutputSrgb(bool srgb) {
     if (currentSrgb_ != srgb) {
         gl::Program::set(srgb_, srgb ? 1 : 0);
         currentSrgb_ = srgb;
+    }
+}
+
+void LightingProgram::setDisplayTransform(const lighting::DisplayTransform& transform) {
+    if (currentTransform_ != transform) {
+        gl::Program::set(exposureEv_, static_cast<float>(transform.exposureEv));
+        gl::Program::set(toneMap_, static_cast<int>(transform.toneMap));
+        currentTransform_ = transform;
     }
 }
 

@@ -14,6 +14,7 @@
 
 #include "gl/Program.h"
 #include "gl/Texture.h"
+#include "lighting/Evaluate.h"
 #include "lighting/Material.h"
 #include "render/Teaching.h"
 #include "scene/Camera.h"
@@ -38,6 +39,7 @@ public:
     // glUseProgram, then any pending camera or light upload.
     void use();
     void setOutputSrgb(bool srgb);
+    void setDisplayTransform(const lighting::DisplayTransform& transform);
     void setModelMatrix(const glm::mat4& model);
     void setMaterial(const lighting::Material& material);
     // Textured programs only: binds `texture` to the program's own unit, and the uv scale.
@@ -70,6 +72,7 @@ private:
 
     GLint modelMatrix_, normalMatrix_, view_, projection_, eye_, ambient_, lightCount_, srgb_,
         uvScale_;
+    GLint exposureEv_, toneMap_;
     MaterialLocations material_{};
     std::array<LightLocations, scene::maxLights> lights_{};
 
@@ -80,6 +83,7 @@ private:
     std::optional<scene::CameraState> pendingCamera_;
     std::optional<scene::LightsState> pendingLights_;
     std::optional<bool> currentSrgb_;
+    std::optional<lighting::DisplayTransform> currentTransform_;
     std::size_t cameraUploads_ = 0;
     std::size_t lightUploads_ = 0;
 };

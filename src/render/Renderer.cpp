@@ -50,6 +50,7 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
         program.observe(scene.camera, scene.lights);
         program.use();
         program.setOutputSrgb(srgb);
+        program.setDisplayTransform(scene.display);
         program.setModelMatrix(world[i]);
         program.setMaterial(object.material);
         if (textured) {
@@ -65,8 +66,8 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
 }
 
 io::Image renderOffscreen(Renderer& renderer, scene::Scene& scene, scene::ImageSize size,
-                          double timeSeconds) {
-    FramebufferTarget target(size.width, size.height);
+                          double timeSeconds, int samples) {
+    FramebufferTarget target(size.width, size.height, samples);
     renderer.render(scene, target, timeSeconds);
     return target.readBack();
 }

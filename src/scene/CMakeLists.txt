@@ -2,7 +2,7 @@
 add_library(shadelab_scene STATIC
     Transform.cpp BezierPath.cpp Camera.cpp Lights.cpp Scene.cpp Texture.cpp Suggestions.cpp
     Text.cpp Budget.cpp OutputName.cpp FiniteCheck.cpp
-    SceneLoader.cpp BuiltinScenes.cpp
+    SceneLoader.cpp SceneWriter.cpp BuiltinScenes.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp
     loader/MeshReader.cpp loader/TransformReader.cpp loader/AssetReader.cpp

@@ -1,5 +1,7 @@
 #include "scene/Scene.h"
 
+#include "lighting/Registry.h"
+
 namespace shadelab::scene {
 
 std::vector<glm::mat4> Scene::worldMatrices(double timeSeconds) const {
@@ -30,6 +32,26 @@ void Scene::overrideShading(lighting::Shading shading) {
     for (auto& [name, material] : materials) {
         material.params.shading = shading;
     }
+}
+
+void Scene::applyPresets(const glm::vec3& ambientOtherwise) {
+    for (Object& object : objects) {
+        object.material = lighting::withPreset(object.material);
+    }
+    for (auto& [name, material] : materials) {
+        material.params = lighting::withPreset(material.params);
+    }
+    std::optional<float> shared;
+    bool agree = !objects.empty();
+    for (const Object& object : objects) {
+        const std::optional<float> own = lighting::model(object.material.model).preset.ambient;
+        if (!own || (shared && *shared != *own)) {
+            agree = false;
+            break;
+        }
+        shared = own;
+    }
+    lights.setAmbient(agree ? glm::vec3(*shared) : ambientOtherwise);
 }
 
 } // namespace shadelab::scene

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/MeshData.h"
+#include "lighting/Evaluate.h"
 #include "lighting/Material.h"
 #include "scene/Camera.h"
 #include "scene/Lights.h"
@@ -53,6 +54,7 @@ public:
     ImageSize size;
     glm::vec3 background{0.0f};
     ColorSpace colorSpace = ColorSpace::Linear;
+    lighting::DisplayTransform display; // --exposure, --tonemap; not in scene files (yet)
     Camera camera;
     LightSet lights;
     std::optional<Sky> sky; // drawn where no object is, instead of the background
@@ -70,6 +72,10 @@ public:
     // --model / --shading: override every material.
     void overrideModel(lighting::ModelId model);
     void overrideShading(lighting::Shading shading);
+    // --preset: every material takes its model's preset (lighting::withPreset), keeping its rd.
+    // Ia becomes the preset's ambient when every object's model has the same one (a scene
+    // switched to Strauss), and `ambientOtherwise` (normally the file's Ia) when not.
+    void applyPresets(const glm::vec3& ambientOtherwise);
 };
 
 } // namespace shadelab::scene

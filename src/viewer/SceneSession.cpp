@@ -8,6 +8,7 @@
 #include <tuple>
 #include <utility>
 
+#include "lighting/Registry.h"
 #include "render/ShaderSources.h"
 #include "scene/SceneLoader.h"
 
@@ -19,6 +20,9 @@ void SceneOverrides::applyTo(scene::Scene& scene) const {
     }
     if (shading) {
         scene.overrideShading(*shading);
+    }
+    if (preset) {
+        scene.applyPresets(scene.lights.ambient());
     }
 }
 
@@ -33,7 +37,9 @@ SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
     if (scene_->sourceFile) {
         sceneNames_.push_back(scene_->sourceFile->string());
     }
+    fileAmbient_ = scene_->lights.ambient();
     overrides_.applyTo(*scene_);
+    notePresetAmbient();
     prepare(*renderer_, *scene_); // a broken built-in shader is fatal here: nothing good to keep
 }
 
@@ -80,8 +86,21 @@ void SceneSession::toggleFlashlight() {
     }
 }
 
+void SceneSession::notePresetAmbient() {
+    // After --preset the scene's Ia is a preset's exactly when it differs from the file's.
+    presetAmbient_ = overrides_.preset && scene_ && scene_->lights.ambient() != fileAmbient_;
+}
+
 Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
-    return changeEverywhere([model](lighting::Material& m) { m.model = model; });
+    if (Failure failure = changeEverywhere([model](lighting::Material& m) {
+            m.model = model;
+            m = lighting::withPreset(m);
+        })) {
+        return failure;
+    }
+    scene_->applyPresets(presetAmbient_ ? fileAmbient_ : scene_->lights.ambient());
+    presetAmbient_ = lighting::model(model).preset.ambient.has_value();
+    return std::nullopt;
 }
 
 Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {
@@ -102,15 +121,18 @@ Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Mater
 }
 
 Failure SceneSession::adopt(scene::Scene next) {
+    const glm::vec3 ambient = next.lights.ambient();
     try {
         overrides_.applyTo(next);
         prepare(*renderer_, next);
     } catch (const std::exception& e) {
         return std::string(e.what());
     }
+    fileAmbient_ = ambient;
     // A new object, not an assignment into the old one, so no program can mistake the new
     // camera for the one it observed (their addresses differ).
     scene_ = std::make_unique<scene::Scene>(std::move(next));
+    notePresetAmbient();
     ++generation_;
     return std::nullopt;
 }
@@ -159,6 +181,7 @@ Failure SceneSession::reload() {
         const std::filesystem::path source = reloadSource();
         scene::Scene next =
             source.empty() ? scene::loadBuiltinScene(scene_->name) : scene::loadSceneFile(source);
+        const glm::vec3 ambient = next.lights.ambient();
         overrides_.applyTo(next);
         next.camera.setDesc(scene_->camera.desc());
         auto renderer =
@@ -168,6 +191,8 @@ Failure SceneSession::reload() {
         // Everything worked: only now does anything on screen change.
         scene_ = std::make_unique<scene::Scene>(std::move(next));
         renderer_ = std::move(renderer);
+        fileAmbient_ = ambient;
+        notePresetAmbient();
         usesDiskShaders_ = true;
         return std::nullopt;
     } catch (const std::exception& e) {

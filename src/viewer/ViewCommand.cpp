@@ -1,13 +1,17 @@
 // shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T] [--frames N]
-//               [--screenshot OUT.png] [--input FILE] [--shaders DIR] [--panel]
+//               [--screenshot OUT.png] [--input FILE] [--shaders DIR] [--panel] [--preset]
+//               [--exposure EV] [--tonemap T] [--samples N] [--save FILE.json]
 // Arguments only; the loop is Viewer's.
 
 #include "viewer/ViewCommand.h"
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 
-#include "app/Arguments.h"
-#include "app/SceneOptions.h"
+#include "cli/Arguments.h"
+#include "cli/SceneOptions.h"
+#include "cli/SceneWarnings.h"
 #include "viewer/Viewer.h"
 
 namespace shadelab::viewer {
@@ -16,6 +20,7 @@ namespace {
 
 const char* const viewHelp =
     "usage: shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T]\n"
+    "                     [--preset] [--exposure EV] [--tonemap T] [--samples N] [--save F.json]\n"
     "                     [--frames N --screenshot OUT.png] [--input FILE] [--shaders DIR] "
     "[--panel]\n"
     "\n"
@@ -26,32 +31,57 @@ const char* const viewHelp =
     "  --model M          every material's lighting model (also for scenes loaded later)\n"
     "  --shading S        every material's shading: flat, gouraud or phong\n"
     "  --time T           scene time of the first frame, seconds (spin steps)\n"
+    "  --preset           each material takes its model's preset (as keys 1-8 do)\n"
+    "  --exposure EV      scale the lit colour by 2^EV; --tonemap none|reinhard|aces\n"
     "  --frames N         draw N frames (fixed 1/60 s steps), then exit\n"
     "  --screenshot OUT   with --frames: save the last frame as a PNG; without: F12's file\n"
     "  --input FILE       replay timed key and mouse events, e.g. '12 key W down'\n"
     "  --shaders DIR      where R reloads the GLSL from; default: the source tree's shaders/\n"
     "  --panel            draw the panel in --frames runs and in screenshots\n"
+    "  --samples N        MSAA samples per pixel, 1 to 16; default 4 (1: render's pixels)\n"
+    "  --save FILE.json   where Ctrl+S saves the scene; default <scene name>-view.json\n"
     "\n"
-    "keys: WASD/QE move, drag to look, scroll zooms, 1-8 model, F/G/P shading, Tab next\n"
-    "scene, R reload scene and shaders, F12 screenshot, H panel, Esc quit.\n"
+    "keys: WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly, 1-8 model\n"
+    "with its preset, F/G/P shading, Tab next scene, R reload scene and shaders, F12\n"
+    "screenshot, Ctrl+S save the scene, H panel, Esc quit.\n"
     "Needs a display; without one, `shadelab render` makes the same picture headless.\n";
 
 int parseFrames(const std::string& text) {
-    const double value = app::parseNumber(text, "--frames");
+    const double value = cli::parseNumber(text, "--frames");
     if (value < 1.0 || value > 1e7 || value != static_cast<double>(static_cast<int>(value))) {
-        throw app::UsageError("view: --frames '" + text + "' should be a whole number >= 1");
+        throw cli::UsageError("view: --frames '" + text + "' should be a whole number >= 1");
     }
     return static_cast<int>(value);
+}
+
+// Checked before the window opens, so a slip costs no frames; render's -o has the same rule.
+void checkScreenshotName(const std::string& file) {
+    std::string extension = std::filesystem::path(file).extension().string();
+    for (char& c : extension) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    if (extension != ".png") {
+        const std::string stem = std::filesystem::path(file).stem().string();
+        throw cli::UsageError("view: --screenshot '" + file +
+                              "' must end in .png; view writes PNG screenshots, e.g. "
+                              "--screenshot " +
+                              (stem.empty() ? "frame" : stem) + ".png");
+    }
+    if (std::filesystem::is_directory(file)) {
+        throw cli::UsageError("view: --screenshot '" + file + "' is a directory; give a file name");
+    }
 }
 
 } // namespace
 
 int viewCommand(const std::vector<std::string>& args) {
-    const app::Arguments parsed("view", args,
-                                app::withSceneOptions({{"--frames", ""},
+    const cli::Arguments parsed("view", args,
+                                cli::withSceneOptions({{"--frames", ""},
                                                        {"--screenshot", ""},
                                                        {"--input", ""},
                                                        {"--shaders", ""},
+                                                       {"--samples", ""},
+                                                       {"--save", ""},
                                                        {"--panel", "", false}}),
                                 1);
     if (parsed.wantsHelp()) {
@@ -63,12 +93,13 @@ int viewCommand(const std::vector<std::string>& args) {
         options.frames = parseFrames(*text);
     }
     if (const auto text = parsed.value("--model")) {
-        options.overrides.model = app::parseModel(*text, "--model");
+        options.overrides.model = cli::parseModel(*text, "--model");
     }
     if (const auto text = parsed.value("--shading")) {
-        options.overrides.shading = app::parseShading(*text, "--shading");
+        options.overrides.shading = cli::parseShading(*text, "--shading");
     }
     if (const auto text = parsed.value("--screenshot")) {
+        checkScreenshotName(*text);
         options.screenshot = *text;
     }
     if (const auto text = parsed.value("--input")) {
@@ -78,11 +109,21 @@ int viewCommand(const std::vector<std::string>& args) {
         options.shaderDirectory = *text;
     }
     options.panel = parsed.has("--panel");
-    app::SceneRequest request = app::parseSceneRequest(parsed);
+    options.overrides.preset = parsed.has("--preset");
+    options.samples = cli::parseSamples(parsed.value("--samples"), 4);
+    if (const auto text = parsed.value("--save")) {
+        if (std::filesystem::path(*text).extension() != ".json") {
+            throw cli::UsageError("view: --save '" + *text +
+                                  "' must end in .json; Ctrl+S writes a scene file");
+        }
+        options.saveScene = *text;
+    }
+    cli::SceneRequest request = cli::parseSceneRequest(parsed);
     options.windowSize = request.size;
     options.startTimeSeconds = request.timeSeconds;
 
     Viewer viewer(std::move(options), std::move(request.scene));
+    cli::printWarnings(request.warnings, "view"); // the window is open: nothing failed
     return viewer.run();
 }
 

@@ -11,6 +11,7 @@
 
 #include "io/PngFile.h"
 #include "scene/OutputName.h"
+#include "scene/SceneWriter.h"
 #include "viewer/ImGuiLayer.h"
 #include "viewer/KeyBindings.h"
 #include "viewer/ViewerPanel.h"
@@ -38,6 +39,7 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
         .height = options_.windowSize.height,
         .title = "shadelab view: " + scene.name,
         .vsync = !batch,
+        .samples = options_.samples,
     });
     session_ = std::make_unique<SceneSession>(std::move(scene), options_.overrides,
                                               options_.shaderDirectory);
@@ -50,10 +52,14 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
     glfwSetMouseButtonCallback(handle, buttonCallback);
     glfwSetCursorPosCallback(handle, cursorCallback);
     glfwSetScrollCallback(handle, scrollCallback);
-    // A --frames run without --panel never draws ImGui, so it need not exist at all.
-    if (!batch || options_.panel) {
+    // A --frames run draws ImGui with --panel, or when its replay may open the panel (H) or
+    // click it; without either, ImGui need not exist at all.
+    if (!batch || options_.panel || options_.input) {
         imgui_ = std::make_unique<ImGuiLayer>(handle);
     }
+    // In a --frames run H shows and hides the panel as in a window; it starts as --panel says.
+    showPanel_ = batch ? options_.panel : true;
+    routeReplayToPanel_ = batch && options_.input.has_value();
 }
 
 Viewer::~Viewer() = default;
@@ -99,11 +105,15 @@ void Viewer::handle(const InputEvent& event) {
     case InputKind::MouseButton:
         if (event.button == GLFW_MOUSE_BUTTON_LEFT || event.button == GLFW_MOUSE_BUTTON_RIGHT) {
             dragging_ = event.pressed;
+        } else if (event.button == GLFW_MOUSE_BUTTON_MIDDLE) {
+            panning_ = event.pressed;
         }
         break;
     case InputKind::CursorMove:
         if (dragging_) {
             controller_.drag(event.x - cursorX_, event.y - cursorY_);
+        } else if (panning_) {
+            controller_.pan(event.x - cursorX_, event.y - cursorY_);
         }
         cursorX_ = event.x;
         cursorY_ = event.y;
@@ -117,8 +127,39 @@ void Viewer::handle(const InputEvent& event) {
     }
 }
 
+void Viewer::trackReplayedPointer(const InputEvent& event) {
+    if (event.kind == InputKind::CursorMove) {
+        replayedPointer_.x = event.x;
+        replayedPointer_.y = event.y;
+    } else if (event.kind == InputKind::MouseButton && event.button >= 0 && event.button < 3) {
+        replayedPointer_.down[event.button] = event.pressed;
+    } else if (event.kind == InputKind::Scroll) {
+        replayedPointer_.wheel += event.y;
+    }
+}
+
+bool Viewer::panelTakes(const InputEvent& event) const {
+    // The same rule as the window's callbacks: presses and scrolls over the panel, and keys
+    // while a text field has focus, are the panel's; releases always reach the camera.
+    switch (event.kind) {
+    case InputKind::MouseButton:
+        return event.pressed && ImGuiLayer::wantsMouse();
+    case InputKind::Scroll:
+        return ImGuiLayer::wantsMouse();
+    case InputKind::Key:
+        return event.pressed && ImGuiLayer::wantsKeyboard();
+    default:
+        return false;
+    }
+}
+
 void Viewer::handleKey(int key, bool pressed) {
-    const std::optional<KeyCommand> command = commandForKey(key);
+    if (isControlKey(key)) {
+        controlHeld_ = pressed;
+        return;
+    }
+    // A key let go is released whatever Ctrl is doing, so nothing stays held for ever.
+    const std::optional<KeyCommand> command = commandForKey(key, controlHeld_ && pressed);
     if (!command) {
         return;
     }
@@ -154,6 +195,11 @@ void Viewer::handleKey(int key, bool pressed) {
                 render::SkyAnchor anchor = session_->renderer().skyAnchor();
                 anchor.anchored = !anchor.anchored;
                 session_->renderer().setSkyAnchor(anchor);
+            } else if constexpr (std::is_same_v<C, ToggleCameraMode>) {
+                controller_.setMode(controller_.mode() == CameraMode::Orbit ? CameraMode::Fly
+                                                                            : CameraMode::Orbit);
+            } else if constexpr (std::is_same_v<C, SaveScene>) {
+                saveSceneRequested_ = true;
             }
         },
         *command);
@@ -185,7 +231,7 @@ void Viewer::afterSceneChange(int generationBefore) {
 }
 
 void Viewer::drawOverlay() {
-    const bool panel = options_.frames > 0 ? options_.panel : showPanel_;
+    const bool panel = showPanel_;
     const PanelRequests requests = panel ? drawPanel({.scene = session_->scene(),
                                                       .camera = controller_,
                                                       .stats = stats_,
@@ -216,6 +262,9 @@ void Viewer::drawOverlay() {
     if (requests.screenshot) {
         screenshotRequested_ = true;
     }
+    if (requests.saveScene) {
+        saveSceneRequested_ = true;
+    }
 }
 
 void Viewer::frame() {
@@ -232,7 +281,14 @@ void Viewer::frame() {
     lastFrameClock_ = now;
 
     window_->pollEvents();
+    replayedPointer_.wheel = 0.0;
     for (const InputEvent& event : replay_.take(frameIndex_)) {
+        if (routeReplayToPanel_) {
+            trackReplayedPointer(event);
+            if (panelTakes(event)) {
+                continue; // the panel has it, as a person's click on the panel would be
+            }
+        }
         pending_.push_back(event);
     }
     while (!pending_.empty()) {
@@ -241,6 +297,10 @@ void Viewer::frame() {
         handle(event);
     }
     controller_.update(dt, session_->scene().camera);
+    if (saveSceneRequested_) {
+        saveSceneRequested_ = false;
+        saveScene();
+    }
 
     const bool lastBatchFrame = options_.frames > 0 && frameIndex_ == options_.frames - 1;
     const bool wantImage =
@@ -255,15 +315,18 @@ void Viewer::frame() {
         } catch (const std::exception& e) {
             report(std::string(e.what()));
         }
-        if (wantImage && !options_.panel) {
+        // A --frames run's screenshot has the panel when it is shown (--panel, or H in the
+        // replay); a window's F12 only with --panel, so it matches `render` by default.
+        const bool panelInImage = options_.frames > 0 ? showPanel_ : options_.panel;
+        if (wantImage && !panelInImage) {
             captured_ = target_.readBack(); // before the panel, so it matches `render`
         }
         if (imgui_) {
-            imgui_->beginFrame();
+            imgui_->beginFrame(routeReplayToPanel_ ? &replayedPointer_ : nullptr);
             drawOverlay();
             imgui_->endFrame();
         }
-        if (wantImage && options_.panel) {
+        if (wantImage && panelInImage) {
             captured_ = target_.readBack();
         }
         if (screenshotRequested_) {
@@ -289,6 +352,26 @@ io::Image Viewer::captureFrame() {
 
 bool Viewer::wantsToQuit() const {
     return quit_ || window_->shouldClose();
+}
+
+std::filesystem::path Viewer::savePath() const {
+    return options_.saveScene ? *options_.saveScene
+                              : std::filesystem::path(session_->scene().name + "-view.json");
+}
+
+void Viewer::saveScene() {
+    // After the camera's update, so the file has the view of the frame about to be drawn;
+    // at the framebuffer's size, so `render` of it makes exactly this frame.
+    const platform::FramebufferSize size = window_->framebufferSize();
+    const std::filesystem::path path = savePath();
+    try {
+        io::writeFileAtomically(
+            path, scene::sceneToJson(session_->scene(), scene::ImageSize{size.width, size.height}));
+        std::printf("shadelab view: saved the scene to %s; shadelab render %s reproduces it\n",
+                    path.string().c_str(), path.string().c_str());
+    } catch (const std::exception& e) {
+        report(std::string(e.what()));
+    }
 }
 
 std::filesystem::path Viewer::nextScreenshotPath() {

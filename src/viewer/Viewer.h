@@ -17,13 +17,12 @@
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
 #include "viewer/FrameStats.h"
+#include "viewer/ImGuiLayer.h"
 #include "viewer/InputEvent.h"
 #include "viewer/InputReplay.h"
 #include "viewer/SceneSession.h"
 
 namespace shadelab::viewer {
-
-class ImGuiLayer;
 
 struct ViewerOptions {
     scene::ImageSize windowSize; // screen coordinates; the picture follows the framebuffer
@@ -35,6 +34,11 @@ struct ViewerOptions {
     bool panel = false;                 // --panel: draw the panel in --frames mode and screenshots
     double startTimeSeconds = 0.0;      // --time: the scene time of frame 0
     double fixedDtSeconds = 1.0 / 60.0; // --frames mode's time step, for reproducible replays
+    // --samples: MSAA of the window. `view` asks for 4; 1 here keeps the window's pixels
+    // those of `render`, which the window tests compare against.
+    int samples = 1;
+    // --save: where Ctrl+S writes the scene; default <scene name>-view.json.
+    std::optional<std::filesystem::path> saveScene;
 };
 
 class Viewer {
@@ -79,6 +83,8 @@ private:
     void afterSceneChange(int generationBefore);
     void drawOverlay();
     void saveScreenshot(const io::Image& image, const std::filesystem::path& path);
+    void saveScene();
+    std::filesystem::path savePath() const;
     std::filesystem::path nextScreenshotPath();
 
     ViewerOptions options_;
@@ -98,6 +104,15 @@ private:
     bool showPanel_ = true;
     bool quit_ = false;
     bool dragging_ = false;
+    bool panning_ = false;     // middle button down
+    bool controlHeld_ = false; // for Ctrl+S
+    bool saveSceneRequested_ = false;
+    // --frames runs: the replay's pointer, which ImGui sees (ImGuiLayer::Pointer).
+    bool routeReplayToPanel_ = false;
+    ImGuiLayer::Pointer replayedPointer_;
+    // Whether a replayed event goes to the panel rather than to the camera.
+    bool panelTakes(const InputEvent& event) const;
+    void trackReplayedPointer(const InputEvent& event);
     double cursorX_ = 0.0, cursorY_ = 0.0;
     bool screenshotRequested_ = false;
     int screenshotsSaved_ = 0;

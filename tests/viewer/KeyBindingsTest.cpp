@@ -36,6 +36,12 @@ TEST(KeyBindings, LettersAndSpecialKeys) {
     EXPECT_TRUE(std::holds_alternative<ToggleFlashlight>(*commandForKey(GLFW_KEY_L)));
     EXPECT_TRUE(std::holds_alternative<ToggleSkyAnchor>(*commandForKey(GLFW_KEY_K)));
     EXPECT_FALSE(commandForKey(GLFW_KEY_Z));
+    EXPECT_TRUE(std::holds_alternative<ToggleCameraMode>(*commandForKey(GLFW_KEY_O)));
+    // Ctrl+S saves; with Ctrl held nothing else acts, so Ctrl+W does not also fly.
+    EXPECT_TRUE(std::holds_alternative<SaveScene>(*commandForKey(GLFW_KEY_S, true)));
+    EXPECT_TRUE(std::holds_alternative<HoldMove>(*commandForKey(GLFW_KEY_S, false)));
+    EXPECT_FALSE(commandForKey(GLFW_KEY_W, true));
+    EXPECT_TRUE(isControlKey(GLFW_KEY_LEFT_CONTROL));
 }
 
 } // namespace

@@ -78,6 +78,75 @@ TEST(ViewerGl, WindowScreenshotMatchesTheHeadlessRender) {
         << "silhouettes included, at most 1% of the pixels may differ";
 }
 
+TEST(ViewerGl, ASavedSceneRendersAsTheWindowShowedIt) {
+    const std::filesystem::path dir = testing::scratchDirectory("save");
+    viewer::ViewerOptions options;
+    options.saveScene = dir / "tuned.json";
+    auto viewer = openViewer("four-spheres", std::move(options));
+    viewer->frame();
+    // Tune it: Strauss with its preset (Ia 0.2), orbit a quarter turn, zoom in, pan a little.
+    viewer->handle(key(GLFW_KEY_6, true));
+    viewer->handle(key(GLFW_KEY_6, false));
+    viewer->handle(key(GLFW_KEY_O, true));
+    viewer->handle(key(GLFW_KEY_O, false));
+    const auto mouse = [&](InputKind kind, int button, bool pressed, double x, double y) {
+        viewer->handle({.kind = kind, .button = button, .pressed = pressed, .x = x, .y = y});
+    };
+    mouse(InputKind::CursorMove, 0, false, 100, 100);
+    mouse(InputKind::MouseButton, GLFW_MOUSE_BUTTON_LEFT, true, 0, 0);
+    mouse(InputKind::CursorMove, 0, false, 160, 140);
+    mouse(InputKind::MouseButton, GLFW_MOUSE_BUTTON_LEFT, false, 0, 0);
+    mouse(InputKind::MouseButton, GLFW_MOUSE_BUTTON_MIDDLE, true, 0, 0);
+    mouse(InputKind::CursorMove, 0, false, 170, 130);
+    mouse(InputKind::MouseButton, GLFW_MOUSE_BUTTON_MIDDLE, false, 0, 0);
+    viewer->handle({.kind = InputKind::Scroll, .y = 2});
+    viewer->frame();
+    viewer->handle(key(GLFW_KEY_LEFT_CONTROL, true));
+    viewer->handle(key(GLFW_KEY_S, true));
+    viewer->handle(key(GLFW_KEY_S, false));
+    viewer->handle(key(GLFW_KEY_LEFT_CONTROL, false));
+    const io::Image shown = viewer->captureFrame(); // saves, then draws the same frame
+    ASSERT_TRUE(std::filesystem::exists(dir / "tuned.json")) << viewer->error();
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(0.2f));
+    EXPECT_EQ(viewer->camera().mode(), viewer::CameraMode::Orbit);
+
+    const testing::ProcessResult rendered =
+        testing::runShadelab("render '" + (dir / "tuned.json").string() + "' -o '" +
+                             (dir / "render.png").string() + "'");
+    ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
+    const io::Image expected = io::readPng(dir / "render.png");
+    ASSERT_EQ(expected.width(), shown.width()) << "the file has the window's size";
+    ASSERT_EQ(expected.height(), shown.height());
+    const reference::ReferenceImage ids = reference::renderReference(
+        scene::loadScene((dir / "tuned.json").string()), {shown.width(), shown.height()});
+    std::size_t interior = 0, within = 0;
+    int maxDifference = 0;
+    for (int y = 0; y < shown.height(); ++y) {
+        for (int x = 0; x < shown.width(); ++x) {
+            if (!reference::isInterior(ids, x, y)) {
+                continue;
+            }
+            const io::Rgba p = shown.at(x, y), q = expected.at(x, y);
+            const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            maxDifference = std::max(maxDifference, d);
+            ++interior;
+            within += d <= 2 ? 1 : 0;
+        }
+    }
+    std::printf("[ measured ] window vs render of the saved file: %zu/%zu interior pixels within "
+                "2/255, max difference %d/255, %zu of %d pixels differ at all\n",
+                within, interior, maxDifference, testing::countDifferent(shown, expected, 0),
+                shown.width() * shown.height());
+    EXPECT_GT(interior, 2000u) << "the tuned view should still show the spheres";
+    EXPECT_EQ(within, interior);
+    EXPECT_LE(testing::countDifferent(shown, expected, 2), 0.01 * shown.width() * shown.height());
+    // And the tuning is really in the picture: the scene's own view differs.
+    const testing::ProcessResult original = testing::runShadelab(
+        "render four-spheres --size 256x192 -o '" + (dir / "original.png").string() + "'");
+    ASSERT_EQ(original.exitCode, 0) << original.err;
+    EXPECT_GT(testing::countDifferent(io::readPng(dir / "original.png"), expected, 8), 1000u);
+}
+
 TEST(ViewerGl, ReplayedInputMovesTheCameraAsExpected) {
     const std::filesystem::path dir = testing::scratchDirectory("replay");
     testing::writeText(dir / "moves.txt", "# W for frames 0-9, then a drag and a scroll\n"
@@ -289,6 +358,101 @@ TEST(ViewerGl, ThePanelIsOnlyInScreenshotsWhenAskedFor) {
     auto plain = openViewer("four-spheres");
     const io::Image scene = plain->captureFrame();
     EXPECT_GT(testing::countDifferent(panel, scene, 8), 2000u) << "--panel draws the panel";
+}
+
+TEST(ViewerGl, HInAFramesRunShowsThePanel) {
+    const std::filesystem::path dir = testing::scratchDirectory("h-key");
+    testing::writeText(dir / "h.txt", "0 key H down\n1 key H up\n");
+    viewer::ViewerOptions options;
+    options.frames = 3;
+    options.input = dir / "h.txt";
+    auto viewer = openViewer("four-spheres", std::move(options));
+    viewer->frame();
+    viewer->frame();
+    const io::Image withPanel = viewer->captureFrame();
+    viewer.reset();
+    auto plain = openViewer("four-spheres");
+    const io::Image scene = plain->captureFrame();
+    EXPECT_GT(testing::countDifferent(withPanel, scene, 8), 2000u) << "H opened the panel";
+}
+
+// The yaw after a replayed drag from (100, 100) to (160, 100), in a --frames run.
+float yawAfterReplayedDrag(bool panel) {
+    const std::filesystem::path dir = testing::scratchDirectory(panel ? "drag-panel" : "drag");
+    testing::writeText(dir / "drag.txt", "0 mouse move 100 100\n"
+                                         "2 mouse down left\n"
+                                         "3 mouse move 160 100\n"
+                                         "4 mouse up left\n");
+    viewer::ViewerOptions options;
+    options.frames = 6;
+    options.panel = panel;
+    options.input = dir / "drag.txt";
+    auto viewer = openViewer("four-spheres", std::move(options));
+    for (int i = 0; i < 6; ++i) {
+        viewer->frame();
+    }
+    return viewer->camera().yawDegrees();
+}
+
+TEST(ViewerGl, ReplayedMouseEventsReachThePanel) {
+    // Without the panel the drag turns the camera 60 px * 0.15 deg/px; with the panel under
+    // the cursor (it covers the small window's left 348 pixels), ImGui takes the press.
+    const float free = yawAfterReplayedDrag(false);
+    const float overPanel = yawAfterReplayedDrag(true);
+    std::printf("[ measured ] yaw after a replayed drag: %.2f deg (no panel), %.2f deg (over "
+                "the panel)\n",
+                free, overPanel);
+    EXPECT_NEAR(free, 9.0f, 1e-3f);
+    EXPECT_FLOAT_EQ(overPanel, 0.0f);
+}
+
+TEST(ViewerGl, AReplayedClickOnThePanelsArrowFoldsIt) {
+    // The panel's window starts at (8, 8); its title bar's fold arrow is about 10 px further
+    // in. A click there, replayed in a --frames run, must fold the panel as a person's would.
+    const std::filesystem::path dir = testing::scratchDirectory("fold");
+    testing::writeText(dir / "click.txt", "0 mouse move 18 17\n2 mouse down left\n"
+                                          "3 mouse up left\n");
+    testing::writeText(dir / "none.txt", "0 mouse move 18 17\n");
+    const auto run = [&](const char* input) {
+        viewer::ViewerOptions options;
+        options.frames = 6;
+        options.panel = true;
+        options.input = dir / input;
+        auto viewer = openViewer("four-spheres", std::move(options));
+        for (int i = 0; i < 5; ++i) {
+            viewer->frame();
+        }
+        return viewer->captureFrame();
+    };
+    const io::Image open = run("none.txt");
+    const io::Image folded = run("click.txt");
+    auto plain = openViewer("four-spheres");
+    const io::Image scene = plain->captureFrame();
+    const std::size_t panelPixels = testing::countDifferent(open, scene, 8);
+    const std::size_t foldedPixels = testing::countDifferent(folded, scene, 8);
+    std::printf("[ measured ] pixels the panel changes: %zu open, %zu after the replayed click\n",
+                panelPixels, foldedPixels);
+    EXPECT_GT(panelPixels, 2000u);
+    EXPECT_LT(foldedPixels, panelPixels / 4) << "only the folded title bar is left";
+}
+
+TEST(ViewerGl, ModelKeysUsePresetsAndGiveTheAmbientBack) {
+    auto viewer = openViewer("four-spheres");
+    const auto press = [&](int code) {
+        viewer->handle(key(code, true));
+        viewer->handle(key(code, false));
+    };
+    press(GLFW_KEY_8); // ashikhmin-shirley: rs 0.05, Ia untouched
+    EXPECT_EQ(viewer->scene().objects[0].material.rs, glm::vec3(0.05f));
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(1.0f));
+    press(GLFW_KEY_6); // strauss: Ia 0.2 with it
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(0.2f));
+    EXPECT_FLOAT_EQ(viewer->scene().objects[2].material.smoothness, 0.8f);
+    press(GLFW_KEY_3); // phong: the scene's own Ia comes back
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(1.0f));
+    viewer->scene().lights.setAmbient(glm::vec3(0.5f)); // as the panel would
+    press(GLFW_KEY_2);
+    EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(0.5f)) << "a panel edit survives";
 }
 
 } // namespace

@@ -1,14 +1,18 @@
-#include "app/SceneOptions.h"
+#include "cli/SceneOptions.h"
 
+#include "cli/SceneWarnings.h"
+#include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 
-namespace shadelab::app {
+namespace shadelab::cli {
 
 std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra) {
-    for (const char* name : {"--size", "--model", "--shading", "--time"}) {
+    for (const char* name :
+         {"--size", "--model", "--shading", "--time", "--exposure", "--tonemap"}) {
         extra.push_back({name, "", true});
     }
+    extra.push_back({"--preset", "", false});
     return extra;
 }
 
@@ -52,17 +56,35 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     if (const auto text = parsed.value("--time")) {
         time = parseNumber(*text, "--time");
     }
+    lighting::DisplayTransform display;
+    if (const auto text = parsed.value("--exposure")) {
+        display.exposureEv = parseNumber(*text, "--exposure");
+        if (display.exposureEv < -20.0 || display.exposureEv > 20.0) {
+            throw UsageError("--exposure " + *text +
+                             " is out of range; give stops from -20 to 20, e.g. --exposure 1");
+        }
+    }
+    if (const auto text = parsed.value("--tonemap")) {
+        display.toneMap =
+            *lighting::findToneMap(choice(*text, "--tonemap", {"none", "reinhard", "aces"}));
+    }
     const std::string name =
         parsed.positionals().empty() ? std::string("four-spheres") : parsed.positionals()[0];
-    SceneRequest request{scene::loadScene(name), {}, time};
+    SceneRequest request{scene::loadScene(name), {}, time, {}};
     request.size = size.value_or(request.scene.size);
+    request.scene.display = display;
+    request.warnings = sceneWarnings(request.scene);
     if (model) {
         request.scene.overrideModel(*model);
     }
     if (shading) {
         request.scene.overrideShading(*shading);
     }
+    if (parsed.has("--preset")) {
+        // After --model, so that the preset is the one of the model the picture shows.
+        request.scene.applyPresets(request.scene.lights.ambient());
+    }
     return request;
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::cli
