@@ -205,6 +205,7 @@ TEST(TextureSharing, OneGlTexturePerFile) {
                                          "sharing");
     EXPECT_EQ(scene.objects[0].texture.texture, scene.objects[1].texture.texture);
     EXPECT_EQ(scene.objects[0].texture.texture, scene.objects[2].texture.texture);
+    testing::glContext(); // a fresh renderer, so its cache holds only this scene's textures
     render::Renderer renderer;
     render::renderOffscreen(renderer, scene, {64, 64});
     EXPECT_EQ(renderer.textures().size(), 1u);
