@@ -15,6 +15,7 @@ add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(viewer)
 add_subdirectory(figures)
+add_subdirectory(tools)
 add_subdirectory(hostile)
 add_subdirectory(fuzz)
 
