@@ -255,6 +255,15 @@ private:
     const char* name_;
 };
 
+TEST(Budget, AHugeTorusIsRefusedBeforeItIsBuilt) {
+    expectMessage(
+        loadError(sceneWith(
+            R"([{"mesh": {"type": "torus", "rings": 4096, "sides": 4096}, "material": {}}])")),
+        "bad.json:2:22: objects[0].mesh: over the triangles budget: this asks for 33554432 "
+        "triangles",
+        {});
+}
+
 TEST(Budget, TheTriangleBudgetCountsEveryObjectAndCanBeChanged) {
     const std::string two =
         R"([{"mesh": "sphere", "material": {}}, {"mesh": "sphere", "material": {}}])";
