@@ -48,6 +48,7 @@ Arguments::Arguments(const std::string& command, const std::vector<std::string>&
                 inlineValue = args[++i];
             }
             values_[spec->name] = *inlineValue;
+            everyValue_[spec->name].push_back(*inlineValue);
             continue;
         }
         if (positionals_.size() >= maxPositionals) {
@@ -64,6 +65,11 @@ std::optional<std::string> Arguments::value(const std::string& name) const {
         return std::nullopt;
     }
     return it->second;
+}
+
+std::vector<std::string> Arguments::values(const std::string& name) const {
+    const auto it = everyValue_.find(name);
+    return it == everyValue_.end() ? std::vector<std::string>{} : it->second;
 }
 
 static std::optional<int> parseInt(std::string_view text) {

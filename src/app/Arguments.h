@@ -31,12 +31,15 @@ public:
               const std::vector<OptionSpec>& options, std::size_t maxPositionals);
 
     bool has(const std::string& name) const { return values_.count(name) != 0; }
-    std::optional<std::string> value(const std::string& name) const;
+    std::optional<std::string> value(const std::string& name) const; // the last one given
+    // Every value given to a repeatable option, in order (pick's --at X,Y --at X,Y).
+    std::vector<std::string> values(const std::string& name) const;
     const std::vector<std::string>& positionals() const { return positionals_; }
     bool wantsHelp() const { return help_; }
 
 private:
     std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> everyValue_;
     std::vector<std::string> positionals_;
     bool help_ = false;
 };

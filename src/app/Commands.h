@@ -12,5 +12,6 @@ int renderCommand(const Args& args);
 int scenesCommand(const Args& args);
 int modelsCommand(const Args& args);
 int benchCommand(const Args& args);
+int pickCommand(const Args& args);
 
 } // namespace shadelab::app

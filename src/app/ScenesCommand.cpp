@@ -17,9 +17,9 @@ int scenesCommand(const Args& args) {
     }
     for (const scene::BuiltinScene& builtin : scene::builtinScenes()) {
         const scene::Scene s = scene::loadBuiltinScene(builtin.name);
-        std::printf("%-18s %4dx%-4d %zu object(s), %zu light(s)\n",
+        std::printf("%-14s %4dx%-4d %3zu object(s), %2zu light(s)  %s\n",
                     std::string(builtin.name).c_str(), s.size.width, s.size.height,
-                    s.objects.size(), s.lights.lights().size());
+                    s.objects.size(), s.lights.lights().size(), s.description.c_str());
     }
     return 0;
 }

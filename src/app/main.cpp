@@ -24,6 +24,7 @@ const std::vector<Command>& commandTable() {
     static const std::vector<Command> table{
         {"render", "render a scene to a PNG file, headless", renderCommand},
         {"scenes", "list the built-in scenes", scenesCommand},
+        {"pick", "say which object is seen at a pixel, and where", pickCommand},
         {"models", "list the lighting models, their parameters and defaults", modelsCommand},
         {"view", "open the interactive viewer (needs a display)", shadelab::viewer::viewCommand},
         {"compare", "render a grid of lighting models x shading modes to one PNG",

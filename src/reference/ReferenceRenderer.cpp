@@ -44,9 +44,11 @@ struct LightingContext {
 };
 
 // The scene's lights with every flashlight placed at the camera: at the eye, pointing at the
-// target. Computed here from the camera itself, not taken from the light set, which the
-// renderer's Observer keeps current: the two ways must agree.
-std::vector<PlacedLight> placeLights(const scene::Scene& scene) {
+// target, and every attached light on its object. Computed here from the camera and the
+// world matrices themselves, not taken from the light set, which the renderer's Observer
+// keeps current: the two ways must agree.
+std::vector<PlacedLight> placeLights(const scene::Scene& scene,
+                                     const std::vector<glm::mat4>& models) {
     const scene::CameraDesc& camera = scene.camera.desc();
     std::vector<PlacedLight> placed;
     for (const scene::Light& light : scene.lights.lights()) {
@@ -63,6 +65,11 @@ std::vector<PlacedLight> placeLights(const scene::Scene& scene) {
         if (light.type == scene::LightType::Flashlight) {
             p.position = dvec3(camera.eye);
             p.direction = dvec3(camera.target) - dvec3(camera.eye);
+        }
+        if (light.attachedTo >= 0) {
+            const glm::dmat4 model(models[static_cast<std::size_t>(light.attachedTo)]);
+            p.position = dvec3(model * glm::dvec4(dvec3(light.localPosition), 1.0));
+            p.direction = glm::normalize(glm::dmat3(model) * dvec3(light.localDirection));
         }
         placed.push_back(p);
     }
@@ -342,7 +349,9 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         scene::computeCameraState(scene.camera.desc(), size.aspectRatio());
     const glm::dmat4 viewProjection = glm::dmat4(camera.projection) * glm::dmat4(camera.view);
     const glm::dmat4 inverseViewProjection = glm::inverse(viewProjection);
-    const LightingContext ctx{placeLights(scene), dvec3(camera.eye),
+    // Each object's model matrix at time t, once: shading, lights and visibility all use it.
+    const std::vector<glm::mat4> models = scene.worldMatrices(timeSeconds);
+    const LightingContext ctx{placeLights(scene, models), dvec3(camera.eye),
                               dvec3(scene.lights.ambient())};
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
 
@@ -355,9 +364,6 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         const dvec3 a = dvec3(nearPoint) / nearPoint.w, b = dvec3(farPoint) / farPoint.w;
         return Ray{a, glm::normalize(b - a)};
     };
-
-    // Each object's model matrix at time t, once: shading and visibility both use it.
-    const std::vector<glm::mat4> models = scene.worldMatrices(timeSeconds);
 
     // Every object's vertices in world space, as the vertex stage computes them.
     std::vector<std::vector<WorldVertex>> worldVertices(scene.objects.size());
@@ -428,7 +434,8 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
             if (hit.object < 0) {
                 if (scene.sky) {
                     const dvec3 d = rayThrough(x + 0.5, y + 0.5).direction;
-                    out.image.set(x, y, quantise(lighting::toDisplay(skyColor(*scene.sky, d), srgb)));
+                    out.image.set(x, y,
+                                  quantise(lighting::toDisplay(skyColor(*scene.sky, d), srgb)));
                 } else {
                     out.image.set(x, y, quantise(background));
                 }

@@ -39,6 +39,8 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
 
     // Each model matrix once a frame, parents before children.
     const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    // Lights carried by objects follow them; nothing is uploaded when none moved.
+    scene.placeAttachedLights(world);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const scene::Object& object = scene.objects[i];
         if (!object.mesh) {

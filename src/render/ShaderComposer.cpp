@@ -43,8 +43,8 @@ static void appendFile(ComposedSource& out, const ShaderSources& sources, std::s
     // Mesa ignores the source-string number of #line, so the file index is also carried in
     // the line number itself: file K starts at line K * lineBlock + 1.
     const std::size_t index = out.sourceNames.size();
-    out.text += "#line " + std::to_string(index * gl::lineBlock + 1) + " " +
-                std::to_string(index) + "\n";
+    out.text +=
+        "#line " + std::to_string(index * gl::lineBlock + 1) + " " + std::to_string(index) + "\n";
     out.text += sources.read(file);
     out.text += "\n";
     out.sourceNames.push_back(sources.label(file));
@@ -76,9 +76,8 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     }
     out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
                               std::string(lighting::shadingName(shading)) + ">");
-    for (std::string_view file :
-         {std::string_view("models.glsl"), std::string_view("output.glsl"),
-          std::string_view("lighting.glsl"), stageFile(stage)}) {
+    for (std::string_view file : {std::string_view("models.glsl"), std::string_view("output.glsl"),
+                                  std::string_view("lighting.glsl"), stageFile(stage)}) {
         appendFile(out, sources, file);
         // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
         if (variant.normalsByModelMatrixW1) {
@@ -110,6 +109,15 @@ ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind ki
         appendFile(out, sources, "output.glsl");
     }
     appendFile(out, sources, stage == GL_VERTEX_SHADER ? "sky.vert" : "sky.frag");
+    return out;
+}
+
+ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
+    ComposedSource out;
+    out.text =
+        "#version 330 core\n#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
+    out.sourceNames.push_back("<defines for picking>");
+    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "pick.vert" : "pick.frag");
     return out;
 }
 

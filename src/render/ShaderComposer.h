@@ -33,3 +33,10 @@ namespace shadelab::render {
 ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind kind, GLenum stage);
 
 } // namespace shadelab::render
+
+namespace shadelab::render {
+
+// The pick pass's two stages (pick.vert, pick.frag): object numbers, not colours.
+ComposedSource composePickStage(const ShaderSources& sources, GLenum stage);
+
+} // namespace shadelab::render

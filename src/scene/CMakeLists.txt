@@ -1,11 +1,11 @@
 # Transform, Camera, Light, Scene and the scene-file loader. No GL at all.
 add_library(shadelab_scene STATIC
     Transform.cpp BezierPath.cpp Camera.cpp Lights.cpp Scene.cpp Texture.cpp Suggestions.cpp
-    SceneLoader.cpp BuiltinScenes.cpp
+    SceneLoader.cpp BuiltinScenes.cpp SceneEdits.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp
     loader/MeshReader.cpp loader/TransformReader.cpp loader/AssetReader.cpp
-    loader/TextureReader.cpp)
+    loader/TextureReader.cpp loader/ObjectReader.cpp)
 target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_scene
     PUBLIC shadelab_lighting shadelab_geometry shadelab_io glm::glm

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 
 namespace shadelab::scene {
 
@@ -37,8 +38,8 @@ Light Light::spot(const glm::vec3& position, const glm::vec3& direction, float i
 
 Light Light::flashlight(float innerDegrees, float outerDegrees, const glm::vec3& color,
                         const glm::vec3& attenuation) {
-    Light l = spot(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, innerDegrees, outerDegrees, color,
-                   attenuation);
+    Light l =
+        spot(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, innerDegrees, outerDegrees, color, attenuation);
     l.type = LightType::Flashlight;
     return l;
 }
@@ -47,6 +48,13 @@ Light placedFlashlight(const Light& flashlight, const glm::vec3& eye, const glm:
     Light placed = flashlight;
     placed.position = eye;
     placed.direction = forward;
+    return placed;
+}
+
+Light placedOnObject(const Light& attached, const glm::mat4& world) {
+    Light placed = attached;
+    placed.position = glm::vec3(world * glm::vec4(attached.localPosition, 1.0f));
+    placed.direction = glm::normalize(glm::mat3(world) * attached.localDirection);
     return placed;
 }
 
@@ -125,6 +133,25 @@ void LightSet::carryFlashlights(Camera& camera) {
             (*self)->followCamera(state);
         }
     });
+}
+
+void LightSet::placeAttached(const std::vector<glm::mat4>& worldMatrices) {
+    bool moved = false;
+    for (Light& light : state_.lights) {
+        if (light.attachedTo < 0 ||
+            static_cast<std::size_t>(light.attachedTo) >= worldMatrices.size()) {
+            continue;
+        }
+        const Light placed =
+            placedOnObject(light, worldMatrices[static_cast<std::size_t>(light.attachedTo)]);
+        if (!(placed == light)) {
+            light = placed;
+            moved = true;
+        }
+    }
+    if (moved) {
+        subject_.notify(state_);
+    }
 }
 
 void LightSet::followCamera(const CameraState& camera) {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "scene/Camera.h"
@@ -20,13 +21,20 @@ enum class LightType { Point, Directional, Spot, Flashlight };
 
 struct Light {
     LightType type = LightType::Point;
-    glm::vec3 position{0.0f};                // point and spot lights, world space
-    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: the way the light travels; spot: where it points
-    glm::vec3 color{1.0f};                   // Li, linear RGB
+    glm::vec3 position{0.0f}; // point and spot lights, world space
+    glm::vec3 direction{0.0f, -1.0f,
+                        0.0f}; // directional: the way the light travels; spot: where it points
+    glm::vec3 color{1.0f};     // Li, linear RGB
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; // [kc, kl, kq]: att = 1 / (kc + kl d + kq d^2)
     float innerDegrees = 15.0f;              // spot: full intensity inside this half-angle
-    float outerDegrees = 20.0f;              // spot: no light outside it; inner == outer is a hard edge
-    bool enabled = true;                     // the viewer's L key turns a flashlight off
+    float outerDegrees = 20.0f; // spot: no light outside it; inner == outer is a hard edge
+    bool enabled = true;        // the viewer's L key turns a flashlight off
+    // attachedTo: the index of the object that carries this point or spot light, -1 for none.
+    // Its position and direction above are then the placed (world) ones, and these the
+    // object-space ones they are placed from (placedOnObject).
+    int attachedTo = -1;
+    glm::vec3 localPosition{0.0f};
+    glm::vec3 localDirection{0.0f, -1.0f, 0.0f};
 
     static Light point(const glm::vec3& position, const glm::vec3& color = glm::vec3(1.0f),
                        const glm::vec3& attenuation = {1.0f, 0.0f, 0.0f});
@@ -77,6 +85,11 @@ public:
     // actually moved. Calling it again moves the subscription to the new camera.
     void carryFlashlights(Camera& camera);
 
+    // Places every light attached to an object from the objects' world matrices of this frame
+    // (index i is object i's). Observers are notified only when a light actually moved, so a
+    // frame in which nothing moved uploads nothing.
+    void placeAttached(const std::vector<glm::mat4>& worldMatrices);
+
     [[nodiscard]] Subscription subscribe(Subject<LightsState>::Observer observer) {
         return subject_.subscribe(std::move(observer), state_);
     }
@@ -92,6 +105,10 @@ private:
     Subscription cameraSubscription_;
     std::optional<CameraState> lastCamera_;
 };
+
+// Where a light attached to an object with world matrix M is: M · localPosition, and
+// normalize(mat3(M) · localDirection).
+Light placedOnObject(const Light& attached, const glm::mat4& world);
 
 // Where a flashlight carried by a camera in this state is, and where it points.
 Light placedFlashlight(const Light& flashlight, const glm::vec3& eye, const glm::vec3& forward);

@@ -14,6 +14,15 @@ std::vector<glm::mat4> Scene::worldMatrices(double timeSeconds) const {
     return world;
 }
 
+int Scene::objectIndex(const std::string& objectName) const {
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        if (!objectName.empty() && objects[i].name == objectName) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
 void Scene::overrideModel(lighting::ModelId model) {
     for (Object& object : objects) {
         object.material.model = model;

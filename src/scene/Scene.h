@@ -50,6 +50,7 @@ struct ImageSize {
 class Scene {
 public:
     std::string name = "scene";
+    std::string description; // one line for `shadelab scenes`; optional
     ImageSize size;
     glm::vec3 background{0.0f};
     ColorSpace colorSpace = ColorSpace::Linear;
@@ -66,6 +67,13 @@ public:
     // Every object's model matrix at time t, computed once, parents first:
     // M = M_parent * S1 * ... * Sn. Index i is objects[i]'s.
     std::vector<glm::mat4> worldMatrices(double timeSeconds) const;
+
+    // Carries every attachedTo light with its object (LightSet::placeAttached), from this
+    // frame's world matrices; a frame in which no carrier moved notifies no one.
+    void placeAttachedLights(const std::vector<glm::mat4>& world) { lights.placeAttached(world); }
+
+    // The index of the object called `name`, or -1 (names are unique in a scene).
+    int objectIndex(const std::string& name) const;
 
     // --model / --shading: override every material.
     void overrideModel(lighting::ModelId model);

@@ -22,6 +22,7 @@
 #include "scene/loader/MaterialReader.h"
 #include "scene/loader/MeshReader.h"
 #include "scene/loader/Messages.h"
+#include "scene/loader/ObjectReader.h"
 #include "scene/loader/PositionedJson.h"
 #include "scene/loader/TextureReader.h"
 #include "scene/loader/TransformReader.h"
@@ -30,14 +31,15 @@
 namespace shadelab::scene {
 namespace {
 
-using loader::formatNumber;
-using loader::inQuotes;
 using loader::AssetReader;
 using loader::AssetSource;
+using loader::formatNumber;
+using loader::inQuotes;
 using loader::MeshReader;
-using loader::TextureReader;
 using loader::Node;
+using loader::Readers;
 using loader::suggestion;
+using loader::TextureReader;
 using loader::unbounded;
 using loader::Validator;
 
@@ -63,55 +65,39 @@ void readFormat(const Validator& check, const Node& root) {
     }
 }
 
-// The readers that share what they load between the objects of one scene.
-struct Readers {
-    MeshReader meshes;
-    TextureReader textures;
-};
-
-Object readObject(const Validator& check, Readers& readers, const Node& node,
-                  const std::map<std::string, SurfaceMaterial>& named) {
-    check.requireObject(node, "an object with a \"mesh\" and a \"material\"");
-    check.checkKeys(node, {"name", "mesh", "material", "transform"}, " in an object");
-    Object object;
-    if (check.has(node, "name")) {
-        object.name = check.string(check.member(node, "name"));
-    }
-    object.mesh = readers.meshes.read(
-        check,
-        check.require(node, "mesh",
-                      "add \"mesh\": \"sphere\" (or plane, cube, triangle, a parametric "
-                      "or a file form)"),
-        object.meshLabel);
-    const Node materialNode = check.require(
-        node, "material", "add \"material\": the name of a material or an inline one");
-    if (materialNode.value.is_string()) {
-        const std::string name = materialNode.value.get<std::string>();
-        const auto it = named.find(name);
-        if (it == named.end()) {
-            if (named.empty()) {
-                check.fail(materialNode, "unknown material " + inQuotes(name) +
-                                             "; the scene defines no named materials: define it in "
-                                             "\"materials\" or write the material inline");
-            }
-            std::vector<std::string> names;
-            for (const auto& entry : named) {
-                names.push_back(entry.first);
-            }
-            check.fail(materialNode, "unknown material " + inQuotes(name) + "; " +
-                                         suggestion(name, names, "the named materials"));
+// Resolves every light's "attachedTo" to the index of the object it names, once the objects
+// are read (lights come first in the file, objects may come later).
+void attachLights(const Validator& check, const Node& list, const std::vector<Object>& objects,
+                  LightsState& lights) {
+    std::vector<std::string> names;
+    for (const Object& object : objects) {
+        if (!object.name.empty()) {
+            names.push_back(object.name);
         }
-        object.material = it->second.params;
-        object.texture = it->second.texture;
-    } else {
-        SurfaceMaterial material = readMaterial(check, materialNode, readers.textures);
-        object.material = material.params;
-        object.texture = material.texture;
     }
-    if (check.has(node, "transform")) {
-        object.transform = readTransform(check, check.member(node, "transform"));
+    for (std::size_t i = 0; i < lights.lights.size(); ++i) {
+        const Node light = check.element(list, i);
+        if (!check.has(light, "attachedTo")) {
+            continue;
+        }
+        const Node nameNode = check.member(light, "attachedTo");
+        const std::string name = nameNode.value.get<std::string>();
+        int index = -1;
+        for (std::size_t o = 0; o < objects.size() && index < 0; ++o) {
+            if (!name.empty() && objects[o].name == name) {
+                index = static_cast<int>(o);
+            }
+        }
+        if (index < 0) {
+            if (names.empty()) {
+                check.fail(nameNode, "unknown object " + inQuotes(name) +
+                                         "; no object has a name: give the carrier a \"name\"");
+            }
+            check.fail(nameNode, "unknown object " + inQuotes(name) + "; " +
+                                     suggestion(name, names, "the named objects"));
+        }
+        lights.lights[i].attachedTo = index;
     }
-    return object;
 }
 
 // Converts the parsed document into a Scene, checking every rule of the format.
@@ -122,8 +108,8 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
     }
     readFormat(check, root);
     check.checkKeys(root,
-                    {"format", "name", "size", "background", "colorSpace", "ambient", "camera",
-                     "lights", "materials", "objects", "sky"},
+                    {"format", "name", "description", "size", "background", "colorSpace", "ambient",
+                     "camera", "lights", "materials", "objects", "sky"},
                     " at the top level");
 
     Scene scene;
@@ -134,6 +120,9 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
         if (scene.name.empty()) {
             check.fail(nameNode, "must not be empty; leave \"name\" out to use the file's name");
         }
+    }
+    if (check.has(root, "description")) {
+        scene.description = check.string(check.member(root, "description"));
     }
     if (check.has(root, "size")) {
         const Node size = check.member(root, "size");
@@ -172,15 +161,14 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
             lights.lights.push_back(readLight(check, check.element(list, i)));
         }
     }
-    scene.lights.setAll(std::move(lights));
     if (check.has(root, "materials")) {
         const Node materials = check.member(root, "materials");
         check.requireObject(materials,
                             "an object of named materials, e.g. {\"blue\": {\"rd\": [0, 0, 1]}}");
         for (const auto& item : materials.value.items()) {
-            scene.materials.emplace(item.key(),
-                                    readMaterial(check, check.member(materials, item.key()),
-                                                 readers.textures));
+            scene.materials.emplace(
+                item.key(),
+                readMaterial(check, check.member(materials, item.key()), readers.textures));
         }
     }
     const Node objects = check.require(
@@ -191,10 +179,13 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
                    "must hold at least one object; add {\"mesh\": \"sphere\", \"material\": "
                    "{...}}");
     }
-    for (std::size_t i = 0; i < objects.value.size(); ++i) {
-        scene.objects.push_back(
-            readObject(check, readers, check.element(objects, i), scene.materials));
+    loader::readObjects(check, readers, objects, scene.materials, scene.objects);
+    if (check.has(root, "lights")) {
+        attachLights(check, check.member(root, "lights"), scene.objects, lights);
     }
+    scene.lights.setAll(std::move(lights));
+    // Attached lights start where their objects are at t = 0; the renderer moves them on.
+    scene.placeAttachedLights(scene.worldMatrices(0.0));
     if (check.has(root, "sky")) {
         scene.sky = readers.textures.readSky(check, check.member(root, "sky"));
     }

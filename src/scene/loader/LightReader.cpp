@@ -19,12 +19,12 @@ struct LightKind {
 
 const std::vector<LightKind>& lightKinds() {
     static const std::vector<LightKind> kinds{
-        {"point", LightType::Point, {"type", "position", "color", "attenuation"}},
+        {"point", LightType::Point, {"type", "position", "color", "attenuation", "attachedTo"}},
         {"directional", LightType::Directional, {"type", "direction", "color"}},
         {"spot",
          LightType::Spot,
-         {"type", "position", "direction", "color", "attenuation", "innerDegrees",
-          "outerDegrees"}},
+         {"type", "position", "direction", "color", "attenuation", "innerDegrees", "outerDegrees",
+          "attachedTo"}},
         {"flashlight",
          LightType::Flashlight,
          {"type", "color", "attenuation", "innerDegrees", "outerDegrees"}},
@@ -74,8 +74,7 @@ void checkLightKeys(const Validator& check, const Node& node, const LightKind& k
                                     inQuotes(item.key()) + " belongs to " + list +
                                     " lights; valid keys here are: " + joinQuoted(kind.keys));
         }
-        check.failKey(path,
-                      "unknown key; " + suggestion(item.key(), kind.keys, "valid keys here"));
+        check.failKey(path, "unknown key; " + suggestion(item.key(), kind.keys, "valid keys here"));
     }
 }
 
@@ -137,7 +136,14 @@ Light readLight(const Validator& check, const Node& node) {
     if (check.has(node, "color")) {
         light.color = check.color(check.member(node, "color"), 0.0, unbounded);
     }
-    if (type == LightType::Point || type == LightType::Spot) {
+    // A light attached to an object sits at its origin unless told otherwise; the loader
+    // resolves the name once the objects are read.
+    const bool attached = check.has(node, "attachedTo");
+    if (attached) {
+        check.string(check.member(node, "attachedTo"));
+    }
+    if ((type == LightType::Point || type == LightType::Spot) &&
+        (!attached || check.has(node, "position"))) {
         light.position = check.vec3(check.require(node, "position", "add \"position\": [x, y, z]"));
     }
     if (type == LightType::Directional) {
@@ -151,6 +157,8 @@ Light readLight(const Validator& check, const Node& node) {
             check.require(node, "direction", "add \"direction\": [x, y, z], where the spot points"),
             "direction");
     }
+    light.localPosition = light.position;
+    light.localDirection = light.direction;
     if (light.isPositional() && check.has(node, "attenuation")) {
         light.attenuation = readAttenuation(check, check.member(node, "attenuation"));
     }

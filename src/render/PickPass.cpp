@@ -1,0 +1,82 @@
+#include "render/PickPass.h"
+
+#include <stdexcept>
+#include <string>
+
+#include <glm/ext/matrix_projection.hpp>
+
+#include "gl/Shader.h"
+#include "render/ShaderComposer.h"
+
+namespace shadelab::render {
+
+PickPass::PickPass() : PickPass(embeddedShaderSources()) {}
+
+PickPass::PickPass(std::unique_ptr<ShaderSources> sources) : sources_(std::move(sources)) {
+    const ComposedSource vertex = composePickStage(*sources_, GL_VERTEX_SHADER);
+    const ComposedSource fragment = composePickStage(*sources_, GL_FRAGMENT_SHADER);
+    const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
+    const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
+    program_ =
+        std::make_unique<gl::Program>(std::initializer_list<const gl::Shader*>{&vs, &fs}, "pick");
+    modelViewProjection_ = program_->uniformLocation("uModelViewProjection");
+    objectId_ = program_->uniformLocation("uObjectId");
+}
+
+const GpuMesh& PickPass::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
+    CachedMesh& cached = meshes_[mesh.get()];
+    if (!cached.gpu || cached.source.lock() != mesh) {
+        cached.gpu = std::make_unique<GpuMesh>(*mesh);
+        cached.source = mesh;
+    }
+    return *cached.gpu;
+}
+
+void PickPass::draw(scene::Scene& scene, scene::ImageSize size, double timeSeconds) {
+    if (!target_ || target_->width() != size.width || target_->height() != size.height) {
+        target_ = std::make_unique<gl::IdFramebuffer>(size.width, size.height);
+    }
+    target_->bindAndClear();
+    scene.camera.setAspectRatio(size.aspectRatio());
+    const scene::CameraState& camera = scene.camera.state();
+    view_ = camera.view;
+    projection_ = camera.projection;
+    const glm::mat4 viewProjection = projection_ * view_;
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    program_->use();
+    const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const scene::Object& object = scene.objects[i];
+        if (!object.mesh) {
+            continue; // a group: nothing to hit
+        }
+        gl::Program::set(modelViewProjection_, viewProjection * world[i]);
+        glUniform1ui(objectId_, static_cast<GLuint>(i + 1));
+        gpuMesh(object.mesh).draw();
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+std::optional<PickHit> PickPass::at(int x, int y) const {
+    if (!target_) {
+        throw std::logic_error("PickPass::at before draw");
+    }
+    // Row 0 of the picture is the top; GL's row 0 is the bottom.
+    const int glY = target_->height() - 1 - y;
+    const std::uint32_t id = target_->idAt(x, glY);
+    if (id == 0) {
+        return std::nullopt;
+    }
+    const float depth = target_->depthAt(x, glY);
+    const glm::dvec4 viewport(0.0, 0.0, target_->width(), target_->height());
+    // The depth was written for the pixel's centre, so unproject the centre; in double, so
+    // inverting projection * view adds no error of its own.
+    const glm::dvec3 window(x + 0.5, glY + 0.5, static_cast<double>(depth));
+    const glm::dvec3 world =
+        glm::unProject(window, glm::dmat4(view_), glm::dmat4(projection_), viewport);
+    return PickHit{static_cast<int>(id) - 1, glm::vec3(world)};
+}
+
+} // namespace shadelab::render

@@ -1,0 +1,73 @@
+#include "scene/SceneEdits.h"
+
+#include <memory>
+#include <string>
+
+#include "geometry/Plants.h"
+#include "geometry/Random.h"
+#include "lighting/Registry.h"
+
+namespace shadelab::scene {
+
+std::size_t plantAt(Scene& scene, const glm::vec3& ground, std::uint32_t seed) {
+    geometry::Random random(seed);
+    const std::uint32_t treeSeed = static_cast<std::uint32_t>(random.integer(1, 1000000));
+    const float size = random.between(0.8, 1.6); // the tree is 2 tall: height 2 * size
+    const float turn = random.between(0.0, 360.0);
+
+    Object plant;
+    int number = 1;
+    while (scene.objectIndex("planted-" + std::to_string(number)) >= 0) {
+        ++number; // names stay unique, as the format requires
+    }
+    plant.name = "planted-" + std::to_string(number);
+    plant.mesh = std::make_shared<const geometry::MeshData>(geometry::makeTree({treeSeed}));
+    plant.meshLabel = "tree seed " + std::to_string(treeSeed);
+    if (const auto it = scene.materials.find("plant"); it != scene.materials.end()) {
+        plant.material = it->second.params;
+        plant.texture = it->second.texture;
+    } else {
+        plant.material.model = lighting::findModel("lambert").value_or(plant.material.model);
+        plant.material.rd = {0.2f, 0.45f, 0.15f};
+    }
+    // The tree stands on y = -1 of its own space: lift it by its scale to stand on `ground`.
+    plant.transform.add(std::make_unique<Translate>(ground + glm::vec3(0.0f, size, 0.0f)));
+    plant.transform.add(std::make_unique<Rotate>(glm::vec3(0.0f, 1.0f, 0.0f), turn));
+    plant.transform.add(std::make_unique<Scale>(glm::vec3(size)));
+    scene.objects.push_back(std::move(plant));
+    return scene.objects.size() - 1;
+}
+
+std::size_t subtreeSize(const Scene& scene, std::size_t index) {
+    std::size_t end = index + 1;
+    // Depth first: the subtree runs on while each object's parent lies inside it.
+    while (end < scene.objects.size() && scene.objects[end].parent >= static_cast<int>(index)) {
+        ++end;
+    }
+    return end - index;
+}
+
+void removeObject(Scene& scene, std::size_t index) {
+    const std::size_t count = subtreeSize(scene, index);
+    const int first = static_cast<int>(index), last = static_cast<int>(index + count) - 1;
+    scene.objects.erase(scene.objects.begin() + static_cast<std::ptrdiff_t>(index),
+                        scene.objects.begin() + static_cast<std::ptrdiff_t>(index + count));
+    for (Object& object : scene.objects) {
+        if (object.parent > last) {
+            object.parent -= static_cast<int>(count);
+        }
+    }
+    for (std::size_t i = 0; i < scene.lights.lights().size(); ++i) {
+        Light light = scene.lights.lights()[i];
+        if (light.attachedTo >= first && light.attachedTo <= last) {
+            light.attachedTo = -1; // it stays where its carrier was last seen
+        } else if (light.attachedTo > last) {
+            light.attachedTo -= static_cast<int>(count);
+        } else {
+            continue;
+        }
+        scene.lights.set(i, light);
+    }
+}
+
+} // namespace shadelab::scene

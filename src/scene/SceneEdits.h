@@ -1,0 +1,29 @@
+#pragma once
+// The viewer's edits of a loaded scene, kept here (no GL) so they are tested without a window:
+// planting a tree on a clicked point, and deleting an object with everything it carries. Both
+// keep the flat, depth-first object list consistent: parent indices and attachedTo lights.
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "scene/Scene.h"
+
+namespace shadelab::scene {
+
+// The scene's plant: a `tree` mesh of a seed drawn from `seed`, standing upright on `ground`
+// (its base there, its trunk along +y), at a random size (height 1.6 to 3.2) and turn about y.
+// It wears the scene's material named "plant" where there is one, else a leaf-green Lambert.
+// Appended at the top level, so the objects before it keep their numbers. Returns its index.
+std::size_t plantAt(Scene& scene, const glm::vec3& ground, std::uint32_t seed);
+
+// Removes object `index` and its descendants. Lights carried by a removed object stay where
+// they were last placed, no longer attached; later objects and their lights are renumbered.
+void removeObject(Scene& scene, std::size_t index);
+
+// The number of objects in the subtree rooted at `index` (the object itself included): in
+// depth-first order they are objects[index] to objects[index + count - 1].
+std::size_t subtreeSize(const Scene& scene, std::size_t index);
+
+} // namespace shadelab::scene

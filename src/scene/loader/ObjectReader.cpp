@@ -1,0 +1,118 @@
+// Reading the objects of the scene file and their children (see ObjectReader.h).
+
+#include "scene/loader/ObjectReader.h"
+
+#include "scene/loader/JsonPaths.h"
+#include "scene/loader/MaterialReader.h"
+#include "scene/loader/Messages.h"
+#include "scene/loader/TransformReader.h"
+
+namespace shadelab::scene::loader {
+namespace {
+
+void readNamedMaterial(const Validator& check, const Node& materialNode,
+                       const std::map<std::string, SurfaceMaterial>& named, Object& object) {
+    const std::string name = materialNode.value.get<std::string>();
+    const auto it = named.find(name);
+    if (it == named.end()) {
+        if (named.empty()) {
+            check.fail(materialNode, "unknown material " + inQuotes(name) +
+                                         "; the scene defines no named materials: define it in "
+                                         "\"materials\" or write the material inline");
+        }
+        std::vector<std::string> names;
+        for (const auto& entry : named) {
+            names.push_back(entry.first);
+        }
+        check.fail(materialNode, "unknown material " + inQuotes(name) + "; " +
+                                     suggestion(name, names, "the named materials"));
+    }
+    object.material = it->second.params;
+    object.texture = it->second.texture;
+}
+
+// The mesh and material of a drawn object; a group (children, no mesh) has neither.
+void readSurface(const Validator& check, Readers& readers, const Node& node,
+                 const std::map<std::string, SurfaceMaterial>& named, Object& object) {
+    const bool hasChildren = check.has(node, "children");
+    if (!check.has(node, "mesh") && hasChildren) {
+        if (check.has(node, "material")) {
+            check.failKey(memberPath(node.path, "material"),
+                          "a group (an object with children and no \"mesh\") draws nothing, so "
+                          "it has no material; add a \"mesh\" or remove \"material\"");
+        }
+        return;
+    }
+    object.mesh = readers.meshes.read(
+        check,
+        check.require(node, "mesh",
+                      "add \"mesh\": \"sphere\" (or plane, cube, triangle, a parametric "
+                      "or a file form), or \"children\" to make it a group"),
+        object.meshLabel);
+    const Node materialNode = check.require(
+        node, "material", "add \"material\": the name of a material or an inline one");
+    if (materialNode.value.is_string()) {
+        readNamedMaterial(check, materialNode, named, object);
+    } else {
+        SurfaceMaterial material = readMaterial(check, materialNode, readers.textures);
+        object.material = material.params;
+        object.texture = material.texture;
+    }
+}
+
+// Names are unique in the whole scene, since attachedTo and picking refer to objects by them.
+void checkUniqueName(const Validator& check, const Node& nameNode, const std::string& name,
+                     const std::vector<Object>& objects) {
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        if (objects[i].name == name) {
+            check.fail(nameNode, "the name " + inQuotes(name) + " is already object " +
+                                     std::to_string(i) +
+                                     "'s; names are unique in the whole scene, so rename one");
+        }
+    }
+}
+
+void readObject(const Validator& check, Readers& readers, const Node& node,
+                const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
+                int parent) {
+    check.requireObject(node, "an object with a \"mesh\" and a \"material\"");
+    check.checkKeys(node, {"name", "mesh", "material", "transform", "children"}, " in an object");
+    Object object;
+    object.parent = parent;
+    if (check.has(node, "name")) {
+        const Node nameNode = check.member(node, "name");
+        object.name = check.string(nameNode);
+        if (!object.name.empty()) {
+            checkUniqueName(check, nameNode, object.name, objects);
+        }
+    }
+    if (check.has(node, "children")) {
+        const Node children = check.member(node, "children");
+        check.requireArray(children, "a list of objects");
+        if (children.value.empty() && !check.has(node, "mesh")) {
+            check.fail(children, "a group with nothing in it draws nothing; add an object to "
+                                 "\"children\" or give the object a \"mesh\"");
+        }
+    }
+    readSurface(check, readers, node, named, object);
+    if (check.has(node, "transform")) {
+        object.transform = readTransform(check, check.member(node, "transform"));
+    }
+    const int index = static_cast<int>(objects.size());
+    objects.push_back(std::move(object));
+    if (check.has(node, "children")) {
+        readObjects(check, readers, check.member(node, "children"), named, objects, index);
+    }
+}
+
+} // namespace
+
+void readObjects(const Validator& check, Readers& readers, const Node& list,
+                 const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
+                 int parent) {
+    for (std::size_t i = 0; i < list.value.size(); ++i) {
+        readObject(check, readers, check.element(list, i), named, objects, parent);
+    }
+}
+
+} // namespace shadelab::scene::loader

@@ -1,0 +1,29 @@
+#pragma once
+// Reading the scene file's "objects": each object, its "children" depth first, and the rules
+// of the hierarchy (SCENE_FORMAT.md, Hierarchy): a group has children and no mesh, names are
+// unique in the whole scene, and objects are numbered parent first, then its children.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scene/Scene.h"
+#include "scene/loader/MeshReader.h"
+#include "scene/loader/TextureReader.h"
+#include "scene/loader/Validator.h"
+
+namespace shadelab::scene::loader {
+
+// The readers that share what they load between the objects of one scene.
+struct Readers {
+    MeshReader meshes;
+    TextureReader textures;
+};
+
+// Appends the objects of the list `list` (and all their children) to `objects`, in depth-first
+// order; `parent` is the index their parent has there, -1 for the top level.
+void readObjects(const Validator& check, Readers& readers, const Node& list,
+                 const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
+                 int parent = -1);
+
+} // namespace shadelab::scene::loader
