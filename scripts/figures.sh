@@ -31,6 +31,12 @@ trap 'rm -rf "$tmp"' EXIT
 "$bin" plot lobe --model ward,ashikhmin-shirley,lambert --incidence 30 \
     -o "$tmp/lobe-anisotropic.png"
 "$bin" pitfalls -o "$tmp/pitfalls"
+"$bin" render forest --size 640x360 -o "$tmp/forest.png"
+"$bin" render forest-night --size 640x360 --time 3 -o "$tmp/forest-night.png"
+for t in 0 6 12; do
+    "$bin" render solar-system --size 640x360 --time $t -o "$tmp/solar-system-t$t.png"
+done
+"$bin" render showcase --size 640x360 --time 2 -o "$tmp/showcase.png"
 
 # One caption per pitfall, taken from the index page so that the gallery and the page can
 # never disagree: "<img src=...>" gives the file, "<figcaption>" the text.
@@ -102,6 +108,47 @@ bound at grazing angles, so its curve is clipped at the rim there.
 
 ![Anisotropic lobes in the tangent and bitangent planes](images/lobe-anisotropic.png)
 
+## The built-in scenes of the semester
+
+`shadelab render forest --size 640x360`: 64 trees and 64 bushes of 24 seeds each, placed by
+a fixed-seed generator (scripts/make-forests.py writes scenes/forest.json), on a ground whose
+checker texture repeats 30 times (`uvScale`), under a gradient sky and a sun from behind the
+camera's left shoulder. The trunks and crowns share one texture, the tree atlas.
+
+![The forest by day](images/forest.png)
+
+`shadelab render forest-night --size 640x360 --time 3`: the same forest in the dark, lit by the
+flashlight the camera carries (the bright ellipse on the ground) and by five fireflies, small
+constant-colour icospheres on closed Bézier loops, each carrying a point light
+(`"attachedTo"`) that lights the crowns and grass around it.
+
+![The forest by night, with fireflies](images/forest-night.png)
+
+`shadelab render solar-system --size 640x360 --time T` for T = 0, 6 and 12: the sun is a point
+light attached to the sun's sphere; the planets ride on spinning groups (orbits) and spin on
+their own axes; the moon's orbit is a group inside the earth's system, so it circles the earth
+as the earth circles the sun; the comet's nucleus and tail are one group on a closed Bézier
+loop with `align`, so the tail trails behind.
+
+![The solar system at t = 0](images/solar-system-t0.png)
+![The solar system at t = 6](images/solar-system-t6.png)
+![The solar system at t = 12](images/solar-system-t12.png)
+
+`shadelab render showcase --size 640x360 --time 2`: every lighting model three times, left to
+right constant, Lambert, Phong, Blinn-Phong, Cook-Torrance, Strauss, Ward and
+Ashikhmin-Shirley, on teapots (back, every other one spinning), tori (middle, all spinning) and
+cylinders, cones and icospheres (front, in Phong, Gouraud and flat shading).
+
+![Every lighting model on the new meshes](images/showcase.png)
+
+A viewer screenshot after a right click planted a tree in the forest (made under Xvfb, not by
+this script, since it needs a window):
+`shadelab view forest --size 640x360 --frames 6 --input plant.txt --screenshot viewer-planted.png`
+with `plant.txt` holding `2 click 320 250 right` and `3 click 320 250`: the new tree stands in
+the clearing, selected, so outlined in orange.
+
+![The forest in the viewer after a right click planted a tree](images/viewer-planted.png)
+
 ## The lecture's pitfalls, each beside its fix
 
 `shadelab pitfalls -o pitfalls` renders each mistake for real, through the teaching paths of
@@ -114,7 +161,9 @@ MD
 
 rm -rf "$images/pitfalls"
 mv "$tmp/pitfalls" "$images/pitfalls"
-for f in compare-grid.png models.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png; do
+for f in compare-grid.png models.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png \
+    forest.png forest-night.png solar-system-t0.png solar-system-t6.png solar-system-t12.png \
+    showcase.png; do
     mv "$tmp/$f" "$images/$f"
 done
 mv "$tmp/gallery.md" "$root/docs/gallery.md"

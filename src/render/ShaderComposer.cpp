@@ -121,4 +121,15 @@ ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
     return out;
 }
 
+ComposedSource composeOverlayStage(const ShaderSources& sources, GLenum stage) {
+    if (stage == GL_VERTEX_SHADER) {
+        return composePickStage(sources, stage);
+    }
+    ComposedSource out;
+    out.text = "#version 330 core\n";
+    out.sourceNames.push_back("<defines for the overlay>");
+    appendFile(out, sources, "overlay.frag");
+    return out;
+}
+
 } // namespace shadelab::render

@@ -98,4 +98,16 @@ glm::mat3 normalMatrix(const glm::mat4& model) {
     return glm::transpose(glm::inverse(glm::mat3(model)));
 }
 
+Transform::BezierPlacement Transform::bezier(double timeSeconds) const {
+    BezierPlacement placement;
+    for (const auto& step : steps_) {
+        if (const auto* follow = dynamic_cast<const FollowBezier*>(step.get())) {
+            placement.path = &follow->path();
+            return placement;
+        }
+        placement.before = placement.before * step->matrix(timeSeconds);
+    }
+    return {};
+}
+
 } // namespace shadelab::scene

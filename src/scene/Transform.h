@@ -102,6 +102,14 @@ public:
     std::unique_ptr<TransformStep> clone() const override;
     std::size_t size() const { return steps_.size(); }
 
+    // The first bezier step, and the product of the steps before it at time t: the curve in
+    // the object's parent space is `before` applied to the path's points (the viewer draws it).
+    struct BezierPlacement {
+        const BezierPath* path = nullptr;
+        glm::mat4 before{1.0f};
+    };
+    BezierPlacement bezier(double timeSeconds) const;
+
 private:
     std::vector<std::unique_ptr<TransformStep>> steps_;
 };

@@ -13,8 +13,10 @@ namespace {
 
 const std::vector<std::pair<std::string_view, int>>& namedKeys() {
     static const std::vector<std::pair<std::string_view, int>> keys{
-        {"TAB", GLFW_KEY_TAB},     {"ESCAPE", GLFW_KEY_ESCAPE}, {"ESC", GLFW_KEY_ESCAPE},
-        {"SPACE", GLFW_KEY_SPACE}, {"ENTER", GLFW_KEY_ENTER},   {"LEFT_SHIFT", GLFW_KEY_LEFT_SHIFT},
+        {"TAB", GLFW_KEY_TAB},       {"ESCAPE", GLFW_KEY_ESCAPE},
+        {"ESC", GLFW_KEY_ESCAPE},    {"SPACE", GLFW_KEY_SPACE},
+        {"ENTER", GLFW_KEY_ENTER},   {"LEFT_SHIFT", GLFW_KEY_LEFT_SHIFT},
+        {"DELETE", GLFW_KEY_DELETE}, {"DEL", GLFW_KEY_DELETE},
     };
     return keys;
 }

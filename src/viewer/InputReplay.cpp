@@ -75,6 +75,32 @@ private:
     std::vector<std::string> words_;
 };
 
+int parseButton(const LineParser& p, const std::string& button) {
+    if (button == "left") {
+        return 0;
+    }
+    if (button == "right") {
+        return 1;
+    }
+    if (button == "middle") {
+        return 2;
+    }
+    p.fail("unknown mouse button '" + button + "'; use left, right or middle");
+}
+
+// "FRAME click X Y [left|right|middle]": the cursor to (X, Y), a press and a release there,
+// which the viewer takes as a click (a press and release without a drag).
+std::vector<InputEvent> parseClick(const LineParser& p) {
+    if (p.size() != 4 && p.size() != 5) {
+        p.expectCount(5, "FRAME click X Y [left|right|middle]");
+    }
+    const double x = p.number(2, "X"), y = p.number(3, "Y");
+    const int button = parseButton(p, p.size() == 5 ? p.word(4) : "left");
+    return {{.kind = InputKind::CursorMove, .x = x, .y = y},
+            {.kind = InputKind::MouseButton, .button = button, .pressed = true},
+            {.kind = InputKind::MouseButton, .button = button, .pressed = false}};
+}
+
 InputEvent parseEvent(const LineParser& p) {
     InputEvent event;
     const std::string& what = p.word(1);
@@ -98,16 +124,7 @@ InputEvent parseEvent(const LineParser& p) {
         }
         event.kind = InputKind::MouseButton;
         event.pressed = p.upDown(2);
-        const std::string button = p.size() == 4 ? p.word(3) : "left";
-        if (button == "left") {
-            event.button = 0;
-        } else if (button == "right") {
-            event.button = 1;
-        } else if (button == "middle") {
-            event.button = 2;
-        } else {
-            p.fail("unknown mouse button '" + button + "'; use left, right or middle");
-        }
+        event.button = parseButton(p, p.size() == 4 ? p.word(3) : "left");
     } else if (what == "scroll") {
         p.expectCount(3, "FRAME scroll DY");
         event.kind = InputKind::Scroll;
@@ -118,7 +135,7 @@ InputEvent parseEvent(const LineParser& p) {
         event.x = p.integer(2, "WIDTH", 1);
         event.y = p.integer(3, "HEIGHT", 1);
     } else {
-        p.fail("unknown event '" + what + "'; use key, mouse, scroll or resize");
+        p.fail("unknown event '" + what + "'; use key, mouse, click, scroll or resize");
     }
     return event;
 }
@@ -145,7 +162,13 @@ InputReplay InputReplay::parse(std::string_view text, const std::string& label) 
             p.fail("frame " + std::to_string(frame) + " comes after frame " +
                    std::to_string(replay.lastFrame()) + "; frames must not go backwards");
         }
-        replay.events_.push_back({frame, parseEvent(p)});
+        if (p.word(1) == "click") {
+            for (const InputEvent& event : parseClick(p)) {
+                replay.events_.push_back({frame, event});
+            }
+        } else {
+            replay.events_.push_back({frame, parseEvent(p)});
+        }
     }
     return replay;
 }

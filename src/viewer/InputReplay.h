@@ -7,6 +7,7 @@
 //   12 key W down          a key, by name (W, 1, TAB, ESCAPE, F12, ...), down or up
 //   30 mouse down left     a mouse button: left, right or middle (default left)
 //   31 mouse move 140 96   the cursor, in window coordinates
+//   32 click 140 96 right  move there, press and release: a click (default left)
 //   40 scroll -1           the scroll wheel's vertical offset
 //   50 resize 320 160      the window's new size in screen coordinates
 //

@@ -37,6 +37,10 @@ std::optional<KeyCommand> commandForKey(int key) {
         return Quit{};
     case GLFW_KEY_H:
         return TogglePanel{};
+    case GLFW_KEY_DELETE:
+        return DeleteSelected{};
+    case GLFW_KEY_B:
+        return ToggleCurves{};
     default:
         break;
     }
@@ -51,7 +55,8 @@ std::optional<KeyCommand> commandForKey(int key) {
 
 std::string_view keyHelp() {
     return "WASD/QE move, drag to look, scroll zooms | 1-8 model, F/G/P shading | "
-           "Tab next scene, R reload, F12 screenshot, H panel, Esc quit";
+           "Tab next scene, R reload, F12 screenshot, H panel, Esc quit | click selects, "
+           "right-click plants, Del deletes, B curve";
 }
 
 } // namespace shadelab::viewer

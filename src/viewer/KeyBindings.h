@@ -24,9 +24,11 @@ struct Reload {};
 struct Screenshot {};
 struct Quit {};
 struct TogglePanel {};
+struct DeleteSelected {}; // Delete: removes the selected object and what it carries
+struct ToggleCurves {};   // B: the selected object's Bezier curve and control polygon
 
 using KeyCommand = std::variant<HoldMove, ChooseModel, ChooseShading, NextScene, Reload, Screenshot,
-                                Quit, TogglePanel>;
+                                Quit, TogglePanel, DeleteSelected, ToggleCurves>;
 
 // The command bound to a GLFW key code, if any.
 std::optional<KeyCommand> commandForKey(int key);

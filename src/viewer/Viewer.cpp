@@ -96,9 +96,7 @@ void Viewer::handle(const InputEvent& event) {
         handleKey(event.key, event.pressed);
         break;
     case InputKind::MouseButton:
-        if (event.button == GLFW_MOUSE_BUTTON_LEFT || event.button == GLFW_MOUSE_BUTTON_RIGHT) {
-            dragging_ = event.pressed;
-        }
+        handleButton(event.button, event.pressed);
         break;
     case InputKind::CursorMove:
         if (dragging_) {
@@ -113,6 +111,51 @@ void Viewer::handle(const InputEvent& event) {
     case InputKind::Resize:
         window_->setSize(static_cast<int>(event.x), static_cast<int>(event.y));
         break;
+    }
+}
+
+void Viewer::handleButton(int button, bool pressed) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) {
+        return;
+    }
+    dragging_ = pressed;
+    if (pressed) {
+        pressedButton_ = button;
+        pressX_ = cursorX_;
+        pressY_ = cursorY_;
+        return;
+    }
+    // A release near its press is a click; farther away it ends a look-around drag.
+    const double dx = cursorX_ - pressX_, dy = cursorY_ - pressY_;
+    const bool isClick =
+        button == pressedButton_ &&
+        dx * dx + dy * dy <= SceneInteraction::clickSlopPixels * SceneInteraction::clickSlopPixels;
+    pressedButton_ = -1;
+    if (isClick) {
+        click(button);
+    }
+}
+
+void Viewer::click(int button) {
+    // The cursor is in screen coordinates; the picture is in framebuffer pixels (they differ
+    // on a HiDPI screen).
+    const platform::FramebufferSize framebuffer = window_->framebufferSize();
+    int width = 0, height = 0;
+    glfwGetWindowSize(window_->handle(), &width, &height);
+    if (width <= 0 || height <= 0 || framebuffer.width <= 0 || framebuffer.height <= 0) {
+        return;
+    }
+    const int x = static_cast<int>(cursorX_ * framebuffer.width / width);
+    const int y = static_cast<int>(cursorY_ * framebuffer.height / height);
+    const scene::ImageSize size{framebuffer.width, framebuffer.height};
+    try {
+        const std::string message =
+            button == GLFW_MOUSE_BUTTON_LEFT
+                ? interaction_.leftClick(session_->scene(), size, time_, x, y)
+                : interaction_.rightClick(session_->scene(), size, time_, x, y);
+        std::printf("shadelab view: %s\n", message.c_str());
+    } catch (const std::exception& e) {
+        report(std::string(e.what()));
     }
 }
 
@@ -147,6 +190,11 @@ void Viewer::handleKey(int key, bool pressed) {
                 quit_ = true;
             } else if constexpr (std::is_same_v<C, TogglePanel>) {
                 showPanel_ = !showPanel_;
+            } else if constexpr (std::is_same_v<C, DeleteSelected>) {
+                std::printf("shadelab view: %s\n",
+                            interaction_.deleteSelected(session_->scene()).c_str());
+            } else if constexpr (std::is_same_v<C, ToggleCurves>) {
+                interaction_.toggleCurves();
             }
         },
         *command);
@@ -156,6 +204,7 @@ void Viewer::reload() {
     const Failure failure = session_->reload();
     report(failure);
     if (!failure) {
+        interaction_.forget(); // the reloaded scene's objects are new ones
         error_.clear();
         std::printf("shadelab view: reloaded %s and the shaders in %s\n",
                     session_->scene().name.c_str(), session_->shaderDirectory().string().c_str());
@@ -171,6 +220,7 @@ void Viewer::report(const Failure& failure) {
 
 void Viewer::afterSceneChange(int generationBefore) {
     if (session_->sceneGeneration() != generationBefore) {
+        interaction_.forget();
         sceneCamera_ = session_->scene().camera.desc();
         controller_.reset(sceneCamera_);
         glfwSetWindowTitle(window_->handle(), ("shadelab view: " + session_->scene().name).c_str());
@@ -186,7 +236,8 @@ void Viewer::drawOverlay() {
                                                       .context = window_->info(),
                                                       .framebuffer = window_->framebufferSize(),
                                                       .diskShaders = session_->usesDiskShaders(),
-                                                      .error = error_})
+                                                      .error = error_,
+                                                      .selected = interaction_.selected()})
                                          : drawErrorOnly(error_);
     if (requests.dismissError) {
         error_.clear();
@@ -245,6 +296,7 @@ void Viewer::frame() {
         target_.resize(size.width, size.height);
         try {
             session_->renderer().render(session_->scene(), target_, time_);
+            interaction_.drawOverlay(session_->scene(), session_->scene().camera.state(), time_);
         } catch (const std::exception& e) {
             report(std::string(e.what()));
         }

@@ -19,6 +19,7 @@
 #include "viewer/FrameStats.h"
 #include "viewer/InputEvent.h"
 #include "viewer/InputReplay.h"
+#include "viewer/SceneInteraction.h"
 #include "viewer/SceneSession.h"
 
 namespace shadelab::viewer {
@@ -64,6 +65,7 @@ public:
     render::Renderer& renderer() { return session_->renderer(); }
     SceneSession& session() { return *session_; }
     CameraController& camera() { return controller_; }
+    SceneInteraction& interaction() { return interaction_; }
     platform::Window& window() { return *window_; }
     const std::string& error() const { return error_; }
 
@@ -74,6 +76,8 @@ private:
     static void scrollCallback(GLFWwindow* window, double dx, double dy);
 
     void handleKey(int key, bool pressed);
+    void handleButton(int button, bool pressed);
+    void click(int button);
     void reload();
     void report(const Failure& failure);
     void afterSceneChange(int generationBefore);
@@ -99,6 +103,9 @@ private:
     bool quit_ = false;
     bool dragging_ = false;
     double cursorX_ = 0.0, cursorY_ = 0.0;
+    int pressedButton_ = -1;             // a press that may become a click
+    double pressX_ = 0.0, pressY_ = 0.0; // where it went down
+    SceneInteraction interaction_;
     bool screenshotRequested_ = false;
     int screenshotsSaved_ = 0;
     bool capture_ = false;

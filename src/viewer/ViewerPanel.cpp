@@ -110,55 +110,85 @@ void materialParameters(lighting::Material& m, const lighting::ModelInfo& info) 
     }
 }
 
+// One object's material: model, shading and the parameters its model reads.
+void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& requests) {
+    const auto models = lighting::models();
+    scene::Object& object = view.scene.objects[i];
+    lighting::Material& m = object.material;
+    std::optional<lighting::ModelId> newModel;
+    std::optional<lighting::Shading> newShading;
+    if (ImGui::BeginCombo("model", std::string(models[m.model].name).c_str())) {
+        for (std::size_t k = 0; k < models.size(); ++k) {
+            const std::string name = std::to_string(k + 1) + " " + std::string(models[k].name);
+            if (ImGui::Selectable(name.c_str(), m.model == k)) {
+                newModel = static_cast<lighting::ModelId>(k);
+            }
+        }
+        ImGui::EndCombo();
+    }
+    int shading = static_cast<int>(m.shading);
+    for (lighting::Shading s : lighting::allShadings) {
+        if (s != lighting::Shading::Flat) {
+            ImGui::SameLine();
+        }
+        if (ImGui::RadioButton(std::string(lighting::shadingName(s)).c_str(), &shading,
+                               static_cast<int>(s))) {
+            newShading = s;
+        }
+    }
+    materialParameters(m, models[m.model]);
+    if (ImGui::SmallButton("apply to every object")) {
+        for (std::size_t k = 0; k < view.scene.objects.size(); ++k) {
+            requests.materials.emplace_back(k, m);
+        }
+    }
+    if (newModel || newShading) {
+        lighting::Material wanted = m;
+        wanted.model = newModel.value_or(m.model);
+        wanted.shading = newShading.value_or(m.shading);
+        requests.materials.emplace_back(i, wanted);
+    }
+}
+
+std::string objectLabel(const scene::Object& object, std::size_t i) {
+    return (object.name.empty() ? "object " + std::to_string(i) : object.name) + " (" +
+           (object.mesh ? object.meshLabel : std::string("group")) + ")";
+}
+
+// What a left click selected: its name and, for a drawn object, its material.
+void selectionSection(const PanelView& view, PanelRequests& requests) {
+    if (view.selected < 0 || static_cast<std::size_t>(view.selected) >= view.scene.objects.size()) {
+        ImGui::TextUnformatted("Click an object to select it; right-click plants a tree.");
+        return;
+    }
+    const auto i = static_cast<std::size_t>(view.selected);
+    if (!ImGui::CollapsingHeader("Selected", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    ImGui::Text("%s, object %zu", objectLabel(view.scene.objects[i], i).c_str(), i);
+    ImGui::TextUnformatted("Del deletes it, B shows its Bezier curve");
+    if (view.scene.objects[i].mesh) {
+        ImGui::PushID("selected");
+        objectMaterial(view, i, requests);
+        ImGui::PopID();
+    }
+}
+
 void materialsSection(const PanelView& view, PanelRequests& requests) {
     if (!ImGui::CollapsingHeader("Materials", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
     }
-    const auto models = lighting::models();
     for (std::size_t i = 0; i < view.scene.objects.size(); ++i) {
         scene::Object& object = view.scene.objects[i];
+        if (!object.mesh) {
+            continue; // a group has no material
+        }
         ImGui::PushID(static_cast<int>(i));
-        const std::string label =
-            (object.name.empty() ? "object " + std::to_string(i) : object.name) + " (" +
-            object.meshLabel + ")";
+        const std::string label = objectLabel(object, i);
         // The first object starts open, so the panel shows at once what can be tuned.
         if (ImGui::TreeNodeEx("object", i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s",
                               label.c_str())) {
-            lighting::Material& m = object.material;
-            std::optional<lighting::ModelId> newModel;
-            std::optional<lighting::Shading> newShading;
-            if (ImGui::BeginCombo("model", std::string(models[m.model].name).c_str())) {
-                for (std::size_t k = 0; k < models.size(); ++k) {
-                    const std::string name =
-                        std::to_string(k + 1) + " " + std::string(models[k].name);
-                    if (ImGui::Selectable(name.c_str(), m.model == k)) {
-                        newModel = static_cast<lighting::ModelId>(k);
-                    }
-                }
-                ImGui::EndCombo();
-            }
-            int shading = static_cast<int>(m.shading);
-            for (lighting::Shading s : lighting::allShadings) {
-                if (s != lighting::Shading::Flat) {
-                    ImGui::SameLine();
-                }
-                if (ImGui::RadioButton(std::string(lighting::shadingName(s)).c_str(), &shading,
-                                       static_cast<int>(s))) {
-                    newShading = s;
-                }
-            }
-            materialParameters(m, models[m.model]);
-            if (ImGui::SmallButton("apply to every object")) {
-                for (std::size_t k = 0; k < view.scene.objects.size(); ++k) {
-                    requests.materials.emplace_back(k, m);
-                }
-            }
-            if (newModel || newShading) {
-                lighting::Material wanted = m;
-                wanted.model = newModel.value_or(m.model);
-                wanted.shading = newShading.value_or(m.shading);
-                requests.materials.emplace_back(i, wanted);
-            }
+            objectMaterial(view, i, requests);
             ImGui::TreePop();
         }
         ImGui::PopID();
@@ -258,6 +288,7 @@ PanelRequests drawPanel(const PanelView& view) {
         ImGui::Separator();
         errorBox(view.error, requests);
         scenesSection(view, requests);
+        selectionSection(view, requests);
         materialsSection(view, requests);
         lightsSection(view);
         cameraSection(view, requests);

@@ -30,6 +30,7 @@ struct PanelView {
     platform::FramebufferSize framebuffer;
     bool diskShaders = false;
     const std::string& error; // empty when the last change worked
+    int selected = -1;        // the object a left click selected, -1 for none
 };
 
 struct PanelRequests {

@@ -23,16 +23,17 @@ std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
-// Four-spheres from above: 1 unit is 720 / (2 * 8 * tan 30) = 78 pixels, so east's top,
-// (2, 1, 0), is at pixel (796, 360); the corner sees the background.
+// Four-spheres from above: at east's top, (2, 1, 0), 7 units below the eye, 1 unit is
+// 720 / (2 * 7 * tan 30) = 89.1 pixels, so the top is seen at pixel (818, 360); the corner
+// sees the background.
 TEST(PickCli, EachPixelGetsOneJsonLineInOrder) {
     Sandbox sandbox;
-    const RunResult r = sandbox.run({"pick", "--at", "796,360", "--at", "0,0", "--at=484,360"});
+    const RunResult r = sandbox.run({"pick", "--at", "818,360", "--at", "0,0", "--at=461,360"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::vector<std::string> out = lines(r.out);
     ASSERT_EQ(out.size(), 3u) << r.out;
     EXPECT_EQ(
-        out[0].rfind(R"({"pixel": [796, 360], "object": "east", "index": 0, "position": [)", 0), 0u)
+        out[0].rfind(R"({"pixel": [818, 360], "object": "east", "index": 0, "position": [)", 0), 0u)
         << out[0];
     EXPECT_EQ(out[1], R"({"pixel": [0, 0], "object": null, "index": null})");
     EXPECT_NE(out[2].find(R"("object": "west", "index": 1)"), std::string::npos) << out[2];
@@ -65,7 +66,7 @@ struct BadPick {
 TEST(PickCli, BadInputIsOneLineAndNoOutput) {
     const std::vector<BadPick> cases{
         {{"pick", "--at", "1280,5"}, "outside the 1280x720 picture"},
-        {{"pick", "--size", "64x48", "--at", "3,48"}, "Y must be 0 to 47"},
+        {{"pick", "--size", "64x48", "--at", "3,48"}, "and Y 0 to 47"},
         {{"pick", "--at", "-1,5"}, "outside"},
         {{"pick", "--at", "3;4"}, "not a pixel X,Y"},
         {{"pick", "--at", "3,"}, "not a pixel X,Y"},

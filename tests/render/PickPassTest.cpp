@@ -98,7 +98,23 @@ TEST(PickPass, AgreesWithTheReferenceOnEveryPixelOfThreeHundredObjects) {
         const reference::ReferenceImage expected = reference::renderReference(scene, size, t);
         pass.draw(scene, size, t);
         int agree = 0, total = 0, positions = 0, beyond255 = 0;
-        double largestError = 0.0;
+        double largestError = 0.0, largestAnywhere = 0.0;
+        // As the colour checks do (ReferenceCheck.h), the point is held to 0.01 on interior
+        // pixels, whose 3x3 neighbourhood shows one object: on a silhouette the GPU's
+        // 1/256-pixel vertex snap may move the centre from the front triangle to the one
+        // behind it, which is a rasterisation choice, not a picking error.
+        const auto interior = [&](int x, int y) {
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= size.width || ny >= size.height ||
+                        expected.objectAt(nx, ny) != expected.objectAt(x, y)) {
+                        return false;
+                    }
+                }
+            }
+            return true;
+        };
         for (int y = 0; y < size.height; ++y) {
             for (int x = 0; x < size.width; ++x) {
                 const int want = expected.objectAt(x, y);
@@ -118,14 +134,17 @@ TEST(PickPass, AgreesWithTheReferenceOnEveryPixelOfThreeHundredObjects) {
                 if (!point) {
                     continue; // the centre grazes an edge the ray cast misses
                 }
-                ++positions;
-                largestError =
-                    std::max(largestError, glm::length(glm::dvec3(hit->position) - *point));
+                const double error = glm::length(glm::dvec3(hit->position) - *point);
+                largestAnywhere = std::max(largestAnywhere, error);
+                if (interior(x, y)) {
+                    ++positions;
+                    largestError = std::max(largestError, error);
+                }
             }
         }
-        std::printf("t = %.1f: %d of %d pixels agree, %d over id 255, %d positions, largest "
-                    "error %.2e\n",
-                    t, agree, total, beyond255, positions, largestError);
+        std::printf("[ measured ] t = %.1f: objects right on %d of %d pixels (%d over id 255); "
+                    "largest position error %.2e on %d interior pixels, %.2e on any\n",
+                    t, agree, total, beyond255, largestError, positions, largestAnywhere);
         EXPECT_GE(agree, total - total / 500) << "objects right at t = " << t;
         EXPECT_GT(beyond255, 100) << "the test must reach ids past 255";
         EXPECT_GT(positions, total / 4);

@@ -4,7 +4,7 @@
 # own through xvfb-run; with neither, the GL tests fail: a skip would not be a pass.
 add_executable(viewer_tests
     InputReplayTest.cpp CameraControllerTest.cpp KeyBindingsTest.cpp
-    ViewerTestSupport.cpp ViewerGlTest.cpp ViewerCliTest.cpp)
+    ViewerTestSupport.cpp ViewerGlTest.cpp ViewerCliTest.cpp ViewerPickTest.cpp)
 target_link_libraries(viewer_tests PRIVATE
     shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
     GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)

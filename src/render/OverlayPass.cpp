@@ -1,0 +1,66 @@
+#include "render/OverlayPass.h"
+
+#include "gl/Buffer.h"
+#include "gl/Shader.h"
+#include "gl/VertexArray.h"
+#include "render/AttributeLocations.h"
+#include "render/ShaderComposer.h"
+
+namespace shadelab::render {
+
+OverlayPass::OverlayPass() : sources_(embeddedShaderSources()) {
+    const ComposedSource vertex = composeOverlayStage(*sources_, GL_VERTEX_SHADER);
+    const ComposedSource fragment = composeOverlayStage(*sources_, GL_FRAGMENT_SHADER);
+    const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
+    const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
+    program_ = std::make_unique<gl::Program>(std::initializer_list<const gl::Shader*>{&vs, &fs},
+                                             "overlay");
+    modelViewProjection_ = program_->uniformLocation("uModelViewProjection");
+    color_ = program_->uniformLocation("uColor");
+}
+
+void OverlayPass::drawWireframe(const std::shared_ptr<const geometry::MeshData>& mesh,
+                                const glm::mat4& viewProjection, const glm::mat4& model,
+                                const glm::vec3& color) {
+    if (!mesh) {
+        return;
+    }
+    if (!mesh_ || meshSource_.lock() != mesh) {
+        mesh_ = std::make_unique<GpuMesh>(*mesh);
+        meshSource_ = mesh;
+    }
+    program_->use();
+    gl::Program::set(modelViewProjection_, viewProjection * model);
+    gl::Program::set(color_, color);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    // Lines at the surface's own depth would fight it; pulled forwards they win.
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(-1.0f, -1.0f);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    mesh_->draw();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_POLYGON_OFFSET_LINE);
+    glDepthFunc(GL_LESS);
+}
+
+void OverlayPass::drawPolyline(const std::vector<glm::vec3>& points,
+                               const glm::mat4& viewProjection, const glm::vec3& color) {
+    if (points.size() < 2) {
+        return;
+    }
+    // A few dozen points, made anew when drawn: not worth keeping on the GPU.
+    const gl::Buffer buffer(GL_ARRAY_BUFFER, points.data(), points.size() * sizeof(glm::vec3));
+    gl::VertexArray vao;
+    vao.setAttribute(buffer, {attribute::position, 3, sizeof(glm::vec3), 0});
+    program_->use();
+    gl::Program::set(modelViewProjection_, viewProjection);
+    gl::Program::set(color_, color);
+    glDisable(GL_DEPTH_TEST);
+    vao.bind();
+    glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(points.size()));
+    glBindVertexArray(0);
+    glEnable(GL_DEPTH_TEST);
+}
+
+} // namespace shadelab::render

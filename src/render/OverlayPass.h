@@ -1,0 +1,41 @@
+#pragma once
+// The viewer's overlay, drawn over a finished frame: the selected object as a wireframe in one
+// colour (the outline that says what a click selected), and polylines such as a Bezier curve
+// and its control polygon. Its own small program, so the lighting programs stay as they are.
+
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "geometry/MeshData.h"
+#include "gl/Program.h"
+#include "render/GpuMesh.h"
+#include "render/ShaderSources.h"
+
+namespace shadelab::render {
+
+class OverlayPass {
+public:
+    // Needs a current GL context. Uses the GLSL compiled into the binary.
+    OverlayPass();
+
+    // The mesh's triangle edges, with `model` under the camera's `viewProjection`; on top of
+    // the surface (depth test <=, pulled a little towards the eye) but hidden behind others.
+    void drawWireframe(const std::shared_ptr<const geometry::MeshData>& mesh,
+                       const glm::mat4& viewProjection, const glm::mat4& model,
+                       const glm::vec3& color);
+    // A polyline through world-space `points`, always on top.
+    void drawPolyline(const std::vector<glm::vec3>& points, const glm::mat4& viewProjection,
+                      const glm::vec3& color);
+
+private:
+    std::unique_ptr<ShaderSources> sources_;
+    std::unique_ptr<gl::Program> program_;
+    GLint modelViewProjection_ = -1, color_ = -1;
+    std::weak_ptr<const geometry::MeshData> meshSource_; // the one mesh kept on the GPU
+    std::unique_ptr<GpuMesh> mesh_;
+};
+
+} // namespace shadelab::render
