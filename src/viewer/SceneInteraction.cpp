@@ -77,13 +77,20 @@ void SceneInteraction::drawOverlay(const scene::Scene& scene, const scene::Camer
     if (!showCurves_) {
         return;
     }
-    const scene::Transform::BezierPlacement bezier = object.transform.bezier(timeSeconds);
+    // The path of the object or, for a part of a moving group (a comet's tail), its carrier's.
+    std::size_t carrier = index;
+    scene::Transform::BezierPlacement bezier = object.transform.bezier(timeSeconds);
+    while (!bezier.path && scene.objects[carrier].parent >= 0) {
+        carrier = static_cast<std::size_t>(scene.objects[carrier].parent);
+        bezier = scene.objects[carrier].transform.bezier(timeSeconds);
+    }
     if (!bezier.path) {
         return;
     }
-    // The curve lives in the parent's space, behind the steps written before the bezier.
+    // The curve lives in the carrier's parent's space, behind the steps written before it.
+    const int parentIndex = scene.objects[carrier].parent;
     const glm::mat4 parent =
-        object.parent >= 0 ? world[static_cast<std::size_t>(object.parent)] : glm::mat4(1.0f);
+        parentIndex >= 0 ? world[static_cast<std::size_t>(parentIndex)] : glm::mat4(1.0f);
     const glm::mat4 toWorld = parent * bezier.before;
     const auto place = [&toWorld](const glm::dvec3& p) {
         return glm::vec3(toWorld * glm::vec4(glm::vec3(p), 1.0f));

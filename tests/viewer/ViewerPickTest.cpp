@@ -3,7 +3,11 @@
 // cursor points (found again by picking), Delete removes it, and Tab into the forest and back
 // keeps drawing what `shadelab render` draws, with time going on.
 
+#include <cmath>
+
 #include <gtest/gtest.h>
+
+#include <glm/trigonometric.hpp>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -133,6 +137,44 @@ TEST(ViewerGl, TabIntoTheForestAndBackKeepsDrawingWithTimeGoingOn) {
     EXPECT_EQ(viewer->scene().name, before);
     EXPECT_GT(viewer->timeSeconds(), t);
     EXPECT_TRUE(viewer->error().empty()) << viewer->error();
+}
+
+int yellowPixels(const io::Image& image) {
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const io::Rgba p = image.at(x, y);
+            count += p.r > 200 && p.g > 200 && p.b < 120 ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+// A box carried by a group along a closed Bezier loop: selecting the box (the group's child)
+// and pressing B draws its carrier's curve in yellow over a grey lawn.
+TEST(ViewerGl, BShowsTheSelectedObjectsBezierCurve) {
+    const std::filesystem::path dir = testing::scratchDirectory("curve");
+    testing::writeText(dir / "cart.json", R"({"camera": {"eye": [0, 10, 0], "target": [0, 0, 0],
+        "up": [0, 0, -1]}, "lights": [{"type": "directional", "direction": [0, -1, 0]}],
+        "objects": [{"name": "lawn", "mesh": "plane", "material": {"model": "lambert", "rd": 0.4},
+                     "transform": [{"scale": 20}]},
+                    {"name": "cart", "transform": [{"bezier": {"points": [[0, 0.5, 0], [3, 0.5, 0],
+                       [3, 0.5, 3], [0, 0.5, 3], [-3, 0.5, 3], [-3, 0.5, 0], [0, 0.5, 0]],
+                       "period": 10}}],
+                     "children": [{"name": "box", "mesh": "cube", "material": {"model": "lambert", "rd": [0.2, 0.2, 0.9]},
+                                   "transform": [{"scale": 0.5}]}]}]})");
+    auto viewer = openViewer((dir / "cart.json").string());
+    frames(*viewer, 1);
+    viewer->handle({.kind = InputKind::CursorMove, .x = 128, .y = 96});
+    viewer->handle({.kind = InputKind::MouseButton, .button = 0, .pressed = true});
+    viewer->handle({.kind = InputKind::MouseButton, .button = 0, .pressed = false});
+    EXPECT_EQ(viewer->interaction().selected(), 2) << "the box";
+    const int before = yellowPixels(viewer->captureFrame());
+    viewer->handle({.kind = InputKind::Key, .key = GLFW_KEY_B, .pressed = true});
+    const int after = yellowPixels(viewer->captureFrame());
+    std::printf("[ measured ] yellow curve pixels: %d without B, %d with B\n", before, after);
+    EXPECT_EQ(before, 0);
+    EXPECT_GT(after, 100) << "the curve runs some 20 units across the picture";
 }
 
 } // namespace
