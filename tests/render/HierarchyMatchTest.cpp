@@ -60,5 +60,24 @@ TEST(HierarchyMatch, GoingBackInTimeMovesTheLightsBack) {
     expectMatchesReference(scene, referenceTestSize, "moving-lights-early", 0.5);
 }
 
+std::size_t lightUploads(render::Renderer& renderer) {
+    std::size_t total = 0;
+    renderer.programs().forEach([&](render::LightingProgram& p) { total += p.lightUploads(); });
+    return total;
+}
+
+// The light observes its object as the flashlight observes the camera: a frame at the same
+// time uploads no light, a frame in which the carriers moved uploads the lights again.
+TEST(HierarchyMatch, AStillFrameUploadsNoLight) {
+    scene::Scene scene = movingLights();
+    render::Renderer& renderer = testing::sharedRenderer();
+    render::renderOffscreen(renderer, scene, referenceTestSize, 1.0);
+    const std::size_t first = lightUploads(renderer);
+    render::renderOffscreen(renderer, scene, referenceTestSize, 1.0);
+    EXPECT_EQ(lightUploads(renderer), first) << "nothing moved";
+    render::renderOffscreen(renderer, scene, referenceTestSize, 1.5);
+    EXPECT_GT(lightUploads(renderer), first) << "the moon and the lamp moved";
+}
+
 } // namespace
 } // namespace shadelab
