@@ -29,8 +29,13 @@ public:
     void toggleCurves() { showCurves_ = !showCurves_; }
     bool showsCurves() const { return showCurves_; }
 
-    // A new scene: nothing of the old one stays selected.
-    void forget() { selected_ = -1; }
+    // A new scene: nothing of the old one stays selected, and the passes let go of its
+    // meshes' GPU copies (they are made again at the next click).
+    void forget() {
+        selected_ = -1;
+        pick_.reset();
+        overlay_.reset();
+    }
     int selected() const { return selected_; }
 
     // The outline of the selection and, with B, its curve; over the finished frame.
