@@ -112,4 +112,24 @@ ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind ki
     return out;
 }
 
+ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
+    ComposedSource out;
+    out.text =
+        "#version 330 core\n#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
+    out.sourceNames.push_back("<defines for picking>");
+    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "pick.vert" : "pick.frag");
+    return out;
+}
+
+ComposedSource composeOverlayStage(const ShaderSources& sources, GLenum stage) {
+    if (stage == GL_VERTEX_SHADER) {
+        return composePickStage(sources, stage);
+    }
+    ComposedSource out;
+    out.text = "#version 330 core\n";
+    out.sourceNames.push_back("<defines for the overlay>");
+    appendFile(out, sources, "overlay.frag");
+    return out;
+}
+
 } // namespace shadelab::render

@@ -22,6 +22,8 @@ const std::vector<std::pair<std::string_view, int>>& namedKeys() {
         {"LEFT_CONTROL", GLFW_KEY_LEFT_CONTROL},
         {"RIGHT_CONTROL", GLFW_KEY_RIGHT_CONTROL},
         {"CTRL", GLFW_KEY_LEFT_CONTROL},
+        {"DELETE", GLFW_KEY_DELETE},
+        {"DEL", GLFW_KEY_DELETE},
     };
     return keys;
 }

@@ -51,6 +51,10 @@ std::optional<KeyCommand> commandForKey(int key, bool control) {
         return ToggleFlashlight{};
     case GLFW_KEY_K:
         return ToggleSkyAnchor{};
+    case GLFW_KEY_DELETE:
+        return DeleteSelected{};
+    case GLFW_KEY_B:
+        return ToggleCurves{};
     default:
         break;
     }
@@ -66,7 +70,8 @@ std::optional<KeyCommand> commandForKey(int key, bool control) {
 std::string_view keyHelp() {
     return "WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly | 1-8 model "
            "(preset), F/G/P shading | L flashlight, K pin the sky | Tab next scene, R reload, "
-           "F12 screenshot, Ctrl+S save scene, H panel, Esc quit";
+           "F12 screenshot, Ctrl+S save scene, H panel, Esc quit | click selects, right-click "
+           "plants, Del deletes, B curve";
 }
 
 } // namespace shadelab::viewer

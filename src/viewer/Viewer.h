@@ -20,6 +20,7 @@
 #include "viewer/ImGuiLayer.h"
 #include "viewer/InputEvent.h"
 #include "viewer/InputReplay.h"
+#include "viewer/SceneInteraction.h"
 #include "viewer/SceneSession.h"
 
 namespace shadelab::viewer {
@@ -68,6 +69,7 @@ public:
     render::Renderer& renderer() { return session_->renderer(); }
     SceneSession& session() { return *session_; }
     CameraController& camera() { return controller_; }
+    SceneInteraction& interaction() { return interaction_; }
     platform::Window& window() { return *window_; }
     const std::string& error() const { return error_; }
 
@@ -78,6 +80,8 @@ private:
     static void scrollCallback(GLFWwindow* window, double dx, double dy);
 
     void handleKey(int key, bool pressed);
+    void handleButton(int button, bool pressed);
+    void click(int button);
     void reload();
     void report(const Failure& failure);
     void afterSceneChange(int generationBefore);
@@ -114,6 +118,9 @@ private:
     bool panelTakes(const InputEvent& event) const;
     void trackReplayedPointer(const InputEvent& event);
     double cursorX_ = 0.0, cursorY_ = 0.0;
+    int pressedButton_ = -1;             // a press that may become a click
+    double pressX_ = 0.0, pressY_ = 0.0; // where it went down
+    SceneInteraction interaction_;
     bool screenshotRequested_ = false;
     int screenshotsSaved_ = 0;
     bool capture_ = false;
