@@ -7,16 +7,25 @@
 #define LIGHT_SPOT 2 // spot lights and the flashlight, which the CPU places at the eye
 
 uniform MaterialParams uMaterial;
-uniform vec3 uEye;        // camera position, world space
-uniform vec3 uAmbient;    // Ia
-uniform int uLightCount;
-uniform int uLightType[MAX_LIGHTS];
-uniform vec3 uLightPosition[MAX_LIGHTS];
-uniform vec3 uLightDirection[MAX_LIGHTS]; // the way the light travels
-uniform vec3 uLightColor[MAX_LIGHTS];
-uniform vec3 uLightAttenuation[MAX_LIGHTS]; // kc, kl, kq
-uniform float uLightCosInner[MAX_LIGHTS];   // spot: cos of the inner half-angle
-uniform float uLightCosOuter[MAX_LIGHTS];   // spot: cos of the outer half-angle
+// What every program shares, in two std140 blocks (bindings 0 and 1, set after linking):
+// one upload a change for all programs. render/UniformBlocks.h mirrors them byte for byte;
+// std140 gives every array element 16 bytes, whatever its type.
+layout(std140) uniform Camera {
+    mat4 uView;
+    mat4 uProjection;
+    vec3 uEye; // camera position, world space
+};
+layout(std140) uniform Lights {
+    vec3 uAmbient; // Ia
+    int uLightCount;
+    int uLightType[MAX_LIGHTS];
+    vec3 uLightPosition[MAX_LIGHTS];
+    vec3 uLightDirection[MAX_LIGHTS]; // the way the light travels
+    vec3 uLightColor[MAX_LIGHTS];
+    vec3 uLightAttenuation[MAX_LIGHTS]; // kc, kl, kq
+    float uLightCosInner[MAX_LIGHTS];   // spot: cos of the inner half-angle
+    float uLightCosOuter[MAX_LIGHTS];   // spot: cos of the outer half-angle
+};
 
 // The tangent frame of SCENE_FORMAT.md: T orthogonalised against N, and B = cross(N, T).
 Frame makeFrame(vec3 N, vec3 tangent, vec3 V) {

@@ -8,8 +8,7 @@ layout(location = ATTRIB_UV) in vec2 aUv;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix; // transpose(inverse(mat3(uModel))), computed on the CPU
-uniform mat4 uView;
-uniform mat4 uProjection;
+// uView and uProjection: the Camera block of lighting.glsl.
 
 #if defined(SHADING_GOURAUD) && defined(TEXTURED)
 // The texel is known only per fragment, so the two parts of C = t (.) K + S travel unclamped.

@@ -1,4 +1,5 @@
-// shadelab bench [--models] [--size WxH] [--repetitions N] [--min-time S]
+// shadelab bench [--models | --scene NAME|FILE] [--naive] [--size WxH] [--repetitions N]
+//                [--min-time S]
 //
 // Google Benchmark times whole frames (draw + glFinish) into a 1920x1080 offscreen target.
 // The engine's frame and a bare-GL frame of the same scene are timed side by side in one run,
@@ -10,12 +11,13 @@
 #include <string>
 #include <vector>
 
-#include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
 #include "app/Arguments.h"
+#include "app/BenchSupport.h"
 #include "app/Commands.h"
 #include "app/RawGlFrame.h"
+#include "app/SceneBench.h"
 #include "lighting/Registry.h"
 #include "platform/HeadlessContext.h"
 #include "render/Renderer.h"
@@ -25,65 +27,20 @@ namespace shadelab::app {
 namespace {
 
 const char* benchHelp =
-    "usage: shadelab bench [--models] [--size WxH] [--repetitions N] [--min-time SECONDS]\n"
+    "usage: shadelab bench [--models | --scene NAME|FILE] [--naive] [--size WxH]\n"
+    "                      [--repetitions N] [--min-time SECONDS]\n"
     "\n"
     "Times the four-spheres frame (draw + glFinish) at 1920x1080 with Google Benchmark:\n"
     "the engine's Renderer beside a minimal raw-GL loop drawing the same triangles with the\n"
     "same shader, and prints both medians and the ratio engine/raw (goal: <= 1.05).\n"
     "  --models        instead, a table of median ms per lighting model x shading mode\n"
-    "  --size WxH      frame size; default 1920x1080\n"
+    "  --scene S       instead, scene S (a built-in name or a file) at its own size: the\n"
+    "                  optimised renderer (culling, LOD, sorting) beside the naive one, with\n"
+    "                  draw calls, triangles, program switches and uploads per frame\n"
+    "  --naive         the engine of the four-spheres bench draws the naive way\n"
+    "  --size WxH      frame size; default 1920x1080, or the scene's own with --scene\n"
     "  --repetitions N repetitions per benchmark; default 9\n"
     "  --min-time S    minimum seconds per repetition; default 0.3\n";
-
-// Keeps the median of every benchmark while the console reporter prints as usual.
-class MedianCollector : public benchmark::ConsoleReporter {
-public:
-    // Plain text: the table is meant to be pasted into docs and notes.
-    MedianCollector() : ConsoleReporter(OO_None) {}
-    void ReportRuns(const std::vector<Run>& runs) override {
-        for (const Run& run : runs) {
-            if (run.run_type != Run::RT_Aggregate) {
-                continue;
-            }
-            if (run.aggregate_name == "median") {
-                medians[run.run_name.function_name] = run.GetAdjustedRealTime();
-            } else if (run.aggregate_name == "cv") {
-                // Google Benchmark reports the coefficient of variation as a fraction.
-                variation[run.run_name.function_name] = run.real_accumulated_time;
-            }
-        }
-        ConsoleReporter::ReportRuns(runs);
-    }
-    std::map<std::string, double> medians;   // milliseconds
-    std::map<std::string, double> variation; // coefficient of variation, 0.05 = 5%
-};
-
-// Draws a few frames before timing starts, so that compiling the program and llvmpipe's
-// first-use work (JIT of shader variants, thread start-up) fall outside every measurement.
-template <typename DrawFrame> void warmUp(DrawFrame&& draw) {
-    for (int i = 0; i < 5; ++i) {
-        draw();
-    }
-}
-
-void configure(benchmark::internal::Benchmark* b) {
-    b->Unit(benchmark::kMillisecond)->UseRealTime();
-}
-
-void runBenchmarks(int repetitions, double minTime, MedianCollector& collector) {
-    std::vector<std::string> flags{
-        "shadelab-bench", "--benchmark_repetitions=" + std::to_string(repetitions),
-        "--benchmark_min_time=" + std::to_string(minTime),
-        "--benchmark_enable_random_interleaving=true", "--benchmark_report_aggregates_only=true"};
-    std::vector<char*> argv;
-    for (std::string& f : flags) {
-        argv.push_back(f.data());
-    }
-    int argc = static_cast<int>(argv.size());
-    benchmark::Initialize(&argc, argv.data());
-    benchmark::RunSpecifiedBenchmarks(&collector);
-    benchmark::ClearRegisteredBenchmarks();
-}
 
 } // namespace
 
@@ -92,13 +49,14 @@ int benchCommand(const Args& args) {
                            {{"--models", "", false},
                             {"--size", "", true},
                             {"--repetitions", "", true},
-                            {"--min-time", "", true}},
+                            {"--min-time", "", true},
+                            {"--scene", "", true},
+                            {"--naive", "", false}},
                            0);
     if (parsed.wantsHelp()) {
         std::fputs(benchHelp, stdout);
         return 0;
     }
-    const scene::ImageSize size = parseSize(parsed.value("--size").value_or("1920x1080"), "--size");
     // Google Benchmark computes a median only from two repetitions or more.
     const double repetitionsValue =
         parseNumber(parsed.value("--repetitions").value_or("9"), "--repetitions");
@@ -111,9 +69,22 @@ int benchCommand(const Args& args) {
         throw UsageError("bench: --min-time must be more than 0 and at most 60 seconds");
     }
     const int repetitions = static_cast<int>(repetitionsValue);
+    if (const auto sceneName = parsed.value("--scene")) {
+        if (parsed.has("--models")) {
+            throw UsageError("bench: --scene and --models are two different benches; give one");
+        }
+        std::optional<scene::ImageSize> sceneSize;
+        if (const auto text = parsed.value("--size")) {
+            sceneSize = parseSize(*text, "--size");
+        }
+        benchScene({*sceneName, sceneSize, repetitions, minTime});
+        return 0;
+    }
+    const scene::ImageSize size = parseSize(parsed.value("--size").value_or("1920x1080"), "--size");
 
     platform::HeadlessContext context;
     render::Renderer renderer;
+    renderer.setOptions({.naive = parsed.has("--naive")});
     render::FramebufferTarget target(size.width, size.height);
     std::printf("shadelab bench: four-spheres at %dx%d on %s (GL %s), %d repetitions\n", size.width,
                 size.height, context.info().renderer.c_str(), context.info().version.c_str(),

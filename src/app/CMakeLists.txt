@@ -6,7 +6,8 @@ target_include_directories(shadelab_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_cli PUBLIC shadelab_scene shadelab_lighting PRIVATE shadelab_warnings)
 
 add_executable(shadelab
-    main.cpp RenderCommand.cpp ScenesCommand.cpp ModelsCommand.cpp BenchCommand.cpp RawGlFrame.cpp)
+    main.cpp RenderCommand.cpp ScenesCommand.cpp ModelsCommand.cpp BenchCommand.cpp BenchSupport.cpp
+    SceneBench.cpp RawGlFrame.cpp)
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(shadelab PRIVATE
     shadelab_cli shadelab_viewer shadelab_figures

@@ -10,12 +10,13 @@
 
 #include "lighting/Registry.h"
 #include "render/ShaderComposer.h"
+#include "render/UniformBlocks.h"
 #include "scene/Transform.h"
 
 namespace shadelab::app {
 
 struct RawGlFrame::State {
-    GLuint framebuffer = 0, color = 0, depth = 0, program = 0;
+    GLuint framebuffer = 0, color = 0, depth = 0, program = 0, cameraBuffer = 0, lightsBuffer = 0;
     int width = 0, height = 0;
     struct Draw {
         GLuint vao, vbo, ibo;
@@ -85,24 +86,21 @@ RawGlFrame::RawGlFrame(const scene::Scene& scene, int width, int height)
     // Camera and lights once: they do not change between frames.
     const scene::CameraState camera =
         scene::computeCameraState(scene.camera.desc(), static_cast<float>(width) / height);
-    glUniformMatrix4fv(at("uView"), 1, GL_FALSE, glm::value_ptr(camera.view));
-    glUniformMatrix4fv(at("uProjection"), 1, GL_FALSE, glm::value_ptr(camera.projection));
-    glUniform3fv(at("uEye"), 1, glm::value_ptr(camera.eye));
-    glUniform3fv(at("uAmbient"), 1, glm::value_ptr(scene.lights.ambient()));
+    // The same two std140 blocks as the engine's, filled once with bare GL calls.
+    const render::CameraBlock cameraBlock = render::packCamera(camera);
+    const render::LightsBlock lightsBlock = render::packLights(scene.lights.state());
+    glGenBuffers(1, &s.cameraBuffer);
+    glBindBuffer(GL_UNIFORM_BUFFER, s.cameraBuffer);
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(cameraBlock), &cameraBlock, GL_STATIC_DRAW);
+    glGenBuffers(1, &s.lightsBuffer);
+    glBindBuffer(GL_UNIFORM_BUFFER, s.lightsBuffer);
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(lightsBlock), &lightsBlock, GL_STATIC_DRAW);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    glUniformBlockBinding(s.program, glGetUniformBlockIndex(s.program, "Camera"),
+                          render::cameraBlockBinding);
+    glUniformBlockBinding(s.program, glGetUniformBlockIndex(s.program, "Lights"),
+                          render::lightsBlockBinding);
     glUniform1i(at("uSrgb"), 0);
-    const auto& lights = scene.lights.lights();
-    glUniform1i(at("uLightCount"), static_cast<GLint>(lights.size()));
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-        const std::string index = "[" + std::to_string(i) + "]";
-        glUniform1i(at(("uLightType" + index).c_str()),
-                    lights[i].type == scene::LightType::Point ? 0 : 1);
-        glUniform3fv(at(("uLightPosition" + index).c_str()), 1, glm::value_ptr(lights[i].position));
-        glUniform3fv(at(("uLightDirection" + index).c_str()), 1,
-                     glm::value_ptr(lights[i].direction));
-        glUniform3fv(at(("uLightColor" + index).c_str()), 1, glm::value_ptr(lights[i].color));
-        glUniform3fv(at(("uLightAttenuation" + index).c_str()), 1,
-                     glm::value_ptr(lights[i].attenuation));
-    }
 
     for (const scene::Object& object : scene.objects) {
         State::Draw d{};
@@ -146,6 +144,8 @@ RawGlFrame::~RawGlFrame() {
         glDeleteBuffers(1, &d.ibo);
     }
     glDeleteProgram(s.program);
+    glDeleteBuffers(1, &s.cameraBuffer);
+    glDeleteBuffers(1, &s.lightsBuffer);
     glDeleteRenderbuffers(1, &s.color);
     glDeleteRenderbuffers(1, &s.depth);
     glDeleteFramebuffers(1, &s.framebuffer);
@@ -159,6 +159,9 @@ void RawGlFrame::draw() {
     glEnable(GL_DEPTH_TEST);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glUseProgram(s.program);
+    // The engine's renderer shares the context and the binding points: bind ours each frame.
+    glBindBufferBase(GL_UNIFORM_BUFFER, render::cameraBlockBinding, s.cameraBuffer);
+    glBindBufferBase(GL_UNIFORM_BUFFER, render::lightsBlockBinding, s.lightsBuffer);
     for (const State::Draw& d : s.draws) {
         // Per object, the same uniforms the engine sets: matrices and the material's colours.
         glUniformMatrix4fv(s.uModel, 1, GL_FALSE, glm::value_ptr(d.model));

@@ -24,12 +24,14 @@ MeshData makeBush(const BushDesc& desc) {
                            std::sin(lean) * std::cos(angle));
         const glm::vec3 base(0.08f * std::sin(angle), 0.0f, 0.08f * std::cos(angle));
         const float r = random.between(0.03, 0.045);
-        plants::append(bush, plants::stem(base, glm::normalize(up),
-                                          radius * random.between(0.8, 1.1), r, 0.6f * r, 6));
+        plants::append(bush,
+                       plants::stem(base, glm::normalize(up), radius * random.between(0.8, 1.1), r,
+                                    0.6f * r, plantSlices(6, desc.detail, 3)));
     }
     // One large crown in the middle, finer since it is the most seen; smaller ones round it.
     plants::append(bush, plants::crown(random, {0.0f, 0.9f * radius, 0.0f},
-                                       radius * glm::vec3(1.0f, 0.75f, 1.0f), 2));
+                                       radius * glm::vec3(1.0f, 0.75f, 1.0f),
+                                       plantSubdivisions(2, desc.detail)));
     const int extra = random.integer(2, 4);
     for (int i = 0; i < extra; ++i) {
         const float angle =
@@ -39,7 +41,8 @@ MeshData makeBush(const BushDesc& desc) {
         // High enough that even its largest bulge (+16%) stays above the stems' feet.
         const float height = 0.8f * r * 1.2f + radius * random.between(0.05, 0.3);
         const glm::vec3 centre(distance * std::sin(angle), height, distance * std::cos(angle));
-        plants::append(bush, plants::crown(random, centre, r * glm::vec3(1.0f, 0.8f, 1.0f), 1));
+        plants::append(bush, plants::crown(random, centre, r * glm::vec3(1.0f, 0.8f, 1.0f),
+                                           plantSubdivisions(1, desc.detail)));
     }
     plants::standInUnitCube(bush);
     return bush;

@@ -16,12 +16,20 @@
 
 namespace shadelab::geometry {
 
+// The tessellation of a plant's part at a level of detail: `full` at 0, then halved, never
+// below `least` (crowns' icosphere subdivisions lose one step a level instead).
+int plantSlices(int full, int detail, int least);
+int plantSubdivisions(int full, int detail);
+
 // The v ranges of the atlas (u always spans [0, 1], around the part).
 inline constexpr float trunkVMin = 1.0f / 16.0f, trunkVMax = 7.0f / 16.0f;
 inline constexpr float canopyVMin = 9.0f / 16.0f, canopyVMax = 15.0f / 16.0f;
 
 struct TreeDesc {
     std::uint32_t seed = 1; // picks the kind (broadleaf or conifer) and every proportion
+    // 0 is full detail; 1 and 2 are the renderer's coarser levels, about a quarter of the
+    // triangles each. The shape is the same: the random draws do not depend on it.
+    int detail = 0;
 };
 // Height 2. A broadleaf tree has 3 or 4 lumpy crowns (320 triangles each) on a trunk; a conifer
 // has 3 to 5 stacked cones. At most 1500 triangles.
@@ -29,6 +37,7 @@ MeshData makeTree(const TreeDesc& desc = {});
 
 struct BushDesc {
     std::uint32_t seed = 1;
+    int detail = 0; // as TreeDesc::detail
 };
 // A few short stems under a cluster of 3 to 5 lumpy crowns, wider than tall. At most 800
 // triangles.

@@ -1,5 +1,6 @@
 // Trees: a broadleaf (lumpy crowns on a trunk) or a conifer (stacked cones), chosen by the seed.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -9,17 +10,18 @@
 namespace shadelab::geometry {
 namespace {
 
-void broadleaf(Random& random, MeshData& tree) {
+void broadleaf(Random& random, MeshData& tree, int detail) {
     const float trunkHeight = random.between(0.55, 0.9);
     const float trunkRadius = random.between(0.07, 0.11);
     const float crownRadius = random.between(0.55, 0.75);
     // The trunk goes on into the crown, so no gap shows between them.
     plants::append(tree, plants::stem({0, 0, 0}, {0, 1, 0}, trunkHeight + 0.4f * crownRadius,
-                                      trunkRadius, 0.6f * trunkRadius, 10));
+                                      trunkRadius, 0.6f * trunkRadius, plantSlices(10, detail, 4)));
     const glm::vec3 top(0.0f, trunkHeight + 0.55f * crownRadius, 0.0f);
     plants::append(tree,
                    plants::crown(random, top,
-                                 crownRadius * glm::vec3(1.0f, random.between(0.8, 1.0), 1.0f), 2));
+                                 crownRadius * glm::vec3(1.0f, random.between(0.8, 1.0), 1.0f),
+                                 plantSubdivisions(2, detail)));
     const int extra = random.integer(2, 3);
     for (int i = 0; i < extra; ++i) {
         // Spread round the trunk, a turn apart with some wobble, so no two crowns coincide.
@@ -29,13 +31,13 @@ void broadleaf(Random& random, MeshData& tree) {
         const float height = trunkHeight + crownRadius * random.between(0.1, 0.7);
         const float radius = crownRadius * random.between(0.55, 0.75);
         const glm::vec3 centre(distance * std::sin(angle), height, distance * std::cos(angle));
-        plants::append(tree,
-                       plants::crown(random, centre,
-                                     radius * glm::vec3(1.0f, random.between(0.8, 1.0), 1.0f), 2));
+        plants::append(tree, plants::crown(random, centre,
+                                           radius * glm::vec3(1.0f, random.between(0.8, 1.0), 1.0f),
+                                           plantSubdivisions(2, detail)));
     }
 }
 
-void conifer(Random& random, MeshData& tree) {
+void conifer(Random& random, MeshData& tree, int detail) {
     const float trunkHeight = random.between(0.25, 0.45);
     const float trunkRadius = random.between(0.06, 0.09);
     const float canopyHeight = random.between(1.6, 2.2);
@@ -43,27 +45,35 @@ void conifer(Random& random, MeshData& tree) {
     const int tiers = random.integer(3, 5);
     const float step = canopyHeight / static_cast<float>(tiers + 1);
     plants::append(tree, plants::stem({0, 0, 0}, {0, 1, 0}, trunkHeight + 0.5f * step, trunkRadius,
-                                      0.7f * trunkRadius, 10));
+                                      0.7f * trunkRadius, plantSlices(10, detail, 4)));
     for (int i = 0; i < tiers; ++i) {
         // Each cone is two steps tall, so it overlaps the next and hides its base.
         const float shrink = static_cast<float>(tiers - i) / static_cast<float>(tiers);
         const float radius = baseRadius * (0.25f + 0.75f * shrink) * random.between(0.9, 1.05);
         const float baseY = trunkHeight + static_cast<float>(i) * step;
-        plants::append(tree,
-                       plants::tier(baseY, 2.0f * step * random.between(0.9, 1.1), radius, 20));
+        plants::append(tree, plants::tier(baseY, 2.0f * step * random.between(0.9, 1.1), radius,
+                                          plantSlices(20, detail, 6)));
     }
 }
 
 } // namespace
+
+int plantSlices(int full, int detail, int least) {
+    return std::max(least, full >> std::max(detail, 0));
+}
+
+int plantSubdivisions(int full, int detail) {
+    return std::max(0, full - std::max(detail, 0));
+}
 
 MeshData makeTree(const TreeDesc& desc) {
     Random random(desc.seed);
     MeshData tree;
     // About a third of the trees are conifers, which makes a forest look like one.
     if (random.unit() < 0.35) {
-        conifer(random, tree);
+        conifer(random, tree, desc.detail);
     } else {
-        broadleaf(random, tree);
+        broadleaf(random, tree, desc.detail);
     }
     plants::standInUnitCube(tree);
     return tree;

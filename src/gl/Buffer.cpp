@@ -25,4 +25,14 @@ Buffer::Buffer(GLenum target, const void* data, std::size_t sizeInBytes, GLenum 
     glBindBuffer(target_, 0);
 }
 
+void Buffer::update(const void* data, std::size_t sizeInBytes, std::size_t offset) {
+    if (offset + sizeInBytes > sizeInBytes_) {
+        throw std::out_of_range("Buffer::update past the end of the buffer");
+    }
+    glBindBuffer(target_, handle_.id());
+    glBufferSubData(target_, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(sizeInBytes),
+                    data);
+    glBindBuffer(target_, 0);
+}
+
 } // namespace shadelab::gl

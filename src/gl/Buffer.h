@@ -10,13 +10,16 @@ namespace detail {
 void deleteBuffer(GLuint id);
 }
 
-// A buffer object with immutable-size contents, uploaded once.
+// A buffer object of fixed size: uploaded once, or rewritten in place with update().
 class Buffer {
 public:
     Buffer(GLenum target, const void* data, std::size_t sizeInBytes, GLenum usage = GL_STATIC_DRAW);
     template <typename T>
     Buffer(GLenum target, std::span<const T> data)
         : Buffer(target, data.data(), data.size_bytes()) {}
+
+    // Rewrites `sizeInBytes` bytes from `offset` (glBufferSubData); the size never changes.
+    void update(const void* data, std::size_t sizeInBytes, std::size_t offset = 0);
 
     GLuint id() const { return handle_.id(); }
     GLenum target() const { return target_; }

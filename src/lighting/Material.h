@@ -38,6 +38,9 @@ struct Material {
 
     float nu = 10.0f;  // Ashikhmin-Shirley exponent along the tangent, >= 0
     float nv = 100.0f; // Ashikhmin-Shirley exponent along the bitangent, >= 0
+
+    // The renderer skips a material upload when the program already holds an equal one.
+    bool operator==(const Material&) const = default;
 };
 
 } // namespace shadelab::lighting

@@ -1,14 +1,12 @@
 #include "render/LightingProgram.h"
 
-#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <glm/trigonometric.hpp>
-
 #include "lighting/Registry.h"
 #include "render/ShaderComposer.h"
+#include "render/SharedUniforms.h"
 #include "scene/Transform.h"
 
 namespace shadelab::render {
@@ -29,21 +27,6 @@ gl::Program link(const ShaderSources& sources, lighting::ModelId model, lighting
     return gl::Program({shaders[0].get(), shaders[1].get()}, label);
 }
 
-// LIGHT_POINT, LIGHT_DIRECTIONAL and LIGHT_SPOT of lighting.glsl. A flashlight is a spot
-// whose position and direction the light set already took from the camera.
-int glslLightType(scene::LightType type) {
-    switch (type) {
-    case scene::LightType::Point:
-        return 0;
-    case scene::LightType::Directional:
-        return 1;
-    case scene::LightType::Spot:
-    case scene::LightType::Flashlight:
-        return 2;
-    }
-    return 0;
-}
-
 } // namespace
 
 LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId model,
@@ -53,13 +36,9 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
     const auto at = [this](const std::string& name) { return program_.uniformLocation(name); };
     modelMatrix_ = at("uModel");
     normalMatrix_ = at("uNormalMatrix");
-    view_ = at("uView");
-    projection_ = at("uProjection");
-    eye_ = at("uEye");
-    ambient_ = at("uAmbient");
-    lightCount_ = at("uLightCount");
     srgb_ = at("uSrgb");
     uvScale_ = at("uUvScale");
+    SharedUniforms::connect(program_.id());
     if (textured_) {
         // The sampler's unit is the program's own business, fixed once like its attributes.
         program_.use();
@@ -72,100 +51,49 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
                  at("uMaterial.metalness"),    at("uMaterial.transparency"),
                  at("uMaterial.alphaX"),       at("uMaterial.alphaY"),
                  at("uMaterial.nu"),           at("uMaterial.nv")};
-    for (std::size_t i = 0; i < lights_.size(); ++i) {
-        const std::string index = "[" + std::to_string(i) + "]";
-        lights_[i] = {at("uLightType" + index), at("uLightPosition" + index),
-                      at("uLightDirection" + index), at("uLightColor" + index),
-                      at("uLightAttenuation" + index), at("uLightCosInner" + index),
-                      at("uLightCosOuter" + index)};
-    }
-}
-
-void LightingProgram::observe(scene::Camera& camera, scene::LightSet& lights) {
-    if (observedCamera_ != &camera || !cameraSubscription_.isActive()) {
-        cameraSubscription_ =
-            camera.subscribe([this](const scene::CameraState& state) { pendingCamera_ = state; });
-        observedCamera_ = &camera;
-    }
-    if (observedLights_ != &lights || !lightsSubscription_.isActive()) {
-        lightsSubscription_ =
-            lights.subscribe([this](const scene::LightsState& state) { pendingLights_ = state; });
-        observedLights_ = &lights;
-    }
 }
 
 void LightingProgram::use() {
     program_.use();
-    if (pendingCamera_) {
-        uploadCamera(*pendingCamera_);
-        pendingCamera_.reset();
-    }
-    if (pendingLights_) {
-        uploadLights(*pendingLights_);
-        pendingLights_.reset();
-    }
-}
-
-void LightingProgram::uploadCamera(const scene::CameraState& state) {
-    gl::Program::set(view_, state.view);
-    gl::Program::set(projection_, state.projection);
-    gl::Program::set(eye_, state.eye);
-    ++cameraUploads_;
-}
-
-void LightingProgram::uploadLights(const scene::LightsState& state) {
-    gl::Program::set(ambient_, state.ambient);
-    // Lights that are switched off are not sent at all, so the shader loops over lit ones.
-    std::size_t count = 0;
-    for (const scene::Light& light : state.lights) {
-        if (!light.enabled || count == lights_.size()) {
-            continue;
-        }
-        const LightLocations& at = lights_[count++];
-        gl::Program::set(at.type, glslLightType(light.type));
-        gl::Program::set(at.position, light.position);
-        gl::Program::set(at.direction, light.direction);
-        gl::Program::set(at.color, light.color);
-        gl::Program::set(at.attenuation, light.attenuation);
-        gl::Program::set(at.cosInner, std::cos(glm::radians(light.innerDegrees)));
-        gl::Program::set(at.cosOuter, std::cos(glm::radians(light.outerDegrees)));
-    }
-    gl::Program::set(lightCount_, static_cast<int>(count));
-    ++lightUploads_;
 }
 
 void LightingProgram::setOutputSrgb(bool srgb) {
     if (currentSrgb_ != srgb) {
-        gl::Program::set(srgb_, srgb ? 1 : 0);
+        upload(srgb_, srgb ? 1 : 0);
         currentSrgb_ = srgb;
     }
 }
 
 void LightingProgram::setModelMatrix(const glm::mat4& model) {
-    gl::Program::set(modelMatrix_, model);
-    gl::Program::set(normalMatrix_, scene::normalMatrix(model));
+    upload(modelMatrix_, model);
+    upload(normalMatrix_, scene::normalMatrix(model));
 }
 
 void LightingProgram::setMaterial(const lighting::Material& m) {
-    gl::Program::set(material_.ra, m.ra);
-    gl::Program::set(material_.rd, m.rd);
-    gl::Program::set(material_.rs, m.rs);
-    gl::Program::set(material_.h, m.h);
-    gl::Program::set(material_.roughness, m.roughness);
-    gl::Program::set(material_.f0, m.f0);
-    gl::Program::set(material_.distribution, m.distribution == lighting::Distribution::Ggx ? 1 : 0);
-    gl::Program::set(material_.smoothness, m.smoothness);
-    gl::Program::set(material_.metalness, m.metalness);
-    gl::Program::set(material_.transparency, m.transparency);
-    gl::Program::set(material_.alphaX, m.alphaX);
-    gl::Program::set(material_.alphaY, m.alphaY);
-    gl::Program::set(material_.nu, m.nu);
-    gl::Program::set(material_.nv, m.nv);
+    // Sorted draws give a program runs of one material; only the first of a run uploads.
+    if (currentMaterial_ == m) {
+        return;
+    }
+    currentMaterial_ = m;
+    upload(material_.ra, m.ra);
+    upload(material_.rd, m.rd);
+    upload(material_.rs, m.rs);
+    upload(material_.h, m.h);
+    upload(material_.roughness, m.roughness);
+    upload(material_.f0, m.f0);
+    upload(material_.distribution, m.distribution == lighting::Distribution::Ggx ? 1 : 0);
+    upload(material_.smoothness, m.smoothness);
+    upload(material_.metalness, m.metalness);
+    upload(material_.transparency, m.transparency);
+    upload(material_.alphaX, m.alphaX);
+    upload(material_.alphaY, m.alphaY);
+    upload(material_.nu, m.nu);
+    upload(material_.nv, m.nv);
 }
 
 void LightingProgram::setTexture(const gl::Texture& texture, const glm::vec2& uvScale) {
     texture.bind(textureUnit);
-    gl::Program::set(uvScale_, uvScale);
+    upload(uvScale_, uvScale);
 }
 
 } // namespace shadelab::render

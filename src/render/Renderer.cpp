@@ -1,6 +1,11 @@
 #include "render/Renderer.h"
 
+#include <glm/geometric.hpp>
+
 #include "lighting/Evaluate.h"
+#include "render/DrawList.h"
+#include "render/Lod.h"
+#include "render/LodMeshes.h"
 
 namespace shadelab::render {
 
@@ -8,16 +13,41 @@ Renderer::Renderer() : Renderer(embeddedShaderSources()) {}
 
 Renderer::Renderer(std::unique_ptr<ShaderSources> sources) : programs_(std::move(sources)) {}
 
-const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
+Renderer::CachedMesh& Renderer::cachedMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
     CachedMesh& cached = meshes_[mesh.get()];
     const bool wrongOffset = mistakes_.normalOffsetThreeBytes;
     if (!cached.gpu || cached.source.lock() != mesh ||
         cached.normalOffsetThreeBytes != wrongOffset) {
+        cached = CachedMesh{};
         cached.gpu = std::make_unique<GpuMesh>(*mesh, wrongOffset);
         cached.source = mesh;
         cached.normalOffsetThreeBytes = wrongOffset;
+        cached.bounds = boundingSphere(*mesh);
     }
-    return *cached.gpu;
+    return cached;
+}
+
+const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
+    return *cachedMesh(mesh).gpu;
+}
+
+const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const BoundingSphere& world,
+                                       const scene::CameraState& camera, int viewportHeight) {
+    CachedMesh& cached = cachedMesh(object.mesh);
+    if (!cached.levelsBuilt) {
+        // Built the first time the object is seen with LOD on: a render at full detail never
+        // pays for them.
+        cached.levels = coarserLevels(object.meshLabel);
+        cached.levelsBuilt = true;
+    }
+    const int level =
+        chooseLevel(projectedRadiusPixels(world, camera.eye, camera.projection, viewportHeight),
+                    static_cast<int>(cached.levels.size()) + 1);
+    if (level == 0) {
+        return *cached.gpu;
+    }
+    const auto coarse = cached.levels[static_cast<std::size_t>(level - 1)];
+    return gpuMesh(coarse);
 }
 
 void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeconds) {
@@ -37,30 +67,111 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
+    stats_ = FrameStats{};
+    std::size_t uniformsBefore = 0;
+    programs_.forEach([&](LightingProgram& p) { uniformsBefore += p.uniformUploads(); });
+    const std::size_t buffersBefore = shared_.cameraUploads() + shared_.lightUploads();
+
+    // One upload per change for every program, before any of them draws.
+    shared_.observe(scene.camera, scene.lights);
+    shared_.bind();
+
     // Each model matrix once a frame, parents before children.
     const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    if (options_.naive) {
+        drawNaive(scene, world, srgb);
+    } else {
+        drawSorted(scene, world, srgb, target.height());
+    }
+    std::size_t uniformsAfter = 0;
+    programs_.forEach([&](LightingProgram& p) { uniformsAfter += p.uniformUploads(); });
+    stats_.uniformUploads = uniformsAfter - uniformsBefore;
+    stats_.bufferUploads = shared_.cameraUploads() + shared_.lightUploads() - buffersBefore;
+
+    // Last, so the sky costs only the pixels that no object covered.
+    if (scene.sky) {
+        sky_.draw(programs_.sources(), *scene.sky, scene.camera.state(), srgb, skyAnchor_,
+                  textures_);
+    }
+}
+
+void Renderer::drawObject(LightingProgram& program, const scene::Object& object,
+                          const glm::mat4& model, const GpuMesh& mesh, bool srgb) {
+    program.setOutputSrgb(srgb);
+    program.setModelMatrix(model);
+    program.setMaterial(object.material);
+    if (object.texture) {
+        program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);
+    }
+    mesh.draw();
+    ++stats_.drawCalls;
+    stats_.triangles += static_cast<std::size_t>(mesh.indexCount()) / 3;
+}
+
+void Renderer::drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>& world,
+                         bool srgb) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const scene::Object& object = scene.objects[i];
         if (!object.mesh) {
             continue; // a group: it only carries its children
         }
-        const bool textured = static_cast<bool>(object.texture);
-        LightingProgram& program = programs_.get(object.material.model, object.material.shading,
-                                                 shaderVariantOf(mistakes_, textured));
-        program.observe(scene.camera, scene.lights);
+        ++stats_.objects;
+        LightingProgram& program =
+            programs_.get(object.material.model, object.material.shading,
+                          shaderVariantOf(mistakes_, static_cast<bool>(object.texture)));
         program.use();
-        program.setOutputSrgb(srgb);
-        program.setModelMatrix(world[i]);
-        program.setMaterial(object.material);
-        if (textured) {
-            program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);
-        }
-        gpuMesh(object.mesh).draw();
+        ++stats_.programSwitches;
+        drawObject(program, object, world[i], gpuMesh(object.mesh), srgb);
     }
-    // Last, so the sky costs only the pixels that no object covered.
-    if (scene.sky) {
-        sky_.draw(programs_.sources(), *scene.sky, scene.camera.state(), srgb, skyAnchor_,
-                  textures_);
+}
+
+void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb,
+                          int viewportHeight) {
+    const scene::CameraState& camera = scene.camera.state();
+    const ViewFrustum frustum(camera.projection * camera.view);
+    bounds_.resize(scene.objects.size());
+    MaterialIds materials;
+    std::vector<DrawItem> items;
+    items.reserve(scene.objects.size());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const scene::Object& object = scene.objects[i];
+        if (!object.mesh) {
+            continue;
+        }
+        ++stats_.objects;
+        CachedBounds& bounds = bounds_[i];
+        if (bounds.mesh != object.mesh.get() || bounds.model != world[i]) {
+            bounds.mesh = object.mesh.get();
+            bounds.model = world[i];
+            bounds.world = transformSphere(cachedMesh(object.mesh).bounds, world[i]);
+        }
+        if (!frustum.intersects(bounds.world)) {
+            ++stats_.culled;
+            continue;
+        }
+        const bool textured = static_cast<bool>(object.texture);
+        DrawItem item;
+        item.program = &programs_.get(object.material.model, object.material.shading,
+                                      shaderVariantOf(mistakes_, textured));
+        item.material = materials.of(object.material);
+        item.texture = textured ? &textures_.surface(object.texture.texture) : nullptr;
+        item.mesh = options_.levelOfDetail
+                        ? &levelOfDetail(object, bounds.world, camera, viewportHeight)
+                        : &gpuMesh(object.mesh);
+        item.distance = glm::length(bounds.world.centre - camera.eye);
+        item.object = i;
+        items.push_back(item);
+    }
+    sortDrawItems(items);
+
+    const LightingProgram* current = nullptr;
+    for (const DrawItem& item : items) {
+        if (item.program != current) {
+            item.program->use();
+            ++stats_.programSwitches;
+            current = item.program;
+        }
+        drawObject(*item.program, scene.objects[item.object], world[item.object], *item.mesh, srgb);
     }
 }
 

@@ -6,12 +6,16 @@
 #include <memory>
 
 #include "io/Image.h"
+#include "render/FrameStats.h"
 #include "render/GpuMesh.h"
 #include "render/ProgramLibrary.h"
 #include "render/RenderTarget.h"
+#include "render/RendererOptions.h"
+#include "render/SharedUniforms.h"
 #include "render/SkyPass.h"
-#include "render/TextureCache.h"
 #include "render/Teaching.h"
+#include "render/TextureCache.h"
+#include "render/ViewFrustum.h"
 #include "scene/Scene.h"
 
 namespace shadelab::render {
@@ -26,6 +30,13 @@ public:
     // target first, so the picture never deforms.
     void render(scene::Scene& scene, RenderTarget& target, double timeSeconds = 0.0);
 
+    void setOptions(const RendererOptions& options) { options_ = options; }
+    const RendererOptions& options() const { return options_; }
+    // What the last frame asked of GL.
+    const FrameStats& lastFrameStats() const { return stats_; }
+    // The camera and light buffers every program reads; their upload counts are the Observer's.
+    const SharedUniforms& sharedUniforms() const { return shared_; }
+
     ProgramLibrary& programs() { return programs_; }
 
     // Teaching paths for `shadelab pitfalls` only; the default is no mistake at all.
@@ -39,17 +50,38 @@ public:
     const TextureCache& textures() const { return textures_; }
 
 private:
-    const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
-
-    TeachingMistakes mistakes_;
-
     struct CachedMesh {
         std::weak_ptr<const geometry::MeshData> source; // detects a freed and reused address
         std::unique_ptr<GpuMesh> gpu;
         bool normalOffsetThreeBytes = false;
+        BoundingSphere bounds; // object space
+        bool levelsBuilt = false;
+        std::vector<std::shared_ptr<const geometry::MeshData>> levels; // coarser, from 1
     };
+    // A world-space bounding sphere, recomputed only when the object's matrix or mesh changed.
+    struct CachedBounds {
+        const geometry::MeshData* mesh = nullptr;
+        glm::mat4 model{0.0f};
+        BoundingSphere world;
+    };
+
+    CachedMesh& cachedMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
+    const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
+    const GpuMesh& levelOfDetail(const scene::Object& object, const BoundingSphere& world,
+                                 const scene::CameraState& camera, int viewportHeight);
+    void drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb);
+    void drawSorted(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb,
+                    int viewportHeight);
+    void drawObject(LightingProgram& program, const scene::Object& object, const glm::mat4& model,
+                    const GpuMesh& mesh, bool srgb);
+
+    TeachingMistakes mistakes_;
+    RendererOptions options_;
+    FrameStats stats_;
     ProgramLibrary programs_;
+    SharedUniforms shared_;
     std::map<const geometry::MeshData*, CachedMesh> meshes_;
+    std::vector<CachedBounds> bounds_; // by object index
     TextureCache textures_;
     SkyPass sky_;
     SkyAnchor skyAnchor_;

@@ -27,6 +27,8 @@ SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
     : overrides_(overrides), shaderDirectory_(std::move(shaderDirectory)),
       scene_(std::make_unique<scene::Scene>(std::move(initial))),
       renderer_(std::make_unique<render::Renderer>()) {
+    // Interactive frames may use coarser meshes far away; headless renders stay full detail.
+    renderer_->setOptions({.levelOfDetail = true});
     for (const scene::BuiltinScene& builtin : scene::builtinScenes()) {
         sceneNames_.emplace_back(builtin.name);
     }
@@ -147,6 +149,7 @@ Failure SceneSession::reload() {
         auto renderer =
             std::make_unique<render::Renderer>(render::directoryShaderSources(shaderDirectory_));
         renderer->setTeachingMistakes(renderer_->teachingMistakes());
+        renderer->setOptions(renderer_->options());
         prepare(*renderer, next);
         // Everything worked: only now does anything on screen change.
         scene_ = std::make_unique<scene::Scene>(std::move(next));

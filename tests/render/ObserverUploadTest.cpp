@@ -1,6 +1,6 @@
-// The Observer pattern as the lecture wants it: programs upload camera and light data only
-// when it changed. A second frame with no change uploads nothing; one camera move uploads
-// once per program.
+// The Observer pattern as the lecture wants it: camera and light data go to the GPU only when
+// they changed, into uniform buffers that every program shares. A second frame with no
+// change uploads nothing; one camera move uploads once in total, however many programs draw.
 
 #include <gtest/gtest.h>
 
@@ -14,13 +14,8 @@ struct Uploads {
     std::size_t camera = 0, lights = 0;
 };
 
-Uploads totalUploads(render::Renderer& renderer) {
-    Uploads total;
-    renderer.programs().forEach([&](render::LightingProgram& p) {
-        total.camera += p.cameraUploads();
-        total.lights += p.lightUploads();
-    });
-    return total;
+Uploads totalUploads(const render::Renderer& renderer) {
+    return {renderer.sharedUniforms().cameraUploads(), renderer.sharedUniforms().lightUploads()};
 }
 
 TEST(ObserverUploads, CountsFollowChangesNotFrames) {
@@ -35,31 +30,33 @@ TEST(ObserverUploads, CountsFollowChangesNotFrames) {
     renderer.render(scene, target);
     ASSERT_EQ(renderer.programs().builtCount(), 2u);
     const Uploads first = totalUploads(renderer);
-    EXPECT_EQ(first.camera, 2u) << "the first frame uploads the camera once per program";
-    EXPECT_EQ(first.lights, 2u);
+    EXPECT_EQ(first.camera, 1u) << "the first frame uploads the camera once, for both programs";
+    EXPECT_EQ(first.lights, 1u);
+    EXPECT_EQ(renderer.lastFrameStats().bufferUploads, 2u);
 
     renderer.render(scene, target);
     const Uploads second = totalUploads(renderer);
     EXPECT_EQ(second.camera, first.camera) << "an unchanged frame must upload nothing";
     EXPECT_EQ(second.lights, first.lights);
+    EXPECT_EQ(renderer.lastFrameStats().bufferUploads, 0u);
 
     scene.camera.lookAt({0.0f, 9.0f, 0.5f}, {0.0f, 0.0f, 0.0f});
     renderer.render(scene, target);
     renderer.render(scene, target);
     const Uploads moved = totalUploads(renderer);
-    EXPECT_EQ(moved.camera, first.camera + 2) << "one move uploads once per program";
+    EXPECT_EQ(moved.camera, first.camera + 1) << "one move uploads once, not once per program";
     EXPECT_EQ(moved.lights, first.lights);
 
     scene::Light light = scene.lights.lights()[0];
     light.color = {1.0f, 0.5f, 0.5f};
     scene.lights.set(0, light);
     renderer.render(scene, target);
-    EXPECT_EQ(totalUploads(renderer).lights, first.lights + 2);
+    EXPECT_EQ(totalUploads(renderer).lights, first.lights + 1);
 
-    // A target of another shape changes the projection: one more upload per program.
+    // A target of another shape changes the projection: one more upload in all.
     render::FramebufferTarget portrait(48, 64);
     renderer.render(scene, portrait);
-    EXPECT_EQ(totalUploads(renderer).camera, moved.camera + 2);
+    EXPECT_EQ(totalUploads(renderer).camera, moved.camera + 1);
 }
 
 TEST(ObserverUploads, SubscriptionTokensUnsubscribeOnDestruction) {

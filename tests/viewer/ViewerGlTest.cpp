@@ -30,10 +30,9 @@ InputEvent key(int code, bool pressed) {
     return {.kind = InputKind::Key, .key = code, .pressed = pressed};
 }
 
+// The camera lives in one uniform buffer that every program reads.
 std::size_t cameraUploads(render::Renderer& renderer) {
-    std::size_t total = 0;
-    renderer.programs().forEach([&](render::LightingProgram& p) { total += p.cameraUploads(); });
-    return total;
+    return renderer.sharedUniforms().cameraUploads();
 }
 
 TEST(ViewerGl, WindowScreenshotMatchesTheHeadlessRender) {
@@ -44,6 +43,8 @@ TEST(ViewerGl, WindowScreenshotMatchesTheHeadlessRender) {
     const io::Image expected = io::readPng(dir / "headless.png");
 
     auto viewer = openViewer("four-spheres");
+    // The headless render is at full detail; so is the window for this comparison.
+    viewer->renderer().setOptions({.levelOfDetail = false});
     viewer->frame(); // a first frame, so the second is a steady one
     const io::Image shown = viewer->captureFrame();
     ASSERT_EQ(shown.width(), smallSize.width);
@@ -139,7 +140,7 @@ TEST(ViewerGl, SwitchingTheModelWithAKeyChangesThePicture) {
     EXPECT_GT(testing::countDifferent(lambert, flat, 2), 200u);
 }
 
-TEST(ViewerGl, TheCameraIsUploadedOncePerProgramPerChange) {
+TEST(ViewerGl, TheCameraIsUploadedOncePerChange) {
     auto viewer = openViewer("four-spheres");
     viewer->frame();
     ASSERT_EQ(viewer->renderer().programs().builtCount(), 1u) << "four phong spheres: 1 program";
@@ -163,7 +164,7 @@ TEST(ViewerGl, TheCameraIsUploadedOncePerProgramPerChange) {
                 first, cameraUploads(viewer->renderer()));
     EXPECT_EQ(cameraUploads(viewer->renderer()), first + 3) << "one upload per moving frame";
 
-    // Two programs (half the spheres on Blinn): a move uploads once to each.
+    // Two programs (half the spheres on Blinn): a move still uploads once, for both.
     auto material = viewer->scene().objects[0].material;
     material.model = *lighting::findModel("blinn");
     ASSERT_FALSE(viewer->session().setMaterial(0, material));
@@ -172,7 +173,7 @@ TEST(ViewerGl, TheCameraIsUploadedOncePerProgramPerChange) {
     viewer->handle({.kind = InputKind::Scroll, .y = 1.0});
     viewer->frame();
     viewer->frame();
-    EXPECT_EQ(cameraUploads(viewer->renderer()), twoPrograms + 2);
+    EXPECT_EQ(cameraUploads(viewer->renderer()), twoPrograms + 1);
 }
 
 TEST(ViewerGl, AResizeKeepsTheSpheresRound) {

@@ -1,0 +1,45 @@
+#include "render/DrawList.h"
+
+#include <algorithm>
+#include <tuple>
+
+namespace shadelab::render {
+
+void sortDrawItems(std::vector<DrawItem>& items) {
+    // stable_sort: equal keys keep scene order, so the same scene always draws the same way.
+    std::stable_sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
+        return std::tie(a.program, a.material, a.texture, a.mesh, a.distance) <
+               std::tie(b.program, b.material, b.texture, b.mesh, b.distance);
+    });
+}
+
+int MaterialIds::of(const lighting::Material& m) {
+    Key key{static_cast<float>(m.model),
+            static_cast<float>(m.shading),
+            m.ra.r,
+            m.ra.g,
+            m.ra.b,
+            m.rd.r,
+            m.rd.g,
+            m.rd.b,
+            m.rs.r,
+            m.rs.g,
+            m.rs.b,
+            m.h,
+            m.roughness,
+            m.f0.r,
+            m.f0.g,
+            m.f0.b,
+            static_cast<float>(m.distribution),
+            m.smoothness,
+            m.metalness,
+            m.transparency,
+            m.alphaX,
+            m.alphaY,
+            m.nu,
+            m.nv};
+    const auto [it, added] = ids_.emplace(std::move(key), static_cast<int>(ids_.size()));
+    return it->second;
+}
+
+} // namespace shadelab::render

@@ -1,0 +1,39 @@
+#pragma once
+// One frame's draws in the order that costs least: by program (few glUseProgram), then
+// material (few uploads; LightingProgram skips an equal one), texture and mesh, and front to
+// back within those, so the depth test rejects hidden fragments before they are shaded.
+
+#include <cstddef>
+#include <map>
+#include <vector>
+
+#include "gl/Texture.h"
+#include "lighting/Material.h"
+#include "render/GpuMesh.h"
+#include "render/LightingProgram.h"
+
+namespace shadelab::render {
+
+struct DrawItem {
+    LightingProgram* program = nullptr;
+    int material = 0;                     // MaterialIds: equal materials, equal ids
+    const gl::Texture* texture = nullptr; // textured programs only
+    const GpuMesh* mesh = nullptr;        // the level of detail chosen
+    float distance = 0.0f;                // from the eye to the bounding sphere's centre
+    std::size_t object = 0;               // index into Scene::objects
+};
+
+void sortDrawItems(std::vector<DrawItem>& items);
+
+// Numbers the distinct materials of one frame: a sort key that equal materials share.
+class MaterialIds {
+public:
+    int of(const lighting::Material& material);
+
+private:
+    // Every field that reaches the shader, as a tuple-like array for an ordered map.
+    using Key = std::vector<float>;
+    std::map<Key, int> ids_;
+};
+
+} // namespace shadelab::render

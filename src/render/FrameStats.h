@@ -1,0 +1,19 @@
+#pragma once
+// What one frame asked of GL, counted by the Renderer: `shadelab bench` prints it, and tests
+// check culling and the shared uniform buffers with it.
+
+#include <cstddef>
+
+namespace shadelab::render {
+
+struct FrameStats {
+    std::size_t objects = 0;         // objects with a mesh in the scene
+    std::size_t culled = 0;          // of those, outside the view frustum and not drawn
+    std::size_t drawCalls = 0;       // glDraw* calls
+    std::size_t triangles = 0;       // triangles submitted by those calls
+    std::size_t programSwitches = 0; // glUseProgram calls
+    std::size_t uniformUploads = 0;  // glUniform* calls of the lighting programs
+    std::size_t bufferUploads = 0;   // glBufferSubData of the shared camera and light buffers
+};
+
+} // namespace shadelab::render

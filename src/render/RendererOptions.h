@@ -1,0 +1,17 @@
+#pragma once
+// How the Renderer draws. The defaults are what headless renders need: every object at full
+// detail, so they match the CPU reference exactly. Culling and sorting never change a pixel
+// (an object outside the frustum covers none; the depth test decides, whatever the order), so
+// they are on everywhere; LOD changes the triangles and is for the viewer and the bench.
+
+namespace shadelab::render {
+
+struct RendererOptions {
+    // The course's way, kept so the gain stays measurable: every object in scene order, no
+    // culling, no LOD, no sorting, the program bound again for every object.
+    bool naive = false;
+    // Coarser tessellations of procedural meshes when they cover few pixels (render/Lod.h).
+    bool levelOfDetail = false;
+};
+
+} // namespace shadelab::render

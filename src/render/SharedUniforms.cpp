@@ -1,0 +1,65 @@
+#include "render/SharedUniforms.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace shadelab::render {
+namespace {
+
+void connectBlock(GLuint program, const char* name, GLuint binding, std::size_t expectedSize) {
+    const GLuint index = glGetUniformBlockIndex(program, name);
+    if (index == GL_INVALID_INDEX) {
+        return;
+    }
+    GLint size = 0;
+    glGetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+    if (static_cast<std::size_t>(size) != expectedSize) {
+        throw std::logic_error(std::string("uniform block ") + name + " is " +
+                               std::to_string(size) + " bytes in GLSL but " +
+                               std::to_string(expectedSize) + " in render/UniformBlocks.h");
+    }
+    glUniformBlockBinding(program, index, binding);
+}
+
+} // namespace
+
+SharedUniforms::SharedUniforms()
+    : camera_(GL_UNIFORM_BUFFER, nullptr, sizeof(CameraBlock), GL_DYNAMIC_DRAW),
+      lights_(GL_UNIFORM_BUFFER, nullptr, sizeof(LightsBlock), GL_DYNAMIC_DRAW) {}
+
+void SharedUniforms::observe(scene::Camera& camera, scene::LightSet& lights) {
+    if (observedCamera_ != &camera || !cameraSubscription_.isActive()) {
+        cameraSubscription_ =
+            camera.subscribe([this](const scene::CameraState& state) { pendingCamera_ = state; });
+        observedCamera_ = &camera;
+    }
+    if (observedLights_ != &lights || !lightsSubscription_.isActive()) {
+        lightsSubscription_ =
+            lights.subscribe([this](const scene::LightsState& state) { pendingLights_ = state; });
+        observedLights_ = &lights;
+    }
+}
+
+void SharedUniforms::bind() {
+    if (pendingCamera_) {
+        const CameraBlock block = packCamera(*pendingCamera_);
+        camera_.update(&block, sizeof(block));
+        pendingCamera_.reset();
+        ++cameraUploads_;
+    }
+    if (pendingLights_) {
+        const LightsBlock block = packLights(*pendingLights_);
+        lights_.update(&block, sizeof(block));
+        pendingLights_.reset();
+        ++lightUploads_;
+    }
+    glBindBufferBase(GL_UNIFORM_BUFFER, cameraBlockBinding, camera_.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, lightsBlockBinding, lights_.id());
+}
+
+void SharedUniforms::connect(GLuint program) {
+    connectBlock(program, "Camera", cameraBlockBinding, sizeof(CameraBlock));
+    connectBlock(program, "Lights", lightsBlockBinding, sizeof(LightsBlock));
+}
+
+} // namespace shadelab::render
