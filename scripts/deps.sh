@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
     build-essential cmake pkg-config make
     libegl-dev libegl-mesa0 libgl1-mesa-dri libgl1 libglx-mesa0 libepoxy-dev
-    libglfw3-dev libimgui-dev libglm-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev
+    libglfw3-dev libimgui-dev libglm-dev libstb-dev libpng-dev nlohmann-json3-dev libtinyobjloader-dev
     googletest libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth fonts-dejavu-core libxml2-utils
 )

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <epoxy/gl.h>
+
 #include "app/Arguments.h"
 #include "app/Commands.h"
 #include "app/SceneOptions.h"
@@ -29,6 +31,7 @@ static const char* renderHelp =
     "  --model M      override every material's lighting model (see shadelab models)\n"
     "  --shading S    override every material's shading: flat, gouraud or phong\n"
     "  --time T       seconds, for the scene's spin steps; default 0\n"
+    "  --timings      also print where the time went: EGL start, compile, draw, read-back, PNG\n"
     "\n"
     "On an error it prints one line, exits non-zero, and writes no file.\n";
 
@@ -49,7 +52,8 @@ static void checkPngName(const std::string& output) {
 }
 
 int renderCommand(const Args& args) {
-    const Arguments parsed("render", args, withSceneOptions({{"--output", "-o"}}), 1);
+    const Arguments parsed("render", args,
+                           withSceneOptions({{"--output", "-o"}, {"--timings", "", false}}), 1);
     if (parsed.wantsHelp()) {
         std::fputs(renderHelp, stdout);
         return 0;
@@ -58,14 +62,44 @@ int renderCommand(const Args& args) {
     const std::string output = parsed.value("--output").value_or(request.scene.name + ".png");
     checkPngName(output);
 
-    const auto start = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    auto lap = start;
+    // Milliseconds since the previous lap: the phases of --timings.
+    const auto phase = [&lap] {
+        const auto now = Clock::now();
+        const double ms = std::chrono::duration<double, std::milli>(now - lap).count();
+        lap = now;
+        return ms;
+    };
     platform::HeadlessContext context;
+    const double eglMs = phase();
     render::Renderer renderer;
-    const io::Image image =
-        render::renderOffscreen(renderer, request.scene, request.size, request.timeSeconds);
+    render::FramebufferTarget target(request.size.width, request.size.height);
+    // Every program the scene needs, linked before the frame, so compile and draw time apart.
+    for (const scene::Object& object : request.scene.objects) {
+        if (object.mesh) {
+            renderer.programs().get(object.material.model, object.material.shading,
+                                    render::shaderVariantOf(renderer.teachingMistakes(),
+                                                            static_cast<bool>(object.texture)));
+        }
+    }
+    glFinish();
+    const double compileMs = phase();
+    renderer.render(request.scene, target, request.timeSeconds);
+    glFinish();
+    const double drawMs = phase();
+    const io::Image image = target.readBack();
+    const double readMs = phase();
     io::writePng(output, image);
-    const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
-        std::chrono::steady_clock::now() - start);
+    const double pngMs = phase();
+    const auto elapsed =
+        std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start);
+    if (parsed.has("--timings")) {
+        std::printf("timings: EGL %.1f ms, compile %.1f ms, draw %.1f ms, read-back %.1f ms, "
+                    "PNG %.1f ms\n",
+                    eglMs, compileMs, drawMs, readMs, pngMs);
+    }
 
     std::printf("shadelab: rendered %s at %dx%d in %lld ms on %s (GL %d.%d core) -> %s\n",
                 request.scene.name.c_str(), request.size.width, request.size.height,

@@ -1,5 +1,7 @@
 #include "io/PngFile.h"
 
+#include "io/PngEncode.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -9,7 +11,6 @@
 #include <string>
 
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 namespace shadelab::io {
 namespace {
@@ -47,11 +48,6 @@ void commit(const std::filesystem::path& temporary, const std::filesystem::path&
     }
 }
 
-void stbWrite(void* context, void* data, int size) {
-    auto* out = static_cast<std::ofstream*>(context);
-    out->write(static_cast<const char*>(data), size);
-}
-
 // The one way files get written: into a temporary file beside the target, then renamed over
 // it. `writeBody` returns false when it could not produce the contents.
 void writeAtomically(const std::filesystem::path& file, const char* what,
@@ -80,8 +76,13 @@ void writeAtomically(const std::filesystem::path& file, const char* what,
 
 void writePng(const std::filesystem::path& file, const Image& image) {
     writeAtomically(file, "PNG", [&](std::ofstream& out) {
-        return stbi_write_png_to_func(stbWrite, &out, image.width(), image.height(), 4,
-                                      image.bytes().data(), image.width() * 4) != 0;
+        const std::vector<std::uint8_t> png = encodePng(image);
+        if (png.empty()) {
+            return false;
+        }
+        out.write(reinterpret_cast<const char*>(png.data()),
+                  static_cast<std::streamsize>(png.size()));
+        return static_cast<bool>(out);
     });
 }
 
