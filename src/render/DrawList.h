@@ -1,7 +1,7 @@
 #pragma once
 // One frame's draws in the order that costs least: by program (few glUseProgram), then
-// material (few uploads; LightingProgram skips an equal one), texture and mesh, and front to
-// back within those, so the depth test rejects hidden fragments before they are shaded.
+// material (few uploads; LightingProgram skips an equal one) and texture, then front to back,
+// so the depth test rejects hidden fragments before they are shaded; equal distances by mesh.
 
 #include <cstddef>
 #include <map>
