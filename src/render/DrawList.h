@@ -20,6 +20,7 @@ struct DrawItem {
     const gl::Texture* texture = nullptr; // textured programs only
     const GpuMesh* mesh = nullptr;        // the level of detail chosen
     float distance = 0.0f;                // from the eye to the bounding sphere's centre
+    bool cullBackFaces = false;           // a closed solid seen from outside
     std::size_t object = 0;               // index into Scene::objects
 };
 

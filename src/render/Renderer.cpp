@@ -1,8 +1,11 @@
 #include "render/Renderer.h"
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include "lighting/Evaluate.h"
+#include "render/ClosedMeshes.h"
 #include "render/DrawList.h"
 #include "render/Lod.h"
 #include "render/LodMeshes.h"
@@ -131,6 +134,8 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
     const ViewFrustum frustum(camera.projection * camera.view);
     bounds_.resize(scene.objects.size());
     MaterialIds materials;
+    // With the depth test switched off (a pitfall), the back faces showing is the lesson.
+    const bool cullFaces = options_.cullBackFaces && !mistakes_.depthTestDisabled;
     std::vector<DrawItem> items;
     items.reserve(scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -159,17 +164,30 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
                         ? &levelOfDetail(object, bounds.world, camera, viewportHeight)
                         : &gpuMesh(object.mesh);
         item.distance = glm::length(bounds.world.centre - camera.eye);
+        // A mirroring transform turns the winding round, and from inside a closed solid its
+        // back faces are what shows: both are drawn two-sided.
+        item.cullBackFaces = cullFaces && item.distance > bounds.world.radius &&
+                             glm::determinant(glm::mat3(world[i])) > 0.0f &&
+                             isClosedMesh(object.meshLabel);
         item.object = i;
         items.push_back(item);
     }
     sortDrawItems(items);
 
     const LightingProgram* current = nullptr;
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW); // meshes wind counter-clockwise seen from outside
+    bool culling = false;
+    glDisable(GL_CULL_FACE);
     for (const DrawItem& item : items) {
         if (item.program != current) {
             item.program->use();
             ++stats_.programSwitches;
             current = item.program;
+        }
+        if (item.cullBackFaces != culling) {
+            culling = item.cullBackFaces;
+            culling ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
         }
         drawObject(*item.program, scene.objects[item.object], world[item.object], *item.mesh, srgb);
     }

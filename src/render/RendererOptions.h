@@ -2,7 +2,8 @@
 // How the Renderer draws. The defaults are what headless renders need: every object at full
 // detail, so they match the CPU reference exactly. Culling and sorting never change a pixel
 // (an object outside the frustum covers none; the depth test decides, whatever the order), so
-// they are on everywhere; LOD changes the triangles and is for the viewer and the bench.
+// they are on everywhere, and so is skipping the hidden back faces of closed solids; LOD changes
+// the triangles and is for the viewer and the bench.
 
 namespace shadelab::render {
 
@@ -12,6 +13,10 @@ struct RendererOptions {
     bool naive = false;
     // Coarser tessellations of procedural meshes when they cover few pixels (render/Lod.h).
     bool levelOfDetail = false;
+    // Back faces of closed solids are not drawn while the camera is outside the object's
+    // bounding sphere (render/ClosedMeshes.h): the same pixels for fewer fragments. Off only to
+    // compare with the naive path pixel for pixel, or when the depth test is the lesson.
+    bool cullBackFaces = true;
 };
 
 } // namespace shadelab::render
