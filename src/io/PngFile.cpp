@@ -1,6 +1,7 @@
 #include "io/PngFile.h"
 
 #include "io/AtomicFile.h"
+#include "io/PngEncode.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -9,7 +10,6 @@
 #include <string>
 
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 namespace shadelab::io {
 namespace {
@@ -27,10 +27,6 @@ void checkDirectory(const std::filesystem::path& file) {
     }
 }
 
-void stbWrite(void* context, void* data, int size) {
-    static_cast<FileSink*>(context)->write(data, static_cast<std::size_t>(size));
-}
-
 // The one way files get written (AtomicFile.h), after the checks that give the clearest
 // messages for the common mistakes.
 void writeChecked(const std::filesystem::path& file, const char* what,
@@ -43,8 +39,11 @@ void writeChecked(const std::filesystem::path& file, const char* what,
 
 void writePng(const std::filesystem::path& file, const Image& image) {
     writeChecked(file, "PNG", [&](FileSink& out) {
-        return stbi_write_png_to_func(stbWrite, &out, image.width(), image.height(), 4,
-                                      image.bytes().data(), image.width() * 4) != 0;
+        const std::vector<std::uint8_t> png = encodePng(image);
+        if (png.empty()) {
+            return false;
+        }
+        return out.write(png.data(), png.size());
     });
 }
 

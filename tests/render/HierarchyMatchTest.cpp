@@ -60,10 +60,9 @@ TEST(HierarchyMatch, GoingBackInTimeMovesTheLightsBack) {
     expectMatchesReference(scene, referenceTestSize, "moving-lights-early", 0.5);
 }
 
+// The lights' uniform buffer, shared by every program, counts its uploads.
 std::size_t lightUploads(render::Renderer& renderer) {
-    std::size_t total = 0;
-    renderer.programs().forEach([&](render::LightingProgram& p) { total += p.lightUploads(); });
-    return total;
+    return renderer.sharedUniforms().lightUploads();
 }
 
 // The light observes its object as the flashlight observes the camera: a frame at the same
