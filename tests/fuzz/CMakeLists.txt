@@ -1,7 +1,6 @@
 # Fuzz targets (issue 12). Each target is one entry file, NAME.dict beside it, a seed corpus
 # in corpus/NAME and past findings in regressions/NAME. Adding one is one shadelab_fuzz_target
-# line here (and, for the lead's textures, e.g. `shadelab_fuzz_target(image ImageFuzz.cpp
-# shadelab_io)`); `make fuzz` and the replay test pick it up by name.
+# line here; `make fuzz` and the replay test pick it up by name.
 #
 # Two builds use this file:
 #  - SHADELAB_FUZZ=ON (clang, `make fuzz`): fuzz_NAME, a libFuzzer binary with ASan and UBSan.
@@ -36,3 +35,4 @@ endfunction()
 
 shadelab_fuzz_target(scene SceneFuzz.cpp shadelab_scene)
 shadelab_fuzz_target(obj ObjFuzz.cpp shadelab_geometry)
+shadelab_fuzz_target(image ImageFuzz.cpp shadelab_io)

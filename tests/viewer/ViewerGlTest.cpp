@@ -84,6 +84,8 @@ TEST(ViewerGl, ASavedSceneRendersAsTheWindowShowedIt) {
     viewer::ViewerOptions options;
     options.saveScene = dir / "tuned.json";
     auto viewer = openViewer("four-spheres", std::move(options));
+    // `render` draws full detail; the viewer's level of detail would coarsen the spheres.
+    viewer->renderer().setOptions({.levelOfDetail = false});
     viewer->frame();
     // Tune it: Strauss with its preset (Ia 0.2), orbit a quarter turn, zoom in, pan a little.
     viewer->handle(key(GLFW_KEY_6, true));

@@ -119,6 +119,8 @@ TEST(ViewerGl, TabIntoTheForestAndBackKeepsDrawingWithTimeGoingOn) {
     EXPECT_EQ(viewer->scene().name, "forest");
     EXPECT_EQ(viewer->interaction().selected(), -1) << "nothing of the old scene stays selected";
     const double t = viewer->timeSeconds();
+    // `render` draws full detail; the viewer's level of detail would coarsen the trees.
+    viewer->renderer().setOptions({.levelOfDetail = false});
     const io::Image shown = viewer->captureFrame();
     EXPECT_GE(viewer->timeSeconds(), t0) << "animation time goes on";
     // What the window shows is the forest as `render` draws it at that time: the programs
