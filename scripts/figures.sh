@@ -165,8 +165,9 @@ The sky is a cube map of six images; it turns with the camera and never moves wi
 
 `shadelab render forest --size 640x360`: 64 trees and 64 bushes of 24 seeds each, placed by
 a fixed-seed generator (scripts/make-forests.py writes scenes/forest.json), on a ground whose
-checker texture repeats 30 times (`uvScale`), under a gradient sky and a sun from behind the
-camera's left shoulder. The trunks and crowns share one texture, the tree atlas.
+grass texture repeats 30 times (`uvScale`), under a gradient sky and a sun from behind the
+camera's left shoulder. The trunks and crowns share one texture, the bark-and-leaves atlas
+`scenes/textures/plant.png`.
 
 ![The forest by day](images/forest.png)
 

@@ -82,20 +82,17 @@ def ground():
             "transform": [{"scale": [HALF + 2, 1, HALF + 2]}]}
 
 
-# TODO(textures): scenes/textures/ground.png and plant.png (the lead's generator) replace these
-# checkers when they land. The plant checker is the tree/bush atlas: 1 x 2 squares give the
-# lower half (trunk, v in [1/16, 7/16]) colors[0] and the upper half (leaves) colors[1].
+# The ground is the generator's tileable grass (tools/TextureGenerator.cpp, `make textures`);
+# trees and bushes share its bark-and-leaves atlas: the lower half of plant.png (trunk, v in
+# [1/16, 7/16]) is bark, the upper half (leaves) foliage.
 def materials(night):
     return {
         "ground": {"model": "lambert", "shading": "phong", "uvScale": [HALF + 2, HALF + 2],
-                   "texture": {"checker": {"squares": [2, 2],
-                                           "colors": [[0.23, 0.36, 0.12], [0.17, 0.29, 0.09]]}}},
+                   "texture": {"file": "textures/ground.png"}},
         "plant": {"model": "lambert", "shading": "phong",
-                  "texture": {"checker": {"squares": [1, 2],
-                                          "colors": [[0.33, 0.2, 0.1], [0.16, 0.42, 0.12]]}}},
+                  "texture": {"file": "textures/plant.png"}},
         "shrub": {"model": "blinn", "shading": "phong", "rs": 0.08, "h": 12,
-                  "texture": {"checker": {"squares": [1, 2],
-                                          "colors": [[0.3, 0.22, 0.12], [0.22, 0.45, 0.15]]}}},
+                  "texture": {"file": "textures/plant.png"}},
         "glow": {"model": "constant", "rd": [1.0, 0.92, 0.45]},
     }
 
