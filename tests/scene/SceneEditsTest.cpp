@@ -72,9 +72,11 @@ TEST(SceneEdits, APlantStandsUprightOnThePointAtASeededSize) {
     plantAt(again, {3, 0.5f, -2}, 7);
     EXPECT_EQ(again.worldMatrices(0.0)[index], m);
     EXPECT_EQ(again.objects[index].meshLabel, plant.meshLabel);
+    // A copy: planting again grows the object list, which may move `plant`.
+    const std::string firstLabel = plant.meshLabel;
     const std::size_t second = plantAt(scene, {0, 0, 0}, 8);
     EXPECT_EQ(scene.objects[second].name, "planted-2");
-    EXPECT_NE(scene.objects[second].meshLabel, plant.meshLabel);
+    EXPECT_NE(scene.objects[second].meshLabel, firstLabel);
 }
 
 } // namespace
