@@ -12,7 +12,9 @@ packages=(
     libglfw3-dev libimgui-dev libglm-dev libstb-dev libpng-dev nlohmann-json3-dev libtinyobjloader-dev
     googletest libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth fonts-dejavu-core libxml2-utils
-    clang
+    # libFuzzer and clang's sanitizer runtimes: clang only recommends them, and recommends are
+    # not installed here.
+    clang libclang-rt-14-dev
 )
 if [[ ${1:-} == docs ]]; then
     packages+=(graphviz)
