@@ -12,6 +12,7 @@
 #include "figures/CompareFigure.h"
 #include "figures/FigureCommands.h"
 #include "figures/MaterialOptions.h"
+#include "figures/SlideOptions.h"
 #include "io/PngFile.h"
 #include "lighting/Registry.h"
 #include "platform/HeadlessContext.h"
@@ -105,14 +106,10 @@ int compareCommand(const std::vector<std::string>& args) {
             r.request.parameterLabels =
                 cli::choice(*text, "--labels", {"names", "params"}) == "params";
         }
-        if (const auto text = parsed.value("--theme")) {
-            r.request.theme = cli::choice(*text, "--theme", {"dark", "light"}) == "light"
-                                  ? Theme::Light
-                                  : Theme::Dark;
-        }
-        r.request.samples = cli::parseSamples(parsed.value("--samples"), 4);
-        r.request.materials.preset = parsed.has("--preset");
-        r.request.materials.edit = parseMaterialEdit(parsed);
+        const SlideOptions slide = parseSlideOptions(parsed);
+        r.request.theme = slide.theme;
+        r.request.samples = slide.samples;
+        r.request.materials = slide.materials;
         auto columns = static_cast<long long>(r.request.shadings.size());
         auto rows = static_cast<long long>(r.request.models.size());
         if (r.request.layout == Layout::Landscape) {

@@ -9,6 +9,7 @@
 #include "figures/CommandSupport.h"
 #include "figures/FigureCommands.h"
 #include "figures/MaterialOptions.h"
+#include "figures/SlideOptions.h"
 #include "figures/SweepFigure.h"
 #include "io/PngFile.h"
 #include "lighting/Registry.h"
@@ -113,14 +114,10 @@ int sweepCommand(const std::vector<std::string>& args) {
         if (const auto text = parsed.value("--time")) {
             r.request.timeSeconds = cli::parseNumber(*text, "--time");
         }
-        if (const auto text = parsed.value("--theme")) {
-            r.request.theme = cli::choice(*text, "--theme", {"dark", "light"}) == "light"
-                                  ? Theme::Light
-                                  : Theme::Dark;
-        }
-        r.request.samples = cli::parseSamples(parsed.value("--samples"), 4);
-        r.request.materials.preset = parsed.has("--preset");
-        r.request.materials.edit = parseMaterialEdit(parsed);
+        const SlideOptions slide = parseSlideOptions(parsed);
+        r.request.theme = slide.theme;
+        r.request.samples = slide.samples;
+        r.request.materials = slide.materials;
         const auto columns = static_cast<long long>(r.request.values.size());
         if (columns * r.request.cell.width > maxSheetPixels) {
             throw cli::UsageError(
