@@ -80,12 +80,16 @@ LightSet& LightSet::operator=(LightSet&& other) noexcept {
     return *this;
 }
 
+Light LightSet::placedAtCamera(const Light& light) const {
+    if (light.type != LightType::Flashlight || !lastCamera_) {
+        return light;
+    }
+    return placedFlashlight(light, lastCamera_->eye, lastCamera_->forward);
+}
+
 void LightSet::set(std::size_t index, const Light& light) {
     Light& current = state_.lights.at(index);
-    Light next = light;
-    if (next.type == LightType::Flashlight && lastCamera_) {
-        next = placedFlashlight(next, lastCamera_->eye, lastCamera_->forward);
-    }
+    const Light next = placedAtCamera(light);
     if (current == next) {
         return;
     }
@@ -97,11 +101,7 @@ void LightSet::add(const Light& light) {
     if (state_.lights.size() >= maxLights) {
         throw std::length_error("a scene holds at most " + std::to_string(maxLights) + " lights");
     }
-    Light next = light;
-    if (next.type == LightType::Flashlight && lastCamera_) {
-        next = placedFlashlight(next, lastCamera_->eye, lastCamera_->forward);
-    }
-    state_.lights.push_back(next);
+    state_.lights.push_back(placedAtCamera(light));
     subject_.notify(state_);
 }
 
@@ -115,12 +115,8 @@ void LightSet::setAmbient(const glm::vec3& ambient) {
 
 void LightSet::setAll(LightsState state) {
     state_ = std::move(state);
-    if (lastCamera_) {
-        for (Light& light : state_.lights) {
-            if (light.type == LightType::Flashlight) {
-                light = placedFlashlight(light, lastCamera_->eye, lastCamera_->forward);
-            }
-        }
+    for (Light& light : state_.lights) {
+        light = placedAtCamera(light);
     }
     subject_.notify(state_);
 }

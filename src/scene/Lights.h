@@ -96,6 +96,8 @@ public:
 
 private:
     void followCamera(const CameraState& camera);
+    // A flashlight where the last camera notification put it; any other light as it is.
+    Light placedAtCamera(const Light& light) const;
 
     LightsState state_;
     Subject<LightsState> subject_;
