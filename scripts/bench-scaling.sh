@@ -6,6 +6,9 @@ set -euo pipefail
 shadelab=${1:-build/shadelab}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+# 10 000 spheres of 2880 triangles are 28.8 M, over the loader's default budget of 20 M
+# (docs/security.md): this bench asks for them on purpose.
+export SHADELAB_MAX_TRIANGLES=40000000
 
 python3 - "$dir" <<'PY'
 import json, math, sys

@@ -6,8 +6,18 @@ layout(location = ATTRIB_NORMAL) in vec3 aNormal;
 layout(location = ATTRIB_TANGENT) in vec3 aTangent;
 layout(location = ATTRIB_UV) in vec2 aUv;
 
+#if defined(INSTANCED)
+// One draw for many objects of one mesh and material: each instance brings its own matrices.
+layout(location = ATTRIB_INSTANCE_MODEL) in mat4 aModel;
+layout(location = ATTRIB_INSTANCE_NORMAL_MATRIX) in mat3 aNormalMatrix;
+#define MODEL_MATRIX aModel
+#define NORMAL_MATRIX aNormalMatrix
+#else
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix; // transpose(inverse(mat3(uModel))), computed on the CPU
+#define MODEL_MATRIX uModel
+#define NORMAL_MATRIX uNormalMatrix
+#endif
 // uView and uProjection: the Camera block of lighting.glsl.
 
 #if defined(SHADING_GOURAUD) && defined(TEXTURED)
@@ -26,17 +36,17 @@ out vec2 vUv;
 #endif
 
 void main() {
-    vec4 world = uModel * vec4(aPosition, 1.0);
+    vec4 world = MODEL_MATRIX * vec4(aPosition, 1.0);
     // w = 0 for directions would still be wrong under non-uniform scale; the normal matrix
     // keeps normals perpendicular to the surface.
 #if defined(TEACHING_NORMALS_BY_MODEL_MATRIX_W1)
     // Teaching path (b), the mistake: w = 1 lets translation into the normal, and mat3(M)
     // tilts it under non-uniform scale.
-    vec3 normal = normalize((uModel * vec4(aNormal, 1.0)).xyz);
+    vec3 normal = normalize((MODEL_MATRIX * vec4(aNormal, 1.0)).xyz);
 #else
-    vec3 normal = normalize(uNormalMatrix * aNormal);
+    vec3 normal = normalize(NORMAL_MATRIX * aNormal);
 #endif
-    vec3 tangent = mat3(uModel) * aTangent;
+    vec3 tangent = mat3(MODEL_MATRIX) * aTangent;
     gl_Position = uProjection * uView * world;
 #if defined(TEXTURED)
     vUv = aUv * uUvScale;

@@ -16,10 +16,10 @@ namespace shadelab::app {
 namespace {
 
 void printStats(const char* label, const render::FrameStats& s) {
-    std::printf("%-9s per frame: %zu objects, %zu culled, %zu draw calls, %zu triangles, "
-                "%zu program switches, %zu uniform + %zu buffer uploads\n",
-                label, s.objects, s.culled, s.drawCalls, s.triangles, s.programSwitches,
-                s.uniformUploads, s.bufferUploads);
+    std::printf("%-9s per frame: %zu objects, %zu culled, %zu draw calls (%zu objects instanced), "
+                "%zu triangles, %zu program switches, %zu uniform + %zu buffer uploads\n",
+                label, s.objects, s.culled, s.drawCalls, s.instanced, s.triangles,
+                s.programSwitches, s.uniformUploads, s.bufferUploads);
 }
 
 void printTimes(const char* label, const std::string& name, const MedianCollector& c) {
@@ -56,7 +56,7 @@ void benchScene(const SceneBenchRequest& request) {
     scene::Scene naiveScene = scene::loadScene(request.scene);
     const scene::ImageSize size = request.size.value_or(optimisedScene.size);
     render::Renderer optimised, naive;
-    optimised.setOptions({.naive = false, .levelOfDetail = true});
+    optimised.setOptions({.naive = false, .levelOfDetail = true, .instancing = true});
     naive.setOptions({.naive = true, .levelOfDetail = false});
     render::FramebufferTarget target(size.width, size.height);
     std::printf("shadelab bench: %s at %dx%d on %s (GL %s), %d repetitions\n",

@@ -25,6 +25,13 @@ Buffer::Buffer(GLenum target, const void* data, std::size_t sizeInBytes, GLenum 
     glBindBuffer(target_, 0);
 }
 
+void Buffer::replace(const void* data, std::size_t sizeInBytes, GLenum usage) {
+    glBindBuffer(target_, handle_.id());
+    glBufferData(target_, static_cast<GLsizeiptr>(sizeInBytes), data, usage);
+    glBindBuffer(target_, 0);
+    sizeInBytes_ = sizeInBytes;
+}
+
 void Buffer::update(const void* data, std::size_t sizeInBytes, std::size_t offset) {
     if (offset + sizeInBytes > sizeInBytes_) {
         throw std::out_of_range("Buffer::update past the end of the buffer");

@@ -20,6 +20,9 @@ public:
 
     // Rewrites `sizeInBytes` bytes from `offset` (glBufferSubData); the size never changes.
     void update(const void* data, std::size_t sizeInBytes, std::size_t offset = 0);
+    // New storage of `sizeInBytes` holding `data` (glBufferData): draws still queued with the
+    // old contents keep them, so the driver need not wait for them, as it must for update().
+    void replace(const void* data, std::size_t sizeInBytes, GLenum usage = GL_STREAM_DRAW);
 
     GLuint id() const { return handle_.id(); }
     GLenum target() const { return target_; }

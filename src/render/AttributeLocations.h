@@ -9,4 +9,8 @@ inline constexpr GLuint position = 0;
 inline constexpr GLuint normal = 1;
 inline constexpr GLuint tangent = 2;
 inline constexpr GLuint uv = 3;
+// Instanced draws only (render/InstanceBuffer.h): per instance, not per vertex. A mat4 takes
+// four locations (4 to 7), a mat3 three (8 to 10).
+inline constexpr GLuint instanceModel = 4;
+inline constexpr GLuint instanceNormalMatrix = 8;
 } // namespace shadelab::render::attribute

@@ -11,6 +11,7 @@
 #include "lighting/Material.h"
 #include "render/GpuMesh.h"
 #include "render/LightingProgram.h"
+#include "scene/Scene.h"
 
 namespace shadelab::render {
 
@@ -25,6 +26,18 @@ struct DrawItem {
 };
 
 void sortDrawItems(std::vector<DrawItem>& items);
+
+// Whether two sorted draws can be one instanced draw: the same program, material, texture
+// (with the same uv scale), mesh and back-face choice; only the matrices differ.
+bool drawTogether(const DrawItem& a, const DrawItem& b, const std::vector<scene::Object>& objects);
+
+// The program variant that reads its matrices per instance (surface.vert's INSTANCED).
+inline ShaderVariant instancedVariant(bool textured) {
+    ShaderVariant variant;
+    variant.textured = textured;
+    variant.instanced = true;
+    return variant;
+}
 
 // Numbers the distinct materials of one frame: a sort key that equal materials share.
 class MaterialIds {

@@ -10,6 +10,7 @@ struct FrameStats {
     std::size_t objects = 0;         // objects with a mesh in the scene
     std::size_t culled = 0;          // of those, outside the view frustum and not drawn
     std::size_t drawCalls = 0;       // glDraw* calls
+    std::size_t instanced = 0;       // objects drawn by instanced calls (a call draws several)
     std::size_t triangles = 0;       // triangles submitted by those calls
     std::size_t programSwitches = 0; // glUseProgram calls
     std::size_t uniformUploads = 0;  // glUniform* calls of the lighting programs

@@ -14,6 +14,9 @@ public:
     explicit GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes = false);
 
     void draw() const;
+    // Binds the VAO and leaves it bound: for a caller that adds per-instance attributes to it
+    // and draws instanced (render/InstanceBuffer.h).
+    void bind() const { vao_.bind(); }
     GLsizei indexCount() const { return indexCount_; }
 
 private:

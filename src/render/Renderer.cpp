@@ -9,6 +9,7 @@
 #include "render/DrawList.h"
 #include "render/Lod.h"
 #include "render/LodMeshes.h"
+#include "scene/Transform.h"
 
 namespace shadelab::render {
 
@@ -179,23 +180,63 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
     }
     sortDrawItems(items);
 
+    // The teaching paths keep one draw per object: the pitfalls figures show the course's code.
+    const bool instancing = options_.instancing && !mistakes_.any();
     const LightingProgram* current = nullptr;
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW); // meshes wind counter-clockwise seen from outside
     bool culling = false;
     glDisable(GL_CULL_FACE);
-    for (const DrawItem& item : items) {
-        if (item.program != current) {
-            item.program->use();
+    for (std::size_t first = 0; first < items.size();) {
+        std::size_t end = first + 1; // one past the run of draws that can be one instanced draw
+        while (instancing && end < items.size() &&
+               drawTogether(items[first], items[end], scene.objects)) {
+            ++end;
+        }
+        const DrawItem& item = items[first];
+        const scene::Object& object = scene.objects[item.object];
+        LightingProgram& program =
+            end - first > 1 ? programs_.get(object.material.model, object.material.shading,
+                                            instancedVariant(static_cast<bool>(object.texture)))
+                            : *item.program;
+        if (&program != current) {
+            program.use();
             ++stats_.programSwitches;
-            current = item.program;
+            current = &program;
         }
         if (item.cullBackFaces != culling) {
             culling = item.cullBackFaces;
             culling ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
         }
-        drawObject(*item.program, scene.objects[item.object], world[item.object], *item.mesh, srgb);
+        if (end - first > 1) {
+            drawInstanced(program, scene, items, first, end, world, srgb);
+        } else {
+            drawObject(program, object, world[item.object], *item.mesh, srgb);
+        }
+        first = end;
     }
+}
+
+void Renderer::drawInstanced(LightingProgram& program, const scene::Scene& scene,
+                             const std::vector<DrawItem>& items, std::size_t first, std::size_t end,
+                             const std::vector<glm::mat4>& world, bool srgb) {
+    const scene::Object& object = scene.objects[items[first].object];
+    program.setOutputSrgb(srgb);
+    program.setDisplayTransform(display_);
+    program.setMaterial(object.material);
+    if (object.texture) {
+        program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);
+    }
+    instanceData_.clear();
+    for (std::size_t i = first; i < end; ++i) {
+        const glm::mat4& model = world[items[i].object];
+        instanceData_.push_back({model, scene::normalMatrix(model)});
+    }
+    instances_.draw(*items[first].mesh, instanceData_);
+    ++stats_.drawCalls;
+    stats_.instanced += end - first;
+    stats_.triangles +=
+        static_cast<std::size_t>(items[first].mesh->indexCount()) / 3 * (end - first);
 }
 
 io::Image renderOffscreen(Renderer& renderer, scene::Scene& scene, scene::ImageSize size,

@@ -6,8 +6,10 @@
 #include <memory>
 
 #include "io/Image.h"
+#include "render/DrawList.h"
 #include "render/FrameStats.h"
 #include "render/GpuMesh.h"
+#include "render/InstanceBuffer.h"
 #include "render/ProgramLibrary.h"
 #include "render/RenderTarget.h"
 #include "render/RendererOptions.h"
@@ -72,6 +74,10 @@ private:
     void drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb);
     void drawSorted(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb,
                     int viewportHeight);
+    // Draws items [first, end), which drawTogether() grouped, as one instanced draw.
+    void drawInstanced(LightingProgram& program, const scene::Scene& scene,
+                       const std::vector<DrawItem>& items, std::size_t first, std::size_t end,
+                       const std::vector<glm::mat4>& world, bool srgb);
     void drawObject(LightingProgram& program, const scene::Object& object, const glm::mat4& model,
                     const GpuMesh& mesh, bool srgb);
 
@@ -85,6 +91,8 @@ private:
     TextureCache textures_;
     lighting::DisplayTransform display_; // this frame's exposure and tone curve
     SkyPass sky_;
+    InstanceBuffer instances_;
+    std::vector<InstanceData> instanceData_; // one run's matrices, reused frame to frame
     SkyAnchor skyAnchor_;
 };
 

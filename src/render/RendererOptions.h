@@ -17,6 +17,11 @@ struct RendererOptions {
     // bounding sphere (render/ClosedMeshes.h): the same pixels for fewer fragments. Off only to
     // compare with the naive path pixel for pixel, or when the depth test is the lesson.
     bool cullBackFaces = true;
+    // Runs of sorted draws that share program, material, texture and mesh become one
+    // instanced draw (render/InstanceBuffer.h). The same pixels (tested); fewer calls and
+    // uploads. On for the viewer and the bench, off by default so that the upload counts the
+    // Observer tests check stay one draw per object.
+    bool instancing = false;
 };
 
 } // namespace shadelab::render

@@ -67,6 +67,13 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     if (variant.textured) {
         out.text += "#define TEXTURED\n";
     }
+    if (variant.instanced) {
+        out.text += "#define INSTANCED\n";
+        out.text +=
+            "#define ATTRIB_INSTANCE_MODEL " + std::to_string(attribute::instanceModel) + "\n";
+        out.text += "#define ATTRIB_INSTANCE_NORMAL_MATRIX " +
+                    std::to_string(attribute::instanceNormalMatrix) + "\n";
+    }
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
         out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";

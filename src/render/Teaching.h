@@ -33,6 +33,9 @@ struct ShaderVariant {
     bool normalsByModelMatrixW1 = false;
     bool specularWithoutFacingGuard = false;
     bool textured = false;
+    // Model and normal matrices come per instance, from vertex attributes, not uniforms
+    // (render/InstanceBuffer.h); not a teaching path, but it changes the GLSL all the same.
+    bool instanced = false;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 

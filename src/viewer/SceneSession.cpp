@@ -32,7 +32,7 @@ SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
       scene_(std::make_unique<scene::Scene>(std::move(initial))),
       renderer_(std::make_unique<render::Renderer>()) {
     // Interactive frames may use coarser meshes far away; headless renders stay full detail.
-    renderer_->setOptions({.levelOfDetail = true});
+    renderer_->setOptions({.levelOfDetail = true, .instancing = true});
     for (const scene::BuiltinScene& builtin : scene::builtinScenes()) {
         sceneNames_.emplace_back(builtin.name);
     }

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <set>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -214,7 +216,12 @@ TEST(ViewerGl, SwitchingTheModelWithAKeyChangesThePicture) {
 TEST(ViewerGl, TheCameraIsUploadedOncePerChange) {
     auto viewer = openViewer("four-spheres");
     viewer->frame();
-    ASSERT_EQ(viewer->renderer().programs().builtCount(), 1u) << "four phong spheres: 1 program";
+    // One model x shading pair; the viewer draws runs of equal spheres instanced, so the pair
+    // may have a second, instanced program beside the plain one.
+    std::set<std::pair<lighting::ModelId, lighting::Shading>> pairs;
+    viewer->renderer().programs().forEach(
+        [&pairs](render::LightingProgram& p) { pairs.insert({p.model(), p.shading()}); });
+    ASSERT_EQ(pairs.size(), 1u) << "four phong spheres: 1 model x shading pair";
     const std::size_t first = cameraUploads(viewer->renderer());
     EXPECT_EQ(first, 1u);
     for (int i = 0; i < 10; ++i) {

@@ -1,0 +1,44 @@
+#include "render/InstanceBuffer.h"
+
+#include <cstddef>
+#include <cstdint>
+
+#include "render/AttributeLocations.h"
+
+namespace shadelab::render {
+namespace {
+
+// Points `columns` consecutive locations from `location` at one matrix per instance.
+void instanceMatrix(GLuint location, GLint rows, int columns, std::size_t offset) {
+    for (int c = 0; c < columns; ++c) {
+        const GLuint at = location + static_cast<GLuint>(c);
+        glEnableVertexAttribArray(at);
+        const std::size_t columnOffset =
+            offset + static_cast<std::size_t>(c * rows) * sizeof(float);
+        glVertexAttribPointer(
+            at, rows, GL_FLOAT, GL_FALSE, sizeof(InstanceData),
+            reinterpret_cast<const void*>(static_cast<std::uintptr_t>(columnOffset)));
+        glVertexAttribDivisor(at, 1); // the next matrix for the next instance, not vertex
+    }
+}
+
+} // namespace
+
+void InstanceBuffer::draw(const GpuMesh& mesh, const std::vector<InstanceData>& instances) {
+    const std::size_t bytes = instances.size() * sizeof(InstanceData);
+    if (!buffer_) {
+        buffer_ = std::make_unique<gl::Buffer>(GL_ARRAY_BUFFER, nullptr, 0, GL_STREAM_DRAW);
+    }
+    // Fresh storage for every run: a software rasteriser still drawing the previous run from
+    // this buffer would otherwise make the upload wait for it.
+    buffer_->replace(instances.data(), bytes);
+    mesh.bind();
+    glBindBuffer(GL_ARRAY_BUFFER, buffer_->id());
+    instanceMatrix(attribute::instanceModel, 4, 4, offsetof(InstanceData, model));
+    instanceMatrix(attribute::instanceNormalMatrix, 3, 3, offsetof(InstanceData, normalMatrix));
+    glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount(), GL_UNSIGNED_INT, nullptr,
+                            static_cast<GLsizei>(instances.size()));
+    glBindVertexArray(0);
+}
+
+} // namespace shadelab::render
