@@ -3,7 +3,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <epoxy/gl.h>
 
@@ -49,69 +52,99 @@ std::optional<std::uint64_t> fragmentInvocations(const std::function<void()>& fr
 
 } // namespace
 
+namespace {
+
+// One way of drawing the scene, with its own scene copy, renderer (caches, subscriptions) and
+// the statistics of a steady frame.
+struct Path {
+    std::string name;
+    std::unique_ptr<scene::Scene> scene;
+    std::unique_ptr<render::Renderer> renderer;
+    render::FrameStats stats;
+    std::optional<std::uint64_t> fragments;
+
+    void frame(render::RenderTarget& target) { renderer->render(*scene, target); }
+};
+
+std::unique_ptr<Path> makePath(const std::string& name, const std::string& sceneName,
+                               const render::RendererOptions& options) {
+    auto path = std::make_unique<Path>();
+    path->name = name;
+    path->scene = std::make_unique<scene::Scene>(scene::loadScene(sceneName));
+    path->renderer = std::make_unique<render::Renderer>();
+    path->renderer->setOptions(options);
+    return path;
+}
+
+} // namespace
+
 void benchScene(const SceneBenchRequest& request) {
     platform::HeadlessContext context;
-    // Two scenes and two renderers: each path keeps its own caches and camera subscriptions.
-    scene::Scene optimisedScene = scene::loadScene(request.scene);
-    scene::Scene naiveScene = scene::loadScene(request.scene);
-    const scene::ImageSize size = request.size.value_or(optimisedScene.size);
-    render::Renderer optimised, naive;
-    optimised.setOptions({.naive = false, .levelOfDetail = true, .instancing = true});
-    naive.setOptions({.naive = true, .levelOfDetail = false});
+    const render::RendererOptions optimisedOptions{.levelOfDetail = true, .instancing = true};
+    std::vector<std::unique_ptr<Path>> paths;
+    paths.push_back(makePath("optimised", request.scene, optimisedOptions));
+    paths.push_back(makePath("naive", request.scene, {.naive = true}));
+    const scene::ImageSize size = request.size.value_or(paths[0]->scene->size);
     render::FramebufferTarget target(size.width, size.height);
     std::printf("shadelab bench: %s at %dx%d on %s (GL %s), %d repetitions\n",
-                optimisedScene.name.c_str(), size.width, size.height,
+                paths[0]->scene->name.c_str(), size.width, size.height,
                 context.info().renderer.c_str(), context.info().version.c_str(),
                 request.repetitions);
 
+    // Where the optimised path instances, the same path without instancing runs beside it, so
+    // what instancing buys is measured in the same run.
+    paths[0]->frame(target);
+    if (paths[0]->renderer->lastFrameStats().instanced > 0) {
+        render::RendererOptions separate = optimisedOptions;
+        separate.instancing = false;
+        paths.push_back(makePath("separate", request.scene, separate));
+    }
     warmUp([&] {
-        optimised.render(optimisedScene, target);
-        glFinish();
-        naive.render(naiveScene, target);
-        glFinish();
+        for (auto& path : paths) {
+            path->frame(target);
+            glFinish();
+        }
     });
-    // The statistics of a steady frame: the warm-up's last frame uploaded nothing new.
-    optimised.render(optimisedScene, target);
-    naive.render(naiveScene, target);
-    glFinish();
-    const render::FrameStats optimisedStats = optimised.lastFrameStats();
-    const render::FrameStats naiveStats = naive.lastFrameStats();
-    const auto optimisedFragments =
-        fragmentInvocations([&] { optimised.render(optimisedScene, target); });
-    const auto naiveFragments = fragmentInvocations([&] { naive.render(naiveScene, target); });
-
-    configure(benchmark::RegisterBenchmark("optimised", [&](benchmark::State& state) {
-        for (auto _ : state) {
-            optimised.render(optimisedScene, target);
-            glFinish();
-        }
-    }));
-    configure(benchmark::RegisterBenchmark("naive", [&](benchmark::State& state) {
-        for (auto _ : state) {
-            naive.render(naiveScene, target);
-            glFinish();
-        }
-    }));
+    for (auto& path : paths) {
+        // The statistics of a steady frame: the warm-up's last frame uploaded nothing new.
+        path->frame(target);
+        glFinish();
+        path->stats = path->renderer->lastFrameStats();
+        path->fragments = fragmentInvocations([&] { path->frame(target); });
+        configure(benchmark::RegisterBenchmark(path->name.c_str(),
+                                               [&target, p = path.get()](benchmark::State& state) {
+                                                   for (auto _ : state) {
+                                                       p->frame(target);
+                                                       glFinish();
+                                                   }
+                                               }));
+    }
     MedianCollector collector;
     runBenchmarks(request.repetitions, request.minTime, collector);
 
     std::printf("\n");
-    printStats("optimised", optimisedStats);
-    printStats("naive", naiveStats);
-    if (optimisedFragments && naiveFragments) {
-        const double pixels = static_cast<double>(size.width) * size.height;
-        std::printf("fragment shader invocations per frame: optimised %llu (%.2f a pixel), "
-                    "naive %llu (%.2f a pixel)\n",
-                    static_cast<unsigned long long>(*optimisedFragments),
-                    static_cast<double>(*optimisedFragments) / pixels,
-                    static_cast<unsigned long long>(*naiveFragments),
-                    static_cast<double>(*naiveFragments) / pixels);
+    const double pixels = static_cast<double>(size.width) * size.height;
+    for (const auto& path : paths) {
+        printStats(path->name.c_str(), path->stats);
+        if (path->fragments) {
+            std::printf("%-9s fragment shader invocations per frame: %llu (%.2f a pixel)\n",
+                        path->name.c_str(), static_cast<unsigned long long>(*path->fragments),
+                        static_cast<double>(*path->fragments) / pixels);
+        }
     }
-    printTimes("optimised", "optimised", collector);
-    printTimes("naive", "naive", collector);
+    for (const auto& path : paths) {
+        printTimes(path->name.c_str(), path->name, collector);
+    }
     const double fast = collector.medians["optimised"], slow = collector.medians["naive"];
+    if (paths.size() > 2) {
+        const double separate = collector.medians["separate"];
+        std::printf("instancing: %zu objects in %zu calls instead of %zu, median %.1f ms against "
+                    "%.1f ms, separate/instanced %.2f\n",
+                    paths[0]->stats.instanced, paths[0]->stats.drawCalls, paths[2]->stats.drawCalls,
+                    fast, separate, fast > 0 ? separate / fast : 0.0);
+    }
     std::printf("%s %dx%d: median %.1f ms, naive %.1f ms, naive/optimised %.1f\n",
-                optimisedScene.name.c_str(), size.width, size.height, fast, slow,
+                paths[0]->scene->name.c_str(), size.width, size.height, fast, slow,
                 fast > 0 ? slow / fast : 0.0);
 }
 
