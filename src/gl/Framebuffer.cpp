@@ -1,6 +1,7 @@
 #include "gl/Framebuffer.h"
 
-#include <cstring>
+#include <algorithm>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -97,20 +98,24 @@ void Framebuffer::bind() const {
 
 std::vector<std::uint8_t> readRgbaTopDown(GLuint framebuffer, int width, int height) {
     const auto rowBytes = static_cast<std::size_t>(width) * 4;
-    std::vector<std::uint8_t> bottomUp(rowBytes * static_cast<std::size_t>(height));
+    // One buffer, flipped in place: on this project's machines the page faults of touching a
+    // second fresh 4 MB buffer cost more than the read itself (docs/performance.md).
+    std::vector<std::uint8_t> pixels(rowBytes * static_cast<std::size_t>(height));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
     if (framebuffer == 0) {
         glReadBuffer(GL_BACK); // the frame just drawn, before the swap
     }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    std::vector<std::uint8_t> topDown(bottomUp.size());
-    for (int y = 0; y < height; ++y) {
-        std::memcpy(&topDown[static_cast<std::size_t>(y) * rowBytes],
-                    &bottomUp[static_cast<std::size_t>(height - 1 - y) * rowBytes], rowBytes);
+    // GL's row 0 is the bottom one; an Image's is the top.
+    for (int y = 0; y < height / 2; ++y) {
+        const auto top = pixels.begin() + static_cast<std::ptrdiff_t>(y * rowBytes);
+        const auto bottom =
+            pixels.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * rowBytes);
+        std::swap_ranges(top, top + static_cast<std::ptrdiff_t>(rowBytes), bottom);
     }
-    return topDown;
+    return pixels;
 }
 
 } // namespace shadelab::gl
