@@ -103,15 +103,19 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     }
 }
 
-void Renderer::drawObject(LightingProgram& program, const scene::Object& object,
-                          const glm::mat4& model, const GpuMesh& mesh, bool srgb) {
+void Renderer::setSurface(LightingProgram& program, const scene::Object& object, bool srgb) {
     program.setOutputSrgb(srgb);
     program.setDisplayTransform(display_);
-    program.setModelMatrix(model);
     program.setMaterial(object.material);
     if (object.texture) {
         program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);
     }
+}
+
+void Renderer::drawObject(LightingProgram& program, const scene::Object& object,
+                          const glm::mat4& model, const GpuMesh& mesh, bool srgb) {
+    setSurface(program, object, srgb);
+    program.setModelMatrix(model);
     mesh.draw();
     ++stats_.drawCalls;
     stats_.triangles += static_cast<std::size_t>(mesh.indexCount()) / 3;
@@ -220,13 +224,7 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
 void Renderer::drawInstanced(LightingProgram& program, const scene::Scene& scene,
                              const std::vector<DrawItem>& items, std::size_t first, std::size_t end,
                              const std::vector<glm::mat4>& world, bool srgb) {
-    const scene::Object& object = scene.objects[items[first].object];
-    program.setOutputSrgb(srgb);
-    program.setDisplayTransform(display_);
-    program.setMaterial(object.material);
-    if (object.texture) {
-        program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);
-    }
+    setSurface(program, scene.objects[items[first].object], srgb);
     instanceData_.clear();
     for (std::size_t i = first; i < end; ++i) {
         const glm::mat4& model = world[items[i].object];

@@ -74,6 +74,9 @@ private:
     void drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb);
     void drawSorted(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb,
                     int viewportHeight);
+    // What every draw of `object` sets before it draws: output, display transform, material
+    // and texture (each skipped by the program when unchanged).
+    void setSurface(LightingProgram& program, const scene::Object& object, bool srgb);
     // Draws items [first, end), which drawTogether() grouped, as one instanced draw.
     void drawInstanced(LightingProgram& program, const scene::Scene& scene,
                        const std::vector<DrawItem>& items, std::size_t first, std::size_t end,
