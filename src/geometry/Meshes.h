@@ -6,6 +6,7 @@
 #include "geometry/MeshData.h"
 #include "geometry/Plants.h" // tree, bush
 #include "geometry/Shapes.h" // cylinder, cone, torus, icosphere, teapot
+#include "geometry/SmoothNormals.h"
 
 namespace shadelab::geometry {
 
@@ -27,10 +28,21 @@ MeshData makeTriangle();
 // the file): unreadable (FileReadError), refused by sanitizeObj (ObjText.h), an index the file
 // does not define, or no triangle with area.
 // Missing normals are computed per face; tangents follow SCENE_FORMAT.md.
-MeshData loadObj(const std::filesystem::path& file);
+// Where the normals come from ("normals" of a file mesh, docs/scene-format.md).
+enum class ObjNormals {
+    File,   // the file's `vn`; a face without them gets its face normal (the default)
+    Flat,   // every face its face normal, whatever the file says
+    Smooth, // angle-weighted vertex normals with a crease angle (SmoothNormals.h), replacing `vn`
+};
+struct ObjOptions {
+    ObjNormals normals = ObjNormals::File;
+    float creaseDegrees =
+        defaultCreaseDegrees; // Smooth only: faces meeting at more keep separate normals
+};
+MeshData loadObj(const std::filesystem::path& file, const ObjOptions& options = {});
 // The same from text already made safe; a caller that checks a budget first uses this.
 struct ObjText;
-MeshData loadObj(const ObjText& obj);
+MeshData loadObj(const ObjText& obj, const ObjOptions& options = {});
 
 // The tangent rule for meshes without UV-derived tangents: normalize(cross(y, n)), and
 // (1,0,0) where that is degenerate. The sphere's rule (n.z, 0, -n.x) is the same vector.

@@ -10,6 +10,7 @@
 #include "geometry/Meshes.h"
 #include "geometry/ObjText.h"
 #include "geometry/RegularFile.h"
+#include "geometry/SmoothNormals.h"
 
 namespace shadelab::geometry {
 namespace {
@@ -47,11 +48,11 @@ glm::vec3 at3(const std::vector<tinyobj::real_t>& values, int index) {
 
 } // namespace
 
-MeshData loadObj(const std::filesystem::path& file) {
-    return loadObj(sanitizeObj(readRegularFile(file, maxObjFileBytes)));
+MeshData loadObj(const std::filesystem::path& file, const ObjOptions& options) {
+    return loadObj(sanitizeObj(readRegularFile(file, maxObjFileBytes)), options);
 }
 
-MeshData loadObj(const ObjText& obj) {
+MeshData loadObj(const ObjText& obj, const ObjOptions& options) {
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
@@ -80,6 +81,8 @@ MeshData loadObj(const ObjText& obj) {
     }
     mesh.vertices.reserve(indexCount);
     mesh.indices.reserve(indexCount);
+    // Flat and smooth normals start from the face normals alone: the file's `vn` are unused.
+    const bool fileNormals = options.normals == ObjNormals::File;
     std::size_t face = 0;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         const auto& ids = shape.mesh.indices;
@@ -101,7 +104,7 @@ MeshData loadObj(const ObjText& obj) {
                 const tinyobj::index_t& id = ids[i + k];
                 // A face without normals gets its own vertices so its face normal stays flat;
                 // those are never shared, so only vertices with a normal are looked up.
-                const bool shared = id.normal_index >= 0;
+                const bool shared = fileNormals && id.normal_index >= 0;
                 const auto key =
                     std::make_tuple(id.vertex_index, id.normal_index, id.texcoord_index);
                 const auto found = shared ? seen.find(key) : seen.end();
@@ -131,6 +134,9 @@ MeshData loadObj(const ObjText& obj) {
     }
     if (mesh.indices.empty()) {
         throw std::runtime_error("the OBJ file has no triangles with area");
+    }
+    if (options.normals == ObjNormals::Smooth) {
+        smoothNormals(mesh, options.creaseDegrees);
     }
     if (hasUvs) {
         computeTangentsFromUvs(mesh);

@@ -27,8 +27,10 @@ add_custom_command(
 target_sources(shadelab_scene PRIVATE ${SHADELAB_EMBEDDED_SCENES})
 target_include_directories(shadelab_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 
-# The images the built-in scenes use (scenes/textures/), embedded the same way as byte arrays.
-file(GLOB SHADELAB_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/textures/*.png)
+# The images and models the built-in scenes use (scenes/textures/, scenes/models/), embedded
+# the same way as byte arrays.
+file(GLOB SHADELAB_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/textures/*.png
+     ${PROJECT_SOURCE_DIR}/scenes/models/*.obj)
 set(SHADELAB_EMBEDDED_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedAssets.inc)
 string(REPLACE ";" "|" SHADELAB_ASSET_FILES_JOINED "${SHADELAB_ASSET_FILES}")
 add_custom_command(

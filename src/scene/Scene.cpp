@@ -50,17 +50,20 @@ void Scene::applyPresets(const glm::vec3& ambientOtherwise) {
     for (auto& [name, material] : materials) {
         material.params = lighting::withPreset(material.params);
     }
+    const std::optional<float> shared = sharedPresetAmbient();
+    lights.setAmbient(shared ? glm::vec3(*shared) : ambientOtherwise);
+}
+
+std::optional<float> Scene::sharedPresetAmbient() const {
     std::optional<float> shared;
-    bool agree = !objects.empty();
     for (const Object& object : objects) {
         const std::optional<float> own = lighting::model(object.material.model).preset.ambient;
         if (!own || (shared && *shared != *own)) {
-            agree = false;
-            break;
+            return std::nullopt;
         }
         shared = own;
     }
-    lights.setAmbient(agree ? glm::vec3(*shared) : ambientOtherwise);
+    return shared; // none for a scene without objects
 }
 
 } // namespace shadelab::scene

@@ -84,6 +84,8 @@ public:
     // Ia becomes the preset's ambient when every object's model has the same one (a scene
     // switched to Strauss), and `ambientOtherwise` (normally the file's Ia) when not.
     void applyPresets(const glm::vec3& ambientOtherwise);
+    // The preset ambient every object's model agrees on (Strauss's 0.2), if they all have one.
+    std::optional<float> sharedPresetAmbient() const;
 };
 
 } // namespace shadelab::scene

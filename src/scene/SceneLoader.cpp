@@ -207,7 +207,8 @@ Scene parseScene(std::string_view json, const std::string& fileLabel,
         check.failAt(parsed.error->offset, parsed.error->path, parsed.error->message);
     }
     // Stage 2: validate and convert.
-    Readers readers{MeshReader(baseDirectory), TextureReader(AssetReader(baseDirectory, assets))};
+    Readers readers{MeshReader(baseDirectory, assets),
+                    TextureReader(AssetReader(baseDirectory, assets))};
     const Node root{parsed.document, "", loader::Positions::root};
     try {
         return readScene(check, readers, root, fileLabel);

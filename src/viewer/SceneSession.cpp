@@ -100,9 +100,28 @@ Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
         })) {
         return failure;
     }
-    scene_->applyPresets(presetAmbient_ ? fileAmbient_ : scene_->lights.ambient());
-    presetAmbient_ = lighting::model(model).preset.ambient.has_value();
+    settleAmbient();
     return std::nullopt;
+}
+
+Failure SceneSession::setModel(std::size_t objectIndex, lighting::ModelId model) {
+    lighting::Material material = scene_->objects.at(objectIndex).material;
+    material.model = model;
+    if (Failure failure = setMaterial(objectIndex, lighting::withPreset(material))) {
+        return failure;
+    }
+    settleAmbient();
+    return std::nullopt;
+}
+
+void SceneSession::settleAmbient() {
+    if (const std::optional<float> shared = scene_->sharedPresetAmbient()) {
+        scene_->lights.setAmbient(glm::vec3(*shared));
+        presetAmbient_ = true;
+    } else if (presetAmbient_) {
+        scene_->lights.setAmbient(fileAmbient_);
+        presetAmbient_ = false;
+    }
 }
 
 Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {

@@ -52,6 +52,10 @@ public:
     // The model keys: every material switches to `model` with its preset (lighting::Preset),
     // so each model looks like itself; Ia follows the preset and returns to the file's after.
     [[nodiscard]] Failure setModelEverywhere(lighting::ModelId model);
+    // The panel's model combo: one object's material switches to `model` exactly as the model
+    // keys switch every material (its preset, rd kept), and Ia follows the same rule: the
+    // preset's once every object's model agrees on one, the file's back when they no longer do.
+    [[nodiscard]] Failure setModel(std::size_t objectIndex, lighting::ModelId model);
     [[nodiscard]] Failure setShadingEverywhere(lighting::Shading shading);
     [[nodiscard]] Failure setMaterial(std::size_t objectIndex, const lighting::Material& material);
 
@@ -84,6 +88,9 @@ private:
     // so an ambient set in the panel survives switching between models that leave Ia alone.
     bool presetAmbient_ = false;
     void notePresetAmbient();
+    // After a model change: Ia is the preset's where every object agrees on one, else the
+    // file's comes back if a preset had replaced it (and a panel edit is left alone).
+    void settleAmbient();
     std::vector<std::string> sceneNames_;
 };
 

@@ -300,6 +300,9 @@ void Viewer::drawOverlay() {
     for (const auto& [index, material] : requests.materials) {
         report(session_->setMaterial(index, material));
     }
+    for (const auto& [index, model] : requests.models) {
+        report(session_->setModel(index, model));
+    }
     if (requests.loadScene) {
         const int before = session_->sceneGeneration();
         report(session_->load(*requests.loadScene));

@@ -146,10 +146,13 @@ void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& request
             requests.materials.emplace_back(k, m);
         }
     }
-    if (newModel || newShading) {
+    // A new model goes through the session as the model keys do, so it takes its preset.
+    if (newModel) {
+        requests.models.emplace_back(i, *newModel);
+    }
+    if (newShading) {
         lighting::Material wanted = m;
-        wanted.model = newModel.value_or(m.model);
-        wanted.shading = newShading.value_or(m.shading);
+        wanted.shading = *newShading;
         requests.materials.emplace_back(i, wanted);
     }
 }

@@ -42,6 +42,8 @@ struct PanelRequests {
     bool saveScene = false;
     // (object index, material with a new model or shading) for the session to try.
     std::vector<std::pair<std::size_t, lighting::Material>> materials;
+    // (object index, model) from the model combo, applied with the model's preset.
+    std::vector<std::pair<std::size_t, lighting::ModelId>> models;
 };
 
 // Builds the panel for this frame; call between ImGuiLayer::beginFrame() and endFrame().

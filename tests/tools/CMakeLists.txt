@@ -4,3 +4,11 @@ target_link_libraries(tools_tests PRIVATE shadelab_texture_generator shadelab_io
                                           shadelab_warnings)
 target_compile_definitions(tools_tests PRIVATE SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(tools_tests)
+
+# The sample model scenes/models/vase.obj is what scripts/make-vase.py writes (python3 is in
+# Debian's base system; without it the test cannot run, so it is not added).
+find_program(SHADELAB_PYTHON3 python3)
+if(SHADELAB_PYTHON3)
+    add_test(NAME generated_vase_model
+             COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make-vase.py --check)
+endif()

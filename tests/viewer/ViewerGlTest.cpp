@@ -458,5 +458,36 @@ TEST(ViewerGl, ModelKeysUsePresetsAndGiveTheAmbientBack) {
     EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(0.5f)) << "a panel edit survives";
 }
 
+// The panel's model combo asks the session for one object's model (PanelRequests::models);
+// it must give that object what the model keys give every object, and Ia the same rule.
+TEST(ViewerGl, TheModelComboAppliesPresetsAsTheModelKeysDo) {
+    auto byKey = openViewer("four-spheres");
+    byKey->handle(key(GLFW_KEY_6, true));
+    byKey->handle(key(GLFW_KEY_6, false));
+    auto byCombo = openViewer("four-spheres");
+    viewer::SceneSession& session = byCombo->session();
+    const lighting::ModelId strauss = *lighting::findModel("strauss");
+    const glm::vec3 rd = session.scene().objects[0].material.rd;
+    ASSERT_FALSE(session.setModel(0, strauss));
+    const lighting::Material& first = session.scene().objects[0].material;
+    EXPECT_EQ(first.model, strauss);
+    EXPECT_FLOAT_EQ(first.smoothness, 0.8f) << "the preset, not the defaults";
+    EXPECT_EQ(first.rd, rd) << "its colour stays";
+    EXPECT_EQ(first, byKey->scene().objects[0].material);
+    EXPECT_EQ(session.scene().lights.ambient(), glm::vec3(1.0f))
+        << "Ia is the preset's only once every object agrees";
+    for (std::size_t i = 1; i < session.scene().objects.size(); ++i) {
+        ASSERT_FALSE(session.setModel(i, strauss));
+    }
+    for (std::size_t i = 0; i < session.scene().objects.size(); ++i) {
+        EXPECT_EQ(session.scene().objects[i].material, byKey->scene().objects[i].material) << i;
+    }
+    EXPECT_EQ(session.scene().lights.ambient(), byKey->scene().lights.ambient());
+    EXPECT_EQ(session.scene().lights.ambient(), glm::vec3(0.2f));
+    ASSERT_FALSE(session.setModel(2, *lighting::findModel("ashikhmin-shirley")));
+    EXPECT_EQ(session.scene().objects[2].material.rs, glm::vec3(0.05f));
+    EXPECT_EQ(session.scene().lights.ambient(), glm::vec3(1.0f)) << "the file's Ia comes back";
+}
+
 } // namespace
 } // namespace shadelab

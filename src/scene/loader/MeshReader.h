@@ -8,21 +8,32 @@
 #include <unordered_map>
 
 #include "geometry/MeshData.h"
+#include "geometry/Meshes.h"
+#include "scene/loader/AssetReader.h"
 #include "scene/loader/Validator.h"
 
 namespace shadelab::scene::loader {
 
 class MeshReader {
 public:
-    // Relative mesh file paths are resolved against `baseDirectory`, the scene file's folder.
-    explicit MeshReader(std::filesystem::path baseDirectory) : base_(std::move(baseDirectory)) {}
+    // Relative mesh file paths are resolved against `baseDirectory`, the scene file's folder;
+    // a built-in scene's (AssetSource::Embedded) among the files compiled into the binary.
+    MeshReader(std::filesystem::path baseDirectory, AssetSource source)
+        : base_(std::move(baseDirectory)), source_(source) {}
 
     // The mesh `node` describes; `label` is set to what the UI calls it, e.g. "sphere 48x31".
     std::shared_ptr<const geometry::MeshData> read(const Validator& check, const Node& node,
                                                    std::string& label);
 
 private:
+    std::shared_ptr<const geometry::MeshData> readFile(const Validator& check, const Node& node,
+                                                       std::string& label);
+    static geometry::ObjOptions readObjOptions(const Validator& check, const Node& node);
+    std::string readFileText(const Validator& check, const Node& fileNode,
+                             const std::filesystem::path& file) const;
+
     std::filesystem::path base_;
+    AssetSource source_;
     // By "sphere SxT", a built-in name, or "file:" and the canonical path.
     std::unordered_map<std::string, std::shared_ptr<const geometry::MeshData>> meshes_;
 };

@@ -1,0 +1,24 @@
+#pragma once
+// Angle-weighted vertex normals with a crease angle, for OBJ files loaded with
+// "normals": "smooth" (docs/scene-format.md).
+//
+// At each corner of each triangle the normal is the sum of the face normals of the triangles
+// around that corner's position, each weighted by the triangle's angle there (Thürmer and
+// Wüthrich's weighting: a fan of thin triangles counts no more than one wide one), over only
+// the triangles whose face normal is within `creaseDegrees` of this triangle's. So a cube with a
+// 30 degree crease keeps its six flat faces, and a tessellated sphere turns smooth.
+
+#include "geometry/MeshData.h"
+
+namespace shadelab::geometry {
+
+// The default of "creaseDegrees": above a sphere's or a vase's facets, below a cube's edges.
+inline constexpr float defaultCreaseDegrees = 30.0f;
+
+// Replaces every vertex normal of `mesh`. Vertices at the same position (bit for bit) share in
+// each other's faces whatever their uvs, so an OBJ's uv seam stays smooth. A corner whose
+// normal, uv and position equal another's shares its vertex; the rest get their own. Tangents
+// are left as they were: the caller recomputes them from the new normals.
+void smoothNormals(MeshData& mesh, float creaseDegrees = defaultCreaseDegrees);
+
+} // namespace shadelab::geometry
