@@ -123,6 +123,36 @@ TEST(MeshReader, OutOfRangeAndUnknownParametersAreLocated) {
     expectError(text, "\"teapott\"", "objects[0].mesh", {"did you mean 'teapot'?", "'icosphere'"});
 }
 
+// "normals" and "creaseDegrees" of a file mesh: read before the file, so these need none.
+TEST(MeshReader, BadNormalsOptionsAreLocated) {
+    std::string text = withMesh(R"({"file": "v.obj", "normals": "smoth"})");
+    expectError(text, "\"smoth\"", "objects[0].mesh.normals",
+                {"unknown normals value 'smoth'", "did you mean 'smooth'?", "'file', 'flat'"});
+    text = withMesh(R"({"file": "v.obj", "normals": "smooth", "creaseDegrees": 200})");
+    expectError(text, "200", "objects[0].mesh.creaseDegrees", {"180", "got 200"});
+    text = withMesh(R"({"file": "v.obj", "normals": "smooth", "creaseDegrees": -5})");
+    expectError(text, "-5", "objects[0].mesh.creaseDegrees", {"got -5"});
+    text = withMesh(R"({"file": "v.obj", "creaseDegrees": 30})");
+    expectError(text, "\"creaseDegrees\"", "objects[0].mesh.creaseDegrees",
+                {"applies only to smooth normals", "\"normals\": \"smooth\""});
+    text = withMesh(R"({"file": "v.obj", "normal": "smooth"})");
+    expectError(text, "\"normal\"", "objects[0].mesh.normal", {"did you mean 'normals'?"});
+}
+
+// The vase scene's model is found among the binary's files, read once per kind of normals.
+TEST(MeshReader, TheBuiltinVaseLoadsItsEmbeddedModelWithSmoothNormals) {
+    const Scene scene = loadBuiltinScene("vase");
+    ASSERT_EQ(scene.objects.size(), 3u);
+    const auto& faceted = scene.objects[1].mesh;
+    const auto& smooth = scene.objects[2].mesh;
+    ASSERT_TRUE(faceted && smooth);
+    EXPECT_NE(faceted, smooth) << "other normals, another mesh";
+    EXPECT_EQ(faceted->triangleCount(), smooth->triangleCount());
+    // Faceted: three vertices a triangle. Smooth: shared across the facets, split at creases.
+    EXPECT_EQ(faceted->vertices.size(), 3 * faceted->triangleCount());
+    EXPECT_LT(smooth->vertices.size(), faceted->vertices.size() / 3);
+}
+
 TEST(BezierReader, ReadsPointsPeriodLoopAndAlign) {
     const Scene scene = parseScene(
         withBezier(R"({"points": [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], "period": 4,
