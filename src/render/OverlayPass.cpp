@@ -46,9 +46,20 @@ void OverlayPass::drawWireframe(const std::shared_ptr<const geometry::MeshData>&
 
 void OverlayPass::drawPolyline(const std::vector<glm::vec3>& points,
                                const glm::mat4& viewProjection, const glm::vec3& color) {
-    if (points.size() < 2) {
-        return;
+    if (points.size() >= 2) {
+        drawOnTop(points, viewProjection, color, GL_LINE_STRIP);
     }
+}
+
+void OverlayPass::drawTriangles(const std::vector<glm::vec3>& points,
+                                const glm::mat4& viewProjection, const glm::vec3& color) {
+    if (points.size() >= 3) {
+        drawOnTop(points, viewProjection, color, GL_TRIANGLES);
+    }
+}
+
+void OverlayPass::drawOnTop(const std::vector<glm::vec3>& points, const glm::mat4& viewProjection,
+                            const glm::vec3& color, GLenum mode) {
     // A few dozen points, made anew when drawn: not worth keeping on the GPU.
     const gl::Buffer buffer(GL_ARRAY_BUFFER, points.data(), points.size() * sizeof(glm::vec3));
     gl::VertexArray vao;
@@ -58,7 +69,7 @@ void OverlayPass::drawPolyline(const std::vector<glm::vec3>& points,
     gl::Program::set(color_, color);
     glDisable(GL_DEPTH_TEST);
     vao.bind();
-    glDrawArrays(GL_LINE_STRIP, 0, static_cast<GLsizei>(points.size()));
+    glDrawArrays(mode, 0, static_cast<GLsizei>(points.size()));
     glBindVertexArray(0);
     glEnable(GL_DEPTH_TEST);
 }

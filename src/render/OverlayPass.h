@@ -29,8 +29,16 @@ public:
     // A polyline through world-space `points`, always on top.
     void drawPolyline(const std::vector<glm::vec3>& points, const glm::mat4& viewProjection,
                       const glm::vec3& color);
+    // Filled triangles, three points each, always on top (the viewer's light markers, given
+    // in normalised device coordinates with an identity `viewProjection`).
+    void drawTriangles(const std::vector<glm::vec3>& points, const glm::mat4& viewProjection,
+                       const glm::vec3& color);
 
 private:
+    // Points made anew for one draw of `mode`, without the depth test.
+    void drawOnTop(const std::vector<glm::vec3>& points, const glm::mat4& viewProjection,
+                   const glm::vec3& color, GLenum mode);
+
     std::unique_ptr<ShaderSources> sources_;
     std::unique_ptr<gl::Program> program_;
     GLint modelViewProjection_ = -1, color_ = -1;

@@ -80,9 +80,13 @@ ordered_json material(const lighting::Material& m) {
 // The fields this build's Light has, written over the file's light of the same index, so a
 // key added to lights later (a spot's cone) survives the round trip.
 void writeLight(ordered_json& out, const Light& light) {
+    // An attached light's file position and direction are in its object's space.
+    const bool attached = light.attachedTo >= 0;
+    const glm::vec3& position = attached ? light.localPosition : light.position;
+    const glm::vec3& direction = attached ? light.localDirection : light.direction;
     if (light.type == LightType::Point) {
         out["type"] = "point";
-        out["position"] = vec(light.position);
+        out["position"] = vec(position);
         out["attenuation"] = vec(light.attenuation);
         out.erase("direction");
     } else if (light.type == LightType::Directional) {
@@ -90,6 +94,14 @@ void writeLight(ordered_json& out, const Light& light) {
         out["direction"] = vec(light.direction);
         out.erase("position");
         out.erase("attenuation");
+    } else if (light.type == LightType::Spot) {
+        // The viewer moves and turns spots too (LightEditor).
+        out["type"] = "spot";
+        out["position"] = vec(position);
+        out["direction"] = vec(direction);
+        out["attenuation"] = vec(light.attenuation);
+    } else {
+        out["attenuation"] = vec(light.attenuation); // a flashlight's place is the camera's
     }
     out["color"] = colour(light.color);
 }

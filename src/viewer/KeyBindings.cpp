@@ -55,6 +55,8 @@ std::optional<KeyCommand> commandForKey(int key, bool control) {
         return DeleteSelected{};
     case GLFW_KEY_B:
         return ToggleCurves{};
+    case GLFW_KEY_M:
+        return ToggleLightMarkers{};
     default:
         break;
     }
@@ -71,7 +73,7 @@ std::string_view keyHelp() {
     return "WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly | 1-8 model "
            "(preset), F/G/P shading | L flashlight, K pin the sky | Tab next scene, R reload, "
            "F12 screenshot, Ctrl+S save scene, H panel, Esc quit | click selects, right-click "
-           "plants, Del deletes, B curve";
+           "plants, Del deletes, B curve | M light markers: drag one to move its light";
 }
 
 } // namespace shadelab::viewer

@@ -24,16 +24,17 @@ struct Reload {};
 struct Screenshot {};
 struct Quit {};
 struct TogglePanel {};
-struct ToggleCameraMode {}; // O: orbit about the target, or fly
-struct SaveScene {};        // Ctrl+S (S alone is a HoldMove)
-struct ToggleFlashlight {}; // L: the camera's flashlight on and off (F is flat shading)
-struct ToggleSkyAnchor {};  // K: the sky stops following the camera and shows as a cube
-struct DeleteSelected {};   // Delete: removes the selected object and what it carries
-struct ToggleCurves {};     // B: the selected object's Bezier curve and control polygon
+struct ToggleCameraMode {};   // O: orbit about the target, or fly
+struct SaveScene {};          // Ctrl+S (S alone is a HoldMove)
+struct ToggleFlashlight {};   // L: the camera's flashlight on and off (F is flat shading)
+struct ToggleSkyAnchor {};    // K: the sky stops following the camera and shows as a cube
+struct DeleteSelected {};     // Delete: removes the selected object and what it carries
+struct ToggleCurves {};       // B: the selected object's Bezier curve and control polygon
+struct ToggleLightMarkers {}; // M: a marker at each point and spot light, to drag it by
 
 using KeyCommand = std::variant<HoldMove, ChooseModel, ChooseShading, NextScene, Reload, Screenshot,
                                 Quit, TogglePanel, ToggleCameraMode, SaveScene, ToggleFlashlight,
-                                ToggleSkyAnchor, DeleteSelected, ToggleCurves>;
+                                ToggleSkyAnchor, DeleteSelected, ToggleCurves, ToggleLightMarkers>;
 
 // The command bound to a GLFW key code, if any; `control` is whether a Ctrl key is held.
 std::optional<KeyCommand> commandForKey(int key, bool control = false);

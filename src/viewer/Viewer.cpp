@@ -110,6 +110,14 @@ void Viewer::handle(const InputEvent& event) {
         }
         break;
     case InputKind::CursorMove:
+        if (lights_.dragging()) {
+            cursorX_ = event.x;
+            cursorY_ = event.y;
+            if (const auto cursor = framebufferCursor()) {
+                lights_.dragTo(session_->scene(), cursor->size, time_, cursor->x, cursor->y);
+            }
+            break;
+        }
         if (dragging_) {
             controller_.drag(event.x - cursorX_, event.y - cursorY_);
         } else if (panning_) {
@@ -157,6 +165,20 @@ void Viewer::handleButton(int button, bool pressed) {
     if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) {
         return;
     }
+    // A left press on a light's marker takes hold of the light; its release lets go, and
+    // neither turns the camera nor clicks.
+    if (!pressed && lights_.dragging()) {
+        lights_.release();
+        pressedButton_ = -1;
+        return;
+    }
+    if (pressed && button == GLFW_MOUSE_BUTTON_LEFT) {
+        const auto cursor = framebufferCursor();
+        if (cursor && lights_.grab(session_->scene(), cursor->size, cursor->x, cursor->y)) {
+            std::printf("shadelab view: holding light %d\n", lights_.selected());
+            return;
+        }
+    }
     dragging_ = pressed;
     if (pressed) {
         pressedButton_ = button;
@@ -175,18 +197,28 @@ void Viewer::handleButton(int button, bool pressed) {
     }
 }
 
-void Viewer::click(int button) {
+std::optional<Viewer::FramebufferCursor> Viewer::framebufferCursor() const {
     // The cursor is in screen coordinates; the picture is in framebuffer pixels (they differ
     // on a HiDPI screen).
     const platform::FramebufferSize framebuffer = window_->framebufferSize();
     int width = 0, height = 0;
     glfwGetWindowSize(window_->handle(), &width, &height);
     if (width <= 0 || height <= 0 || framebuffer.width <= 0 || framebuffer.height <= 0) {
+        return std::nullopt;
+    }
+    return FramebufferCursor{cursorX_ * framebuffer.width / width,
+                             cursorY_ * framebuffer.height / height,
+                             {framebuffer.width, framebuffer.height}};
+}
+
+void Viewer::click(int button) {
+    const std::optional<FramebufferCursor> cursor = framebufferCursor();
+    if (!cursor) {
         return;
     }
-    const int x = static_cast<int>(cursorX_ * framebuffer.width / width);
-    const int y = static_cast<int>(cursorY_ * framebuffer.height / height);
-    const scene::ImageSize size{framebuffer.width, framebuffer.height};
+    const int x = static_cast<int>(cursor->x);
+    const int y = static_cast<int>(cursor->y);
+    const scene::ImageSize size = cursor->size;
     try {
         const std::string message =
             button == GLFW_MOUSE_BUTTON_LEFT
@@ -250,6 +282,8 @@ void Viewer::handleKey(int key, bool pressed) {
                             interaction_.deleteSelected(session_->scene()).c_str());
             } else if constexpr (std::is_same_v<C, ToggleCurves>) {
                 interaction_.toggleCurves();
+            } else if constexpr (std::is_same_v<C, ToggleLightMarkers>) {
+                lights_.toggleMarkers();
             }
         },
         *command);
@@ -260,6 +294,7 @@ void Viewer::reload() {
     report(failure);
     if (!failure) {
         interaction_.forget(); // the reloaded scene's objects are new ones
+        lights_.forget();
         error_.clear();
         std::printf("shadelab view: reloaded %s and the shaders in %s\n",
                     session_->scene().name.c_str(), session_->shaderDirectory().string().c_str());
@@ -276,6 +311,7 @@ void Viewer::report(const Failure& failure) {
 void Viewer::afterSceneChange(int generationBefore) {
     if (session_->sceneGeneration() != generationBefore) {
         interaction_.forget();
+        lights_.forget();
         sceneCamera_ = session_->scene().camera.desc();
         controller_.reset(sceneCamera_);
         glfwSetWindowTitle(window_->handle(), ("shadelab view: " + session_->scene().name).c_str());
@@ -292,7 +328,9 @@ void Viewer::drawOverlay() {
                                                       .framebuffer = window_->framebufferSize(),
                                                       .diskShaders = session_->usesDiskShaders(),
                                                       .error = error_,
-                                                      .selected = interaction_.selected()})
+                                                      .selected = interaction_.selected(),
+                                                      .lights = lights_,
+                                                      .timeSeconds = time_})
                                          : drawErrorOnly(error_);
     if (requests.dismissError) {
         error_.clear();
@@ -369,6 +407,7 @@ void Viewer::frame() {
         try {
             session_->renderer().render(session_->scene(), target_, time_);
             interaction_.drawOverlay(session_->scene(), session_->scene().camera.state(), time_);
+            lights_.drawMarkers(session_->scene(), {size.width, size.height});
         } catch (const std::exception& e) {
             report(std::string(e.what()));
         }

@@ -20,6 +20,7 @@
 #include "viewer/ImGuiLayer.h"
 #include "viewer/InputEvent.h"
 #include "viewer/InputReplay.h"
+#include "viewer/LightEditor.h"
 #include "viewer/SceneInteraction.h"
 #include "viewer/SceneSession.h"
 
@@ -70,6 +71,7 @@ public:
     SceneSession& session() { return *session_; }
     CameraController& camera() { return controller_; }
     SceneInteraction& interaction() { return interaction_; }
+    LightEditor& lightEditor() { return lights_; }
     platform::Window& window() { return *window_; }
     const std::string& error() const { return error_; }
 
@@ -82,6 +84,13 @@ private:
     void handleKey(int key, bool pressed);
     void handleButton(int button, bool pressed);
     void click(int button);
+    // The cursor in framebuffer pixels (they differ from screen coordinates on a HiDPI
+    // screen), and the framebuffer's size; none while the window has no pixels.
+    struct FramebufferCursor {
+        double x = 0.0, y = 0.0;
+        scene::ImageSize size;
+    };
+    std::optional<FramebufferCursor> framebufferCursor() const;
     void reload();
     void report(const Failure& failure);
     void afterSceneChange(int generationBefore);
@@ -121,6 +130,7 @@ private:
     int pressedButton_ = -1;             // a press that may become a click
     double pressX_ = 0.0, pressY_ = 0.0; // where it went down
     SceneInteraction interaction_;
+    LightEditor lights_;
     bool screenshotRequested_ = false;
     int screenshotsSaved_ = 0;
     bool capture_ = false;

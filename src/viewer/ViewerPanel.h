@@ -18,6 +18,7 @@
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
 #include "viewer/FrameStats.h"
+#include "viewer/LightEditor.h"
 
 namespace shadelab::viewer {
 
@@ -31,6 +32,8 @@ struct PanelView {
     bool diskShaders = false;
     const std::string& error; // empty when the last change worked
     int selected = -1;        // the object a left click selected, -1 for none
+    LightEditor& lights;      // the selected light and the markers; moves lights
+    double timeSeconds = 0.0; // where an attached light's object is now
 };
 
 struct PanelRequests {

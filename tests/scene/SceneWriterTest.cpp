@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -57,6 +58,36 @@ TEST(SceneWriter, ATunedSceneReadsBackAsItWas) {
     // Vectors stay on one line, as people write them.
     EXPECT_NE(json.find("\"up\": [0.0, 0.0, -1.0]"), std::string::npos) << json;
     EXPECT_NE(json.find("\"size\": [320, 200]"), std::string::npos) << json;
+}
+
+// The viewer moves and turns spots, and lights that ride on objects: a saved file holds a
+// spot's new place and direction, and an attached light's in its object's own space.
+TEST(SceneWriter, MovedSpotAndAttachedLightsReadBackWhereTheyWere) {
+    const auto file = std::filesystem::temp_directory_path() / "shadelab-writer-lights.json";
+    std::ofstream(file) << R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+        "lights": [{"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0]},
+                   {"type": "point", "attachedTo": "cart", "position": [0, 1, 0]}],
+        "objects": [{"name": "cart", "mesh": "cube", "material": {},
+                     "transform": [{"translate": [2, 0, 0]}]}]})";
+    Scene scene = loadSceneFile(file);
+    Light spot = scene.lights.lights()[0];
+    spot.position = {1.0f, 3.0f, -1.0f};
+    spot.direction = {0.5f, -1.0f, 0.0f};
+    scene.lights.set(0, spot);
+    Light carried = scene.lights.lights()[1];
+    ASSERT_EQ(carried.position, glm::vec3(2, 1, 0));
+    carried.position = {2.5f, 1.5f, 0.0f}; // moved in the world, as the viewer does
+    carried.localPosition = {0.5f, 1.5f, 0.0f};
+    scene.lights.set(1, carried);
+
+    const Scene back = parseScene(sceneToJson(scene, ImageSize{64, 64}), "saved.json", ".");
+    std::filesystem::remove(file);
+    ASSERT_EQ(back.lights.lights().size(), 2u);
+    EXPECT_EQ(back.lights.lights()[0].position, spot.position);
+    EXPECT_EQ(back.lights.lights()[0].direction, spot.direction);
+    EXPECT_EQ(back.lights.lights()[1].attachedTo, 0);
+    EXPECT_EQ(back.lights.lights()[1].localPosition, carried.localPosition);
+    EXPECT_EQ(back.lights.lights()[1].position, carried.position);
 }
 
 TEST(SceneWriter, KeysItDoesNotKnowStayWithTheirObjects) {

@@ -5,7 +5,7 @@
 add_executable(viewer_tests
     InputReplayTest.cpp CameraControllerTest.cpp KeyBindingsTest.cpp
     ViewerTestSupport.cpp ViewerGlTest.cpp ViewerKeysGlTest.cpp ViewerCliTest.cpp
-    ViewerPickTest.cpp)
+    ViewerPickTest.cpp ViewerLightsTest.cpp)
 target_link_libraries(viewer_tests PRIVATE
     shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
     GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)
