@@ -43,6 +43,9 @@ for t in 0 6 12; do
     "$bin" render solar-system --size 640x360 --time $t -o "$tmp/solar-system-t$t.png"
 done
 "$bin" render showcase --size 640x360 --time 2 -o "$tmp/showcase.png"
+for t in 0 2; do
+    "$bin" render vase --size 640x360 --time $t -o "$tmp/vase-t$t.png"
+done
 
 # One caption per pitfall, taken from the index page so that the gallery and the page can
 # never disagree: "<img src=...>" gives the file, "<figcaption>" the text.
@@ -195,6 +198,17 @@ cylinders, cones and icospheres (front, in Phong, Gouraud and flat shading).
 
 ![Every lighting model on the new meshes](images/showcase.png)
 
+`shadelab render vase --size 640x360 --time T` for T = 0 and 2: the project's own sample model,
+a fluted vase turned on a lathe by scripts/make-vase.py (scenes/models/vase.obj, compiled into
+the binary like the images). The file has no normals: on the left it is loaded as it is, so
+every face gets its face normal and the facets show; on the right with `"normals": "smooth"`,
+angle-weighted vertex normals with a 30 degree crease, so the body is smooth and the rim and
+the foot, at 90 degrees, stay sharp. Both spin at 18 degrees a second: at t = 2 the flutes have
+turned by 36 degrees.
+
+![The vase at t = 0: faceted and smooth normals](images/vase-t0.png)
+![The vase at t = 2, turned by 36 degrees](images/vase-t2.png)
+
 A viewer screenshot after a right click planted a tree in the forest (made under Xvfb, not by
 this script, since it needs a window):
 `shadelab view forest --size 640x360 --frames 6 --input plant.txt --screenshot viewer-planted.png`
@@ -218,7 +232,7 @@ mv "$tmp/pitfalls" "$images/pitfalls"
 for f in compare-grid.png models.png compare-slide.png sweep-phong-h.png \
     sweep-cook-torrance-roughness.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png \
     scene-lights.png scene-textures.png forest.png forest-night.png solar-system-t0.png \
-    solar-system-t6.png solar-system-t12.png showcase.png; do
+    solar-system-t6.png solar-system-t12.png showcase.png vase-t0.png vase-t2.png; do
     mv "$tmp/$f" "$images/$f"
 done
 mv "$tmp/gallery.md" "$root/docs/gallery.md"

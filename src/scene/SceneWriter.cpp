@@ -124,10 +124,12 @@ std::string compactNumberArrays(const std::string& json) {
 
 } // namespace
 
-std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size) {
+std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
+                        const std::optional<std::filesystem::path>& builtinFolder) {
     ordered_json root = ordered_json::parse(sourceText(scene));
     const std::filesystem::path base =
         scene.sourceFile ? std::filesystem::absolute(*scene.sourceFile).parent_path()
+        : builtinFolder  ? std::filesystem::absolute(*builtinFolder)
                          : std::filesystem::current_path();
     root["format"] = 1;
     root["name"] = scene.name;

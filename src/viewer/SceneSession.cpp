@@ -185,14 +185,23 @@ Failure SceneSession::loadNextBuiltin() {
     }
 }
 
+std::optional<std::filesystem::path> SceneSession::builtinSceneFolder() const {
+    const std::filesystem::path folder = shaderDirectory_.parent_path() / "scenes";
+    std::error_code error;
+    return std::filesystem::is_directory(folder, error) ? std::optional(folder) : std::nullopt;
+}
+
 std::filesystem::path SceneSession::reloadSource() const {
     if (scene_->sourceFile) {
         return *scene_->sourceFile;
     }
     // A built-in scene is compiled from the repository's scenes/NAME.json beside shaders/;
     // reading that file lets R show edits to it without rebuilding.
-    const std::filesystem::path candidate =
-        shaderDirectory_.parent_path() / "scenes" / (scene_->name + ".json");
+    const std::optional<std::filesystem::path> folder = builtinSceneFolder();
+    if (!folder) {
+        return {};
+    }
+    const std::filesystem::path candidate = *folder / (scene_->name + ".json");
     std::error_code error;
     return std::filesystem::is_regular_file(candidate, error) ? candidate : std::filesystem::path();
 }

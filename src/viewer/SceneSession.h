@@ -66,6 +66,10 @@ public:
     // R: the scene file and the shaders from disk. The camera stays where it was flown.
     [[nodiscard]] Failure reload();
 
+    // The repository's scenes/ beside the shaders directory, where a built-in scene's models
+    // lie on disk (so a saved built-in scene names files that exist); none where it is absent.
+    std::optional<std::filesystem::path> builtinSceneFolder() const;
+
     // What the panel lists: every built-in scene, then the file given on the command line.
     const std::vector<std::string>& sceneNames() const { return sceneNames_; }
 

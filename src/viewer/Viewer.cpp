@@ -461,8 +461,9 @@ void Viewer::saveScene() {
     const platform::FramebufferSize size = window_->framebufferSize();
     const std::filesystem::path path = savePath();
     try {
-        io::writeFileAtomically(
-            path, scene::sceneToJson(session_->scene(), scene::ImageSize{size.width, size.height}));
+        io::writeFileAtomically(path, scene::sceneToJson(session_->scene(),
+                                                         scene::ImageSize{size.width, size.height},
+                                                         session_->builtinSceneFolder()));
         std::printf("shadelab view: saved the scene to %s; shadelab render %s reproduces it\n",
                     path.string().c_str(), path.string().c_str());
     } catch (const std::exception& e) {

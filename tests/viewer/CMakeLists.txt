@@ -19,7 +19,7 @@ set(SHADELAB_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/with-display.sh)
 add_test(NAME viewer_unit_tests
          COMMAND $<TARGET_FILE:viewer_tests> --gtest_filter=InputReplay*:CameraController*:KeyBindings*)
 add_test(NAME viewer_gl_tests
-         COMMAND ${SHADELAB_WITH_DISPLAY} $<TARGET_FILE:viewer_tests> --gtest_filter=ViewerGl*:ViewerCli*)
+         COMMAND ${SHADELAB_WITH_DISPLAY} $<TARGET_FILE:viewer_tests> --gtest_filter=ViewerGl*:ViewerCli*:ViewerKeys*)
 set_tests_properties(viewer_unit_tests PROPERTIES LABELS viewer)
 # The child processes (shadelab render, shadelab view) inherit the same environment.
 set_tests_properties(viewer_gl_tests PROPERTIES LABELS "gl;viewer" TIMEOUT 180
