@@ -80,25 +80,23 @@ std::string sphereObj(int slices, int stacks) {
     return out.str();
 }
 
-TEST(SmoothNormals, AFinelyTessellatedSphereGetsNearlyRadialNormals) {
-    const MeshData mesh = load(sphereObj(96, 48), ObjNormals::Smooth);
+// The largest angle, in degrees, between a vertex normal and the sphere's radial one.
+double largestAngleToRadial(const MeshData& mesh) {
     double worst = 0.0;
     for (const Vertex& v : mesh.vertices) {
         const double cosine =
             glm::dot(glm::dvec3(v.normal), glm::normalize(glm::dvec3(v.position)));
         worst = std::max(worst, glm::degrees(std::acos(std::min(cosine, 1.0))));
     }
+    return worst;
+}
+
+TEST(SmoothNormals, AFinelyTessellatedSphereGetsNearlyRadialNormals) {
+    const double worst = largestAngleToRadial(load(sphereObj(96, 48), ObjNormals::Smooth));
     std::printf("[ measured ] 96x48 sphere: largest angle to the radial normal %.4f deg\n", worst);
     EXPECT_LT(worst, 0.5);
     // Without "smooth" the same file keeps its facets: 3.75 degree steps show in every normal.
-    const MeshData faceted = load(sphereObj(96, 48), ObjNormals::File);
-    double faceWorst = 0.0;
-    for (const Vertex& v : faceted.vertices) {
-        const double cosine =
-            glm::dot(glm::dvec3(v.normal), glm::normalize(glm::dvec3(v.position)));
-        faceWorst = std::max(faceWorst, glm::degrees(std::acos(std::min(cosine, 1.0))));
-    }
-    EXPECT_GT(faceWorst, 1.0);
+    EXPECT_GT(largestAngleToRadial(load(sphereObj(96, 48), ObjNormals::File)), 1.0);
 }
 
 // At the origin meet one triangle with a 90 degree corner, in z = 0 (normal +z), and two thin

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -461,9 +462,18 @@ TEST(ViewerGl, ModelKeysUsePresetsAndGiveTheAmbientBack) {
 // The panel's model combo asks the session for one object's model (PanelRequests::models);
 // it must give that object what the model keys give every object, and Ia the same rule.
 TEST(ViewerGl, TheModelComboAppliesPresetsAsTheModelKeysDo) {
-    auto byKey = openViewer("four-spheres");
-    byKey->handle(key(GLFW_KEY_6, true));
-    byKey->handle(key(GLFW_KEY_6, false));
+    // What key 6 gives, kept; one viewer at a time, since ImGui has one backend per process.
+    std::vector<lighting::Material> keyed;
+    glm::vec3 keyedAmbient(0.0f);
+    {
+        auto byKey = openViewer("four-spheres");
+        byKey->handle(key(GLFW_KEY_6, true));
+        byKey->handle(key(GLFW_KEY_6, false));
+        for (const scene::Object& object : byKey->scene().objects) {
+            keyed.push_back(object.material);
+        }
+        keyedAmbient = byKey->scene().lights.ambient();
+    }
     auto byCombo = openViewer("four-spheres");
     viewer::SceneSession& session = byCombo->session();
     const lighting::ModelId strauss = *lighting::findModel("strauss");
@@ -473,16 +483,17 @@ TEST(ViewerGl, TheModelComboAppliesPresetsAsTheModelKeysDo) {
     EXPECT_EQ(first.model, strauss);
     EXPECT_FLOAT_EQ(first.smoothness, 0.8f) << "the preset, not the defaults";
     EXPECT_EQ(first.rd, rd) << "its colour stays";
-    EXPECT_EQ(first, byKey->scene().objects[0].material);
+    EXPECT_EQ(first, keyed[0]);
     EXPECT_EQ(session.scene().lights.ambient(), glm::vec3(1.0f))
         << "Ia is the preset's only once every object agrees";
     for (std::size_t i = 1; i < session.scene().objects.size(); ++i) {
         ASSERT_FALSE(session.setModel(i, strauss));
     }
-    for (std::size_t i = 0; i < session.scene().objects.size(); ++i) {
-        EXPECT_EQ(session.scene().objects[i].material, byKey->scene().objects[i].material) << i;
+    ASSERT_EQ(keyed.size(), session.scene().objects.size());
+    for (std::size_t i = 0; i < keyed.size(); ++i) {
+        EXPECT_EQ(session.scene().objects[i].material, keyed[i]) << i;
     }
-    EXPECT_EQ(session.scene().lights.ambient(), byKey->scene().lights.ambient());
+    EXPECT_EQ(session.scene().lights.ambient(), keyedAmbient);
     EXPECT_EQ(session.scene().lights.ambient(), glm::vec3(0.2f));
     ASSERT_FALSE(session.setModel(2, *lighting::findModel("ashikhmin-shirley")));
     EXPECT_EQ(session.scene().objects[2].material.rs, glm::vec3(0.05f));
