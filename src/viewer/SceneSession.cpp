@@ -100,9 +100,28 @@ Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
         })) {
         return failure;
     }
-    scene_->applyPresets(presetAmbient_ ? fileAmbient_ : scene_->lights.ambient());
-    presetAmbient_ = lighting::model(model).preset.ambient.has_value();
+    settleAmbient();
     return std::nullopt;
+}
+
+Failure SceneSession::setModel(std::size_t objectIndex, lighting::ModelId model) {
+    lighting::Material material = scene_->objects.at(objectIndex).material;
+    material.model = model;
+    if (Failure failure = setMaterial(objectIndex, lighting::withPreset(material))) {
+        return failure;
+    }
+    settleAmbient();
+    return std::nullopt;
+}
+
+void SceneSession::settleAmbient() {
+    if (const std::optional<float> shared = scene_->sharedPresetAmbient()) {
+        scene_->lights.setAmbient(glm::vec3(*shared));
+        presetAmbient_ = true;
+    } else if (presetAmbient_) {
+        scene_->lights.setAmbient(fileAmbient_);
+        presetAmbient_ = false;
+    }
 }
 
 Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {
@@ -166,14 +185,23 @@ Failure SceneSession::loadNextBuiltin() {
     }
 }
 
+std::optional<std::filesystem::path> SceneSession::builtinSceneFolder() const {
+    const std::filesystem::path folder = shaderDirectory_.parent_path() / "scenes";
+    std::error_code error;
+    return std::filesystem::is_directory(folder, error) ? std::optional(folder) : std::nullopt;
+}
+
 std::filesystem::path SceneSession::reloadSource() const {
     if (scene_->sourceFile) {
         return *scene_->sourceFile;
     }
     // A built-in scene is compiled from the repository's scenes/NAME.json beside shaders/;
     // reading that file lets R show edits to it without rebuilding.
-    const std::filesystem::path candidate =
-        shaderDirectory_.parent_path() / "scenes" / (scene_->name + ".json");
+    const std::optional<std::filesystem::path> folder = builtinSceneFolder();
+    if (!folder) {
+        return {};
+    }
+    const std::filesystem::path candidate = *folder / (scene_->name + ".json");
     std::error_code error;
     return std::filesystem::is_regular_file(candidate, error) ? candidate : std::filesystem::path();
 }

@@ -52,6 +52,10 @@ public:
     // The model keys: every material switches to `model` with its preset (lighting::Preset),
     // so each model looks like itself; Ia follows the preset and returns to the file's after.
     [[nodiscard]] Failure setModelEverywhere(lighting::ModelId model);
+    // The panel's model combo: one object's material switches to `model` exactly as the model
+    // keys switch every material (its preset, rd kept), and Ia follows the same rule: the
+    // preset's once every object's model agrees on one, the file's back when they no longer do.
+    [[nodiscard]] Failure setModel(std::size_t objectIndex, lighting::ModelId model);
     [[nodiscard]] Failure setShadingEverywhere(lighting::Shading shading);
     [[nodiscard]] Failure setMaterial(std::size_t objectIndex, const lighting::Material& material);
 
@@ -61,6 +65,10 @@ public:
     [[nodiscard]] Failure loadNextBuiltin();
     // R: the scene file and the shaders from disk. The camera stays where it was flown.
     [[nodiscard]] Failure reload();
+
+    // The repository's scenes/ beside the shaders directory, where a built-in scene's models
+    // lie on disk (so a saved built-in scene names files that exist); none where it is absent.
+    std::optional<std::filesystem::path> builtinSceneFolder() const;
 
     // What the panel lists: every built-in scene, then the file given on the command line.
     const std::vector<std::string>& sceneNames() const { return sceneNames_; }
@@ -84,6 +92,9 @@ private:
     // so an ambient set in the panel survives switching between models that leave Ia alone.
     bool presetAmbient_ = false;
     void notePresetAmbient();
+    // After a model change: Ia is the preset's where every object agrees on one, else the
+    // file's comes back if a preset had replaced it (and a panel edit is left alone).
+    void settleAmbient();
     std::vector<std::string> sceneNames_;
 };
 

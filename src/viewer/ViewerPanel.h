@@ -18,6 +18,7 @@
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
 #include "viewer/FrameStats.h"
+#include "viewer/LightEditor.h"
 
 namespace shadelab::viewer {
 
@@ -31,6 +32,8 @@ struct PanelView {
     bool diskShaders = false;
     const std::string& error; // empty when the last change worked
     int selected = -1;        // the object a left click selected, -1 for none
+    LightEditor& lights;      // the selected light and the markers; moves lights
+    double timeSeconds = 0.0; // where an attached light's object is now
 };
 
 struct PanelRequests {
@@ -42,6 +45,8 @@ struct PanelRequests {
     bool saveScene = false;
     // (object index, material with a new model or shading) for the session to try.
     std::vector<std::pair<std::size_t, lighting::Material>> materials;
+    // (object index, model) from the model combo, applied with the model's preset.
+    std::vector<std::pair<std::size_t, lighting::ModelId>> models;
 };
 
 // Builds the panel for this frame; call between ImGuiLayer::beginFrame() and endFrame().
