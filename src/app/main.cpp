@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/Commands.h"
+#include "app/MemoryPolicy.h"
 #include "cli/Arguments.h"
 #include "figures/FigureCommands.h"
 #include "scene/Text.h"
@@ -58,6 +59,7 @@ void printHelp() {
 } // namespace
 
 int main(int argc, char** argv) {
+    shadelab::app::keepFreedMemoryForReuse();
     const std::vector<std::string> all(argv + 1, argv + argc);
     if (all.empty() || all[0] == "--help" || all[0] == "-h" || all[0] == "help") {
         printHelp();
