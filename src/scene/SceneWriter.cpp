@@ -122,6 +122,42 @@ std::string compactNumberArrays(const std::string& json) {
     return out;
 }
 
+void makeAbsolute(ordered_json& path, const std::filesystem::path& base) {
+    if (!path.is_string()) {
+        return;
+    }
+    const std::filesystem::path file = path.get<std::string>();
+    if (file.is_relative()) {
+        path = (base / file).lexically_normal().string();
+    }
+}
+
+// Every file the scene names, made absolute against `base`, so the saved file may lie anywhere:
+// each "file" key (an OBJ mesh, a texture of a material or an object, the sky's dome) wherever
+// it is, and the six faces of a cube-map sky.
+void makePathsAbsolute(ordered_json& node, const std::filesystem::path& base) {
+    if (node.is_array()) {
+        for (ordered_json& element : node) {
+            makePathsAbsolute(element, base);
+        }
+        return;
+    }
+    if (!node.is_object()) {
+        return;
+    }
+    for (auto& [key, value] : node.items()) {
+        if (key == "file") {
+            makeAbsolute(value, base);
+        } else if (key == "cubemap" && value.is_object()) {
+            for (auto& [face, path] : value.items()) {
+                makeAbsolute(path, base);
+            }
+        } else {
+            makePathsAbsolute(value, base);
+        }
+    }
+}
+
 } // namespace
 
 std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
@@ -183,14 +219,8 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
             written[key] = value;
         }
         object["material"] = written;
-        if (object["mesh"].is_object() && object["mesh"].contains("file") &&
-            object["mesh"]["file"].is_string()) {
-            const std::filesystem::path file = object["mesh"]["file"].get<std::string>();
-            if (file.is_relative()) {
-                object["mesh"]["file"] = (base / file).lexically_normal().string();
-            }
-        }
     }
+    makePathsAbsolute(root, base);
     return compactNumberArrays(root.dump(2)) + "\n";
 }
 

@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <set>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -114,6 +117,38 @@ TEST(SceneWriter, KeysItDoesNotKnowStayWithTheirObjects) {
     EXPECT_EQ(saved["objects"][1]["material"]["model"], "lambert");
     EXPECT_EQ(saved["objects"][1]["transform"][0]["translate"][0], 2);
     EXPECT_EQ(saved["materials"]["shiny"]["h"], 90) << "the file's own table is kept";
+}
+
+// A built-in scene's textures, models and sky lie in the repository's scenes/: saved from
+// there, every file it names is an absolute path that exists, and the file loads anywhere.
+TEST(SceneWriter, EveryFileASavedBuiltInSceneNamesExists) {
+    const std::filesystem::path scenes = SHADELAB_SCENES_DIR;
+    for (const char* name : {"textures", "forest", "vase"}) {
+        const Scene scene = loadBuiltinScene(name);
+        const std::string json = sceneToJson(scene, std::nullopt, scenes);
+        std::size_t files = 0;
+        const std::function<void(const nlohmann::json&, const std::string&)> check =
+            [&](const nlohmann::json& node, const std::string& key) {
+                static const std::set<std::string> faces{"px", "nx", "py", "ny", "pz", "nz"};
+                if (node.is_string() && (key == "file" || faces.count(key) != 0)) {
+                    const std::filesystem::path path = node.get<std::string>();
+                    EXPECT_TRUE(path.is_absolute()) << name << ": " << path;
+                    EXPECT_TRUE(std::filesystem::exists(path)) << name << ": " << path;
+                    ++files;
+                }
+                if (node.is_structured()) {
+                    for (const auto& [k, v] : node.items()) {
+                        check(v, node.is_object() ? k : key);
+                    }
+                }
+            };
+        check(nlohmann::json::parse(json)["materials"], "");
+        check(nlohmann::json::parse(json)["objects"], "");
+        check(nlohmann::json::parse(json)["sky"], "");
+        EXPECT_GT(files, 0u) << name;
+        const auto elsewhere = std::filesystem::temp_directory_path() / "shadelab-saved-builtin";
+        EXPECT_NO_THROW((void)parseScene(json, "saved.json", elsewhere)) << name;
+    }
 }
 
 TEST(SceneWriter, ASavedSceneSavesAgainToTheSameText) {
