@@ -220,8 +220,9 @@ TEST(ViewerGl, TheCameraIsUploadedOncePerChange) {
     // One model x shading pair; the viewer draws runs of equal spheres instanced, so the pair
     // may have a second, instanced program beside the plain one.
     std::set<std::pair<lighting::ModelId, lighting::Shading>> pairs;
-    viewer->renderer().programs().forEach(
-        [&pairs](render::LightingProgram& p) { pairs.insert({p.model(), p.shading()}); });
+    viewer->renderer().programs().forEach([&pairs](render::LightingProgram& p) {
+        pairs.insert({p.model(), p.shading()});
+    });
     ASSERT_EQ(pairs.size(), 1u) << "four phong spheres: 1 model x shading pair";
     const std::size_t first = cameraUploads(viewer->renderer());
     EXPECT_EQ(first, 1u);
