@@ -26,14 +26,11 @@ void instanceMatrix(GLuint location, GLint rows, int columns, std::size_t offset
 
 void InstanceBuffer::draw(const GpuMesh& mesh, const std::vector<InstanceData>& instances) {
     const std::size_t bytes = instances.size() * sizeof(InstanceData);
-    if (!buffer_) {
-        buffer_ = std::make_unique<gl::Buffer>(GL_ARRAY_BUFFER, nullptr, 0, GL_STREAM_DRAW);
-    }
     // Fresh storage for every run: a software rasteriser still drawing the previous run from
     // this buffer would otherwise make the upload wait for it.
-    buffer_->replace(instances.data(), bytes);
+    buffer_.replace(instances.data(), bytes);
     mesh.bind();
-    glBindBuffer(GL_ARRAY_BUFFER, buffer_->id());
+    glBindBuffer(GL_ARRAY_BUFFER, buffer_.id());
     instanceMatrix(attribute::instanceModel, 4, 4, offsetof(InstanceData, model));
     instanceMatrix(attribute::instanceNormalMatrix, 3, 3, offsetof(InstanceData, normalMatrix));
     glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount(), GL_UNSIGNED_INT, nullptr,

@@ -4,7 +4,6 @@
 // vertex attributes (the INSTANCED programs of surface.vert). What it saves is the CPU side of
 // a draw call and its two matrix uploads; every instance is still transformed and rasterised.
 
-#include <memory>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -24,11 +23,14 @@ struct InstanceData {
 
 class InstanceBuffer {
 public:
+    // Needs a current GL context, as the Renderer that holds it does.
+    InstanceBuffer() = default;
+
     // Uploads `instances` and draws `mesh` once for each. Needs the instanced program in use.
     void draw(const GpuMesh& mesh, const std::vector<InstanceData>& instances);
 
 private:
-    std::unique_ptr<gl::Buffer> buffer_; // made on the first instanced draw
+    gl::Buffer buffer_{GL_ARRAY_BUFFER, nullptr, 0, GL_STREAM_DRAW}; // storage given per run
 };
 
 } // namespace shadelab::render

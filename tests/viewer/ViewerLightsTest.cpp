@@ -19,6 +19,7 @@
 namespace shadelab {
 namespace {
 
+using testing::frames;
 using testing::openViewer;
 using viewer::InputKind;
 using viewer::LightEditor;
@@ -27,12 +28,6 @@ using viewer::LightEditor;
 // 192 / (2 * 8 * tan 30) = 20.7846 pixels a unit; the window's centre (128, 96) shows the
 // origin, x grows to the right and z downwards (up is -z).
 const double pixelsPerUnit = 192.0 / (2.0 * 8.0 * std::tan(glm::radians(30.0)));
-
-void frames(viewer::Viewer& viewer, int count) {
-    for (int i = 0; i < count; ++i) {
-        viewer.frame();
-    }
-}
 
 bool isMarker(const io::Rgba& p, const glm::vec3& color) {
     return std::abs(p.r - color.r * 255.0f) <= 3.0f && std::abs(p.g - color.g * 255.0f) <= 3.0f &&

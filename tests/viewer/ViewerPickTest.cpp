@@ -19,15 +19,10 @@
 namespace shadelab {
 namespace {
 
+using testing::frames;
 using testing::openViewer;
 using viewer::InputEvent;
 using viewer::InputKind;
-
-void frames(viewer::Viewer& viewer, int count) {
-    for (int i = 0; i < count; ++i) {
-        viewer.frame();
-    }
-}
 
 // Four-spheres from above in the 256 x 192 window: at the spheres' tops (7 below the eye) one
 // unit is 192 / (2 * 7 * tan 30) = 23.75 pixels, so east's top is at (175.5, 96) and west's

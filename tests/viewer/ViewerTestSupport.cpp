@@ -100,6 +100,12 @@ Blob blobFrom(const io::Image& image, int x, int y, int dx, int dy) {
     return {maxX - minX + 1, maxY - minY + 1, sxx / n - meanX * meanX, syy / n - meanY * meanY};
 }
 
+void frames(viewer::Viewer& viewer, int count) {
+    for (int i = 0; i < count; ++i) {
+        viewer.frame();
+    }
+}
+
 std::size_t countDifferent(const io::Image& a, const io::Image& b, int tolerance) {
     std::size_t count = 0;
     for (int y = 0; y < a.height(); ++y) {

@@ -17,6 +17,8 @@ inline constexpr scene::ImageSize smallSize{256, 192};
 
 std::unique_ptr<viewer::Viewer> openViewer(const std::string& sceneName,
                                            viewer::ViewerOptions options = {});
+// Draws `count` frames one after another.
+void frames(viewer::Viewer& viewer, int count);
 
 // A fresh empty directory under the system's temporary directory.
 std::filesystem::path scratchDirectory(const std::string& name);
