@@ -4,3 +4,12 @@ target_link_libraries(cli_tests PRIVATE shadelab_io GTest::gtest_main shadelab_w
 target_compile_definitions(cli_tests PRIVATE SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
 add_dependencies(cli_tests shadelab)
 gtest_discover_tests(cli_tests PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS cli)
+
+# Every built-in scene, compare grid, sweep and pitfall against the images in tests/goldens/.
+add_executable(golden_tests RunShadelab.cpp GoldenPicturesTest.cpp)
+target_link_libraries(golden_tests PRIVATE shadelab_io shadelab_scene GTest::gtest_main
+                                           shadelab_warnings)
+target_compile_definitions(golden_tests PRIVATE SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
+                                                SHADELAB_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/goldens")
+add_dependencies(golden_tests shadelab)
+gtest_discover_tests(golden_tests PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS cli)

@@ -60,7 +60,11 @@ std::vector<std::string> Sandbox::files() const {
 RunResult Sandbox::run(const std::vector<std::string>& args) const {
     // Captured outside the sandbox so they never count as files the command wrote.
     const std::filesystem::path out = dir_.string() + ".stdout", err = dir_.string() + ".stderr";
-    std::string command = "cd " + quote(dir_.string()) + " && " + quote(SHADELAB_BINARY);
+    // SHADELAB_TEST_BINARY runs the same tests against another build, e.g. the one before a
+    // change, to write the goldens of tests/goldens/ from it.
+    const char* binary = std::getenv("SHADELAB_TEST_BINARY");
+    std::string command =
+        "cd " + quote(dir_.string()) + " && " + quote(binary ? binary : SHADELAB_BINARY);
     for (const std::string& a : args) {
         command += " " + quote(a);
     }
