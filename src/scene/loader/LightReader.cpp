@@ -52,12 +52,12 @@ void checkLightKeys(const Validator& check, const Node& node, const LightKind& k
         if (contains(kind.keys, item.key())) {
             continue;
         }
-        const std::string path = memberPath(node.path, item.key());
         if (kind.type == LightType::Flashlight &&
             (item.key() == "position" || item.key() == "direction")) {
-            check.failKey(path, "a flashlight has no " + inQuotes(item.key()) +
-                                    ": the camera carries it, at the eye, pointing at the target; "
-                                    "use a \"spot\" light for a fixed one");
+            check.failKey(node, item.key(),
+                          "a flashlight has no " + inQuotes(item.key()) +
+                              ": the camera carries it, at the eye, pointing at the target; "
+                              "use a \"spot\" light for a fixed one");
         }
         std::vector<std::string> owners;
         for (const LightKind& other : lightKinds()) {
@@ -70,11 +70,13 @@ void checkLightKeys(const Validator& check, const Node& node, const LightKind& k
             for (std::size_t i = 0; i < owners.size(); ++i) {
                 list += (i == 0 ? "" : i + 1 == owners.size() ? " and " : ", ") + owners[i];
             }
-            check.failKey(path, "unknown key for a " + std::string(kind.name) + " light; " +
-                                    inQuotes(item.key()) + " belongs to " + list +
-                                    " lights; valid keys here are: " + joinQuoted(kind.keys));
+            check.failKey(node, item.key(),
+                          "unknown key for a " + std::string(kind.name) + " light; " +
+                              inQuotes(item.key()) + " belongs to " + list +
+                              " lights; valid keys here are: " + joinQuoted(kind.keys));
         }
-        check.failKey(path, "unknown key; " + suggestion(item.key(), kind.keys, "valid keys here"));
+        check.failKey(node, item.key(),
+                      "unknown key; " + suggestion(item.key(), kind.keys, "valid keys here"));
     }
 }
 

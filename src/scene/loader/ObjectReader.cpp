@@ -37,7 +37,7 @@ void readSurface(const Validator& check, Readers& readers, const Node& node,
     const bool hasChildren = check.has(node, "children");
     if (!check.has(node, "mesh") && hasChildren) {
         if (check.has(node, "material")) {
-            check.failKey(memberPath(node.path, "material"),
+            check.failKey(node, "material",
                           "a group (an object with children and no \"mesh\") draws nothing, so "
                           "it has no material; add a \"mesh\" or remove \"material\"");
         }

@@ -24,8 +24,9 @@ std::string onlyKind(const Validator& check, const Node& node,
     }
     const std::string key = node.value.begin().key();
     if (std::find(kinds.begin(), kinds.end(), key) == kinds.end()) {
-        check.failKey(memberPath(node.path, key), "unknown " + what + " type " + inQuotes(key) +
-                                                      "; " + suggestion(key, kinds, "valid types"));
+        check.failKey(node, key,
+                      "unknown " + what + " type " + inQuotes(key) + "; " +
+                          suggestion(key, kinds, "valid types"));
     }
     return key;
 }

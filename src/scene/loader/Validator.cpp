@@ -33,10 +33,6 @@ void Validator::failKey(const Node& object, std::string_view key,
            memberPath(object.path, key), message);
 }
 
-void Validator::failKey(const std::string& path, const std::string& message) const {
-    failAt(positions_.keyOffset(positions_.find(path)), path, message);
-}
-
 void Validator::charge(const Node& node, Resource what, std::uint64_t amount) const {
     if (const std::optional<std::string> over = meter_.spend(what, amount)) {
         fail(node, *over);

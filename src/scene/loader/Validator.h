@@ -45,8 +45,6 @@ public:
     // At the key `key` of `object`, for a message about the key itself.
     [[noreturn]] void failKey(const Node& object, std::string_view key,
                               const std::string& message) const;
-    // The same for the member at `path` (memberPath(object.path, key)).
-    [[noreturn]] void failKey(const std::string& path, const std::string& message) const;
     // "expected EXPECTED, got WHAT IT IS".
     [[noreturn]] void wrongType(const Node& node, const std::string& expected) const;
 
