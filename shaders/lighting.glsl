@@ -1,12 +1,11 @@
 // C = A + sum over lights of att * Li (.) c(L), clamped to [0, 1] (LIGHTING.md).
 // REFLECT and AMBIENT are #defined by the composer to the chosen model's functions.
 
-#define MAX_LIGHTS 16
-#define LIGHT_POINT 0
-#define LIGHT_DIRECTIONAL 1
-#define LIGHT_SPOT 2 // spot lights and the flashlight, which the CPU places at the eye
+// MAX_LIGHTS and the LIGHT_* types (LIGHT_POINT, LIGHT_DIRECTIONAL, LIGHT_SPOT: spot lights and
+// the flashlight, which the CPU places at the eye) are #defined by the composer from
+// src/render/UniformBlocks.h, the C++ mirror of the blocks below.
 
-uniform MaterialParams uMaterial;
+// uMaterial, the material, is the MaterialBlock (binding 2) that the composer declares.
 // What every program shares, in two std140 blocks (bindings 0 and 1, set after linking):
 // one upload a change for all programs. render/UniformBlocks.h mirrors them byte for byte;
 // std140 gives every array element 16 bytes, whatever its type.

@@ -3,22 +3,8 @@
 // (src/lighting/Registry.cpp) names them, and the composer calls the chosen one through
 // the REFLECT and AMBIENT #defines.
 
-struct MaterialParams {
-    vec3 ra;
-    vec3 rd;
-    vec3 rs;
-    float h;
-    float roughness;
-    vec3 f0;
-    int distribution; // 0 = beckmann, 1 = ggx
-    float smoothness;
-    float metalness;
-    float transparency;
-    float alphaX;
-    float alphaY;
-    float nu;
-    float nv;
-};
+// MaterialParams, the material's parameters, is declared before this file by the composer,
+// from the parameter table (src/render/MaterialBlock.cpp): one field per row, named by its key.
 
 // Unit vectors in world space at the shaded point.
 struct Frame {

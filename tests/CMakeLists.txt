@@ -7,7 +7,8 @@ include(GoogleTest)
 # the tests without GL (lighting, scene, geometry) keep leak detection too.
 set(SHADELAB_GL_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
-# Each folder holds the tests of one layer; GL tests (which need a context) are in gl/.
+# Each folder holds the tests of one layer; the GL tests among them (which need a context)
+# carry the label gl.
 add_subdirectory(lighting)
 add_subdirectory(scene)
 add_subdirectory(geometry)
@@ -18,6 +19,7 @@ add_subdirectory(figures)
 add_subdirectory(tools)
 add_subdirectory(hostile)
 add_subdirectory(fuzz)
+add_subdirectory(parameter-row)
 
 # Includes must keep to the layers of docs/architecture.md.
 add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tests/layering/check-layering.sh

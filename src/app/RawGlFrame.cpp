@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "lighting/Registry.h"
+#include "render/MaterialBlock.h"
 #include "render/ShaderComposer.h"
 #include "render/UniformBlocks.h"
 #include "scene/Transform.h"
@@ -16,7 +17,8 @@
 namespace shadelab::app {
 
 struct RawGlFrame::State {
-    GLuint framebuffer = 0, color = 0, depth = 0, program = 0, cameraBuffer = 0, lightsBuffer = 0;
+    GLuint framebuffer = 0, color = 0, depth = 0, program = 0, cameraBuffer = 0, lightsBuffer = 0,
+           materialBuffer = 0;
     int width = 0, height = 0;
     struct Draw {
         GLuint vao, vbo, ibo;
@@ -26,7 +28,7 @@ struct RawGlFrame::State {
         lighting::Material material;
     };
     std::vector<Draw> draws;
-    GLint uModel = -1, uNormalMatrix = -1, uRa = -1, uRd = -1, uRs = -1, uH = -1;
+    GLint uModel = -1, uNormalMatrix = -1;
     glm::vec3 clear{0.0f};
 };
 
@@ -78,10 +80,6 @@ RawGlFrame::RawGlFrame(const scene::Scene& scene, int width, int height)
     const auto at = [&](const char* name) { return glGetUniformLocation(s.program, name); };
     s.uModel = at("uModel");
     s.uNormalMatrix = at("uNormalMatrix");
-    s.uRa = at("uMaterial.ra");
-    s.uRd = at("uMaterial.rd");
-    s.uRs = at("uMaterial.rs");
-    s.uH = at("uMaterial.h");
 
     // Camera and lights once: they do not change between frames.
     const scene::CameraState camera =
@@ -100,6 +98,9 @@ RawGlFrame::RawGlFrame(const scene::Scene& scene, int width, int height)
                           render::cameraBlockBinding);
     glUniformBlockBinding(s.program, glGetUniformBlockIndex(s.program, "Lights"),
                           render::lightsBlockBinding);
+    glGenBuffers(1, &s.materialBuffer);
+    glUniformBlockBinding(s.program, glGetUniformBlockIndex(s.program, "MaterialBlock"),
+                          render::materialBlockBinding);
     glUniform1i(at("uSrgb"), 0);
 
     for (const scene::Object& object : scene.objects) {
@@ -146,6 +147,7 @@ RawGlFrame::~RawGlFrame() {
     glDeleteProgram(s.program);
     glDeleteBuffers(1, &s.cameraBuffer);
     glDeleteBuffers(1, &s.lightsBuffer);
+    glDeleteBuffers(1, &s.materialBuffer);
     glDeleteRenderbuffers(1, &s.color);
     glDeleteRenderbuffers(1, &s.depth);
     glDeleteFramebuffers(1, &s.framebuffer);
@@ -162,14 +164,18 @@ void RawGlFrame::draw() {
     // The engine's renderer shares the context and the binding points: bind ours each frame.
     glBindBufferBase(GL_UNIFORM_BUFFER, render::cameraBlockBinding, s.cameraBuffer);
     glBindBufferBase(GL_UNIFORM_BUFFER, render::lightsBlockBinding, s.lightsBuffer);
+    glBindBufferBase(GL_UNIFORM_BUFFER, render::materialBlockBinding, s.materialBuffer);
+    const lighting::Material* uploaded = nullptr;
     for (const State::Draw& d : s.draws) {
-        // Per object, the same uniforms the engine sets: matrices and the material's colours.
+        // Per object, what the engine sets: the matrices, and the material block when it changed.
         glUniformMatrix4fv(s.uModel, 1, GL_FALSE, glm::value_ptr(d.model));
         glUniformMatrix3fv(s.uNormalMatrix, 1, GL_FALSE, glm::value_ptr(d.normalMatrix));
-        glUniform3fv(s.uRa, 1, glm::value_ptr(d.material.ra));
-        glUniform3fv(s.uRd, 1, glm::value_ptr(d.material.rd));
-        glUniform3fv(s.uRs, 1, glm::value_ptr(d.material.rs));
-        glUniform1f(s.uH, d.material.h);
+        if (uploaded == nullptr || !(*uploaded == d.material)) {
+            const std::vector<std::byte> block = render::packMaterial(d.material);
+            glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(block.size()), block.data(),
+                         GL_STREAM_DRAW);
+            uploaded = &d.material;
+        }
         glBindVertexArray(d.vao);
         glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
     }

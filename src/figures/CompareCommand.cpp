@@ -39,8 +39,7 @@ const char* compareHelp =
     "  --time T         seconds, for the scene's spin steps; default 0\n"
     "  --layout L       portrait: a row per model (default); landscape: a column per model\n"
     "  --preset         each model with its preset material (shadelab models lists them)\n"
-    "  --rd, --rs, --h, --roughness, --f0, --distribution, --smoothness, --metalness,\n"
-    "  --transparency, --alphaX, --alphaY, --nu, --nv\n"
+    "{material options}"
     "                   set that parameter of every material, after --preset\n"
     "  --labels L       names: each cell's model and mode (default); params: its parameters\n"
     "  --theme T        dark: the scene's background (default); light: white, for white slides\n"
@@ -126,7 +125,11 @@ int compareCommand(const std::vector<std::string>& args) {
         return r;
     });
     if (p.help) {
-        std::fputs(compareHelp, stdout);
+        // The parameter options come from the table, so the help lists every one there is.
+        std::string help = compareHelp;
+        const std::string marker = "{material options}";
+        help.replace(help.find(marker), marker.size(), materialOptionsHelp());
+        std::fputs(help.c_str(), stdout);
         return 0;
     }
     scene::Scene scene = p.sceneName.empty() ? compareSphereScene() : scene::loadScene(p.sceneName);

@@ -14,9 +14,10 @@
 
 namespace shadelab::figures {
 
-// One option per parameter of c(L); ra is left out because the ambient term is not part of
-// the reflected light a lobe shows.
+// One option per row of the parameter table (lighting/Parameters.h), ra included.
 std::vector<cli::OptionSpec> materialOptions();
+// "  --ra, --rd, --rs, ...\n": every option of materialOptions(), wrapped for a help text.
+std::string materialOptionsHelp();
 
 // A change to a material: the options given, applied over whatever the material was.
 using MaterialEdit = std::function<void(lighting::Material&)>;

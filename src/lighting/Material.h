@@ -1,5 +1,6 @@
 #pragma once
 // Material: every parameter of every lighting model, each with the default of LIGHTING.md.
+// lighting/Parameters.h has a row for each field, which every reader and writer iterates.
 //
 // One struct holds them all so that a material can be switched between models at run time
 // (SCENE_FORMAT.md: "a parameter that the chosen model does not use is allowed, and ignored").
@@ -38,6 +39,10 @@ struct Material {
 
     float nu = 10.0f;  // Ashikhmin-Shirley exponent along the tangent, >= 0
     float nv = 100.0f; // Ashikhmin-Shirley exponent along the bitangent, >= 0
+
+#ifdef SHADELAB_TEST_PARAMETER
+    float testGloss = 0.25f; // only in the build of tests/parameter-row (lighting/Parameters.cpp)
+#endif
 
     // The renderer skips a material upload when the program already holds an equal one.
     bool operator==(const Material&) const = default;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lighting/Models.h"
+#include "lighting/Parameters.h"
 
 namespace shadelab::lighting {
 namespace {
@@ -24,13 +25,17 @@ constexpr std::array ashikhminShirleyParams{"ra"sv, "rd"sv, "rs"sv, "nu"sv, "nv"
 // A model whose defaults already look like the model keeps them.
 const Preset keepDefaults{};
 // Blinn's (N.H)^h is wider than Phong's (R.V)^h for the same h; about 4h gives the same spot.
-const Preset blinnPreset{.material = {.h = 128.0f}, .ambient = std::nullopt};
+const PresetValue blinnValues[] = {{"h", glm::vec3(128.0f)}};
 // At m = 0.3 the Beckmann lobe spreads F0 = 0.04 so thin that the highlight adds ~20/255.
-const Preset cookTorrancePreset{.material = {.roughness = 0.1f}, .ambient = std::nullopt};
+const PresetValue cookTorranceValues[] = {{"roughness", glm::vec3(0.1f)}};
 // Ia = 1 lights the shadow side as brightly as the lit one; s = 0.8 gives a visible highlight.
-const Preset straussPreset{.material = {.smoothness = 0.8f}, .ambient = 0.2f};
+const PresetValue straussValues[] = {{"smoothness", glm::vec3(0.8f)}};
 // rs is both the Fresnel R0 and (1 - rs) the weight of the diffuse term, so rs = 1 is black.
-const Preset ashikhminShirleyPreset{.material = {.rs = glm::vec3(0.05f)}, .ambient = std::nullopt};
+const PresetValue ashikhminShirleyValues[] = {{"rs", glm::vec3(0.05f)}};
+const Preset blinnPreset{.values = blinnValues, .ambient = std::nullopt};
+const Preset cookTorrancePreset{.values = cookTorranceValues, .ambient = std::nullopt};
+const Preset straussPreset{.values = straussValues, .ambient = 0.2f};
+const Preset ashikhminShirleyPreset{.values = ashikhminShirleyValues, .ambient = std::nullopt};
 
 // The order here is the order of `shadelab models`, of the viewer's keys 1-8, and of ModelId.
 // The size follows the entries, so a new model is one more entry and nothing else.
@@ -89,40 +94,21 @@ ModelId defaultModel() {
 
 Material withPreset(const Material& material) {
     const ModelInfo& info = model(material.model);
-    const Material& preset = info.preset.material;
+    const Material defaults;
     Material out = material;
-    // Keyed by the scene-file names of the registry entry, so a model's preset can only touch
-    // what that model reads, and a new parameter needs a line here as in the loader.
+    // Only what the model reads, so a preset never touches a parameter another model shows.
     for (const std::string_view key : info.parameters) {
-        if (key == "ra") {
-            out.ra = preset.ra;
-        } else if (key == "rs") {
-            out.rs = preset.rs;
-        } else if (key == "h") {
-            out.h = preset.h;
-        } else if (key == "roughness") {
-            out.roughness = preset.roughness;
-        } else if (key == "f0") {
-            out.f0 = preset.f0;
-        } else if (key == "distribution") {
-            out.distribution = preset.distribution;
-        } else if (key == "smoothness") {
-            out.smoothness = preset.smoothness;
-        } else if (key == "metalness") {
-            out.metalness = preset.metalness;
-        } else if (key == "transparency") {
-            out.transparency = preset.transparency;
-        } else if (key == "alphaX") {
-            out.alphaX = preset.alphaX;
-        } else if (key == "alphaY") {
-            out.alphaY = preset.alphaY;
-        } else if (key == "nu") {
-            out.nu = preset.nu;
-        } else if (key == "nv") {
-            out.nv = preset.nv;
-        } else if (key != "rd") {
-            throw std::logic_error("withPreset: parameter " + std::string(key) + " is not known");
+        const Parameter* p = findParameter(key);
+        if (p == nullptr) {
+            throw std::logic_error("model " + std::string(info.name) + " reads " +
+                                   std::string(key) + ", which lighting/Parameters.cpp lacks");
         }
+        if (key != "rd") {
+            setValue(*p, out, valueOf(*p, defaults));
+        }
+    }
+    for (const PresetValue& row : info.preset.values) {
+        setValue(*findParameter(row.key), out, row.value);
     }
     return out;
 }

@@ -20,12 +20,17 @@ using ReflectFunction = glm::dvec3 (*)(const Material&, const Frame&);
 using AmbientFunction = glm::dvec3 (*)(const Material&, const glm::dvec3& ambientIntensity);
 
 // A model's preset: the parameters that show it at its best on the compare sphere and on
-// four-spheres, where LIGHTING.md's defaults (the defaults of a scene file) do not. Only the
-// parameters the model reads are taken from `material`, and never rd, the object's colour.
+// four-spheres, where LIGHTING.md's defaults (the defaults of a scene file) do not. A preset
+// is data: rows of (parameter, value) for the parameters it changes. withPreset() resets every
+// parameter the model reads but rd (the object's colour) to its default, then applies the rows.
+struct PresetValue {
+    std::string_view key; // a row of lighting/Parameters.h that the model reads, never rd
+    glm::vec3 value;      // as lighting::valueOf: a scalar in x, y and z
+};
 // `ambient` replaces the scene's Ia only for a model whose look depends on it (Strauss, whose
 // ambient term is rd (1 - s^3)(1 - t) and washes the shadow side out at the default Ia = 1).
 struct Preset {
-    Material material;
+    std::span<const PresetValue> values;
     std::optional<float> ambient; // Ia as a grey; empty: the scene's own
 };
 

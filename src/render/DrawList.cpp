@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include "render/MaterialBlock.h"
+
 namespace shadelab::render {
 
 void sortDrawItems(std::vector<DrawItem>& items) {
@@ -22,30 +24,12 @@ bool drawTogether(const DrawItem& a, const DrawItem& b, const std::vector<scene:
 }
 
 int MaterialIds::of(const lighting::Material& m) {
-    Key key{static_cast<float>(m.model),
-            static_cast<float>(m.shading),
-            m.ra.r,
-            m.ra.g,
-            m.ra.b,
-            m.rd.r,
-            m.rd.g,
-            m.rd.b,
-            m.rs.r,
-            m.rs.g,
-            m.rs.b,
-            m.h,
-            m.roughness,
-            m.f0.r,
-            m.f0.g,
-            m.f0.b,
-            static_cast<float>(m.distribution),
-            m.smoothness,
-            m.metalness,
-            m.transparency,
-            m.alphaX,
-            m.alphaY,
-            m.nu,
-            m.nv};
+    // The bytes the shader would receive, so two materials share an id exactly when they would
+    // draw alike; the table (lighting/Parameters.h) decides what those bytes are.
+    const std::vector<std::byte> block = packMaterial(m);
+    Key key(reinterpret_cast<const char*>(block.data()), block.size());
+    key += static_cast<char>(m.model);
+    key += static_cast<char>(m.shading);
     const auto [it, added] = ids_.emplace(std::move(key), static_cast<int>(ids_.size()));
     return it->second;
 }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "gl/Texture.h"
@@ -45,8 +46,8 @@ public:
     int of(const lighting::Material& material);
 
 private:
-    // Every field that reaches the shader, as a tuple-like array for an ordered map.
-    using Key = std::vector<float>;
+    // The packed MaterialBlock, model and shading: everything that reaches the shader.
+    using Key = std::string;
     std::map<Key, int> ids_;
 };
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lighting/Registry.h"
+#include "render/MaterialBlock.h"
 #include "render/ShaderComposer.h"
 #include "render/SharedUniforms.h"
 #include "scene/Transform.h"
@@ -32,7 +33,9 @@ gl::Program link(const ShaderSources& sources, lighting::ModelId model, lighting
 LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId model,
                                  lighting::Shading shading, ShaderVariant variant)
     : program_(link(sources, model, shading, variant)), model_(model), shading_(shading),
-      textured_(variant.textured) {
+      textured_(variant.textured),
+      materialBlock_(GL_UNIFORM_BUFFER, nullptr, materialBlockLayout().sizeInBytes,
+                     GL_DYNAMIC_DRAW) {
     const auto at = [this](const std::string& name) { return program_.uniformLocation(name); };
     modelMatrix_ = at("uModel");
     normalMatrix_ = at("uNormalMatrix");
@@ -46,17 +49,12 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
         program_.use();
         gl::Program::set(at("uTexture"), static_cast<int>(textureUnit));
     }
-    material_ = {at("uMaterial.ra"),           at("uMaterial.rd"),
-                 at("uMaterial.rs"),           at("uMaterial.h"),
-                 at("uMaterial.roughness"),    at("uMaterial.f0"),
-                 at("uMaterial.distribution"), at("uMaterial.smoothness"),
-                 at("uMaterial.metalness"),    at("uMaterial.transparency"),
-                 at("uMaterial.alphaX"),       at("uMaterial.alphaY"),
-                 at("uMaterial.nu"),           at("uMaterial.nv")};
 }
 
 void LightingProgram::use() {
     program_.use();
+    // The binding point is shared by every program; each reads its own material from it.
+    glBindBufferBase(GL_UNIFORM_BUFFER, materialBlockBinding, materialBlock_.id());
 }
 
 void LightingProgram::setOutputSrgb(bool srgb) {
@@ -68,8 +66,8 @@ void LightingProgram::setOutputSrgb(bool srgb) {
 
 void LightingProgram::setDisplayTransform(const lighting::DisplayTransform& transform) {
     if (currentTransform_ != transform) {
-        gl::Program::set(exposureEv_, static_cast<float>(transform.exposureEv));
-        gl::Program::set(toneMap_, static_cast<int>(transform.toneMap));
+        upload(exposureEv_, static_cast<float>(transform.exposureEv));
+        upload(toneMap_, static_cast<int>(transform.toneMap));
         currentTransform_ = transform;
     }
 }
@@ -85,20 +83,10 @@ void LightingProgram::setMaterial(const lighting::Material& m) {
         return;
     }
     currentMaterial_ = m;
-    upload(material_.ra, m.ra);
-    upload(material_.rd, m.rd);
-    upload(material_.rs, m.rs);
-    upload(material_.h, m.h);
-    upload(material_.roughness, m.roughness);
-    upload(material_.f0, m.f0);
-    upload(material_.distribution, m.distribution == lighting::Distribution::Ggx ? 1 : 0);
-    upload(material_.smoothness, m.smoothness);
-    upload(material_.metalness, m.metalness);
-    upload(material_.transparency, m.transparency);
-    upload(material_.alphaX, m.alphaX);
-    upload(material_.alphaY, m.alphaY);
-    upload(material_.nu, m.nu);
-    upload(material_.nv, m.nv);
+    const std::vector<std::byte> block = packMaterial(m);
+    // Fresh storage, so draws still queued with the old material need not be waited for.
+    materialBlock_.replace(block.data(), block.size(), GL_DYNAMIC_DRAW);
+    ++uniformUploads_;
 }
 
 void LightingProgram::setTexture(const gl::Texture& texture, const glm::vec2& uvScale) {

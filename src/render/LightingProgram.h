@@ -4,13 +4,15 @@
 //
 // The camera and the lights are not its business: they live in the uniform buffers of
 // SharedUniforms, which every program reads. What it sets is per draw: the model matrix and
-// the material (skipped when the material is the one it already holds).
+// the material, the program's own MaterialBlock buffer (render/MaterialBlock.h), uploaded in
+// one piece and skipped when the material is the one it already holds.
 
 #include <cstddef>
 #include <optional>
 
 #include <glm/mat4x4.hpp>
 
+#include "gl/Buffer.h"
 #include "gl/Program.h"
 #include "gl/Texture.h"
 #include "lighting/Evaluate.h"
@@ -42,14 +44,10 @@ public:
     // The unit a textured program samples its surface texture from (set once, after linking).
     static constexpr GLuint textureUnit = 0;
 
-    // glUniform calls so far (FrameStats counts them per frame).
+    // glUniform calls and material block uploads so far (FrameStats counts them per frame).
     std::size_t uniformUploads() const { return uniformUploads_; }
 
 private:
-    struct MaterialLocations {
-        GLint ra, rd, rs, h, roughness, f0, distribution, smoothness, metalness, transparency,
-            alphaX, alphaY, nu, nv;
-    };
     template <typename T> void upload(GLint location, const T& value) {
         gl::Program::set(location, value);
         ++uniformUploads_;
@@ -62,7 +60,7 @@ private:
 
     GLint modelMatrix_, normalMatrix_, srgb_, uvScale_;
     GLint exposureEv_, toneMap_;
-    MaterialLocations material_{};
+    gl::Buffer materialBlock_;
 
     std::optional<bool> currentSrgb_;
     std::optional<lighting::DisplayTransform> currentTransform_;

@@ -5,6 +5,8 @@
 #include "gl/Shader.h"
 #include "lighting/Registry.h"
 #include "render/AttributeLocations.h"
+#include "render/MaterialBlock.h"
+#include "render/UniformBlocks.h"
 
 namespace shadelab::render {
 
@@ -50,6 +52,15 @@ static void appendFile(ComposedSource& out, const ShaderSources& sources, std::s
     out.sourceNames.push_back(sources.label(file));
 }
 
+// Appends text the program writes itself (the material block), numbered like a file.
+static void appendGenerated(ComposedSource& out, std::string label, const std::string& text) {
+    const std::size_t index = out.sourceNames.size();
+    out.text +=
+        "#line " + std::to_string(index * gl::lineBlock + 1) + " " + std::to_string(index) + "\n";
+    out.text += text;
+    out.sourceNames.push_back(std::move(label));
+}
+
 ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
                             lighting::Shading shading, GLenum stage, ShaderVariant variant) {
     const lighting::ModelInfo& info = lighting::model(model);
@@ -64,6 +75,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     out.text += "#define REFLECT " + std::string(info.glslFunction) + "\n";
     out.text += "#define AMBIENT " + std::string(info.glslAmbient) + "\n";
     out.text += std::string("#define MODEL_USES_LIGHTS ") + (info.usesLights ? "1" : "0") + "\n";
+    out.text += glslLightDefines();
     if (variant.textured) {
         out.text += "#define TEXTURED\n";
     }
@@ -83,16 +95,10 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     }
     out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
                               std::string(lighting::shadingName(shading)) + ">");
+    appendGenerated(out, "<MaterialBlock from lighting/Parameters.cpp>", materialBlockGlsl());
     for (std::string_view file : {std::string_view("models.glsl"), std::string_view("output.glsl"),
                                   std::string_view("lighting.glsl"), stageFile(stage)}) {
         appendFile(out, sources, file);
-        // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
-        if (variant.normalsByModelMatrixW1) {
-            out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
-        }
-        if (variant.specularWithoutFacingGuard) {
-            out.text += "#define TEACHING_NO_FACING_GUARD\n";
-        }
     }
     return out;
 }

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/MaterialBlock.h"
+
 namespace shadelab::render {
 namespace {
 
@@ -16,7 +18,8 @@ void connectBlock(GLuint program, const char* name, GLuint binding, std::size_t 
     if (static_cast<std::size_t>(size) != expectedSize) {
         throw std::logic_error(std::string("uniform block ") + name + " is " +
                                std::to_string(size) + " bytes in GLSL but " +
-                               std::to_string(expectedSize) + " in render/UniformBlocks.h");
+                               std::to_string(expectedSize) +
+                               " in render/UniformBlocks.h or render/MaterialBlock.h");
     }
     glUniformBlockBinding(program, index, binding);
 }
@@ -60,6 +63,7 @@ void SharedUniforms::bind() {
 void SharedUniforms::connect(GLuint program) {
     connectBlock(program, "Camera", cameraBlockBinding, sizeof(CameraBlock));
     connectBlock(program, "Lights", lightsBlockBinding, sizeof(LightsBlock));
+    connectBlock(program, "MaterialBlock", materialBlockBinding, materialBlockLayout().sizeInBytes);
 }
 
 } // namespace shadelab::render

@@ -7,21 +7,31 @@
 namespace shadelab::render {
 namespace {
 
-// LIGHT_POINT, LIGHT_DIRECTIONAL and LIGHT_SPOT of lighting.glsl.
-int glslLightType(scene::LightType type) {
+GlslLightType glslLightType(scene::LightType type) {
     switch (type) {
     case scene::LightType::Point:
-        return 0;
+        return GlslLightType::Point;
     case scene::LightType::Directional:
-        return 1;
+        return GlslLightType::Directional;
     case scene::LightType::Spot:
     case scene::LightType::Flashlight:
-        return 2;
+        return GlslLightType::Spot;
     }
-    return 0;
+    return GlslLightType::Point;
+}
+
+std::string define(const char* name, long long value) {
+    return std::string("#define ") + name + " " + std::to_string(value) + "\n";
 }
 
 } // namespace
+
+std::string glslLightDefines() {
+    return define("MAX_LIGHTS", static_cast<long long>(maxShaderLights)) +
+           define("LIGHT_POINT", static_cast<int>(GlslLightType::Point)) +
+           define("LIGHT_DIRECTIONAL", static_cast<int>(GlslLightType::Directional)) +
+           define("LIGHT_SPOT", static_cast<int>(GlslLightType::Spot));
+}
 
 CameraBlock packCamera(const scene::CameraState& state) {
     return {state.view, state.projection, state.eye};
@@ -36,7 +46,7 @@ LightsBlock packLights(const scene::LightsState& state) {
         if (!light.enabled || n == maxShaderLights) {
             continue;
         }
-        block.type[n] = glm::ivec4(glslLightType(light.type), 0, 0, 0);
+        block.type[n] = glm::ivec4(static_cast<int>(glslLightType(light.type)), 0, 0, 0);
         block.position[n] = glm::vec4(light.position, 0.0f);
         block.direction[n] = glm::vec4(light.direction, 0.0f);
         block.color[n] = glm::vec4(light.color, 0.0f);

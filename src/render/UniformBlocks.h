@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -19,8 +20,18 @@ namespace shadelab::render {
 
 inline constexpr unsigned cameraBlockBinding = 0;
 inline constexpr unsigned lightsBlockBinding = 1;
-// MAX_LIGHTS of lighting.glsl.
+// MAX_LIGHTS of lighting.glsl: the composer #defines it from this.
 inline constexpr std::size_t maxShaderLights = scene::maxLights;
+
+// What the Lights block's type array holds; the composer #defines LIGHT_POINT, LIGHT_DIRECTIONAL
+// and LIGHT_SPOT from these (glslLightDefines), so the C++ and the GLSL share one list.
+enum class GlslLightType : std::int32_t {
+    Point = 0,
+    Directional = 1,
+    Spot = 2, // spot lights and the flashlight, which the light set places at the eye
+};
+// "#define MAX_LIGHTS 16\n#define LIGHT_POINT 0\n...": what lighting.glsl reads.
+std::string glslLightDefines();
 
 struct CameraBlock {
     glm::mat4 view;       // offset 0

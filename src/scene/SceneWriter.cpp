@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 
@@ -59,22 +60,23 @@ std::string sourceText(const Scene& scene) {
 // Every parameter, whether or not the model reads it: the material then switches models in
 // the file exactly as it did in the viewer.
 ordered_json material(const lighting::Material& m) {
-    return {{"model", std::string(lighting::model(m.model).name)},
-            {"shading", std::string(lighting::shadingName(m.shading))},
-            {"ra", colour(m.ra)},
-            {"rd", colour(m.rd)},
-            {"rs", colour(m.rs)},
-            {"h", shortest(m.h)},
-            {"roughness", shortest(m.roughness)},
-            {"f0", colour(m.f0)},
-            {"distribution", std::string(lighting::distributionName(m.distribution))},
-            {"smoothness", shortest(m.smoothness)},
-            {"metalness", shortest(m.metalness)},
-            {"transparency", shortest(m.transparency)},
-            {"alphaX", shortest(m.alphaX)},
-            {"alphaY", shortest(m.alphaY)},
-            {"nu", shortest(m.nu)},
-            {"nv", shortest(m.nv)}};
+    ordered_json out{{"model", std::string(lighting::model(m.model).name)},
+                     {"shading", std::string(lighting::shadingName(m.shading))}};
+    for (const lighting::Parameter& p : lighting::parameters()) {
+        const glm::vec3 value = lighting::valueOf(p, m);
+        switch (p.kind) {
+        case lighting::ParameterKind::Colour:
+            out[std::string(p.key)] = colour(value);
+            break;
+        case lighting::ParameterKind::Scalar:
+            out[std::string(p.key)] = shortest(value.x);
+            break;
+        case lighting::ParameterKind::Choice:
+            out[std::string(p.key)] = std::string(lighting::choiceName(p, m));
+            break;
+        }
+    }
+    return out;
 }
 
 // The fields this build's Light has, written over the file's light of the same index, so a
@@ -158,6 +160,28 @@ void makePathsAbsolute(ordered_json& node, const std::filesystem::path& base) {
     }
 }
 
+// Named materials stay named: an object that still has the named material it was loaded with
+// keeps the name, and the entry is written with that material's parameters (which --model or
+// --preset may have changed for every object that shares it). An edited object gets its own.
+bool keepsNamedMaterial(ordered_json& root, const Scene& scene, const ordered_json& object,
+                        const lighting::Material& current) {
+    if (!object.contains("material") || !object["material"].is_string() ||
+        !root.contains("materials")) {
+        return false;
+    }
+    const std::string name = object["material"].get<std::string>();
+    const auto named = scene.materials.find(name);
+    if (named == scene.materials.end() || !(named->second.params == current) ||
+        !root["materials"].contains(name)) {
+        return false;
+    }
+    const ordered_json fields = material(current);
+    for (const auto& [key, value] : fields.items()) {
+        root["materials"][name][key] = value;
+    }
+    return true;
+}
+
 } // namespace
 
 std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
@@ -204,6 +228,10 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         ordered_json& object = objects[i];
+        const lighting::Material& current = scene.objects[i].material;
+        if (keepsNamedMaterial(root, scene, object, current)) {
+            continue;
+        }
         // Written over the material as the file had it (inline, or the named one it used), so a
         // key this writer does not know (a texture) stays with the object.
         ordered_json written = ordered_json::object();
@@ -214,8 +242,8 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
                    root["materials"].contains(before.get<std::string>())) {
             written = root["materials"][before.get<std::string>()];
         }
-        const ordered_json current = material(scene.objects[i].material);
-        for (const auto& [key, value] : current.items()) {
+        const ordered_json fields = material(current);
+        for (const auto& [key, value] : fields.items()) {
             written[key] = value;
         }
         object["material"] = written;

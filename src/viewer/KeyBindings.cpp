@@ -6,74 +6,161 @@
 #include "lighting/Registry.h"
 
 namespace shadelab::viewer {
+namespace {
+
+using Chords = std::vector<KeyChord>;
+using Commands = std::vector<ViewerCommand>;
+
+// "1 constant, 2 lambert, ...": the model keys' docs follow the registry.
+std::string modelList() {
+    std::string list;
+    const auto models = lighting::models();
+    for (std::size_t i = 0; i < models.size(); ++i) {
+        list += (i ? ", " : "") + std::to_string(i + 1) + " " + std::string(models[i].name);
+    }
+    return list;
+}
+
+Binding modelKeys() {
+    Binding b{.input = "1 – " + std::to_string(lighting::models().size()),
+              .brief = "1-" + std::to_string(lighting::models().size()) + " model (preset)",
+              .does =
+                  "lighting model of every material, in `shadelab models` order: " + modelList() +
+                  ". Each material takes the model's **preset** (its colour rd stays), so "
+                  "every model looks like itself; switching to Strauss also sets the ambient "
+                  "to its preset's 0.2, and switching away gives the scene's own back",
+              .chords = {},
+              .commands = {}};
+    for (std::size_t i = 0; i < lighting::models().size() && i < 9; ++i) {
+        b.chords.push_back({GLFW_KEY_1 + static_cast<int>(i)});
+        b.commands.emplace_back(ChooseModel{static_cast<lighting::ModelId>(i)});
+    }
+    return b;
+}
+
+std::vector<Binding> makeBindings() {
+    using lighting::Shading;
+    std::vector<Binding> table{
+        {"W / S", "WASD/QE move", "move forward / back along the view direction",
+         Chords{{GLFW_KEY_W}, {GLFW_KEY_S}},
+         Commands{HoldMove{Move::Forward}, HoldMove{Move::Back}}},
+        {"A / D", "", "move left / right", Chords{{GLFW_KEY_A}, {GLFW_KEY_D}},
+         Commands{HoldMove{Move::Left}, HoldMove{Move::Right}}},
+        {"Q / E", "", "move down / up, along the camera's up vector",
+         Chords{{GLFW_KEY_Q}, {GLFW_KEY_E}}, Commands{HoldMove{Move::Down}, HoldMove{Move::Up}}},
+        {"drag (left or right button)",
+         "drag to look",
+         "fly: look around, yaw and pitch on the sphere of directions. Orbit: turn the eye round "
+         "the target",
+         {},
+         {}},
+        {"middle drag",
+         "middle-drag pans",
+         "pan: the scene follows the cursor (eye and target move together)",
+         {},
+         {}},
+        {"scroll wheel",
+         "scroll zooms",
+         "fly: fovY, 2 degrees a notch, between 5 and 120 degrees. Orbit: move nearer (×0.9 a "
+         "notch) or farther",
+         {},
+         {}},
+        {"O", "O orbit/fly", "switch between the fly camera and the orbit camera",
+         Chords{{GLFW_KEY_O}}, Commands{ToggleCameraMode{}}},
+        modelKeys(),
+        {"F / G / P", "F/G/P shading", "flat, Gouraud or Phong shading for every material",
+         Chords{{GLFW_KEY_F}, {GLFW_KEY_G}, {GLFW_KEY_P}},
+         Commands{ChooseShading{Shading::Flat}, ChooseShading{Shading::Gouraud},
+                  ChooseShading{Shading::Phong}}},
+        {"L", "L flashlight",
+         "switch the camera's flashlight off and on; a scene without one gets one (a spot of 10 "
+         "to 14 degrees at the eye, pointing where you look)",
+         Chords{{GLFW_KEY_L}}, Commands{ToggleFlashlight{}}},
+        {"K", "K pin the sky", "pin the sky: stop it following the camera (below)",
+         Chords{{GLFW_KEY_K}}, Commands{ToggleSkyAnchor{}}},
+        {"left click",
+         "click selects",
+         "select the object under the cursor (see [Mouse](#mouse)); on the background, select "
+         "nothing",
+         {},
+         {}},
+        {"right click",
+         "right-click plants",
+         "plant a tree on the surface under the cursor",
+         {},
+         {}},
+        {"Delete", "Del deletes", "remove the selected object, and every object it carries",
+         Chords{{GLFW_KEY_DELETE}}, Commands{DeleteSelected{}}},
+        {"B", "B curve", "show or hide the selected object's Bézier curve and control polygon",
+         Chords{{GLFW_KEY_B}}, Commands{ToggleCurves{}}},
+        {"M", "M light markers: drag one to move its light",
+         "show or hide a marker at each point and spot light (see [Lights](#lights))",
+         Chords{{GLFW_KEY_M}}, Commands{ToggleLightMarkers{}}},
+        {"left drag on a marker",
+         "",
+         "move that light, keeping it under the cursor (markers shown)",
+         {},
+         {}},
+        {"Tab", "Tab next scene",
+         "the next built-in scene (wrapping round); its own camera comes "
+         "with it",
+         Chords{{GLFW_KEY_TAB}}, Commands{NextScene{}}},
+        {"R", "R reload", "reload the scene file and the shaders from disk (below)",
+         Chords{{GLFW_KEY_R}}, Commands{Reload{}}},
+        {"F12", "F12 screenshot",
+         "save a screenshot PNG (`--screenshot`, else `SCENE-view-001.png`, `-002`, ...)",
+         Chords{{GLFW_KEY_F12}}, Commands{Screenshot{}}},
+        {"Ctrl+S", "Ctrl+S save scene", "save the scene as a scene file (below)",
+         Chords{{GLFW_KEY_S, true}}, Commands{SaveScene{}}},
+        {"H", "H panel", "hide or show the panel", Chords{{GLFW_KEY_H}}, Commands{TogglePanel{}}},
+        {"Esc", "Esc quit", "quit", Chords{{GLFW_KEY_ESCAPE}}, Commands{Quit{}}},
+    };
+    return table;
+}
+
+} // namespace
+
+const std::vector<Binding>& bindings() {
+    static const std::vector<Binding> table = makeBindings();
+    return table;
+}
 
 bool isControlKey(int key) {
     return key == GLFW_KEY_LEFT_CONTROL || key == GLFW_KEY_RIGHT_CONTROL;
 }
 
-std::optional<KeyCommand> commandForKey(int key, bool control) {
-    if (control) {
-        // With Ctrl held only Ctrl+S means anything; Ctrl+W must not also fly forward.
-        return key == GLFW_KEY_S ? std::optional<KeyCommand>(SaveScene{}) : std::nullopt;
-    }
-    switch (key) {
-    case GLFW_KEY_W:
-        return HoldMove{Move::Forward};
-    case GLFW_KEY_S:
-        return HoldMove{Move::Back};
-    case GLFW_KEY_A:
-        return HoldMove{Move::Left};
-    case GLFW_KEY_D:
-        return HoldMove{Move::Right};
-    case GLFW_KEY_Q:
-        return HoldMove{Move::Down};
-    case GLFW_KEY_E:
-        return HoldMove{Move::Up};
-    case GLFW_KEY_F:
-        return ChooseShading{lighting::Shading::Flat};
-    case GLFW_KEY_G:
-        return ChooseShading{lighting::Shading::Gouraud};
-    case GLFW_KEY_P:
-        return ChooseShading{lighting::Shading::Phong};
-    case GLFW_KEY_TAB:
-        return NextScene{};
-    case GLFW_KEY_R:
-        return Reload{};
-    case GLFW_KEY_F12:
-        return Screenshot{};
-    case GLFW_KEY_ESCAPE:
-        return Quit{};
-    case GLFW_KEY_H:
-        return TogglePanel{};
-    case GLFW_KEY_O:
-        return ToggleCameraMode{};
-    case GLFW_KEY_L:
-        return ToggleFlashlight{};
-    case GLFW_KEY_K:
-        return ToggleSkyAnchor{};
-    case GLFW_KEY_DELETE:
-        return DeleteSelected{};
-    case GLFW_KEY_B:
-        return ToggleCurves{};
-    case GLFW_KEY_M:
-        return ToggleLightMarkers{};
-    default:
-        break;
-    }
-    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
-        const auto index = static_cast<std::size_t>(key - GLFW_KEY_1);
-        if (index < lighting::models().size()) {
-            return ChooseModel{static_cast<lighting::ModelId>(index)};
+std::optional<ViewerCommand> commandForKey(int key, bool control) {
+    // An exact match on Ctrl too: with Ctrl held only Ctrl+S means anything, so Ctrl+W must
+    // not also fly forward.
+    for (const Binding& binding : bindings()) {
+        for (std::size_t i = 0; i < binding.chords.size(); ++i) {
+            if (binding.chords[i].key == key && binding.chords[i].control == control) {
+                return binding.commands[i];
+            }
         }
     }
     return std::nullopt;
 }
 
-std::string_view keyHelp() {
-    return "WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly | 1-8 model "
-           "(preset), F/G/P shading | L flashlight, K pin the sky | Tab next scene, R reload, "
-           "F12 screenshot, Ctrl+S save scene, H panel, Esc quit | click selects, right-click "
-           "plants, Del deletes, B curve | M light markers: drag one to move its light";
+const std::string& keyHelp() {
+    static const std::string help = [] {
+        std::string line;
+        for (const Binding& binding : bindings()) {
+            if (!binding.brief.empty()) {
+                line += (line.empty() ? "" : ", ") + binding.brief;
+            }
+        }
+        return line;
+    }();
+    return help;
+}
+
+std::string keyTableMarkdown() {
+    std::string table = "| input | does |\n| --- | --- |\n";
+    for (const Binding& binding : bindings()) {
+        table += "| " + binding.input + " | " + binding.does + " |\n";
+    }
+    return table;
 }
 
 } // namespace shadelab::viewer

@@ -1,47 +1,43 @@
 #pragma once
-// Which key does what (docs/viewer.md lists the same table for people).
+// Which key does what: one table of bindings, from which the key lookup, the panel's help line
+// and docs/viewer.md's key table are all made (a test holds the page to the table), so the
+// three cannot disagree.
 
 #include <optional>
-#include <string_view>
-#include <variant>
+#include <string>
+#include <vector>
 
-#include "lighting/Material.h"
-#include "viewer/CameraController.h"
+#include "viewer/ViewerCommand.h"
 
 namespace shadelab::viewer {
 
-struct HoldMove {
-    Move move; // held while the key is down
+struct KeyChord {
+    int key = 0;          // a GLFW key code
+    bool control = false; // with a Ctrl key held
 };
-struct ChooseModel {
-    lighting::ModelId model; // keys 1-8: models() in registry order
-};
-struct ChooseShading {
-    lighting::Shading shading; // F, G, P
-};
-struct NextScene {};
-struct Reload {};
-struct Screenshot {};
-struct Quit {};
-struct TogglePanel {};
-struct ToggleCameraMode {};   // O: orbit about the target, or fly
-struct SaveScene {};          // Ctrl+S (S alone is a HoldMove)
-struct ToggleFlashlight {};   // L: the camera's flashlight on and off (F is flat shading)
-struct ToggleSkyAnchor {};    // K: the sky stops following the camera and shows as a cube
-struct DeleteSelected {};     // Delete: removes the selected object and what it carries
-struct ToggleCurves {};       // B: the selected object's Bezier curve and control polygon
-struct ToggleLightMarkers {}; // M: a marker at each point and spot light, to drag it by
 
-using KeyCommand = std::variant<HoldMove, ChooseModel, ChooseShading, NextScene, Reload, Screenshot,
-                                Quit, TogglePanel, ToggleCameraMode, SaveScene, ToggleFlashlight,
-                                ToggleSkyAnchor, DeleteSelected, ToggleCurves, ToggleLightMarkers>;
+struct Binding {
+    std::string input; // how the docs name it: "W / S", "Ctrl+S", "1 – 8", "left click"
+    std::string brief; // its part of the panel's one-line help; empty: not there
+    std::string does;  // docs/viewer.md's "does" cell
+    // The keys bound, each to commands[i]; none for a mouse input, which the table documents
+    // beside the keys but InputRouter produces.
+    std::vector<KeyChord> chords;
+    std::vector<ViewerCommand> commands;
+};
+
+// Every binding, in the order of the docs' table.
+const std::vector<Binding>& bindings();
 
 // The command bound to a GLFW key code, if any; `control` is whether a Ctrl key is held.
-std::optional<KeyCommand> commandForKey(int key, bool control = false);
-// Whether `key` is one of the Ctrl keys, which the viewer tracks for Ctrl+S.
+// A HoldMove comes as a key-down; the router sets `held` from the key's state.
+std::optional<ViewerCommand> commandForKey(int key, bool control = false);
+// Whether `key` is one of the Ctrl keys, which the router tracks for Ctrl+S.
 bool isControlKey(int key);
 
-// One line for the panel, e.g. "WASD QE move, drag look, ...".
-std::string_view keyHelp();
+// One line for the panel, e.g. "WASD/QE move | drag look | ...".
+const std::string& keyHelp();
+// docs/viewer.md's "Keys and mouse" table, as Markdown.
+std::string keyTableMarkdown();
 
 } // namespace shadelab::viewer

@@ -1,11 +1,11 @@
 #pragma once
-// The viewer's loop: window events and replayed events in, camera and scene changes, one
-// frame through the same Renderer as `shadelab render`, the panel on top, swap.
+// The viewer's loop: window events and replayed events in (InputRouter), turned into
+// ViewerCommands that apply() carries out in one place (ViewerCommands.cpp), one frame through
+// the same Renderer as `shadelab render`, the panel on top, read back (FrameCapture), swap.
 //
 // Tests drive it a frame at a time (frame(), handle()), and read the picture back with
 // captureFrame(); `shadelab view` calls run().
 
-#include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -16,13 +16,16 @@
 #include "render/RenderTarget.h"
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
+#include "viewer/FrameCapture.h"
 #include "viewer/FrameStats.h"
 #include "viewer/ImGuiLayer.h"
 #include "viewer/InputEvent.h"
 #include "viewer/InputReplay.h"
+#include "viewer/InputRouter.h"
 #include "viewer/LightEditor.h"
 #include "viewer/SceneInteraction.h"
 #include "viewer/SceneSession.h"
+#include "viewer/ViewerCommand.h"
 
 namespace shadelab::viewer {
 
@@ -62,6 +65,9 @@ public:
     io::Image captureFrame();
     // Feeds one event as if it had come from the window.
     void handle(const InputEvent& event);
+    // Carries out one command, whatever produced it; false when it did not take (a press on
+    // no light's marker, a light dragged after a scene change let go of it).
+    bool apply(const ViewerCommand& command);
 
     bool wantsToQuit() const;
     int frameIndex() const { return frameIndex_; }
@@ -76,65 +82,38 @@ public:
     const std::string& error() const { return error_; }
 
 private:
-    static void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods);
-    static void buttonCallback(GLFWwindow* window, int button, int action, int mods);
-    static void cursorCallback(GLFWwindow* window, double x, double y);
-    static void scrollCallback(GLFWwindow* window, double dx, double dy);
-
-    void handleKey(int key, bool pressed);
-    void handleButton(int button, bool pressed);
-    void click(int button);
-    // The cursor in framebuffer pixels (they differ from screen coordinates on a HiDPI
-    // screen), and the framebuffer's size; none while the window has no pixels.
-    struct FramebufferCursor {
-        double x = 0.0, y = 0.0;
-        scene::ImageSize size;
-    };
-    std::optional<FramebufferCursor> framebufferCursor() const;
+    // The command groups of apply(), each in ViewerCommands.cpp.
+    bool applyToScene(const ViewerCommand& command);
+    bool applyToWindow(const ViewerCommand& command);
     void reload();
     void report(const Failure& failure);
     void afterSceneChange(int generationBefore);
     void drawOverlay();
-    void saveScreenshot(const io::Image& image, const std::filesystem::path& path);
     void saveScene();
     std::filesystem::path savePath() const;
-    std::filesystem::path nextScreenshotPath();
 
     ViewerOptions options_;
     std::unique_ptr<platform::Window> window_;
     std::unique_ptr<SceneSession> session_;
+    std::unique_ptr<InputRouter> router_;
     std::unique_ptr<ImGuiLayer> imgui_;
     render::DefaultFramebufferTarget target_;
     CameraController controller_;
     scene::CameraDesc sceneCamera_; // the scene's own camera, for the panel's reset
     InputReplay replay_;
     FrameStats stats_;
-    std::deque<InputEvent> pending_; // from the window's callbacks, handled at frame start
+    FrameCapture capture_;
+    SceneInteraction interaction_;
+    LightEditor lights_;
 
     int frameIndex_ = 0;
     double time_ = 0.0;
     double lastFrameClock_ = -1.0;
     bool showPanel_ = true;
     bool quit_ = false;
-    bool dragging_ = false;
-    bool panning_ = false;     // middle button down
-    bool controlHeld_ = false; // for Ctrl+S
-    bool saveSceneRequested_ = false;
-    // --frames runs: the replay's pointer, which ImGui sees (ImGuiLayer::Pointer).
+    bool saveSceneRequested_ = false; // done after the camera's update, for the frame's view
+    // --frames runs with --input: the replay's pointer is what ImGui sees.
     bool routeReplayToPanel_ = false;
-    ImGuiLayer::Pointer replayedPointer_;
-    // Whether a replayed event goes to the panel rather than to the camera.
-    bool panelTakes(const InputEvent& event) const;
-    void trackReplayedPointer(const InputEvent& event);
-    double cursorX_ = 0.0, cursorY_ = 0.0;
-    int pressedButton_ = -1;             // a press that may become a click
-    double pressX_ = 0.0, pressY_ = 0.0; // where it went down
-    SceneInteraction interaction_;
-    LightEditor lights_;
-    bool screenshotRequested_ = false;
-    int screenshotsSaved_ = 0;
-    bool capture_ = false;
-    io::Image captured_;
     std::string error_;
 };
 

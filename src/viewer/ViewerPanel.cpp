@@ -7,23 +7,14 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <imgui.h>
 
+#include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 #include "viewer/KeyBindings.h"
+#include "viewer/PanelSections.h"
 
 namespace shadelab::viewer {
 
 namespace {
-
-constexpr ImGuiColorEditFlags hdrColor = ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR;
-
-bool reads(const lighting::ModelInfo& info, std::string_view parameter) {
-    for (std::string_view p : info.parameters) {
-        if (p == parameter) {
-            return true;
-        }
-    }
-    return false;
-}
 
 void errorBox(const std::string& error, PanelRequests& requests) {
     if (error.empty()) {
@@ -34,7 +25,7 @@ void errorBox(const std::string& error, PanelRequests& requests) {
     ImGui::PopStyleColor();
     ImGui::TextDisabled("the last good state is still shown");
     if (ImGui::SmallButton("dismiss")) {
-        requests.dismissError = true;
+        requests.emplace_back(DismissError{});
     }
     ImGui::Separator();
 }
@@ -47,244 +38,21 @@ void scenesSection(const PanelView& view, PanelRequests& requests) {
         const bool current = name == view.scene.name ||
                              (view.scene.sourceFile && view.scene.sourceFile->string() == name);
         if (ImGui::Selectable(name.c_str(), current) && !current) {
-            requests.loadScene = name;
+            requests.emplace_back(LoadScene{name});
         }
     }
     if (ImGui::Button("Reload (R)")) {
-        requests.reload = true;
+        requests.emplace_back(Reload{});
     }
     ImGui::SameLine();
     if (ImGui::Button("Screenshot (F12)")) {
-        requests.screenshot = true;
+        requests.emplace_back(Screenshot{});
     }
     ImGui::SameLine();
     if (ImGui::Button("Save scene (Ctrl+S)")) {
-        requests.saveScene = true;
+        requests.emplace_back(SaveScene{});
     }
     ImGui::TextDisabled("shaders: %s", view.diskShaders ? "from disk" : "built in");
-}
-
-// Only the parameters the chosen model reads, so a slider always changes the picture.
-void materialParameters(lighting::Material& m, const lighting::ModelInfo& info) {
-    if (reads(info, "ra")) {
-        ImGui::ColorEdit3("ra ambient", glm::value_ptr(m.ra), hdrColor);
-    }
-    if (reads(info, "rd")) {
-        ImGui::ColorEdit3("rd diffuse", glm::value_ptr(m.rd), hdrColor);
-    }
-    if (reads(info, "rs")) {
-        ImGui::ColorEdit3("rs specular", glm::value_ptr(m.rs), hdrColor);
-    }
-    if (reads(info, "h")) {
-        ImGui::SliderFloat("h shininess", &m.h, 0.0f, 512.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
-    }
-    if (reads(info, "roughness")) {
-        ImGui::SliderFloat("roughness m", &m.roughness, 0.01f, 1.0f, "%.3f");
-    }
-    if (reads(info, "f0")) {
-        ImGui::ColorEdit3("f0 Fresnel", glm::value_ptr(m.f0), hdrColor);
-    }
-    if (reads(info, "distribution")) {
-        int d = static_cast<int>(m.distribution);
-        const char* names[] = {"beckmann", "ggx"};
-        if (ImGui::Combo("distribution", &d, names, 2)) {
-            m.distribution = static_cast<lighting::Distribution>(d);
-        }
-    }
-    if (reads(info, "smoothness")) {
-        ImGui::SliderFloat("smoothness", &m.smoothness, 0.0f, 1.0f);
-    }
-    if (reads(info, "metalness")) {
-        ImGui::SliderFloat("metalness", &m.metalness, 0.0f, 1.0f);
-    }
-    if (reads(info, "transparency")) {
-        ImGui::SliderFloat("transparency", &m.transparency, 0.0f, 1.0f);
-    }
-    if (reads(info, "alphaX")) {
-        ImGui::SliderFloat("alphaX", &m.alphaX, 0.01f, 1.0f, "%.3f");
-    }
-    if (reads(info, "alphaY")) {
-        ImGui::SliderFloat("alphaY", &m.alphaY, 0.01f, 1.0f, "%.3f");
-    }
-    if (reads(info, "nu")) {
-        ImGui::SliderFloat("nu", &m.nu, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
-    }
-    if (reads(info, "nv")) {
-        ImGui::SliderFloat("nv", &m.nv, 0.0f, 1000.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
-    }
-}
-
-// One object's material: model, shading and the parameters its model reads.
-void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& requests) {
-    const auto models = lighting::models();
-    scene::Object& object = view.scene.objects[i];
-    lighting::Material& m = object.material;
-    std::optional<lighting::ModelId> newModel;
-    std::optional<lighting::Shading> newShading;
-    if (ImGui::BeginCombo("model", std::string(models[m.model].name).c_str())) {
-        for (std::size_t k = 0; k < models.size(); ++k) {
-            const std::string name = std::to_string(k + 1) + " " + std::string(models[k].name);
-            if (ImGui::Selectable(name.c_str(), m.model == k)) {
-                newModel = static_cast<lighting::ModelId>(k);
-            }
-        }
-        ImGui::EndCombo();
-    }
-    int shading = static_cast<int>(m.shading);
-    for (lighting::Shading s : lighting::allShadings) {
-        if (s != lighting::Shading::Flat) {
-            ImGui::SameLine();
-        }
-        if (ImGui::RadioButton(std::string(lighting::shadingName(s)).c_str(), &shading,
-                               static_cast<int>(s))) {
-            newShading = s;
-        }
-    }
-    materialParameters(m, models[m.model]);
-    if (ImGui::SmallButton("apply to every object")) {
-        for (std::size_t k = 0; k < view.scene.objects.size(); ++k) {
-            requests.materials.emplace_back(k, m);
-        }
-    }
-    // A new model goes through the session as the model keys do, so it takes its preset.
-    if (newModel) {
-        requests.models.emplace_back(i, *newModel);
-    }
-    if (newShading) {
-        lighting::Material wanted = m;
-        wanted.shading = *newShading;
-        requests.materials.emplace_back(i, wanted);
-    }
-}
-
-std::string objectLabel(const scene::Object& object, std::size_t i) {
-    return (object.name.empty() ? "object " + std::to_string(i) : object.name) + " (" +
-           (object.mesh ? object.meshLabel : std::string("group")) + ")";
-}
-
-// What a left click selected: its name and, for a drawn object, its material.
-void selectionSection(const PanelView& view, PanelRequests& requests) {
-    if (view.selected < 0 || static_cast<std::size_t>(view.selected) >= view.scene.objects.size()) {
-        ImGui::TextUnformatted("Click an object to select it; right-click plants a tree.");
-        return;
-    }
-    const auto i = static_cast<std::size_t>(view.selected);
-    if (!ImGui::CollapsingHeader("Selected", ImGuiTreeNodeFlags_DefaultOpen)) {
-        return;
-    }
-    ImGui::Text("%s, object %zu", objectLabel(view.scene.objects[i], i).c_str(), i);
-    ImGui::TextUnformatted("Del deletes it, B shows its Bezier curve");
-    if (view.scene.objects[i].mesh) {
-        ImGui::PushID("selected");
-        objectMaterial(view, i, requests);
-        ImGui::PopID();
-    }
-}
-
-void materialsSection(const PanelView& view, PanelRequests& requests) {
-    if (!ImGui::CollapsingHeader("Materials", ImGuiTreeNodeFlags_DefaultOpen)) {
-        return;
-    }
-    for (std::size_t i = 0; i < view.scene.objects.size(); ++i) {
-        scene::Object& object = view.scene.objects[i];
-        if (!object.mesh) {
-            continue; // a group has no material
-        }
-        ImGui::PushID(static_cast<int>(i));
-        const std::string label = objectLabel(object, i);
-        // The first object starts open, so the panel shows at once what can be tuned.
-        if (ImGui::TreeNodeEx("object", i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s",
-                              label.c_str())) {
-            objectMaterial(view, i, requests);
-            ImGui::TreePop();
-        }
-        ImGui::PopID();
-    }
-}
-
-std::string_view lightTypeName(scene::LightType type) {
-    switch (type) {
-    case scene::LightType::Point:
-        return "point";
-    case scene::LightType::Directional:
-        return "directional";
-    case scene::LightType::Spot:
-        return "spot";
-    case scene::LightType::Flashlight:
-        return "flashlight";
-    }
-    return "light";
-}
-
-// One light: where it is and where it points, as its type has them, its colour and fall-off.
-// Places and directions go through LightEditor, so an attached light stays on its object.
-void lightControls(const PanelView& view, std::size_t i) {
-    scene::LightSet& lights = view.scene.lights;
-    scene::Light light = lights.lights()[i];
-    const bool placed =
-        light.type == scene::LightType::Point || light.type == scene::LightType::Spot;
-    const bool turns =
-        light.type == scene::LightType::Directional || light.type == scene::LightType::Spot;
-    if (light.type == scene::LightType::Flashlight) {
-        ImGui::TextDisabled("carried by the camera (L switches it)");
-    }
-    if (placed && ImGui::DragFloat3("position", glm::value_ptr(light.position), 0.05f)) {
-        LightEditor::moveLight(view.scene, view.timeSeconds, i, light.position);
-    }
-    if (turns && ImGui::DragFloat3("direction", glm::value_ptr(light.direction), 0.01f)) {
-        LightEditor::turnLight(view.scene, view.timeSeconds, i, light.direction);
-    }
-    light = lights.lights()[i]; // as the moves above left it
-    bool changed = false;
-    if (light.type != scene::LightType::Directional) {
-        changed |= ImGui::DragFloat3("attenuation", glm::value_ptr(light.attenuation), 0.005f, 0.0f,
-                                     10.0f, "%.3f");
-    }
-    changed |= ImGui::ColorEdit3("colour Li", glm::value_ptr(light.color), hdrColor);
-    // kc = kl = kq = 0 would divide by zero in the shader; keep the sum positive.
-    if (light.attenuation.x + light.attenuation.y + light.attenuation.z <= 0.0f) {
-        light.attenuation.x = 1e-3f;
-    }
-    if (changed) {
-        lights.set(i, light);
-    }
-}
-
-void lightsSection(const PanelView& view) {
-    if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
-        return;
-    }
-    scene::LightSet& lights = view.scene.lights;
-    glm::vec3 ambient = lights.ambient();
-    if (ImGui::ColorEdit3("ambient Ia", glm::value_ptr(ambient), hdrColor)) {
-        lights.setAmbient(ambient);
-    }
-    bool markers = view.lights.showsMarkers();
-    if (ImGui::Checkbox("markers (M): drag one to move its light", &markers)) {
-        view.lights.toggleMarkers();
-    }
-    for (std::size_t i = 0; i < lights.lights().size(); ++i) {
-        const scene::Light& light = lights.lights()[i];
-        ImGui::PushID(static_cast<int>(i) + 1000);
-        // The dot selects the light: its marker is drawn larger, in orange.
-        if (ImGui::RadioButton("##select", view.lights.selected() == static_cast<int>(i))) {
-            view.lights.select(static_cast<int>(i));
-        }
-        ImGui::SameLine();
-        std::string label =
-            "light " + std::to_string(i) + " (" + std::string(lightTypeName(light.type)) + ")";
-        if (light.attachedTo >= 0 &&
-            static_cast<std::size_t>(light.attachedTo) < view.scene.objects.size()) {
-            label +=
-                " on " + objectLabel(view.scene.objects[static_cast<std::size_t>(light.attachedTo)],
-                                     static_cast<std::size_t>(light.attachedTo));
-        }
-        if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%s", label.c_str())) {
-            lightControls(view, i);
-            ImGui::TreePop();
-        }
-        ImGui::PopID();
-    }
 }
 
 // Exposure and tone mapping (docs/lighting.md): scene data the renderer reads every frame, so
@@ -340,7 +108,7 @@ void cameraSection(const PanelView& view, PanelRequests& requests) {
     ImGui::SliderFloat("speed", &camera.controls().speed, 0.1f, 20.0f, "%.2f units/s",
                        ImGuiSliderFlags_Logarithmic);
     if (ImGui::Button("reset to the scene's camera")) {
-        requests.resetCamera = true;
+        requests.emplace_back(ResetCamera{});
     }
 }
 

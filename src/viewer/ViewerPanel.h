@@ -3,8 +3,8 @@
 //
 // Parameter edits (colours, exponents, light positions) take effect at once: they write the
 // scene directly, and the Observer uploads them. A change of model or shading needs a
-// program that may not compile (after a reload from disk), so the panel only asks for it and
-// the viewer tries it through the SceneSession.
+// program that may not compile (after a reload from disk), so the panel only asks for it, as a
+// ViewerCommand, and the viewer tries it through the SceneSession.
 
 #include <cstddef>
 #include <optional>
@@ -19,6 +19,7 @@
 #include "viewer/CameraController.h"
 #include "viewer/FrameStats.h"
 #include "viewer/LightEditor.h"
+#include "viewer/ViewerCommand.h"
 
 namespace shadelab::viewer {
 
@@ -36,18 +37,9 @@ struct PanelView {
     double timeSeconds = 0.0; // where an attached light's object is now
 };
 
-struct PanelRequests {
-    std::optional<std::string> loadScene;
-    bool reload = false;
-    bool resetCamera = false;
-    bool dismissError = false;
-    bool screenshot = false;
-    bool saveScene = false;
-    // (object index, material with a new model or shading) for the session to try.
-    std::vector<std::pair<std::size_t, lighting::Material>> materials;
-    // (object index, model) from the model combo, applied with the model's preset.
-    std::vector<std::pair<std::size_t, lighting::ModelId>> models;
-};
+// What the panel asks for this frame, in the order its widgets were used: the same commands
+// keys give (viewer/ViewerCommand.h), carried out by Viewer::apply.
+using PanelRequests = std::vector<ViewerCommand>;
 
 // Builds the panel for this frame; call between ImGuiLayer::beginFrame() and endFrame().
 PanelRequests drawPanel(const PanelView& view);

@@ -65,6 +65,43 @@ TEST(SceneWriter, ATunedSceneReadsBackAsItWas) {
 
 // The viewer moves and turns spots, and lights that ride on objects: a saved file holds a
 // spot's new place and direction, and an attached light's in its object's own space.
+// Ctrl+S of four-spheres once copied every parameter into each object and left the named
+// material unused, so editing it afterwards changed nothing.
+TEST(SceneWriter, NamedMaterialsStayNamedAndOnlyAnEditedObjectGetsItsOwn) {
+    Scene scene = loadBuiltinScene("four-spheres");
+    ASSERT_FALSE(scene.materials.empty());
+    const std::string name = scene.materials.begin()->first;
+    scene.objects[2].material.rd = glm::vec3(0.9f, 0.1f, 0.2f);
+
+    const auto json = nlohmann::json::parse(sceneToJson(scene));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const auto& material = json["objects"][i]["material"];
+        if (i == 2) {
+            ASSERT_TRUE(material.is_object()) << "the edited object has its own material";
+            EXPECT_EQ(material["rd"], nlohmann::json::parse("[0.9, 0.1, 0.2]"));
+        } else {
+            EXPECT_EQ(material, name) << "object " << i << " keeps the named material";
+        }
+    }
+    EXPECT_TRUE(json["materials"][name].contains("h"));
+    const Scene back = parseScene(json.dump(), "saved.json", ".");
+    EXPECT_EQ(back.objects[0].material, scene.objects[0].material);
+    EXPECT_EQ(back.objects[2].material, scene.objects[2].material);
+}
+
+// --preset changes a named material for every object that shares it; the saved entry has the
+// change, so the objects that keep the name render as they did.
+TEST(SceneWriter, ANamedMaterialChangedForEveryObjectIsSavedInItsEntry) {
+    Scene scene = loadBuiltinScene("four-spheres");
+    scene.overrideModel(*lighting::findModel("blinn"));
+    scene.applyPresets(scene.lights.ambient());
+    const auto json = nlohmann::json::parse(sceneToJson(scene));
+    const Scene back = parseScene(json.dump(), "saved.json", ".");
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        EXPECT_EQ(back.objects[i].material, scene.objects[i].material) << "object " << i;
+    }
+}
+
 TEST(SceneWriter, MovedSpotAndAttachedLightsReadBackWhereTheyWere) {
     const auto file = std::filesystem::temp_directory_path() / "shadelab-writer-lights.json";
     std::ofstream(file) << R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},

@@ -1,4 +1,9 @@
-// Keys 1-8 are the registry's models in order; the letters do what docs/viewer.md says.
+// Keys 1-8 are the registry's models in order; the letters do what docs/viewer.md says, and
+// the page's key table and the panel's help line are the bindings' own.
+
+#include <fstream>
+#include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -44,6 +49,38 @@ TEST(KeyBindings, LettersAndSpecialKeys) {
     EXPECT_TRUE(std::holds_alternative<HoldMove>(*commandForKey(GLFW_KEY_S, false)));
     EXPECT_FALSE(commandForKey(GLFW_KEY_W, true));
     EXPECT_TRUE(isControlKey(GLFW_KEY_LEFT_CONTROL));
+}
+
+TEST(KeyBindings, EveryChordHasOneCommandAndNoKeyIsBoundTwice) {
+    std::set<std::pair<int, bool>> seen;
+    for (const Binding& binding : bindings()) {
+        EXPECT_EQ(binding.chords.size(), binding.commands.size()) << binding.input;
+        EXPECT_FALSE(binding.does.empty()) << binding.input;
+        for (const KeyChord& chord : binding.chords) {
+            EXPECT_TRUE(seen.insert({chord.key, chord.control}).second)
+                << binding.input << " binds a key another binding has";
+        }
+    }
+}
+
+TEST(KeyBindings, TheHelpLineNamesEveryBindingThatHasABrief) {
+    for (const Binding& binding : bindings()) {
+        if (!binding.brief.empty()) {
+            EXPECT_NE(keyHelp().find(binding.brief), std::string::npos) << binding.brief;
+        }
+    }
+    EXPECT_NE(keyHelp().find("1-" + std::to_string(lighting::models().size())), std::string::npos)
+        << "the model keys follow the registry";
+}
+
+TEST(KeyBindings, DocsViewerMdHasTheBindingsOwnTable) {
+    std::ifstream in(SHADELAB_VIEWER_DOC);
+    ASSERT_TRUE(in) << SHADELAB_VIEWER_DOC;
+    std::stringstream page;
+    page << in.rdbuf();
+    EXPECT_NE(page.str().find(keyTableMarkdown()), std::string::npos)
+        << "docs/viewer.md's key table differs from viewer/KeyBindings.cpp; paste this there:\n"
+        << keyTableMarkdown();
 }
 
 } // namespace

@@ -6,65 +6,46 @@
 #include <array>
 #include <string_view>
 
+#include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 
 namespace shadelab::scene::loader {
 namespace {
 
-// Where each parameter of the lighting models goes in a Material, and its valid range.
-struct ParamSpec {
-    enum class Kind { Color, Scalar, Distribution };
-    std::string_view key;
-    Kind kind;
-    double min;
-    bool minExclusive;
-    double max; // inclusive; infinity for none
-    glm::vec3 lighting::Material::*color = nullptr;
-    float lighting::Material::*scalar = nullptr;
-};
-
-using M = lighting::Material;
-using K = ParamSpec::Kind;
-const std::array<ParamSpec, 14> parameterSpecs{{
-    {"ra", K::Color, 0, false, unbounded, &M::ra, nullptr},
-    {"rd", K::Color, 0, false, unbounded, &M::rd, nullptr},
-    {"rs", K::Color, 0, false, unbounded, &M::rs, nullptr},
-    {"h", K::Scalar, 0, false, unbounded, nullptr, &M::h},
-    {"roughness", K::Scalar, 0, true, 1, nullptr, &M::roughness},
-    {"f0", K::Color, 0, false, 1, &M::f0, nullptr},
-    {"distribution", K::Distribution, 0, false, 0, nullptr, nullptr},
-    {"smoothness", K::Scalar, 0, false, 1, nullptr, &M::smoothness},
-    {"metalness", K::Scalar, 0, false, 1, nullptr, &M::metalness},
-    {"transparency", K::Scalar, 0, false, 1, nullptr, &M::transparency},
-    {"alphaX", K::Scalar, 0, true, unbounded, nullptr, &M::alphaX},
-    {"alphaY", K::Scalar, 0, true, unbounded, nullptr, &M::alphaY},
-    {"nu", K::Scalar, 0, false, unbounded, nullptr, &M::nu},
-    {"nv", K::Scalar, 0, false, unbounded, nullptr, &M::nv},
-}};
-
-const ParamSpec* findParameter(std::string_view key) {
-    for (const ParamSpec& spec : parameterSpecs) {
-        if (spec.key == key) {
-            return &spec;
-        }
-    }
-    return nullptr;
-}
-
-// The keys a material may have: model, shading and every parameter of every model.
+// The keys a material may have: model, shading, the texture's and every parameter's.
 const std::vector<std::string>& materialKeys() {
     static const std::vector<std::string> keys = [] {
         std::vector<std::string> list{"model", "shading", "texture", "uvScale"};
-        for (const lighting::ModelInfo& info : lighting::models()) {
-            for (std::string_view parameter : info.parameters) {
-                if (std::find(list.begin(), list.end(), parameter) == list.end()) {
-                    list.emplace_back(parameter);
-                }
-            }
+        for (const lighting::Parameter& p : lighting::parameters()) {
+            list.emplace_back(p.key);
         }
         return list;
     }();
     return keys;
+}
+
+// One parameter's value, checked against its row's kind and valid range.
+void readParameter(const Validator& check, const lighting::Parameter& p, const Node& value,
+                   lighting::Material& material) {
+    switch (p.kind) {
+    case lighting::ParameterKind::Colour:
+        lighting::setValue(p, material, check.color(value, p.valid.min, p.valid.max));
+        break;
+    case lighting::ParameterKind::Scalar:
+        lighting::setValue(
+            p, material,
+            glm::vec3(check.ranged(value, p.valid.min, p.valid.minExclusive, p.valid.max)));
+        break;
+    case lighting::ParameterKind::Choice: {
+        std::vector<std::pair<std::string, int>> options;
+        for (const std::string_view name : p.choices) {
+            options.emplace_back(std::string(name), static_cast<int>(options.size()));
+        }
+        const int index = check.choice(value, options, std::string(p.key));
+        lighting::setValue(p, material, glm::vec3(static_cast<float>(index)));
+        break;
+    }
+    }
 }
 
 } // namespace
@@ -95,28 +76,13 @@ SurfaceMaterial readMaterial(const Validator& check, const Node& node, TextureRe
             item.key() == "uvScale") {
             continue;
         }
-        const ParamSpec* spec = findParameter(item.key());
+        const lighting::Parameter* p = lighting::findParameter(item.key());
         const Node value = check.member(node, item.key());
-        if (spec == nullptr) {
+        if (p == nullptr) {
             check.fail(value, "no lighting model parameter of this name is known to the loader; "
                               "this is a bug in shadelab");
         }
-        switch (spec->kind) {
-        case K::Color:
-            material.*(spec->color) = check.color(value, spec->min, spec->max);
-            break;
-        case K::Scalar:
-            material.*(spec->scalar) =
-                check.ranged(value, spec->min, spec->minExclusive, spec->max);
-            break;
-        case K::Distribution: {
-            std::vector<std::pair<std::string, lighting::Distribution>> options{
-                {"beckmann", lighting::Distribution::Beckmann},
-                {"ggx", lighting::Distribution::Ggx}};
-            material.distribution = check.choice(value, options, "distribution");
-            break;
-        }
-        }
+        readParameter(check, *p, value, material);
     }
     SurfaceMaterial surface{material, {}};
     if (check.has(node, "texture")) {

@@ -1,0 +1,152 @@
+// The panel's material sections: one widget per parameter-table row the model reads.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <imgui.h>
+
+#include "lighting/Parameters.h"
+#include "lighting/Registry.h"
+#include "viewer/PanelSections.h"
+
+namespace shadelab::viewer {
+namespace {
+
+// One widget per row of the parameter table that the chosen model reads, so a slider always
+
+// changes the picture; the row gives the label, the kind and the slider's range.
+
+void parameterWidget(const lighting::Parameter& p, lighting::Material& m) {
+    const std::string label(p.label);
+    glm::vec3 value = lighting::valueOf(p, m);
+    bool changed = false;
+    switch (p.kind) {
+    case lighting::ParameterKind::Colour:
+        changed = ImGui::ColorEdit3(label.c_str(), glm::value_ptr(value), hdrColor);
+        break;
+    case lighting::ParameterKind::Scalar: {
+        // Exponents span orders of magnitude; the others read best to three places.
+        const char* format = p.slider.logarithmic ? "%.1f" : "%.3f";
+        changed = ImGui::SliderFloat(label.c_str(), &value.x, p.slider.min, p.slider.max, format,
+                                     p.slider.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+        value = glm::vec3(value.x);
+        break;
+    }
+    case lighting::ParameterKind::Choice: {
+        std::vector<std::string> names(p.choices.begin(), p.choices.end());
+        std::vector<const char*> items;
+        for (const std::string& name : names) {
+            items.push_back(name.c_str());
+        }
+        int index = static_cast<int>(value.x);
+        changed = ImGui::Combo(label.c_str(), &index, items.data(), static_cast<int>(items.size()));
+        value = glm::vec3(static_cast<float>(index));
+        break;
+    }
+    }
+    if (changed) {
+        lighting::setValue(p, m, value);
+    }
+}
+
+void materialParameters(lighting::Material& m) {
+    for (const lighting::Parameter& p : lighting::parameters()) {
+        if (lighting::modelReads(m.model, p.key)) {
+            parameterWidget(p, m);
+        }
+    }
+}
+
+// One object's material: model, shading and the parameters its model reads.
+
+void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& requests) {
+    const auto models = lighting::models();
+    scene::Object& object = view.scene.objects[i];
+    lighting::Material& m = object.material;
+    std::optional<lighting::ModelId> newModel;
+    std::optional<lighting::Shading> newShading;
+    if (ImGui::BeginCombo("model", std::string(models[m.model].name).c_str())) {
+        for (std::size_t k = 0; k < models.size(); ++k) {
+            const std::string name = std::to_string(k + 1) + " " + std::string(models[k].name);
+            if (ImGui::Selectable(name.c_str(), m.model == k)) {
+                newModel = static_cast<lighting::ModelId>(k);
+            }
+        }
+        ImGui::EndCombo();
+    }
+    int shading = static_cast<int>(m.shading);
+    for (lighting::Shading s : lighting::allShadings) {
+        if (s != lighting::Shading::Flat) {
+            ImGui::SameLine();
+        }
+        if (ImGui::RadioButton(std::string(lighting::shadingName(s)).c_str(), &shading,
+                               static_cast<int>(s))) {
+            newShading = s;
+        }
+    }
+    materialParameters(m);
+    if (ImGui::SmallButton("apply to every object")) {
+        for (std::size_t k = 0; k < view.scene.objects.size(); ++k) {
+            requests.emplace_back(SetMaterial{k, m});
+        }
+    }
+    // A new model goes through the session as the model keys do, so it takes its preset.
+    if (newModel) {
+        requests.emplace_back(SetObjectModel{i, *newModel});
+    }
+    if (newShading) {
+        lighting::Material wanted = m;
+        wanted.shading = *newShading;
+        requests.emplace_back(SetMaterial{i, wanted});
+    }
+}
+
+} // namespace
+
+std::string objectLabel(const scene::Object& object, std::size_t i) {
+    return (object.name.empty() ? "object " + std::to_string(i) : object.name) + " (" +
+           (object.mesh ? object.meshLabel : std::string("group")) + ")";
+}
+
+void selectionSection(const PanelView& view, PanelRequests& requests) {
+    if (view.selected < 0 || static_cast<std::size_t>(view.selected) >= view.scene.objects.size()) {
+        ImGui::TextUnformatted("Click an object to select it; right-click plants a tree.");
+        return;
+    }
+    const auto i = static_cast<std::size_t>(view.selected);
+    if (!ImGui::CollapsingHeader("Selected", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    ImGui::Text("%s, object %zu", objectLabel(view.scene.objects[i], i).c_str(), i);
+    ImGui::TextUnformatted("Del deletes it, B shows its Bezier curve");
+    if (view.scene.objects[i].mesh) {
+        ImGui::PushID("selected");
+        objectMaterial(view, i, requests);
+        ImGui::PopID();
+    }
+}
+
+void materialsSection(const PanelView& view, PanelRequests& requests) {
+    if (!ImGui::CollapsingHeader("Materials", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    for (std::size_t i = 0; i < view.scene.objects.size(); ++i) {
+        scene::Object& object = view.scene.objects[i];
+        if (!object.mesh) {
+            continue; // a group has no material
+        }
+        ImGui::PushID(static_cast<int>(i));
+        const std::string label = objectLabel(object, i);
+        // The first object starts open, so the panel shows at once what can be tuned.
+        if (ImGui::TreeNodeEx("object", i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s",
+                              label.c_str())) {
+            objectMaterial(view, i, requests);
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+}
+
+} // namespace shadelab::viewer
