@@ -6,7 +6,7 @@ add_library(shadelab_scene STATIC
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp
     loader/MeshReader.cpp loader/TransformReader.cpp loader/AssetReader.cpp
-    loader/TextureReader.cpp loader/ObjectReader.cpp)
+    loader/TextureReader.cpp loader/ObjectReader.cpp loader/ShadowReader.cpp)
 target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_scene
     PUBLIC shadelab_lighting shadelab_geometry shadelab_io glm::glm

@@ -29,6 +29,9 @@ struct Light {
     float innerDegrees = 15.0f;              // spot: full intensity inside this half-angle
     float outerDegrees = 20.0f; // spot: no light outside it; inner == outer is a hard edge
     bool enabled = true;        // the viewer's L key turns a flashlight off
+    // SCENE_FORMAT.md "Shadows": objects that cast shadows block this light (default off, so a
+    // file without the key means what it meant before).
+    bool castsShadows = false;
     // attachedTo: the index of the object that carries this point or spot light, -1 for none.
     // Its position and direction above are then the placed (world) ones, and these the
     // object-space ones they are placed from (placedOnObject).
@@ -53,6 +56,8 @@ struct Light {
 
 // The shaders hold this many lights of any type; the scene loader rejects more.
 inline constexpr std::size_t maxLights = 16;
+// At most this many lights of a scene cast shadows (SCENE_FORMAT.md); a fifth is an error.
+inline constexpr std::size_t maxShadowLights = 4;
 
 // What observers of the lights receive: every light and the ambient intensity, by value.
 struct LightsState {

@@ -16,6 +16,15 @@ std::vector<glm::mat4> Scene::worldMatrices(double timeSeconds) const {
     return world;
 }
 
+bool Scene::castsShadows() const {
+    for (const Light& light : lights.lights()) {
+        if (light.enabled && light.castsShadows) {
+            return true;
+        }
+    }
+    return false;
+}
+
 int Scene::objectIndex(const std::string& objectName) const {
     for (std::size_t i = 0; i < objects.size(); ++i) {
         if (!objectName.empty() && objects[i].name == objectName) {

@@ -33,12 +33,22 @@ struct Object {
     lighting::Material material;
     SurfaceTexture texture; // optional: the texel multiplies rd and ra
     Transform transform;
+    bool castsShadows = true; // false: receives shadows but blocks no light (a sun sphere)
 };
 
 // A named material of the file: the lighting parameters and, optionally, a texture.
 struct SurfaceMaterial {
     lighting::Material params;
     SurfaceTexture texture;
+};
+
+// How the rasteriser approximates the exact shadow rule ("shadowMaps" of the scene file).
+enum class ShadowFilter { Hard, Pcf };
+struct ShadowMaps {
+    int size = 2048; // a map's side in texels, a power of two in [256, 8192]
+    ShadowFilter filter = ShadowFilter::Pcf;
+    float radius = 1.5f; // the PCF kernel's radius in texels, [0, 8]
+    bool operator==(const ShadowMaps&) const = default;
 };
 
 struct ImageSize {
@@ -61,6 +71,7 @@ public:
     std::optional<Sky> sky; // drawn where no object is, instead of the background
     std::map<std::string, SurfaceMaterial> materials; // the named materials of the file
     std::vector<Object> objects;
+    ShadowMaps shadowMaps;
     std::optional<std::filesystem::path> sourceFile; // empty for a built-in scene
 
     // Keeps every flashlight at the camera (LightSet::carryFlashlights); the loader calls it.
@@ -73,6 +84,9 @@ public:
     // Carries every attachedTo light with its object (LightSet::placeAttached), from this
     // frame's world matrices; a frame in which no carrier moved notifies no one.
     void placeAttachedLights(const std::vector<glm::mat4>& world) { lights.placeAttached(world); }
+
+    // Whether any light that is switched on casts shadows (the renderer then draws maps).
+    bool castsShadows() const;
 
     // The index of the object called `name`, or -1 (names are unique in a scene).
     int objectIndex(const std::string& name) const;

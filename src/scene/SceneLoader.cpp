@@ -24,6 +24,7 @@
 #include "scene/loader/Messages.h"
 #include "scene/loader/ObjectReader.h"
 #include "scene/loader/PositionedJson.h"
+#include "scene/loader/ShadowReader.h"
 #include "scene/loader/TextureReader.h"
 #include "scene/loader/TransformReader.h"
 #include "scene/loader/Validator.h"
@@ -109,7 +110,7 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
     readFormat(check, root);
     check.checkKeys(root,
                     {"format", "name", "description", "size", "background", "colorSpace", "ambient",
-                     "camera", "lights", "materials", "objects", "sky"},
+                     "camera", "lights", "materials", "objects", "sky", "shadowMaps"},
                     " at the top level");
 
     Scene scene;
@@ -157,6 +158,10 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
         for (std::size_t i = 0; i < list.value.size(); ++i) {
             lights.lights.push_back(readLight(check, check.element(list, i)));
         }
+        loader::checkShadowLightCount(check, list, lights.lights);
+    }
+    if (check.has(root, "shadowMaps")) {
+        scene.shadowMaps = loader::readShadowMaps(check, check.member(root, "shadowMaps"));
     }
     if (check.has(root, "materials")) {
         const Node materials = check.member(root, "materials");

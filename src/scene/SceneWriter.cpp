@@ -104,6 +104,22 @@ void writeLight(ordered_json& out, const Light& light) {
         out["attenuation"] = vec(light.attenuation); // a flashlight's place is the camera's
     }
     out["color"] = colour(light.color);
+    // Written only when on, so a file without shadows saves as it did before.
+    if (light.castsShadows) {
+        out["castsShadows"] = true;
+    } else {
+        out.erase("castsShadows");
+    }
+}
+
+// The map settings, when the file had them or the viewer changed them from the defaults.
+void writeShadowMaps(ordered_json& root, const ShadowMaps& maps) {
+    if (!root.contains("shadowMaps") && maps == ShadowMaps{}) {
+        return;
+    }
+    root["shadowMaps"] = {{"size", maps.size},
+                          {"filter", maps.filter == ShadowFilter::Hard ? "hard" : "pcf"},
+                          {"radius", shortest(maps.radius)}};
 }
 
 // dump(2) puts every number of a vector on its own line; a scene file is for people to read
@@ -219,7 +235,13 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
             written[key] = value;
         }
         object["material"] = written;
+        if (scene.objects[i].castsShadows) {
+            object.erase("castsShadows");
+        } else {
+            object["castsShadows"] = false;
+        }
     }
+    writeShadowMaps(root, scene.shadowMaps);
     makePathsAbsolute(root, base);
     return compactNumberArrays(root.dump(2)) + "\n";
 }

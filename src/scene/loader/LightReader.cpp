@@ -19,15 +19,17 @@ struct LightKind {
 
 const std::vector<LightKind>& lightKinds() {
     static const std::vector<LightKind> kinds{
-        {"point", LightType::Point, {"type", "position", "color", "attenuation", "attachedTo"}},
-        {"directional", LightType::Directional, {"type", "direction", "color"}},
+        {"point",
+         LightType::Point,
+         {"type", "position", "color", "attenuation", "attachedTo", "castsShadows"}},
+        {"directional", LightType::Directional, {"type", "direction", "color", "castsShadows"}},
         {"spot",
          LightType::Spot,
          {"type", "position", "direction", "color", "attenuation", "innerDegrees", "outerDegrees",
-          "attachedTo"}},
+          "attachedTo", "castsShadows"}},
         {"flashlight",
          LightType::Flashlight,
-         {"type", "color", "attenuation", "innerDegrees", "outerDegrees"}},
+         {"type", "color", "attenuation", "innerDegrees", "outerDegrees", "castsShadows"}},
     };
     return kinds;
 }
@@ -164,6 +166,9 @@ Light readLight(const Validator& check, const Node& node) {
     }
     if (light.hasCone()) {
         readCone(check, node, light);
+    }
+    if (check.has(node, "castsShadows")) {
+        light.castsShadows = check.boolean(check.member(node, "castsShadows"));
     }
     return light;
 }

@@ -76,7 +76,8 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
                 const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
                 int parent) {
     check.requireObject(node, "an object with a \"mesh\" and a \"material\"");
-    check.checkKeys(node, {"name", "mesh", "material", "transform", "children"}, " in an object");
+    check.checkKeys(node, {"name", "mesh", "material", "transform", "children", "castsShadows"},
+                    " in an object");
     Object object;
     object.parent = parent;
     if (check.has(node, "name")) {
@@ -97,6 +98,16 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
     readSurface(check, readers, node, named, object);
     if (check.has(node, "transform")) {
         object.transform = readTransform(check, check.member(node, "transform"));
+    }
+    // Not inherited (SCENE_FORMAT.md): each object says it for itself.
+    if (check.has(node, "castsShadows")) {
+        if (!check.has(node, "mesh")) {
+            check.failKey(memberPath(node.path, "castsShadows"),
+                          "a group (an object with children and no \"mesh\") draws nothing, "
+                          "so it casts nothing; \"castsShadows\" is not inherited, so put it "
+                          "on each child");
+        }
+        object.castsShadows = check.boolean(check.member(node, "castsShadows"));
     }
     const int index = static_cast<int>(objects.size());
     objects.push_back(std::move(object));

@@ -144,6 +144,13 @@ std::string Validator::string(const Node& node) const {
     return node.value.get<std::string>();
 }
 
+bool Validator::boolean(const Node& node) const {
+    if (!node.value.is_boolean()) {
+        wrongType(node, "true or false");
+    }
+    return node.value.get<bool>();
+}
+
 glm::vec3 Validator::vec3(const Node& node) const {
     if (!node.value.is_array() || node.value.size() != 3) {
         wrongType(node, "an array of 3 numbers [x, y, z]");

@@ -69,6 +69,7 @@ public:
     float ranged(const Node& node, double min, bool minExclusive, double max) const;
     long long integer(const Node& node, long long min, long long max) const;
     std::string string(const Node& node) const;
+    bool boolean(const Node& node) const;
     glm::vec3 vec3(const Node& node) const;
     glm::vec3 nonZeroVec3(const Node& node, const std::string& what) const;
     // A colour: [r, g, b] or one number for a grey, each component in [min, max].
