@@ -11,6 +11,7 @@ bool isInterior(const ReferenceImage& reference, int x, int y) {
     const int id = reference.objectAt(x, y);
     if (id < 0 ||
         reference.edgeAmbiguous[static_cast<std::size_t>(y * reference.image.width() + x)] ||
+        reference.nearShadowBoundary[static_cast<std::size_t>(y * reference.image.width() + x)] ||
         x == 0 || y == 0 || x + 1 >= reference.image.width() || y + 1 >= reference.image.height()) {
         return false;
     }

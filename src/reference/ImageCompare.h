@@ -26,7 +26,8 @@ Comparison compareBackground(const io::Image& gpu, const ReferenceImage& referen
                              int tolerance = 2);
 
 // Whether pixel (x, y) and its 8 neighbours all show the same object (not the background),
-// and the pixel is not a flat-shaded one on a triangle edge (ReferenceImage::edgeAmbiguous).
+// and the pixel is not a flat-shaded one on a triangle edge (ReferenceImage::edgeAmbiguous)
+// nor in the band around a shadow boundary (ReferenceImage::nearShadowBoundary).
 bool isInterior(const ReferenceImage& reference, int x, int y);
 
 } // namespace shadelab::reference

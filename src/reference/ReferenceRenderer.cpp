@@ -3,14 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
 #include "lighting/Evaluate.h"
-#include "lighting/Spot.h"
+#include "reference/ReferenceShading.h"
+#include "reference/ShadowRays.h"
 #include "reference/TextureSampling.h"
+#include "reference/TriangleBvh.h"
 #include "scene/Transform.h"
 
 namespace shadelab::reference {
@@ -18,130 +21,14 @@ namespace {
 
 using glm::dvec3;
 
-// One vertex as the GPU's vertex stage sees it, in world space and double precision.
-struct WorldVertex {
-    dvec3 position;
-    dvec3 normal;  // normalize(normalMatrix * n), as the vertex shader writes it
-    dvec3 tangent; // mat3(M) * t, not yet orthogonalised
-    glm::dvec2 uv; // times the material's uvScale, as the vertex stage passes it on
-};
-
 struct Ray {
     dvec3 origin, direction;
 };
 
-// A light as the reference evaluates it: in double, a flashlight already at the eye.
-struct PlacedLight {
-    scene::LightType type;
-    dvec3 position, direction, color, attenuation;
-    double cosInner, cosOuter;
-};
-
-struct LightingContext {
-    std::vector<PlacedLight> lights; // only those switched on
-    dvec3 eye;
-    dvec3 ambient;
-};
-
-// The scene's lights with every flashlight placed at the camera: at the eye, pointing at the
-// target, and every attached light on its object. Computed here from the camera and the
-// world matrices themselves, not taken from the light set, which the renderer's Observer
-// keeps current: the two ways must agree.
-std::vector<PlacedLight> placeLights(const scene::Scene& scene,
-                                     const std::vector<glm::mat4>& models) {
-    const scene::CameraDesc& camera = scene.camera.desc();
-    std::vector<PlacedLight> placed;
-    for (const scene::Light& light : scene.lights.lights()) {
-        if (!light.enabled) {
-            continue;
-        }
-        PlacedLight p{light.type,
-                      dvec3(light.position),
-                      dvec3(light.direction),
-                      dvec3(light.color),
-                      dvec3(light.attenuation),
-                      std::cos(glm::radians(static_cast<double>(light.innerDegrees))),
-                      std::cos(glm::radians(static_cast<double>(light.outerDegrees)))};
-        if (light.type == scene::LightType::Flashlight) {
-            p.position = dvec3(camera.eye);
-            p.direction = dvec3(camera.target) - dvec3(camera.eye);
-        }
-        if (light.attachedTo >= 0) {
-            const glm::dmat4 model(models[static_cast<std::size_t>(light.attachedTo)]);
-            p.position = dvec3(model * glm::dvec4(dvec3(light.localPosition), 1.0));
-            p.direction = glm::normalize(glm::dmat3(model) * dvec3(light.localDirection));
-        }
-        placed.push_back(p);
-    }
-    return placed;
-}
-
-// LIGHTING.md's C at world point P, unclamped.
-dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, const dvec3& P,
-              const dvec3& N, const dvec3& tangent) {
-    const lighting::SurfacePoint point =
-        lighting::makeSurfacePoint(N, tangent, glm::normalize(ctx.eye - P));
-    std::vector<lighting::LightSample> samples;
-    samples.reserve(ctx.lights.size());
-    for (const PlacedLight& light : ctx.lights) {
-        if (light.type == scene::LightType::Directional) {
-            samples.push_back({-glm::normalize(light.direction), light.color});
-            continue;
-        }
-        const dvec3 toLight = light.position - P;
-        const double d = glm::length(toLight);
-        const dvec3 L = toLight / d;
-        const dvec3& k = light.attenuation;
-        double factor = 1.0 / (k.x + k.y * d + k.z * d * d);
-        if (light.type == scene::LightType::Spot || light.type == scene::LightType::Flashlight) {
-            const double cosTheta = glm::dot(-L, glm::normalize(light.direction));
-            factor *= lighting::spotFactor(cosTheta, light.cosInner, light.cosOuter);
-        }
-        samples.push_back({L, light.color * factor});
-    }
-    return lighting::evaluate(material, point, samples, ctx.ambient);
-}
-
-// LIGHTING.md, "With a texture": C = t (.) K + S, with S the colour at rd = ra = 0 and K
-// what rd and ra add. Every mode evaluates K and S where it evaluates C and combines them with
-// the texel per pixel; Phong shading too, here, which the GPU computes as C(rd t, ra t)
-// instead, so the affine form itself is under test.
-struct AffineColor {
-    dvec3 K{0.0}, S{0.0};
-};
-
-AffineColor shadeAffine(const LightingContext& ctx, const lighting::Material& material,
-                        const dvec3& P, const dvec3& N, const dvec3& tangent) {
-    lighting::Material untextured = material;
-    untextured.rd = glm::vec3(0.0f);
-    untextured.ra = glm::vec3(0.0f);
-    const dvec3 S = shadeAt(ctx, untextured, P, N, tangent);
-    return {shadeAt(ctx, material, P, N, tangent) - S, S};
-}
-
-// Möller-Trumbore. Returns the ray parameter and the barycentrics (b0, b1, b2) of the hit.
+// The ray against one triangle, in front of the ray's origin only.
 bool intersect(const Ray& ray, const dvec3& p0, const dvec3& p1, const dvec3& p2, double& t,
                dvec3& barycentric) {
-    const dvec3 e1 = p1 - p0, e2 = p2 - p0;
-    const dvec3 q = glm::cross(ray.direction, e2);
-    const double det = glm::dot(e1, q);
-    if (std::abs(det) < 1e-300) {
-        return false;
-    }
-    const double inverse = 1.0 / det;
-    const dvec3 s = ray.origin - p0;
-    const double u = glm::dot(s, q) * inverse;
-    if (u < 0.0 || u > 1.0) {
-        return false;
-    }
-    const dvec3 r = glm::cross(s, e1);
-    const double v = glm::dot(ray.direction, r) * inverse;
-    if (v < 0.0 || u + v > 1.0) {
-        return false;
-    }
-    t = glm::dot(e2, r) * inverse;
-    barycentric = {1.0 - u - v, u, v};
-    return t > 0.0;
+    return intersectTriangle(ray.origin, ray.direction, {p0, p1, p2}, t, barycentric) && t > 0.0;
 }
 
 struct PixelHit {
@@ -279,65 +166,28 @@ void castRays(const RayThrough& rayThrough, const dvec3& p0, const dvec3& p1, co
     }
 }
 
-// The colour of one pixel of a triangle, unclamped, where each mode evaluates it: per pixel
-// (Phong), at the vertices and interpolated (Gouraud), or at the centroid with the face
-// normal (flat). `b` holds the perspective-correct barycentrics of the pixel centre.
-dvec3 shadePixel(const LightingContext& ctx, const scene::Object& object,
-                 const WorldVertex* const v[3], const dvec3& b) {
-    const lighting::Material& material = object.material;
-    const bool textured = static_cast<bool>(object.texture);
-    AffineColor affine;
-    switch (material.shading) {
-    case lighting::Shading::Phong: {
-        const dvec3 P = b[0] * v[0]->position + b[1] * v[1]->position + b[2] * v[2]->position;
-        const dvec3 N =
-            glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal);
-        const dvec3 T = b[0] * v[0]->tangent + b[1] * v[1]->tangent + b[2] * v[2]->tangent;
-        if (!textured) {
-            return shadeAt(ctx, material, P, N, T);
-        }
-        affine = shadeAffine(ctx, material, P, N, T);
-        break;
-    }
-    case lighting::Shading::Gouraud: {
-        // Untextured, the vertex stage clamps its colour before interpolation; textured, it
-        // passes K and S on unclamped, and the fragment clamps t K + S.
-        dvec3 color(0.0);
-        for (int k = 0; k < 3; ++k) {
-            if (textured) {
-                const AffineColor at =
-                    shadeAffine(ctx, material, v[k]->position, v[k]->normal, v[k]->tangent);
-                affine.K += b[k] * at.K;
-                affine.S += b[k] * at.S;
-            } else {
-                color += b[k] * glm::clamp(shadeAt(ctx, material, v[k]->position, v[k]->normal,
-                                                   v[k]->tangent),
-                                           0.0, 1.0);
+// Every pixel within shadowBandPixels (Chebyshev distance) of a pixel on which another set of
+// lights is blocked: there a filtered shadow map may legitimately differ from the exact rule.
+void markShadowBoundaries(ReferenceImage& out) {
+    const int width = out.image.width(), height = out.image.height();
+    const auto at = [width](int x, int y) { return static_cast<std::size_t>(y * width + x); };
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::uint8_t mask = out.shadowed[at(x, y)];
+            if (x + 1 < width && out.shadowed[at(x + 1, y)] == mask &&
+                (y + 1 == height || out.shadowed[at(x, y + 1)] == mask)) {
+                continue; // no boundary between this pixel and its right or lower neighbour
+            }
+            for (int dy = -shadowBandPixels; dy <= shadowBandPixels + 1; ++dy) {
+                for (int dx = -shadowBandPixels; dx <= shadowBandPixels + 1; ++dx) {
+                    const int px = x + dx, py = y + dy;
+                    if (px >= 0 && py >= 0 && px < width && py < height) {
+                        out.nearShadowBoundary[at(px, py)] = true;
+                    }
+                }
             }
         }
-        if (!textured) {
-            return color;
-        }
-        break;
     }
-    case lighting::Shading::Flat: {
-        dvec3 face = glm::normalize(
-            glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position));
-        if (glm::dot(face, v[0]->normal + v[1]->normal + v[2]->normal) < 0.0) {
-            face = -face;
-        }
-        const dvec3 centroid = (v[0]->position + v[1]->position + v[2]->position) / 3.0;
-        const dvec3 tangent = (v[0]->tangent + v[1]->tangent + v[2]->tangent) / 3.0;
-        if (!textured) {
-            return glm::clamp(shadeAt(ctx, material, centroid, face, tangent), 0.0, 1.0);
-        }
-        affine = shadeAffine(ctx, material, centroid, face, tangent);
-        break;
-    }
-    }
-    const glm::dvec2 uv = b[0] * v[0]->uv + b[1] * v[1]->uv + b[2] * v[2]->uv;
-    const dvec3 texel = sampleSurface(object.texture.texture->image, uv);
-    return texel * affine.K + affine.S;
 }
 
 } // namespace
@@ -351,8 +201,12 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
     const glm::dmat4 inverseViewProjection = glm::inverse(viewProjection);
     // Each object's model matrix at time t, once: shading, lights and visibility all use it.
     const std::vector<glm::mat4> models = scene.worldMatrices(timeSeconds);
+    // Exact shadow rays, only where a light casts shadows: otherwise the old rule, exactly.
+    const std::optional<ShadowRays> shadows =
+        scene.castsShadows() ? std::optional<ShadowRays>(std::in_place, scene, models)
+                             : std::nullopt;
     const LightingContext ctx{placeLights(scene, models), dvec3(camera.eye),
-                              dvec3(scene.lights.ambient())};
+                              dvec3(scene.lights.ambient()), shadows ? &*shadows : nullptr};
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
 
     // Rays through pixel centres; row 0 is the top of the image.
@@ -421,6 +275,8 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
 
     // Shading, once per pixel for Phong; per vertex or per face for the others.
     ReferenceImage out{io::Image(width, height), std::vector<int>(hits.size(), -1),
+                       std::vector<bool>(hits.size(), false),
+                       std::vector<std::uint8_t>(hits.size(), 0),
                        std::vector<bool>(hits.size(), false)};
     const dvec3 background = lighting::toDisplay(dvec3(scene.background), srgb);
     auto quantise = [](const dvec3& c) {
@@ -448,8 +304,10 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                        &verts[indices[hit.triangle + 1]],
                                        &verts[indices[hit.triangle + 2]]};
             const dvec3& b = hit.barycentric;
-            const dvec3 color = glm::clamp(shadePixel(ctx, object, v, b), 0.0, 1.0);
-            out.image.set(x, y, quantise(lighting::toDisplay(color, srgb)));
+            const ShadedPixel shaded = shadePixel(ctx, object, v, b);
+            out.image.set(x, y,
+                          quantise(lighting::toDisplay(glm::clamp(shaded.color, 0.0, 1.0), srgb)));
+            out.shadowed[static_cast<std::size_t>(y * width + x)] = shaded.blocked;
             out.objectIds[static_cast<std::size_t>(y * width + x)] = hit.object;
             // In flat shading the colour jumps across every edge. A centre this close to the
             // edge of a clipped triangle is owned by whichever triangle the GPU's float
@@ -460,6 +318,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                 hit.edgeDistance < flatEdgeMargin;
         }
     }
+    markShadowBoundaries(out);
     return out;
 }
 
