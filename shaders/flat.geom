@@ -8,7 +8,19 @@ in vec3 vWorldPosition[];
 in vec3 vWorldNormal[];
 in vec3 vWorldTangent[];
 
+#if defined(SHADOWS)
+// The face's parts (shadows.glsl), and where each fragment looks its visibility up.
 #if defined(TEXTURED)
+in vec2 vUv[];
+flat out vec3 gK[SHADOW_PARTS];
+flat out vec3 gS[SHADOW_PARTS];
+out vec2 gUv;
+#else
+flat out vec3 gParts[SHADOW_PARTS];
+#endif
+out vec3 gWorldPosition;
+flat out vec3 gFaceNormal;
+#elif defined(TEXTURED)
 // The face's K and S of C = t (.) K + S; the texel is sampled per fragment at gUv.
 in vec2 vUv[];
 flat out vec3 gK;
@@ -26,7 +38,13 @@ void main() {
     }
     vec3 center = (p0 + p1 + p2) / 3.0;
     vec3 tangent = (vWorldTangent[0] + vWorldTangent[1] + vWorldTangent[2]) / 3.0;
-#if defined(TEXTURED)
+#if defined(SHADOWS) && defined(TEXTURED)
+    vec3 K[SHADOW_PARTS], S[SHADOW_PARTS];
+    shadeAffineParts(center, faceNormal, tangent, K, S);
+#elif defined(SHADOWS)
+    vec3 parts[SHADOW_PARTS];
+    shadeParts(center, faceNormal, tangent, parts);
+#elif defined(TEXTURED)
     vec3 K, S;
     shadeAffine(center, faceNormal, tangent, K, S);
 #else
@@ -34,7 +52,17 @@ void main() {
 #endif
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
+#if defined(SHADOWS)
+        gWorldPosition = vWorldPosition[i];
+        gFaceNormal = faceNormal;
 #if defined(TEXTURED)
+        gK = K;
+        gS = S;
+        gUv = vUv[i];
+#else
+        gParts = parts;
+#endif
+#elif defined(TEXTURED)
         gK = K;
         gS = S;
         gUv = vUv[i];

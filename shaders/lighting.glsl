@@ -59,6 +59,13 @@ float spotFactor(int i, vec3 L) {
     return cosTheta >= cosOuter ? 1.0 : 0.0;
 }
 
+#if defined(SHADOWS)
+// shaders/shadows.glsl, composed after this file: the weight of light i's term at P, and of
+// the ambient term, in the part of the sum being formed (LIGHTING.md, "With shadows").
+float shadowWeight(int i, vec3 P, vec3 N);
+float ambientWeight();
+#endif
+
 // Linear colour in, unclamped: the lighting sum at world point P for material m.
 vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
     Frame f = makeFrame(N, tangent, normalize(uEye - P));
@@ -66,9 +73,16 @@ vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
     // Decided when the program is composed, not by a uniform. With a uniform test here,
     // constant/phong measured about 1.3x slower than phong/phong on llvmpipe: the early
     // return did not spare it the light loop. Compiled out, it is the cheapest program.
+#if defined(SHADOWS)
+    return REFLECT(m, f) * ambientWeight(); // all of it in the part without lights
+#else
     return REFLECT(m, f);
+#endif
 #else
     vec3 color = AMBIENT(m, uAmbient);
+#if defined(SHADOWS)
+    color *= ambientWeight();
+#endif
     for (int i = 0; i < uLightCount; ++i) {
         vec3 radiance = uLightColor[i];
         if (uLightType[i] == LIGHT_DIRECTIONAL) {
@@ -83,6 +97,9 @@ vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
                 radiance *= spotFactor(i, f.L);
             }
         }
+#if defined(SHADOWS)
+        radiance *= shadowWeight(i, P, N);
+#endif
         color += radiance * REFLECT(m, f);
     }
     return color;

@@ -3,7 +3,26 @@
 
 out vec4 fragColor;
 
-#if defined(SHADING_PHONG)
+#if defined(SHADOWS) && defined(SHADING_GOURAUD)
+// The parts of C (shadows.glsl): each shadow-casting light's weighted by its visibility here.
+#if defined(TEXTURED)
+in vec3 vK[SHADOW_PARTS];
+in vec3 vS[SHADOW_PARTS];
+#else
+in vec3 vParts[SHADOW_PARTS];
+#endif
+in vec3 vWorldPosition;
+in vec3 vWorldNormal;
+#elif defined(SHADOWS) && defined(SHADING_FLAT)
+#if defined(TEXTURED)
+flat in vec3 gK[SHADOW_PARTS];
+flat in vec3 gS[SHADOW_PARTS];
+#else
+flat in vec3 gParts[SHADOW_PARTS];
+#endif
+in vec3 gWorldPosition;
+flat in vec3 gFaceNormal;
+#elif defined(SHADING_PHONG)
 in vec3 vWorldPosition;
 in vec3 vWorldNormal;
 in vec3 vWorldTangent;
@@ -30,7 +49,20 @@ void main() {
 #if defined(TEXTURED)
     vec3 texel = texture(uTexture, SURFACE_UV).rgb; // linear: the texture is sRGB8
 #endif
-#if defined(SHADING_PHONG) && defined(TEXTURED)
+#if defined(SHADOWS) && defined(SHADING_GOURAUD) && defined(TEXTURED)
+    vec3 color = clamp(exposeAndToneMap(sumAffineParts(texel, vK, vS, vWorldPosition,
+                                                       normalize(vWorldNormal))),
+                       0.0, 1.0);
+#elif defined(SHADOWS) && defined(SHADING_GOURAUD)
+    vec3 color = clamp(exposeAndToneMap(sumParts(vParts, vWorldPosition, normalize(vWorldNormal))),
+                       0.0, 1.0);
+#elif defined(SHADOWS) && defined(SHADING_FLAT) && defined(TEXTURED)
+    vec3 color =
+        clamp(exposeAndToneMap(sumAffineParts(texel, gK, gS, gWorldPosition, gFaceNormal)), 0.0,
+              1.0);
+#elif defined(SHADOWS) && defined(SHADING_FLAT)
+    vec3 color = clamp(exposeAndToneMap(sumParts(gParts, gWorldPosition, gFaceNormal)), 0.0, 1.0);
+#elif defined(SHADING_PHONG) && defined(TEXTURED)
     vec3 color =
         shadeTextured(texel, vWorldPosition, normalize(vWorldNormal), vWorldTangent);
 #elif defined(SHADING_PHONG)

@@ -20,7 +20,18 @@ uniform mat3 uNormalMatrix; // transpose(inverse(mat3(uModel))), computed on the
 #endif
 // uView and uProjection: the Camera block of lighting.glsl.
 
-#if defined(SHADING_GOURAUD) && defined(TEXTURED)
+#if defined(SHADING_GOURAUD) && defined(SHADOWS)
+// Each shadow-casting light's term travels apart from the rest (shadows.glsl), unclamped, and
+// so do the position and normal where the fragment looks its visibility up.
+#if defined(TEXTURED)
+out vec3 vK[SHADOW_PARTS];
+out vec3 vS[SHADOW_PARTS];
+#else
+out vec3 vParts[SHADOW_PARTS];
+#endif
+out vec3 vWorldPosition;
+out vec3 vWorldNormal;
+#elif defined(SHADING_GOURAUD) && defined(TEXTURED)
 // The texel is known only per fragment, so the two parts of C = t (.) K + S travel unclamped.
 out vec3 vK;
 out vec3 vS;
@@ -51,7 +62,15 @@ void main() {
 #if defined(TEXTURED)
     vUv = aUv * uUvScale;
 #endif
-#if defined(SHADING_GOURAUD) && defined(TEXTURED)
+#if defined(SHADING_GOURAUD) && defined(SHADOWS)
+#if defined(TEXTURED)
+    shadeAffineParts(world.xyz, normal, tangent, vK, vS);
+#else
+    shadeParts(world.xyz, normal, tangent, vParts);
+#endif
+    vWorldPosition = world.xyz;
+    vWorldNormal = normal;
+#elif defined(SHADING_GOURAUD) && defined(TEXTURED)
     shadeAffine(world.xyz, normal, tangent, vK, vS);
 #elif defined(SHADING_GOURAUD)
     vColor = shade(world.xyz, normal, tangent);

@@ -15,6 +15,7 @@ struct FrameStats {
     std::size_t programSwitches = 0; // glUseProgram calls
     std::size_t uniformUploads = 0;  // glUniform* calls of the lighting programs
     std::size_t bufferUploads = 0;   // glBufferSubData of the shared camera and light buffers
+    std::size_t shadowLayers = 0;    // shadow-map layers drawn (0 in a frame where none changed)
 };
 
 } // namespace shadelab::render

@@ -58,6 +58,20 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     target.bind();
     scene.camera.setAspectRatio(target.aspectRatio());
 
+    // Each model matrix once a frame, parents before children. Lights carried by objects
+    // follow them first, so the shared buffer takes this frame's lights (nothing is uploaded
+    // when none moved).
+    const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    scene.placeAttachedLights(world);
+    // The shadow maps that need it, before the frame's own target is cleared (the pass
+    // leaves the target bound as it found it). Nothing at all without a casting light.
+    stats_ = FrameStats{};
+    shadowsOn_ = options_.shadows &&
+                 shadows_.update(scene, world, scene.camera.state(), programs_.sources(),
+                                 [this](const std::shared_ptr<const geometry::MeshData>& mesh)
+                                     -> const GpuMesh& { return gpuMesh(mesh); });
+    stats_.shadowLayers = shadowsOn_ ? shadows_.layersDrawnLastUpdate() : 0;
+
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
     // The clear colour goes through the same output transform as the shaded pixels.
     const glm::dvec3 clear = lighting::toDisplay(glm::dvec3(scene.background), srgb);
@@ -71,21 +85,17 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    stats_ = FrameStats{};
     std::size_t uniformsBefore = 0;
     programs_.forEach([&](LightingProgram& p) { uniformsBefore += p.uniformUploads(); });
     const std::size_t buffersBefore = shared_.cameraUploads() + shared_.lightUploads();
-
-    // Each model matrix once a frame, parents before children. Lights carried by objects
-    // follow them first, so the shared buffer takes this frame's lights (nothing is uploaded
-    // when none moved).
-    const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
-    scene.placeAttachedLights(world);
     display_ = scene.display;
 
     // One upload per change for every program, before any of them draws.
     shared_.observe(scene.camera, scene.lights);
     shared_.bind();
+    if (shadowsOn_) {
+        shadows_.bind();
+    }
     if (options_.naive) {
         drawNaive(scene, world, srgb);
     } else {
@@ -101,6 +111,12 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
         sky_.draw(programs_.sources(), *scene.sky, scene.camera.state(), srgb, skyAnchor_,
                   textures_);
     }
+}
+
+ShaderVariant Renderer::variant(bool textured, bool instanced) const {
+    ShaderVariant v = instanced ? instancedVariant(textured) : shaderVariantOf(mistakes_, textured);
+    v.shadows = shadowsOn_;
+    return v;
 }
 
 void Renderer::setSurface(LightingProgram& program, const scene::Object& object, bool srgb) {
@@ -129,9 +145,8 @@ void Renderer::drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>
             continue; // a group: it only carries its children
         }
         ++stats_.objects;
-        LightingProgram& program =
-            programs_.get(object.material.model, object.material.shading,
-                          shaderVariantOf(mistakes_, static_cast<bool>(object.texture)));
+        LightingProgram& program = programs_.get(object.material.model, object.material.shading,
+                                                 variant(static_cast<bool>(object.texture), false));
         program.use();
         ++stats_.programSwitches;
         drawObject(program, object, world[i], gpuMesh(object.mesh), srgb);
@@ -167,7 +182,7 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
         const bool textured = static_cast<bool>(object.texture);
         DrawItem item;
         item.program = &programs_.get(object.material.model, object.material.shading,
-                                      shaderVariantOf(mistakes_, textured));
+                                      variant(textured, false));
         item.material = materials.of(object.material);
         item.texture = textured ? &textures_.surface(object.texture.texture) : nullptr;
         item.mesh = options_.levelOfDetail
@@ -201,7 +216,7 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
         const scene::Object& object = scene.objects[item.object];
         LightingProgram& program =
             end - first > 1 ? programs_.get(object.material.model, object.material.shading,
-                                            instancedVariant(static_cast<bool>(object.texture)))
+                                            variant(static_cast<bool>(object.texture), true))
                             : *item.program;
         if (&program != current) {
             program.use();

@@ -13,6 +13,7 @@
 #include "render/ProgramLibrary.h"
 #include "render/RenderTarget.h"
 #include "render/RendererOptions.h"
+#include "render/ShadowPass.h"
 #include "render/SharedUniforms.h"
 #include "render/SkyPass.h"
 #include "render/Teaching.h"
@@ -51,6 +52,11 @@ public:
 
     const TextureCache& textures() const { return textures_; }
 
+    // The shadow maps (render/ShadowPass.h): their tuning for the pitfalls, their counters.
+    ShadowPass& shadowPass() { return shadows_; }
+    // Whether the last frame drew with shadows (a light casts them and options().shadows).
+    bool shadowsOn() const { return shadowsOn_; }
+
 private:
     struct CachedMesh {
         std::weak_ptr<const geometry::MeshData> source; // detects a freed and reused address
@@ -76,6 +82,8 @@ private:
                     int viewportHeight);
     // What every draw of `object` sets before it draws: output, display transform, material
     // and texture (each skipped by the program when unchanged).
+    // The program variant of a draw this frame: textured, instanced, with shadows.
+    ShaderVariant variant(bool textured, bool instanced) const;
     void setSurface(LightingProgram& program, const scene::Object& object, bool srgb);
     // Draws items [first, end), which drawTogether() grouped, as one instanced draw.
     void drawInstanced(LightingProgram& program, const scene::Scene& scene,
@@ -97,6 +105,8 @@ private:
     InstanceBuffer instances_;
     std::vector<InstanceData> instanceData_; // one run's matrices, reused frame to frame
     SkyAnchor skyAnchor_;
+    ShadowPass shadows_;
+    bool shadowsOn_ = false;
 };
 
 // Renders into a new offscreen framebuffer of `size` (MSAA with samples > 1) and reads it back.

@@ -22,6 +22,9 @@ struct RendererOptions {
     // uploads. On for the viewer and the bench, off by default so that the upload counts the
     // Observer tests check stay one draw per object.
     bool instancing = false;
+    // Shadow maps for the lights that cast shadows (SCENE_FORMAT.md, "Shadows"); the viewer's
+    // key and checkbox turn them off. A scene where no light casts shadows draws none either way.
+    bool shadows = true;
 };
 
 } // namespace shadelab::render

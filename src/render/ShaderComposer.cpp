@@ -74,6 +74,9 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
         out.text += "#define ATTRIB_INSTANCE_NORMAL_MATRIX " +
                     std::to_string(attribute::instanceNormalMatrix) + "\n";
     }
+    if (variant.shadows) {
+        out.text += "#define SHADOWS\n";
+    }
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
         out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
@@ -83,8 +86,12 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     }
     out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
                               std::string(lighting::shadingName(shading)) + ">");
-    for (std::string_view file : {std::string_view("models.glsl"), std::string_view("output.glsl"),
-                                  std::string_view("lighting.glsl"), stageFile(stage)}) {
+    for (std::string_view file :
+         {std::string_view("models.glsl"), std::string_view("output.glsl"),
+          std::string_view("lighting.glsl"), std::string_view("shadows.glsl"), stageFile(stage)}) {
+        if (file == "shadows.glsl" && !variant.shadows) {
+            continue;
+        }
         appendFile(out, sources, file);
         // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
         if (variant.normalsByModelMatrixW1) {
@@ -125,6 +132,15 @@ ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
         "#version 330 core\n#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
     out.sourceNames.push_back("<defines for picking>");
     appendFile(out, sources, stage == GL_VERTEX_SHADER ? "pick.vert" : "pick.frag");
+    return out;
+}
+
+ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage) {
+    ComposedSource out;
+    out.text =
+        "#version 330 core\n#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
+    out.sourceNames.push_back("<defines for the shadow pass>");
+    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "shadow-depth.vert" : "shadow-depth.frag");
     return out;
 }
 

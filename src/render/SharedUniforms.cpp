@@ -1,5 +1,7 @@
 #include "render/SharedUniforms.h"
 
+#include "render/ShadowBlock.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -60,6 +62,16 @@ void SharedUniforms::bind() {
 void SharedUniforms::connect(GLuint program) {
     connectBlock(program, "Camera", cameraBlockBinding, sizeof(CameraBlock));
     connectBlock(program, "Lights", lightsBlockBinding, sizeof(LightsBlock));
+    // The SHADOWS variant's block and maps (render/ShadowPass.h); other programs have neither.
+    connectBlock(program, "Shadows", shadowsBlockBinding, sizeof(ShadowsBlock));
+    const GLint maps = glGetUniformLocation(program, "uShadowMaps");
+    if (maps >= 0) {
+        GLint current = 0;
+        glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+        glUseProgram(program);
+        glUniform1i(maps, shadowTextureUnit);
+        glUseProgram(static_cast<GLuint>(current));
+    }
 }
 
 } // namespace shadelab::render

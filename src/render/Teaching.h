@@ -36,6 +36,9 @@ struct ShaderVariant {
     // Model and normal matrices come per instance, from vertex attributes, not uniforms
     // (render/InstanceBuffer.h); not a teaching path, but it changes the GLSL all the same.
     bool instanced = false;
+    // A light casts shadows: the SHADOWS variant reads the maps (shaders/shadows.glsl). A scene
+    // without one never compiles it, so it renders exactly as before shadows existed.
+    bool shadows = false;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 

@@ -56,7 +56,7 @@ std::string texturedGround(const std::string& material, const std::string& textu
     const std::string ground =
         R"({"name": "floor", "mesh": "plane", "material": )" +
         material.substr(0, material.rfind('}')) + R"(, "texture": {"file": ")" + texture +
-        R"(", "uvScale": [2, 2]}}, "transform": [{"translate": [0, -1, 0]}, {"scale": 6}]})";
+        R"("}, "uvScale": [2, 2]}, "transform": [{"translate": [0, -1, 0]}, {"scale": 6}]})";
     return R"({"camera": {"eye": [0, 6, 7], "target": [0, -0.5, 0], "fovY": 50},
 "ambient": 0.15,
 "lights": [{"type": "directional", "direction": [-0.5, -1, -0.3], "color": 0.9,

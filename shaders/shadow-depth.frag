@@ -1,0 +1,3 @@
+// The shadow pass writes depth only; no colour attachment is bound.
+
+void main() {}

@@ -1,0 +1,28 @@
+#include "render/ShadowBlock.h"
+
+namespace shadelab::render {
+
+ShadowsBlock packShadows(const std::vector<ShadowSlot>& slots, const scene::ShadowMaps& maps) {
+    ShadowsBlock block{};
+    for (glm::ivec4& light : block.ofLight) {
+        light = glm::ivec4(-1);
+    }
+    for (std::size_t s = 0; s < slots.size() && s < maxShadowLights; ++s) {
+        const ShadowSlot& slot = slots[s];
+        for (std::size_t v = 0; v < slot.views.size(); ++v) {
+            block.matrix[static_cast<std::size_t>(slot.firstLayer) + v] = slot.views[v].matrix;
+        }
+        block.ofLight[static_cast<std::size_t>(slot.light)].x = static_cast<int>(s);
+        block.slot[s] = {slot.light, slot.firstLayer, static_cast<int>(slot.views.size()), 0};
+        const ShadowView& first = slot.views.front();
+        block.bias[s] = {slot.normalOffsetTexels, first.texelWorld, first.perspective ? 1.0f : 0.0f,
+                         0.0f};
+        block.lightPosition[s] = glm::vec4(slot.position, 1.0f);
+    }
+    block.settings = {static_cast<int>(std::min(slots.size(), maxShadowLights)),
+                      maps.filter == scene::ShadowFilter::Pcf ? 1 : 0, 0, 0};
+    block.filter = {maps.radius, 1.0f / static_cast<float>(maps.size), 0.0f, 0.0f};
+    return block;
+}
+
+} // namespace shadelab::render

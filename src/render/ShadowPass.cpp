@@ -1,0 +1,146 @@
+#include "render/ShadowPass.h"
+
+#include <cstring>
+
+#include "gl/Shader.h"
+#include "render/ShaderComposer.h"
+#include "render/ViewFrustum.h"
+
+namespace shadelab::render {
+
+const ShadowBias& ShadowPass::biasFor(scene::LightType type) const {
+    switch (type) {
+    case scene::LightType::Directional:
+        return tuning_.directional;
+    case scene::LightType::Point:
+        return tuning_.point;
+    default:
+        return tuning_.spot;
+    }
+}
+
+bool ShadowPass::update(const scene::Scene& scene, const std::vector<glm::mat4>& world,
+                        const scene::CameraState& camera, const ShaderSources& sources,
+                        const MeshLookup& meshes) {
+    lastLayers_ = 0;
+    if (!scene.castsShadows()) {
+        return false;
+    }
+    // The casters, and their world bounds for fitting and culling.
+    std::vector<Caster> casters;
+    std::vector<BoundingSphere> bounds(scene.objects.size());
+    CasterBounds casterBounds;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const scene::Object& object = scene.objects[i];
+        if (!object.mesh || !object.castsShadows) {
+            continue;
+        }
+        casters.push_back({object.mesh.get(), world[i]});
+        bounds[i] = transformSphere(boundingSphere(*object.mesh), world[i]);
+        casterBounds.push_back(bounds[i]);
+    }
+    // The slots: each enabled shadow-casting light with its fitted views.
+    std::vector<ShadowSlot> slots;
+    int lightIndex = 0, layers = 0;
+    for (const scene::Light& light : scene.lights.lights()) {
+        if (!light.enabled) {
+            continue;
+        }
+        if (light.castsShadows && slots.size() < maxShadowLights) {
+            ShadowSlot slot;
+            slot.light = lightIndex;
+            slot.firstLayer = layers;
+            slot.views = fitShadowViews(light, casterBounds, camera, scene.shadowMaps.size,
+                                        tuning_.snapToTexels);
+            slot.position = light.position;
+            slot.type = light.type;
+            slot.normalOffsetTexels = biasFor(light.type).normalOffsetTexels;
+            layers += static_cast<int>(slot.views.size());
+            slots.push_back(std::move(slot));
+        }
+        ++lightIndex;
+    }
+    // The caller's target, put back at the end (making the maps binds their framebuffer).
+    GLint viewport[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    GLint framebuffer = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
+    const bool pcf = scene.shadowMaps.filter == scene::ShadowFilter::Pcf;
+    bool redrawAll = casters != casters_ || tuning_ != drawnTuning_;
+    if (!maps_ || maps_->size() != scene.shadowMaps.size || maps_->layers() < layers) {
+        maps_.emplace(scene.shadowMaps.size, std::max(layers, 1), pcf);
+        redrawAll = true;
+    }
+    maps_->setLinear(pcf);
+    if (!depthProgram_) {
+        const ComposedSource vs = composeShadowDepthStage(sources, GL_VERTEX_SHADER);
+        const ComposedSource fs = composeShadowDepthStage(sources, GL_FRAGMENT_SHADER);
+        const gl::Shader vertex(GL_VERTEX_SHADER, vs.text, vs.sourceNames);
+        const gl::Shader fragment(GL_FRAGMENT_SHADER, fs.text, fs.sourceNames);
+        depthProgram_.emplace(std::initializer_list<const gl::Shader*>{&vertex, &fragment},
+                              "shadow depth");
+        lightMatrix_ = depthProgram_->uniformLocation("uLightMatrix");
+    }
+
+    // Only the layers whose view or casters changed are drawn.
+    depthProgram_->use();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE); // both faces, so open meshes and planes cast too
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+        const ShadowSlot& slot = slots[s];
+        if (!redrawAll && s < slots_.size() && slots_[s].views == slot.views &&
+            slots_[s].firstLayer == slot.firstLayer) {
+            continue; // nothing it shows changed
+        }
+        const ShadowBias& bias = biasFor(slot.type);
+        glPolygonOffset(bias.slopeFactor, bias.constantUnits);
+        for (std::size_t v = 0; v < slot.views.size(); ++v) {
+            maps_->bindLayer(slot.firstLayer + static_cast<int>(v));
+            glClear(GL_DEPTH_BUFFER_BIT);
+            drawLayer(slot.views[v], scene, world, bounds, meshes);
+            ++lastLayers_;
+        }
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    totalLayers_ += lastLayers_;
+    casters_ = std::move(casters);
+    slots_ = slots;
+    drawnTuning_ = tuning_;
+
+    const ShadowsBlock block = packShadows(slots, scene.shadowMaps);
+    if (!block_) {
+        block_.emplace(GL_UNIFORM_BUFFER, nullptr, sizeof(ShadowsBlock), GL_DYNAMIC_DRAW);
+    }
+    if (!uploaded_ || std::memcmp(&*uploaded_, &block, sizeof(block)) != 0) {
+        block_->update(&block, sizeof(block)); // a steady frame uploads nothing
+        uploaded_ = block;
+    }
+    return true;
+}
+
+void ShadowPass::drawLayer(const ShadowView& view, const scene::Scene& scene,
+                           const std::vector<glm::mat4>& world,
+                           const std::vector<BoundingSphere>& bounds, const MeshLookup& meshes) {
+    const ViewFrustum frustum(view.matrix);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const scene::Object& object = scene.objects[i];
+        if (!object.mesh || !object.castsShadows || !frustum.intersects(bounds[i])) {
+            continue;
+        }
+        gl::Program::set(lightMatrix_, view.matrix * world[i]);
+        meshes(object.mesh).draw();
+    }
+}
+
+void ShadowPass::bind() const {
+    if (maps_ && block_) {
+        maps_->bindTexture(static_cast<GLuint>(shadowTextureUnit));
+        glBindBufferBase(GL_UNIFORM_BUFFER, shadowsBlockBinding, block_->id());
+    }
+}
+
+} // namespace shadelab::render

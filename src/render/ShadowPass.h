@@ -1,0 +1,90 @@
+#pragma once
+// The shadow maps of one scene: a depth pass per map, into the layers of one depth array
+// texture, and the Shadows uniform block that the SHADOWS programs read.
+//
+// A map is drawn again only when something it shows changed: a caster moved (or was added,
+// removed or given another mesh), its light moved, its fitted view changed (a directional
+// map follows the camera in whole texels only), or the map settings changed. So a steady
+// frame costs no shadow pass at all. The light set's Observer would say when a light moved;
+// comparing the fitted views says it too, and also catches a casting object that moved.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "gl/Buffer.h"
+#include "gl/DepthLayers.h"
+#include "gl/Program.h"
+#include "render/GpuMesh.h"
+#include "render/ShaderSources.h"
+#include "render/ShadowBlock.h"
+#include "scene/Scene.h"
+
+namespace shadelab::render {
+
+// The bias of one kind of light: the normal offset (in texels, times max(1, PCF radius)) and
+// glPolygonOffset's slope factor and constant units for its depth pass.
+struct ShadowBias {
+    float normalOffsetTexels = 1.0f;
+    float slopeFactor = 1.5f;
+    float constantUnits = 2.0f;
+    bool operator==(const ShadowBias&) const = default;
+};
+
+// Every choice of the shadow pass that `shadelab pitfalls` turns into a mistake.
+struct ShadowTuning {
+    ShadowBias directional{1.5f, 1.5f, 2.0f};
+    ShadowBias spot{1.0f, 1.5f, 2.0f};
+    ShadowBias point{1.5f, 1.5f, 2.0f};
+    bool snapToTexels = true; // off: the sun's map swims as the camera moves
+    bool operator==(const ShadowTuning&) const = default;
+};
+
+class ShadowPass {
+public:
+    using MeshLookup =
+        std::function<const GpuMesh&(const std::shared_ptr<const geometry::MeshData>&)>;
+
+    ShadowPass() = default;
+
+    // Draws the maps that need it and uploads the block. Returns false, drawing nothing,
+    // when no light that is switched on casts shadows.
+    bool update(const scene::Scene& scene, const std::vector<glm::mat4>& world,
+                const scene::CameraState& camera, const ShaderSources& sources,
+                const MeshLookup& meshes);
+    // The maps to their unit and the block to its binding, for the lighting programs.
+    void bind() const;
+
+    void setTuning(const ShadowTuning& tuning) { tuning_ = tuning; }
+    const ShadowTuning& tuning() const { return tuning_; }
+
+    // Map layers drawn by the last update(), and in all.
+    std::size_t layersDrawnLastUpdate() const { return lastLayers_; }
+    std::size_t layersDrawn() const { return totalLayers_; }
+
+private:
+    struct Caster {
+        const geometry::MeshData* mesh;
+        glm::mat4 model;
+        bool operator==(const Caster&) const = default;
+    };
+    const ShadowBias& biasFor(scene::LightType type) const;
+    void drawLayer(const ShadowView& view, const scene::Scene& scene,
+                   const std::vector<glm::mat4>& world, const std::vector<BoundingSphere>& bounds,
+                   const MeshLookup& meshes);
+
+    std::optional<gl::Program> depthProgram_;
+    GLint lightMatrix_ = -1;
+    std::optional<gl::DepthLayers> maps_;
+    std::optional<gl::Buffer> block_;
+    std::vector<Caster> casters_;   // what the maps show now
+    std::vector<ShadowSlot> slots_; // what each map shows now
+    std::optional<ShadowsBlock> uploaded_;
+    ShadowTuning tuning_;
+    ShadowTuning drawnTuning_;
+    std::size_t lastLayers_ = 0;
+    std::size_t totalLayers_ = 0;
+};
+
+} // namespace shadelab::render
