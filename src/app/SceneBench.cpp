@@ -20,9 +20,10 @@ namespace {
 
 void printStats(const char* label, const render::FrameStats& s) {
     std::printf("%-9s per frame: %zu objects, %zu culled, %zu draw calls (%zu objects instanced), "
-                "%zu triangles, %zu program switches, %zu uniform + %zu buffer uploads\n",
+                "%zu triangles, %zu program switches, %zu uniform + %zu buffer uploads, "
+                "%zu shadow-map layers\n",
                 label, s.objects, s.culled, s.drawCalls, s.instanced, s.triangles,
-                s.programSwitches, s.uniformUploads, s.bufferUploads);
+                s.programSwitches, s.uniformUploads, s.bufferUploads, s.shadowLayers);
 }
 
 void printTimes(const char* label, const std::string& name, const MedianCollector& c) {
@@ -62,8 +63,14 @@ struct Path {
     std::unique_ptr<render::Renderer> renderer;
     render::FrameStats stats;
     std::optional<std::uint64_t> fragments;
+    bool redrawShadows = false; // every frame draws every shadow map, to time the pass
 
-    void frame(render::RenderTarget& target) { renderer->render(*scene, target); }
+    void frame(render::RenderTarget& target) {
+        if (redrawShadows) {
+            renderer->shadowPass().invalidate();
+        }
+        renderer->render(*scene, target);
+    }
 };
 
 std::unique_ptr<Path> makePath(const std::string& name, const std::string& sceneName,
@@ -98,6 +105,16 @@ void benchScene(const SceneBenchRequest& request) {
         render::RendererOptions separate = optimisedOptions;
         separate.instancing = false;
         paths.push_back(makePath("separate", request.scene, separate));
+    }
+    // With shadows, the same frame without them, and with every map drawn again each frame:
+    // the lookups' cost and the shadow pass's own, measured in the same run.
+    const bool shadows = paths[0]->renderer->shadowsOn();
+    if (shadows) {
+        render::RendererOptions unshadowed = optimisedOptions;
+        unshadowed.shadows = false;
+        paths.push_back(makePath("unshadowed", request.scene, unshadowed));
+        paths.push_back(makePath("redrawn", request.scene, optimisedOptions));
+        paths.back()->redrawShadows = true;
     }
     warmUp([&] {
         for (auto& path : paths) {
@@ -142,6 +159,15 @@ void benchScene(const SceneBenchRequest& request) {
                     "%.1f ms, separate/instanced %.2f\n",
                     paths[0]->stats.instanced, paths[0]->stats.drawCalls, paths[2]->stats.drawCalls,
                     fast, separate, fast > 0 ? separate / fast : 0.0);
+    }
+    if (shadows) {
+        const double without = collector.medians["unshadowed"];
+        const double redrawn = collector.medians["redrawn"];
+        std::printf("shadows: a steady frame draws %zu map layers; median %.1f ms with shadows, "
+                    "%.1f ms without (the lookups cost %.1f ms); every map redrawn each frame "
+                    "(%zu layers) %.1f ms, so the shadow pass itself costs %.1f ms\n",
+                    paths[0]->stats.shadowLayers, fast, without, fast - without,
+                    paths.back()->stats.shadowLayers, redrawn, redrawn - fast);
     }
     std::printf("%s %dx%d: median %.1f ms, naive %.1f ms, naive/optimised %.1f\n",
                 paths[0]->scene->name.c_str(), size.width, size.height, fast, slow,

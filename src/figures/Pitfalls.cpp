@@ -7,6 +7,7 @@
 
 #include "figures/ContactSheet.h"
 #include "figures/Raster.h"
+#include "figures/ShadowPitfalls.h"
 #include "scene/SceneLoader.h"
 
 namespace shadelab::figures {
@@ -323,6 +324,10 @@ std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font
                                      renderPanel(renderer, font, spec, panel, panelSize, samples)});
         }
         figure.figure = composePitfall(figure, font);
+        figures.push_back(std::move(figure));
+    }
+    // (h)-(l), the shadow maps' mistakes, have their own file.
+    for (PitfallFigure& figure : renderShadowPitfalls(renderer, font, panelSize, samples)) {
         figures.push_back(std::move(figure));
     }
     return figures;

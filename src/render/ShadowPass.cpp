@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "gl/Shader.h"
 #include "render/ShaderComposer.h"
 #include "render/ViewFrustum.h"
@@ -39,6 +41,9 @@ bool ShadowPass::update(const scene::Scene& scene, const std::vector<glm::mat4>&
         bounds[i] = transformSphere(boundingSphere(*object.mesh), world[i]);
         casterBounds.push_back(bounds[i]);
     }
+    scene::CameraState fitted = camera;
+    fitted.view = glm::translate(camera.view, -tuning_.fittingShift);
+    fitted.eye += tuning_.fittingShift;
     // The slots: each enabled shadow-casting light with its fitted views.
     std::vector<ShadowSlot> slots;
     int lightIndex = 0, layers = 0;
@@ -50,7 +55,7 @@ bool ShadowPass::update(const scene::Scene& scene, const std::vector<glm::mat4>&
             ShadowSlot slot;
             slot.light = lightIndex;
             slot.firstLayer = layers;
-            slot.views = fitShadowViews(light, casterBounds, camera, scene.shadowMaps.size,
+            slot.views = fitShadowViews(light, casterBounds, fitted, scene.shadowMaps.size,
                                         tuning_.snapToTexels);
             slot.position = light.position;
             slot.type = light.type;

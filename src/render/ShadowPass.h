@@ -38,6 +38,9 @@ struct ShadowTuning {
     ShadowBias spot{1.0f, 1.5f, 2.0f};
     ShadowBias point{1.5f, 1.5f, 2.0f};
     bool snapToTexels = true; // off: the sun's map swims as the camera moves
+    // Teaching only (the swimming pitfall): the sun's map is fitted as if the camera stood
+    // this far from where it is, so two frames differ in the map's fitting alone.
+    glm::vec3 fittingShift{0.0f};
     bool operator==(const ShadowTuning&) const = default;
 };
 
@@ -57,6 +60,11 @@ public:
     void bind() const;
 
     void setTuning(const ShadowTuning& tuning) { tuning_ = tuning; }
+    // The next update() draws every map, changed or not (the bench times the pass with it).
+    void invalidate() {
+        casters_.clear();
+        slots_.clear();
+    }
     const ShadowTuning& tuning() const { return tuning_; }
 
     // Map layers drawn by the last update(), and in all.

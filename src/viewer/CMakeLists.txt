@@ -1,7 +1,7 @@
 # The interactive viewer: a GLFW window, camera control, live switching, a Dear ImGui panel.
 add_library(shadelab_viewer STATIC
     InputEvent.cpp InputReplay.cpp CameraController.cpp KeyBindings.cpp FrameStats.cpp
-    SceneSession.cpp SceneInteraction.cpp LightEditor.cpp ImGuiLayer.cpp ViewerPanel.cpp Viewer.cpp
+    SceneSession.cpp SceneInteraction.cpp LightEditor.cpp ImGuiLayer.cpp ViewerPanel.cpp ShadowPanel.cpp Viewer.cpp
     ViewCommand.cpp)
 target_include_directories(shadelab_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # render and platform are PUBLIC: Viewer.h hands out the Renderer, the Window and images,

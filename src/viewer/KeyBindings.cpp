@@ -57,6 +57,8 @@ std::optional<KeyCommand> commandForKey(int key, bool control) {
         return ToggleCurves{};
     case GLFW_KEY_M:
         return ToggleLightMarkers{};
+    case GLFW_KEY_X:
+        return ToggleShadows{};
     default:
         break;
     }
@@ -71,7 +73,8 @@ std::optional<KeyCommand> commandForKey(int key, bool control) {
 
 std::string_view keyHelp() {
     return "WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly | 1-8 model "
-           "(preset), F/G/P shading | L flashlight, K pin the sky | Tab next scene, R reload, "
+           "(preset), F/G/P shading | L flashlight, K pin the sky, X shadows | Tab next scene, R "
+           "reload, "
            "F12 screenshot, Ctrl+S save scene, H panel, Esc quit | click selects, right-click "
            "plants, Del deletes, B curve | M light markers: drag one to move its light";
 }

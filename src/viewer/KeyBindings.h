@@ -31,10 +31,12 @@ struct ToggleSkyAnchor {};    // K: the sky stops following the camera and shows
 struct DeleteSelected {};     // Delete: removes the selected object and what it carries
 struct ToggleCurves {};       // B: the selected object's Bezier curve and control polygon
 struct ToggleLightMarkers {}; // M: a marker at each point and spot light, to drag it by
+struct ToggleShadows {};      // X: shadow maps off and on (render::RendererOptions::shadows)
 
-using KeyCommand = std::variant<HoldMove, ChooseModel, ChooseShading, NextScene, Reload, Screenshot,
-                                Quit, TogglePanel, ToggleCameraMode, SaveScene, ToggleFlashlight,
-                                ToggleSkyAnchor, DeleteSelected, ToggleCurves, ToggleLightMarkers>;
+using KeyCommand =
+    std::variant<HoldMove, ChooseModel, ChooseShading, NextScene, Reload, Screenshot, Quit,
+                 TogglePanel, ToggleCameraMode, SaveScene, ToggleFlashlight, ToggleSkyAnchor,
+                 DeleteSelected, ToggleCurves, ToggleLightMarkers, ToggleShadows>;
 
 // The command bound to a GLFW key code, if any; `control` is whether a Ctrl key is held.
 std::optional<KeyCommand> commandForKey(int key, bool control = false);

@@ -14,6 +14,7 @@
 #include "scene/SceneWriter.h"
 #include "viewer/ImGuiLayer.h"
 #include "viewer/KeyBindings.h"
+#include "viewer/ShadowPanel.h"
 #include "viewer/ViewerPanel.h"
 
 namespace shadelab::viewer {
@@ -284,6 +285,8 @@ void Viewer::handleKey(int key, bool pressed) {
                 interaction_.toggleCurves();
             } else if constexpr (std::is_same_v<C, ToggleLightMarkers>) {
                 lights_.toggleMarkers();
+            } else if constexpr (std::is_same_v<C, ToggleShadows>) {
+                toggleShadows(session_->renderer());
             }
         },
         *command);
@@ -330,7 +333,8 @@ void Viewer::drawOverlay() {
                                                       .error = error_,
                                                       .selected = interaction_.selected(),
                                                       .lights = lights_,
-                                                      .timeSeconds = time_})
+                                                      .timeSeconds = time_,
+                                                      .renderer = &session_->renderer()})
                                          : drawErrorOnly(error_);
     if (requests.dismissError) {
         error_.clear();

@@ -9,6 +9,7 @@
 
 #include "lighting/Registry.h"
 #include "viewer/KeyBindings.h"
+#include "viewer/ShadowPanel.h"
 
 namespace shadelab::viewer {
 
@@ -376,6 +377,9 @@ PanelRequests drawPanel(const PanelView& view) {
         selectionSection(view, requests);
         materialsSection(view, requests);
         lightsSection(view);
+        if (view.renderer != nullptr) {
+            shadowsSection(view.scene, *view.renderer);
+        }
         displaySection(view);
         cameraSection(view, requests);
         framesSection(view);

@@ -15,6 +15,7 @@
 #include "lighting/Material.h"
 #include "platform/Context.h"
 #include "platform/Window.h"
+#include "render/Renderer.h"
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
 #include "viewer/FrameStats.h"
@@ -30,10 +31,11 @@ struct PanelView {
     const platform::ContextInfo& context;
     platform::FramebufferSize framebuffer;
     bool diskShaders = false;
-    const std::string& error; // empty when the last change worked
-    int selected = -1;        // the object a left click selected, -1 for none
-    LightEditor& lights;      // the selected light and the markers; moves lights
-    double timeSeconds = 0.0; // where an attached light's object is now
+    const std::string& error;             // empty when the last change worked
+    int selected = -1;                    // the object a left click selected, -1 for none
+    LightEditor& lights;                  // the selected light and the markers; moves lights
+    double timeSeconds = 0.0;             // where an attached light's object is now
+    render::Renderer* renderer = nullptr; // for the Shadows section; none: no section
 };
 
 struct PanelRequests {

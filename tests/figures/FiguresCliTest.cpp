@@ -257,7 +257,7 @@ TEST(FigureCommands, CompareRendersAGivenSceneFile) {
     EXPECT_NE(r.out.find("four-spheres"), std::string::npos) << r.out;
 }
 
-TEST(FigureCommands, PitfallsWritesSevenFiguresAndAnIndex) {
+TEST(FigureCommands, PitfallsWritesTwelveFiguresAndAnIndex) {
     const Sandbox box;
     const RunResult r = box.run({"pitfalls", "-o", "out/pitfalls", "--size", "96x64"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -270,11 +270,19 @@ TEST(FigureCommands, PitfallsWritesSevenFiguresAndAnIndex) {
                                             "out/pitfalls/e-fixed-aspect-ratio.png",
                                             "out/pitfalls/f-degrees-as-radians.png",
                                             "out/pitfalls/g-blinn-exponent.png",
-                                            "out/pitfalls/index.html"};
+                                            "out/pitfalls/h-shadow-acne.png",
+                                            "out/pitfalls/i-peter-panning.png",
+                                            "out/pitfalls/index.html",
+                                            "out/pitfalls/j-map-resolution.png",
+                                            "out/pitfalls/k-hard-versus-pcf.png",
+                                            "out/pitfalls/l-shadow-swimming.png"};
     EXPECT_EQ(box.entries(), expected);
     const std::string html = readFile(box.work() / "out/pitfalls/index.html");
-    for (std::size_t i = 2; i + 1 < expected.size(); ++i) {
+    for (std::size_t i = 2; i < expected.size(); ++i) {
         const std::string name = fs::path(expected[i]).filename().string();
+        if (name == "index.html") {
+            continue; // sorted among the figures, after (i)
+        }
         EXPECT_NE(html.find("src=\"" + name + "\""), std::string::npos) << name;
     }
     EXPECT_EQ(testing::xmlProblem(html.substr(html.find("<html"))), "");

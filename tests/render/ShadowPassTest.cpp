@@ -1,0 +1,97 @@
+// The shadow pass's own promises: instanced and hard-filtered draws match the reference too,
+// so does the flashlight, and a map is drawn again only when something it shows changed.
+
+#include <gtest/gtest.h>
+
+#include "GlTestEnvironment.h"
+#include "ReferenceCheck.h"
+#include "ShadowScenes.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab::testing {
+namespace {
+
+const std::string lambert = R"({"model": "lambert", "rd": 0.7})";
+
+scene::Scene parsed(const std::string& text) {
+    return scene::parseScene(text, "shadow.json", ".");
+}
+
+// The three spheres share mesh and material, so with instancing they are one draw; the
+// floor's pixels under them must still match the exact shadows.
+TEST(ShadowPass, InstancedDrawsMatchTheReference) {
+    for (const char* shading : {"phong", "gouraud", "flat"}) {
+        glContext(); // a renderer of its own needs the context first
+        render::Renderer renderer;
+        renderer.setOptions({.instancing = true});
+        scene::Scene scene = parsed(sunOverPlane(
+            std::string(R"({"model": "phong", "rd": 0.7, "shading": ")") + shading + "\"}"));
+        const io::Image gpu = render::renderOffscreen(renderer, scene, referenceTestSize);
+        EXPECT_EQ(renderer.lastFrameStats().instanced, 3u) << shading;
+        const reference::Comparison c =
+            reference::compareInterior(gpu, reference::renderReference(scene, referenceTestSize));
+        EXPECT_GE(c.fractionWithin(), minFractionWithin2) << shading << ": " << c.summary();
+        EXPECT_LE(c.maxDifference, maxAllowedDifference) << shading << ": " << c.summary();
+    }
+}
+
+TEST(ShadowPass, HardFilterAndSmallMapsMatchTheReferenceOutsideTheBand) {
+    for (const char* maps : {R"({"filter": "hard"})", R"({"size": 512, "radius": 3})",
+                             R"({"size": 4096, "radius": 0})"}) {
+        scene::Scene scene = parsed(sunOverPlane(lambert, maps));
+        expectMatchesReference(scene, referenceTestSize, std::string("sun maps ") + maps);
+    }
+}
+
+TEST(ShadowPass, TheFlashlightCastsShadowsFromTheEye) {
+    scene::Scene scene = parsed(R"({"camera": {"eye": [1.5, 2.5, 6], "target": [0, -0.5, 0]},
+"ambient": 0.1,
+"lights": [{"type": "flashlight", "innerDegrees": 20, "outerDegrees": 28, "attenuation": [1, 0, 0],
+            "castsShadows": true},
+           {"type": "directional", "direction": [0, -1, 0], "color": 0.3}],
+"objects": [{"mesh": "plane", "material": {"model": "phong"},
+             "transform": [{"translate": [0, -1, 0]}, {"scale": 6}]},
+            {"mesh": "sphere", "material": {"model": "phong"}, "transform": [{"scale": 0.7}]}]})");
+    expectMatchesReference(scene, referenceTestSize, "flashlight");
+}
+
+// A steady frame draws no map; a moved caster redraws every map; a camera move redraws the
+// flashlight's map and, once it moves by a texel or more, the sun's, never the spot's.
+TEST(ShadowPass, MapsAreDrawnOnlyWhenSomethingTheyShowChanged) {
+    scene::Scene scene = parsed(R"({"camera": {"eye": [0, 4, 7], "target": [0, -0.5, 0]},
+"lights": [{"type": "directional", "direction": [-0.5, -1, -0.3], "castsShadows": true},
+           {"type": "spot", "position": [0, 6, 0], "direction": [0, -1, 0], "castsShadows": true},
+           {"type": "point", "position": [2, 2, 2], "castsShadows": true}],
+"objects": [{"mesh": "plane", "material": {}, "transform": [{"scale": 6}]},
+            {"mesh": "sphere", "material": {}, "transform": [{"translate": [0, 1, 0]}]}]})");
+    glContext();
+    render::Renderer renderer;
+    render::FramebufferTarget target(64, 48);
+    const auto layersDrawn = [&] {
+        renderer.render(scene, target);
+        return renderer.lastFrameStats().shadowLayers;
+    };
+    EXPECT_EQ(layersDrawn(), 1u + 1u + 6u); // the first frame draws every layer
+    EXPECT_EQ(layersDrawn(), 0u);           // nothing moved: no pass at all
+    scene.objects[1].transform = scene::Transform();
+    scene.objects[1].transform.then<scene::Translate>(glm::vec3(0.5f, 1.0f, 0.0f));
+    EXPECT_EQ(layersDrawn(), 8u); // a caster moved: every map shows it
+    EXPECT_EQ(layersDrawn(), 0u);
+    scene::CameraDesc camera = scene.camera.desc();
+    camera.eye += glm::vec3(0.0f, 0.0f, 1e-5f); // far less than a texel of the sun's map
+    scene.camera.setDesc(camera);
+    EXPECT_EQ(layersDrawn(), 0u) << "the snapped sun map must not follow a sub-texel move";
+
+    scene::Light flashlight = scene::Light::flashlight();
+    flashlight.castsShadows = true;
+    scene.lights.add(flashlight);
+    EXPECT_EQ(layersDrawn(), 9u); // one layer more: the texture grows, every map is drawn again
+    camera.eye += glm::vec3(0.5f, 0.0f, 0.0f);
+    scene.camera.setDesc(camera);
+    const std::size_t afterMove = layersDrawn();
+    EXPECT_GE(afterMove, 1u); // the flashlight follows the camera
+    EXPECT_LE(afterMove, 2u); // and the sun at most; the spot and the point light never
+}
+
+} // namespace
+} // namespace shadelab::testing
