@@ -77,8 +77,11 @@ def plants():
     return objects
 
 
-def ground():
-    return {"name": "ground", "mesh": "plane", "material": "ground",
+def ground(night):
+    # By day the ground casts no shadow: it lies under every caster, and drawn into the sun's
+    # map it would cover every texel of it (docs/performance.md, "Shadows").
+    shadowless = {} if night else {"castsShadows": False}
+    return {"name": "ground", "mesh": "plane", "material": "ground", **shadowless,
             "transform": [{"scale": [HALF + 2, 1, HALF + 2]}]}
 
 
@@ -120,8 +123,8 @@ def forest(night):
         "name": "forest-night" if night else "forest",
         "description": ("the forest by night: the flashlight and five fireflies on Bezier loops, "
                         "each carrying its light") if night else
-                       ("a forest of 64 trees and 64 bushes on a textured ground, a sun, the "
-                        "flashlight and a sky"),
+                       ("a forest of 64 trees and 64 bushes on a textured ground, a sun casting "
+                        "the trees' shadows, the flashlight and a sky"),
         "size": [1280, 720],
         "background": [0.01, 0.01, 0.03] if night else [0.6, 0.75, 0.9],
         "colorSpace": "srgb",
@@ -129,7 +132,7 @@ def forest(night):
         "camera": {"eye": [0, 2.2, 16], "target": [0, 1.4, 0], "fovY": 55, "far": 120},
         "lights": [],
         "materials": materials(night),
-        "objects": [ground()] + plants(),
+        "objects": [ground(night)] + plants(),
         "sky": {"gradient": {"zenith": [0.005, 0.01, 0.04], "horizon": [0.03, 0.04, 0.08],
                              "nadir": [0.01, 0.01, 0.01]}} if night else
                {"gradient": {"zenith": [0.18, 0.38, 0.8], "horizon": [0.75, 0.83, 0.92],
@@ -151,7 +154,8 @@ def forest(night):
                                     "color": [1.2, 1.0, 0.45], "attenuation": [1, 0, 1.2]})
     else:
         scene["lights"] = [
-            {"type": "directional", "direction": [-0.5, -1, -0.35], "color": [1.0, 0.95, 0.85]},
+            {"type": "directional", "direction": [-0.5, -1, -0.35], "color": [1.0, 0.95, 0.85],
+             "castsShadows": True},
             {"type": "flashlight", "color": 0.5, "attenuation": [1, 0, 0.02],
              "innerDegrees": 12, "outerDegrees": 18}]
     return scene

@@ -62,7 +62,7 @@ float spotFactor(int i, vec3 L) {
 #if defined(SHADOWS)
 // shaders/shadows.glsl, composed after this file: the weight of light i's term at P, and of
 // the ambient term, in the part of the sum being formed (LIGHTING.md, "With shadows").
-float shadowWeight(int i, vec3 P, vec3 N);
+float shadowWeight(int i, vec3 P, vec3 N, vec3 L, vec3 radiance);
 float ambientWeight();
 #endif
 
@@ -98,7 +98,7 @@ vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
             }
         }
 #if defined(SHADOWS)
-        radiance *= shadowWeight(i, P, N);
+        radiance *= shadowWeight(i, P, N, f.L, radiance);
 #endif
         color += radiance * REFLECT(m, f);
     }

@@ -66,25 +66,34 @@ float shadowVisibility(int s, vec3 P, vec3 N) {
     if (uShadowSettings.y == 0) {
         return texture(uShadowMaps, vec4(at.xy, float(layer), depth));
     }
-    // PCF: a (2n+1)^2 grid of bilinear comparisons spanning the radius, n = ceil(radius / 1.5),
-    // so neighbouring taps are at most 1.5 texels apart.
+    // PCF: a k x k grid of comparisons over [-radius, radius] texels, each tap at the centre of
+    // its cell and itself filtered over 2 x 2 texels by the hardware; k = max(2, ceil(radius)),
+    // so neighbouring taps are at most 2 texels apart and the bilinear footprints meet. At the
+    // default radius 1.5 that is 4 taps: on llvmpipe each costs about as much as the lighting.
     float radius = uShadowFilter.x;
-    int n = int(ceil(radius / 1.5));
-    float step = n > 0 ? radius / float(n) * uShadowFilter.y : 0.0;
+    if (radius <= 0.0) {
+        return texture(uShadowMaps, vec4(at.xy, float(layer), depth));
+    }
+    int k = max(2, int(ceil(radius)));
+    float cell = 2.0 * radius / float(k) * uShadowFilter.y;
+    vec2 corner = at.xy - vec2(radius * uShadowFilter.y) + 0.5 * vec2(cell);
     float sum = 0.0;
-    for (int y = -n; y <= n; ++y) {
-        for (int x = -n; x <= n; ++x) {
-            vec2 uv = at.xy + vec2(float(x), float(y)) * step;
-            sum += texture(uShadowMaps, vec4(uv, float(layer), depth));
+    for (int y = 0; y < k; ++y) {
+        for (int x = 0; x < k; ++x) {
+            sum += texture(uShadowMaps, vec4(corner + vec2(float(x), float(y)) * cell,
+                                             float(layer), depth));
         }
     }
-    return sum / float((2 * n + 1) * (2 * n + 1));
+    return sum / float(k * k);
 }
 
-float shadowWeight(int i, vec3 P, vec3 N) {
+float shadowWeight(int i, vec3 P, vec3 N, vec3 L, vec3 radiance) {
     int s = uShadowOfLight[i].x;
     if (gShadowPart < 0) {
-        return s < 0 ? 1.0 : shadowVisibility(s, P, N);
+        // Where the light gives nothing anyway (behind the surface, outside a cone), the map
+        // is not read: the weight cannot change the colour there.
+        bool dark = dot(N, L) <= 0.0 || radiance == vec3(0.0);
+        return s < 0 || dark ? 1.0 : shadowVisibility(s, P, N);
     }
     if (gShadowPart == 0) {
         return s < 0 ? 1.0 : 0.0;
@@ -106,7 +115,9 @@ void shadeParts(vec3 P, vec3 N, vec3 tangent, out vec3 parts[SHADOW_PARTS]) {
 vec3 sumParts(vec3 parts[SHADOW_PARTS], vec3 P, vec3 N) {
     vec3 color = parts[0];
     for (int s = 0; s < uShadowSettings.x; ++s) {
-        color += shadowVisibility(s, P, N) * parts[s + 1];
+        if (parts[s + 1] != vec3(0.0)) { // a light that gives nothing here needs no lookup
+            color += shadowVisibility(s, P, N) * parts[s + 1];
+        }
     }
     return color;
 }
@@ -130,9 +141,11 @@ void shadeAffineParts(vec3 P, vec3 N, vec3 tangent, out vec3 K[SHADOW_PARTS],
 vec3 sumAffineParts(vec3 texel, vec3 K[SHADOW_PARTS], vec3 S[SHADOW_PARTS], vec3 P, vec3 N) {
     vec3 k = K[0], s = S[0];
     for (int i = 0; i < uShadowSettings.x; ++i) {
-        float v = shadowVisibility(i, P, N);
-        k += v * K[i + 1];
-        s += v * S[i + 1];
+        if (K[i + 1] != vec3(0.0) || S[i + 1] != vec3(0.0)) {
+            float v = shadowVisibility(i, P, N);
+            k += v * K[i + 1];
+            s += v * S[i + 1];
+        }
     }
     return texel * k + s;
 }
