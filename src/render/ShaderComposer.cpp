@@ -126,22 +126,25 @@ ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind ki
     return out;
 }
 
-ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
+// A pass that reads positions only: its vertex or fragment file after the one #define.
+static ComposedSource composePositionsStage(const ShaderSources& sources, GLenum stage,
+                                            const std::string& purpose, std::string_view vertexFile,
+                                            std::string_view fragmentFile) {
     ComposedSource out;
     out.text =
         "#version 330 core\n#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
-    out.sourceNames.push_back("<defines for picking>");
-    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "pick.vert" : "pick.frag");
+    out.sourceNames.push_back("<defines for " + purpose + ">");
+    appendFile(out, sources, stage == GL_VERTEX_SHADER ? vertexFile : fragmentFile);
     return out;
 }
 
+ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
+    return composePositionsStage(sources, stage, "picking", "pick.vert", "pick.frag");
+}
+
 ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage) {
-    ComposedSource out;
-    out.text =
-        "#version 330 core\n#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
-    out.sourceNames.push_back("<defines for the shadow pass>");
-    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "shadow-depth.vert" : "shadow-depth.frag");
-    return out;
+    return composePositionsStage(sources, stage, "the shadow pass", "shadow-depth.vert",
+                                 "shadow-depth.frag");
 }
 
 ComposedSource composeOverlayStage(const ShaderSources& sources, GLenum stage) {

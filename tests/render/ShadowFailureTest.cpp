@@ -44,36 +44,31 @@ render::ShadowTuning hugeBias() {
     return tuning;
 }
 
-// Floor pixels the reference sees lit (no boundary near) that come out darker by more than
-// 8/255: acne.
-int acnePixels(const io::Image& gpu, const reference::ReferenceImage& cpu) {
+// Compared pixels (no shadow boundary near) where the reference sees the light `blocked`
+// or not, that come out more than 8/255 `darker` (acne on lit pixels) or brighter (light
+// leaking into a shadow) than the reference.
+int wrongPixels(const io::Image& gpu, const reference::ReferenceImage& cpu, bool blocked,
+                bool darker) {
     int count = 0;
     for (int y = 0; y < gpu.height(); ++y) {
         for (int x = 0; x < gpu.width(); ++x) {
             const std::size_t i = static_cast<std::size_t>(y * gpu.width() + x);
-            if (!reference::isInterior(cpu, x, y) || cpu.shadowed[i] != 0) {
+            if (!reference::isInterior(cpu, x, y) || (cpu.shadowed[i] != 0) != blocked) {
                 continue;
             }
-            count += cpu.image.at(x, y).g - gpu.at(x, y).g > maxAllowedDifference ? 1 : 0;
+            const int brighter = gpu.at(x, y).g - cpu.image.at(x, y).g;
+            count += (darker ? -brighter : brighter) > maxAllowedDifference ? 1 : 0;
         }
     }
     return count;
 }
 
-// Pixels the reference sees blocked (no boundary near) that come out brighter by more than
-// 8/255: light leaking into the shadow.
+int acnePixels(const io::Image& gpu, const reference::ReferenceImage& cpu) {
+    return wrongPixels(gpu, cpu, false, true);
+}
+
 int leakingPixels(const io::Image& gpu, const reference::ReferenceImage& cpu) {
-    int count = 0;
-    for (int y = 0; y < gpu.height(); ++y) {
-        for (int x = 0; x < gpu.width(); ++x) {
-            const std::size_t i = static_cast<std::size_t>(y * gpu.width() + x);
-            if (!reference::isInterior(cpu, x, y) || cpu.shadowed[i] == 0) {
-                continue;
-            }
-            count += gpu.at(x, y).g - cpu.image.at(x, y).g > maxAllowedDifference ? 1 : 0;
-        }
-    }
-    return count;
+    return wrongPixels(gpu, cpu, true, false);
 }
 
 // A lit floor and nothing above it: every pixel is lit, so any darkening is acne.
