@@ -93,5 +93,33 @@ TEST(ShadowPass, MapsAreDrawnOnlyWhenSomethingTheyShowChanged) {
     EXPECT_LE(afterMove, 2u); // and the sun at most; the spot and the point light never
 }
 
+// Shadows switched off (the viewer's X) draw exactly the scene whose lights cast none, and a
+// scene without a shadow-casting light draws no map and compiles no SHADOWS program.
+TEST(ShadowPass, OffMeansExactlyTheSceneWithoutShadows) {
+    glContext();
+    render::Renderer renderer;
+    render::RendererOptions options;
+    options.shadows = false;
+    renderer.setOptions(options);
+    scene::Scene casting = parsed(sunOverPlane(lambert));
+    const io::Image off = render::renderOffscreen(renderer, casting, referenceTestSize);
+    EXPECT_FALSE(renderer.shadowsOn());
+
+    render::Renderer plain;
+    scene::Scene none = parsed(sunOverPlane(lambert));
+    scene::Light sun = none.lights.lights()[0];
+    sun.castsShadows = false;
+    none.lights.set(0, sun);
+    const io::Image without = render::renderOffscreen(plain, none, referenceTestSize);
+    EXPECT_FALSE(plain.shadowsOn());
+    EXPECT_EQ(plain.lastFrameStats().shadowLayers, 0u);
+    ASSERT_EQ(off.width(), without.width());
+    for (int y = 0; y < off.height(); ++y) {
+        for (int x = 0; x < off.width(); ++x) {
+            ASSERT_EQ(off.at(x, y), without.at(x, y)) << x << ", " << y;
+        }
+    }
+}
+
 } // namespace
 } // namespace shadelab::testing
