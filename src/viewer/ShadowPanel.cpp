@@ -12,10 +12,11 @@ void toggleShadows(render::Renderer& renderer) {
     renderer.setOptions(options);
 }
 
-void shadowsSection(scene::Scene& scene, render::Renderer& renderer) {
-    if (!ImGui::CollapsingHeader("Shadows")) {
+void shadowsSection(scene::Scene& scene, render::Renderer* rendererOrNull) {
+    if (rendererOrNull == nullptr || !ImGui::CollapsingHeader("Shadows")) {
         return;
     }
+    render::Renderer& renderer = *rendererOrNull;
     bool on = renderer.options().shadows;
     if (ImGui::Checkbox("shadows (X)", &on)) {
         toggleShadows(renderer);

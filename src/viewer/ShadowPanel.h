@@ -7,7 +7,8 @@
 
 namespace shadelab::viewer {
 
-void shadowsSection(scene::Scene& scene, render::Renderer& renderer);
+// Nothing without a renderer (a panel drawn for a test).
+void shadowsSection(scene::Scene& scene, render::Renderer* renderer);
 
 // The X key: shadow maps off, or on again.
 void toggleShadows(render::Renderer& renderer);

@@ -377,9 +377,7 @@ PanelRequests drawPanel(const PanelView& view) {
         selectionSection(view, requests);
         materialsSection(view, requests);
         lightsSection(view);
-        if (view.renderer != nullptr) {
-            shadowsSection(view.scene, *view.renderer);
-        }
+        shadowsSection(view.scene, view.renderer);
         displaySection(view);
         cameraSection(view, requests);
         framesSection(view);
