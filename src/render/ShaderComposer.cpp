@@ -86,6 +86,9 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
         out.text += "#define ATTRIB_INSTANCE_NORMAL_MATRIX " +
                     std::to_string(attribute::instanceNormalMatrix) + "\n";
     }
+    if (variant.shadows) {
+        out.text += "#define SHADOWS\n";
+    }
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
         out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
@@ -96,8 +99,12 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
                               std::string(lighting::shadingName(shading)) + ">");
     appendGenerated(out, "<MaterialBlock from lighting/Parameters.cpp>", materialBlockGlsl());
-    for (std::string_view file : {std::string_view("models.glsl"), std::string_view("output.glsl"),
-                                  std::string_view("lighting.glsl"), stageFile(stage)}) {
+    for (std::string_view file :
+         {std::string_view("models.glsl"), std::string_view("output.glsl"),
+          std::string_view("lighting.glsl"), std::string_view("shadows.glsl"), stageFile(stage)}) {
+        if (file == "shadows.glsl" && !variant.shadows) {
+            continue;
+        }
         appendFile(out, sources, file);
     }
     return out;
@@ -125,13 +132,25 @@ ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind ki
     return out;
 }
 
-ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
+// A pass that reads positions only: its vertex or fragment file after the one #define.
+static ComposedSource composePositionsStage(const ShaderSources& sources, GLenum stage,
+                                            const std::string& purpose, std::string_view vertexFile,
+                                            std::string_view fragmentFile) {
     ComposedSource out;
     out.text =
         "#version 330 core\n#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
-    out.sourceNames.push_back("<defines for picking>");
-    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "pick.vert" : "pick.frag");
+    out.sourceNames.push_back("<defines for " + purpose + ">");
+    appendFile(out, sources, stage == GL_VERTEX_SHADER ? vertexFile : fragmentFile);
     return out;
+}
+
+ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
+    return composePositionsStage(sources, stage, "picking", "pick.vert", "pick.frag");
+}
+
+ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage) {
+    return composePositionsStage(sources, stage, "the shadow pass", "shadow-depth.vert",
+                                 "shadow-depth.frag");
 }
 
 ComposedSource composeOverlayStage(const ShaderSources& sources, GLenum stage) {

@@ -84,6 +84,7 @@ struct ToggleLightMarkers {}; // M: a marker at each point and spot light, to dr
 // -- the window ---------------------------------------------------------------------------------
 struct ToggleFlashlight {}; // L: the camera's flashlight on and off (F is flat shading)
 struct ToggleSkyAnchor {};  // K: the sky stops following the camera and shows as a cube
+struct ToggleShadows {};    // X: shadow maps off and on (render::RendererOptions::shadows)
 struct TogglePanel {};      // H
 struct DismissError {};     // the panel's "dismiss"
 struct ResizeWindow {
@@ -95,7 +96,7 @@ using ViewerCommand =
     std::variant<HoldMove, Look, Pan, Zoom, ToggleCameraMode, ResetCamera, ChooseModel,
                  ChooseShading, SetMaterial, SetObjectModel, NextScene, LoadScene, Reload,
                  SaveScene, Screenshot, Click, GrabLight, DragLight, ReleaseLight, DeleteSelected,
-                 ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, TogglePanel,
-                 DismissError, ResizeWindow, Quit>;
+                 ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, ToggleShadows,
+                 TogglePanel, DismissError, ResizeWindow, Quit>;
 
 } // namespace shadelab::viewer

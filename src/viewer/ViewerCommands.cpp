@@ -9,6 +9,7 @@
 
 #include "io/PngFile.h"
 #include "scene/SceneWriter.h"
+#include "viewer/ShadowPanel.h"
 #include "viewer/Viewer.h"
 #include "viewer/ViewerPanel.h"
 
@@ -104,6 +105,10 @@ bool Viewer::applyToScene(const ViewerCommand& command) {
                 render::SkyAnchor anchor = session_->renderer().skyAnchor();
                 anchor.anchored = !anchor.anchored;
                 session_->renderer().setSkyAnchor(anchor);
+                return true;
+            },
+            [&](const ToggleShadows&) {
+                toggleShadows(session_->renderer());
                 return true;
             },
             [](const auto&) { return false; },
@@ -211,7 +216,8 @@ void Viewer::drawOverlay() {
                                                     .error = error_,
                                                     .selected = interaction_.selected(),
                                                     .lights = lights_,
-                                                    .timeSeconds = time_})
+                                                    .timeSeconds = time_,
+                                                    .renderer = &session_->renderer()})
                                        : drawErrorOnly(error_);
     for (const ViewerCommand& command : requests) {
         apply(command);

@@ -11,6 +11,7 @@
 #include "lighting/Registry.h"
 #include "viewer/KeyBindings.h"
 #include "viewer/PanelSections.h"
+#include "viewer/ShadowPanel.h"
 
 namespace shadelab::viewer {
 
@@ -144,6 +145,7 @@ PanelRequests drawPanel(const PanelView& view) {
         selectionSection(view, requests);
         materialsSection(view, requests);
         lightsSection(view);
+        shadowsSection(view.scene, view.renderer);
         displaySection(view);
         cameraSection(view, requests);
         framesSection(view);
