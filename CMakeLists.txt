@@ -39,6 +39,12 @@ if(SHADELAB_FUZZ)
     target_link_options(shadelab_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# `make web`: the same engine for the browser (cmake/Web.cmake); no tests, no command line.
+if(EMSCRIPTEN)
+    include(cmake/Web.cmake)
+    return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

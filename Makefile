@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build run test bench figures textures docs sanitize fuzz format clean
+.PHONY: all deps build run test bench figures textures docs web serve-web test-web sanitize fuzz format clean
 
 all: build
 
@@ -39,6 +39,25 @@ docs:
 	@scripts/deps.sh docs
 	dot -Tsvg docs/uml/core-classes.dot -o docs/images/core-classes.svg
 
+# The page: the same engine as WebAssembly on WebGL2, a static site in build-web/ (docs/web.md).
+# Debian's emscripten, offline; NODE_PATH lets it find Debian's acorn whatever node is first.
+WEB_DIR ?= build-web
+web:
+	@scripts/deps.sh web
+	NODE_PATH=/usr/share/nodejs emcmake cmake -S . -B $(WEB_DIR) -DCMAKE_BUILD_TYPE=Release
+	NODE_PATH=/usr/share/nodejs cmake --build $(WEB_DIR) -j$(JOBS)
+
+# Serves build-web/ on 127.0.0.1 only (PORT=8000 by default), for a browser on this machine.
+PORT ?= 8000
+serve-web:
+	@echo "shadelab: open http://127.0.0.1:$(PORT)/ (Ctrl+C stops)"
+	python3 -m http.server $(PORT) --bind 127.0.0.1 --directory $(WEB_DIR)
+
+# The page in headless Chromium (puppeteer-core), against native renders of build/shadelab.
+test-web: web build
+	@scripts/deps.sh web
+	scripts/test-web.sh $(WEB_DIR) $(BUILD_DIR)
+
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSHADELAB_SANITIZE=ON
@@ -54,4 +73,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')
 
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-fuzz
+	rm -rf $(BUILD_DIR) build-asan build-fuzz $(WEB_DIR)

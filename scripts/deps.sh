@@ -2,6 +2,8 @@
 # Installs the Debian 12 packages that shadelab needs to build, test and run.
 #   scripts/deps.sh        what `make build` and `make test` need
 #   scripts/deps.sh docs   that and graphviz, for `make docs` (the UML diagram) only
+#   scripts/deps.sh web    that and emscripten, chromium and npm, for `make web` and
+#                          `make test-web` (the page, docs/web.md)
 # As root it installs what is missing with apt-get; otherwise it prints the exact
 # command to run and stops, so a user is never surprised by a sudo prompt.
 set -euo pipefail
@@ -18,6 +20,14 @@ packages=(
 )
 if [[ ${1:-} == docs ]]; then
     packages+=(graphviz)
+fi
+if [[ ${1:-} == web ]]; then
+    packages+=(emscripten chromium)
+    # npm installs puppeteer-core (package-lock.json), which drives the system chromium. A
+    # machine with a node of its own (NodeSource's brings npm) keeps it.
+    if ! command -v npm >/dev/null; then
+        packages+=(npm)
+    fi
 fi
 
 missing=()

@@ -20,7 +20,18 @@ uniform mat3 uNormalMatrix; // transpose(inverse(mat3(uModel))), computed on the
 #endif
 // uView and uProjection: the Camera block of lighting.glsl.
 
-#if defined(SHADING_GOURAUD) && defined(TEXTURED)
+#if defined(FLAT_FACE_VERTICES)
+// Flat shading without a geometry stage (WebGL2): each vertex carries its face's normal, mean
+// tangent and centroid (render/FacedMesh.h), and does what flat.geom does for the face.
+layout(location = ATTRIB_FACE_CENTRE) in vec3 aFaceCentre;
+#if defined(TEXTURED)
+flat out vec3 gK;
+flat out vec3 gS;
+out vec2 gUv;
+#else
+flat out vec3 gColor;
+#endif
+#elif defined(SHADING_GOURAUD) && defined(TEXTURED)
 // The texel is known only per fragment, so the two parts of C = t (.) K + S travel unclamped.
 out vec3 vK;
 out vec3 vS;
@@ -31,7 +42,7 @@ out vec3 vWorldPosition;
 out vec3 vWorldNormal;
 out vec3 vWorldTangent;
 #endif
-#if defined(TEXTURED)
+#if defined(TEXTURED) && !defined(FLAT_FACE_VERTICES)
 out vec2 vUv;
 #endif
 
@@ -48,10 +59,21 @@ void main() {
 #endif
     vec3 tangent = mat3(MODEL_MATRIX) * aTangent;
     gl_Position = uProjection * uView * world;
+#if defined(FLAT_FACE_VERTICES)
+    vec3 centre = (MODEL_MATRIX * vec4(aFaceCentre, 1.0)).xyz;
+#if defined(TEXTURED)
+    gUv = aUv * uUvScale;
+    shadeAffine(centre, normal, tangent, gK, gS);
+#else
+    gColor = shade(centre, normal, tangent);
+#endif
+#else
 #if defined(TEXTURED)
     vUv = aUv * uUvScale;
 #endif
-#if defined(SHADING_GOURAUD) && defined(TEXTURED)
+#endif
+#if defined(FLAT_FACE_VERTICES)
+#elif defined(SHADING_GOURAUD) && defined(TEXTURED)
     shadeAffine(world.xyz, normal, tangent, vK, vS);
 #elif defined(SHADING_GOURAUD)
     vColor = shade(world.xyz, normal, tangent);

@@ -9,6 +9,12 @@ add_subdirectory(io)
 add_subdirectory(gl)
 add_subdirectory(platform)
 add_subdirectory(render)
+# The browser build (cmake/Web.cmake) stops here: the page (web/) takes the place of the
+# command line, the viewer and the figures.
+if(EMSCRIPTEN)
+    add_subdirectory(web)
+    return()
+endif()
 add_subdirectory(cli)
 add_subdirectory(viewer)
 add_subdirectory(figures)

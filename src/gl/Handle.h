@@ -3,7 +3,7 @@
 
 #include <utility>
 
-#include <epoxy/gl.h>
+#include "gl/Api.h"
 
 namespace shadelab::gl {
 

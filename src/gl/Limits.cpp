@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <epoxy/gl.h>
+#include "gl/Api.h"
 
 namespace shadelab::gl {
 

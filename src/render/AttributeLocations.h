@@ -2,7 +2,7 @@
 // The one place that numbers the vertex attributes. The composer passes these to GLSL as
 // #defines (ATTRIB_POSITION, ...), so the shaders can never disagree with the buffers.
 
-#include <epoxy/gl.h>
+#include "gl/Api.h"
 
 namespace shadelab::render::attribute {
 inline constexpr GLuint position = 0;
@@ -13,4 +13,6 @@ inline constexpr GLuint uv = 3;
 // four locations (4 to 7), a mat3 three (8 to 10).
 inline constexpr GLuint instanceModel = 4;
 inline constexpr GLuint instanceNormalMatrix = 8;
+// Flat shading without a geometry stage only (render/FacedMesh.h): the face's centroid.
+inline constexpr GLuint faceCentre = 11;
 } // namespace shadelab::render::attribute

@@ -16,7 +16,7 @@ add_library(shadelab_render STATIC
     ShaderSources.cpp ShaderComposer.cpp LightingProgram.cpp ProgramLibrary.cpp GpuMesh.cpp
     RenderTarget.cpp Renderer.cpp TextureCache.cpp SkyPass.cpp PickPass.cpp OverlayPass.cpp
     UniformBlocks.cpp SharedUniforms.cpp ViewFrustum.cpp Lod.cpp LodMeshes.cpp ClosedMeshes.cpp
-    DrawList.cpp InstanceBuffer.cpp ${SHADELAB_EMBEDDED_SHADERS})
+    DrawList.cpp InstanceBuffer.cpp FacedMesh.cpp ${SHADELAB_EMBEDDED_SHADERS})
 target_include_directories(shadelab_render PUBLIC ${PROJECT_SOURCE_DIR}/src
                                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(shadelab_render PUBLIC SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -1,8 +1,10 @@
 #include "render/GpuMesh.h"
 
 #include <cstddef>
+#include <numeric>
 
 #include "render/AttributeLocations.h"
+#include "render/FacedMesh.h"
 
 namespace shadelab::render {
 
@@ -23,6 +25,32 @@ GpuMesh::GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes)
     vao_.setAttribute(vertices_,
                       {attribute::tangent, 3, sizeof(Vertex), offsetof(Vertex, tangent)});
     vao_.setAttribute(vertices_, {attribute::uv, 2, sizeof(Vertex), offsetof(Vertex, uv)});
+}
+
+GpuMesh::GpuMesh(gl::Buffer vertices, gl::Buffer indices, GLsizei indexCount)
+    : vertices_(std::move(vertices)), indices_(std::move(indices)), indexCount_(indexCount) {
+    vao_.setIndices(indices_);
+    constexpr std::size_t stride = sizeof(FacedVertex);
+    constexpr std::size_t base = offsetof(FacedVertex, vertex);
+    vao_.setAttribute(vertices_,
+                      {attribute::position, 3, stride, base + offsetof(Vertex, position)});
+    vao_.setAttribute(vertices_, {attribute::normal, 3, stride, base + offsetof(Vertex, normal)});
+    vao_.setAttribute(vertices_,
+                      {attribute::tangent, 3, stride, base + offsetof(Vertex, tangent)});
+    vao_.setAttribute(vertices_, {attribute::uv, 2, stride, base + offsetof(Vertex, uv)});
+    vao_.setAttribute(vertices_,
+                      {attribute::faceCentre, 3, stride, offsetof(FacedVertex, faceCentre)});
+}
+
+GpuMesh GpuMesh::faced(const geometry::MeshData& mesh) {
+    const std::vector<FacedVertex> vertices = facedVertices(mesh);
+    std::vector<std::uint32_t> indices(vertices.size());
+    std::iota(indices.begin(), indices.end(), 0u);
+    return GpuMesh(gl::Buffer(GL_ARRAY_BUFFER, vertices.data(),
+                              vertices.size() * sizeof(FacedVertex)),
+                   gl::Buffer(GL_ELEMENT_ARRAY_BUFFER, indices.data(),
+                              indices.size() * sizeof(std::uint32_t)),
+                   static_cast<GLsizei>(indices.size()));
 }
 
 void GpuMesh::draw() const {

@@ -12,6 +12,9 @@ class GpuMesh {
 public:
     // `normalOffsetThreeBytes` is the (void*)3 teaching mistake (render/Teaching.h).
     explicit GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes = false);
+    // Three vertices per triangle, each carrying its face (render/FacedMesh.h): what flat
+    // shading draws where there is no geometry stage (gl::Capabilities::geometryShaders).
+    static GpuMesh faced(const geometry::MeshData& mesh);
 
     void draw() const;
     // Binds the VAO and leaves it bound: for a caller that adds per-instance attributes to it
@@ -20,6 +23,8 @@ public:
     GLsizei indexCount() const { return indexCount_; }
 
 private:
+    GpuMesh(gl::Buffer vertices, gl::Buffer indices, GLsizei indexCount);
+
     gl::VertexArray vao_;
     gl::Buffer vertices_;
     gl::Buffer indices_;

@@ -4,6 +4,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "gl/Capabilities.h"
 #include "lighting/Evaluate.h"
 #include "render/ClosedMeshes.h"
 #include "render/DrawList.h"
@@ -31,8 +32,16 @@ Renderer::CachedMesh& Renderer::cachedMesh(const std::shared_ptr<const geometry:
     return cached;
 }
 
-const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
-    return *cachedMesh(mesh).gpu;
+const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh,
+                                 lighting::Shading shading) {
+    CachedMesh& cached = cachedMesh(mesh);
+    if (shading != lighting::Shading::Flat || gl::capabilities().geometryShaders) {
+        return *cached.gpu;
+    }
+    if (!cached.faced) {
+        cached.faced = std::make_unique<GpuMesh>(GpuMesh::faced(*mesh));
+    }
+    return *cached.faced;
 }
 
 const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const BoundingSphere& world,
@@ -47,11 +56,12 @@ const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const Boundi
     const int level =
         chooseLevel(projectedRadiusPixels(world, camera.eye, camera.projection, viewportHeight),
                     static_cast<int>(cached.levels.size()) + 1);
+    const lighting::Shading shading = object.material.shading;
     if (level == 0) {
-        return *cached.gpu;
+        return gpuMesh(object.mesh, shading);
     }
     const auto coarse = cached.levels[static_cast<std::size_t>(level - 1)];
-    return gpuMesh(coarse);
+    return gpuMesh(coarse, shading);
 }
 
 void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeconds) {
@@ -134,7 +144,7 @@ void Renderer::drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>
                           shaderVariantOf(mistakes_, static_cast<bool>(object.texture)));
         program.use();
         ++stats_.programSwitches;
-        drawObject(program, object, world[i], gpuMesh(object.mesh), srgb);
+        drawObject(program, object, world[i], gpuMesh(object.mesh, object.material.shading), srgb);
     }
 }
 
@@ -172,7 +182,7 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
         item.texture = textured ? &textures_.surface(object.texture.texture) : nullptr;
         item.mesh = options_.levelOfDetail
                         ? &levelOfDetail(object, bounds.world, camera, viewportHeight)
-                        : &gpuMesh(object.mesh);
+                        : &gpuMesh(object.mesh, object.material.shading);
         item.distance = glm::length(bounds.world.centre - camera.eye);
         // A mirroring transform turns the winding round, and from inside a closed solid its
         // back faces are what shows: both are drawn two-sided.

@@ -55,6 +55,7 @@ private:
     struct CachedMesh {
         std::weak_ptr<const geometry::MeshData> source; // detects a freed and reused address
         std::unique_ptr<GpuMesh> gpu;
+        std::unique_ptr<GpuMesh> faced; // flat shading without a geometry stage, made when used
         bool normalOffsetThreeBytes = false;
         BoundingSphere bounds; // object space
         bool levelsBuilt = false;
@@ -68,7 +69,10 @@ private:
     };
 
     CachedMesh& cachedMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
-    const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
+    // The mesh as `shading` draws it: the shared one, or the faced copy (render/FacedMesh.h)
+    // where flat shading has no geometry stage.
+    const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh,
+                           lighting::Shading shading = lighting::Shading::Phong);
     const GpuMesh& levelOfDetail(const scene::Object& object, const BoundingSphere& world,
                                  const scene::CameraState& camera, int viewportHeight);
     void drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb);

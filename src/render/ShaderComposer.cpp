@@ -2,14 +2,21 @@
 
 #include <string_view>
 
+#include "gl/Capabilities.h"
 #include "gl/Shader.h"
 #include "lighting/Registry.h"
 #include "render/AttributeLocations.h"
 
 namespace shadelab::render {
 
+// Without a geometry stage (WebGL2), flat shading is computed in the vertex stage from meshes
+// whose vertices each carry their face (render/FacedMesh.h).
+static bool flatByFaceVertices(lighting::Shading shading) {
+    return shading == lighting::Shading::Flat && !gl::capabilities().geometryShaders;
+}
+
 std::vector<GLenum> stagesFor(lighting::Shading shading) {
-    if (shading == lighting::Shading::Flat) {
+    if (shading == lighting::Shading::Flat && !flatByFaceVertices(shading)) {
         return {GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER};
     }
     return {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
@@ -54,8 +61,9 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
                             lighting::Shading shading, GLenum stage, ShaderVariant variant) {
     const lighting::ModelInfo& info = lighting::model(model);
     ComposedSource out;
-    // GLSL 3.30 core runs on every context we create (4.5 core or the 3.3 fallback).
-    out.text = "#version 330 core\n";
+    // GLSL 3.30 core runs on every desktop context we create (4.5 core or the 3.3 fallback);
+    // the browser gets GLSL ES 3.00 (gl/Capabilities.h).
+    out.text = std::string(gl::capabilities().glslHeader);
     out.text += "#define " + std::string(shadingDefine(shading)) + "\n";
     out.text += "#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
     out.text += "#define ATTRIB_NORMAL " + std::to_string(attribute::normal) + "\n";
@@ -64,6 +72,10 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     out.text += "#define REFLECT " + std::string(info.glslFunction) + "\n";
     out.text += "#define AMBIENT " + std::string(info.glslAmbient) + "\n";
     out.text += std::string("#define MODEL_USES_LIGHTS ") + (info.usesLights ? "1" : "0") + "\n";
+    if (flatByFaceVertices(shading)) {
+        out.text += "#define FLAT_FACE_VERTICES\n";
+        out.text += "#define ATTRIB_FACE_CENTRE " + std::to_string(attribute::faceCentre) + "\n";
+    }
     if (variant.textured) {
         out.text += "#define TEXTURED\n";
     }
@@ -99,7 +111,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
 
 ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind kind, GLenum stage) {
     ComposedSource out;
-    out.text = "#version 330 core\n";
+    out.text = std::string(gl::capabilities().glslHeader);
     switch (kind) {
     case scene::Sky::Kind::Gradient:
         out.text += "#define SKY_GRADIENT\n";
@@ -121,8 +133,8 @@ ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind ki
 
 ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
     ComposedSource out;
-    out.text =
-        "#version 330 core\n#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n";
+    out.text = std::string(gl::capabilities().glslHeader) + "#define ATTRIB_POSITION " +
+               std::to_string(attribute::position) + "\n";
     out.sourceNames.push_back("<defines for picking>");
     appendFile(out, sources, stage == GL_VERTEX_SHADER ? "pick.vert" : "pick.frag");
     return out;
@@ -133,7 +145,7 @@ ComposedSource composeOverlayStage(const ShaderSources& sources, GLenum stage) {
         return composePickStage(sources, stage);
     }
     ComposedSource out;
-    out.text = "#version 330 core\n";
+    out.text = std::string(gl::capabilities().glslHeader);
     out.sourceNames.push_back("<defines for the overlay>");
     appendFile(out, sources, "overlay.frag");
     return out;

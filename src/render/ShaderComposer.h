@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <epoxy/gl.h>
+#include "gl/Api.h"
 
 #include "lighting/Material.h"
 #include "render/ShaderSources.h"

@@ -17,6 +17,7 @@ declare -A allowed=(
     [viewer]="viewer cli render platform scene geometry lighting io"
     [figures]="figures cli render platform scene geometry lighting io"
     [app]="app cli viewer figures render platform reference scene geometry lighting io gl"
+    [web]="web viewer render platform scene geometry lighting io gl"
 )
 
 status=0

@@ -1,0 +1,33 @@
+#pragma once
+// What the current GL offers beyond what the desktop's 3.3 core and WebGL2 share. The renderer
+// asks here and takes a path both can run, instead of spreading #ifdefs through render/.
+// docs/web.md lists what each flag changes.
+
+#include <string_view>
+
+namespace shadelab::gl {
+
+struct Capabilities {
+    // Flat shading's face colour comes from flat.geom; without it, from per-face vertices.
+    bool geometryShaders = true;
+    // glPolygonMode (the viewer's wireframe outline); absent from GLES and WebGL2.
+    bool polygonMode = true;
+    // glReadPixels of GL_DEPTH_COMPONENT (the world point of a pick); absent from WebGL2.
+    bool depthReadback = true;
+    // "#version 330 core", or "#version 300 es" with precision qualifiers.
+    std::string_view glslHeader = "#version 330 core\n";
+};
+
+// What this build's GL offers (desktop or web); the same for every context of the process.
+const Capabilities& capabilities();
+
+// For tests on the desktop: run the paths the browser takes (for example flat shading
+// without a geometry shader) and compare them with the reference. Programs already built
+// keep their old GLSL, so use a new Renderer after a change.
+void overrideCapabilities(const Capabilities& capabilities);
+void restoreCapabilities();
+
+// The target's own answer (CapabilitiesDesktop.cpp or CapabilitiesWeb.cpp, chosen by CMake).
+Capabilities platformCapabilities();
+
+} // namespace shadelab::gl

@@ -1,0 +1,12 @@
+// The desktop: every context we make is 3.3 core or newer (platform/), which has geometry
+// shaders, glPolygonMode and depth readback.
+
+#include "gl/Capabilities.h"
+
+namespace shadelab::gl {
+
+Capabilities platformCapabilities() {
+    return {};
+}
+
+} // namespace shadelab::gl

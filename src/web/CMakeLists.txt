@@ -1,0 +1,17 @@
+# The page's engine: the shared layers, the camera controller of the viewer, and the few
+# functions the page calls (WebApi.cpp). Linked into shadelab.js + shadelab.wasm beside the
+# hand-written index.html, app.js and style.css of web/, which are copied next to them.
+add_executable(shadelab_web
+    WebApi.cpp WebSession.cpp Describe.cpp ParameterTable.cpp
+    ${PROJECT_SOURCE_DIR}/src/viewer/CameraController.cpp)
+set_target_properties(shadelab_web PROPERTIES OUTPUT_NAME shadelab SUFFIX .js
+                                              RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(shadelab_web PRIVATE
+    shadelab_render shadelab_platform shadelab_scene shadelab_lighting shadelab_io
+    nlohmann_json::nlohmann_json glm::glm shadelab_warnings)
+target_link_options(shadelab_web PRIVATE
+    -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
+    -sENVIRONMENT=web -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8)
+foreach(file index.html app.js page.js style.css)
+    configure_file(${PROJECT_SOURCE_DIR}/web/${file} ${PROJECT_BINARY_DIR}/${file} COPYONLY)
+endforeach()

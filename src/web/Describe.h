@@ -1,0 +1,22 @@
+#pragma once
+// The page's view of a WebSession as JSON: describe() lists what the controls offer (every
+// built-in scene, every model with its parameters from the registry, the shading modes and
+// tone curves) and the current state; apply() takes changes in the same words.
+//
+// apply() keys, each optional: "scene" (a built-in's name), "model" and "shading" (a name, or
+// null for the scene's own), "preset" (bool), "values" ({key: [numbers]}, merged; a new model
+// clears them), "light" ([x, y, z]), "exposure" (EV), "tonemap" (a name), "flashlight" and
+// "skyAnchor" (true toggles). An unknown name throws, naming the key and what it accepts.
+
+#include <nlohmann/json.hpp>
+
+#include "web/WebSession.h"
+
+namespace shadelab::web {
+
+nlohmann::json describe(WebSession& session);
+void apply(WebSession& session, const nlohmann::json& changes);
+// {"pixel", "object", "index", "position"}, as a line of `shadelab pick`.
+nlohmann::json pickJson(WebSession& session, int x, int y);
+
+} // namespace shadelab::web

@@ -1,0 +1,190 @@
+#include "web/WebSession.h"
+
+#include "gl/Api.h"
+#include "scene/SceneLoader.h"
+#include "web/ParameterTable.h"
+
+namespace shadelab::web {
+
+WebSession::WebSession(int width, int height)
+    : context_(width, height), renderer_(std::make_unique<render::Renderer>()),
+      controller_(scene::CameraDesc{}) {
+    // Full detail, as `shadelab render` draws (LOD would change the triangles the comparison
+    // with the native picture sees); instancing changes no pixel and saves draw calls.
+    renderer_->setOptions({.instancing = true});
+    target_.resize(width, height);
+    if (const auto failure = load("four-spheres")) {
+        throw std::runtime_error(*failure);
+    }
+}
+
+std::optional<std::string> WebSession::load(const std::string& pathOrName) {
+    try {
+        adopt(std::make_unique<scene::Scene>(scene::loadScene(pathOrName)), pathOrName);
+        return std::nullopt;
+    } catch (const std::exception& error) {
+        return std::string(error.what());
+    }
+}
+
+void WebSession::adopt(std::unique_ptr<scene::Scene> next, const std::string& name) {
+    scene_ = std::move(next);
+    sceneName_ = name;
+    loadedObjects_.clear();
+    for (const scene::Object& object : scene_->objects) {
+        loadedObjects_.push_back(object.material);
+    }
+    loadedNamed_.clear();
+    for (const auto& [key, material] : scene_->materials) {
+        loadedNamed_[key] = material.params;
+    }
+    loadedAmbient_ = scene_->lights.ambient();
+    controller_.reset(scene_->camera.desc());
+    pick_.reset();
+    rebuildMaterials();
+}
+
+lighting::ModelId WebSession::activeModel() const {
+    if (choices_.model) {
+        return *choices_.model;
+    }
+    for (const scene::Object& object : scene_->objects) {
+        if (object.mesh) {
+            return object.material.model;
+        }
+    }
+    return lighting::defaultModel();
+}
+
+void WebSession::choose(const Choices& choices) {
+    choices_ = choices;
+    rebuildMaterials();
+}
+
+// From the materials as loaded, in `render`'s order: --model, --shading, --preset; then the
+// sliders, on every material of the active model.
+void WebSession::rebuildMaterials() {
+    for (std::size_t i = 0; i < scene_->objects.size(); ++i) {
+        scene_->objects[i].material = loadedObjects_[i];
+    }
+    for (auto& [key, material] : scene_->materials) {
+        material.params = loadedNamed_[key];
+    }
+    scene_->lights.setAmbient(loadedAmbient_);
+    if (choices_.model) {
+        scene_->overrideModel(*choices_.model);
+    }
+    if (choices_.shading) {
+        scene_->overrideShading(*choices_.shading);
+    }
+    if (choices_.preset) {
+        scene_->applyPresets(loadedAmbient_);
+    }
+    const lighting::ModelId active = activeModel();
+    const auto parameters = parametersOf(lighting::model(active));
+    for (scene::Object& object : scene_->objects) {
+        if (object.material.model != active) {
+            continue;
+        }
+        for (const WebParameter& p : parameters) {
+            const auto value = choices_.values.find(std::string(p.key));
+            if (value == choices_.values.end() || value->second.empty()) {
+                continue;
+            }
+            const std::vector<float>& v = value->second;
+            if (p.scalar != nullptr) {
+                object.material.*(p.scalar) = v[0];
+            } else if (p.color != nullptr && v.size() >= 3) {
+                object.material.*(p.color) = glm::vec3(v[0], v[1], v[2]);
+            } else if (p.kind == WebParameter::Kind::Distribution) {
+                object.material.distribution = static_cast<lighting::Distribution>(v[0] > 0.5f);
+            }
+        }
+    }
+    scene_->display = choices_.display;
+}
+
+std::vector<float> WebSession::valueOf(const std::string& key) const {
+    const lighting::ModelId active = activeModel();
+    for (const scene::Object& object : scene_->objects) {
+        if (!object.mesh || object.material.model != active) {
+            continue;
+        }
+        for (const WebParameter& p : parametersOf(lighting::model(active))) {
+            if (p.key != key) {
+                continue;
+            }
+            if (p.scalar != nullptr) {
+                return {object.material.*(p.scalar)};
+            }
+            if (p.color != nullptr) {
+                const glm::vec3 c = object.material.*(p.color);
+                return {c.r, c.g, c.b};
+            }
+            return {static_cast<float>(object.material.distribution)};
+        }
+    }
+    return {};
+}
+
+glm::vec3 WebSession::lightVector() const {
+    const auto& lights = scene_->lights.lights();
+    if (lights.empty()) {
+        return glm::vec3(0.0f);
+    }
+    const scene::Light& light = lights.front();
+    return light.type == scene::LightType::Directional ? light.direction : light.position;
+}
+
+void WebSession::setLightVector(const glm::vec3& value) {
+    if (scene_->lights.lights().empty()) {
+        return;
+    }
+    scene::Light light = scene_->lights.lights().front();
+    (light.type == scene::LightType::Directional ? light.direction : light.position) = value;
+    scene_->lights.set(0, light);
+}
+
+void WebSession::toggleFlashlight() {
+    const auto& lights = scene_->lights.lights();
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        if (lights[i].type == scene::LightType::Flashlight) {
+            scene::Light light = lights[i];
+            light.enabled = !light.enabled;
+            scene_->lights.set(i, light);
+            return;
+        }
+    }
+    scene::Light flashlight;
+    flashlight.type = scene::LightType::Flashlight;
+    scene_->lights.add(flashlight);
+    scene_->carryFlashlights();
+}
+
+void WebSession::toggleSkyAnchor() {
+    render::SkyAnchor anchor = renderer_->skyAnchor();
+    anchor.anchored = !anchor.anchored;
+    renderer_->setSkyAnchor(anchor);
+}
+
+void WebSession::resize(int width, int height) {
+    context_.resize(width, height);
+    target_.resize(width, height);
+}
+
+void WebSession::frame(double dtSeconds) {
+    controller_.update(dtSeconds, scene_->camera);
+    renderer_->render(*scene_, target_);
+}
+
+std::optional<render::PickHit> WebSession::pick(int x, int y) {
+    if (!pick_) {
+        pick_ = std::make_unique<render::PickPass>();
+    }
+    pick_->draw(*scene_, {target_.width(), target_.height()});
+    const std::optional<render::PickHit> hit = pick_->at(x, y);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return hit;
+}
+
+} // namespace shadelab::web

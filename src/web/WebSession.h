@@ -1,0 +1,77 @@
+#pragma once
+// What the page shows: one scene as loaded, the page's choices on top of it (model, shading,
+// preset, slider values, light, exposure, tone map), the camera the user flies, and the
+// Renderer that draws it into the canvas. Every choice is applied as `shadelab render`
+// applies --model, --shading and --preset, so a picture of the page equals the native one.
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/Image.h"
+#include "lighting/Evaluate.h"
+#include "platform/WebContext.h"
+#include "render/PickPass.h"
+#include "render/RenderTarget.h"
+#include "render/Renderer.h"
+#include "scene/Scene.h"
+#include "viewer/CameraController.h"
+
+namespace shadelab::web {
+
+struct Choices {
+    std::optional<lighting::ModelId> model; // empty: each object's own
+    std::optional<lighting::Shading> shading;
+    bool preset = false;
+    std::map<std::string, std::vector<float>> values; // slider edits of the active model
+    lighting::DisplayTransform display;
+};
+
+class WebSession {
+public:
+    WebSession(int width, int height); // makes the WebGL2 context; loads four-spheres
+    // A built-in scene's name or a file in the page's memory file system. On an error the
+    // last good scene stays, and the loader's one-line message is returned.
+    std::optional<std::string> load(const std::string& pathOrName);
+    // Replaces the choices; the materials are rebuilt from the scene as loaded.
+    void choose(const Choices& choices);
+    const Choices& choices() const { return choices_; }
+    lighting::ModelId activeModel() const;
+    std::vector<float> valueOf(const std::string& key) const;
+
+    // The first light's position (or direction, for a directional light).
+    glm::vec3 lightVector() const;
+    void setLightVector(const glm::vec3& value);
+    void toggleFlashlight();
+    void toggleSkyAnchor();
+
+    viewer::CameraController& camera() { return controller_; }
+    void resize(int width, int height);
+    void frame(double dtSeconds);
+    io::Image readBack() const { return target_.readBack(); }
+    std::optional<render::PickHit> pick(int x, int y);
+
+    scene::Scene& scene() { return *scene_; }
+    const std::string& sceneName() const { return sceneName_; }
+    const render::FrameStats& stats() const { return renderer_->lastFrameStats(); }
+
+private:
+    void adopt(std::unique_ptr<scene::Scene> next, const std::string& name);
+    void rebuildMaterials();
+
+    platform::WebContext context_;
+    std::unique_ptr<render::Renderer> renderer_;
+    render::DefaultFramebufferTarget target_;
+    std::unique_ptr<scene::Scene> scene_;
+    std::string sceneName_;
+    std::vector<lighting::Material> loadedObjects_;         // as the file gives them
+    std::map<std::string, lighting::Material> loadedNamed_; // its named materials
+    glm::vec3 loadedAmbient_{1.0f};
+    Choices choices_;
+    viewer::CameraController controller_;
+    std::unique_ptr<render::PickPass> pick_;
+};
+
+} // namespace shadelab::web

@@ -1,0 +1,175 @@
+// make test-web: the page of build-web/ in Debian's headless chromium (puppeteer-core, the
+// system browser), against native renders that scripts/test-web.sh made with build/shadelab.
+//   node tests/web/test-web.mjs WEB_DIR NATIVE_DIR [SCREENSHOT_DIR]
+// NATIVE_DIR holds MODEL-SHADING.png (four-spheres, 320x240) and pick.jsonl.
+import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
+import {resolve, join} from 'node:path';
+import puppeteer from 'puppeteer-core';
+import {serve, readPng, compareInterior, brightness, distinctColours, median} from './support.mjs';
+
+const [webDir, nativeDir, shotDir = ''] = process.argv.slice(2).map((p) => p && resolve(p));
+const W = 320, H = 240;
+let failures = 0, passes = 0;
+function check(ok, what) {
+  ok ? ++passes : ++failures;
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+}
+
+// The flags that give WebGL2 through ANGLE on SwiftShader, and a browser that talks to no one.
+const browser = await puppeteer.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  userDataDir: join(process.env.TMPDIR || '/tmp', `shadelab-chromium-${process.pid}`),
+  args: ['--headless=new', '--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader',
+         '--enable-unsafe-swiftshader', '--disable-background-networking',
+         '--disable-component-update', '--disable-sync', '--no-first-run'],
+});
+const server = await serve(webDir);
+const messages = [];
+
+async function open(query) {
+  const page = await browser.newPage();
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') messages.push(`${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => messages.push(`pageerror: ${e.message}`));
+  const started = Date.now();
+  await page.goto(server.url + query);
+  await page.waitForFunction(() => window.shadelabReady === true && window.shadelab, {timeout: 60000});
+  return {page, firstFrameMs: Date.now() - started};
+}
+const pixels = (page) => page.evaluate(() => window.shadelab.pixels()).then((a) => Uint8Array.from(a));
+const apply = (page, changes) => page.evaluate((c) => window.shadelab.apply(c), changes);
+async function shot(page, name) {
+  if (shotDir) await page.screenshot({path: join(shotDir, name + '.png'), fullPage: true});
+}
+
+try {
+  if (shotDir) mkdirSync(shotDir, {recursive: true});
+  const {page, firstFrameMs} = await open(`?scene=four-spheres&size=${W}x${H}`);
+  console.log(`first frame: ${firstFrameMs} ms after navigation`);
+  const renderer = await page.evaluate(() => window.shadelab.renderer());
+  check(/SwiftShader|ANGLE/i.test(renderer) && renderer !== 'no WebGL2', `WebGL2 context (${renderer})`);
+  await shot(page, 'four-spheres');
+
+  // Every model in every mode against `shadelab render` at the same size.
+  const models = (await page.evaluate(() => window.shadelab.describe())).models.map((m) => m.name);
+  const worst = [];
+  for (const model of models) {
+    for (const shading of ['flat', 'gouraud', 'phong']) {
+      await apply(page, {model, shading});
+      const web = await pixels(page);
+      const native = readPng(join(nativeDir, `${model}-${shading}.png`));
+      const c = compareInterior(native.rgba, web, W, H);
+      worst.push(c.fraction);
+      check(c.interior > 2000 && c.fraction >= 0.995 && c.max <= 8,
+            `${model}/${shading}: ${(100 * c.fraction).toFixed(2)} % of ${c.interior} interior pixels within 2/255, max ${c.max}`);
+    }
+  }
+  console.log(`lowest share within 2/255 over the 24 pairs: ${(100 * Math.min(...worst)).toFixed(2)} %`);
+
+  // The controls move the picture the expected way.
+  await apply(page, {model: 'phong', shading: 'phong', preset: false});
+  const base = brightness(await pixels(page), W, H);
+  await apply(page, {values: {rd: [0.9, 0.9, 0.9]}});
+  const light = brightness(await pixels(page), W, H);
+  await apply(page, {values: {rd: [0.1, 0.1, 0.1]}});
+  const dark = brightness(await pixels(page), W, H);
+  check(light.mean > dark.mean + 5, `rd slider: brighter with rd 0.9 (${light.mean.toFixed(1)}) than 0.1 (${dark.mean.toFixed(1)})`);
+  await apply(page, {values: {h: [4]}});
+  const wide = brightness(await pixels(page), W, H);
+  await apply(page, {values: {h: [256]}});
+  const narrow = brightness(await pixels(page), W, H);
+  check(wide.mean > narrow.mean, `h slider: a lower exponent spreads the highlight (${wide.mean.toFixed(1)} > ${narrow.mean.toFixed(1)})`);
+  await shot(page, 'after-slider');
+  await apply(page, {model: 'lambert', values: {}});
+  const lambert = await pixels(page);
+  await apply(page, {model: 'phong'});
+  const phong = await pixels(page);
+  const maxOf = (p) => Math.max(...p.filter((_, i) => i % 4 !== 3));
+  check(maxOf(phong) > maxOf(lambert), `model: phong's highlights are brighter than lambert's (${maxOf(phong)} > ${maxOf(lambert)})`);
+  await apply(page, {shading: 'flat'});
+  const flat = await pixels(page);
+  check(distinctColours(flat) < distinctColours(phong), `shading: flat has fewer colours than phong (${distinctColours(flat)} < ${distinctColours(phong)})`);
+  await shot(page, 'after-shading-flat');
+  await apply(page, {shading: 'phong'});
+  const state = (await page.evaluate(() => window.shadelab.describe())).state;
+  const [lx, ly, lz] = state.light;
+  await apply(page, {light: [-Math.abs(lx) - 5, ly, lz]});
+  const left = brightness(await pixels(page), W, H);
+  await apply(page, {light: [Math.abs(lx) + 5, ly, lz]});
+  const right = brightness(await pixels(page), W, H);
+  check(right.centroidX > left.centroidX, `light: moved right, the light moves right (${left.centroidX.toFixed(1)} -> ${right.centroidX.toFixed(1)})`);
+  await apply(page, {light: [lx, ly, lz], exposure: 1});
+  const exposed = brightness(await pixels(page), W, H);
+  check(exposed.mean > base.mean, `exposure: +1 EV is brighter (${exposed.mean.toFixed(1)} > ${base.mean.toFixed(1)})`);
+  await apply(page, {exposure: 0});
+
+  // A bad scene file: the loader's located error, and the last good scene stays.
+  const before = await pixels(page);
+  const bad = await page.evaluate(() => window.shadelab.open('bad.json', '{\n  "objects": [\n    {"mesh": "spheer"}\n  ]\n}\n'));
+  const shown = await page.$eval('#error', (e) => e.textContent);
+  const after = await pixels(page);
+  check(/bad\.json:\d+/.test(shown) && /spheer/.test(shown), `bad scene file: the page shows "${shown}"`);
+  check(Buffer.compare(Buffer.from(before), Buffer.from(after)) === 0 && bad.error, 'bad scene file: the last good scene stays');
+  await shot(page, 'bad-scene');
+
+  // Picking: the same object and point as `shadelab pick` at three pixels.
+  await apply(page, {model: null, shading: null, preset: false});
+  for (const line of readFileSync(join(nativeDir, 'pick.jsonl'), 'utf8').trim().split('\n')) {
+    const expected = JSON.parse(line);
+    const got = await page.evaluate((p) => window.shadelab.pick(p[0], p[1]), expected.pixel);
+    const near = !expected.position || (got.position &&
+      got.position.every((v, i) => Math.abs(v - expected.position[i]) < 0.02));
+    check(got.object === expected.object && got.index === expected.index && near,
+          `pick ${expected.pixel}: ${got.object} #${got.index} ${got.position || ''} (native: ${expected.object} #${expected.index} ${expected.position || ''})`);
+  }
+  await page.close();
+
+  // The URL restores the state, and follows it.
+  const query = `?scene=forest&model=cook-torrance&shading=gouraud&preset=1&size=${W}x${H}`;
+  const {page: linked} = await open(query);
+  const restored = (await linked.evaluate(() => window.shadelab.describe())).state;
+  check(restored.scene === 'forest' && restored.model === 'cook-torrance' &&
+        restored.shading === 'gouraud' && restored.preset === true, `URL ${query} restores the state`);
+  await shot(linked, 'forest-link');
+  await apply(linked, {model: 'ward', shading: 'flat'});
+  const search = await linked.evaluate(() => location.search);
+  check(search.includes('model=ward') && search.includes('shading=flat') && search.includes('scene=forest'),
+        `the URL follows a change (${search})`);
+  const wardPixels = await pixels(linked);
+  const {page: again} = await open(search);
+  check(Buffer.compare(Buffer.from(await pixels(again)), Buffer.from(wardPixels)) === 0,
+        'opening the followed URL gives the same picture');
+  await again.close();
+
+  // Every built-in scene draws a picture.
+  const scenes = (await linked.evaluate(() => window.shadelab.describe())).scenes;
+  await apply(linked, {model: null, shading: null, preset: false});
+  for (const scene of scenes) {
+    await apply(linked, {scene});
+    const colours = distinctColours(await pixels(linked));
+    check(colours >= 16, `${scene}: not blank (${colours} colours)`);
+    if (scene === 'forest') await shot(linked, 'forest');
+  }
+
+  // Frame times (requestAnimationFrame intervals) for docs/performance.md.
+  for (const scene of ['four-spheres', 'forest']) {
+    await apply(linked, {scene});
+    const t = await linked.evaluate(() => window.shadelab.measure(60));
+    console.log(`frame time ${scene} ${W}x${H}: median ${median(t.intervals).toFixed(2)} ms between frames, ` +
+                `${median(t.cpu).toFixed(2)} ms in the engine's call`);
+  }
+  await linked.close();
+
+  const unexpected = messages.filter((m) => !/GPU stall due to ReadPixels/.test(m));
+  check(unexpected.length === 0, `no console error or warning${unexpected.length ? ': ' + unexpected.join(' | ') : ''}`);
+} catch (error) {
+  check(false, `the test itself: ${error.stack || error}`);
+} finally {
+  await browser.close();
+  server.close();
+}
+writeFileSync(join(process.env.TMPDIR || '/tmp', 'shadelab-test-web.txt'), `${passes} ${failures}\n`);
+console.log(`test-web: ${passes} passed, ${failures} failed`);
+process.exit(failures ? 1 : 0);
