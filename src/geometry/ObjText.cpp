@@ -2,6 +2,8 @@
 
 #include "geometry/ObjText.h"
 
+#include "geometry/FloatText.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -61,7 +63,10 @@ void appendNumber(std::string& out, std::string_view token, std::size_t line) {
     if (!token.empty() && token.front() == '+') {
         ++first; // from_chars takes no plus sign; OBJ writers sometimes do
     }
-    const auto [end, error] = std::from_chars(first, last, value);
+    const ParsedDouble parsed = parseDouble(first, last);
+    const char* end = parsed.end;
+    const std::errc error = parsed.error;
+    value = parsed.value;
     if (error == std::errc::result_out_of_range ||
         (error == std::errc() && end == last &&
          (!std::isfinite(value) || std::abs(value) > std::numeric_limits<float>::max()))) {
@@ -70,11 +75,8 @@ void appendNumber(std::string& out, std::string_view token, std::size_t line) {
     if (error != std::errc() || end != last) {
         fail(line, shown(token) + " is not a number");
     }
-    std::array<char, 32> buffer{};
-    const auto written = std::to_chars(buffer.data(), buffer.data() + buffer.size(),
-                                       static_cast<double>(static_cast<float>(value)));
     out += ' ';
-    out.append(buffer.data(), written.ptr);
+    out += shortestText(static_cast<double>(static_cast<float>(value)));
 }
 
 // "v x y z [w | r g b]" keeps x y z; "vn x y z"; "vt u [v [w]]" keeps u v.

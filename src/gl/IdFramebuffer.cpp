@@ -55,13 +55,14 @@ void IdFramebuffer::bindAndClear() const {
 }
 
 std::uint32_t IdFramebuffer::idAt(int x, int yFromBottom) const {
-    GLuint id = 0;
+    // RGBA_INTEGER: the one integer format every GL and WebGL2 reads back; id is its red.
+    GLuint id[4] = {0, 0, 0, 0};
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, yFromBottom, 1, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &id);
+    glReadPixels(x, yFromBottom, 1, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT, id);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    return id;
+    return id[0];
 }
 
 float IdFramebuffer::depthAt(int x, int yFromBottom) const {

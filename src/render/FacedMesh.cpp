@@ -13,8 +13,8 @@ std::vector<FacedVertex> facedVertices(const geometry::MeshData& mesh) {
                                         &mesh.vertices[mesh.indices[t + 2]]};
         // As flat.geom and the reference do it, but before the model matrix: the normal
         // matrix then carries the normal to world space, as it does every vertex normal.
-        glm::vec3 face = glm::cross(v[1]->position - v[0]->position,
-                                    v[2]->position - v[0]->position);
+        glm::vec3 face =
+            glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position);
         const float length = glm::length(face);
         face = length > 0.0f ? face / length : v[0]->normal;
         if (glm::dot(face, v[0]->normal + v[1]->normal + v[2]->normal) < 0.0f) {

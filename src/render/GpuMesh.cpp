@@ -35,8 +35,7 @@ GpuMesh::GpuMesh(gl::Buffer vertices, gl::Buffer indices, GLsizei indexCount)
     vao_.setAttribute(vertices_,
                       {attribute::position, 3, stride, base + offsetof(Vertex, position)});
     vao_.setAttribute(vertices_, {attribute::normal, 3, stride, base + offsetof(Vertex, normal)});
-    vao_.setAttribute(vertices_,
-                      {attribute::tangent, 3, stride, base + offsetof(Vertex, tangent)});
+    vao_.setAttribute(vertices_, {attribute::tangent, 3, stride, base + offsetof(Vertex, tangent)});
     vao_.setAttribute(vertices_, {attribute::uv, 2, stride, base + offsetof(Vertex, uv)});
     vao_.setAttribute(vertices_,
                       {attribute::faceCentre, 3, stride, offsetof(FacedVertex, faceCentre)});
@@ -46,11 +45,10 @@ GpuMesh GpuMesh::faced(const geometry::MeshData& mesh) {
     const std::vector<FacedVertex> vertices = facedVertices(mesh);
     std::vector<std::uint32_t> indices(vertices.size());
     std::iota(indices.begin(), indices.end(), 0u);
-    return GpuMesh(gl::Buffer(GL_ARRAY_BUFFER, vertices.data(),
-                              vertices.size() * sizeof(FacedVertex)),
-                   gl::Buffer(GL_ELEMENT_ARRAY_BUFFER, indices.data(),
-                              indices.size() * sizeof(std::uint32_t)),
-                   static_cast<GLsizei>(indices.size()));
+    return GpuMesh(
+        gl::Buffer(GL_ARRAY_BUFFER, vertices.data(), vertices.size() * sizeof(FacedVertex)),
+        gl::Buffer(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(std::uint32_t)),
+        static_cast<GLsizei>(indices.size()));
 }
 
 void GpuMesh::draw() const {

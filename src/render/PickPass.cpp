@@ -1,10 +1,12 @@
 #include "render/PickPass.h"
 
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include <glm/ext/matrix_projection.hpp>
 
+#include "gl/Capabilities.h"
 #include "gl/Shader.h"
 #include "render/ShaderComposer.h"
 
@@ -21,6 +23,7 @@ PickPass::PickPass(std::unique_ptr<ShaderSources> sources) : sources_(std::move(
         std::make_unique<gl::Program>(std::initializer_list<const gl::Shader*>{&vs, &fs}, "pick");
     modelViewProjection_ = program_->uniformLocation("uModelViewProjection");
     objectId_ = program_->uniformLocation("uObjectId");
+    depthAsId_ = program_->uniformLocation("uDepthAsId");
 }
 
 const GpuMesh& PickPass::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
@@ -35,18 +38,33 @@ const GpuMesh& PickPass::gpuMesh(const std::shared_ptr<const geometry::MeshData>
 void PickPass::draw(scene::Scene& scene, scene::ImageSize size, double timeSeconds) {
     if (!target_ || target_->width() != size.width || target_->height() != size.height) {
         target_ = std::make_unique<gl::IdFramebuffer>(size.width, size.height);
+        depthTarget_.reset();
     }
-    target_->bindAndClear();
     scene.camera.setAspectRatio(size.aspectRatio());
     const scene::CameraState& camera = scene.camera.state();
     view_ = camera.view;
     projection_ = camera.projection;
-    const glm::mat4 viewProjection = projection_ * view_;
+    const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    drawIds(*target_, scene, world, false);
+    // Where the depth buffer cannot be read (WebGL2), a second pass writes the depth's bits
+    // as the id, into a second target: the same depth test, so the same nearest surface.
+    if (!gl::capabilities().depthReadback) {
+        if (!depthTarget_) {
+            depthTarget_ = std::make_unique<gl::IdFramebuffer>(size.width, size.height);
+        }
+        drawIds(*depthTarget_, scene, world, true);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
 
+void PickPass::drawIds(const gl::IdFramebuffer& target, const scene::Scene& scene,
+                       const std::vector<glm::mat4>& world, bool depthAsId) {
+    target.bindAndClear();
+    const glm::mat4 viewProjection = projection_ * view_;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     program_->use();
-    const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    glUniform1i(depthAsId_, depthAsId ? 1 : 0);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const scene::Object& object = scene.objects[i];
         if (!object.mesh) {
@@ -56,7 +74,6 @@ void PickPass::draw(scene::Scene& scene, scene::ImageSize size, double timeSecon
         glUniform1ui(objectId_, static_cast<GLuint>(i + 1));
         gpuMesh(object.mesh).draw();
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 std::optional<PickHit> PickPass::at(int x, int y) const {
@@ -69,7 +86,13 @@ std::optional<PickHit> PickPass::at(int x, int y) const {
     if (id == 0) {
         return std::nullopt;
     }
-    const float depth = target_->depthAt(x, glY);
+    float depth = 1.0f;
+    if (depthTarget_) {
+        const std::uint32_t bits = depthTarget_->idAt(x, glY);
+        std::memcpy(&depth, &bits, sizeof depth);
+    } else {
+        depth = target_->depthAt(x, glY);
+    }
     const glm::dvec4 viewport(0.0, 0.0, target_->width(), target_->height());
     // The depth was written for the pixel's centre, so unproject the centre; in double, so
     // inverting projection * view adds no error of its own.

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -39,11 +40,14 @@ public:
 
 private:
     const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
+    void drawIds(const gl::IdFramebuffer& target, const scene::Scene& scene,
+                 const std::vector<glm::mat4>& world, bool depthAsId);
 
     std::unique_ptr<ShaderSources> sources_;
     std::unique_ptr<gl::Program> program_;
-    GLint modelViewProjection_ = -1, objectId_ = -1;
+    GLint modelViewProjection_ = -1, objectId_ = -1, depthAsId_ = -1;
     std::unique_ptr<gl::IdFramebuffer> target_;
+    std::unique_ptr<gl::IdFramebuffer> depthTarget_; // depth bits, without depth readback
     glm::mat4 view_{1.0f}, projection_{1.0f};
 
     struct CachedMesh {

@@ -104,7 +104,9 @@ json describe(WebSession& session) {
         {"preset", c.preset},
         {"values", values},
         {"light", {light.x, light.y, light.z}},
-        {"lightKind", lights.empty() ? "none" : directional ? "direction" : "position"},
+        {"lightKind", lights.empty() ? "none"
+                      : directional  ? "direction"
+                                     : "position"},
         {"exposure", c.display.exposureEv},
         {"tonemap", lighting::toneMapName(c.display.toneMap)},
     };
@@ -126,25 +128,23 @@ void apply(WebSession& session, const json& changes) {
     }
     if (changes.contains("model")) {
         const auto before = next.model;
-        next.model = changes["model"].is_null()
-                         ? std::nullopt
-                         : std::optional(byName(changes["model"], "model",
-                                                [](const std::string& n) {
-                                                    return lighting::findModel(n);
-                                                },
-                                                modelNames()));
+        next.model =
+            changes["model"].is_null()
+                ? std::nullopt
+                : std::optional(byName(
+                      changes["model"], "model",
+                      [](const std::string& n) { return lighting::findModel(n); }, modelNames()));
         if (next.model != before) {
             next.values.clear();
         }
     }
     if (changes.contains("shading")) {
-        next.shading =
-            changes["shading"].is_null()
-                ? std::nullopt
-                : std::optional(byName(
-                      changes["shading"], "shading",
-                      [](const std::string& n) { return lighting::findShading(n); },
-                      "flat, gouraud, phong"));
+        next.shading = changes["shading"].is_null()
+                           ? std::nullopt
+                           : std::optional(byName(
+                                 changes["shading"], "shading",
+                                 [](const std::string& n) { return lighting::findShading(n); },
+                                 "flat, gouraud, phong"));
     }
     if (changes.contains("preset")) {
         next.preset = changes["preset"].get<bool>();

@@ -15,8 +15,8 @@
 #include "web/Describe.h"
 #include "web/WebSession.h"
 
-using shadelab::web::WebSession;
 using nlohmann::json;
+using shadelab::web::WebSession;
 
 namespace {
 

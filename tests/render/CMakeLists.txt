@@ -4,7 +4,7 @@ add_executable(render_gl_tests
     GlTestEnvironment.cpp ReferenceCheck.cpp TestAssets.cpp ReferenceMatchTest.cpp
     AcceptanceTest.cpp ObserverUploadTest.cpp GlWrapperTest.cpp SpotLightMatchTest.cpp TextureMatchTest.cpp
     SkyMatchTest.cpp ToneMapGlTest.cpp HierarchyMatchTest.cpp PickPassTest.cpp CullingLodTest.cpp
-    InstancingTest.cpp SmoothObjMatchTest.cpp FlatWithoutGeometryShaderTest.cpp)
+    InstancingTest.cpp SmoothObjMatchTest.cpp WebPathsTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)

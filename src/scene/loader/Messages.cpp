@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "geometry/FloatText.h"
 #include "scene/Suggestions.h"
 #include "scene/Text.h"
 
@@ -17,9 +18,7 @@ namespace shadelab::scene::loader {
 using nlohmann::json;
 
 std::string formatNumber(double value) {
-    std::array<char, 64> buffer{};
-    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
+    return geometry::shortestText(value);
 }
 
 std::string inQuotes(std::string_view text) {

@@ -1,6 +1,7 @@
-// The browser's flat shading (no geometry stage: faced meshes, render/FacedMesh.h) on the
-// desktop, against the CPU reference with the bounds of ReferenceCheck.h, for every model, with
-// a texture and with instancing. So `make test` proves the web path without a browser.
+// The paths the browser takes (gl/Capabilities.h), run on the desktop: flat shading without a
+// geometry stage (faced meshes, render/FacedMesh.h) against the CPU reference with the bounds
+// of ReferenceCheck.h, for every model, with a texture and with instancing; and picking without
+// depth readback against picking with it. So `make test` proves the web paths without a browser.
 
 #include <cstdio>
 #include <string>
@@ -12,6 +13,7 @@
 #include "gl/Capabilities.h"
 #include "lighting/Registry.h"
 #include "reference/ReferenceRenderer.h"
+#include "render/PickPass.h"
 #include "render/ShaderComposer.h"
 
 namespace shadelab {
@@ -66,6 +68,35 @@ TEST_F(WithoutGeometryShader, TexturedAndInstancedMatchTheReference) {
     render::RendererOptions instanced;
     instanced.instancing = true;
     expectMatch(eight, "flat eight-lights instanced", instanced);
+}
+
+// The depth's bits through a second id pass give the same world point as the depth buffer.
+TEST(WithoutDepthReadback, PickGivesTheSamePoints) {
+    testing::glContext();
+    scene::Scene scene = testing::builtin("four-spheres");
+    const scene::ImageSize size = testing::referenceTestSize;
+    render::PickPass withDepth;
+    withDepth.draw(scene, size);
+    gl::Capabilities web = gl::capabilities();
+    web.depthReadback = false;
+    gl::overrideCapabilities(web);
+    render::PickPass withoutDepth;
+    withoutDepth.draw(scene, size);
+    gl::restoreCapabilities();
+    int hits = 0;
+    for (int y = 0; y < size.height; y += 7) {
+        for (int x = 0; x < size.width; x += 7) {
+            const auto a = withDepth.at(x, y);
+            const auto b = withoutDepth.at(x, y);
+            ASSERT_EQ(a.has_value(), b.has_value()) << x << "," << y;
+            if (a) {
+                ++hits;
+                EXPECT_EQ(a->index, b->index) << x << "," << y;
+                EXPECT_EQ(a->position, b->position) << x << "," << y;
+            }
+        }
+    }
+    EXPECT_GT(hits, 20);
 }
 
 } // namespace
