@@ -28,7 +28,7 @@ const api = {
   open: (name, text) => JSON.parse(call('shadelab_open', {ret: 'string', args: ['string', 'string']}, [name, text])),
   sceneJson: () => call('shadelab_scene_json', {ret: 'string', args: []}, []),
   resize: (w, h) => call('shadelab_resize', {ret: null, args: ['number', 'number']}, [w, h]),
-  frame: (dt) => call('shadelab_frame', {ret: null, args: ['number']}, [dt]),
+  frame: (dt) => call('shadelab_frame', {ret: 'string', args: ['number']}, [dt]),
   pixels: () => call('shadelab_pixels', {ret: 'number', args: []}, []),
   camera: (what, a, b) => call('shadelab_camera', {ret: null, args: ['number', 'number', 'number']}, [what, a, b]),
   pick: (x, y) => JSON.parse(call('shadelab_pick', {ret: 'string', args: ['number', 'number']}, [x, y])),
@@ -65,7 +65,9 @@ function loop(now) {
   engine.last = now;
   if (engine.dirty || engine.held > 0 || engine.continuous) {
     const t0 = performance.now();
-    api.frame(dt);
+    const failure = api.frame(dt);
+    if (failure && failure !== engine.failure) page.showError(failure);
+    engine.failure = failure;
     engine.frameTimes.push({at: now, cpu: performance.now() - t0});
     if (engine.frameTimes.length > 600) engine.frameTimes.shift();
     engine.dirty = false;
@@ -127,7 +129,9 @@ function start() {
     description = api.describe();
   }
   const gl = canvas.getContext('webgl2');
-  engine.renderer = gl ? gl.getParameter(gl.RENDERER) : 'no WebGL2';
+  const unmasked = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  engine.renderer = !gl ? 'no WebGL2'
+    : gl.getParameter(gl.VERSION) + ', ' + gl.getParameter(unmasked ? unmasked.UNMASKED_RENDERER_WEBGL : gl.RENDERER);
   page.build(description, {apply: applyChanges, api, changed, engine});
   window.addEventListener('resize', fitCanvas);
   installInput();

@@ -10,8 +10,6 @@ namespace shadelab::gl {
 struct Capabilities {
     // Flat shading's face colour comes from flat.geom; without it, from per-face vertices.
     bool geometryShaders = true;
-    // glPolygonMode (the viewer's wireframe outline); absent from GLES and WebGL2.
-    bool polygonMode = true;
     // glReadPixels of GL_DEPTH_COMPONENT (the world point of a pick); absent from WebGL2.
     bool depthReadback = true;
     // "#version 330 core", or "#version 300 es" with precision qualifiers.

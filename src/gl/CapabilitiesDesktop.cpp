@@ -1,5 +1,5 @@
 // The desktop: every context we make is 3.3 core or newer (platform/), which has geometry
-// shaders, glPolygonMode and depth readback.
+// shaders and depth readback.
 
 #include "gl/Capabilities.h"
 

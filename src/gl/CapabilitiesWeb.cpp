@@ -1,4 +1,4 @@
-// WebGL2 (OpenGL ES 3.0): no geometry stage, no glPolygonMode, no depth readback, and GLSL ES
+// WebGL2 (OpenGL ES 3.0): no geometry stage, no depth readback, and GLSL ES
 // 3.00, whose fragment stage has no default float precision; highp everywhere matches the
 // desktop's 32-bit floats, which the pixel comparison with the native renders needs.
 
@@ -9,7 +9,6 @@ namespace shadelab::gl {
 Capabilities platformCapabilities() {
     Capabilities web;
     web.geometryShaders = false;
-    web.polygonMode = false;
     web.depthReadback = false;
     web.glslHeader = "#version 300 es\n"
                      "precision highp float;\n"

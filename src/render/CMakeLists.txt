@@ -14,9 +14,14 @@ add_custom_command(
 
 add_library(shadelab_render STATIC
     ShaderSources.cpp ShaderComposer.cpp LightingProgram.cpp ProgramLibrary.cpp GpuMesh.cpp
-    RenderTarget.cpp Renderer.cpp TextureCache.cpp SkyPass.cpp PickPass.cpp OverlayPass.cpp
+    RenderTarget.cpp Renderer.cpp TextureCache.cpp SkyPass.cpp PickPass.cpp
     UniformBlocks.cpp SharedUniforms.cpp ViewFrustum.cpp Lod.cpp LodMeshes.cpp ClosedMeshes.cpp
     DrawList.cpp InstanceBuffer.cpp FacedMesh.cpp ${SHADELAB_EMBEDDED_SHADERS})
+# The viewer's wireframe outline needs glPolygonMode, which WebGL2 lacks: desktop only
+# (docs/web.md).
+if(NOT EMSCRIPTEN)
+    target_sources(shadelab_render PRIVATE OverlayPass.cpp)
+endif()
 target_include_directories(shadelab_render PUBLIC ${PROJECT_SOURCE_DIR}/src
                                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(shadelab_render PUBLIC SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

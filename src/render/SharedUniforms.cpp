@@ -13,7 +13,10 @@ void connectBlock(GLuint program, const char* name, GLuint binding, std::size_t 
     }
     GLint size = 0;
     glGetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
-    if (static_cast<std::size_t>(size) != expectedSize) {
+    // Mesa counts std140's padding of the block to a multiple of 16 bytes, ANGLE (the
+    // browser) stops at the last member; both are the same layout.
+    const std::size_t padded = (static_cast<std::size_t>(size) + 15) / 16 * 16;
+    if (padded != expectedSize) {
         throw std::logic_error(std::string("uniform block ") + name + " is " +
                                std::to_string(size) + " bytes in GLSL but " +
                                std::to_string(expectedSize) + " in render/UniformBlocks.h");

@@ -90,14 +90,20 @@ EMSCRIPTEN_KEEPALIVE void shadelab_resize(int width, int height) {
     session()->resize(width, height);
 }
 
-EMSCRIPTEN_KEEPALIVE void shadelab_frame(double dtSeconds) {
-    session()->frame(dtSeconds);
+// Draws a frame; "" or the error (a shader that does not compile, say) in one line.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_frame(double dtSeconds) {
+    try {
+        session()->frame(dtSeconds);
+        return reply("");
+    } catch (const std::exception& error) {
+        return reply(error.what());
+    }
 }
 
 // Draws a frame and returns its RGBA pixels, row 0 at the top (width * height * 4 bytes).
 EMSCRIPTEN_KEEPALIVE const unsigned char* shadelab_pixels() {
     static shadelab::io::Image image;
-    session()->frame(0.0);
+    shadelab_frame(0.0);
     image = session()->readBack();
     return image.bytes().data();
 }

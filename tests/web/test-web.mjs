@@ -29,6 +29,7 @@ const messages = [];
 
 async function open(query) {
   const page = await browser.newPage();
+  await page.setViewport({width: 1280, height: 800});
   page.on('console', (m) => {
     if (m.type() === 'error' || m.type() === 'warning') messages.push(`${m.type()}: ${m.text()}`);
   });
@@ -49,7 +50,7 @@ try {
   const {page, firstFrameMs} = await open(`?scene=four-spheres&size=${W}x${H}`);
   console.log(`first frame: ${firstFrameMs} ms after navigation`);
   const renderer = await page.evaluate(() => window.shadelab.renderer());
-  check(/SwiftShader|ANGLE/i.test(renderer) && renderer !== 'no WebGL2', `WebGL2 context (${renderer})`);
+  check(/WebGL 2\.0/.test(renderer), `WebGL2 context (${renderer})`);
   await shot(page, 'four-spheres');
 
   // Every model in every mode against `shadelab render` at the same size.
