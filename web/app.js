@@ -66,6 +66,9 @@ function loop(now) {
   if (engine.dirty || engine.held > 0 || engine.continuous) {
     const t0 = performance.now();
     const failure = api.frame(dt);
+    // Measuring: a one-pixel read waits for the GPU (here the GPU process's SwiftShader),
+    // so the call's time is the frame's whole cost, not only its submission.
+    if (engine.continuous) engine.gl.readPixels(0, 0, 1, 1, engine.gl.RGBA, engine.gl.UNSIGNED_BYTE, engine.pixel);
     if (failure && failure !== engine.failure) page.showError(failure);
     engine.failure = failure;
     engine.frameTimes.push({at: now, cpu: performance.now() - t0});
@@ -130,6 +133,8 @@ function start() {
   }
   const gl = canvas.getContext('webgl2');
   const unmasked = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  engine.gl = gl;
+  engine.pixel = new Uint8Array(4);
   engine.renderer = !gl ? 'no WebGL2'
     : gl.getParameter(gl.VERSION) + ', ' + gl.getParameter(unmasked ? unmasked.UNMASKED_RENDERER_WEBGL : gl.RENDERER);
   page.build(description, {apply: applyChanges, api, changed, engine});
@@ -205,6 +210,7 @@ function testHooks() {
     pick: (x, y) => api.pick(x, y),
     open: async (name, text) => {
       const result = page.openText(name, text);
+      changed(); // a failed open changes nothing, but the promise still waits for a frame
       await drawn();
       return result;
     },
@@ -218,7 +224,7 @@ function testHooks() {
       engine.continuous = false;
       const t = engine.frameTimes;
       const intervals = t.slice(1).map((f, i) => f.at - t[i].at);
-      return {intervals, cpu: t.slice(1).map((f) => f.cpu)};
+      return {intervals, frame: t.slice(1).map((f) => f.cpu)};
     },
     renderer: () => engine.renderer,
   };

@@ -73,11 +73,18 @@ const page = (() => {
         const channels = document.createElement('span');
         channels.className = 'channels';
         const value = current.slice();
-        out.textContent = value.map((v) => v.toFixed(2)).join(' ');
+        // A swatch (the linear value shown through sRGB) and the numbers on hover.
+        const show = () => {
+          const srgb = value.map((c) => Math.round(255 * Math.min(1, Math.max(0, c)) ** (1 / 2.2)));
+          out.className = 'swatch';
+          out.style.background = `rgb(${srgb.join(',')})`;
+          out.title = value.map((c) => c.toFixed(3)).join(' ');
+        };
+        show();
         value.forEach((v, i) => {
           const input = rangeInput(p, v, (x) => {
             value[i] = x;
-            out.textContent = value.map((c) => c.toFixed(2)).join(' ');
+            show();
             attempt({values: {[p.key]: value}});
           });
           input.dataset.key = p.key;

@@ -121,6 +121,15 @@ export function distinctColours(rgba) {
   return seen.size;
 }
 
+// The share of pixels unlike the top-left one (the background, or some sky).
+export function coveredShare(rgba) {
+  let differ = 0;
+  for (let i = 0; i < rgba.length; i += 4) {
+    if (rgba[i] !== rgba[0] || rgba[i + 1] !== rgba[1] || rgba[i + 2] !== rgba[2]) ++differ;
+  }
+  return differ / (rgba.length / 4);
+}
+
 export function median(values) {
   const sorted = [...values].sort((a, b) => a - b);
   return sorted.length ? sorted[Math.floor(sorted.length / 2)] : NaN;

@@ -5,7 +5,7 @@
 import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {resolve, join} from 'node:path';
 import puppeteer from 'puppeteer-core';
-import {serve, readPng, compareInterior, brightness, distinctColours, median} from './support.mjs';
+import {serve, readPng, compareInterior, brightness, distinctColours, coveredShare, median} from './support.mjs';
 
 const [webDir, nativeDir, shotDir = ''] = process.argv.slice(2).map((p) => p && resolve(p));
 const W = 320, H = 240;
@@ -76,7 +76,7 @@ try {
   const light = brightness(await pixels(page), W, H);
   await apply(page, {values: {rd: [0.1, 0.1, 0.1]}});
   const dark = brightness(await pixels(page), W, H);
-  check(light.mean > dark.mean + 5, `rd slider: brighter with rd 0.9 (${light.mean.toFixed(1)}) than 0.1 (${dark.mean.toFixed(1)})`);
+  check(light.mean > dark.mean * 1.3, `rd slider: brighter with rd 0.9 (${light.mean.toFixed(1)}) than 0.1 (${dark.mean.toFixed(1)})`);
   await apply(page, {values: {h: [4]}});
   const wide = brightness(await pixels(page), W, H);
   await apply(page, {values: {h: [256]}});
@@ -87,7 +87,7 @@ try {
   const lambert = await pixels(page);
   await apply(page, {model: 'phong'});
   const phong = await pixels(page);
-  const maxOf = (p) => Math.max(...p.filter((_, i) => i % 4 !== 3));
+  const maxOf = (p) => p.reduce((m, v, i) => (i % 4 === 3 ? m : Math.max(m, v)), 0);
   check(maxOf(phong) > maxOf(lambert), `model: phong's highlights are brighter than lambert's (${maxOf(phong)} > ${maxOf(lambert)})`);
   await apply(page, {shading: 'flat'});
   const flat = await pixels(page);
@@ -108,10 +108,11 @@ try {
 
   // A bad scene file: the loader's located error, and the last good scene stays.
   const before = await pixels(page);
-  const bad = await page.evaluate(() => window.shadelab.open('bad.json', '{\n  "objects": [\n    {"mesh": "spheer"}\n  ]\n}\n'));
+  const bad = await page.evaluate(() => window.shadelab.open('bad.json',
+    '{\n  "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},\n  "objects": [{"mesh": "spheer"}]\n}\n'));
   const shown = await page.$eval('#error', (e) => e.textContent);
   const after = await pixels(page);
-  check(/bad\.json:\d+/.test(shown) && /spheer/.test(shown), `bad scene file: the page shows "${shown}"`);
+  check(/bad\.json:3:/.test(shown) && /spheer/.test(shown), `bad scene file: the page shows "${shown}"`);
   check(Buffer.compare(Buffer.from(before), Buffer.from(after)) === 0 && bad.error, 'bad scene file: the last good scene stays');
   await shot(page, 'bad-scene');
 
@@ -149,8 +150,9 @@ try {
   await apply(linked, {model: null, shading: null, preset: false});
   for (const scene of scenes) {
     await apply(linked, {scene});
-    const colours = distinctColours(await pixels(linked));
-    check(colours >= 16, `${scene}: not blank (${colours} colours)`);
+    const picture = await pixels(linked);
+    const drawn = coveredShare(picture);
+    check(drawn >= 0.01, `${scene}: not blank (${(100 * drawn).toFixed(1)} % of pixels differ from the corner's, ${distinctColours(picture)} colours)`);
     if (scene === 'forest') await shot(linked, 'forest');
   }
 
@@ -159,7 +161,7 @@ try {
     await apply(linked, {scene});
     const t = await linked.evaluate(() => window.shadelab.measure(60));
     console.log(`frame time ${scene} ${W}x${H}: median ${median(t.intervals).toFixed(2)} ms between frames, ` +
-                `${median(t.cpu).toFixed(2)} ms in the engine's call`);
+                `${median(t.frame).toFixed(2)} ms to draw one (until its pixels are there)`);
   }
   await linked.close();
 
