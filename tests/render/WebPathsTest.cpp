@@ -59,10 +59,27 @@ TEST_F(WithoutGeometryShader, EveryModelMatchesTheReference) {
     }
 }
 
-TEST_F(WithoutGeometryShader, TexturedAndInstancedMatchTheReference) {
+// The textures scene minifies its texels, where the reference's sampling is not the GPU's
+// (TextureMatchTest.cpp), so here the faced path is held to the geometry stage's picture, on
+// the reference's interior pixels, with the same bounds.
+TEST_F(WithoutGeometryShader, TexturedEqualsTheGeometryStage) {
     scene::Scene textured = testing::builtin("textures");
     textured.overrideShading(lighting::Shading::Flat);
-    expectMatch(textured, "flat textures");
+    const scene::ImageSize size = testing::referenceTestSize;
+    render::Renderer faced;
+    const io::Image web = render::renderOffscreen(faced, textured, size);
+    gl::restoreCapabilities();
+    render::Renderer geometryStage;
+    reference::ReferenceImage desktop = reference::renderReference(textured, size);
+    desktop.image = render::renderOffscreen(geometryStage, textured, size);
+    const reference::Comparison c = reference::compareInterior(web, desktop, 2);
+    std::printf("[ faced     ] %-32s %s\n", "flat textures vs flat.geom", c.summary().c_str());
+    EXPECT_GT(c.interiorPixels, 500u);
+    EXPECT_GE(c.fractionWithin(), testing::minFractionWithin2) << c.summary();
+    EXPECT_LE(c.maxDifference, testing::maxAllowedDifference) << c.summary();
+}
+
+TEST_F(WithoutGeometryShader, InstancedMatchesTheReference) {
     scene::Scene eight = testing::builtin("eight-lights");
     eight.overrideShading(lighting::Shading::Flat);
     render::RendererOptions instanced;
