@@ -77,7 +77,7 @@ export function readPng(file) {
 // colour, taken from the corner, and no jump over 24/255 to a neighbour: an object's edge or a
 // flat face's, where rasterisers may round a pixel either way). Of those, the share within
 // 2/255 on every channel, and the largest difference.
-export function compareInterior(native, web, width, height) {
+export function compareInterior(native, web, width, height, step = 24) {
   const at = (img, x, y, k) => img[(y * width + x) * 4 + k];
   const background = [0, 1, 2].map((k) => at(native, 0, 0, k));
   const isBackground = (x, y) => [0, 1, 2].every((k) => at(native, x, y, k) === background[k]);
@@ -89,7 +89,7 @@ export function compareInterior(native, web, width, height) {
         for (let dx = -1; dx <= 1 && inside; ++dx) {
           if (isBackground(x + dx, y + dy)) inside = false;
           for (let k = 0; k < 3 && inside; ++k) {
-            if (Math.abs(at(native, x + dx, y + dy, k) - at(native, x, y, k)) > 24) inside = false;
+            if (Math.abs(at(native, x + dx, y + dy, k) - at(native, x, y, k)) > step) inside = false;
           }
         }
       }

@@ -62,9 +62,12 @@ try {
       const web = await pixels(page);
       const native = readPng(join(nativeDir, `${model}-${shading}.png`));
       const c = compareInterior(native.rgba, web, W, H);
+      // For the record: every covered pixel, edges included (not held to the bounds).
+      const all = compareInterior(native.rgba, web, W, H, 255);
       worst.push(c.fraction);
       check(c.interior > 2000 && c.fraction >= 0.995 && c.max <= 8,
-            `${model}/${shading}: ${(100 * c.fraction).toFixed(2)} % of ${c.interior} interior pixels within 2/255, max ${c.max}`);
+            `${model}/${shading}: ${(100 * c.fraction).toFixed(2)} % of ${c.interior} interior pixels within 2/255, max ${c.max}` +
+            ` (edges too: ${(100 * all.fraction).toFixed(2)} % of ${all.interior}, max ${all.max})`);
     }
   }
   console.log(`lowest share within 2/255 over the 24 pairs: ${(100 * Math.min(...worst)).toFixed(2)} %`);
