@@ -119,6 +119,16 @@ try {
   check(Buffer.compare(Buffer.from(before), Buffer.from(after)) === 0 && bad.error, 'bad scene file: the last good scene stays');
   await shot(page, 'bad-scene');
 
+  // Download scene: the saved file opens again and draws the same picture.
+  await apply(page, {model: 'blinn', shading: 'gouraud'});
+  const beforeSave = await pixels(page);
+  const saved = await page.evaluate(() => window.shadelab.sceneJson());
+  const reopened = await page.evaluate((text) => window.shadelab.open('saved.json', text), saved);
+  await apply(page, {model: null, shading: null});
+  check(!reopened.error && Buffer.compare(Buffer.from(await pixels(page)), Buffer.from(beforeSave)) === 0,
+        `Download scene: the saved file (${saved.length} bytes) reopens to the same picture${reopened.error ? ': ' + reopened.error : ''}`);
+  await apply(page, {scene: 'four-spheres'});
+
   // Picking: the same object and point as `shadelab pick` at three pixels.
   await apply(page, {model: null, shading: null, preset: false});
   for (const line of readFileSync(join(nativeDir, 'pick.jsonl'), 'utf8').trim().split('\n')) {
