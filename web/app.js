@@ -83,6 +83,7 @@ function loop(now) {
 
 // Resolves once a frame of the state as it is now has been drawn.
 function drawn() {
+  if (window.shadelabReady) return Promise.resolve();
   return new Promise((resolve) => engine.waiters.push(resolve));
 }
 
@@ -220,7 +221,10 @@ function testHooks() {
     measure: async (frames) => {
       engine.frameTimes = [];
       engine.continuous = true;
-      while (engine.frameTimes.length < frames + 1) await drawn();
+      while (engine.frameTimes.length < frames + 1) {
+        changed();
+        await drawn();
+      }
       engine.continuous = false;
       const t = engine.frameTimes;
       const intervals = t.slice(1).map((f, i) => f.at - t[i].at);

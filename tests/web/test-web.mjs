@@ -109,6 +109,22 @@ try {
   check(exposed.mean > base.mean, `exposure: +1 EV is brighter (${exposed.mean.toFixed(1)} > ${base.mean.toFixed(1)})`);
   await apply(page, {exposure: 0});
 
+  // The camera: a drag turns the view and the wheel zooms, through the page's own events.
+  const still = Buffer.from(await pixels(page));
+  const box = await page.$eval('#canvas', (c) => { const r = c.getBoundingClientRect(); return [r.x, r.y]; });
+  await page.mouse.move(box[0] + 160, box[1] + 120);
+  await page.mouse.down();
+  await page.mouse.move(box[0] + 200, box[1] + 130, {steps: 4});
+  await page.mouse.up();
+  await page.evaluate(() => window.shadelab.drawn());
+  const dragged = Buffer.from(await pixels(page));
+  check(Buffer.compare(still, dragged) !== 0, 'camera: a drag on the canvas turns the view');
+  await page.mouse.wheel({deltaY: -100});
+  await page.evaluate(() => window.shadelab.drawn());
+  const zoomed = brightness(Buffer.from(await pixels(page)), W, H);
+  check(zoomed.mean > brightness(dragged, W, H).mean, 'camera: the wheel zooms in (the spheres cover more)');
+  await apply(page, {scene: 'four-spheres'});
+
   // A bad scene file: the loader's located error, and the last good scene stays.
   const before = await pixels(page);
   const bad = await page.evaluate(() => window.shadelab.open('bad.json',
