@@ -90,7 +90,8 @@ function drawn() {
 // The URL follows the state, so a link restores it (a teacher's slide).
 function writeUrl(state) {
   const q = new URLSearchParams();
-  q.set('scene', state.scene.startsWith('/') ? 'four-spheres' : state.scene);
+  // A file opened from disk has no address to link to; the link then names no scene.
+  if (!state.scene.startsWith('/')) q.set('scene', state.scene);
   if (state.model) q.set('model', state.model);
   if (state.shading) q.set('shading', state.shading);
   if (state.preset) q.set('preset', '1');
