@@ -95,6 +95,7 @@ function writeUrl(state) {
   if (state.model) q.set('model', state.model);
   if (state.shading) q.set('shading', state.shading);
   if (state.preset) q.set('preset', '1');
+  if (state.lod) q.set('lod', '1');
   if (fixedSize) q.set('size', fixedSize[0]);
   history.replaceState(null, '', '?' + q.toString().replace(/%2F/g, '/'));
 }
@@ -105,6 +106,7 @@ function readUrl() {
   if (params.get('model')) changes.model = params.get('model');
   if (params.get('shading')) changes.shading = params.get('shading');
   if (params.get('preset')) changes.preset = params.get('preset') === '1';
+  if (params.get('lod')) changes.lod = params.get('lod') === '1';
   return changes;
 }
 

@@ -135,6 +135,7 @@ const page = (() => {
     $('model').value = state.model || '';
     $('shading').value = state.shading || '';
     $('preset').checked = state.preset;
+    $('lod').checked = state.lod;
     $('tonemap').value = state.tonemap;
     $('exposure').value = state.exposure;
     $('exposure-value').textContent = Number(state.exposure).toFixed(2) + ' EV';
@@ -208,6 +209,7 @@ const page = (() => {
     $('model').addEventListener('change', () => attempt({model: $('model').value || null}));
     $('shading').addEventListener('change', () => attempt({shading: $('shading').value || null}));
     $('preset').addEventListener('change', () => attempt({preset: $('preset').checked}));
+    $('lod').addEventListener('change', () => attempt({lod: $('lod').checked}));
     $('tonemap').addEventListener('change', () => attempt({tonemap: $('tonemap').value}));
     $('exposure').addEventListener('input', () => attempt({exposure: Number($('exposure').value)}));
     $('save-png').addEventListener('click', () => {

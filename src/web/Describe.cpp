@@ -109,6 +109,7 @@ json describe(WebSession& session) {
                                      : "position"},
         {"exposure", c.display.exposureEv},
         {"tonemap", lighting::toneMapName(c.display.toneMap)},
+        {"lod", session.levelOfDetail()},
     };
     return {{"scenes", scenes},
             {"models", models},
@@ -172,6 +173,9 @@ void apply(WebSession& session, const json& changes) {
     }
     if (changes.value("flashlight", false)) {
         session.toggleFlashlight();
+    }
+    if (changes.contains("lod")) {
+        session.setLevelOfDetail(changes["lod"].get<bool>());
     }
     if (changes.value("skyAnchor", false)) {
         session.toggleSkyAnchor();

@@ -167,6 +167,12 @@ void WebSession::toggleSkyAnchor() {
     renderer_->setSkyAnchor(anchor);
 }
 
+void WebSession::setLevelOfDetail(bool on) {
+    render::RendererOptions options = renderer_->options();
+    options.levelOfDetail = on;
+    renderer_->setOptions(options);
+}
+
 void WebSession::resize(int width, int height) {
     context_.resize(width, height);
     target_.resize(width, height);

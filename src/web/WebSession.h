@@ -46,6 +46,10 @@ public:
     void setLightVector(const glm::vec3& value);
     void toggleFlashlight();
     void toggleSkyAnchor();
+    // Coarser meshes far away, as in the viewer; off by default, so the page draws what
+    // `shadelab render` draws.
+    void setLevelOfDetail(bool on);
+    bool levelOfDetail() const { return renderer_->options().levelOfDetail; }
 
     viewer::CameraController& camera() { return controller_; }
     void resize(int width, int height);

@@ -186,10 +186,10 @@ try {
   }
 
   // Frame times (requestAnimationFrame intervals) for docs/performance.md.
-  for (const scene of ['four-spheres', 'forest']) {
-    await apply(linked, {scene});
+  for (const [scene, lod] of [['four-spheres', false], ['forest', false], ['forest', true]]) {
+    await apply(linked, {scene, lod});
     const t = await linked.evaluate(() => window.shadelab.measure(60));
-    console.log(`frame time ${scene} ${W}x${H}: median ${median(t.intervals).toFixed(2)} ms between frames, ` +
+    console.log(`frame time ${scene}${lod ? ' (level of detail)' : ''} ${W}x${H}: median ${median(t.intervals).toFixed(2)} ms between frames, ` +
                 `${median(t.frame).toFixed(2)} ms to draw one (until its pixels are there)`);
   }
   await linked.close();
