@@ -1,6 +1,6 @@
 # The page's engine: the shared layers, the camera controller of the viewer, and the few
 # functions the page calls (WebApi.cpp). Linked into shadelab.js + shadelab.wasm beside the
-# hand-written index.html, app.js and style.css of web/, which are copied next to them.
+# hand-written index.html, style.css, page.js and app.js of web/, copied next to them.
 add_executable(shadelab_web
     WebApi.cpp WebSession.cpp Describe.cpp ParameterTable.cpp
     ${PROJECT_SOURCE_DIR}/src/viewer/CameraController.cpp)
