@@ -34,7 +34,9 @@ DepthLayers::DepthLayers(int size, int layers, bool linear)
     setLinear(linear);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.id(), 0, 0);
-    glDrawBuffer(GL_NONE);
+    // glDrawBuffers, not glDrawBuffer: OpenGL ES and WebGL2 have only the former.
+    const GLenum none = GL_NONE;
+    glDrawBuffers(1, &none);
     glReadBuffer(GL_NONE);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
