@@ -15,6 +15,9 @@ std::vector<std::string> sceneWarnings(const scene::Scene& scene) {
     std::vector<std::string> warnings;
     const std::string where =
         scene.sourceFile ? scene.sourceFile->string() : "built-in scene " + scene.name;
+    for (const std::string& warning : scene.loadWarnings) {
+        warnings.push_back(where + ": " + warning);
+    }
     const float fovY = scene.camera.desc().fovYDegrees;
     if (fovY < minPlausibleFovYDegrees) {
         char value[32];

@@ -9,8 +9,9 @@
 
 namespace shadelab::cli {
 
-// One line per suspicion, without the program name: a fovY under 5 degrees (radians given
-// for degrees?), and no lights while every object's model is lit (only ambient would show).
+// One line per suspicion, without the program name: what the loader read past in the scene's
+// files (Scene::loadWarnings), a fovY under 5 degrees (radians given for degrees?), and no
+// lights while every object's model is lit (only ambient would show).
 std::vector<std::string> sceneWarnings(const scene::Scene& scene);
 
 // Prints each as "shadelab COMMAND: warning: ..." on stderr. Commands call it once they have

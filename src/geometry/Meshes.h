@@ -2,6 +2,8 @@
 // The procedural meshes of SCENE_FORMAT.md, all centred at the origin, and the OBJ loader.
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "geometry/MeshData.h"
 #include "geometry/Plants.h" // tree, bush
@@ -25,8 +27,8 @@ MeshData makeCube();
 MeshData makeTriangle();
 
 // Loads a Wavefront OBJ file. Throws std::runtime_error saying what is wrong (the caller names
-// the file): unreadable (FileReadError), refused by sanitizeObj (ObjText.h), an index the file
-// does not define, or no triangle with area.
+// the file): unreadable (FileReadError), refused by sanitizeObj (ObjText.h), a vertex (`v`)
+// index the file does not define, or no triangle with area.
 // Missing normals are computed per face; tangents follow SCENE_FORMAT.md.
 // Where the normals come from ("normals" of a file mesh, docs/scene-format.md).
 enum class ObjNormals {
@@ -41,8 +43,12 @@ struct ObjOptions {
 };
 MeshData loadObj(const std::filesystem::path& file, const ObjOptions& options = {});
 // The same from text already made safe; a caller that checks a budget first uses this.
+// A file that mainstream loaders read with a warning (a face whose `vn` or `vt` is undefined
+// or not finite, a polygon that crosses itself) loads, and each such kind adds one line to
+// `warnings`, with the count and the first line number.
 struct ObjText;
-MeshData loadObj(const ObjText& obj, const ObjOptions& options = {});
+MeshData loadObj(const ObjText& obj, const ObjOptions& options = {},
+                 std::vector<std::string>* warnings = nullptr);
 
 // The tangent rule for meshes without UV-derived tangents: normalize(cross(y, n)), and
 // (1,0,0) where that is degenerate. The sphere's rule (n.z, 0, -n.x) is the same vector.

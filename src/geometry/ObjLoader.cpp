@@ -1,4 +1,5 @@
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -9,6 +10,7 @@
 
 #include "geometry/Meshes.h"
 #include "geometry/ObjText.h"
+#include "geometry/PolygonTriangulation.h"
 #include "geometry/RegularFile.h"
 #include "geometry/SmoothNormals.h"
 
@@ -16,14 +18,40 @@ namespace shadelab::geometry {
 namespace {
 
 // OBJ indices are counted from 1 in the file; tinyobjloader gives them from 0, and -1 for
-// "none". A file may name an index it never defines, so every one is checked before use.
-void checkIndex(int index, std::size_t count, const char* what, std::size_t face, bool optional) {
-    if ((optional && index == -1) || (index >= 0 && static_cast<std::size_t>(index) < count)) {
-        return;
+// "none" (a relative index may resolve below that). A file may name an index it never defines.
+bool defined(int index, std::size_t count) {
+    return index >= 0 && static_cast<std::size_t>(index) < count;
+}
+
+// A face that lost something the file gave it: how many, and the first one's line.
+struct Dropped {
+    std::size_t count = 0;
+    std::size_t firstLine = 0;
+    void add(std::size_t line) {
+        if (count++ == 0) {
+            firstLine = line;
+        }
     }
-    throw std::runtime_error("face " + std::to_string(face + 1) + " uses " + what + " " +
-                             std::to_string(index + 1) + ", but the file defines " +
-                             std::to_string(count));
+    // `one` and `many` say what happened: "face uses ..." and "faces use ...".
+    void report(std::vector<std::string>* warnings, const std::string& one, const std::string& many,
+                const std::string& outcome) const {
+        if (warnings != nullptr && count > 0) {
+            warnings->push_back(std::to_string(count) + " " + (count == 1 ? one : many) +
+                                ", the first at line " + std::to_string(firstLine) + "; " +
+                                (count == 1 ? "it gets " : "they get ") + outcome);
+        }
+    }
+};
+
+// Marks, for each `vn` or `vt`, whether sanitizeObj found it bad.
+std::vector<std::uint8_t> flags(std::size_t count, const std::vector<std::uint32_t>& bad) {
+    std::vector<std::uint8_t> out(count, 0);
+    for (const std::uint32_t i : bad) {
+        if (i < count) {
+            out[i] = 1;
+        }
+    }
+    return out;
 }
 
 // A hash for the (position, normal, uv) index triples: a hash table keeps the cost per vertex
@@ -52,9 +80,12 @@ MeshData loadObj(const std::filesystem::path& file, const ObjOptions& options) {
     return loadObj(sanitizeObj(readRegularFile(file, maxObjFileBytes)), options);
 }
 
-MeshData loadObj(const ObjText& obj, const ObjOptions& options) {
+MeshData loadObj(const ObjText& obj, const ObjOptions& options,
+                 std::vector<std::string>* warnings) {
     tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
+    // Polygons are ear-clipped here (PolygonTriangulation.h): tinyobjloader's own method
+    // draws concave polygons wrongly.
+    config.triangulate = false;
     config.vertex_color = false;
     config.mtl_search_path = "";
     tinyobj::ObjReader reader;
@@ -71,53 +102,107 @@ MeshData loadObj(const ObjText& obj, const ObjOptions& options) {
     const std::size_t positionCount = attrib.vertices.size() / 3;
     const std::size_t normalCount = attrib.normals.size() / 3;
     const std::size_t uvCount = attrib.texcoords.size() / 2;
+    const std::vector<std::uint8_t> badNormal = flags(normalCount, obj.badNormals);
+    const std::vector<std::uint8_t> badUv = flags(uvCount, obj.badUvs);
+    // Every face's corners in file order. tinyobjloader's own per-face counts are bytes, so
+    // the counts sanitizeObj took are used.
+    const std::vector<tinyobj::shape_t>& shapes = reader.GetShapes();
+    std::vector<tinyobj::index_t> joined; // only where the parser made several shapes
+    for (std::size_t i = 0; shapes.size() > 1 && i < shapes.size(); ++i) {
+        joined.insert(joined.end(), shapes[i].mesh.indices.begin(), shapes[i].mesh.indices.end());
+    }
+    const std::vector<tinyobj::index_t>& ids = shapes.size() == 1 ? shapes[0].mesh.indices : joined;
+    std::size_t cornerCount = 0;
+    for (const std::uint32_t n : obj.faceSizes) {
+        cornerCount += n;
+    }
+    if (cornerCount != ids.size() || obj.faceLines.size() != obj.faceSizes.size()) {
+        throw std::runtime_error("the parser read " + std::to_string(ids.size()) +
+                                 " face corners where the file has " + std::to_string(cornerCount));
+    }
     MeshData mesh;
     bool hasUvs = uvCount > 0;
     // OBJ indexes position, normal and uv separately; one GPU vertex per distinct triple.
     std::unordered_map<std::tuple<int, int, int>, std::uint32_t, TripleHash> seen;
-    std::size_t indexCount = 0;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-        indexCount += shape.mesh.indices.size();
-    }
-    mesh.vertices.reserve(indexCount);
-    mesh.indices.reserve(indexCount);
+    mesh.vertices.reserve(3 * obj.triangles);
+    mesh.indices.reserve(3 * obj.triangles);
     // Flat and smooth normals start from the face normals alone: the file's `vn` are unused.
     const bool fileNormals = options.normals == ObjNormals::File;
-    std::size_t face = 0;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-        const auto& ids = shape.mesh.indices;
-        for (std::size_t i = 0; i + 2 < ids.size(); i += 3, ++face) {
-            glm::vec3 p[3];
-            for (int k = 0; k < 3; ++k) {
-                const tinyobj::index_t& id = ids[i + k];
-                checkIndex(id.vertex_index, positionCount, "vertex", face, false);
-                checkIndex(id.normal_index, normalCount, "normal", face, true);
-                checkIndex(id.texcoord_index, uvCount, "texture coordinate", face, true);
-                p[k] = at3(attrib.vertices, id.vertex_index);
+    Dropped droppedNormals, droppedUvs, crossing;
+    std::vector<glm::vec3> p;
+    std::size_t first = 0;
+    std::size_t workLeft = maxTriangulationWorkPerFile;
+    for (std::size_t face = 0; face < obj.faceSizes.size(); ++face) {
+        const std::size_t n = obj.faceSizes[face];
+        const std::size_t line = obj.faceLines[face];
+        const tinyobj::index_t* corner = ids.data() + first;
+        first += n;
+        // One bad `vn` or `vt` costs the whole face its normals or uvs, as the other loaders do.
+        bool normalsUsable = fileNormals, uvsUsable = true;
+        p.resize(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            const tinyobj::index_t& id = corner[k];
+            if (!defined(id.vertex_index, positionCount)) {
+                throw std::runtime_error("line " + std::to_string(line) +
+                                         ": the face uses vertex " +
+                                         std::to_string(id.vertex_index + 1) +
+                                         ", but the file defines " + std::to_string(positionCount));
             }
-            const glm::vec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+            p[k] = at3(attrib.vertices, id.vertex_index);
+            if (id.normal_index != -1 && (!defined(id.normal_index, normalCount) ||
+                                          badNormal[static_cast<std::size_t>(id.normal_index)])) {
+                normalsUsable = false;
+            }
+            if (id.texcoord_index != -1 && (!defined(id.texcoord_index, uvCount) ||
+                                            badUv[static_cast<std::size_t>(id.texcoord_index)])) {
+                uvsUsable = false;
+            }
+        }
+        if (fileNormals && !normalsUsable) {
+            droppedNormals.add(line);
+        }
+        if (!uvsUsable) {
+            droppedUvs.add(line);
+        }
+        // Most faces are triangles: they skip the triangulator and its allocations.
+        static constexpr std::uint32_t triangle[3] = {0, 1, 2};
+        PolygonTriangles polygon;
+        if (n > 3) {
+            polygon = triangulatePolygon(std::span<const glm::vec3>(p.data(), n), workLeft);
+            if (!polygon.exact) {
+                crossing.add(line);
+            }
+        }
+        const std::size_t cornersOut = n > 3 ? polygon.corners.size() : 3;
+        for (std::size_t t = 0; t < cornersOut; t += 3) {
+            const std::uint32_t* tri = (n > 3 ? polygon.corners.data() : triangle) + t;
+            const glm::vec3 cross = glm::cross(p[tri[1]] - p[tri[0]], p[tri[2]] - p[tri[0]]);
             if (glm::length(cross) == 0.0f) {
-                continue; // a face without area covers no pixel and has no normal
+                continue; // a triangle without area covers no pixel and has no normal
             }
             const glm::vec3 faceNormal = glm::normalize(cross);
             for (int k = 0; k < 3; ++k) {
-                const tinyobj::index_t& id = ids[i + k];
+                const tinyobj::index_t& id = corner[tri[k]];
                 // A face without normals gets its own vertices so its face normal stays flat;
                 // those are never shared, so only vertices with a normal are looked up.
-                const bool shared = fileNormals && id.normal_index >= 0;
-                const auto key =
-                    std::make_tuple(id.vertex_index, id.normal_index, id.texcoord_index);
+                const bool shared = normalsUsable && id.normal_index >= 0;
+                // -2: the face's uvs were dropped, so its corners are (0, 0).
+                const auto key = std::make_tuple(id.vertex_index, id.normal_index,
+                                                 uvsUsable ? id.texcoord_index : -2);
                 const auto found = shared ? seen.find(key) : seen.end();
                 if (found != seen.end()) {
                     mesh.indices.push_back(found->second);
                     continue;
                 }
                 Vertex v;
-                v.position = p[k];
-                const glm::vec3 n = shared ? at3(attrib.normals, id.normal_index) : faceNormal;
+                v.position = p[tri[k]];
+                const glm::vec3 fileNormal =
+                    shared ? at3(attrib.normals, id.normal_index) : faceNormal;
                 // A zero normal in the file cannot be normalised; the face's own serves.
-                v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : faceNormal;
-                if (id.texcoord_index >= 0) {
+                v.normal = glm::length(fileNormal) > 0.0f ? glm::normalize(fileNormal) : faceNormal;
+                if (!uvsUsable) {
+                    v.uv = {0.0f, 0.0f};
+                } else if (id.texcoord_index >= 0) {
                     const auto ti = static_cast<std::size_t>(id.texcoord_index) * 2;
                     v.uv = {attrib.texcoords[ti], attrib.texcoords[ti + 1]};
                 } else {
@@ -135,6 +220,16 @@ MeshData loadObj(const ObjText& obj, const ObjOptions& options) {
     if (mesh.indices.empty()) {
         throw std::runtime_error("the OBJ file has no triangles with area");
     }
+    const std::string normal = " a normal (vn) that the file does not define or that is not "
+                               "three finite numbers";
+    droppedNormals.report(warnings, "face uses" + normal, "faces use" + normal, "face normals");
+    const std::string uv = " a texture coordinate (vt) that the file does not define or that "
+                           "is not finite numbers";
+    droppedUvs.report(warnings, "face uses" + uv, "faces use" + uv, "uv (0, 0)");
+    const std::string crossingText = " that crosses itself (or too intricate to clip)";
+    crossing.report(warnings, "face is a polygon" + crossingText,
+                    "faces are polygons that cross themselves (or too intricate to clip)",
+                    "triangles that may overlap");
     if (options.normals == ObjNormals::Smooth) {
         smoothNormals(mesh, options.creaseDegrees);
     }

@@ -2,6 +2,7 @@
 
 #include "geometry/ObjText.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -54,40 +55,75 @@ std::string shown(std::string_view word) {
     return "'" + out + (word.size() > 32 ? "...'" : "'");
 }
 
-void appendNumber(std::string& out, std::string_view token, std::size_t line) {
-    double value = 0.0;
+enum class Number { Ok, OutOfRange, NotANumber };
+
+// A float as written, or why it is none.
+Number parseNumber(std::string_view token, float& value) {
+    double parsed = 0.0;
     const char* first = token.data();
     const char* last = token.data() + token.size();
     if (!token.empty() && token.front() == '+') {
         ++first; // from_chars takes no plus sign; OBJ writers sometimes do
     }
-    const auto [end, error] = std::from_chars(first, last, value);
+    const auto [end, error] = std::from_chars(first, last, parsed);
     if (error == std::errc::result_out_of_range ||
         (error == std::errc() && end == last &&
-         (!std::isfinite(value) || std::abs(value) > std::numeric_limits<float>::max()))) {
-        fail(line, shown(token) + " is out of range; coordinates must be finite and below 3.4e38");
+         (!std::isfinite(parsed) || std::abs(parsed) > std::numeric_limits<float>::max()))) {
+        return Number::OutOfRange;
     }
     if (error != std::errc() || end != last) {
-        fail(line, shown(token) + " is not a number");
+        return Number::NotANumber;
     }
+    value = static_cast<float>(parsed);
+    return Number::Ok;
+}
+
+void appendFloat(std::string& out, float value) {
     std::array<char, 32> buffer{};
-    const auto written = std::to_chars(buffer.data(), buffer.data() + buffer.size(),
-                                       static_cast<double>(static_cast<float>(value)));
+    const auto written =
+        std::to_chars(buffer.data(), buffer.data() + buffer.size(), static_cast<double>(value));
     out += ' ';
     out.append(buffer.data(), written.ptr);
 }
 
-// "v x y z [w | r g b]" keeps x y z; "vn x y z"; "vt u [v [w]]" keeps u v.
-void appendVector(std::string& out, const std::vector<std::string_view>& words, std::size_t keep,
-                  std::size_t line) {
-    if (words.size() < 1 + keep) {
-        fail(line, "'" + std::string(words[0]) + "' needs " + std::to_string(keep) + " numbers");
+// "v x y z [w | r g b]" keeps x y z: a position the file cannot do without, so a bad one is
+// an error.
+void appendPosition(std::string& out, const std::vector<std::string_view>& words,
+                    std::size_t line) {
+    if (words.size() < 4) {
+        fail(line, "'v' needs 3 numbers");
     }
-    out += words[0];
-    for (std::size_t i = 1; i <= keep; ++i) {
-        appendNumber(out, words[i], line);
+    out += 'v';
+    for (std::size_t i = 1; i <= 3; ++i) {
+        float value = 0.0f;
+        const Number result = parseNumber(words[i], value);
+        if (result == Number::OutOfRange) {
+            fail(line,
+                 shown(words[i]) + " is out of range; coordinates must be finite and below 3.4e38");
+        }
+        if (result == Number::NotANumber) {
+            fail(line, shown(words[i]) + " is not a number");
+        }
+        appendFloat(out, value);
     }
     out += '\n';
+}
+
+// "vn x y z" or "vt u [v [w]]" (keeping u v). One that is not `keep` finite numbers is written
+// as zeros, keeping the numbering, and returns false: the faces that use it do without.
+bool appendAttribute(std::string& out, const std::vector<std::string_view>& words,
+                     std::size_t keep) {
+    float values[3] = {0.0f, 0.0f, 0.0f};
+    bool good = words.size() >= 1 + keep;
+    for (std::size_t i = 1; good && i <= keep; ++i) {
+        good = parseNumber(words[i], values[i - 1]) == Number::Ok;
+    }
+    out += words[0];
+    for (std::size_t i = 0; i < keep; ++i) {
+        appendFloat(out, good ? values[i] : 0.0f);
+    }
+    out += '\n';
+    return good;
 }
 
 void appendIndex(std::string& out, std::string_view part, std::size_t line) {
@@ -141,31 +177,70 @@ std::uint64_t appendFace(std::string& out, const std::vector<std::string_view>& 
     return count - 2;
 }
 
+// A UTF-16 file (with its byte-order mark, or ASCII with every other byte zero) reads as
+// garbage byte by byte; saying so beats "no triangles".
+bool looksUtf16(std::string_view text) {
+    if (text.size() >= 2 &&
+        ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'))) {
+        return true;
+    }
+    // Without a mark: in the first bytes, every other byte zero and the rest not.
+    const std::size_t n = std::min<std::size_t>(text.size(), 64) & ~std::size_t{1};
+    bool evenZero = n > 0, oddZero = n > 0, evenSet = n > 0, oddSet = n > 0;
+    for (std::size_t i = 0; i < n; i += 2) {
+        evenZero = evenZero && text[i] == '\0';
+        evenSet = evenSet && text[i] != '\0';
+        oddZero = oddZero && text[i + 1] == '\0';
+        oddSet = oddSet && text[i + 1] != '\0';
+    }
+    return (evenZero && oddSet) || (oddZero && evenSet);
+}
+
 } // namespace
 
 ObjText sanitizeObj(std::string_view text) {
+    if (looksUtf16(text)) {
+        throw std::runtime_error("the file is UTF-16 text; save it as UTF-8 (or ASCII) and try "
+                                 "again");
+    }
+    if (text.starts_with("\xEF\xBB\xBF")) {
+        text.remove_prefix(3); // a UTF-8 byte-order mark, as some Windows tools write
+    }
     ObjText result;
     result.text.reserve(text.size());
     std::size_t lineNumber = 0;
     std::size_t start = 0;
+    std::uint32_t normals = 0, uvs = 0;
     while (start < text.size()) {
-        const std::size_t newline = text.find('\n', start);
+        // A line ends at LF, CR (old Mac OS) or CRLF (Windows).
+        const std::size_t newline = text.find_first_of("\r\n", start);
         const std::size_t end = newline == std::string_view::npos ? text.size() : newline;
         const std::string_view line = text.substr(start, end - start);
         start = end + 1;
+        if (end < text.size() && text[end] == '\r' && start < text.size() && text[start] == '\n') {
+            ++start;
+        }
         ++lineNumber;
         const std::vector<std::string_view> words = tokens(line);
         if (words.empty()) {
             continue;
         }
         if (words[0] == "v") {
-            appendVector(result.text, words, 3, lineNumber);
+            appendPosition(result.text, words, lineNumber);
         } else if (words[0] == "vn") {
-            appendVector(result.text, words, 3, lineNumber);
+            if (!appendAttribute(result.text, words, 3)) {
+                result.badNormals.push_back(normals);
+            }
+            ++normals;
         } else if (words[0] == "vt") {
-            appendVector(result.text, words, words.size() >= 3 ? 2 : 1, lineNumber);
+            if (!appendAttribute(result.text, words, words.size() >= 3 ? 2 : 1)) {
+                result.badUvs.push_back(uvs);
+            }
+            ++uvs;
         } else if (words[0] == "f") {
             result.triangles += appendFace(result.text, words, lineNumber);
+            result.faceSizes.push_back(static_cast<std::uint32_t>(words.size() - 1));
+            result.faceLines.push_back(lineNumber);
         }
         // Anything else is dropped: materials, groups, smoothing, weights, lines, points,
         // free-form geometry. None of it changes the triangles shadelab draws.

@@ -7,30 +7,44 @@
 // checked and written back in a form the parser reads without surprises, every polygon is
 // limited to maxPolygonVertices, and the triangles are counted, so a budget can be checked
 // before anything is built.
+//
+// What mainstream loaders (tinyobjloader, assimp) read is read here too: CR, LF and CRLF line
+// endings, a UTF-8 byte-order mark, and a `vn` or `vt` that is not finite numbers, which is
+// kept as a placeholder and marked bad, so only the faces that use it lose it (ObjLoader).
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace shadelab::geometry {
 
-// Largest polygon an OBJ face may have. Models are made of triangles and quads; a polygon
-// this size still ear-clips in microseconds, while one of thousands would take seconds.
-inline constexpr std::size_t maxPolygonVertices = 64;
+// Largest polygon an OBJ face may have: far beyond real files (Blender n-gon caps, text and CAD
+// outlines stay in the hundreds), and still triangulated in time linear in its size
+// (PolygonTriangulation.h; docs/security.md gives the measured worst case).
+inline constexpr std::size_t maxPolygonVertices = 65536;
 
-// Largest OBJ file read, in bytes. About 2 million triangles; the triangle budget applies too.
+// Largest OBJ file read by default, in bytes: about 2 million triangles. A scene raises it
+// with SHADELAB_MAX_OBJ_BYTES (scene/Budget.h); the triangle budget applies too.
 inline constexpr std::size_t maxObjFileBytes = 64u * 1024u * 1024u;
 
 struct ObjText {
     std::string text;            // only v, vn, vt and f lines, numbers re-written
     std::uint64_t triangles = 0; // after triangulation: a face of n vertices gives n - 2
+    // One entry per `f` line, in file order: its corner count and its line number.
+    std::vector<std::uint32_t> faceSizes;
+    std::vector<std::size_t> faceLines;
+    // The `vn` and `vt` (counted from 0 in file order) that were not finite numbers: written
+    // as zeros, so the parser's numbering stays the file's, and never used.
+    std::vector<std::uint32_t> badNormals;
+    std::vector<std::uint32_t> badUvs;
 };
 
-// Throws std::runtime_error "line N: what is wrong" for a number that is not finite or out
+// Throws std::runtime_error "line N: what is wrong" for a `v` number that is not finite or out
 // of float's range, an index that is 0 or out of range, a face of fewer than 3 or more than
-// maxPolygonVertices vertices, or a directive missing its numbers. Other directives (mtllib,
-// usemtl, o, g, s, vw, l, p, ...) are dropped: shadelab uses none of them.
+// maxPolygonVertices vertices, a `v` missing its numbers, or UTF-16 text. Other directives
+// (mtllib, usemtl, o, g, s, vw, l, p, ...) are dropped: shadelab uses none of them.
 ObjText sanitizeObj(std::string_view text);
 
 } // namespace shadelab::geometry

@@ -6,14 +6,16 @@
 // around that corner's position, each weighted by the triangle's angle there (Thürmer and
 // Wüthrich's weighting: a fan of thin triangles counts no more than one wide one), over only
 // the triangles whose face normal is within `creaseDegrees` of this triangle's. So a cube with a
-// 30 degree crease keeps its six flat faces, and a tessellated sphere turns smooth.
+// 60 degree crease keeps its six flat faces, and a tessellated sphere turns smooth.
 
 #include "geometry/MeshData.h"
 
 namespace shadelab::geometry {
 
-// The default of "creaseDegrees": above a sphere's or a vase's facets, below a cube's edges.
-inline constexpr float defaultCreaseDegrees = 30.0f;
+// The default of "creaseDegrees", chosen by measurement (docs/scene-format.md): low-poly
+// organic meshes have a fifth to two fifths of their edges over 30 degrees but about 1 % over
+// 60, while the edges meant sharp (a cube's, a cylinder's rim, the vase's lip) are 90.
+inline constexpr float defaultCreaseDegrees = 60.0f;
 
 // Replaces every vertex normal of `mesh`. Vertices at the same position (bit for bit) share in
 // each other's faces whatever their uvs, so an OBJ's uv seam stays smooth. A corner whose

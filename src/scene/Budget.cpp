@@ -66,6 +66,7 @@ Budget Budget::fromEnvironment() {
     budget.triangles = fromVariable("SHADELAB_MAX_TRIANGLES", budget.triangles);
     budget.texels = fromVariable("SHADELAB_MAX_TEXELS", budget.texels);
     budget.objects = fromVariable("SHADELAB_MAX_OBJECTS", budget.objects);
+    budget.objFileBytes = fromVariable("SHADELAB_MAX_OBJ_BYTES", budget.objFileBytes);
     return budget;
 }
 

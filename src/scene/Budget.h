@@ -26,6 +26,8 @@ struct Budget {
     std::uint64_t texels = 67'108'864;    // SHADELAB_MAX_TEXELS: 64 Mi, four 4096x4096 images
     std::uint64_t objects = 10'000;       // SHADELAB_MAX_OBJECTS
     std::uint64_t lights = 16;            // the shaders' light array; it cannot be raised
+    // Not a sum but a size: the largest OBJ file read (geometry::maxObjFileBytes by default).
+    std::uint64_t objFileBytes = 64u * 1024u * 1024u; // SHADELAB_MAX_OBJ_BYTES
 
     std::uint64_t limit(Resource what) const;
 

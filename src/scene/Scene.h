@@ -62,6 +62,9 @@ public:
     std::map<std::string, SurfaceMaterial> materials; // the named materials of the file
     std::vector<Object> objects;
     std::optional<std::filesystem::path> sourceFile; // empty for a built-in scene
+    // What the files it read got wrong but could be read past (an OBJ face's undefined `vn`),
+    // one line each, without the scene's name; commands print them as warnings.
+    std::vector<std::string> loadWarnings;
 
     // Keeps every flashlight at the camera (LightSet::carryFlashlights); the loader calls it.
     void carryFlashlights() { lights.carryFlashlights(camera); }

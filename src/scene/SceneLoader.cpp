@@ -178,6 +178,7 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
                    "{...}}");
     }
     loader::readObjects(check, readers, objects, scene.materials, scene.objects);
+    scene.loadWarnings = readers.meshes.warnings();
     if (check.has(root, "lights")) {
         attachLights(check, check.member(root, "lights"), scene.objects, lights);
     }

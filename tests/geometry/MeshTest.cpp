@@ -99,18 +99,15 @@ TEST(ObjLoader, LoadsTrianglesWithTangentsFromUvs) {
     }
 }
 
-TEST(ObjLoader, AnIndexThatTheFileNeverDefinesIsAnError) {
+TEST(ObjLoader, AVertexIndexThatTheFileNeverDefinesIsAnError) {
     const auto path = writeObj("shadelab-bad-index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 300000\n");
     try {
         loadObj(path);
         FAIL() << "an out-of-range vertex index loaded";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("face 1 uses vertex 300000"), std::string::npos)
-            << e.what();
+        EXPECT_EQ(std::string(e.what()), "line 3: the face uses vertex 300000, but the file "
+                                         "defines 2");
     }
-    const auto normals = writeObj("shadelab-bad-normal.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
-                                                             "vn 0 0 1\nf 1//1 2//1 3//7\n");
-    EXPECT_THROW(loadObj(normals), std::runtime_error);
 }
 
 TEST(ObjLoader, FacesWithoutAreaAreDropped) {

@@ -16,7 +16,7 @@ function(add_bounded_test name target filter memory_mb seconds)
     set_tests_properties(hostile.${name} PROPERTIES LABELS hostile)
 endfunction()
 
-add_executable(hostile_loader_tests HostileSupport.cpp LoaderHostileTest.cpp)
+add_executable(hostile_loader_tests HostileSupport.cpp LoaderHostileTest.cpp ObjHostileTest.cpp)
 target_link_libraries(hostile_loader_tests PRIVATE shadelab_scene shadelab_geometry
                                                    GTest::gtest_main shadelab_warnings)
 add_bounded_test(nesting hostile_loader_tests "Nesting.*" 512 20)

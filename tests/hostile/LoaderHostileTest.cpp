@@ -59,84 +59,10 @@ TEST(Nesting, ManyValuesUnderALongKeyCostMemoryLinearInTheFile) {
                   "bad.json:2:", {"materials.kkkk", "\u2026.rd: expected a colour"});
 }
 
-// -- 2 and 6. OBJ files -------------------------------------------------------------------------
-
-const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+// -- 2 and 6. OBJ files: ObjHostileTest.cpp ---------------------------------------------------
 
 std::string objScene(const std::string& file) {
     return sceneWith(R"([{"mesh": {"file": ")" + file + R"("}, "material": {}}])");
-}
-
-TEST(Obj, MtllibOpensNothing) {
-    ScratchDir dir;
-    ASSERT_EQ(::mkfifo((dir.path() / "fifo.mtl").c_str(), 0600), 0);
-    // A FIFO would hang, /dev/zero would never end: neither is opened.
-    dir.write("m.obj", "mtllib fifo.mtl\nmtllib /dev/zero\nusemtl x\n" + triangle + "f 1 2 3\n");
-    const scene::Scene scene = scene::parseScene(objScene("m.obj"), "bad.json", dir.path());
-    EXPECT_EQ(scene.objects.at(0).mesh->indices.size(), 3u);
-}
-
-TEST(Obj, VertexWeightsNeverReachTheParser) {
-    // `vw 0 1e10 1` made tinyobjloader convert 1e10 to int (UB); such lines are dropped.
-    const geometry::ObjText obj = geometry::sanitizeObj(triangle + "vw 0 1e10 1\nf 1 2 3\n");
-    EXPECT_EQ(obj.text.find("vw"), std::string::npos);
-    EXPECT_EQ(geometry::loadObj(obj).indices.size(), 3u);
-}
-
-TEST(Obj, HugePolygonIsRefusedBeforeTriangulation) {
-    ScratchDir dir;
-    std::string text;
-    std::string face = "f";
-    for (int i = 0; i < 20000; ++i) {
-        text += "v " + std::to_string(i) + " " + std::to_string(i % 7) + " 0\n";
-        face += " " + std::to_string(i + 1);
-    }
-    dir.write("big.obj", text + face + "\n");
-    expectMessage(loadError(objScene("big.obj"), dir.path()),
-                  "bad.json:2:31: objects[0].mesh.file: ",
-                  {"cannot load mesh file", "line 20001: a face has 20000 vertices, more than "
-                                            "the 64 allowed"});
-}
-
-TEST(Obj, PolygonAtTheLimitLoads) {
-    std::string text;
-    std::string face = "f";
-    for (std::size_t i = 0; i < geometry::maxPolygonVertices; ++i) {
-        text += "v " + std::to_string(std::cos(i * 0.098)) + " " +
-                std::to_string(std::sin(i * 0.098)) + " 0\n";
-        face += " " + std::to_string(i + 1);
-    }
-    const geometry::ObjText obj = geometry::sanitizeObj(text + face + "\n");
-    EXPECT_EQ(obj.triangles, geometry::maxPolygonVertices - 2);
-}
-
-TEST(Obj, NumbersAndIndicesOutOfRangeAreRefused) {
-    const auto error = [](const std::string& text) {
-        try {
-            geometry::sanitizeObj(text);
-        } catch (const std::runtime_error& e) {
-            return std::string(e.what());
-        }
-        return std::string("loaded");
-    };
-    EXPECT_EQ(error("v 1e39 0 0\n"),
-              "line 1: '1e39' is out of range; coordinates must be finite and below 3.4e38");
-    EXPECT_EQ(error(triangle + "f 1 2 99999999999\n"),
-              "line 4: index '99999999999' is out of range; OBJ indices count from 1 (or back "
-              "from -1)");
-    EXPECT_EQ(error("v 0 0 nan\n"), "line 1: 'nan' is out of range; coordinates must be finite "
-                                    "and below 3.4e38");
-    EXPECT_EQ(error("v 0 0\n"), "line 1: 'v' needs 3 numbers");
-    EXPECT_EQ(error(triangle + "f 1 2\n"), "line 4: a face needs at least 3 vertices, got 2");
-}
-
-TEST(Obj, FileSizeIsCappedBeforeReading) {
-    ScratchDir dir;
-    const std::filesystem::path file = dir.write("huge.obj", "");
-    std::filesystem::resize_file(file, geometry::maxObjFileBytes + 1); // sparse: costs no disk
-    expectMessage(loadError(objScene("huge.obj"), dir.path()),
-                  "bad.json:2:31: objects[0].mesh.file: cannot read mesh file ",
-                  {"huge.obj: is larger than 64 MiB, the limit for this kind of file"});
 }
 
 // -- 4. "did you mean" --------------------------------------------------------------------------

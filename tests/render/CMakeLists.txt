@@ -4,8 +4,10 @@ add_executable(render_gl_tests
     GlTestEnvironment.cpp ReferenceCheck.cpp TestAssets.cpp ReferenceMatchTest.cpp
     AcceptanceTest.cpp ObserverUploadTest.cpp GlWrapperTest.cpp SpotLightMatchTest.cpp TextureMatchTest.cpp
     SkyMatchTest.cpp ToneMapGlTest.cpp HierarchyMatchTest.cpp PickPassTest.cpp CullingLodTest.cpp
-    InstancingTest.cpp SmoothObjMatchTest.cpp)
+    InstancingTest.cpp SmoothObjMatchTest.cpp ObjQuirksMatchTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)
+target_compile_definitions(render_gl_tests PRIVATE
+    SHADELAB_OBJ_QUIRKS_DIR="${PROJECT_SOURCE_DIR}/tests/data/obj-quirks")
 gtest_discover_tests(render_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)

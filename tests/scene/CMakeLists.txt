@@ -6,5 +6,6 @@ target_link_libraries(scene_tests PRIVATE shadelab_scene GTest::gtest_main shade
                                           nlohmann_json::nlohmann_json)
 target_compile_definitions(scene_tests PRIVATE
     SHADELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-    SHADELAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+    SHADELAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+    SHADELAB_OBJ_QUIRKS_DIR="${PROJECT_SOURCE_DIR}/tests/data/obj-quirks")
 gtest_discover_tests(scene_tests)

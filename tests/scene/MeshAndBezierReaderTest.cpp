@@ -153,6 +153,25 @@ TEST(MeshReader, TheBuiltinVaseLoadsItsEmbeddedModelWithSmoothNormals) {
     EXPECT_LT(smooth->vertices.size(), faceted->vertices.size() / 3);
 }
 
+// A face that read past a bad `vn` gives the scene one warning line, naming the mesh file,
+// once however many objects share the mesh; a clean file gives none.
+TEST(MeshReader, AnObjReadPastABadNormalLeavesOneWarning) {
+    const auto load = [](const std::string& file) {
+        const std::string object = R"({"mesh": {"file": ")" + file + R"("}, "material": {}})";
+        return scene::parseScene(R"({"camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+                                     "objects": [)" +
+                                     object + "," + object + "]}",
+                                 "w.json", SHADELAB_OBJ_QUIRKS_DIR);
+    };
+    const scene::Scene scene = load("dangling-vn.obj");
+    ASSERT_EQ(scene.loadWarnings.size(), 1u);
+    EXPECT_EQ(scene.loadWarnings[0].rfind("mesh file ", 0), 0u);
+    EXPECT_NE(scene.loadWarnings[0].find("dangling-vn.obj: 4 faces use a normal (vn)"),
+              std::string::npos)
+        << scene.loadWarnings[0];
+    EXPECT_TRUE(load("concave-7gon.obj").loadWarnings.empty());
+}
+
 TEST(BezierReader, ReadsPointsPeriodLoopAndAlign) {
     const Scene scene = parseScene(
         withBezier(R"({"points": [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], "period": 4,

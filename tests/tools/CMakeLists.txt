@@ -12,3 +12,8 @@ if(SHADELAB_PYTHON3)
     add_test(NAME generated_vase_model
              COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make-vase.py --check)
 endif()
+# The OBJ quirk files of tests/data/obj-quirks are what scripts/make-obj-quirks.py writes.
+if(SHADELAB_PYTHON3)
+    add_test(NAME generated_obj_quirks
+             COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make-obj-quirks.py --check)
+endif()

@@ -3,6 +3,7 @@
 #include "scene/loader/MeshReader.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <functional>
@@ -19,6 +20,9 @@
 #include "scene/loader/Messages.h"
 
 namespace shadelab::scene::loader {
+
+static_assert(Budget{}.objFileBytes == geometry::maxObjFileBytes,
+              "the OBJ file-size budget's default is the geometry layer's limit");
 
 namespace {
 
@@ -82,6 +86,17 @@ private:
     const Validator& check_;
     const Node& node_;
 };
+
+// "64 MiB" for a whole number of MiB, else the bytes.
+std::string byteSize(std::uint64_t bytes) {
+    constexpr std::uint64_t mib = 1024 * 1024;
+    return bytes % mib == 0 ? std::to_string(bytes / mib) + " MiB"
+                            : std::to_string(bytes) + " bytes";
+}
+
+std::string shownFile(const std::filesystem::path& file) {
+    return printableWord(file.string(), 256);
+}
 
 // Shortest round-trip text of a float, so keys of different parameters never collide.
 std::string text(float value) {
@@ -194,34 +209,42 @@ geometry::ObjOptions MeshReader::readObjOptions(const Validator& check, const No
 
 std::string MeshReader::readFileText(const Validator& check, const Node& fileNode,
                                      const std::filesystem::path& file) const {
-    const std::string shownFile = printableWord(file.string(), 256);
+    const std::string shown = shownFile(file);
     if (source_ == AssetSource::Embedded) {
         // A built-in scene's model is compiled into the binary (scenes/models/), as its
         // images are, so `render NAME` works from any folder.
         const std::vector<std::uint8_t>* bytes = embeddedAsset(file.generic_string());
         if (bytes == nullptr) {
-            check.fail(fileNode, "mesh file not found among the built-in scenes' files: " +
-                                     shownFile + "; add it under scenes/models/");
+            check.fail(fileNode, "mesh file not found among the built-in scenes' files: " + shown +
+                                     "; add it under scenes/models/");
         }
         return std::string(bytes->begin(), bytes->end());
     }
     // Read here, with a size cap and only if it is a regular file, so the OBJ parser never
     // opens anything itself (geometry/RegularFile.h, ObjText.h).
+    const std::uint64_t limit = check.budget().objFileBytes;
     try {
-        return geometry::readRegularFile(file, geometry::maxObjFileBytes);
+        return geometry::readRegularFile(
+            file, static_cast<std::size_t>(std::min<std::uint64_t>(limit, SIZE_MAX - 1)));
     } catch (const geometry::FileReadError& ex) {
         using Reason = geometry::FileReadError::Reason;
+        if (ex.reason() == Reason::TooLarge) {
+            // The path is right; the limit is what to change.
+            check.fail(fileNode, "mesh file " + shown + " is larger than " + byteSize(limit) +
+                                     ", the limit for an OBJ file; raise it with the "
+                                     "environment variable SHADELAB_MAX_OBJ_BYTES=N (bytes)");
+        }
         if (ex.reason() == Reason::NotFound) {
-            check.fail(fileNode, "mesh file not found: " + shownFile +
+            check.fail(fileNode, "mesh file not found: " + shown +
                                      "; check the path, which is relative to the scene "
                                      "file's folder");
         }
         if (ex.reason() == Reason::NotRegular) {
-            check.fail(fileNode, "mesh file " + shownFile + " " + ex.what() +
-                                     "; give the path of an OBJ file");
+            check.fail(fileNode,
+                       "mesh file " + shown + " " + ex.what() + "; give the path of an OBJ file");
         }
         check.fail(fileNode,
-                   "cannot read mesh file " + shownFile + ": " + ex.what() + "; check the path");
+                   "cannot read mesh file " + shown + ": " + ex.what() + "; check the path");
     }
 }
 
@@ -260,13 +283,18 @@ MeshReader::readFile(const Validator& check, const Node& node, std::string& labe
         const geometry::ObjText obj = geometry::sanitizeObj(text);
         text = std::string(); // the rewritten copy is all the parser needs
         check.charge(node, Resource::Triangles, obj.triangles);
-        auto mesh = std::make_shared<const geometry::MeshData>(geometry::loadObj(obj, options));
+        std::vector<std::string> read;
+        auto mesh =
+            std::make_shared<const geometry::MeshData>(geometry::loadObj(obj, options, &read));
+        for (const std::string& warning : read) {
+            warnings_.push_back("mesh file " + shownFile(file) + ": " + warning);
+        }
         meshes_.emplace(key, mesh);
         return mesh;
     } catch (const SceneError&) {
         throw;
     } catch (const std::exception& ex) {
-        check.fail(fileNode, "cannot load mesh file " + printableWord(file.string(), 256) + ": " +
+        check.fail(fileNode, "cannot load mesh file " + shownFile(file) + ": " +
                                  escapeControls(ex.what()) +
                                  "; check that it is a valid Wavefront OBJ file");
     }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "geometry/MeshData.h"
 #include "geometry/Meshes.h"
@@ -25,6 +26,9 @@ public:
     std::shared_ptr<const geometry::MeshData> read(const Validator& check, const Node& node,
                                                    std::string& label);
 
+    // What the mesh files read so far could be read past, one line each naming the file.
+    const std::vector<std::string>& warnings() const { return warnings_; }
+
 private:
     std::shared_ptr<const geometry::MeshData> readFile(const Validator& check, const Node& node,
                                                        std::string& label);
@@ -36,6 +40,7 @@ private:
     AssetSource source_;
     // By "sphere SxT", a built-in name, or "file:" and the canonical path.
     std::unordered_map<std::string, std::shared_ptr<const geometry::MeshData>> meshes_;
+    std::vector<std::string> warnings_;
 };
 
 } // namespace shadelab::scene::loader
