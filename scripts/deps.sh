@@ -9,7 +9,7 @@ set -euo pipefail
 packages=(
     build-essential cmake pkg-config make
     libegl-dev libegl-mesa0 libgl1-mesa-dri libgl1 libglx-mesa0 libepoxy-dev
-    libglfw3-dev libimgui-dev libglm-dev libstb-dev libpng-dev nlohmann-json3-dev libtinyobjloader-dev
+    libglfw3-dev libimgui-dev libglm-dev libstb-dev libpng-dev libjpeg62-turbo-dev nlohmann-json3-dev libtinyobjloader-dev
     googletest libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth fonts-dejavu-core libxml2-utils
     # libFuzzer and clang's sanitizer runtimes: clang only recommends them, and recommends are

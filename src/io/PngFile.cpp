@@ -1,15 +1,16 @@
 #include "io/PngFile.h"
 
 #include "io/AtomicFile.h"
+#include "io/ImageDecode.h"
 #include "io/PngEncode.h"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
-
-#include <stb_image.h>
 
 namespace shadelab::io {
 namespace {
@@ -53,15 +54,17 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& c
 }
 
 Image readPng(const std::filesystem::path& file) {
-    int width = 0, height = 0, channels = 0;
-    unsigned char* pixels = stbi_load(file.string().c_str(), &width, &height, &channels, 4);
-    if (pixels == nullptr) {
-        throw IoError(file.string() + ": cannot read PNG: " + stbi_failure_reason());
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        throw IoError(file.string() + ": cannot read PNG: " + std::strerror(errno));
     }
-    std::vector<std::uint8_t> rgba(pixels, pixels + static_cast<std::size_t>(width) *
-                                                        static_cast<std::size_t>(height) * 4);
-    stbi_image_free(pixels);
-    return Image(width, height, std::move(rgba));
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
+    try {
+        return decodeImage(bytes);
+    } catch (const IoError& ex) {
+        throw IoError(file.string() + ": cannot read PNG: " + ex.what());
+    }
 }
 
 } // namespace shadelab::io
