@@ -3,4 +3,17 @@ add_library(shadelab_geometry STATIC
     Frustum.cpp Cylinder.cpp Cone.cpp Torus.cpp SphericalSurface.cpp Icosphere.cpp
     TeapotPatches.cpp Teapot.cpp PlantParts.cpp Tree.cpp Bush.cpp)
 target_include_directories(shadelab_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(shadelab_geometry PUBLIC glm::glm PRIVATE shadelab_warnings tinyobjloader::tinyobjloader)
+if(SHADELAB_FUZZ)
+    # The fuzz build compiles tinyobjloader from Debian's header into the targets, with the
+    # same sanitizers and coverage instrumentation as our code, so libFuzzer steers by the
+    # parser's branches and ASan sees its reads (docs/security.md). -w: its warnings are not ours.
+    add_library(shadelab_tinyobjloader STATIC TinyObjLoaderImplementation.cpp)
+    target_compile_options(shadelab_tinyobjloader PRIVATE -w)
+    target_link_libraries(shadelab_tinyobjloader PRIVATE shadelab_warnings)
+    target_link_libraries(shadelab_geometry PUBLIC glm::glm PRIVATE shadelab_warnings
+                                                                    shadelab_tinyobjloader)
+else()
+    # The normal build links Debian's shared library.
+    target_link_libraries(shadelab_geometry PUBLIC glm::glm PRIVATE shadelab_warnings
+                                                                    tinyobjloader::tinyobjloader)
+endif()

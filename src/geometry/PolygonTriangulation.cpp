@@ -148,7 +148,8 @@ class EarClipper {
 public:
     EarClipper(std::vector<Point> points, std::size_t workLeft)
         : points_(std::move(points)), next_(points_.size()), prev_(points_.size()),
-          removed_(points_.size(), 0), grid_(points_, reflexCorners()) {
+          removed_(points_.size(), 0),
+          grid_(points_, workLeft > 0 ? reflexCorners() : std::vector<std::uint32_t>()) {
         const auto n = static_cast<std::uint32_t>(points_.size());
         for (std::uint32_t i = 0; i < n; ++i) {
             next_[i] = (i + 1) % n;
@@ -182,7 +183,7 @@ public:
             // Past the ear tests' allowance, convex corners are clipped (each visit counts,
             // so a round that finds none is paid for too), and past as much again, any.
             if ((stage == 0 && work_ > workLimit_) ||
-                (stage == 1 && work_ > workLimit_ + 16 * points_.size())) {
+                (stage == 1 && work_ > workLimit_ + 4 * points_.size())) {
                 ++stage;
                 out.exact = false;
             }
