@@ -70,13 +70,15 @@ std::vector<BadInput> badInputs() {
          scene,
          {"bad.json:1:1", "camera"}},
         {"MissingTexture",
-         sceneWith(R"("objects": [{"mesh": "sphere", "material": {"texture": {"file": "no.png"}}}])"),
+         sceneWith(
+             R"("objects": [{"mesh": "sphere", "material": {"texture": {"file": "no.png"}}}])"),
          scene,
          {"bad.json:5:67", "objects[0].material.texture.file", "texture not found"}},
         {"SpotInnerAboveOuter",
-         sceneWith(goodObjects, R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},)",
-                   R"("lights": [{"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "innerDegrees": 25},)"
-                   R"( {"type": "point", "position": [1, 1, 1]}],)"),
+         sceneWith(
+             goodObjects, R"("camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},)",
+             R"("lights": [{"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "innerDegrees": 25},)"
+             R"( {"type": "point", "position": [1, 1, 1]}],)"),
          scene,
          {"bad.json:4:95", "lights[0].innerDegrees", "more than outerDegrees 20"}},
         {"UnknownSkyType",
@@ -116,7 +118,7 @@ std::vector<BadInput> badInputs() {
         {"MeshFileIndexOutOfRange",
          sceneWith(R"("objects": [{"mesh": {"file": "broken.obj"}, "material": {}}])"),
          scene,
-         {"bad.json:5:", "objects[0].mesh", "broken.obj", "face 1 uses vertex 200000"}},
+         {"bad.json:5:", "objects[0].mesh", "broken.obj", "line 2: the face uses vertex 200000"}},
         {"UnknownMaterialReference",
          sceneWith(R"("objects": [{"mesh": "sphere", "material": "gold"}])"),
          scene,
