@@ -2,7 +2,9 @@
 // The OBJ text that reaches tinyobjloader, made safe first. An OBJ file is untrusted input,
 // and tinyobjloader trusts it: `mtllib` makes it open other files (/dev/zero, a FIFO), `vw 0
 // 1e10 1` converts an out-of-range float to int, an index beyond int's range overflows atoi,
-// and a polygon of 20 000 vertices takes seconds to ear-clip. So the text is rewritten before
+// and its own triangulation takes seconds on a polygon of 20 000 vertices (and draws concave
+// ones wrongly, so ObjLoader asks it for none and clips them itself, PolygonTriangulation.h).
+// Its per-face counts are bytes, so the counts are taken here. So the text is rewritten before
 // it is parsed: only the directives shadelab uses (v, vn, vt, f) are kept, every number is
 // checked and written back in a form the parser reads without surprises, every polygon is
 // limited to maxPolygonVertices, and the triangles are counted, so a budget can be checked
