@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes tests/data/obj-quirks/: small OBJ files, one for each exporter quirk that mainstream
+"""Writes tests/data/obj-quirks/ (and the same as seeds tests/fuzz/corpus/obj/quirk-*): small OBJ files, one for each exporter quirk that mainstream
 loaders (tinyobjloader, assimp) read and shadelab must read too (issue 21).
 
     scripts/make-obj-quirks.py            (rerun after a change here; commit what it writes)
@@ -23,7 +23,10 @@ import math
 import pathlib
 import sys
 
-OUT = pathlib.Path(__file__).resolve().parent.parent / "tests" / "data" / "obj-quirks"
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+OUT = ROOT / "tests" / "data" / "obj-quirks"
+# The same files, as seeds of the OBJ fuzz target (named quirk-NAME there).
+SEEDS = ROOT / "tests" / "fuzz" / "corpus" / "obj"
 
 HEADER = "# written by scripts/make-obj-quirks.py; do not edit\n"
 
@@ -123,12 +126,12 @@ def main():
     stale = []
     OUT.mkdir(parents=True, exist_ok=True)
     for name, data in files().items():
-        path = OUT / name
-        if check:
-            if not path.exists() or path.read_bytes() != data:
-                stale.append(name)
-        else:
-            path.write_bytes(data)
+        for path in (OUT / name, SEEDS / ("quirk-" + name)):
+            if check:
+                if not path.exists() or path.read_bytes() != data:
+                    stale.append(str(path.relative_to(ROOT)))
+            else:
+                path.write_bytes(data)
     if stale:
         print("make-obj-quirks: stale: " + ", ".join(stale) + "; run scripts/make-obj-quirks.py",
               file=sys.stderr)
