@@ -288,7 +288,11 @@ PolygonTriangles triangulatePolygon(std::span<const glm::vec3> corners, std::siz
     }
     EarClipper clipper(project(corners, normal), workLeft);
     PolygonTriangles result = clipper.run();
-    workLeft -= std::min(workLeft, clipper.work());
+    // A polygon is charged only past two units a corner, what a convex one spends, so the
+    // quads of a model of any size never use up the file's budget.
+    const std::size_t free = 2 * corners.size();
+    const std::size_t charged = clipper.work() > free ? clipper.work() - free : 0;
+    workLeft -= std::min(workLeft, charged);
     return result;
 }
 

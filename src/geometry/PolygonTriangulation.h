@@ -28,8 +28,8 @@ struct PolygonTriangles {
 };
 
 // The ear tests one file may spend in all (ObjLoader): about 1 s at the slowest measured rate
-// (docs/security.md), far beyond what real files use (a convex polygon spends about one unit a
-// corner). Past it, the file's polygons are clipped at convex corners without the test.
+// (docs/security.md), far beyond what real files use (a convex polygon is not charged at all).
+// Past it, the file's polygons are clipped at convex corners without the test.
 inline constexpr std::size_t maxTriangulationWorkPerFile = std::size_t{1} << 26;
 
 // Corners in file order. Straight corners (on the line between their neighbours) are dropped
