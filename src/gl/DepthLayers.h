@@ -3,7 +3,7 @@
 // sampler2DArrayShadow) and the framebuffer that draws into one layer of it at a time: the
 // storage of every shadow map.
 
-#include <epoxy/gl.h>
+#include "gl/Api.h"
 
 #include "gl/Framebuffer.h"
 #include "gl/Handle.h"

@@ -102,7 +102,7 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
     // Not inherited (SCENE_FORMAT.md): each object says it for itself.
     if (check.has(node, "castsShadows")) {
         if (!check.has(node, "mesh")) {
-            check.failKey(memberPath(node.path, "castsShadows"),
+            check.failKey(node, "castsShadows",
                           "a group (an object with children and no \"mesh\") draws nothing, "
                           "so it casts nothing; \"castsShadows\" is not inherited, so put it "
                           "on each child");
