@@ -26,7 +26,7 @@ namespace shadelab::app {
 static const char* renderHelp =
     "usage: shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time "
     "T]\n"
-    "                       [--preset] [--samples N] [--exposure EV] [--tonemap T]\n"
+    "                       [--preset] [--samples N] [--exposure EV] [--tonemap T] [--timings]\n"
     "\n"
     "Renders SCENE headless (EGL; no display or GPU needed) and writes an 8-bit RGBA PNG.\n"
     "\n"

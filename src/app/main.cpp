@@ -75,13 +75,15 @@ int main(int argc, char** argv) {
             try {
                 return c.run(rest);
             } catch (const shadelab::cli::UsageError& e) {
-                // Every usage message reads "shadelab COMMAND: ..."; helpers shared by several
-                // commands cannot know which one they serve, so the name is added here.
-                const std::string message = e.what();
+                // Every error reads "shadelab COMMAND: error: ...", a usage mistake as much as a
+                // scene's; helpers shared by several commands cannot know which one they serve,
+                // and some name it themselves ("render: unknown option"), so it is set here.
+                std::string message = e.what();
                 const std::string name = c.name;
-                const bool named = message.rfind(name, 0) == 0 && message.size() > name.size() &&
-                                   (message[name.size()] == ':' || message[name.size()] == ' ');
-                std::fprintf(stderr, "shadelab %s%s\n", named ? "" : (name + ": ").c_str(),
+                if (message.rfind(name + ":", 0) == 0) {
+                    message.erase(0, message.find_first_not_of(' ', name.size() + 1));
+                }
+                std::fprintf(stderr, "shadelab %s: error: %s\n", c.name,
                              shadelab::scene::escapeControls(message).c_str());
                 return 2;
             } catch (const std::exception& e) {
@@ -99,7 +101,7 @@ int main(int argc, char** argv) {
     }
     const std::string best = shadelab::cli::nearest(all[0], names);
     const std::string hint = best.empty() ? "" : "did you mean '" + best + "'? ";
-    std::fprintf(stderr, "shadelab: unknown command '%s'; %s(see shadelab --help)\n",
+    std::fprintf(stderr, "shadelab: error: unknown command '%s'; %s(see shadelab --help)\n",
                  shadelab::scene::printableWord(all[0]).c_str(), hint.c_str());
     return 2;
 }

@@ -147,11 +147,11 @@ std::string choice(const std::string& text, const std::string& option,
     for (const std::string& a : allowed) {
         list += (list.empty() ? "" : ", ") + a;
     }
-    // A guess more than half rewritten is no guess ("filmic" is not "none"): then only the list.
+    // The shared rule (scene/Suggestions.h): a far guess ("filmic" is not "none") gets only the
+    // list.
     const std::string guess = nearest(text, allowed);
-    const bool close = scene::editDistance(text, guess) * 2 <= std::max(text.size(), guess.size());
     throw UsageError(option + " '" + text + "' is not one of " + list +
-                     (close ? "; did you mean '" + guess + "'?" : ""));
+                     (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
 }
 
 int parseSamples(const std::optional<std::string>& text, int defaultSamples) {

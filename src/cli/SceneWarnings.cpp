@@ -12,10 +12,10 @@ constexpr float minPlausibleFovYDegrees = 5.0f;
 } // namespace
 
 std::vector<std::string> sceneWarnings(const scene::Scene& scene) {
-    std::vector<std::string> warnings;
+    std::vector<std::string> warnings = scene.loadWarnings;
     const std::string where =
         scene.sourceFile ? scene.sourceFile->string() : "built-in scene " + scene.name;
-    for (const std::string& warning : scene.loadWarnings) {
+    for (const std::string& warning : scene.meshWarnings) {
         warnings.push_back(where + ": " + warning);
     }
     const float fovY = scene.camera.desc().fovYDegrees;

@@ -10,7 +10,7 @@
 namespace shadelab::cli {
 
 // One line per suspicion, without the program name: what the loader read past in the scene's
-// files (Scene::loadWarnings), a fovY under 5 degrees (radians given for degrees?), and no
+// files (Scene::meshWarnings), the loader's located warnings (Scene::loadWarnings), a fovY under 5 degrees (radians given for degrees?), and no
 // lights while every object's model is lit (only ambient would show).
 std::vector<std::string> sceneWarnings(const scene::Scene& scene);
 

@@ -171,9 +171,10 @@ int plotCommand(const std::vector<std::string>& args) {
     if (args[0] == "lobe") {
         return plotLobe(rest);
     }
-    throw cli::UsageError("plot: unknown plot '" + args[0] + "'; did you mean '" +
-                          cli::nearest(args[0], {"shininess", "lobe"}) +
-                          "'? (shadelab plot shininess | lobe)");
+    const std::string guess = cli::nearest(args[0], {"shininess", "lobe"});
+    throw cli::UsageError("plot: unknown plot '" + args[0] + "'; " +
+                          (guess.empty() ? "" : "did you mean '" + guess + "'? ") +
+                          "(shadelab plot shininess | lobe)");
 }
 
 } // namespace shadelab::figures

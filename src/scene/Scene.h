@@ -73,9 +73,12 @@ public:
     std::vector<Object> objects;
     ShadowMaps shadowMaps;
     std::optional<std::filesystem::path> sourceFile; // empty for a built-in scene
-    // What the files it read got wrong but could be read past (an OBJ face's undefined `vn`),
-    // one line each, without the scene's name; commands print them as warnings.
+    // Located lines for values that are valid but suspicious (a colour written 0-255, a dome
+    // image not 2:1); the commands print them as warnings (cli/SceneWarnings.h).
     std::vector<std::string> loadWarnings;
+    // What the mesh files it read got wrong but could be read past (an OBJ face's undefined
+    // `vn`), one line each, without the scene's name; printed as warnings too.
+    std::vector<std::string> meshWarnings;
 
     // Keeps every flashlight at the camera (LightSet::carryFlashlights); the loader calls it.
     void carryFlashlights() { lights.carryFlashlights(camera); }

@@ -183,7 +183,7 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
                    "{...}}");
     }
     loader::readObjects(check, readers, objects, scene.materials, scene.objects);
-    scene.loadWarnings = readers.meshes.warnings();
+    scene.meshWarnings = readers.meshes.warnings();
     if (check.has(root, "lights")) {
         attachLights(check, check.member(root, "lights"), scene.objects, lights);
     }
@@ -194,6 +194,7 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
         scene.sky = readers.textures.readSky(check, check.member(root, "sky"));
     }
     scene.carryFlashlights();
+    scene.loadWarnings = check.warnings();
     return scene;
 }
 

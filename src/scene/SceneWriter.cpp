@@ -12,6 +12,7 @@
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
+#include "scene/loader/AssetReader.h"
 
 namespace shadelab::scene {
 namespace {
@@ -140,23 +141,31 @@ std::string compactNumberArrays(const std::string& json) {
     return out;
 }
 
-void makeAbsolute(ordered_json& path, const std::filesystem::path& base) {
-    if (!path.is_string()) {
+// Where a saved path points. A built-in scene's images are compiled into the binary, so they
+// are written as "builtin:" names (loader/AssetReader.h), never as a path into the source or
+// build tree that made the binary; every other relative path is made absolute against `base`.
+enum class Images { OnDisk, Builtin };
+
+void makeAbsolute(ordered_json& path, const std::filesystem::path& base, Images images) {
+    if (!path.is_string() || path.get<std::string>().rfind(loader::builtinPrefix, 0) == 0) {
         return;
     }
     const std::filesystem::path file = path.get<std::string>();
     if (file.is_relative()) {
-        path = (base / file).lexically_normal().string();
+        path = images == Images::Builtin
+                   ? std::string(loader::builtinPrefix) + file.lexically_normal().generic_string()
+                   : (base / file).lexically_normal().string();
     }
 }
 
-// Every file the scene names, made absolute against `base`, so the saved file may lie anywhere:
-// each "file" key (an OBJ mesh, a texture of a material or an object, the sky's dome) wherever
-// it is, and the six faces of a cube-map sky.
-void makePathsAbsolute(ordered_json& node, const std::filesystem::path& base) {
+// Every file the scene names, so the saved file may lie anywhere: each "file" key (an OBJ
+// mesh, a texture of a material or an object, the sky's dome) wherever it is, and the six
+// faces of a cube-map sky. An OBJ mesh stays an absolute path even in a built-in scene: the
+// mesh reader does not read "builtin:" names (yet).
+void makePathsAbsolute(ordered_json& node, const std::filesystem::path& base, Images images) {
     if (node.is_array()) {
         for (ordered_json& element : node) {
-            makePathsAbsolute(element, base);
+            makePathsAbsolute(element, base, images);
         }
         return;
     }
@@ -165,13 +174,13 @@ void makePathsAbsolute(ordered_json& node, const std::filesystem::path& base) {
     }
     for (auto& [key, value] : node.items()) {
         if (key == "file") {
-            makeAbsolute(value, base);
+            makeAbsolute(value, base, images);
         } else if (key == "cubemap" && value.is_object()) {
             for (auto& [face, path] : value.items()) {
-                makeAbsolute(path, base);
+                makeAbsolute(path, base, images);
             }
         } else {
-            makePathsAbsolute(value, base);
+            makePathsAbsolute(value, base, key == "mesh" ? Images::OnDisk : images);
         }
     }
 }
@@ -270,7 +279,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
         }
     }
     writeShadowMaps(root, scene.shadowMaps);
-    makePathsAbsolute(root, base);
+    makePathsAbsolute(root, base, scene.sourceFile ? Images::OnDisk : Images::Builtin);
     return compactNumberArrays(root.dump(2)) + "\n";
 }
 

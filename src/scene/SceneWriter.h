@@ -15,11 +15,13 @@
 namespace shadelab::scene {
 
 // The scene file's text. `size`, when given, replaces "size" (the window's framebuffer, so
-// that `render` of the file makes the picture the window shows). Every relative file path (an OBJ
-// mesh, a texture, the sky's images) becomes absolute, so the file may be saved anywhere. Throws
-// SceneError when the scene's source JSON cannot be read, or its objects no longer match the
-// scene's. `builtinFolder` is where a built-in scene's relative paths are made absolute against
-// (the repository's scenes/, where its models lie on disk); without it, the working directory.
+// that `render` of the file makes the picture the window shows). Every relative file path
+// becomes one that works from anywhere: a built-in scene's images become "builtin:" names of
+// the files compiled into the binary (loader/AssetReader.h); every other path (a file scene's
+// images, any OBJ mesh) becomes absolute. Throws SceneError when the scene's source JSON cannot
+// be read, or its objects no longer match the scene's. `builtinFolder` is where a built-in
+// scene's OBJ paths are made absolute against (the repository's scenes/, where its models lie
+// on disk); without it, the working directory.
 std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size = std::nullopt,
                         const std::optional<std::filesystem::path>& builtinFolder = std::nullopt);
 

@@ -36,6 +36,11 @@ const std::vector<Synonym>& synonyms() {
         {"position", {"eye"}, "a camera's position is its 'eye'"},
         {"lookat", {"target"}, ""},
         {"angle", {"degrees"}, ""},
+        {"radians", {"degrees"}, "angles are written in degrees"},
+        {"color", {"rd"}, "a material's diffuse colour is 'rd'"},
+        {"spotlight", {"spot"}, ""},
+        {"pointlight", {"point"}, ""},
+        {"sun", {"directional"}, "a light from one direction, like the sun's, is 'directional'"},
         {"fov", {"fovY"}, ""},
         {"ggx", {"cook-torrance"}, "write \"model\": \"cook-torrance\", \"distribution\": \"ggx\""},
         {"beckmann",
@@ -55,7 +60,11 @@ std::optional<Suggestion> synonymFor(std::string_view word,
                                      const std::vector<std::string>& candidates) {
     const std::string key = lower(word);
     for (const Synonym& synonym : synonyms()) {
-        if (synonym.word != key) {
+        // A slip in a synonym is still that synonym ("shinyness"), for words long enough
+        // that one edit does not turn one into another.
+        const bool same = synonym.word == key ||
+                          (synonym.word.size() >= 6 && editDistance(key, synonym.word) <= 1);
+        if (!same) {
             continue;
         }
         for (std::string_view meaning : synonym.meanings) {
@@ -65,6 +74,15 @@ std::optional<Suggestion> synonymFor(std::string_view word,
         }
     }
     return std::nullopt;
+}
+
+// The one rule for "close": at most half of the longer word's characters are edited, ignoring
+// the "--" of an option (which every candidate shares, so it would make any two look alike).
+bool isClose(std::string_view word, std::string_view candidate, std::size_t distance) {
+    const auto core = [](std::string_view w) {
+        return w.size() - std::min<std::size_t>(w.find_first_not_of('-'), w.size());
+    };
+    return distance * 2 <= std::max(core(word), core(candidate));
 }
 
 } // namespace
@@ -112,7 +130,9 @@ std::optional<Suggestion> suggest(std::string_view word,
             best = &candidate;
         }
     }
-    if (best == nullptr) {
+    // A guess more than half rewritten is no guess: "frobnicate" is not "tonemap", and
+    // "dodecahedron" is not "sphere". Then the caller's list is the whole answer.
+    if (best == nullptr || !isClose(word, *best, bestDistance)) {
         return std::nullopt;
     }
     return Suggestion{*best, ""};

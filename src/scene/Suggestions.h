@@ -24,8 +24,9 @@ struct Suggestion {
 };
 
 // The candidate meant by `word`: a well-known synonym first ("shininess" is 'h', "colour" is
-// 'color'), when it is among the candidates; otherwise the nearest by edit distance. Nothing
-// when there are no candidates or the word is longer than maxSuggestedWordBytes.
+// 'color'), when it is among the candidates; otherwise the nearest by edit distance, if it is
+// close: at most half of the longer word edited. Nothing when no candidate is close, there are
+// no candidates, or the word is longer than maxSuggestedWordBytes.
 std::optional<Suggestion> suggest(std::string_view word,
                                   const std::vector<std::string>& candidates);
 

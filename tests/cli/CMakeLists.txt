@@ -1,5 +1,6 @@
 # The command line as a user meets it: the built binary run as a subprocess.
-add_executable(cli_tests RunShadelab.cpp RenderErrorsTest.cpp RenderCliTest.cpp PickCliTest.cpp)
+add_executable(cli_tests RunShadelab.cpp RenderErrorsTest.cpp RenderCliTest.cpp PickCliTest.cpp
+    MessageRulesCliTest.cpp)
 target_link_libraries(cli_tests PRIVATE shadelab_io GTest::gtest_main shadelab_warnings)
 target_compile_definitions(cli_tests PRIVATE SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
 add_dependencies(cli_tests shadelab)

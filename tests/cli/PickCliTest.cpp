@@ -73,7 +73,8 @@ TEST(PickCli, BadInputIsOneLineAndNoOutput) {
         {{"pick", "--at", "1.5,2"}, "not a pixel X,Y"},
         {{"pick", "--at", "10,10", "--at", "x"}, "not a pixel X,Y"},
         {{"pick"}, "give at least one pixel"},
-        {{"pick", "nosuchscene", "--at", "1,1"}, "did you mean"},
+        {{"pick", "nosuchscene", "--at", "1,1"}, "the built-in scenes are: "},
+        {{"pick", "four-sphere", "--at", "1,1"}, "did you mean 'four-spheres'?"},
     };
     Sandbox sandbox;
     for (const BadPick& c : cases) {

@@ -157,7 +157,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(FigureCommands, ErrorsNameTheCommand) {
     const Sandbox box;
-    EXPECT_NE(box.run({"compare", "--size", "1x"}).err.find("shadelab compare: --size"),
+    EXPECT_NE(box.run({"compare", "--size", "1x"}).err.find("shadelab compare: error: --size"),
               std::string::npos);
     EXPECT_NE(box.run({"plot", "lobe", "--model", "x"}).err.find("shadelab plot lobe: --model"),
               std::string::npos);

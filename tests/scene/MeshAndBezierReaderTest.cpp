@@ -118,7 +118,13 @@ TEST(MeshReader, OutOfRangeAndUnknownParametersAreLocated) {
                 {"unknown key in a torus mesh", "did you mean 'rings'?"});
     text = withMesh(R"({"type": "bush", "slices": 4})");
     expectError(text, "\"slices\"", "objects[0].mesh.slices",
-                {"unknown key in a bush mesh", "did you mean 'seed'?"});
+                {"unknown key in a bush mesh", "valid keys here are: 'type', 'seed'"});
+    try {
+        parseScene(text, "t.json", ".");
+    } catch (const SceneError& error) {
+        EXPECT_EQ(std::string(error.what()).find("did you mean"), std::string::npos)
+            << "'slices' is nothing like 'seed' (scene/Suggestions.h)";
+    }
     text = withMesh(R"("teapott")");
     expectError(text, "\"teapott\"", "objects[0].mesh", {"did you mean 'teapot'?", "'icosphere'"});
 }
@@ -164,12 +170,12 @@ TEST(MeshReader, AnObjReadPastABadNormalLeavesOneWarning) {
                                  "w.json", SHADELAB_OBJ_QUIRKS_DIR);
     };
     const scene::Scene scene = load("dangling-vn.obj");
-    ASSERT_EQ(scene.loadWarnings.size(), 1u);
-    EXPECT_EQ(scene.loadWarnings[0].rfind("mesh file ", 0), 0u);
-    EXPECT_NE(scene.loadWarnings[0].find("dangling-vn.obj: 4 faces use a normal (vn)"),
+    ASSERT_EQ(scene.meshWarnings.size(), 1u);
+    EXPECT_EQ(scene.meshWarnings[0].rfind("mesh file ", 0), 0u);
+    EXPECT_NE(scene.meshWarnings[0].find("dangling-vn.obj: 4 faces use a normal (vn)"),
               std::string::npos)
-        << scene.loadWarnings[0];
-    EXPECT_TRUE(load("concave-7gon.obj").loadWarnings.empty());
+        << scene.meshWarnings[0];
+    EXPECT_TRUE(load("concave-7gon.obj").meshWarnings.empty());
 }
 
 TEST(BezierReader, ReadsPointsPeriodLoopAndAlign) {

@@ -14,6 +14,7 @@
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
+#include "scene/loader/AssetReader.h"
 
 namespace shadelab::scene {
 namespace {
@@ -156,8 +157,9 @@ TEST(SceneWriter, KeysItDoesNotKnowStayWithTheirObjects) {
     EXPECT_EQ(saved["materials"]["shiny"]["h"], 90) << "the file's own table is kept";
 }
 
-// A built-in scene's textures, models and sky lie in the repository's scenes/: saved from
-// there, every file it names is an absolute path that exists, and the file loads anywhere.
+// A built-in scene's images are compiled into the binary: saved, each is a "builtin:" name of
+// one of them, never a path into the source tree; its OBJ models are absolute paths that exist
+// (the mesh reader reads no "builtin:" names). The file loads anywhere.
 TEST(SceneWriter, EveryFileASavedBuiltInSceneNamesExists) {
     const std::filesystem::path scenes = SHADELAB_SCENES_DIR;
     for (const char* name : {"textures", "forest", "vase"}) {
@@ -168,9 +170,16 @@ TEST(SceneWriter, EveryFileASavedBuiltInSceneNamesExists) {
             [&](const nlohmann::json& node, const std::string& key) {
                 static const std::set<std::string> faces{"px", "nx", "py", "ny", "pz", "nz"};
                 if (node.is_string() && (key == "file" || faces.count(key) != 0)) {
-                    const std::filesystem::path path = node.get<std::string>();
-                    EXPECT_TRUE(path.is_absolute()) << name << ": " << path;
-                    EXPECT_TRUE(std::filesystem::exists(path)) << name << ": " << path;
+                    const std::string text = node.get<std::string>();
+                    const std::filesystem::path path = text;
+                    if (text.rfind("builtin:", 0) == 0) {
+                        EXPECT_NE(loader::embeddedAsset(text.substr(8)), nullptr) << text;
+                    } else {
+                        EXPECT_NE(text.find(".obj"), std::string::npos)
+                            << name << ": only meshes stay paths, got " << text;
+                        EXPECT_TRUE(path.is_absolute()) << name << ": " << path;
+                        EXPECT_TRUE(std::filesystem::exists(path)) << name << ": " << path;
+                    }
                     ++files;
                 }
                 if (node.is_structured()) {

@@ -59,13 +59,25 @@ TEST(SemesterErrors, InnerConeWiderThanOuter) {
 TEST(SemesterErrors, OuterConeOf90DegreesOrMore) {
     const std::string text = withLight(
         R"({"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "outerDegrees": 90})");
-    expectError(text, at(text, "90"), "lights[0].outerDegrees", {"must be < 90", "point light"});
+    expectError(text, at(text, "90"), "lights[0].outerDegrees",
+                {"must be > 0 and < 90, got 90", "point light"});
 }
 
 TEST(SemesterErrors, OuterConeOfZero) {
     const std::string text = withLight(
         R"({"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "innerDegrees": 0, "outerDegrees": 0})");
-    expectError(text, at(text, "0}"), "lights[0].outerDegrees", {"must be > 0"});
+    expectError(text, at(text, "0}"), "lights[0].outerDegrees", {"must be > 0 and < 90, got 0"});
+}
+
+// 95 is refused with the range that 90 is refused with: one range, stated the same each time.
+TEST(SemesterErrors, OuterConeOf95StatesTheSameRange) {
+    const std::string text = withLight(
+        R"({"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "outerDegrees": 95})");
+    expectError(text, at(text, "95"), "lights[0].outerDegrees",
+                {"must be > 0 and < 90, got 95", "point light"});
+    EXPECT_NO_THROW(parseScene(withLight(R"({"type": "spot", "position": [0, 3, 0], )"
+                                         R"("direction": [0, -1, 0], "outerDegrees": 89.5})"),
+                               "x.json", "."));
 }
 
 TEST(SemesterErrors, SpotWithoutDirection) {
@@ -114,6 +126,21 @@ TEST(SemesterErrors, CheckerWithZeroSquares) {
     const std::string text = withTexture(R"({"checker": {"squares": [8, 0]}})");
     expectError(text, at(text, "0]}}"), "objects[0].material.texture.checker.squares[1]",
                 {"must be in [1, 1024], got 0"});
+}
+
+// "builtin:" names an image compiled into the binary, from any scene file and folder.
+TEST(SemesterLoading, ABuiltinTextureLoadsFromAnywhere) {
+    const Scene scene = parseScene(withTexture(R"({"file": "builtin:textures/ground.png"})"),
+                                   "x.json", "/nonexistent");
+    ASSERT_TRUE(scene.objects[0].texture);
+    EXPECT_GT(scene.objects[0].texture.texture->image.width(), 0);
+}
+
+TEST(SemesterErrors, AnUnknownBuiltinTextureListsTheBuiltinFiles) {
+    const std::string text = withTexture(R"({"file": "builtin:textures/grund.png"})");
+    expectFileError(text, at(text, "\"builtin:"), "objects[0].material.texture.file",
+                    {"'builtin:textures/grund.png' is not a built-in file",
+                     "did you mean 'builtin:textures/ground.png'?", "the built-in files are: "});
 }
 
 TEST(SemesterErrors, TextureOfUnknownKind) {

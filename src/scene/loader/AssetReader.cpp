@@ -23,7 +23,9 @@ struct EmbeddedAsset {
 
 } // namespace
 
-const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath) {
+namespace {
+
+const std::map<std::string, std::vector<std::uint8_t>>& allEmbedded() {
     static const std::map<std::string, std::vector<std::uint8_t>> assets = [] {
         std::map<std::string, std::vector<std::uint8_t>> map;
         for (const EmbeddedAsset& asset : embeddedAssets) {
@@ -32,14 +34,35 @@ const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath) 
         }
         return map;
     }();
-    const auto it = assets.find(relativePath);
-    return it == assets.end() ? nullptr : &it->second;
+    return assets;
+}
+
+bool isBuiltin(const std::string& name) {
+    return name.rfind(builtinPrefix, 0) == 0;
+}
+
+} // namespace
+
+const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath) {
+    const auto it = allEmbedded().find(relativePath);
+    return it == allEmbedded().end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> embeddedAssetNames() {
+    std::vector<std::string> names;
+    for (const auto& [name, bytes] : allEmbedded()) {
+        names.push_back(name);
+    }
+    return names;
 }
 
 std::filesystem::path AssetReader::resolve(const Validator& check, const Node& fileNode) const {
     const std::string name = check.string(fileNode);
     if (name.empty()) {
         check.fail(fileNode, "must not be empty; give the path of a PNG or JPEG file");
+    }
+    if (isBuiltin(name)) {
+        return std::filesystem::path(name.substr(builtinPrefix.size())).lexically_normal();
     }
     std::filesystem::path file(name);
     if (source_ == AssetSource::Embedded) {
@@ -53,7 +76,7 @@ std::filesystem::path AssetReader::resolve(const Validator& check, const Node& f
 
 std::string AssetReader::keyOf(const Validator& check, const Node& fileNode) const {
     const std::filesystem::path file = resolve(check, fileNode);
-    if (source_ == AssetSource::Embedded) {
+    if (source_ == AssetSource::Embedded || isBuiltin(check.string(fileNode))) {
         return "embedded:" + file.generic_string();
     }
     std::error_code ec;
@@ -65,6 +88,20 @@ AssetReader::Asset AssetReader::read(const Validator& check, const Node& fileNod
                                      const std::string& what) const {
     const std::filesystem::path file = resolve(check, fileNode);
     Asset asset{keyOf(check, fileNode), {}};
+    if (isBuiltin(check.string(fileNode))) {
+        const std::vector<std::uint8_t>* bytes = embeddedAsset(file.generic_string());
+        if (bytes == nullptr) {
+            std::vector<std::string> names;
+            for (const std::string& name : embeddedAssetNames()) {
+                names.push_back(std::string(builtinPrefix) + name);
+            }
+            check.fail(fileNode,
+                       what + " " + inQuotes(check.string(fileNode)) + " is not a built-in file; " +
+                           suggestion(check.string(fileNode), names, "the built-in files"));
+        }
+        asset.bytes = *bytes;
+        return asset;
+    }
     if (source_ == AssetSource::Embedded) {
         const std::vector<std::uint8_t>* bytes = embeddedAsset(file.generic_string());
         if (bytes == nullptr) {

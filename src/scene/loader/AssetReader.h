@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/loader/Validator.h"
@@ -13,6 +14,11 @@
 namespace shadelab::scene::loader {
 
 enum class AssetSource { Disk, Embedded };
+
+// A scene file may name a file compiled into the binary as "builtin:textures/ground.png" (the
+// path relative to scenes/), wherever the scene file lies: what a saved built-in scene writes,
+// so it never names a file inside the source or build tree (SCENE_FORMAT.md's texture paths).
+inline constexpr std::string_view builtinPrefix = "builtin:";
 
 // The largest file a scene may name, checked before it is read: far above any texture a
 // course uses, and small enough that a device node or a huge file cannot exhaust memory.
@@ -44,5 +50,7 @@ private:
 
 // The files compiled into the binary, by their path relative to scenes/ ("textures/x.png").
 const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath);
+// Their paths, sorted, for messages.
+std::vector<std::string> embeddedAssetNames();
 
 } // namespace shadelab::scene::loader

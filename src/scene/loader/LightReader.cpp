@@ -100,12 +100,16 @@ glm::vec3 readAttenuation(const Validator& check, const Node& att) {
 void readCone(const Validator& check, const Node& node, Light& light) {
     if (check.has(node, "outerDegrees")) {
         const Node outer = check.member(node, "outerDegrees");
-        light.outerDegrees = check.ranged(outer, 0.0, true, 90.0);
-        if (light.outerDegrees >= 90.0f) {
-            check.fail(outer, "must be < 90, got " + formatNumber(light.outerDegrees) +
-                                  "; a cone of 90 degrees or more lights a whole half-space, "
-                                  "so use a point light");
+        // One range, stated once for every value it refuses: (0, 90), checked on the float
+        // the renderer uses (89.99999999 rounds to 90).
+        const double written = check.number(outer);
+        if (!(written > 0.0 && written < 90.0 && static_cast<float>(written) < 90.0f)) {
+            check.fail(outer, "must be > 0 and < 90, got " + formatNumber(written) +
+                                  (written > 0.0 ? "; a cone of 90 degrees or more lights a "
+                                                   "whole half-space, so use a point light"
+                                                 : ""));
         }
+        light.outerDegrees = static_cast<float>(written);
     }
     if (check.has(node, "innerDegrees")) {
         light.innerDegrees = check.ranged(check.member(node, "innerDegrees"), 0.0, false, 90.0);

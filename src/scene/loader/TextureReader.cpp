@@ -137,9 +137,19 @@ Sky TextureReader::readSky(const Validator& check, const Node& node) {
         sky.kind = Sky::Kind::Dome;
         check.requireObject(body, "a dome, e.g. {\"file\": \"sky/dome.png\"}");
         check.checkKeys(body, {"file"}, " in a dome sky");
-        sky.dome =
-            readFile(check, check.require(body, "file", "add \"file\": an equirectangular image"),
-                     "dome image");
+        const Node file = check.require(body, "file", "add \"file\": an equirectangular image");
+        sky.dome = readFile(check, file, "dome image");
+        const io::Image& image = sky.dome->image;
+        if (image.width() != 2 * image.height()) {
+            // Valid, but the dome maps 360 degrees across and 180 down: anything but 2:1
+            // stretches the picture one way.
+            check.warn(file, "dome image " + check.string(file) + " is " +
+                                 std::to_string(image.width()) + "x" +
+                                 std::to_string(image.height()) +
+                                 ", not 2:1; a dome spans 360 degrees across and 180 down, so "
+                                 "it is stretched; use an equirectangular image twice as wide "
+                                 "as high");
+        }
     } else {
         sky.kind = Sky::Kind::Cubemap;
         const std::vector<std::string> faces{"px", "nx", "py", "ny", "pz", "nz"};

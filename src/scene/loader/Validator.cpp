@@ -22,6 +22,12 @@ void Validator::failAt(std::size_t offset, const std::string& path,
                      displayPath(path) + ": " + message);
 }
 
+void Validator::warn(const Node& node, const std::string& message) const {
+    const auto [line, column] = lines_.lineColumn(positions_.valueOffset(node.at));
+    warnings_.push_back(label_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                        displayPath(node.path) + ": " + message);
+}
+
 void Validator::fail(const Node& node, const std::string& message) const {
     failAt(positions_.valueOffset(node.at), node.path, message);
 }
@@ -164,7 +170,9 @@ glm::vec3 Validator::nonZeroVec3(const Node& node, const std::string& what) cons
 
 glm::vec3 Validator::color(const Node& node, double min, double max) const {
     if (node.value.is_number()) {
-        return glm::vec3(ranged(node, min, false, max));
+        const glm::vec3 grey(ranged(node, min, false, max));
+        warnIf0To255(node, max, grey);
+        return grey;
     }
     if (!node.value.is_array() || node.value.size() != 3) {
         wrongType(node, "a colour: [r, g, b] or one number");
@@ -173,7 +181,40 @@ glm::vec3 Validator::color(const Node& node, double min, double max) const {
     for (int i = 0; i < 3; ++i) {
         c[i] = ranged(element(node, static_cast<std::size_t>(i)), min, false, max);
     }
+    warnIf0To255(node, max, c);
     return c;
+}
+
+void Validator::warnIf0To255(const Node& node, double max, const glm::vec3& c) const {
+    // Only where the range lets such a value through (a light's colour, a reflectance).
+    if (max <= 1.0 || !looksLike0To255(node.value)) {
+        return;
+    }
+    std::string scaled;
+    for (int i = 0; i < 3; ++i) {
+        scaled += (i == 0 ? "" : ", ") + formatNumber(std::round(c[i] / 255.0 * 1000.0) / 1000.0);
+    }
+    const std::string key = node.path.substr(node.path.find_last_of(".]") + 1);
+    warn(node, key + " looks like 0–255; colours are linear 0–1, so " + node.value.dump() +
+                   " is far brighter than white; divide by 255, e.g. [" + scaled + "]");
+}
+
+bool looksLike0To255(const nlohmann::json& value) {
+    // Integers within a byte, and one bright enough that neither a 0-1 colour nor a plausible
+    // light intensity (2, 3) looks like it.
+    if (!value.is_array() && !value.is_number()) {
+        return false;
+    }
+    double largest = 0.0;
+    for (const nlohmann::json& component :
+         value.is_array() ? value : nlohmann::json::array({value})) {
+        const double c = component.is_number() ? component.get<double>() : -1.0;
+        if (!(c >= 0.0 && c <= 255.0) || std::floor(c) != c) {
+            return false;
+        }
+        largest = std::max(largest, c);
+    }
+    return largest >= 16.0;
 }
 
 } // namespace shadelab::scene::loader

@@ -48,6 +48,12 @@ public:
     // "expected EXPECTED, got WHAT IT IS".
     [[noreturn]] void wrongType(const Node& node, const std::string& expected) const;
 
+    // -- warnings ------------------------------------------------------------------------------
+    // A value that is valid but almost surely not what was meant (a colour written 0-255): the
+    // scene still loads, and the line, located like an error, goes to Scene::loadWarnings.
+    void warn(const Node& node, const std::string& message) const;
+    const std::vector<std::string>& warnings() const { return warnings_; }
+
     // -- structure -----------------------------------------------------------------------------
     Node member(const Node& object, std::string_view key) const;
     Node element(const Node& array, std::size_t index) const;
@@ -70,7 +76,8 @@ public:
     bool boolean(const Node& node) const;
     glm::vec3 vec3(const Node& node) const;
     glm::vec3 nonZeroVec3(const Node& node, const std::string& what) const;
-    // A colour: [r, g, b] or one number for a grey, each component in [min, max].
+    // A colour: [r, g, b] or one number for a grey, each component in [min, max]. Where max
+    // allows more than 1, one that looksLike0To255 gets a warning.
     glm::vec3 color(const Node& node, double min, double max) const;
     // A string naming one of `options`; `what` names them in the message, e.g. "light type".
     template <typename T>
@@ -100,7 +107,13 @@ private:
     Positions positions_;
     // What the scene has asked for so far: the one thing reading a scene accumulates, so it is
     // mutable in an otherwise read-only checker.
+    void warnIf0To255(const Node& node, double max, const glm::vec3& c) const;
+
     mutable BudgetMeter meter_;
+    mutable std::vector<std::string> warnings_; // warn()'s lines, in the order found
 };
+
+// [200, 0, 0] or [255, 200, 100]: whole numbers within a byte, one of them at least 16.
+bool looksLike0To255(const nlohmann::json& value);
 
 } // namespace shadelab::scene::loader
