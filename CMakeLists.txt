@@ -54,6 +54,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
+include(cmake/Precompile.cmake)
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -1,10 +1,11 @@
 # The two commands of the quick start are `make run` and `make test`.
-# Each installs what is missing, builds, and then renders or tests.
+# Each installs what is missing, builds what it needs, and then renders or tests: `make run`
+# builds only the shadelab binary (the first picture comes sooner), `make test` everything.
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build run test bench figures textures docs web serve-web test-web sanitize fuzz format clean
+.PHONY: all deps build app run test bench figures textures docs web serve-web test-web sanitize fuzz format clean
 
 all: build
 
@@ -17,17 +18,21 @@ $(BUILD_DIR)/CMakeCache.txt:
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
-run: build
+# The binary and the libraries it links, none of the tests or tools.
+app: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target shadelab
+
+run: app
 	$(BUILD_DIR)/shadelab render four-spheres -o four-spheres.png
 
 test: build
 	scripts/run-tests.sh $(BUILD_DIR)
 
-bench: build
+bench: app
 	$(BUILD_DIR)/shadelab bench
 
 # Regenerates docs/gallery.md and its images (the compare grid, plots and pitfalls).
-figures: build
+figures: app
 	scripts/figures.sh $(BUILD_DIR)/shadelab
 
 # Regenerates the built-in scenes' images (scenes/textures/) from tools/TextureGenerator.cpp.

@@ -12,6 +12,7 @@ target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_scene
     PUBLIC shadelab_lighting shadelab_geometry shadelab_io glm::glm
     PRIVATE shadelab_warnings nlohmann_json::nlohmann_json)
+shadelab_precompile(shadelab_scene <nlohmann/json.hpp> <glm/mat4x4.hpp> <glm/vec3.hpp>)
 # The built-in scenes are the JSON files of scenes/, embedded at build time so the binary
 # needs no data directory and the files can never drift from what `render` uses.
 file(GLOB SHADELAB_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
