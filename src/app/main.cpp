@@ -78,12 +78,18 @@ int main(int argc, char** argv) {
                 // Every error reads "shadelab COMMAND: error: ...", a usage mistake as much as a
                 // scene's; helpers shared by several commands cannot know which one they serve,
                 // and some name it themselves ("render: unknown option"), so it is set here.
+                // A message may name a subcommand too ("plot lobe: --model ..."); that name
+                // stays before "error:".
                 std::string message = e.what();
-                const std::string name = c.name;
-                if (message.rfind(name + ":", 0) == 0) {
-                    message.erase(0, message.find_first_not_of(' ', name.size() + 1));
+                std::string name = c.name;
+                const std::size_t colon = message.find(':');
+                if (message.rfind(name, 0) == 0 && colon != std::string::npos &&
+                    (message[name.size()] == ':' || message[name.size()] == ' ') &&
+                    message.find_first_of("'\"", name.size()) > colon) {
+                    name = message.substr(0, colon);
+                    message.erase(0, message.find_first_not_of(' ', colon + 1));
                 }
-                std::fprintf(stderr, "shadelab %s: error: %s\n", c.name,
+                std::fprintf(stderr, "shadelab %s: error: %s\n", name.c_str(),
                              shadelab::scene::escapeControls(message).c_str());
                 return 2;
             } catch (const std::exception& e) {

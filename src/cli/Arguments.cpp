@@ -163,4 +163,9 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
     return scene::nearestWord(word, candidates);
 }
 
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+    const std::string guess = nearest(word, candidates);
+    return guess.empty() ? "" : "; did you mean '" + guess + "'?";
+}
+
 } // namespace shadelab::cli

@@ -60,7 +60,10 @@ std::string choice(const std::string& text, const std::string& option,
 // for `render`, whose pixels are the ones the reference tests hold to the CPU renderer.
 int parseSamples(const std::optional<std::string>& text, int defaultSamples);
 
-// Nearest of `candidates` to `word` by edit distance, for "did you mean".
+// Nearest of `candidates` to `word` by edit distance, for "did you mean"; "" when none is close
+// (scene/Suggestions.h).
 std::string nearest(const std::string& word, const std::vector<std::string>& candidates);
+// "; did you mean 'X'?" for the close candidate X, or "" when none is close.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
 
 } // namespace shadelab::cli

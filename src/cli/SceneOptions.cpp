@@ -26,16 +26,16 @@ lighting::ModelId parseModel(const std::string& name, const std::string& option)
         names.emplace_back(m.name);
         list += (list.empty() ? "" : ", ") + std::string(m.name);
     }
-    throw UsageError(option + " '" + name + "' is not a lighting model; did you mean '" +
-                     nearest(name, names) + "'? (models: " + list + ")");
+    throw UsageError(option + " '" + name + "' is not a lighting model" + didYouMean(name, names) +
+                     " (models: " + list + ")");
 }
 
 lighting::Shading parseShading(const std::string& name, const std::string& option) {
     if (const auto shading = lighting::findShading(name)) {
         return *shading;
     }
-    throw UsageError(option + " '" + name + "' is not a shading mode; did you mean '" +
-                     nearest(name, {"flat", "gouraud", "phong"}) + "'? (flat, gouraud, phong)");
+    throw UsageError(option + " '" + name + "' is not a shading mode" +
+                     didYouMean(name, {"flat", "gouraud", "phong"}) + " (flat, gouraud, phong)");
 }
 
 SceneRequest parseSceneRequest(const Arguments& parsed) {

@@ -95,9 +95,8 @@ int sweepCommand(const std::vector<std::string>& args) {
                 keys.emplace_back(key);
             }
             throw cli::UsageError("--param '" + *param + "' is not a parameter of " +
-                                  std::string(info.name) + "; did you mean '" +
-                                  cli::nearest(*param, keys) + "'? (" + std::string(info.name) +
-                                  " reads " + readsList(info) + ")");
+                                  std::string(info.name) + cli::didYouMean(*param, keys) + " (" +
+                                  std::string(info.name) + " reads " + readsList(info) + ")");
         }
         r.request.parameter = *param;
         // A colour's value is one grey here, so the commas can separate the values.

@@ -159,8 +159,9 @@ TEST(FigureCommands, ErrorsNameTheCommand) {
     const Sandbox box;
     EXPECT_NE(box.run({"compare", "--size", "1x"}).err.find("shadelab compare: error: --size"),
               std::string::npos);
-    EXPECT_NE(box.run({"plot", "lobe", "--model", "x"}).err.find("shadelab plot lobe: --model"),
-              std::string::npos);
+    EXPECT_NE(
+        box.run({"plot", "lobe", "--model", "x"}).err.find("shadelab plot lobe: error: --model"),
+        std::string::npos);
 }
 
 TEST(FigureCommands, PitfallsIntoAFileIsAnErrorAndLeavesTheFile) {

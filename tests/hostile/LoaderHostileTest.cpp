@@ -113,7 +113,9 @@ TEST(Suggestions, WellKnownSynonymsComeFirst) {
 TEST(Suggestions, SpellingStillWorks) {
     EXPECT_EQ(scene::nearestWord("materail", {"name", "mesh", "material"}), "material");
     EXPECT_EQ(scene::nearestWord(std::string(65, 'm'), {"material"}), "");
-    EXPECT_EQ(scene::nearestWord(std::string(64, 'm'), {"material"}), "material");
+    // The longest word that may still get one, one letter from a candidate of its length.
+    EXPECT_EQ(scene::nearestWord(std::string(64, 'm'), {std::string(63, 'm') + "x"}),
+              std::string(63, 'm') + "x");
 }
 
 TEST(Suggestions, AThousandNamedMaterialsAreNotAllListed) {
