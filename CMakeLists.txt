@@ -39,6 +39,9 @@ if(SHADELAB_FUZZ)
     target_link_options(shadelab_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# shadelab_precompile(), which the libraries call on both targets.
+include(cmake/Precompile.cmake)
+
 # `make web`: the same engine for the browser (cmake/Web.cmake); no tests, no command line.
 if(EMSCRIPTEN)
     include(cmake/Web.cmake)
@@ -54,7 +57,6 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
-include(cmake/Precompile.cmake)
 
 add_subdirectory(src)
 add_subdirectory(tools)

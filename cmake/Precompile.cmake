@@ -7,8 +7,9 @@
 #
 # Off when a compiler launcher such as ccache is set: ccache does not cache a build that uses
 # a precompiled header unless its sloppiness settings are relaxed, so the cache that the
-# everyday builds share would miss every file. Off with SHADELAB_PCH=OFF too.
-option(SHADELAB_PCH "Precompile nlohmann-json and GLM (builds without ccache)" ON)
+# everyday builds share would miss every file. Off by default until a build without ccache
+# (as CI makes) has been timed and tested with it; -DSHADELAB_PCH=ON turns it on.
+option(SHADELAB_PCH "Precompile nlohmann-json and GLM (builds without ccache)" OFF)
 
 function(shadelab_precompile target)
     if(SHADELAB_PCH AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

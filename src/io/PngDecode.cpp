@@ -64,7 +64,11 @@ bool decodeInto(Reader& reader, ImageInfo& info, std::vector<std::uint8_t>& pixe
         return false;
     }
     png_set_read_fn(png, &reader, readBytes);
-    png_set_user_limits(png, maxDecodedSide, maxDecodedSide);
+    // The header alone allocates nothing, so it reads any size: the loader's own limit then
+    // names it ("20000x20000, more than 8192 pixels on a side"). Decoding refuses past ours.
+    if (!headerOnly) {
+        png_set_user_limits(png, maxDecodedSide, maxDecodedSide);
+    }
     png_read_info(png, pngInfo);
     info.width = static_cast<int>(png_get_image_width(png, pngInfo));
     info.height = static_cast<int>(png_get_image_height(png, pngInfo));

@@ -13,7 +13,7 @@
 
 namespace shadelab::render {
 
-inline constexpr unsigned shadowsBlockBinding = 2;
+inline constexpr unsigned shadowsBlockBinding = 3; // 0 camera, 1 lights, 2 material
 inline constexpr std::size_t maxShadowLights = scene::maxShadowLights; // MAX_SHADOW_LIGHTS
 inline constexpr std::size_t maxShadowLayers = 6 * maxShadowLights;    // MAX_SHADOW_LAYERS
 // The texture unit of the sampler2DArrayShadow uShadowMaps (the surface texture takes 0).

@@ -78,6 +78,9 @@ std::vector<Binding> makeBindings() {
          Chords{{GLFW_KEY_L}}, Commands{ToggleFlashlight{}}},
         {"K", "K pin the sky", "pin the sky: stop it following the camera (below)",
          Chords{{GLFW_KEY_K}}, Commands{ToggleSkyAnchor{}}},
+        {"X", "X shadows",
+         "shadow maps off and on, for the lights that cast them (see [Shadows](#shadows))",
+         Chords{{GLFW_KEY_X}}, Commands{ToggleShadows{}}},
         {"left click",
          "click selects",
          "select the object under the cursor (see [Mouse](#mouse)); on the background, select "

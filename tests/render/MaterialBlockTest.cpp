@@ -3,6 +3,7 @@
 // model's program, and the packed bytes hold each row's value.
 
 #include <cstring>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -14,9 +15,19 @@
 #include "render/MaterialBlock.h"
 #include "render/ShaderComposer.h"
 #include "render/ShaderSources.h"
+#include "render/ShadowBlock.h"
+#include "render/UniformBlocks.h"
 
 namespace shadelab {
 namespace {
+
+// Two blocks at one binding point read each other's buffer: the merge of the material and the
+// shadow blocks once put both at 2, and the forest's ground went dark.
+TEST(MaterialBlock, EveryUniformBlockHasABindingPointOfItsOwn) {
+    const std::set<unsigned> bindings{render::cameraBlockBinding, render::lightsBlockBinding,
+                                      render::materialBlockBinding, render::shadowsBlockBinding};
+    EXPECT_EQ(bindings.size(), 4u);
+}
 
 TEST(MaterialBlock, PacksEveryRowAtItsOffset) {
     lighting::Material m;
