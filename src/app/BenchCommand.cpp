@@ -72,7 +72,8 @@ int benchCommand(const Args& args) {
     const int repetitions = static_cast<int>(repetitionsValue);
     if (const auto sceneName = parsed.value("--scene")) {
         if (parsed.has("--models")) {
-            throw cli::UsageError("bench: --scene and --models are two different benches; give one");
+            throw cli::UsageError(
+                "bench: --scene and --models are two different benches; give one");
         }
         std::optional<scene::ImageSize> sceneSize;
         if (const auto text = parsed.value("--size")) {
@@ -81,7 +82,8 @@ int benchCommand(const Args& args) {
         benchScene({*sceneName, sceneSize, repetitions, minTime});
         return 0;
     }
-    const scene::ImageSize size = cli::parseSize(parsed.value("--size").value_or("1920x1080"), "--size");
+    const scene::ImageSize size =
+        cli::parseSize(parsed.value("--size").value_or("1920x1080"), "--size");
 
     platform::HeadlessContext context;
     render::Renderer renderer;

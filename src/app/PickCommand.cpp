@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/Arguments.h"
 #include "app/Commands.h"
+#include "cli/Arguments.h"
 #include "cli/SceneOptions.h"
 #include "platform/HeadlessContext.h"
 #include "render/PickPass.h"
