@@ -39,10 +39,6 @@ std::string show(const Parameter& p, const lighting::Material& m) {
     return {};
 }
 
-const Parameter* findParameter(const std::string& key) {
-    return lighting::findParameter(key);
-}
-
 } // namespace
 
 std::vector<cli::OptionSpec> materialOptions() {
@@ -69,7 +65,7 @@ std::string materialOptionsHelp() {
 
 MaterialEdit parseParameterEdit(const std::string& key, const std::string& text,
                                 const std::string& option) {
-    const Parameter* found = findParameter(key);
+    const Parameter* found = lighting::findParameter(key);
     if (!found) {
         throw std::logic_error("parseParameterEdit: no parameter " + key);
     }
@@ -109,7 +105,7 @@ MaterialEdit parseParameterEdit(const std::string& key, const std::string& text,
 }
 
 bool isMaterialParameter(const std::string& key) {
-    return findParameter(key) != nullptr;
+    return lighting::findParameter(key) != nullptr;
 }
 
 std::vector<std::string> materialParameterNames() {
@@ -147,7 +143,7 @@ std::string describeKeyParameters(lighting::ModelId model, const lighting::Mater
         if (key == "ra" || key == "rd") {
             continue;
         }
-        if (const Parameter* p = findParameter(std::string(key))) {
+        if (const Parameter* p = lighting::findParameter(key)) {
             // A parameter whose default is 0 and that is still 0 is a feature left off
             // (Strauss's metalness, transparency): naming it only crowds the caption.
             const lighting::Material defaults;
