@@ -141,7 +141,9 @@ int pickCommand(const Args& args) {
 
     platform::HeadlessContext context;
     render::PickPass pass;
-    pass.draw(request.scene, request.size, request.timeSeconds);
+    pass.draw(request.scene,
+              scene::frameOf(request.scene, request.size.aspectRatio(), request.timeSeconds),
+              request.size);
     std::string out;
     for (const Pixel& p : pixels) {
         out += pickLine(p, pass.at(p.x, p.y), request.scene) + "\n";

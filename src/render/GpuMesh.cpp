@@ -10,7 +10,7 @@ namespace shadelab::render {
 
 using geometry::Vertex;
 
-GpuMesh::GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes)
+GpuMesh::GpuMesh(const geometry::MeshData& mesh, VertexLayout layout)
     : vertices_(GL_ARRAY_BUFFER, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex)),
       indices_(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.data(),
                mesh.indices.size() * sizeof(std::uint32_t)),
@@ -20,7 +20,7 @@ GpuMesh::GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes)
     vao_.setAttribute(vertices_,
                       {attribute::position, 3, sizeof(Vertex), offsetof(Vertex, position)});
     // The teaching mistake passes 3 where 3 * sizeof(float) bytes were meant.
-    const std::size_t normalOffset = normalOffsetThreeBytes ? 3 : offsetof(Vertex, normal);
+    const std::size_t normalOffset = layout == VertexLayout::NormalOffsetThreeBytes ? 3 : offsetof(Vertex, normal);
     vao_.setAttribute(vertices_, {attribute::normal, 3, sizeof(Vertex), normalOffset});
     vao_.setAttribute(vertices_,
                       {attribute::tangent, 3, sizeof(Vertex), offsetof(Vertex, tangent)});

@@ -8,10 +8,13 @@
 
 namespace shadelab::render {
 
+// How the vertex layout is described to GL: right, or with teaching mistake (c)'s (void*)3
+// normal offset (render/Teaching.h).
+enum class VertexLayout { Correct, NormalOffsetThreeBytes };
+
 class GpuMesh {
 public:
-    // `normalOffsetThreeBytes` is the (void*)3 teaching mistake (render/Teaching.h).
-    explicit GpuMesh(const geometry::MeshData& mesh, bool normalOffsetThreeBytes = false);
+    explicit GpuMesh(const geometry::MeshData& mesh, VertexLayout layout = VertexLayout::Correct);
     // Three vertices per triangle, each carrying its face (render/FacedMesh.h): what flat
     // shading draws where there is no geometry stage (gl::Capabilities::geometryShaders).
     static GpuMesh faced(const geometry::MeshData& mesh);

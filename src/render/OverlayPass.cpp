@@ -8,7 +8,8 @@
 
 namespace shadelab::render {
 
-OverlayPass::OverlayPass() : sources_(embeddedShaderSources()) {
+OverlayPass::OverlayPass(std::shared_ptr<MeshCache> meshes)
+    : sources_(embeddedShaderSources()), meshes_(std::move(meshes)) {
     const ComposedSource vertex = composeOverlayStage(*sources_, GL_VERTEX_SHADER);
     const ComposedSource fragment = composeOverlayStage(*sources_, GL_FRAGMENT_SHADER);
     const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
@@ -25,10 +26,6 @@ void OverlayPass::drawWireframe(const std::shared_ptr<const geometry::MeshData>&
     if (!mesh) {
         return;
     }
-    if (!mesh_ || meshSource_.lock() != mesh) {
-        mesh_ = std::make_unique<GpuMesh>(*mesh);
-        meshSource_ = mesh;
-    }
     program_->use();
     gl::Program::set(modelViewProjection_, viewProjection * model);
     gl::Program::set(color_, color);
@@ -38,7 +35,7 @@ void OverlayPass::drawWireframe(const std::shared_ptr<const geometry::MeshData>&
     glEnable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(-1.0f, -1.0f);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    mesh_->draw();
+    meshes_->of(mesh).draw();
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glDisable(GL_POLYGON_OFFSET_LINE);
     glDepthFunc(GL_LESS);

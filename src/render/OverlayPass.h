@@ -11,15 +11,16 @@
 
 #include "geometry/MeshData.h"
 #include "gl/Program.h"
-#include "render/GpuMesh.h"
+#include "render/MeshCache.h"
 #include "render/ShaderSources.h"
 
 namespace shadelab::render {
 
 class OverlayPass {
 public:
-    // Needs a current GL context. Uses the GLSL compiled into the binary.
-    OverlayPass();
+    // Needs a current GL context. Draws the meshes of `meshes` (the renderer's, so the outline
+    // is the picture's own copy), with the GLSL compiled into the binary.
+    explicit OverlayPass(std::shared_ptr<MeshCache> meshes = std::make_shared<MeshCache>());
 
     // The mesh's triangle edges, with `model` under the camera's `viewProjection`; on top of
     // the surface (depth test <=, pulled a little towards the eye) but hidden behind others.
@@ -42,8 +43,7 @@ private:
     std::unique_ptr<ShaderSources> sources_;
     std::unique_ptr<gl::Program> program_;
     GLint modelViewProjection_ = -1, color_ = -1;
-    std::weak_ptr<const geometry::MeshData> meshSource_; // the one mesh kept on the GPU
-    std::unique_ptr<GpuMesh> mesh_;
+    std::shared_ptr<MeshCache> meshes_;
 };
 
 } // namespace shadelab::render

@@ -12,9 +12,11 @@
 
 namespace shadelab::render {
 
-PickPass::PickPass() : PickPass(embeddedShaderSources()) {}
+PickPass::PickPass(std::shared_ptr<MeshCache> meshes)
+    : PickPass(std::move(meshes), embeddedShaderSources()) {}
 
-PickPass::PickPass(std::unique_ptr<ShaderSources> sources) : sources_(std::move(sources)) {
+PickPass::PickPass(std::shared_ptr<MeshCache> meshes, std::unique_ptr<ShaderSources> sources)
+    : meshes_(std::move(meshes)), sources_(std::move(sources)) {
     const ComposedSource vertex = composePickStage(*sources_, GL_VERTEX_SHADER);
     const ComposedSource fragment = composePickStage(*sources_, GL_FRAGMENT_SHADER);
     const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
@@ -26,25 +28,17 @@ PickPass::PickPass(std::unique_ptr<ShaderSources> sources) : sources_(std::move(
     depthAsId_ = program_->uniformLocation("uDepthAsId");
 }
 
-const GpuMesh& PickPass::gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh) {
-    CachedMesh& cached = meshes_[mesh.get()];
-    if (!cached.gpu || cached.source.lock() != mesh) {
-        cached.gpu = std::make_unique<GpuMesh>(*mesh);
-        cached.source = mesh;
+void PickPass::draw(const scene::Scene& scene, const scene::Frame& frame, scene::ImageSize size) {
+    if (frame.world.size() != scene.objects.size()) {
+        throw std::logic_error("PickPass::draw with a frame of another scene");
     }
-    return *cached.gpu;
-}
-
-void PickPass::draw(scene::Scene& scene, scene::ImageSize size, double timeSeconds) {
     if (!target_ || target_->width() != size.width || target_->height() != size.height) {
         target_ = std::make_unique<gl::IdFramebuffer>(size.width, size.height);
         depthTarget_.reset();
     }
-    scene.camera.setAspectRatio(size.aspectRatio());
-    const scene::CameraState& camera = scene.camera.state();
-    view_ = camera.view;
-    projection_ = camera.projection;
-    const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    view_ = frame.camera.view;
+    projection_ = frame.camera.projection;
+    const std::vector<glm::mat4>& world = frame.world;
     drawIds(*target_, scene, world, false);
     // Where the depth buffer cannot be read (WebGL2), a second pass writes the depth's bits
     // as the id, into a second target: the same depth test, so the same nearest surface.
@@ -72,7 +66,7 @@ void PickPass::drawIds(const gl::IdFramebuffer& target, const scene::Scene& scen
         }
         gl::Program::set(modelViewProjection_, viewProjection * world[i]);
         glUniform1ui(objectId_, static_cast<GLuint>(i + 1));
-        gpuMesh(object.mesh).draw();
+        meshes_->of(object.mesh).draw();
     }
 }
 

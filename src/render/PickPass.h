@@ -1,10 +1,10 @@
 #pragma once
 // Picking by ID output (SCENE_FORMAT.md, Picking): every drawn object's number + 1 goes into a
-// GL_R32UI attachment, in a pass of its own that uses the same GPU meshes and world matrices
-// as the picture, so one read of one pixel answers a click for any number of objects. The
-// world point there comes from the depth buffer and glm::unProject.
+// GL_R32UI attachment, in a pass of its own that draws the picture's GPU meshes (a shared
+// MeshCache) with a frame's world matrices (scene/Frame.h), so one read of one pixel answers a
+// click for any number of objects. The world point there comes from the depth buffer and
+// glm::unProject.
 
-#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -14,8 +14,9 @@
 
 #include "gl/IdFramebuffer.h"
 #include "gl/Program.h"
-#include "render/GpuMesh.h"
+#include "render/MeshCache.h"
 #include "render/ShaderSources.h"
+#include "scene/Frame.h"
 #include "scene/Scene.h"
 
 namespace shadelab::render {
@@ -27,34 +28,30 @@ struct PickHit {
 
 class PickPass {
 public:
-    // Needs a current GL context. Uses the GLSL compiled into the binary.
-    PickPass();
-    explicit PickPass(std::unique_ptr<ShaderSources> sources);
+    // Needs a current GL context. Draws the meshes of `meshes` (the renderer's, to share its
+    // copies, or a cache of its own) with the GLSL compiled into the binary or `sources`.
+    explicit PickPass(std::shared_ptr<MeshCache> meshes = std::make_shared<MeshCache>());
+    PickPass(std::shared_ptr<MeshCache> meshes, std::unique_ptr<ShaderSources> sources);
 
-    // Draws the ids of `scene` at time t into a framebuffer of `size`, kept for at().
-    void draw(scene::Scene& scene, scene::ImageSize size, double timeSeconds = 0.0);
+    // Draws the ids of `scene` as `frame` places it into a framebuffer of `size`, kept for
+    // at(). The frame must be of this scene, at the aspect ratio of `size`.
+    void draw(const scene::Scene& scene, const scene::Frame& frame, scene::ImageSize size);
 
     // What is seen at pixel (x, y), (0, 0) the top-left, of the last draw; nullopt for the sky
     // or background. x and y must lie in the picture.
     std::optional<PickHit> at(int x, int y) const;
 
 private:
-    const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
     void drawIds(const gl::IdFramebuffer& target, const scene::Scene& scene,
                  const std::vector<glm::mat4>& world, bool depthAsId);
 
+    std::shared_ptr<MeshCache> meshes_;
     std::unique_ptr<ShaderSources> sources_;
     std::unique_ptr<gl::Program> program_;
     GLint modelViewProjection_ = -1, objectId_ = -1, depthAsId_ = -1;
     std::unique_ptr<gl::IdFramebuffer> target_;
     std::unique_ptr<gl::IdFramebuffer> depthTarget_; // depth bits, without depth readback
     glm::mat4 view_{1.0f}, projection_{1.0f};
-
-    struct CachedMesh {
-        std::weak_ptr<const geometry::MeshData> source; // detects a freed and reused address
-        std::unique_ptr<GpuMesh> gpu;
-    };
-    std::map<const geometry::MeshData*, CachedMesh> meshes_;
 };
 
 } // namespace shadelab::render

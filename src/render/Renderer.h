@@ -2,7 +2,6 @@
 // The Renderer draws a Scene into a RenderTarget. PNG output, tests and the viewer all use it,
 // so what the window shows is what the tests proved.
 
-#include <map>
 #include <memory>
 
 #include "io/Image.h"
@@ -10,6 +9,7 @@
 #include "render/FrameStats.h"
 #include "render/GpuMesh.h"
 #include "render/InstanceBuffer.h"
+#include "render/MeshCache.h"
 #include "render/ProgramLibrary.h"
 #include "render/RenderTarget.h"
 #include "render/RendererOptions.h"
@@ -19,6 +19,7 @@
 #include "render/Teaching.h"
 #include "render/TextureCache.h"
 #include "render/ViewFrustum.h"
+#include "scene/Frame.h"
 #include "scene/Scene.h"
 
 namespace shadelab::render {
@@ -29,9 +30,12 @@ public:
     Renderer();
     explicit Renderer(std::unique_ptr<ShaderSources> sources);
 
-    // Draws one frame at time t (for spin steps). The camera's aspect ratio is set from the
-    // target first, so the picture never deforms.
-    void render(scene::Scene& scene, RenderTarget& target, double timeSeconds = 0.0);
+    // Draws one frame of `scene` at time t (for spin steps) into `target`. The scene is only
+    // read: what the frame derives from it (the camera at the target's aspect ratio, so the
+    // picture never deforms, the world matrices and the carried lights) is the frame object,
+    // kept as lastFrame() for the passes drawn over the picture.
+    void render(const scene::Scene& scene, RenderTarget& target, double timeSeconds = 0.0);
+    const scene::Frame& lastFrame() const { return frame_; }
 
     void setOptions(const RendererOptions& options) { options_ = options; }
     const RendererOptions& options() const { return options_; }
@@ -41,6 +45,8 @@ public:
     const SharedUniforms& sharedUniforms() const { return shared_; }
 
     ProgramLibrary& programs() { return programs_; }
+    // The GPU meshes, for the pick pass and the overlay to draw the same copies.
+    const std::shared_ptr<MeshCache>& meshes() const { return meshes_; }
 
     // Teaching paths for `shadelab pitfalls` only; the default is no mistake at all.
     void setTeachingMistakes(const TeachingMistakes& mistakes) { mistakes_ = mistakes; }
@@ -58,15 +64,6 @@ public:
     bool shadowsOn() const { return shadowsOn_; }
 
 private:
-    struct CachedMesh {
-        std::weak_ptr<const geometry::MeshData> source; // detects a freed and reused address
-        std::unique_ptr<GpuMesh> gpu;
-        std::unique_ptr<GpuMesh> faced; // flat shading without a geometry stage, made when used
-        bool normalOffsetThreeBytes = false;
-        BoundingSphere bounds; // object space
-        bool levelsBuilt = false;
-        std::vector<std::shared_ptr<const geometry::MeshData>> levels; // coarser, from 1
-    };
     // A world-space bounding sphere, recomputed only when the object's matrix or mesh changed.
     struct CachedBounds {
         const geometry::MeshData* mesh = nullptr;
@@ -74,34 +71,35 @@ private:
         BoundingSphere world;
     };
 
-    CachedMesh& cachedMesh(const std::shared_ptr<const geometry::MeshData>& mesh);
-    // The mesh as `shading` draws it: the shared one, or the faced copy (render/FacedMesh.h)
-    // where flat shading has no geometry stage.
-    const GpuMesh& gpuMesh(const std::shared_ptr<const geometry::MeshData>& mesh,
-                           lighting::Shading shading = lighting::Shading::Phong);
     const GpuMesh& levelOfDetail(const scene::Object& object, const BoundingSphere& world,
-                                 const scene::CameraState& camera, int viewportHeight);
-    void drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb);
-    void drawSorted(const scene::Scene& scene, const std::vector<glm::mat4>& world, bool srgb,
-                    int viewportHeight);
+                                 int viewportHeight);
+    // The program of a draw this frame: the object's model and shading, in the variant that
+    // the rules, its texture, instancing and the shadows ask for.
+    LightingProgram& programFor(const scene::Object& object, bool instanced);
+    // The course's way: every object in scene order, its program bound each time.
+    void drawNaive(const scene::Scene& scene, bool srgb);
+    // The fast way, in two steps: the visible objects as draw items in the cheapest order,
+    // then those items submitted, runs of equal ones as one instanced draw.
+    std::vector<DrawItem> buildDrawList(const scene::Scene& scene, int viewportHeight);
+    void submit(const std::vector<DrawItem>& items, const scene::Scene& scene, bool srgb);
     // What every draw of `object` sets before it draws: output, display transform, material
     // and texture (each skipped by the program when unchanged).
-    // The program variant of a draw this frame: textured, instanced, with shadows.
-    ShaderVariant variant(bool textured, bool instanced) const;
     void setSurface(LightingProgram& program, const scene::Object& object, bool srgb);
     // Draws items [first, end), which drawTogether() grouped, as one instanced draw.
     void drawInstanced(LightingProgram& program, const scene::Scene& scene,
                        const std::vector<DrawItem>& items, std::size_t first, std::size_t end,
-                       const std::vector<glm::mat4>& world, bool srgb);
+                       bool srgb);
     void drawObject(LightingProgram& program, const scene::Object& object, const glm::mat4& model,
                     const GpuMesh& mesh, bool srgb);
 
     TeachingMistakes mistakes_;
     RendererOptions options_;
+    DrawRules rules_; // this frame's, from options_ and mistakes_
+    scene::Frame frame_;
     FrameStats stats_;
     ProgramLibrary programs_;
     SharedUniforms shared_;
-    std::map<const geometry::MeshData*, CachedMesh> meshes_;
+    std::shared_ptr<MeshCache> meshes_ = std::make_shared<MeshCache>();
     std::vector<CachedBounds> bounds_; // by object index
     TextureCache textures_;
     lighting::DisplayTransform display_; // this frame's exposure and tone curve
@@ -114,7 +112,7 @@ private:
 };
 
 // Renders into a new offscreen framebuffer of `size` (MSAA with samples > 1) and reads it back.
-io::Image renderOffscreen(Renderer& renderer, scene::Scene& scene, scene::ImageSize size,
+io::Image renderOffscreen(Renderer& renderer, const scene::Scene& scene, scene::ImageSize size,
                           double timeSeconds = 0.0, int samples = 1);
 
 } // namespace shadelab::render

@@ -21,9 +21,10 @@ const ShadowBias& ShadowPass::biasFor(scene::LightType type) const {
     }
 }
 
-bool ShadowPass::update(const scene::Scene& scene, const std::vector<glm::mat4>& world,
-                        const scene::CameraState& camera, const ShaderSources& sources,
-                        const MeshLookup& meshes) {
+bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
+                        const ShaderSources& sources, MeshCache& meshes) {
+    const std::vector<glm::mat4>& world = frame.world;
+    const scene::CameraState& camera = frame.camera;
     lastLayers_ = 0;
     if (!scene.castsShadows()) {
         return false;
@@ -38,7 +39,7 @@ bool ShadowPass::update(const scene::Scene& scene, const std::vector<glm::mat4>&
             continue;
         }
         casters.push_back({object.mesh.get(), world[i]});
-        bounds[i] = transformSphere(boundingSphere(*object.mesh), world[i]);
+        bounds[i] = transformSphere(meshes.bounds(object.mesh), world[i]);
         casterBounds.push_back(bounds[i]);
     }
     scene::CameraState fitted = camera;
@@ -47,7 +48,7 @@ bool ShadowPass::update(const scene::Scene& scene, const std::vector<glm::mat4>&
     // The slots: each enabled shadow-casting light with its fitted views.
     std::vector<ShadowSlot> slots;
     int lightIndex = 0, layers = 0;
-    for (const scene::Light& light : scene.lights.lights()) {
+    for (const scene::Light& light : frame.lights.lights) {
         if (!light.enabled) {
             continue;
         }
@@ -129,7 +130,7 @@ bool ShadowPass::update(const scene::Scene& scene, const std::vector<glm::mat4>&
 
 void ShadowPass::drawLayer(const ShadowView& view, const scene::Scene& scene,
                            const std::vector<glm::mat4>& world,
-                           const std::vector<BoundingSphere>& bounds, const MeshLookup& meshes) {
+                           const std::vector<BoundingSphere>& bounds, MeshCache& meshes) {
     const ViewFrustum frustum(view.matrix);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const scene::Object& object = scene.objects[i];
@@ -137,7 +138,7 @@ void ShadowPass::drawLayer(const ShadowView& view, const scene::Scene& scene,
             continue;
         }
         gl::Program::set(lightMatrix_, view.matrix * world[i]);
-        meshes(object.mesh).draw();
+        meshes.of(object.mesh).draw();
     }
 }
 

@@ -8,7 +8,6 @@
 // frame costs no shadow pass at all. The light set's Observer would say when a light moved;
 // comparing the fitted views says it too, and also catches a casting object that moved.
 
-#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -16,9 +15,10 @@
 #include "gl/Buffer.h"
 #include "gl/DepthLayers.h"
 #include "gl/Program.h"
-#include "render/GpuMesh.h"
+#include "render/MeshCache.h"
 #include "render/ShaderSources.h"
 #include "render/ShadowBlock.h"
+#include "scene/Frame.h"
 #include "scene/Scene.h"
 
 namespace shadelab::render {
@@ -46,16 +46,12 @@ struct ShadowTuning {
 
 class ShadowPass {
 public:
-    using MeshLookup =
-        std::function<const GpuMesh&(const std::shared_ptr<const geometry::MeshData>&)>;
-
     ShadowPass() = default;
 
-    // Draws the maps that need it and uploads the block. Returns false, drawing nothing,
-    // when no light that is switched on casts shadows.
-    bool update(const scene::Scene& scene, const std::vector<glm::mat4>& world,
-                const scene::CameraState& camera, const ShaderSources& sources,
-                const MeshLookup& meshes);
+    // Draws the maps that need it for this frame and uploads the block. Returns false,
+    // drawing nothing, when no light that is switched on casts shadows.
+    bool update(const scene::Scene& scene, const scene::Frame& frame,
+                const ShaderSources& sources, MeshCache& meshes);
     // The maps to their unit and the block to its binding, for the lighting programs.
     void bind() const;
 
@@ -80,7 +76,7 @@ private:
     const ShadowBias& biasFor(scene::LightType type) const;
     void drawLayer(const ShadowView& view, const scene::Scene& scene,
                    const std::vector<glm::mat4>& world, const std::vector<BoundingSphere>& bounds,
-                   const MeshLookup& meshes);
+                   MeshCache& meshes);
 
     std::optional<gl::Program> depthProgram_;
     GLint lightMatrix_ = -1;

@@ -35,31 +35,37 @@ SharedUniforms::SharedUniforms()
     : camera_(GL_UNIFORM_BUFFER, nullptr, sizeof(CameraBlock), GL_DYNAMIC_DRAW),
       lights_(GL_UNIFORM_BUFFER, nullptr, sizeof(LightsBlock), GL_DYNAMIC_DRAW) {}
 
-void SharedUniforms::observe(scene::Camera& camera, scene::LightSet& lights) {
+void SharedUniforms::observe(const scene::Camera& camera, const scene::LightSet& lights) {
     if (observedCamera_ != &camera || !cameraSubscription_.isActive()) {
         cameraSubscription_ =
-            camera.subscribe([this](const scene::CameraState& state) { pendingCamera_ = state; });
+            camera.subscribe([this](const scene::CameraState&) { cameraStale_ = true; });
         observedCamera_ = &camera;
     }
     if (observedLights_ != &lights || !lightsSubscription_.isActive()) {
         lightsSubscription_ =
-            lights.subscribe([this](const scene::LightsState& state) { pendingLights_ = state; });
+            lights.subscribe([this](const scene::LightsState&) { lightsStale_ = true; });
         observedLights_ = &lights;
     }
 }
 
-void SharedUniforms::bind() {
-    if (pendingCamera_) {
-        const CameraBlock block = packCamera(*pendingCamera_);
+void SharedUniforms::bind(const scene::Frame& frame) {
+    if (cameraStale_ || frame.aspectRatio != uploadedAspect_) {
+        const CameraBlock block = packCamera(frame.camera);
         camera_.update(&block, sizeof(block));
-        pendingCamera_.reset();
+        cameraStale_ = false;
+        uploadedAspect_ = frame.aspectRatio;
         ++cameraUploads_;
     }
-    if (pendingLights_) {
-        const LightsBlock block = packLights(*pendingLights_);
+    if (frame.hasAttachedLights && frame.lights.lights != uploadedLights_) {
+        lightsStale_ = true; // a carrier moved its light
+    }
+    if (lightsStale_) {
+        const LightsBlock block = packLights(frame.lights);
         lights_.update(&block, sizeof(block));
-        pendingLights_.reset();
+        lightsStale_ = false;
         ++lightUploads_;
+        uploadedLights_ = frame.hasAttachedLights ? frame.lights.lights
+                                                  : std::vector<scene::Light>{};
     }
     glBindBufferBase(GL_UNIFORM_BUFFER, cameraBlockBinding, camera_.id());
     glBindBufferBase(GL_UNIFORM_BUFFER, lightsBlockBinding, lights_.id());

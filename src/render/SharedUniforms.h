@@ -1,15 +1,21 @@
 #pragma once
 // The camera and the lights in two uniform buffers that every program reads (std140, bindings
 // of render/UniformBlocks.h). It observes the camera and the light set: a notification only
-// records the value, and bind() uploads what changed. So one camera move is one upload per
-// frame in total, however many programs draw, and a frame with no change uploads nothing.
+// marks the buffer stale, and bind() uploads what is stale, from the frame (scene/Frame.h).
+// So one camera move is one upload per frame in total, however many programs draw, and a
+// frame with no change uploads nothing.
+//
+// Two changes come from the frame, not from a subject: the target's aspect ratio (a resized
+// window) and the lights that objects carry (they move with time). bind() compares those with
+// what it last uploaded.
 
 #include <cstddef>
-#include <optional>
+#include <vector>
 
 #include "gl/Buffer.h"
 #include "render/UniformBlocks.h"
 #include "scene/Camera.h"
+#include "scene/Frame.h"
 #include "scene/Lights.h"
 
 namespace shadelab::render {
@@ -19,9 +25,9 @@ public:
     SharedUniforms(); // needs a current GL context
 
     // Starts observing these subjects; a no-op when already observing exactly them.
-    void observe(scene::Camera& camera, scene::LightSet& lights);
-    // Uploads any pending change and binds both buffers to their binding points.
-    void bind();
+    void observe(const scene::Camera& camera, const scene::LightSet& lights);
+    // Uploads what is stale, as this frame has it, and binds both buffers to their bindings.
+    void bind(const scene::Frame& frame);
 
     // Ties a linked program's Camera and Lights blocks to the bindings; a program without one
     // of them (it may be optimised out) is left alone. Throws when the driver's size of a
@@ -39,8 +45,10 @@ private:
     scene::Subscription lightsSubscription_;
     const scene::Camera* observedCamera_ = nullptr;
     const scene::LightSet* observedLights_ = nullptr;
-    std::optional<scene::CameraState> pendingCamera_;
-    std::optional<scene::LightsState> pendingLights_;
+    bool cameraStale_ = true;
+    bool lightsStale_ = true;
+    float uploadedAspect_ = 0.0f;
+    std::vector<scene::Light> uploadedLights_; // kept only while some light is attached
     std::size_t cameraUploads_ = 0;
     std::size_t lightUploads_ = 0;
 };

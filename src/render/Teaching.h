@@ -6,6 +6,9 @@
 
 #include <cstdint>
 
+#include "render/GpuMesh.h"
+#include "render/RendererOptions.h"
+
 namespace shadelab::render {
 
 struct TeachingMistakes {
@@ -44,6 +47,29 @@ struct ShaderVariant {
 
 inline ShaderVariant shaderVariantOf(const TeachingMistakes& m, bool textured = false) {
     return {m.normalsByModelMatrixW1, m.specularWithoutFacingGuard, textured};
+}
+
+// What one frame's draws do, decided once from the options and the mistakes. This is the one
+// place that asks which teaching path is on: the renderer's main path reads these rules and
+// has no `if` of its own about a mistake.
+struct DrawRules {
+    bool depthTest = true;     // off for (a)
+    bool cullBackFaces = true; // off for (a) too: the back faces showing is the lesson
+    // Off for any mistake: the pitfalls figures show the course's one draw per object.
+    bool instancing = false;
+    VertexLayout layout = VertexLayout::Correct; // (c)
+    ShaderVariant variant;                       // (b) and (d), in the GLSL
+};
+
+inline DrawRules drawRules(const RendererOptions& options, const TeachingMistakes& m) {
+    DrawRules rules;
+    rules.depthTest = !m.depthTestDisabled;
+    rules.cullBackFaces = options.cullBackFaces && !m.depthTestDisabled;
+    rules.instancing = options.instancing && !m.any();
+    rules.layout =
+        m.normalOffsetThreeBytes ? VertexLayout::NormalOffsetThreeBytes : VertexLayout::Correct;
+    rules.variant = shaderVariantOf(m);
+    return rules;
 }
 
 } // namespace shadelab::render

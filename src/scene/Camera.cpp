@@ -41,11 +41,16 @@ void Camera::setProjectionOverride(std::optional<glm::mat4> projection) {
     update();
 }
 
-void Camera::update() {
-    CameraState next = computeCameraState(desc_, aspectRatio_);
+CameraState Camera::stateAt(float widthOverHeight) const {
+    CameraState state = computeCameraState(desc_, widthOverHeight);
     if (projectionOverride_) {
-        next.projection = *projectionOverride_;
+        state.projection = *projectionOverride_;
     }
+    return state;
+}
+
+void Camera::update() {
+    const CameraState next = stateAt(aspectRatio_);
     if (next.view == state_.view && next.projection == state_.projection &&
         next.eye == state_.eye && next.forward == state_.forward) {
         return; // nothing changed, so nobody needs to upload anything

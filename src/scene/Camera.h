@@ -37,6 +37,9 @@ public:
     const CameraDesc& desc() const { return desc_; }
     float aspectRatio() const { return aspectRatio_; }
     const CameraState& state() const { return state_; }
+    // The state through a target of another aspect ratio (a frame's: scene/Frame.h), with
+    // the same projection override; the camera itself does not change.
+    CameraState stateAt(float widthOverHeight) const;
 
     // Each setter notifies observers only when the resulting state actually changed.
     void setDesc(const CameraDesc& desc);
@@ -48,7 +51,8 @@ public:
     // aspect ratio, degrees passed as radians) replaces the correct one until reset.
     void setProjectionOverride(std::optional<glm::mat4> projection);
 
-    [[nodiscard]] Subscription subscribe(Subject<CameraState>::Observer observer) {
+    // Observing does not change the camera, so a const camera can be observed.
+    [[nodiscard]] Subscription subscribe(Subject<CameraState>::Observer observer) const {
         return subject_.subscribe(std::move(observer), state_);
     }
     std::size_t observerCount() const { return subject_.observerCount(); }
@@ -60,7 +64,7 @@ private:
     float aspectRatio_ = 16.0f / 9.0f;
     std::optional<glm::mat4> projectionOverride_;
     CameraState state_;
-    Subject<CameraState> subject_;
+    mutable Subject<CameraState> subject_; // its observers, not its state
 };
 
 // glm::perspective(radians(fovY), aspect, near, far) and glm::lookAt(eye, target, up).

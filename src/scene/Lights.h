@@ -95,7 +95,8 @@ public:
     // frame in which nothing moved uploads nothing.
     void placeAttached(const std::vector<glm::mat4>& worldMatrices);
 
-    [[nodiscard]] Subscription subscribe(Subject<LightsState>::Observer observer) {
+    // Observing does not change the lights, so a const set can be observed.
+    [[nodiscard]] Subscription subscribe(Subject<LightsState>::Observer observer) const {
         return subject_.subscribe(std::move(observer), state_);
     }
 
@@ -105,7 +106,7 @@ private:
     Light placedAtCamera(const Light& light) const;
 
     LightsState state_;
-    Subject<LightsState> subject_;
+    mutable Subject<LightsState> subject_; // its observers, not its state
     // Where this set lives now: the camera's observer reaches the set through it, so a moved
     // set (a Scene returned by value) is still the one that is updated.
     std::shared_ptr<LightSet*> self_ = std::make_shared<LightSet*>(this);

@@ -27,9 +27,10 @@ std::optional<render::PickHit> SceneInteraction::pick(scene::Scene& scene, scene
         return std::nullopt;
     }
     if (!pick_) {
-        pick_ = std::make_unique<render::PickPass>();
+        pick_ = std::make_unique<render::PickPass>(meshes_);
     }
-    pick_->draw(scene, size, timeSeconds);
+    // A frame of its own: a click may come after an edit that the last picture did not see.
+    pick_->draw(scene, scene::frameOf(scene, size.aspectRatio(), timeSeconds), size);
     return pick_->at(x, y);
 }
 
@@ -61,15 +62,16 @@ std::string SceneInteraction::deleteSelected(scene::Scene& scene) {
     return "deleted " + what;
 }
 
-void SceneInteraction::drawOverlay(const scene::Scene& scene, const scene::CameraState& camera,
-                                   double timeSeconds) {
+void SceneInteraction::drawOverlay(const scene::Scene& scene, const scene::Frame& frame) {
     if (selected_ < 0 || static_cast<std::size_t>(selected_) >= scene.objects.size()) {
         return;
     }
     if (!overlay_) {
-        overlay_ = std::make_unique<render::OverlayPass>();
+        overlay_ = std::make_unique<render::OverlayPass>(meshes_);
     }
-    const std::vector<glm::mat4> world = scene.worldMatrices(timeSeconds);
+    const std::vector<glm::mat4>& world = frame.world;
+    const scene::CameraState& camera = frame.camera;
+    const double timeSeconds = frame.timeSeconds;
     const auto index = static_cast<std::size_t>(selected_);
     const scene::Object& object = scene.objects[index];
     const glm::mat4 viewProjection = camera.projection * camera.view;

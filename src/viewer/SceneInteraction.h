@@ -29,8 +29,17 @@ public:
     void toggleCurves() { showCurves_ = !showCurves_; }
     bool showsCurves() const { return showCurves_; }
 
-    // A new scene: nothing of the old one stays selected, and the passes let go of its
-    // meshes' GPU copies (they are made again at the next click).
+    // The renderer's GPU meshes, which the pick pass and the outline draw too; another cache
+    // (a new renderer) makes the passes anew.
+    void setMeshes(const std::shared_ptr<render::MeshCache>& meshes) {
+        if (meshes != meshes_) {
+            meshes_ = meshes;
+            pick_.reset();
+            overlay_.reset();
+        }
+    }
+
+    // A new scene: nothing of the old one stays selected.
     void forget() {
         selected_ = -1;
         pick_.reset();
@@ -38,14 +47,15 @@ public:
     }
     int selected() const { return selected_; }
 
-    // The outline of the selection and, with B, its curve; over the finished frame.
-    void drawOverlay(const scene::Scene& scene, const scene::CameraState& camera,
-                     double timeSeconds);
+    // The outline of the selection and, with B, its curve; over the finished frame, as the
+    // renderer's `frame` placed it.
+    void drawOverlay(const scene::Scene& scene, const scene::Frame& frame);
 
 private:
     std::optional<render::PickHit> pick(scene::Scene& scene, scene::ImageSize size,
                                         double timeSeconds, int x, int y);
 
+    std::shared_ptr<render::MeshCache> meshes_;
     std::unique_ptr<render::PickPass> pick_;       // made at the first click
     std::unique_ptr<render::OverlayPass> overlay_; // made at the first selection
     int selected_ = -1;

@@ -68,6 +68,7 @@ void Viewer::frame() {
     lastFrameClock_ = now;
 
     window_->pollEvents();
+    interaction_.setMeshes(session_->renderer().meshes());
     router_->replay(replay_.take(frameIndex_), routeReplayToPanel_);
     router_->route([this](const ViewerCommand& c) { return apply(c); });
     controller_.update(dt, session_->scene().camera);
@@ -83,8 +84,14 @@ void Viewer::frame() {
     if (size.width > 0 && size.height > 0) { // 0 x 0 while minimised
         target_.resize(size.width, size.height);
         try {
-            session_->renderer().render(session_->scene(), target_, time_);
-            interaction_.drawOverlay(session_->scene(), session_->scene().camera.state(), time_);
+            scene::Scene& scene = session_->scene();
+            // The viewer owns the scene, so it keeps the camera at the window's shape and the
+            // carried lights where this frame put them, for the light editor, the markers
+            // and Ctrl+S; the renderer itself only reads the scene.
+            scene.camera.setAspectRatio(target_.aspectRatio());
+            scene.placeAttachedLights(scene.worldMatrices(time_));
+            session_->renderer().render(scene, target_, time_);
+            interaction_.drawOverlay(scene, session_->renderer().lastFrame());
             lights_.drawMarkers(session_->scene(), {size.width, size.height});
         } catch (const std::exception& e) {
             report(std::string(e.what()));

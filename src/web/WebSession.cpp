@@ -185,9 +185,10 @@ void WebSession::frame(double dtSeconds) {
 
 std::optional<render::PickHit> WebSession::pick(int x, int y) {
     if (!pick_) {
-        pick_ = std::make_unique<render::PickPass>();
+        pick_ = std::make_unique<render::PickPass>(renderer_->meshes());
     }
-    pick_->draw(*scene_, {target_.width(), target_.height()});
+    const scene::ImageSize size{target_.width(), target_.height()};
+    pick_->draw(*scene_, scene::frameOf(*scene_, size.aspectRatio(), 0.0), size);
     const std::optional<render::PickHit> hit = pick_->at(x, y);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return hit;

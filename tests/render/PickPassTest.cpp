@@ -97,7 +97,7 @@ TEST(PickPass, AgreesWithTheReferenceOnEveryPixelOfThreeHundredObjects) {
     render::PickPass pass;
     for (const double t : {0.0, 2.5}) {
         const reference::ReferenceImage expected = reference::renderReference(scene, size, t);
-        pass.draw(scene, size, t);
+        pass.draw(scene, scene::frameOf(scene, size.aspectRatio(), t), size);
         int agree = 0, total = 0, positions = 0, beyond255 = 0;
         double largestError = 0.0, largestAnywhere = 0.0;
         // As the colour checks do (ReferenceCheck.h), the point is held to 0.01 on interior
@@ -157,7 +157,7 @@ TEST(PickPass, TheBackgroundIsNoObject) {
     scene::Scene scene = manyObjects();
     testing::glContext();
     render::PickPass pass;
-    pass.draw(scene, {160, 120});
+    pass.draw(scene, scene::frameOf(scene, 160.0f / 120.0f, 0.0), {160, 120});
     EXPECT_FALSE(pass.at(0, 0)) << "the top-left corner sees past the grid";
 }
 

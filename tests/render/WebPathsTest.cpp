@@ -93,12 +93,12 @@ TEST(WithoutDepthReadback, PickGivesTheSamePoints) {
     scene::Scene scene = testing::builtin("four-spheres");
     const scene::ImageSize size = testing::referenceTestSize;
     render::PickPass withDepth;
-    withDepth.draw(scene, size);
+    withDepth.draw(scene, scene::frameOf(scene, size.aspectRatio(), 0.0), size);
     gl::Capabilities web = gl::capabilities();
     web.depthReadback = false;
     gl::overrideCapabilities(web);
     render::PickPass withoutDepth;
-    withoutDepth.draw(scene, size);
+    withoutDepth.draw(scene, scene::frameOf(scene, size.aspectRatio(), 0.0), size);
     gl::restoreCapabilities();
     int hits = 0;
     for (int y = 0; y < size.height; y += 7) {
