@@ -6,9 +6,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "figures/ContactSheet.h"
+#include "figures/PitfallScenes.h"
 #include "figures/Raster.h"
 #include "figures/ShadowPitfalls.h"
-#include "scene/SceneLoader.h"
+#include "lighting/Registry.h"
 
 namespace shadelab::figures {
 namespace {
@@ -19,12 +20,14 @@ using ProjectionMistake = std::function<glm::mat4(const scene::CameraDesc&, scen
 struct PanelSpec {
     PanelRole role;
     std::string label;
-    std::string sceneJson;
+    const char* scene; // scenes/pitfalls/NAME.json
     render::TeachingMistakes mistakes{};
     ProjectionMistake projection{};
     // > 0: an inset that magnifies the panel's centre this many times, for a mistake whose
     // picture is too small to read. It is a real render at that many times the resolution.
     int insetMagnification = 0;
+    // Changes the loaded scene for this panel only (the model and exponent of (g)).
+    std::function<void(scene::Scene&)> edit{};
 };
 
 struct PitfallSpec {
@@ -49,81 +52,25 @@ private:
     render::Renderer& renderer_;
 };
 
-// (a): the near sphere is drawn first and the far cube last, so without the depth test the
-// cube wins everywhere they overlap.
-const char* depthScene = R"({
-  "background": [0.1, 0.1, 0.12],
-  "camera": {"eye": [0, 1.4, 6], "target": [0, 0, 0], "fovY": 40},
-  "lights": [{"type": "directional", "direction": [0.5, -0.6, -1]}],
-  "objects": [
-    {"name": "near sphere", "mesh": "sphere", "material": {"rd": [0.85, 0.25, 0.2], "h": 40},
-     "transform": [{"translate": [-0.55, 0, 1.2]}]},
-    {"name": "far cube", "mesh": "cube", "material": {"rd": [0.3, 0.5, 0.85], "h": 20},
-     "transform": [{"translate": [0.7, 0, -1.2]}, {"rotate": {"axis": [0, 1, 0], "degrees": 30}},
-                   {"scale": 1.1}]}
-  ]
-})";
+// The scenes are scenes/pitfalls/*.json (figures/PitfallScenes.h):
+// - depth-order: the near sphere is drawn first and the far cube last, so without the depth
+//   test (a) the cube wins everywhere they overlap;
+// - squashed-spheres: two identical squashed spheres either side of the origin; with w = 1
+//   (b) the translation tilts their normals apart, so the same object is lit differently
+//   depending on where it is;
+// - sphere-and-cube: (c)'s round and flat surfaces;
+// - light-behind: (d), the lecture's Test 2, a light straight behind the sphere and h = 1;
+// - floor-sphere-cube: (e), (f), round and square things and a floor, so stretching and
+//   flipping are obvious;
+// - highlight: (g), one sphere whose model and exponent each panel sets.
 
-// (b): two identical squashed spheres either side of the origin. With w = 1 the translation
-// tilts their normals apart, so the same object is lit differently depending on where it is.
-const char* normalScene = R"({
-  "background": [0.1, 0.1, 0.12],
-  "camera": {"eye": [0, 0.6, 7], "target": [0, 0, 0], "fovY": 40},
-  "lights": [{"type": "directional", "direction": [-0.6, -0.4, -0.7]}],
-  "objects": [
-    {"name": "left", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
-     "material": {"h": 40}, "transform": [{"translate": [-1.6, 0, 0]}, {"scale": [1.2, 0.6, 0.6]}]},
-    {"name": "right", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
-     "material": {"h": 40}, "transform": [{"translate": [1.6, 0, 0]}, {"scale": [1.2, 0.6, 0.6]}]}
-  ]
-})";
-
-const char* offsetScene = R"({
-  "background": [0.1, 0.1, 0.12],
-  "camera": {"eye": [0, 1.5, 6], "target": [0, 0, 0], "fovY": 40},
-  "lights": [{"type": "directional", "direction": [0.5, -0.6, -1]}],
-  "objects": [
-    {"name": "sphere", "mesh": "sphere", "material": {"h": 40},
-     "transform": [{"translate": [-1.1, 0, 0]}]},
-    {"name": "cube", "mesh": "cube", "material": {"rd": [0.85, 0.55, 0.2], "h": 20},
-     "transform": [{"translate": [1.3, 0, 0]}, {"rotate": {"axis": [1, 1, 0], "degrees": 30}},
-                   {"scale": 0.8}]}
-  ]
-})";
-
-// (d): the lecture's Test 2, a light straight behind the sphere and h = 1.
-const char* behindScene = R"({
-  "background": [0, 0, 0],
-  "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
-  "lights": [{"type": "point", "position": [0, 0, -5]}],
-  "objects": [{"name": "sphere", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
-               "material": {"model": "phong", "h": 1, "ra": 0.1, "rd": 0.8, "rs": 1}}]
-})";
-
-// (e), (f): round and square things, and a floor, so stretching and flipping are obvious.
-const char* shapesScene = R"({
-  "background": [0.1, 0.1, 0.12],
-  "camera": {"eye": [0, 2.2, 6], "target": [0, 0, 0], "fovY": 60},
-  "lights": [{"type": "directional", "direction": [0.5, -0.8, -0.6]}],
-  "objects": [
-    {"name": "floor", "mesh": "plane", "material": {"rd": [0.55, 0.55, 0.5], "rs": 0.2, "h": 8},
-     "transform": [{"translate": [0, -1, 0]}, {"scale": [4, 1, 2.5]}]},
-    {"name": "sphere", "mesh": {"type": "sphere", "slices": 64, "stacks": 32},
-     "material": {"rd": [0.85, 0.25, 0.2], "h": 40}, "transform": [{"translate": [-1.3, 0, 0]}]},
-    {"name": "cube", "mesh": "cube", "material": {"rd": [0.3, 0.5, 0.85], "h": 20},
-     "transform": [{"translate": [1.4, -0.25, 0]}, {"rotate": {"axis": [0, 1, 0], "degrees": 25}},
-                   {"scale": 0.75}]}
-  ]
-})";
-
-std::string highlightScene(const char* model, int h) {
-    return std::string(R"({
-  "background": [0.1, 0.1, 0.12],
-  "camera": {"eye": [0, 0, 4], "target": [0, 0, 0], "fovY": 40},
-  "lights": [{"type": "point", "position": [-5, 4, 6]}],
-  "objects": [{"name": "sphere", "mesh": {"type": "sphere", "slices": 96, "stacks": 48},
-               "material": {"model": ")") +
-           model + R"(", "h": )" + std::to_string(h) + "}}]\n}";
+// (g)'s panels: the highlight scene's sphere with this model and exponent.
+std::function<void(scene::Scene&)> highlightOf(const char* model, float h) {
+    return [model, h](scene::Scene& scene) {
+        lighting::Material& material = scene.objects.front().material;
+        material.model = *lighting::findModel(model);
+        material.h = h;
+    };
 }
 
 const std::vector<PitfallSpec>& pitfallSpecs() {
@@ -135,9 +82,9 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
          "after the near sphere, paints over it, and the sphere's back faces show through.",
          {{PanelRole::Mistake,
            "no glEnable(GL_DEPTH_TEST)",
-           depthScene,
+           "depth-order",
            {.depthTestDisabled = true}},
-          {PanelRole::Fix, "glEnable(GL_DEPTH_TEST)", depthScene}}},
+          {PanelRole::Fix, "glEnable(GL_DEPTH_TEST)", "depth-order"}}},
         {'b',
          "b-normals-by-model-matrix",
          "(b) Normals multiplied by the model matrix, w = 1",
@@ -146,9 +93,9 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
          "away; the normal matrix lights them alike.",
          {{PanelRole::Mistake,
            "(uModel * vec4(aNormal, 1.0)).xyz",
-           normalScene,
+           "squashed-spheres",
            {.normalsByModelMatrixW1 = true}},
-          {PanelRole::Fix, "normal matrix: transpose(inverse(mat3(M)))", normalScene}}},
+          {PanelRole::Fix, "normal matrix: transpose(inverse(mat3(M)))", "squashed-spheres"}}},
         {'c',
          "c-attribute-offset",
          "(c) The normal attribute at byte offset 3",
@@ -156,9 +103,9 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
          "the position's floats; the normal starts at (void*)(3 * sizeof(float)).",
          {{PanelRole::Mistake,
            "glVertexAttribPointer(..., (void*)3)",
-           offsetScene,
+           "sphere-and-cube",
            {.normalOffsetThreeBytes = true}},
-          {PanelRole::Fix, "(void*)(3 * sizeof(float))", offsetScene}}},
+          {PanelRole::Fix, "(void*)(3 * sizeof(float))", "sphere-and-cube"}}},
         {'d',
          "d-specular-facing-guard",
          "(d) Specular light without the facing guard",
@@ -167,9 +114,9 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
          "guard (R\u00b7V)^h still lights the front; with it only the ambient term remains.",
          {{PanelRole::Mistake,
            "rs * pow(max(dot(R, V), 0), h)",
-           behindScene,
+           "light-behind",
            {.specularWithoutFacingGuard = true}},
-          {PanelRole::Fix, "specular only where N\u00b7L > 0", behindScene}}},
+          {PanelRole::Fix, "specular only where N\u00b7L > 0", "light-behind"}}},
         {'e',
          "e-fixed-aspect-ratio",
          "(e) A fixed aspect ratio",
@@ -177,13 +124,13 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
          "(the lecture's Test 3); take the aspect ratio from the target, as a float division.",
          {{PanelRole::Mistake,
            "glm::perspective(fovY, 1.0f, ...)",
-           shapesScene,
+           "floor-sphere-cube",
            {},
            [](const scene::CameraDesc& c, scene::ImageSize) {
                // The mistake: the aspect ratio of the square start-up window, never updated.
                return glm::perspective(glm::radians(c.fovYDegrees), 1.0f, c.near, c.far);
            }},
-          {PanelRole::Fix, "aspect = float(width) / float(height)", shapesScene}}},
+          {PanelRole::Fix, "aspect = float(width) / float(height)", "floor-sphere-cube"}}},
         {'f',
          "f-degrees-as-radians",
          "(f) Degrees passed where glm::perspective wants radians",
@@ -191,22 +138,40 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
          "scene comes out tiny and upside down; pass glm::radians(60.0f).",
          {{PanelRole::Mistake,
            "glm::perspective(60.0f, ...)",
-           shapesScene,
+           "floor-sphere-cube",
            {},
            [](const scene::CameraDesc& c, scene::ImageSize size) {
                // The mistake itself: the field of view in degrees where radians are expected.
                return glm::perspective(c.fovYDegrees, size.aspectRatio(), c.near, c.far);
            },
            4},
-          {PanelRole::Fix, "glm::perspective(glm::radians(60.0f), ...)", shapesScene}}},
+          {PanelRole::Fix, "glm::perspective(glm::radians(60.0f), ...)", "floor-sphere-cube"}}},
         {'g',
          "g-blinn-exponent",
          "(g) Blinn-Phong given Phong's exponent",
          "Blinn-Phong's half-vector angle is about half Phong's mirror angle, so it needs about "
          "4\u00d7 the exponent: h = 32 is far too broad, h = 128 looks like Phong's h = 32.",
-         {{PanelRole::Mistake, "blinn, h = 32 (Phong's value)", highlightScene("blinn", 32)},
-          {PanelRole::Fix, "blinn, h = 128 (about 4\u00d7)", highlightScene("blinn", 128)},
-          {PanelRole::Reference, "phong, h = 32: the look to match", highlightScene("phong", 32)}}},
+         {{PanelRole::Mistake,
+           "blinn, h = 32 (Phong's value)",
+           "highlight",
+           {},
+           {},
+           0,
+           highlightOf("blinn", 32)},
+          {PanelRole::Fix,
+           "blinn, h = 128 (about 4\u00d7)",
+           "highlight",
+           {},
+           {},
+           0,
+           highlightOf("blinn", 128)},
+          {PanelRole::Reference,
+           "phong, h = 32: the look to match",
+           "highlight",
+           {},
+           {},
+           0,
+           highlightOf("phong", 32)}}},
     };
     return specs;
 }
@@ -281,9 +246,11 @@ io::Image composePitfall(const PitfallFigure& pitfall, const Font& font) {
 namespace {
 
 scene::Scene panelScene(const PitfallSpec& spec, const PanelSpec& panel, scene::ImageSize size) {
-    scene::Scene scene =
-        scene::parseScene(panel.sceneJson, std::string("pitfall (") + spec.letter + ")", ".");
+    scene::Scene scene = pitfallScene(panel.scene);
     scene.name = spec.slug;
+    if (panel.edit) {
+        panel.edit(scene);
+    }
     if (panel.projection) {
         scene.camera.setProjectionOverride(panel.projection(scene.camera.desc(), size));
     }

@@ -5,27 +5,14 @@
 #include <optional>
 #include <string>
 
-#include "scene/SceneLoader.h"
+#include "figures/PitfallScenes.h"
 
 namespace shadelab::figures {
 namespace {
 
-// A low sun over a floor with a sphere resting on it, a floating one and a post: shadows
-// near contact (peter-panning), long edges (aliasing, PCF) and a lit floor (acne).
-const char* sunScene = R"({
-  "camera": {"eye": [0.5, 2.6, 5.2], "target": [-0.4, -0.2, 0], "fovY": 45, "far": 30},
-  "ambient": 0.2,
-  "lights": [{"type": "directional", "direction": [-1, -0.75, -0.45], "color": 0.9,
-              "castsShadows": true}],
-  "objects": [
-    {"name": "floor", "mesh": "plane", "material": {"model": "lambert", "rd": 0.8},
-     "transform": [{"translate": [0, -1, 0]}, {"scale": 40}]},
-    {"name": "resting", "mesh": "sphere", "material": {"model": "phong", "rd": [0.385, 0.647, 0.812]}},
-    {"name": "floating", "mesh": "sphere", "material": {"model": "phong", "rd": [0.8, 0.4, 0.3]},
-     "transform": [{"translate": [1.6, 0.4, 0.8]}, {"scale": 0.45}]},
-    {"name": "post", "mesh": "cylinder", "material": {"model": "lambert", "rd": 0.6},
-     "transform": [{"translate": [-1.7, 0, -0.6]}, {"scale": [0.12, 1, 0.12]}]}]
-})";
+// The scene is scenes/pitfalls/low-sun.json: a low sun over a floor with a sphere resting
+// on it, a floating one and a post, for shadows near contact (peter-panning), long edges
+// (aliasing, PCF) and a lit floor (acne).
 
 enum class Show { Frame, Difference };
 
@@ -124,7 +111,7 @@ private:
 io::Image renderFrame(render::Renderer& renderer, const ShadowPanel& panel,
                       const render::ShadowTuning& tuning, scene::ImageSize size, int samples) {
     const TuningInPlace inPlace(renderer, tuning);
-    scene::Scene scene = scene::parseScene(sunScene, "shadow pitfall", ".");
+    scene::Scene scene = pitfallScene("low-sun");
     scene.shadowMaps = panel.maps; // 128 too, which a scene file may not ask for
     return render::renderOffscreen(renderer, scene, size, 0.0, samples);
 }

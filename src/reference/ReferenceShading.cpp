@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "lighting/Attenuation.h"
 #include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
 #include "lighting/Spot.h"
@@ -54,8 +55,7 @@ dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, co
         const dvec3 toLight = light.position - P;
         const double d = glm::length(toLight);
         const dvec3 L = toLight / d;
-        const dvec3& k = light.attenuation;
-        double factor = 1.0 / (k.x + k.y * d + k.z * d * d);
+        double factor = lighting::attenuation(light.attenuation, d);
         if (light.type == scene::LightType::Spot || light.type == scene::LightType::Flashlight) {
             const double cosTheta = glm::dot(-L, glm::normalize(light.direction));
             factor *= lighting::spotFactor(cosTheta, light.cosInner, light.cosOuter);

@@ -20,9 +20,4 @@ LightingProgram& ProgramLibrary::get(lighting::ModelId model, lighting::Shading 
     return *slot;
 }
 
-void ProgramLibrary::replaceSources(std::unique_ptr<ShaderSources> sources) {
-    programs_.clear();
-    sources_ = std::move(sources);
-}
-
 } // namespace shadelab::render

@@ -20,10 +20,6 @@ public:
     LightingProgram& get(lighting::ModelId model, lighting::Shading shading,
                          ShaderVariant variant = {});
 
-    // Drops every program, so the next get() recompiles from `sources` (the viewer's reload).
-    // On an error the caller keeps the old library; see app/ for that policy.
-    void replaceSources(std::unique_ptr<ShaderSources> sources);
-
     std::size_t builtCount() const { return programs_.size(); }
     // Where the GLSL comes from now; the sky's programs are composed from the same files.
     const ShaderSources& sources() const { return *sources_; }

@@ -108,7 +108,7 @@ public:
         }
         // `position` counts the characters read, up to the end of the offending token (and one
         // past the end of the text at its end). Point at the token's first character.
-        const std::size_t offset = tokenStart(position == 0 ? 0 : position - 1, message);
+        const std::size_t offset = tokenStart(position == 0 ? 0 : position - 1);
         error = SyntaxError{offset, currentPath(), message + "; the file must be valid JSON"};
         return false;
     }
@@ -142,28 +142,31 @@ private:
         return at;
     }
 
-    // Where the token that ends at `last` starts, for a syntax error.
-    std::size_t tokenStart(std::size_t last, const std::string& message) const {
+    // Where the token that ends at `last` starts, for a syntax error. Read from the text
+    // alone, never from the parser's message, whose wording may change between versions.
+    std::size_t tokenStart(std::size_t last) const {
         if (last >= text_.size()) {
             return text_.size();
         }
-        auto isDelimiter = [](char c) {
-            return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '{' || c == '[' ||
-                   c == ':' || c == ',' || c == '"';
-        };
         std::size_t at = last;
-        if (message.find("invalid literal") != std::string::npos) {
-            while (at > 0 && !isDelimiter(text_[at - 1])) {
-                --at;
-            }
-        } else if (text_[last] == '"') {
+        if (text_[last] == '"') {
             at = stringStart(last + 1);
         } else if (isNumberChar(text_[last])) {
             while (at > 0 && isNumberChar(text_[at - 1])) {
                 --at;
             }
+        } else if (at > 0 && isWordChar(text_[at - 1])) {
+            // A word the lexer gave up on ("tru}", "nul1"): it starts at its first letter.
+            while (at > 0 && isWordChar(text_[at - 1])) {
+                --at;
+            }
         }
         return at;
+    }
+
+    static bool isWordChar(char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+               c == '_';
     }
 
     static bool isNumberChar(char c) {
