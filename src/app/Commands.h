@@ -9,6 +9,7 @@ namespace shadelab::app {
 using Args = std::vector<std::string>;
 
 int renderCommand(const Args& args);
+int animateCommand(const Args& args);
 int scenesCommand(const Args& args);
 int modelsCommand(const Args& args);
 int benchCommand(const Args& args);

@@ -25,6 +25,7 @@ const std::vector<Command>& commandTable() {
     using namespace shadelab::app;
     static const std::vector<Command> table{
         {"render", "render a scene to a PNG file, headless", renderCommand},
+        {"animate", "render a scene over time to numbered PNGs, a GIF or an MP4", animateCommand},
         {"scenes", "list the built-in scenes", scenesCommand},
         {"pick", "say which object is seen at a pixel, and where", pickCommand},
         {"models", "list the lighting models, their parameters and defaults", modelsCommand},
@@ -52,7 +53,8 @@ void printHelp() {
                 "  shadelab render                          the lecture's four spheres -> "
                 "four-spheres.png\n"
                 "  shadelab render four-spheres --model blinn --shading gouraud -o blinn.png\n"
-                "  shadelab render scenes/triangle.json --size 320x240\n\n"
+                "  shadelab render scenes/triangle.json --size 320x240\n"
+                "  shadelab animate triangle --to 7.2 --fps 25 -o triangle.gif\n\n"
                 "Run 'shadelab COMMAND --help' for a command's options.\n");
 }
 

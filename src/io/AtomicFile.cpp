@@ -231,4 +231,19 @@ void writeAtomically(const std::filesystem::path& file, const char* what,
     }
 }
 
+void writeChecked(const std::filesystem::path& file, const char* what,
+                  const std::function<bool(FileSink&)>& body) {
+    const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec)) {
+        throw IoError(file.string() + ": is a directory; give a file name, e.g. " +
+                      (file / "out.png").string());
+    }
+    if (!std::filesystem::is_directory(dir, ec)) {
+        throw IoError(file.string() + ": cannot write: the directory " + dir.string() +
+                      " does not exist; create it or choose another -o");
+    }
+    writeAtomically(file, what, body);
+}
+
 } // namespace shadelab::io

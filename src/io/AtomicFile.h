@@ -33,4 +33,9 @@ private:
 void writeAtomically(const std::filesystem::path& file, const char* what,
                      const std::function<bool(FileSink&)>& body);
 
+// writeAtomically after the checks that give the clearest messages for the common mistakes: a
+// directory given as the file, a directory that does not exist. The one way files get written.
+void writeChecked(const std::filesystem::path& file, const char* what,
+                  const std::function<bool(FileSink&)>& body);
+
 } // namespace shadelab::io

@@ -1,4 +1,4 @@
-# Images in memory, and PNG files written atomically. No GL.
+# Images in memory, and PNG and GIF files written atomically. No GL.
 # Images are decoded by libpng and libjpeg-turbo (Decoders.h), never by stb_image. The browser
 # build has neither (emscripten's ports cannot be fetched offline), so there stb's writer
 # encodes (PngEncodeStb.cpp) and stb_image decodes the embedded images (DecodersStb.cpp).
@@ -9,8 +9,10 @@ if(EMSCRIPTEN)
 else()
     find_package(PNG REQUIRED)
     find_package(JPEG REQUIRED)
+    # GIFs (GifFile.cpp, for `shadelab animate`) are desktop only: giflib and libimagequant.
     add_library(shadelab_io STATIC PngFile.cpp PngEncode.cpp Image.cpp ImageDecode.cpp PngDecode.cpp
-        JpegDecode.cpp AtomicFile.cpp)
-    target_link_libraries(shadelab_io PRIVATE shadelab_warnings PNG::PNG JPEG::JPEG)
+        JpegDecode.cpp AtomicFile.cpp GifFile.cpp)
+    target_link_libraries(shadelab_io PRIVATE shadelab_warnings PNG::PNG JPEG::JPEG
+        PkgConfig::GIF PkgConfig::IMAGEQUANT)
 endif()
 target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -61,7 +61,8 @@ TEST(MessageRulesCli, AByteColourIsWarnedAboutAndStillRenders) {
 // before the first blank line), so the usage line is never a partial list.
 TEST(MessageRulesCli, EveryUsageLineNamesEveryOption) {
     Sandbox sandbox;
-    for (const char* command : {"render", "pick", "view", "compare", "sweep", "pitfalls"}) {
+    for (const char* command :
+         {"render", "animate", "pick", "view", "compare", "sweep", "pitfalls"}) {
         const RunResult help = sandbox.run({command, "--help"});
         ASSERT_EQ(help.exitCode, 0) << command;
         const std::size_t blank = help.out.find("\n\n");
