@@ -18,26 +18,33 @@ namespace {
 
 // How far a decoded frame is from the render it came from, over every channel of every pixel.
 struct Difference {
-    double withinTwo = 1.0; // the share of channels within 2/255
-    int largest = 0;        // the largest difference, in 1/255
+    double withinTwo = 1.0;   // the share of channels within 2/255
+    double withinEight = 1.0; // the share within 8/255
+    double mean = 0.0;        // the mean difference, in 1/255
+    int largest = 0;          // the largest difference, in 1/255
 };
 
 Difference difference(const io::Image& a, const io::Image& b) {
     EXPECT_EQ(a.width(), b.width());
     EXPECT_EQ(a.height(), b.height());
     Difference d;
-    int close = 0, channels = 0;
+    int close = 0, near = 0, channels = 0;
+    long long total = 0;
     for (int y = 0; y < std::min(a.height(), b.height()); ++y) {
         for (int x = 0; x < std::min(a.width(), b.width()); ++x) {
             const io::Rgba p = a.at(x, y), q = b.at(x, y);
             for (const int delta : {p.r - q.r, p.g - q.g, p.b - q.b}) {
                 close += std::abs(delta) <= 2 ? 1 : 0;
+                near += std::abs(delta) <= 8 ? 1 : 0;
+                total += std::abs(delta);
                 d.largest = std::max(d.largest, std::abs(delta));
                 ++channels;
             }
         }
     }
     d.withinTwo = channels ? static_cast<double>(close) / channels : 0.0;
+    d.withinEight = channels ? static_cast<double>(near) / channels : 0.0;
+    d.mean = channels ? static_cast<double>(total) / channels : 0.0;
     return d;
 }
 
@@ -69,12 +76,12 @@ TEST(AnimateCli, AGifOfTheTriangleDecodesToTheFramesRenderGivesAtEachTime) {
     int hundredths = 0;
     for (std::size_t i = 0; i < gif.frames.size(); ++i) {
         const io::Image expected = renderAt(sandbox, "triangle", static_cast<double>(i) / 8.0, "4");
-        // The threshold is the project's standard, 2/255 for 99.5 % and none over 8/255: the
-        // triangle's frames hold two colours and the blends of 4x MSAA between them, fewer
-        // than a GIF's 256, so quantising them should lose next to nothing.
+        // The triangle's frames hold two colours and the five blends of 4x MSAA between them,
+        // far fewer than a GIF's 256, so the palette holds every one: each channel within
+        // 2/255 (libimagequant may round a colour), stricter than the project's standard.
         const Difference d = difference(gif.frames[i].image, expected);
-        EXPECT_GE(d.withinTwo, 0.995) << "frame " << i;
-        EXPECT_LE(d.largest, 8) << "frame " << i;
+        EXPECT_EQ(d.withinTwo, 1.0) << "frame " << i;
+        EXPECT_LE(d.largest, 2) << "frame " << i;
         hundredths += gif.frames[i].delayHundredths;
     }
     // 8 fps is 12.5 hundredths a frame: 13 and 12 alternate, and the loop lasts 1 s.
@@ -82,6 +89,26 @@ TEST(AnimateCli, AGifOfTheTriangleDecodesToTheFramesRenderGivesAtEachTime) {
     // The triangle spins: a GIF of one frame eight times over could not pass the loop above,
     // and this says the spin is big enough for that to matter.
     EXPECT_LT(difference(gif.frames[0].image, gif.frames[7].image).withinTwo, 0.95);
+}
+
+TEST(AnimateCli, AGifOfManyColoursKeepsCloseToTheRenderThroughItsPalette) {
+    Sandbox sandbox;
+    const RunResult r = sandbox.run({"animate", "showcase", "--to", "0.5", "--fps", "4", "--size",
+                                     "96x54", "-o", "showcase.gif"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const GifFile gif = readGif(sandbox.dir() / "showcase.gif");
+    ASSERT_EQ(gif.frames.size(), 2u);
+    for (std::size_t i = 0; i < gif.frames.size(); ++i) {
+        // Textures, a sky and lit gradients are thousands of colours for 256 palette entries.
+        // The bound of a good palette (measured: mean 0.68/255, 99.5 % within 8/255, at most
+        // 18/255): a mean within 1/255, 99 % of channels within 8/255, none over 32/255. A
+        // palette of 64 colours fails all three (mean 1.56/255, 96 % within 8/255, 46/255).
+        const Difference d =
+            difference(gif.frames[i].image, renderAt(sandbox, "showcase", i / 4.0, "4", "96x54"));
+        EXPECT_LE(d.mean, 1.0) << "frame " << i;
+        EXPECT_GE(d.withinEight, 0.99) << "frame " << i;
+        EXPECT_LE(d.largest, 32) << "frame " << i;
+    }
 }
 
 TEST(AnimateCli, AFolderHoldsEveryFramePixelForPixelAsRenderDrawsIt) {
