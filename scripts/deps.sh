@@ -4,6 +4,8 @@
 #   scripts/deps.sh docs   that and graphviz, for `make docs` (the UML diagram) only
 #   scripts/deps.sh web    that and emscripten, chromium and npm, for `make web` and
 #                          `make test-web` (the page, docs/web.md)
+#   scripts/deps.sh video  that and ffmpeg, for `shadelab animate -o OUT.mp4` and its test
+#                          (docs/animate.md; without it the MP4 test skips)
 # As root it installs what is missing with apt-get; otherwise it prints the exact
 # command to run and stops, so a user is never surprised by a sudo prompt.
 set -euo pipefail
@@ -12,6 +14,9 @@ packages=(
     build-essential cmake pkg-config make
     libegl-dev libegl-mesa0 libgl1-mesa-dri libgl1 libglx-mesa0 libepoxy-dev
     libglfw3-dev libimgui-dev libglm-dev libstb-dev libpng-dev libjpeg62-turbo-dev nlohmann-json3-dev libtinyobjloader-dev
+    # shadelab animate's GIFs: giflib (MIT) writes them, libimagequant (GPL-3.0+) picks the
+    # palette; docs/animate.md says what its licence means for the binary.
+    libgif-dev libimagequant-dev
     googletest libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth fonts-dejavu-core libxml2-utils
     # libFuzzer and clang's sanitizer runtimes: clang only recommends them, and recommends are
@@ -20,6 +25,9 @@ packages=(
 )
 if [[ ${1:-} == docs ]]; then
     packages+=(graphviz)
+fi
+if [[ ${1:-} == video ]]; then
+    packages+=(ffmpeg)
 fi
 if [[ ${1:-} == web ]]; then
     packages+=(emscripten chromium)

@@ -186,7 +186,7 @@ int animateCommand(const Args& args) {
     } catch (const Interrupted&) {
         std::fprintf(stderr,
                      "shadelab animate: interrupted: %d of %d frames are complete in %s; run the "
-                     "same command again to render the rest\n",
+                     "same command again to go on\n",
                      completeFrames(folder, plan.frames), plan.frames,
                      scene::escapeControls(folder.dir().string()).c_str());
         return 130;

@@ -139,12 +139,16 @@ void encodeMp4(const fs::path& ffmpeg, const fs::path& frames, int count, double
                                         "mp4",
                                         temporary.string()};
     std::string messages;
+    removeOnSecondInterrupt(temporary.c_str());
     const int status = run(argv, messages);
+    removeOnSecondInterrupt(nullptr);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     std::error_code ec;
-    if (!ok) {
+    if (!ok || InterruptScope::requested()) {
         fs::remove(temporary, ec);
-        stopIfInterrupted(); // ffmpeg stopped because Ctrl+C reached it too
+        // A Ctrl+C on the terminal reaches ffmpeg too, which then ends early, with a status of
+        // 255 or with a file cut short: neither becomes OUT.
+        stopIfInterrupted();
         throw std::runtime_error(output.string() + ": ffmpeg failed: " + lastLine(messages));
     }
     fs::rename(temporary, output, ec);

@@ -20,6 +20,10 @@ public:
     static bool requested();
 };
 
+// A file that a second interrupt must remove before the process dies of it (ffmpeg's temporary
+// output); nullptr clears it. The path is copied into a fixed buffer the handler can read.
+void removeOnSecondInterrupt(const char* path);
+
 // Thrown at a safe point once an interrupt was requested.
 class Interrupted : public std::runtime_error {
 public:
