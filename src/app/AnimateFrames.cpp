@@ -1,7 +1,7 @@
 #include "app/AnimateFrames.h"
 
-#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "app/Interrupt.h"
 #include "io/PngFile.h"
@@ -39,9 +39,8 @@ void requireFiniteFrames(cli::SceneRequest& request, const cli::AnimationPlan& p
         try {
             scene::requireFiniteMatrices(request.scene, request.size, plan.timeOf(i));
         } catch (const scene::SceneError& e) {
-            char at[64];
-            std::snprintf(at, sizeof at, " (frame %d, at %g s)", i, plan.timeOf(i));
-            throw scene::SceneError(e.what() + std::string(at));
+            // The message names the time already; the frame's number says which file it is.
+            throw scene::SceneError(e.what() + std::string(" (frame ") + std::to_string(i) + ")");
         }
     }
     request.scene.camera.setDesc(base);

@@ -67,6 +67,7 @@ TEST(AnimateCli, AGifOfTheTriangleDecodesToTheFramesRenderGivesAtEachTime) {
                                      "8", "--size", "64x48", "--samples", "4", "-o", "spin.gif"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("8 frames at 64x48"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err, ""); // no progress bar where stderr is not a terminal
     // The frames folder has done its work and is gone.
     EXPECT_EQ(sandbox.files(), std::vector<std::string>{"spin.gif"});
 
@@ -125,6 +126,11 @@ TEST(AnimateCli, AFolderHoldsEveryFramePixelForPixelAsRenderDrawsIt) {
     }
     EXPECT_FALSE(std::filesystem::exists(sandbox.dir() / "frames" / "frame-0004.png"));
     EXPECT_TRUE(std::filesystem::exists(sandbox.dir() / "frames" / "animate.txt"));
+    // A rerun with --quiet reuses them all and says nothing at all.
+    const RunResult quiet = sandbox.run({"animate", "triangle", "--from", "0.5", "--to", "1.5",
+                                         "--fps", "4", "--size", "64x48", "-o", "frames", "-q"});
+    EXPECT_EQ(quiet.exitCode, 0) << quiet.err;
+    EXPECT_EQ(quiet.out + quiet.err, "");
 }
 
 // Two spheres, red at +x and blue at -x, seen from the camera at EYE: the orbit's picture.

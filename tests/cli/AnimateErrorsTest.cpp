@@ -77,6 +77,23 @@ TEST(AnimateErrors, AnUnreadableSceneWritesNoFolder) {
     EXPECT_EQ(sandbox.files(), std::vector<std::string>{"broken.json"});
 }
 
+TEST(AnimateErrors, AFrameWhoseMatricesAreNotFiniteIsRefusedBeforeAnyIsDrawn) {
+    Sandbox sandbox;
+    // The eye's distance squared overflows a float: lookAt's view matrix is not finite.
+    sandbox.write("far.json", R"({"camera": {"eye": [3e38, 0, 3e38], "target": [0, 0, 0]},
+                                  "objects": [{"mesh": "sphere", "material": {}}]})");
+    const RunResult r = sandbox.run(
+        {"animate", "far.json", "--to", "1", "--orbit", "30", "--size", "16x12", "-o", "f/"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err.rfind("shadelab animate: error: far.json: camera: the view matrix is not "
+                          "finite",
+                          0),
+              0u)
+        << r.err;
+    EXPECT_NE(r.err.find("(frame 0)\n"), std::string::npos) << r.err;
+    EXPECT_EQ(sandbox.files(), std::vector<std::string>{"far.json"});
+}
+
 std::optional<fs::path> ffmpegOnPath() {
     std::string dirs = std::getenv("PATH") ? std::getenv("PATH") : "";
     for (std::size_t start = 0; start <= dirs.size();) {
