@@ -46,6 +46,7 @@ done
 for t in 0 2; do
     "$bin" render vase --size 640x360 --time $t -o "$tmp/vase-t$t.png"
 done
+"$bin" render models --size 640x360 -o "$tmp/models-scene.png"
 
 # One caption per pitfall, taken from the index page so that the gallery and the page can
 # never disagree: "<img src=...>" gives the file, "<figcaption>" the text.
@@ -209,6 +210,16 @@ turned by 36 degrees.
 ![The vase at t = 0: faceted and smooth normals](images/vase-t0.png)
 ![The vase at t = 2, turned by 36 degrees](images/vase-t2.png)
 
+`shadelab render models --size 640x360`: the project's own models drawn with their own
+materials. On the left the crate, `scenes/models/crate.obj` (written by
+scripts/make-obj-models.py): one OBJ file of two parts, `sides` with the material `planks`
+(textured by `map_Kd crate.png`) and `lid` with `iron` (dark, with a tight highlight, `Ns 90`),
+both from its `crate.mtl`, so the scene gives it no material at all; each part is an object of
+its own, `crate/sides` and `crate/lid`, which `shadelab pick` reports. On the right the vase, with
+the scene's glaze and smooth normals.
+
+![The models scene: the crate with its two materials beside the vase](images/models-scene.png)
+
 A viewer screenshot after a right click planted a tree in the forest (made under Xvfb, not by
 this script, since it needs a window):
 `shadelab view forest --size 640x360 --frames 6 --input plant.txt --screenshot viewer-planted.png`
@@ -232,7 +243,7 @@ mv "$tmp/pitfalls" "$images/pitfalls"
 for f in compare-grid.png models.png compare-slide.png sweep-phong-h.png \
     sweep-cook-torrance-roughness.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png \
     scene-lights.png scene-textures.png forest.png forest-night.png solar-system-t0.png \
-    solar-system-t6.png solar-system-t12.png showcase.png vase-t0.png vase-t2.png; do
+    solar-system-t6.png solar-system-t12.png showcase.png vase-t0.png vase-t2.png models-scene.png; do
     mv "$tmp/$f" "$images/$f"
 done
 mv "$tmp/gallery.md" "$root/docs/gallery.md"

@@ -1,6 +1,6 @@
 add_library(shadelab_geometry STATIC
     Sphere.cpp Plane.cpp Cube.cpp Triangle.cpp Tangents.cpp ObjLoader.cpp SmoothNormals.cpp ObjText.cpp
-    FloatText.cpp PolygonTriangulation.cpp RegularFile.cpp
+    FloatText.cpp PolygonTriangulation.cpp RegularFile.cpp ObjParts.cpp MtlText.cpp TextLines.cpp
     Frustum.cpp Cylinder.cpp Cone.cpp Torus.cpp SphericalSurface.cpp Icosphere.cpp
     TeapotPatches.cpp Teapot.cpp PlantParts.cpp Tree.cpp Bush.cpp)
 target_include_directories(shadelab_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -9,6 +9,7 @@
 #include <tiny_obj_loader.h>
 
 #include "geometry/Meshes.h"
+#include "geometry/ObjModel.h"
 #include "geometry/ObjText.h"
 #include "geometry/PolygonTriangulation.h"
 #include "geometry/RegularFile.h"
@@ -74,14 +75,9 @@ glm::vec3 at3(const std::vector<tinyobj::real_t>& values, int index) {
     return {values[i], values[i + 1], values[i + 2]};
 }
 
-} // namespace
-
-MeshData loadObj(const std::filesystem::path& file, const ObjOptions& options) {
-    return loadObj(sanitizeObj(readRegularFile(file, maxObjFileBytes)), options);
-}
-
-MeshData loadObj(const ObjText& obj, const ObjOptions& options,
-                 std::vector<std::string>* warnings) {
+// The whole model as one mesh; with `triangleParts`, also each triangle's part (ObjText.h).
+MeshData buildMesh(const ObjText& obj, const ObjOptions& options,
+                   std::vector<std::string>* warnings, std::vector<std::uint32_t>* triangleParts) {
     tinyobj::ObjReaderConfig config;
     // Polygons are ear-clipped here (PolygonTriangulation.h): tinyobjloader's own method
     // draws concave polygons wrongly.
@@ -116,7 +112,8 @@ MeshData loadObj(const ObjText& obj, const ObjOptions& options,
     for (const std::uint32_t n : obj.faceSizes) {
         cornerCount += n;
     }
-    if (cornerCount != ids.size() || obj.faceLines.size() != obj.faceSizes.size()) {
+    if (cornerCount != ids.size() || obj.faceLines.size() != obj.faceSizes.size() ||
+        obj.faceParts.size() != obj.faceSizes.size()) {
         throw std::runtime_error("the parser read " + std::to_string(ids.size()) +
                                  " face corners where the file has " + std::to_string(cornerCount));
     }
@@ -181,6 +178,9 @@ MeshData loadObj(const ObjText& obj, const ObjOptions& options,
                 continue; // a triangle without area covers no pixel and has no normal
             }
             const glm::vec3 faceNormal = glm::normalize(cross);
+            if (triangleParts != nullptr) {
+                triangleParts->push_back(obj.faceParts[face]);
+            }
             for (int k = 0; k < 3; ++k) {
                 const tinyobj::index_t& id = corner[tri[k]];
                 // A face without normals gets its own vertices so its face normal stays flat;
@@ -241,6 +241,25 @@ MeshData loadObj(const ObjText& obj, const ObjOptions& options,
         }
     }
     return mesh;
+}
+
+} // namespace
+
+MeshData loadObj(const std::filesystem::path& file, const ObjOptions& options) {
+    return loadObj(sanitizeObj(readRegularFile(file, maxObjFileBytes)), options);
+}
+
+MeshData loadObj(const ObjText& obj, const ObjOptions& options,
+                 std::vector<std::string>* warnings) {
+    return buildMesh(obj, options, warnings, nullptr);
+}
+
+std::vector<ObjPart> loadObjParts(const ObjText& obj, const ObjOptions& options,
+                                  std::vector<std::string>* warnings) {
+    std::vector<std::uint32_t> triangleParts;
+    triangleParts.reserve(obj.triangles);
+    MeshData whole = buildMesh(obj, options, warnings, &triangleParts);
+    return splitParts(std::move(whole), triangleParts, obj.parts);
 }
 
 } // namespace shadelab::geometry

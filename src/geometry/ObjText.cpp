@@ -3,6 +3,7 @@
 #include "geometry/ObjText.h"
 
 #include "geometry/FloatText.h"
+#include "geometry/TextLines.h"
 
 #include <algorithm>
 #include <array>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 namespace shadelab::geometry {
@@ -21,40 +23,6 @@ constexpr long long maxIndex = 100'000'000;
 
 [[noreturn]] void fail(std::size_t line, const std::string& what) {
     throw std::runtime_error("line " + std::to_string(line) + ": " + what);
-}
-
-bool isSpace(char c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-// The whitespace-separated tokens of one line, up to a comment.
-std::vector<std::string_view> tokens(std::string_view line) {
-    std::vector<std::string_view> out;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && isSpace(line[i])) {
-            ++i;
-        }
-        if (i >= line.size() || line[i] == '#') {
-            break;
-        }
-        const std::size_t start = i;
-        while (i < line.size() && !isSpace(line[i]) && line[i] != '#') {
-            ++i;
-        }
-        out.push_back(line.substr(start, i - start));
-    }
-    return out;
-}
-
-// A word of the file as a message may show it: short and printable.
-std::string shown(std::string_view word) {
-    std::string out;
-    for (char c : word.substr(0, 32)) {
-        const auto u = static_cast<unsigned char>(c);
-        out += u >= 0x20 && u < 0x7F ? c : '?';
-    }
-    return "'" + out + (word.size() > 32 ? "...'" : "'");
 }
 
 enum class Number { Ok, OutOfRange, NotANumber };
@@ -101,11 +69,11 @@ void appendPosition(std::string& out, const std::vector<std::string_view>& words
         float value = 0.0f;
         const Number result = parseNumber(words[i], value);
         if (result == Number::OutOfRange) {
-            fail(line,
-                 shown(words[i]) + " is out of range; coordinates must be finite and below 3.4e38");
+            fail(line, shownWord(words[i]) +
+                           " is out of range; coordinates must be finite and below 3.4e38");
         }
         if (result == Number::NotANumber) {
-            fail(line, shown(words[i]) + " is not a number");
+            fail(line, shownWord(words[i]) + " is not a number");
         }
         appendFloat(out, value);
     }
@@ -133,10 +101,10 @@ void appendIndex(std::string& out, std::string_view part, std::size_t line) {
     long long value = 0;
     const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
     if (error != std::errc() || end != part.data() + part.size()) {
-        fail(line, shown(part) + " is not a vertex index");
+        fail(line, shownWord(part) + " is not a vertex index");
     }
     if (value == 0 || value > maxIndex || value < -maxIndex) {
-        fail(line, "index " + shown(part) + " is out of range; OBJ indices count from 1 (or " +
+        fail(line, "index " + shownWord(part) + " is out of range; OBJ indices count from 1 (or " +
                        "back from -1)");
     }
     out += std::to_string(value);
@@ -170,7 +138,8 @@ std::uint64_t appendFace(std::string& out, const std::vector<std::string_view>& 
                 break;
             }
             if (part == 2) {
-                fail(line, shown(vertex) + " has too many '/'; write v, v/vt, v//vn or v/vt/vn");
+                fail(line,
+                     shownWord(vertex) + " has too many '/'; write v, v/vt, v//vn or v/vt/vn");
             }
             out += '/';
             start = slash + 1;
@@ -180,23 +149,61 @@ std::uint64_t appendFace(std::string& out, const std::vector<std::string_view>& 
     return count - 2;
 }
 
-// A UTF-16 file (with its byte-order mark, or ASCII with every other byte zero) reads as
-// garbage byte by byte; saying so beats "no triangles".
-bool looksUtf16(std::string_view text) {
-    if (text.size() >= 2 &&
-        ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'))) {
-        return true;
+// A directive's name (TextLines.h: it may hold spaces), within maxObjNameBytes.
+std::string restOfLine(std::string_view line, std::string_view directive, std::size_t lineNumber) {
+    const std::string_view name = afterFirstWord(line);
+    if (name.size() > maxObjNameBytes) {
+        fail(lineNumber, "the " + std::string(directive) + " name is " +
+                             std::to_string(name.size()) + " bytes long, more than the " +
+                             std::to_string(maxObjNameBytes) + " allowed; shorten it");
     }
-    // Without a mark: in the first bytes, every other byte zero and the rest not.
-    const std::size_t n = std::min<std::size_t>(text.size(), 64) & ~std::size_t{1};
-    bool evenZero = n > 0, oddZero = n > 0, evenSet = n > 0, oddSet = n > 0;
-    for (std::size_t i = 0; i < n; i += 2) {
-        evenZero = evenZero && text[i] == '\0';
-        evenSet = evenSet && text[i] != '\0';
-        oddZero = oddZero && text[i + 1] == '\0';
-        oddSet = oddSet && text[i + 1] != '\0';
+    return std::string(name);
+}
+
+// The parts in order of first appearance, and the one the faces now go to.
+class PartTracker {
+public:
+    void name(std::string value) {
+        current_.name = std::move(value);
+        changed_ = true;
     }
-    return (evenZero && oddSet) || (oddZero && evenSet);
+    void material(std::string value) {
+        current_.material = std::move(value);
+        changed_ = true;
+    }
+    // Looked up only after a change, so a million faces in one part cost no string work.
+    std::uint32_t index(ObjText& out) {
+        if (!changed_) {
+            return last_;
+        }
+        changed_ = false;
+        std::string key = current_.name + '\0' + current_.material;
+        const auto [it, added] =
+            indices_.try_emplace(std::move(key), static_cast<std::uint32_t>(out.parts.size()));
+        if (added) {
+            out.parts.push_back(current_);
+        }
+        last_ = it->second;
+        return last_;
+    }
+
+private:
+    ObjPartKey current_;
+    bool changed_ = true;
+    std::uint32_t last_ = 0;
+    std::unordered_map<std::string, std::uint32_t> indices_;
+};
+
+void addLibrary(ObjText& out, std::string file, std::size_t line) {
+    if (file.empty()) {
+        fail(line, "'mtllib' needs the name of a material file");
+    }
+    for (const ObjLibrary& known : out.libraries) {
+        if (known.file == file) {
+            return;
+        }
+    }
+    out.libraries.push_back({std::move(file), line});
 }
 
 } // namespace
@@ -206,27 +213,14 @@ ObjText sanitizeObj(std::string_view text) {
         throw std::runtime_error("the file is UTF-16 text; save it as UTF-8 (or ASCII) and try "
                                  "again");
     }
-    if (text.starts_with("\xEF\xBB\xBF")) {
-        text.remove_prefix(3); // a UTF-8 byte-order mark, as some Windows tools write
-    }
     ObjText result;
     result.text.reserve(text.size());
-    std::size_t lineNumber = 0;
-    std::size_t start = 0;
     std::uint32_t normals = 0, uvs = 0;
-    while (start < text.size()) {
-        // A line ends at LF, CR (old Mac OS) or CRLF (Windows).
-        const std::size_t newline = text.find_first_of("\r\n", start);
-        const std::size_t end = newline == std::string_view::npos ? text.size() : newline;
-        const std::string_view line = text.substr(start, end - start);
-        start = end + 1;
-        if (end < text.size() && text[end] == '\r' && start < text.size() && text[start] == '\n') {
-            ++start;
-        }
-        ++lineNumber;
-        const std::vector<std::string_view> words = tokens(line);
+    PartTracker parts;
+    forEachLine(text, [&](std::string_view line, std::size_t lineNumber) {
+        const std::vector<std::string_view> words = lineWords(line);
         if (words.empty()) {
-            continue;
+            return;
         }
         if (words[0] == "v") {
             appendPosition(result.text, words, lineNumber);
@@ -244,10 +238,17 @@ ObjText sanitizeObj(std::string_view text) {
             result.triangles += appendFace(result.text, words, lineNumber);
             result.faceSizes.push_back(static_cast<std::uint32_t>(words.size() - 1));
             result.faceLines.push_back(lineNumber);
+            result.faceParts.push_back(parts.index(result));
+        } else if (words[0] == "o" || words[0] == "g") {
+            parts.name(restOfLine(line, words[0], lineNumber));
+        } else if (words[0] == "usemtl") {
+            parts.material(restOfLine(line, words[0], lineNumber));
+        } else if (words[0] == "mtllib") {
+            addLibrary(result, restOfLine(line, words[0], lineNumber), lineNumber);
         }
-        // Anything else is dropped: materials, groups, smoothing, weights, lines, points,
-        // free-form geometry. None of it changes the triangles shadelab draws.
-    }
+        // Anything else is dropped: smoothing groups, weights, lines, points, free-form
+        // geometry. None of it changes the triangles shadelab draws.
+    });
     return result;
 }
 

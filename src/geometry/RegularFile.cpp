@@ -12,6 +12,8 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 namespace shadelab::geometry {
 namespace {
@@ -71,15 +73,71 @@ struct Descriptor {
     }
 };
 
+// O_NONBLOCK: opening a FIFO returns at once instead of waiting for a writer; the fstat in
+// readOpened then refuses it. A regular file reads the same with or without the flag.
+constexpr int readFlags = O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY;
+
+std::string readOpened(const Descriptor& in, std::size_t maxBytes);
+
 } // namespace
 
 std::string readRegularFile(const std::filesystem::path& file, std::size_t maxBytes) {
-    // O_NONBLOCK: opening a FIFO returns at once instead of waiting for a writer; the fstat
-    // below then refuses it. A regular file reads the same with or without the flag.
-    const Descriptor in{::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+    const Descriptor in{::open(file.c_str(), readFlags)};
     if (in.fd < 0) {
         failOpen(errno);
     }
+    return readOpened(in, maxBytes);
+}
+
+std::filesystem::path confinedPath(const std::filesystem::path& relative) {
+    const std::filesystem::path path = relative.lexically_normal();
+    if (relative.empty() || relative.has_root_path()) {
+        throw FileReadError(Reason::Outside, "is an absolute path; write it relative to the "
+                                             "model's folder");
+    }
+    if (path.empty() || *path.begin() == "..") {
+        throw FileReadError(Reason::Outside, "lies outside the model's folder; keep the model's "
+                                             "files in its folder or below");
+    }
+    return path;
+}
+
+std::string readFileInside(const std::filesystem::path& root, const std::filesystem::path& relative,
+                           std::size_t maxBytes) {
+    const std::filesystem::path path = confinedPath(relative);
+    Descriptor folder{
+        ::open(root.empty() ? "." : root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)};
+    if (folder.fd < 0) {
+        failOpen(errno);
+    }
+    std::vector<std::filesystem::path> parts(path.begin(), path.end());
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const bool last = i + 1 == parts.size();
+        const int fd =
+            ::openat(folder.fd, parts[i].c_str(),
+                     (last ? readFlags : O_RDONLY | O_DIRECTORY | O_CLOEXEC) | O_NOFOLLOW);
+        if (fd < 0) {
+            // O_NOFOLLOW fails with ELOOP on a link (ENOTDIR where a folder was asked for).
+            const int error = errno;
+            struct stat link {};
+            if (error == ELOOP ||
+                (error == ENOTDIR &&
+                 ::fstatat(folder.fd, parts[i].c_str(), &link, AT_SYMLINK_NOFOLLOW) == 0 &&
+                 S_ISLNK(link.st_mode))) {
+                throw FileReadError(Reason::Symlink,
+                                    "is or passes through a symbolic link, which a model's files "
+                                    "may not; copy the file into the model's folder");
+            }
+            failOpen(error);
+        }
+        ::close(std::exchange(folder.fd, fd));
+    }
+    return readOpened(folder, maxBytes);
+}
+
+namespace {
+
+std::string readOpened(const Descriptor& in, std::size_t maxBytes) {
     struct stat status {};
     if (::fstat(in.fd, &status) != 0) {
         failOpen(errno);
@@ -124,5 +182,7 @@ std::string readRegularFile(const std::filesystem::path& file, std::size_t maxBy
     contents.resize(done);
     return contents;
 }
+
+} // namespace
 
 } // namespace shadelab::geometry

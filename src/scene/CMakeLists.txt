@@ -6,7 +6,8 @@ add_library(shadelab_scene STATIC
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Positions.cpp
     loader/LineMap.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp
-    loader/MeshReader.cpp loader/TransformReader.cpp loader/AssetReader.cpp
+    loader/MeshReader.cpp loader/MeshFileReader.cpp loader/ModelFiles.cpp
+    loader/ModelMaterials.cpp loader/ModelParts.cpp loader/TransformReader.cpp loader/AssetReader.cpp
     loader/TextureReader.cpp loader/ObjectReader.cpp loader/ShadowReader.cpp)
 target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_scene
@@ -32,7 +33,8 @@ target_include_directories(shadelab_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 # The images and models the built-in scenes use (scenes/textures/, scenes/models/), embedded
 # the same way as byte arrays.
 file(GLOB SHADELAB_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/textures/*.png
-     ${PROJECT_SOURCE_DIR}/scenes/models/*.obj)
+     ${PROJECT_SOURCE_DIR}/scenes/models/*.obj
+     ${PROJECT_SOURCE_DIR}/scenes/models/*.mtl ${PROJECT_SOURCE_DIR}/scenes/models/*.png)
 set(SHADELAB_EMBEDDED_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedAssets.inc)
 string(REPLACE ";" "|" SHADELAB_ASSET_FILES_JOINED "${SHADELAB_ASSET_FILES}")
 add_custom_command(

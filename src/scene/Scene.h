@@ -34,6 +34,9 @@ struct Object {
     SurfaceTexture texture; // optional: the texel multiplies rd and ra
     Transform transform;
     bool castsShadows = true; // false: receives shadows but blocks no light (a sun sphere)
+    // A part of its parent's model file (an OBJ's `o`/`g`/`usemtl` run): made by the loader,
+    // not written in the scene file, so the writer skips it (docs/scene-format.md).
+    bool filePart = false;
 };
 
 // A named material of the file: the lighting parameters and, optionally, a texture.

@@ -184,6 +184,8 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
     }
     loader::readObjects(check, readers, objects, scene.materials, scene.objects);
     scene.meshWarnings = readers.meshes.warnings();
+    scene.meshWarnings.insert(scene.meshWarnings.end(), readers.models.warnings().begin(),
+                              readers.models.warnings().end());
     if (check.has(root, "lights")) {
         attachLights(check, check.member(root, "lights"), scene.objects, lights);
     }
@@ -214,8 +216,8 @@ Scene parseScene(std::string_view json, const std::string& fileLabel,
         check.failAt(parsed.error->offset, parsed.error->path, parsed.error->message);
     }
     // Stage 2: validate and convert.
-    Readers readers{MeshReader(baseDirectory, assets),
-                    TextureReader(AssetReader(baseDirectory, assets))};
+    Readers readers{
+        MeshReader(baseDirectory, assets), TextureReader(AssetReader(baseDirectory, assets)), {}};
     const Node root{parsed.document, "", loader::Positions::root};
     try {
         return readScene(check, readers, root, fileLabel);

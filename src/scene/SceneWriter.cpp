@@ -141,8 +141,8 @@ std::string compactNumberArrays(const std::string& json) {
     return out;
 }
 
-// Where a saved path points. A built-in scene's images are compiled into the binary, so they
-// are written as "builtin:" names (loader/AssetReader.h), never as a path into the source or
+// Where a saved path points. A built-in scene's images and models are compiled into the binary, so
+// they are written as "builtin:" names (loader/AssetReader.h), never as a path into the source or
 // build tree that made the binary; every other relative path is made absolute against `base`.
 enum class Images { OnDisk, Builtin };
 
@@ -160,8 +160,7 @@ void makeAbsolute(ordered_json& path, const std::filesystem::path& base, Images 
 
 // Every file the scene names, so the saved file may lie anywhere: each "file" key (an OBJ
 // mesh, a texture of a material or an object, the sky's dome) wherever it is, and the six
-// faces of a cube-map sky. An OBJ mesh stays an absolute path even in a built-in scene: the
-// mesh reader does not read "builtin:" names (yet).
+// faces of a cube-map sky. A built-in scene's OBJ meshes become "builtin:" names too.
 void makePathsAbsolute(ordered_json& node, const std::filesystem::path& base, Images images) {
     if (node.is_array()) {
         for (ordered_json& element : node) {
@@ -180,7 +179,7 @@ void makePathsAbsolute(ordered_json& node, const std::filesystem::path& base, Im
                 makeAbsolute(path, base, images);
             }
         } else {
-            makePathsAbsolute(value, base, key == "mesh" ? Images::OnDisk : images);
+            makePathsAbsolute(value, base, images);
         }
     }
 }
@@ -205,6 +204,19 @@ bool keepsNamedMaterial(ordered_json& root, const Scene& scene, const ordered_js
         root["materials"][name][key] = value;
     }
     return true;
+}
+
+// Pointers to every object of `list` and its children, depth first: the loader's numbering.
+void flattenObjects(ordered_json& list, std::vector<ordered_json*>& out) {
+    if (!list.is_array()) {
+        return;
+    }
+    for (ordered_json& object : list) {
+        out.push_back(&object);
+        if (object.is_object() && object.contains("children")) {
+            flattenObjects(object["children"], out);
+        }
+    }
 }
 
 } // namespace
@@ -245,15 +257,29 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     }
     root["lights"] = lightsJson;
 
-    ordered_json& objects = root["objects"];
-    if (!objects.is_array() || objects.size() != scene.objects.size()) {
-        throw SceneError("the scene's source no longer has its " +
-                         std::to_string(scene.objects.size()) +
+    // The file's objects depth first, as the loader numbered them, less the parts it made
+    // from model files (Object::filePart), which the file does not list.
+    std::vector<ordered_json*> fileObjects;
+    flattenObjects(root["objects"], fileObjects);
+    std::vector<std::size_t> listed;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (!scene.objects[i].filePart) {
+            listed.push_back(i);
+        }
+    }
+    if (fileObjects.size() != listed.size()) {
+        throw SceneError("the scene's source no longer has its " + std::to_string(listed.size()) +
                          " objects; reload it (R) before saving");
     }
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        ordered_json& object = objects[i];
-        const lighting::Material& current = scene.objects[i].material;
+    for (std::size_t k = 0; k < listed.size(); ++k) {
+        ordered_json& object = *fileObjects[k];
+        const Object& drawn = scene.objects[listed[k]];
+        // A group has no material; a model drawn with its file's materials has none in the
+        // scene file either, and keeps taking them from its file.
+        if (!object.contains("mesh") || !object.contains("material")) {
+            continue;
+        }
+        const lighting::Material& current = drawn.material;
         if (keepsNamedMaterial(root, scene, object, current)) {
             continue;
         }
@@ -272,7 +298,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
             written[key] = value;
         }
         object["material"] = written;
-        if (scene.objects[i].castsShadows) {
+        if (drawn.castsShadows) {
             object.erase("castsShadows");
         } else {
             object["castsShadows"] = false;

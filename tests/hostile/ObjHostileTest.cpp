@@ -31,13 +31,37 @@ std::string objScene(const std::string& file) {
     return sceneWith(R"([{"mesh": {"file": ")" + file + R"("}, "material": {}}])");
 }
 
-TEST(Obj, MtllibOpensNothing) {
+TEST(Obj, MtllibReadsOnlyRegularFilesInsideTheModelsFolder) {
     ScratchDir dir;
     ASSERT_EQ(::mkfifo((dir.path() / "fifo.mtl").c_str(), 0600), 0);
-    // A FIFO would hang, /dev/zero would never end: neither is opened.
-    dir.write("m.obj", "mtllib fifo.mtl\nmtllib /dev/zero\nusemtl x\n" + triangle + "f 1 2 3\n");
-    const scene::Scene scene = scene::parseScene(objScene("m.obj"), "bad.json", dir.path());
+    // A FIFO would hang, /dev/zero would never end: each is refused at once, in one line.
+    dir.write("fifo.obj", "mtllib fifo.mtl\nusemtl x\n" + triangle + "f 1 2 3\n");
+    expectMessage(loadError(objScene("fifo.obj"), dir.path()),
+                  "bad.json:2:31: objects[0].mesh.file: ",
+                  {"line 1: material library 'fifo.mtl' is not a regular file (a FIFO)"});
+    dir.write("zero.obj", "mtllib /dev/zero\nusemtl x\n" + triangle + "f 1 2 3\n");
+    expectMessage(loadError(objScene("zero.obj"), dir.path()),
+                  "bad.json:2:31: objects[0].mesh.file: ",
+                  {"material library '/dev/zero' is an absolute path"});
+    dir.write("up.obj", "mtllib ../../../../../../dev/zero\n" + triangle + "f 1 2 3\n");
+    expectMessage(loadError(objScene("up.obj"), dir.path()),
+                  "bad.json:2:31: objects[0].mesh.file: ", {"lies outside the model's folder"});
+    // "materials": "scene" reads no library at all.
+    const scene::Scene scene = scene::parseScene(
+        sceneWith(R"([{"mesh": {"file": "fifo.obj", "materials": "scene"}, "material": {}}])"),
+        "bad.json", dir.path());
     EXPECT_EQ(scene.objects.at(0).mesh->indices.size(), 3u);
+}
+
+TEST(Obj, AModelOfMorePartsThanTheObjectsBudgetIsRefusedBeforeTheyAreMade) {
+    ScratchDir dir;
+    std::string text = triangle;
+    for (int i = 0; i < 10001; ++i) {
+        text += "usemtl m" + std::to_string(i) + "\nf 1 2 3\n";
+    }
+    dir.write("parts.obj", text);
+    expectMessage(loadError(objScene("parts.obj"), dir.path()),
+                  "bad.json:2:21: objects[0].mesh: ", {"10001 objects", "SHADELAB_MAX_OBJECTS"});
 }
 
 TEST(Obj, VertexWeightsNeverReachTheParser) {

@@ -17,3 +17,9 @@ if(SHADELAB_PYTHON3)
     add_test(NAME generated_obj_quirks
              COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make-obj-quirks.py --check)
 endif()
+# The OBJ models of tests/data/obj-models and the built-in crate are what
+# scripts/make-obj-models.py writes.
+if(SHADELAB_PYTHON3)
+    add_test(NAME generated_obj_models
+             COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make-obj-models.py --check)
+endif()

@@ -87,17 +87,6 @@ private:
     const Node& node_;
 };
 
-// "64 MiB" for a whole number of MiB, else the bytes.
-std::string byteSize(std::uint64_t bytes) {
-    constexpr std::uint64_t mib = 1024 * 1024;
-    return bytes % mib == 0 ? std::to_string(bytes / mib) + " MiB"
-                            : std::to_string(bytes) + " bytes";
-}
-
-std::string shownFile(const std::filesystem::path& file) {
-    return printableWord(file.string(), 256);
-}
-
 // Shortest round-trip text of a float, so keys of different parameters never collide.
 std::string text(float value) {
     std::ostringstream out;
@@ -184,124 +173,7 @@ BuiltinMesh readBuiltinMesh(const Validator& check, const Node& node, const std:
 
 } // namespace
 
-// "normals" and "creaseDegrees" of a file mesh, each checked where it is written.
-geometry::ObjOptions MeshReader::readObjOptions(const Validator& check, const Node& node) {
-    geometry::ObjOptions options;
-    if (check.has(node, "normals")) {
-        options.normals = check.choice(check.member(node, "normals"),
-                                       std::vector<std::pair<std::string, geometry::ObjNormals>>{
-                                           {"file", geometry::ObjNormals::File},
-                                           {"flat", geometry::ObjNormals::Flat},
-                                           {"smooth", geometry::ObjNormals::Smooth}},
-                                       "normals value");
-    }
-    if (check.has(node, "creaseDegrees")) {
-        const Node crease = check.member(node, "creaseDegrees");
-        if (options.normals != geometry::ObjNormals::Smooth) {
-            check.failKey(node, "creaseDegrees",
-                          "applies only to smooth normals; add \"normals\": \"smooth\" or "
-                          "remove it");
-        }
-        options.creaseDegrees = check.ranged(crease, 0.0, false, 180.0);
-    }
-    return options;
-}
-
-std::string MeshReader::readFileText(const Validator& check, const Node& fileNode,
-                                     const std::filesystem::path& file) const {
-    const std::string shown = shownFile(file);
-    if (source_ == AssetSource::Embedded) {
-        // A built-in scene's model is compiled into the binary (scenes/models/), as its
-        // images are, so `render NAME` works from any folder.
-        const std::vector<std::uint8_t>* bytes = embeddedAsset(file.generic_string());
-        if (bytes == nullptr) {
-            check.fail(fileNode, "mesh file not found among the built-in scenes' files: " + shown +
-                                     "; add it under scenes/models/");
-        }
-        return std::string(bytes->begin(), bytes->end());
-    }
-    // Read here, with a size cap and only if it is a regular file, so the OBJ parser never
-    // opens anything itself (geometry/RegularFile.h, ObjText.h).
-    const std::uint64_t limit = check.budget().objFileBytes;
-    try {
-        return geometry::readRegularFile(
-            file, static_cast<std::size_t>(std::min<std::uint64_t>(limit, SIZE_MAX - 1)));
-    } catch (const geometry::FileReadError& ex) {
-        using Reason = geometry::FileReadError::Reason;
-        if (ex.reason() == Reason::TooLarge) {
-            // The path is right; the limit is what to change.
-            check.fail(fileNode, "mesh file " + shown + " is larger than " + byteSize(limit) +
-                                     ", the limit for an OBJ file; raise it with the "
-                                     "environment variable SHADELAB_MAX_OBJ_BYTES=N (bytes)");
-        }
-        if (ex.reason() == Reason::NotFound) {
-            check.fail(fileNode, "mesh file not found: " + shown +
-                                     "; check the path, which is relative to the scene "
-                                     "file's folder");
-        }
-        if (ex.reason() == Reason::NotRegular) {
-            check.fail(fileNode,
-                       "mesh file " + shown + " " + ex.what() + "; give the path of an OBJ file");
-        }
-        check.fail(fileNode,
-                   "cannot read mesh file " + shown + ": " + ex.what() + "; check the path");
-    }
-}
-
-std::shared_ptr<const geometry::MeshData>
-MeshReader::readFile(const Validator& check, const Node& node, std::string& label) {
-    check.checkKeys(node, {"file", "normals", "creaseDegrees"}, " in a file mesh");
-    const Node fileNode = check.member(node, "file");
-    const std::string name = check.string(fileNode);
-    if (name.empty()) {
-        check.fail(fileNode, "must not be empty; give the path of an OBJ file");
-    }
-    const geometry::ObjOptions options = readObjOptions(check, node);
-    std::filesystem::path file(name);
-    if (file.is_relative() && source_ == AssetSource::Disk) {
-        file = base_ / file;
-    }
-    file = file.lexically_normal();
-    std::string key;
-    if (source_ == AssetSource::Embedded) {
-        key = "embedded:" + file.generic_string();
-    } else {
-        std::error_code ec;
-        const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
-        key = "file:" + (ec ? file.string() : canonical.string());
-    }
-    // One file read with other normals is another mesh.
-    key += "|normals " + std::to_string(static_cast<int>(options.normals)) + " " +
-           std::to_string(options.creaseDegrees);
-    label = name;
-    if (auto it = meshes_.find(key); it != meshes_.end()) {
-        check.charge(node, Resource::Triangles, it->second->indices.size() / 3);
-        return it->second;
-    }
-    std::string text = readFileText(check, fileNode, file);
-    try {
-        const geometry::ObjText obj = geometry::sanitizeObj(text);
-        text = std::string(); // the rewritten copy is all the parser needs
-        check.charge(node, Resource::Triangles, obj.triangles);
-        std::vector<std::string> read;
-        auto mesh =
-            std::make_shared<const geometry::MeshData>(geometry::loadObj(obj, options, &read));
-        for (const std::string& warning : read) {
-            warnings_.push_back("mesh file " + shownFile(file) + ": " + warning);
-        }
-        meshes_.emplace(key, mesh);
-        return mesh;
-    } catch (const SceneError&) {
-        throw;
-    } catch (const std::exception& ex) {
-        check.fail(fileNode, "cannot load mesh file " + shownFile(file) + ": " +
-                                 escapeControls(ex.what()) +
-                                 "; check that it is a valid Wavefront OBJ file");
-    }
-}
-
-std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& check, const Node& node,
-                                                           std::string& label) {
+MeshChoice MeshReader::read(const Validator& check, const Node& node, std::string& label) {
     std::string type;
     if (node.value.is_object()) {
         if (check.has(node, "file")) {
@@ -331,14 +203,14 @@ std::shared_ptr<const geometry::MeshData> MeshReader::read(const Validator& chec
     label = builtin.key;
     if (auto it = meshes_.find(builtin.key); it != meshes_.end()) {
         check.charge(node, Resource::Triangles, it->second->indices.size() / 3);
-        return it->second;
+        return {it->second, nullptr};
     }
     // Charged before it is built: the largest sphere is 33 million triangles.
     check.charge(node, Resource::Triangles, builtin.mostTriangles);
     geometry::MeshData data = builtin.make();
     auto mesh = std::make_shared<const geometry::MeshData>(std::move(data));
     meshes_.emplace(builtin.key, mesh);
-    return mesh;
+    return {mesh, nullptr};
 }
 
 } // namespace shadelab::scene::loader

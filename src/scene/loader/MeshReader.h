@@ -1,6 +1,8 @@
 #pragma once
 // Reading an object's "mesh": a built-in mesh by name, its parametric form or an OBJ file.
 // Objects that name the same mesh share one MeshData, so each is built or loaded only once.
+// An OBJ file is read as a model of parts (geometry/ObjModel.h): its materials are read later,
+// by the object that uses it (ModelMaterials.h), since the scene may not want them.
 
 #include <filesystem>
 #include <memory>
@@ -10,10 +12,37 @@
 
 #include "geometry/MeshData.h"
 #include "geometry/Meshes.h"
+#include "geometry/ObjText.h"
 #include "scene/loader/AssetReader.h"
 #include "scene/loader/Validator.h"
 
 namespace shadelab::scene::loader {
+
+// One part of an OBJ model, drawn as an object of its own (ObjectReader).
+struct FilePart {
+    geometry::ObjPartKey key; // its o/g name and usemtl material, each possibly empty
+    std::shared_ptr<const geometry::MeshData> mesh;
+};
+
+// An OBJ model as read: where it is, what libraries it names, and its parts.
+struct FileModel {
+    std::string key;              // the mesh cache's, without the normals; equal keys, same file
+    std::string shownName;        // the file as messages name it
+    std::filesystem::path folder; // where its mtllib names are looked up: on disk, or embedded
+    bool embedded = false;
+    std::vector<geometry::ObjLibrary> libraries;
+    std::vector<FilePart> parts; // at least one
+};
+
+// The "materials" key of a file mesh (docs/scene-format.md).
+enum class MaterialSource { Default, File, Scene };
+
+// What an object's "mesh" gives: a mesh to draw, or (an OBJ file) a model of parts.
+struct MeshChoice {
+    std::shared_ptr<const geometry::MeshData> mesh; // empty for a model of several parts
+    std::shared_ptr<const FileModel> model;         // only for an OBJ file
+    MaterialSource materials = MaterialSource::Default;
+};
 
 class MeshReader {
 public:
@@ -23,23 +52,23 @@ public:
         : base_(std::move(baseDirectory)), source_(source) {}
 
     // The mesh `node` describes; `label` is set to what the UI calls it, e.g. "sphere 48x31".
-    std::shared_ptr<const geometry::MeshData> read(const Validator& check, const Node& node,
-                                                   std::string& label);
+    // A file may be named "builtin:models/vase.obj", wherever the scene lies (AssetReader.h).
+    MeshChoice read(const Validator& check, const Node& node, std::string& label);
 
     // What the mesh files read so far could be read past, one line each naming the file.
     const std::vector<std::string>& warnings() const { return warnings_; }
 
 private:
-    std::shared_ptr<const geometry::MeshData> readFile(const Validator& check, const Node& node,
-                                                       std::string& label);
+    MeshChoice readFile(const Validator& check, const Node& node, std::string& label);
     static geometry::ObjOptions readObjOptions(const Validator& check, const Node& node);
     std::string readFileText(const Validator& check, const Node& fileNode,
-                             const std::filesystem::path& file) const;
+                             const std::filesystem::path& file, bool embedded) const;
 
     std::filesystem::path base_;
     AssetSource source_;
     // By "sphere SxT", a built-in name, or "file:" and the canonical path.
     std::unordered_map<std::string, std::shared_ptr<const geometry::MeshData>> meshes_;
+    std::unordered_map<std::string, std::shared_ptr<const FileModel>> models_; // OBJ files
     std::vector<std::string> warnings_;
 };
 

@@ -5,13 +5,14 @@
 #include "scene/loader/JsonPaths.h"
 #include "scene/loader/MaterialReader.h"
 #include "scene/loader/Messages.h"
+#include "scene/loader/ModelParts.h"
 #include "scene/loader/TransformReader.h"
 
 namespace shadelab::scene::loader {
 namespace {
 
-void readNamedMaterial(const Validator& check, const Node& materialNode,
-                       const std::map<std::string, SurfaceMaterial>& named, Object& object) {
+SurfaceMaterial readNamedMaterial(const Validator& check, const Node& materialNode,
+                                  const std::map<std::string, SurfaceMaterial>& named) {
     const std::string name = materialNode.value.get<std::string>();
     const auto it = named.find(name);
     if (it == named.end()) {
@@ -27,13 +28,14 @@ void readNamedMaterial(const Validator& check, const Node& materialNode,
         check.fail(materialNode, "unknown material " + inQuotes(name) + "; " +
                                      suggestion(name, names, "the named materials"));
     }
-    object.material = it->second.params;
-    object.texture = it->second.texture;
+    return it->second;
 }
 
-// The mesh and material of a drawn object; a group (children, no mesh) has neither.
-void readSurface(const Validator& check, Readers& readers, const Node& node,
-                 const std::map<std::string, SurfaceMaterial>& named, Object& object) {
+// The mesh and material of a drawn object; a group (children, no mesh) has neither. An OBJ
+// model of several parts becomes a group of its parts, which are returned (ModelParts.h).
+std::vector<Object> readSurface(const Validator& check, Readers& readers, const Node& node,
+                                const std::map<std::string, SurfaceMaterial>& named,
+                                Object& object) {
     const bool hasChildren = check.has(node, "children");
     if (!check.has(node, "mesh") && hasChildren) {
         if (check.has(node, "material")) {
@@ -41,23 +43,24 @@ void readSurface(const Validator& check, Readers& readers, const Node& node,
                           "a group (an object with children and no \"mesh\") draws nothing, so "
                           "it has no material; add a \"mesh\" or remove \"material\"");
         }
-        return;
+        return {};
     }
-    object.mesh = readers.meshes.read(
-        check,
+    const Node meshNode =
         check.require(node, "mesh",
                       "add \"mesh\": \"sphere\" (or plane, cube, triangle, a parametric "
-                      "or a file form), or \"children\" to make it a group"),
-        object.meshLabel);
-    const Node materialNode = check.require(
-        node, "material", "add \"material\": the name of a material or an inline one");
-    if (materialNode.value.is_string()) {
-        readNamedMaterial(check, materialNode, named, object);
-    } else {
-        SurfaceMaterial material = readMaterial(check, materialNode, readers.textures);
-        object.material = material.params;
-        object.texture = material.texture;
+                      "or a file form), or \"children\" to make it a group");
+    const MeshChoice choice = readers.meshes.read(check, meshNode, object.meshLabel);
+    const ModelReaders model{readers.textures, readers.models};
+    // A model drawn with its file's materials needs no "material"; one given is the base that
+    // the file's values are written over.
+    SurfaceMaterial base{lighting::Material{}, {}};
+    if (check.has(node, "material") || !usesFileMaterials(check, meshNode, choice, model)) {
+        const Node materialNode = check.require(
+            node, "material", "add \"material\": the name of a material or an inline one");
+        base = materialNode.value.is_string() ? readNamedMaterial(check, materialNode, named)
+                                              : readMaterial(check, materialNode, readers.textures);
     }
+    return readModelParts(check, meshNode, choice, base, model, object);
 }
 
 // Names are unique in the whole scene, since attachedTo and picking refer to objects by them.
@@ -95,7 +98,7 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
                                  "\"children\" or give the object a \"mesh\"");
         }
     }
-    readSurface(check, readers, node, named, object);
+    std::vector<Object> parts = readSurface(check, readers, node, named, object);
     if (check.has(node, "transform")) {
         object.transform = readTransform(check, check.member(node, "transform"));
     }
@@ -110,7 +113,17 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
         object.castsShadows = check.boolean(check.member(node, "castsShadows"));
     }
     const int index = static_cast<int>(objects.size());
+    for (Object& part : parts) {
+        if (!part.name.empty()) {
+            checkUniqueName(check, check.member(node, "name"), part.name, objects);
+        }
+        part.parent = index;
+        part.castsShadows = object.castsShadows;
+    }
     objects.push_back(std::move(object));
+    for (Object& part : parts) {
+        objects.push_back(std::move(part));
+    }
     if (check.has(node, "children")) {
         readObjects(check, readers, check.member(node, "children"), named, objects, index);
     }

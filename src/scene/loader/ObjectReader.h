@@ -9,6 +9,7 @@
 
 #include "scene/Scene.h"
 #include "scene/loader/MeshReader.h"
+#include "scene/loader/ModelMaterials.h"
 #include "scene/loader/TextureReader.h"
 #include "scene/loader/Validator.h"
 
@@ -18,6 +19,7 @@ namespace shadelab::scene::loader {
 struct Readers {
     MeshReader meshes;
     TextureReader textures;
+    ModelMaterials models; // the materials of OBJ models' own libraries
 };
 
 // Appends the objects of the list `list` (and all their children) to `objects`, in depth-first

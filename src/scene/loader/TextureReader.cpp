@@ -33,32 +33,47 @@ std::string onlyKind(const Validator& check, const Node& node,
 
 } // namespace
 
+std::shared_ptr<const Texture> TextureReader::find(const std::string& key) const {
+    const auto it = files_.find(key);
+    return it == files_.end() ? nullptr : it->second;
+}
+
 std::shared_ptr<const Texture> TextureReader::readFile(const Validator& check, const Node& fileNode,
                                                        const std::string& what) {
     const std::string key = assets_.keyOf(check, fileNode);
-    if (const auto it = files_.find(key); it != files_.end()) {
-        return it->second;
+    if (auto known = find(key)) {
+        return known;
     }
     const AssetReader::Asset asset = assets_.read(check, fileNode, what);
-    const std::string name = check.string(fileNode);
+    return decodeNamed(check, fileNode, key, asset.bytes, check.string(fileNode), what);
+}
+
+std::shared_ptr<const Texture> TextureReader::decodeNamed(const Validator& check, const Node& at,
+                                                          const std::string& key,
+                                                          const std::vector<std::uint8_t>& bytes,
+                                                          const std::string& name,
+                                                          const std::string& what) {
+    if (auto known = find(key)) {
+        return known;
+    }
     try {
-        const io::ImageInfo info = io::imageInfo(asset.bytes);
+        const io::ImageInfo info = io::imageInfo(bytes);
         if (info.width > maxTextureDimension || info.height > maxTextureDimension) {
-            check.fail(fileNode, what + " " + name + " is " + std::to_string(info.width) + "x" +
-                                     std::to_string(info.height) + ", more than " +
-                                     std::to_string(maxTextureDimension) +
-                                     " pixels on a side; scale it down");
+            check.fail(at, what + " " + name + " is " + std::to_string(info.width) + "x" +
+                               std::to_string(info.height) + ", more than " +
+                               std::to_string(maxTextureDimension) +
+                               " pixels on a side; scale it down");
         }
         // Charged from the header, before the pixels are decoded (scene/Budget.h).
-        check.charge(fileNode, Resource::Texels,
+        check.charge(at, Resource::Texels,
                      static_cast<std::uint64_t>(info.width) *
                          static_cast<std::uint64_t>(info.height));
-        auto texture = std::make_shared<const Texture>(Texture{name, io::decodeImage(asset.bytes)});
+        auto texture = std::make_shared<const Texture>(Texture{name, io::decodeImage(bytes)});
         files_.emplace(key, texture);
         return texture;
     } catch (const io::IoError& error) {
-        check.fail(fileNode, "cannot read " + what + " " + name + ": " + error.what() +
-                                 "; give a valid PNG or JPEG file");
+        check.fail(at, "cannot read " + what + " " + name + ": " + error.what() +
+                           "; give a valid PNG or JPEG file");
     }
 }
 

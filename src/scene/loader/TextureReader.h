@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "scene/Texture.h"
 #include "scene/loader/AssetReader.h"
@@ -28,6 +29,15 @@ public:
     glm::vec2 readUvScale(const Validator& check, const Node& node) const;
     // The top-level "sky": {"gradient": ...}, {"cubemap": ...} or {"dome": ...}.
     Sky readSky(const Validator& check, const Node& node);
+    // An image that a model names (an MTL's map_Kd), already read: decoded as a texture file
+    // is, with the same checks and budget, and shared with every other use of `key`. Errors
+    // are located at `at` and name the image as `name`.
+    std::shared_ptr<const Texture> decodeNamed(const Validator& check, const Node& at,
+                                               const std::string& key,
+                                               const std::vector<std::uint8_t>& bytes,
+                                               const std::string& name, const std::string& what);
+    // The texture already decoded under `key`, if any: so a shared image is read only once.
+    std::shared_ptr<const Texture> find(const std::string& key) const;
 
 private:
     std::shared_ptr<const Texture> readFile(const Validator& check, const Node& fileNode,

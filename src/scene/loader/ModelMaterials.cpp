@@ -1,0 +1,216 @@
+// Reading an OBJ model's material libraries and mapping their materials (see ModelMaterials.h).
+
+#include "scene/loader/ModelMaterials.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include "geometry/RegularFile.h"
+#include "geometry/TextLines.h"
+#include "lighting/Parameters.h"
+#include "lighting/Registry.h"
+#include "scene/SceneLoader.h"
+#include "scene/Text.h"
+#include "scene/loader/Messages.h"
+#include "scene/loader/ModelFiles.h"
+
+namespace shadelab::scene::loader {
+namespace {
+
+using Reason = geometry::FileReadError::Reason;
+
+std::string nameInQuotes(const std::string& text) {
+    return inQuotes(printableWord(text));
+}
+
+std::string number(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", static_cast<double>(value));
+    return text;
+}
+
+// An MTL statement and the parameter row (lighting/Parameters.h) it sets, by key: so a value
+// is checked against the row's range, and "opacity" is used as soon as the table has it.
+struct MtlRow {
+    const char* statement;
+    const char* parameter;
+    std::optional<glm::vec3> value;
+};
+
+std::array<MtlRow, 5> rowsOf(const geometry::MtlMaterial& m) {
+    const auto grey = [](const std::optional<float>& v) {
+        return v ? std::optional<glm::vec3>(glm::vec3(*v)) : std::nullopt;
+    };
+    return {{{"Kd", "rd", m.kd},
+             {"Ka", "ra", m.ka},
+             {"Ks", "rs", m.ks},
+             {"Ns", "h", grey(m.ns)},
+             {"d", "opacity", grey(m.opacity)}}};
+}
+
+} // namespace
+
+void ModelMaterials::warnOnce(const std::string& line) {
+    if (std::find(warnings_.begin(), warnings_.end(), line) == warnings_.end()) {
+        warnings_.push_back(line);
+    }
+}
+
+std::shared_ptr<const Texture>
+ModelMaterials::readImage(const Validator& check, const Node& fileNode, const FileModel& model,
+                          const std::string& library, const geometry::MtlMaterial& mtl,
+                          TextureReader& textures) {
+    // An MTL's image is relative to the MTL, which lies inside the model's folder.
+    const std::filesystem::path relative =
+        std::filesystem::path(library).parent_path() / std::filesystem::path(mtl.mapKd);
+    const std::string where = "mesh file " + model.shownName + ": material library " +
+                              nameInQuotes(library) + ", line " + std::to_string(mtl.mapKdLine) +
+                              ": the image " + nameInQuotes(mtl.mapKd) + " of map_Kd";
+    ModelFile file;
+    try {
+        file = readModelFile(model.folder, model.embedded,
+                             std::filesystem::path(mtl.mapKd).has_root_path()
+                                 ? std::filesystem::path(mtl.mapKd)
+                                 : relative,
+                             maxAssetBytes);
+    } catch (const geometry::FileReadError& error) {
+        if (error.reason() == Reason::NotFound) {
+            warnOnce(where + " is not in the model's folder; the part is drawn untextured");
+            return nullptr;
+        }
+        check.fail(fileNode, where + " " + error.what());
+    }
+    return textures.decodeNamed(check, fileNode, file.key, file.bytes,
+                                printableWord(file.path.generic_string()), where);
+}
+
+void ModelMaterials::readLibrary(const Validator& check, const Node& fileNode,
+                                 const FileModel& model, const geometry::ObjLibrary& library,
+                                 TextureReader& textures,
+                                 std::map<std::string, FileMaterial>& out) {
+    const std::string where = "mesh file " + model.shownName + ", line " +
+                              std::to_string(library.line) + ": material library " +
+                              nameInQuotes(library.file);
+    // Blender writes "mtllib my model.mtl" for a name with a space; older tools list several
+    // libraries on one line. The whole name is tried first, then each word.
+    std::vector<std::string> candidates{library.file};
+    for (const std::string_view word : geometry::lineWords(library.file)) {
+        if (word != library.file) {
+            candidates.emplace_back(word);
+        }
+    }
+    bool found = false;
+    for (const std::string& candidate : candidates) {
+        if (found && candidate == library.file) {
+            break;
+        }
+        ModelFile file;
+        try {
+            file =
+                readModelFile(model.folder, model.embedded, candidate, geometry::maxMtlFileBytes);
+        } catch (const geometry::FileReadError& error) {
+            if (error.reason() == Reason::NotFound) {
+                continue;
+            }
+            check.fail(fileNode, where + " " + error.what());
+        }
+        found = true;
+        std::vector<geometry::MtlMaterial> materials;
+        try {
+            materials = geometry::parseMtl(std::string(file.bytes.begin(), file.bytes.end()));
+        } catch (const std::runtime_error& error) {
+            check.fail(fileNode, where + ": " + escapeControls(error.what()) +
+                                     "; check that it is a valid Wavefront MTL file");
+        }
+        for (geometry::MtlMaterial& mtl : materials) {
+            if (out.contains(mtl.name)) {
+                continue;
+            }
+            if (!mtl.unusedMaps.empty()) {
+                std::string maps;
+                for (const std::string& map : mtl.unusedMaps) {
+                    maps += (maps.empty() ? "" : ", ") + printableWord(map);
+                }
+                warnOnce(where + ": material " + nameInQuotes(mtl.name) + " has " + maps +
+                         ", which shadelab does not draw yet; the part is drawn without them");
+            }
+            std::shared_ptr<const Texture> texture;
+            if (!mtl.mapKd.empty()) {
+                texture = readImage(check, fileNode, model, candidate, mtl, textures);
+            }
+            std::string name = mtl.name;
+            out.emplace(std::move(name), FileMaterial{std::move(mtl), texture, candidate});
+        }
+        if (candidate == library.file) {
+            break; // the whole name was the file
+        }
+    }
+    if (!found) {
+        warnOnce(where + " is not in the model's folder; its parts keep the object's material");
+    }
+}
+
+const std::map<std::string, FileMaterial>& ModelMaterials::read(const Validator& check,
+                                                                const Node& fileNode,
+                                                                const FileModel& model,
+                                                                TextureReader& textures) {
+    if (const auto it = byModel_.find(model.key); it != byModel_.end()) {
+        return it->second;
+    }
+    std::map<std::string, FileMaterial> materials;
+    for (const geometry::ObjLibrary& library : model.libraries) {
+        readLibrary(check, fileNode, model, library, textures, materials);
+    }
+    return byModel_.emplace(model.key, std::move(materials)).first->second;
+}
+
+SurfaceMaterial ModelMaterials::apply(const Validator& check, const Node& fileNode,
+                                      const FileMaterial& file, const SurfaceMaterial& base) {
+    const geometry::MtlMaterial& mtl = file.mtl;
+    const std::string where = "material library " + nameInQuotes(file.library) + ", material " +
+                              nameInQuotes(mtl.name) + " (line " + std::to_string(mtl.line) + ")";
+    SurfaceMaterial out{base.params, {}};
+    out.texture.uvScale = base.texture.uvScale;
+    for (const MtlRow& row : rowsOf(mtl)) {
+        if (!row.value) {
+            continue;
+        }
+        const lighting::Parameter* p = lighting::findParameter(row.parameter);
+        if (p == nullptr) {
+            // No such parameter yet (opacity, until shadelab draws transparency): said once.
+            if (row.value->x < 1.0f) {
+                warnOnce(where + ": '" + row.statement + "' " + number(row.value->x) +
+                         " asks for transparency, which shadelab does not draw yet; the part is "
+                         "drawn opaque");
+            }
+            continue;
+        }
+        const int channels = p->kind == lighting::ParameterKind::Colour ? 3 : 1;
+        for (int c = 0; c < channels; ++c) {
+            if (!p->valid.contains((*row.value)[c])) {
+                check.fail(fileNode, where + ": '" + row.statement + "' " +
+                                         number((*row.value)[c]) + " is out of range for " +
+                                         std::string(p->key) + ", which must be " +
+                                         p->valid.describe(p->kind) + "; fix the .mtl file");
+            }
+        }
+        lighting::setValue(*p, out.params, *row.value);
+    }
+    // illum 0 is "colour on, ambient off" and 1 "diffuse only"; 2 and above keep the model.
+    if (mtl.illum == 0 || mtl.illum == 1) {
+        out.params.model = *lighting::findModel(mtl.illum == 0 ? "constant" : "lambert");
+    }
+    if (file.texture) {
+        out.texture.texture = file.texture;
+        // Kd multiplies the map, as in every renderer; without a Kd the map shows as it is.
+        if (!mtl.kd) {
+            out.params.rd = glm::vec3(1.0f);
+        }
+    }
+    return out;
+}
+
+} // namespace shadelab::scene::loader
