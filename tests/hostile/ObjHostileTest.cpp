@@ -61,7 +61,7 @@ TEST(Obj, AModelOfMorePartsThanTheObjectsBudgetIsRefusedBeforeTheyAreMade) {
     }
     dir.write("parts.obj", text);
     expectMessage(loadError(objScene("parts.obj"), dir.path()),
-                  "bad.json:2:21: objects[0].mesh: ", {"10001 objects", "SHADELAB_MAX_OBJECTS"});
+                  "bad.json:2:22: objects[0].mesh: ", {"10001 objects", "SHADELAB_MAX_OBJECTS"});
 }
 
 TEST(Obj, VertexWeightsNeverReachTheParser) {
