@@ -5,7 +5,7 @@
                            [-1, 1]^2 (so a test can render it head-on and know what it covers):
     two-materials.obj/.mtl   a panel: its left half "paint" (Kd, Ks, Ns), its right half
                              "tiles" textured with checker.png (map_Kd), groups left and right
-    checker.png              8 x 8 squares, 64 x 64 texels
+    checker.png              8 x 8 squares, 16 x 16 texels
     groups.obj               two groups, one material (none named): two named parts
     missing-mtl.obj          names a library that is not there (a warning, not an error)
     undefined-usemtl.obj     uses a material its library does not define (a warning)
@@ -20,7 +20,8 @@
     scripts/make-obj-models.py --check    (exit 1 if the committed files are not what this writes)
 
 PNGs are written with stored (uncompressed) deflate blocks, so the bytes do not depend on the
-zlib version.
+zlib version. They are small on purpose: the tests draw them magnified, where the CPU
+reference's bilinear lookup is what the GPU does (reference/TextureSampling.h).
 """
 import pathlib
 import struct
@@ -49,12 +50,12 @@ def png(width, height, pixel):
 
 
 def checker(x, y):
-    return (235, 225, 200) if (x // 8 + y // 8) % 2 == 0 else (60, 90, 140)
+    return (235, 225, 200) if (x // 2 + y // 2) % 2 == 0 else (60, 90, 140)
 
 
 def planks(x, y):
     """Vertical planks with dark seams and a little grain, warm brown."""
-    seam = x % 16 in (0, 15)
+    seam = x % 8 == 0
     grain = ((x * 7 + y * 3) % 11) * 3
     base = (150 + grain, 100 + grain // 2, 55)
     return (60, 40, 25) if seam else base
@@ -152,7 +153,7 @@ def files():
     out = {
         TESTS / "two-materials.obj": panel(("left", "paint"), ("right", "tiles"), "two-materials.mtl"),
         TESTS / "two-materials.mtl": TWO_MATERIALS_MTL,
-        TESTS / "checker.png": png(64, 64, checker),
+        TESTS / "checker.png": png(16, 16, checker),
         TESTS / "groups.obj": panel(("top", None), ("bottom", None)),
         TESTS / "missing-mtl.obj": panel(("left", "paint"), ("right", "tiles"), "nowhere.mtl"),
         TESTS / "undefined-usemtl.obj": panel(("left", "paint"), ("right", "lacquer"), "two-materials.mtl"),
@@ -166,7 +167,7 @@ def files():
         TESTS / "illum.mtl": HEADER + "newmtl flat\nKd 0.9 0.6 0.1\nillum 0\n\nnewmtl matte\nKd 0.2 0.6 0.9\nKs 1\nillum 1\n",
         MODELS / "crate.obj": cube("crate.mtl"),
         MODELS / "crate.mtl": CRATE_MTL,
-        MODELS / "crate.png": png(64, 64, planks),
+        MODELS / "crate.png": png(32, 32, planks),
     }
     # Seeds of the fuzz targets: the OBJ files for fuzz_obj, the libraries for fuzz_mtl.
     for path in list(out):

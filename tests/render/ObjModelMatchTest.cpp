@@ -1,8 +1,8 @@
 // OBJ models with their own materials (scripts/make-obj-models.py) drawn by the GPU against
 // the CPU reference within the usual targets (ReferenceCheck.h): the 2-material panel head-on
-// and turned, and the built-in crate. And the check that the materials are really there: in
-// the reference's picture the panel's left half is the paint's red, its right half the
-// checker's two colours, and each half is its own object.
+// and turned, and the built-in crate, each texture magnified (reference/TextureSampling.h). And the
+// check that the materials are really there: in the reference's picture the panel's left half is
+// the paint's red, its right half the checker's two colours, and each half is its own object.
 
 #include <filesystem>
 #include <string>
@@ -39,8 +39,8 @@ TEST(ObjModelMatch, TwoMaterialsAndTheCrateMatchTheReference) {
     scene::Scene crate = modelScene(R"({"file": "builtin:models/crate.obj"})",
                                     R"([{"rotate": {"axis": [1, 0, 0], "degrees": 25}},
                                         {"rotate": {"axis": [0, 1, 0], "degrees": 35}},
-                                        {"scale": 0.6}])");
-    expectMatchesReference(crate, {128, 128}, "model-crate");
+                                        {"scale": 0.75}])");
+    expectMatchesReference(crate, {192, 192}, "model-crate");
 }
 
 TEST(ObjModelMatch, EachHalfHasItsMaterialAndIsItsOwnObject) {
@@ -64,8 +64,9 @@ TEST(ObjModelMatch, EachHalfHasItsMaterialAndIsItsOwnObject) {
         }
     }
     EXPECT_GT(paint, 2600) << "the left half is the paint's red";
-    EXPECT_GT(light, 1000) << "the right half has the checker's light squares";
-    EXPECT_GT(dark, 1000) << "and its dark blue ones";
+    // 2880 pixels of the right half are counted; untextured, neither count would pass 0.
+    EXPECT_GT(light, 600) << "the right half has the checker's light squares";
+    EXPECT_GT(dark, 600) << "and its dark blue ones";
 }
 
 } // namespace

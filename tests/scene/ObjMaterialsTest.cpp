@@ -61,7 +61,7 @@ TEST(ObjMaterials, TwoMaterialsBecomeTwoNamedPartsWithTheFilesMaterials) {
     EXPECT_EQ(left.texture.texture, nullptr);
     // tiles: map_Kd with no Kd, so rd is 1 and the texture shows as it is.
     ASSERT_NE(right.texture.texture, nullptr);
-    EXPECT_EQ(right.texture.texture->image.width(), 64);
+    EXPECT_EQ(right.texture.texture->image.width(), 16);
     EXPECT_EQ(right.material.rd, glm::vec3(1.0f));
     EXPECT_EQ(right.material.h, 8.0f);
     EXPECT_EQ(scene.objectIndex("panel/right"), 2);
