@@ -8,7 +8,10 @@ std::vector<glm::mat4> Scene::worldMatrices(double timeSeconds) const {
     std::vector<glm::mat4> world;
     world.reserve(objects.size());
     for (const Object& object : objects) {
-        const glm::mat4 own = object.transform.matrix(timeSeconds);
+        glm::mat4 own = object.transform.matrix(timeSeconds);
+        if (!object.placement.isIdentity()) {
+            own = object.placement.before() * own * object.placement.after();
+        }
         // Depth-first order puts every parent before its children.
         world.push_back(object.parent >= 0 ? world[static_cast<std::size_t>(object.parent)] * own
                                            : own);

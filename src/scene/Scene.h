@@ -15,6 +15,7 @@
 #include "lighting/Material.h"
 #include "scene/Camera.h"
 #include "scene/Lights.h"
+#include "scene/Placement.h"
 #include "scene/Texture.h"
 #include "scene/Transform.h"
 
@@ -33,6 +34,7 @@ struct Object {
     lighting::Material material;
     SurfaceTexture texture; // optional: the texel multiplies rd and ra
     Transform transform;
+    Placement placement;      // the viewer's gizmo edits, around the transform (Placement.h)
     bool castsShadows = true; // false: receives shadows but blocks no light (a sun sphere)
 };
 
@@ -84,7 +86,8 @@ public:
     void carryFlashlights() { lights.carryFlashlights(camera); }
 
     // Every object's model matrix at time t, computed once, parents first:
-    // M = M_parent * S1 * ... * Sn. Index i is objects[i]'s.
+    // M = M_parent * S1 * ... * Sn, with a gizmo's Placement around the steps (Placement.h).
+    // Index i is objects[i]'s.
     std::vector<glm::mat4> worldMatrices(double timeSeconds) const;
 
     // Carries every attachedTo light with its object (LightSet::placeAttached), from this

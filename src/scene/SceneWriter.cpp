@@ -4,9 +4,11 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <regex>
 
+#include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
 #include "lighting/Parameters.h"
@@ -207,6 +209,47 @@ bool keepsNamedMaterial(ordered_json& root, const Scene& scene, const ordered_js
     return true;
 }
 
+// The file's objects in the scene's order: depth first, a parent and then its children.
+void flattenObjects(ordered_json& objects, std::vector<ordered_json*>& out) {
+    if (!objects.is_array()) {
+        return;
+    }
+    for (ordered_json& object : objects) {
+        out.push_back(&object);
+        if (object.is_object() && object.contains("children")) {
+            flattenObjects(object["children"], out);
+        }
+    }
+}
+
+// The viewer gizmo's Placement as ordinary steps around the file's own: the turn about the
+// pivot and the move before them, the scale after them (scene/Placement.h), so the loader
+// reads back the same matrix.
+void writePlacement(ordered_json& object, const Placement& placement) {
+    if (placement.isIdentity()) {
+        return;
+    }
+    ordered_json steps = ordered_json::array();
+    if (placement.turns()) {
+        const glm::vec3 axis = glm::axis(placement.rotation);
+        const float degrees = glm::degrees(glm::angle(placement.rotation));
+        steps.push_back({{"translate", vec(placement.pivot + placement.offset)}});
+        steps.push_back({{"rotate", {{"axis", vec(axis)}, {"degrees", shortest(degrees)}}}});
+        steps.push_back({{"translate", vec(glm::vec3(0.0f) - placement.pivot)}}); // no -0
+    } else if (placement.offset != glm::vec3(0.0f)) {
+        steps.push_back({{"translate", vec(placement.offset)}});
+    }
+    if (object.contains("transform") && object["transform"].is_array()) {
+        for (const ordered_json& step : object["transform"]) {
+            steps.push_back(step);
+        }
+    }
+    if (placement.scale != glm::vec3(1.0f)) {
+        steps.push_back({{"scale", vec(placement.scale)}});
+    }
+    object["transform"] = steps;
+}
+
 } // namespace
 
 std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
@@ -245,14 +288,19 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     }
     root["lights"] = lightsJson;
 
-    ordered_json& objects = root["objects"];
-    if (!objects.is_array() || objects.size() != scene.objects.size()) {
+    std::vector<ordered_json*> objects;
+    flattenObjects(root["objects"], objects);
+    if (objects.size() != scene.objects.size()) {
         throw SceneError("the scene's source no longer has its " +
                          std::to_string(scene.objects.size()) +
                          " objects; reload it (R) before saving");
     }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        ordered_json& object = objects[i];
+        ordered_json& object = *objects[i];
+        writePlacement(object, scene.objects[i].placement);
+        if (!scene.objects[i].mesh) {
+            continue; // a group has no material to write
+        }
         const lighting::Material& current = scene.objects[i].material;
         if (keepsNamedMaterial(root, scene, object, current)) {
             continue;

@@ -58,6 +58,10 @@ bool ImGuiLayer::wantsMouse() {
     return ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureMouse;
 }
 
+bool ImGuiLayer::anyItemActive() {
+    return ImGui::GetCurrentContext() != nullptr && ImGui::IsAnyItemActive();
+}
+
 bool ImGuiLayer::wantsKeyboard() {
     return ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureKeyboard;
 }

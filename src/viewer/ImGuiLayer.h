@@ -29,6 +29,8 @@ public:
     // text field has focus): then the camera must not react to the same event.
     static bool wantsMouse();
     static bool wantsKeyboard();
+    // Whether a widget is held (a slider being dragged): its edits are one undo step.
+    static bool anyItemActive();
 };
 
 } // namespace shadelab::viewer

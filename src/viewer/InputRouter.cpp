@@ -108,8 +108,15 @@ void InputRouter::key(int key, bool pressed, const Apply& apply) {
         controlHeld_ = pressed;
         return;
     }
-    // A key let go is released whatever Ctrl is doing, so nothing stays held for ever.
-    std::optional<ViewerCommand> command = commandForKey(key, controlHeld_ && pressed);
+    if (isShiftKey(key)) {
+        shiftHeld_ = pressed;
+        return;
+    }
+    // A key let go is released whatever Ctrl or the gizmo is doing, so nothing stays held
+    // for ever (an S held to fly back while the gizmo came up).
+    const bool gizmo = pressed && gizmoShown_ && gizmoShown_();
+    std::optional<ViewerCommand> command =
+        commandForKey(key, controlHeld_ && pressed, shiftHeld_ && pressed, gizmo);
     if (!command) {
         return;
     }
@@ -127,16 +134,21 @@ void InputRouter::button(int button, bool pressed, const Apply& apply) {
     }
     // A left press on a light's marker takes hold of the light; its release lets go, and
     // neither turns the camera nor clicks.
-    if (!pressed && holdingLight_) {
-        holdingLight_ = false;
-        apply(ReleaseLight{});
+    if (!pressed && (holdingLight_ || holdingGizmo_)) {
+        apply(holdingLight_ ? ViewerCommand(ReleaseLight{}) : ViewerCommand(ReleaseGizmo{}));
+        holdingLight_ = holdingGizmo_ = false;
         pressedButton_ = -1;
         return;
     }
+    // A left press on a marker takes its light, else one on a gizmo handle takes the handle.
     if (pressed && button == GLFW_MOUSE_BUTTON_LEFT) {
         const auto at = cursorInPixels();
         if (at && apply(GrabLight{*at})) {
             holdingLight_ = true;
+            return;
+        }
+        if (at && apply(GrabGizmo{*at})) {
+            holdingGizmo_ = true;
             return;
         }
     }
@@ -168,6 +180,13 @@ void InputRouter::cursorMove(double x, double y, const Apply& apply) {
         // A scene change lets go of the light; the router then lets go too.
         if (at && !apply(DragLight{*at})) {
             holdingLight_ = false;
+        }
+        return;
+    }
+    if (holdingGizmo_) {
+        const auto at = cursorInPixels();
+        if (at && !apply(DragGizmo{*at, shiftHeld_})) {
+            holdingGizmo_ = false;
         }
         return;
     }

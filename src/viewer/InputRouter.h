@@ -37,6 +37,9 @@ public:
     // One event at once, as if it had come from the window.
     void handle(const InputEvent& event, const Apply& apply);
 
+    // Whether the object gizmo is shown, which gives R, S and Esc its meanings (KeyBindings).
+    void setGizmoShown(std::function<bool()> shown) { gizmoShown_ = std::move(shown); }
+
     // The pointer that ImGui sees in a replay (ImGuiLayer::Pointer); its wheel is per frame.
     ImGuiLayer::Pointer& replayedPointer() { return replayedPointer_; }
 
@@ -60,9 +63,12 @@ private:
     bool looking_ = false;                 // a left or right button down, not on a marker
     bool panning_ = false;                 // the middle button down
     bool holdingLight_ = false;            // a light's marker taken by a left press
+    bool holdingGizmo_ = false;            // a gizmo handle taken by a left press
     bool controlHeld_ = false;             // for Ctrl+S
-    int pressedButton_ = -1;               // a press that may become a click
-    double pressX_ = 0.0, pressY_ = 0.0;   // where it went down
+    bool shiftHeld_ = false;               // for Ctrl+Shift+Z and the gizmo's snapping
+    std::function<bool()> gizmoShown_;
+    int pressedButton_ = -1;             // a press that may become a click
+    double pressX_ = 0.0, pressY_ = 0.0; // where it went down
 };
 
 } // namespace shadelab::viewer

@@ -104,6 +104,31 @@ std::vector<Binding> makeBindings() {
          "move that light, keeping it under the cursor (markers shown)",
          {},
          {}},
+        {"T", "T/R/S move, turn, scale the selection",
+         "show the object gizmo's move handles on the selected object (see [The object "
+         "gizmo](#the-object-gizmo)); T again hides them",
+         Chords{{GLFW_KEY_T}}, Commands{ChooseGizmo{GizmoMode::Translate}}},
+        {"R / S / Esc with the gizmo shown", "",
+         "the gizmo's rotate or scale handles instead; the key of the handles shown hides them, "
+         "and so does Esc. Without the gizmo, R reloads, S flies back and Esc quits",
+         Chords{{GLFW_KEY_R, false, false, true},
+                {GLFW_KEY_S, false, false, true},
+                {GLFW_KEY_ESCAPE, false, false, true}},
+         Commands{ChooseGizmo{GizmoMode::Rotate}, ChooseGizmo{GizmoMode::Scale},
+                  ChooseGizmo{GizmoMode::Hidden}}},
+        {"left drag on a handle",
+         "",
+         "arrow: move along its axis; square: move in its plane; ring: turn about its axis; box: "
+         "scale along its axis. Hold Shift to snap: 0.25 units, 15 degrees, a factor of 0.1",
+         {},
+         {}},
+        {"Ctrl+Z", "Ctrl+Z undo",
+         "undo the last edit: a plant, a delete, a light or object moved, a material or light "
+         "parameter, a model or shading change (the last 100; see [Undo and redo](#undo-and-redo))",
+         Chords{{GLFW_KEY_Z, true}}, Commands{Undo{}}},
+        {"Ctrl+Shift+Z / Ctrl+Y", "Ctrl+Shift+Z redo",
+         "redo what Ctrl+Z undid; a new edit drops what is left to redo",
+         Chords{{GLFW_KEY_Z, true, true}, {GLFW_KEY_Y, true}}, Commands{Redo{}, Redo{}}},
         {"Tab", "Tab next scene",
          "the next built-in scene (wrapping round); its own camera comes "
          "with it",
@@ -132,17 +157,34 @@ bool isControlKey(int key) {
     return key == GLFW_KEY_LEFT_CONTROL || key == GLFW_KEY_RIGHT_CONTROL;
 }
 
-std::optional<ViewerCommand> commandForKey(int key, bool control) {
-    // An exact match on Ctrl too: with Ctrl held only Ctrl+S means anything, so Ctrl+W must
-    // not also fly forward.
-    for (const Binding& binding : bindings()) {
-        for (std::size_t i = 0; i < binding.chords.size(); ++i) {
-            if (binding.chords[i].key == key && binding.chords[i].control == control) {
-                return binding.commands[i];
+bool isShiftKey(int key) {
+    return key == GLFW_KEY_LEFT_SHIFT || key == GLFW_KEY_RIGHT_SHIFT;
+}
+
+std::optional<ViewerCommand> commandForKey(int key, bool control, bool shift, bool gizmo) {
+    const auto find = [&](const auto& accepts) -> std::optional<ViewerCommand> {
+        for (const Binding& binding : bindings()) {
+            for (std::size_t i = 0; i < binding.chords.size(); ++i) {
+                const KeyChord& chord = binding.chords[i];
+                // An exact match on Ctrl: with Ctrl held only the Ctrl chords mean anything,
+                // so Ctrl+W must not also fly forward.
+                if (chord.key == key && chord.control == control && accepts(chord)) {
+                    return binding.commands[i];
+                }
             }
         }
+        return std::nullopt;
+    };
+    if (gizmo) {
+        if (auto command = find([](const KeyChord& c) { return c.gizmo; })) {
+            return command;
+        }
     }
-    return std::nullopt;
+    if (auto command = find([&](const KeyChord& c) { return !c.gizmo && c.shift == shift; })) {
+        return command;
+    }
+    // Shift held for snapping does not stop W from flying.
+    return find([](const KeyChord& c) { return !c.gizmo && !c.shift; });
 }
 
 const std::string& keyHelp() {

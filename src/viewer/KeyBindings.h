@@ -14,6 +14,8 @@ namespace shadelab::viewer {
 struct KeyChord {
     int key = 0;          // a GLFW key code
     bool control = false; // with a Ctrl key held
+    bool shift = false;   // with a Shift key held (a chord without it takes either)
+    bool gizmo = false;   // only while the object gizmo is shown, where it comes first
 };
 
 struct Binding {
@@ -29,11 +31,15 @@ struct Binding {
 // Every binding, in the order of the docs' table.
 const std::vector<Binding>& bindings();
 
-// The command bound to a GLFW key code, if any; `control` is whether a Ctrl key is held.
-// A HoldMove comes as a key-down; the router sets `held` from the key's state.
-std::optional<ViewerCommand> commandForKey(int key, bool control = false);
+// The command bound to a GLFW key code, if any; `control` and `shift` say whether a Ctrl or
+// a Shift key is held, `gizmo` whether the object gizmo is shown (then R and S choose its
+// handles). A HoldMove comes as a key-down; the router sets `held` from the key's state.
+std::optional<ViewerCommand> commandForKey(int key, bool control = false, bool shift = false,
+                                           bool gizmo = false);
 // Whether `key` is one of the Ctrl keys, which the router tracks for Ctrl+S.
 bool isControlKey(int key);
+// Whether `key` is one of the Shift keys (Ctrl+Shift+Z, and the gizmo's snapping).
+bool isShiftKey(int key);
 
 // One line for the panel, e.g. "WASD/QE move | drag look | ...".
 const std::string& keyHelp();

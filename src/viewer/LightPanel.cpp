@@ -26,9 +26,10 @@ std::string_view lightTypeName(scene::LightType type) {
 
 // One light: where it is and where it points, as its type has them, its colour and fall-off.
 
-// Places and directions go through LightEditor, so an attached light stays on its object.
+// Every change is asked for as a command, so undo sees it; places and directions go through
+// LightEditor, so an attached light stays on its object.
 
-void lightControls(const PanelView& view, std::size_t i) {
+void lightControls(const PanelView& view, std::size_t i, PanelRequests& requests) {
     scene::LightSet& lights = view.scene.lights;
     scene::Light light = lights.lights()[i];
     const bool placed =
@@ -39,12 +40,13 @@ void lightControls(const PanelView& view, std::size_t i) {
         ImGui::TextDisabled("carried by the camera (L switches it)");
     }
     if (placed && ImGui::DragFloat3("position", glm::value_ptr(light.position), 0.05f)) {
-        LightEditor::moveLight(view.scene, view.timeSeconds, i, light.position);
+        requests.emplace_back(MoveLight{i, light.position});
     }
-    if (turns && ImGui::DragFloat3("direction", glm::value_ptr(light.direction), 0.01f)) {
-        LightEditor::turnLight(view.scene, view.timeSeconds, i, light.direction);
+    if (turns && ImGui::DragFloat3("direction", glm::value_ptr(light.direction), 0.01f) &&
+        light.direction != glm::vec3(0.0f)) {
+        requests.emplace_back(TurnLight{i, light.direction});
     }
-    light = lights.lights()[i]; // as the moves above left it
+    light = lights.lights()[i]; // its place as it is: only one widget changes in a frame
     bool changed = false;
     if (light.type != scene::LightType::Directional) {
         changed |= ImGui::DragFloat3("attenuation", glm::value_ptr(light.attenuation), 0.005f, 0.0f,
@@ -56,20 +58,20 @@ void lightControls(const PanelView& view, std::size_t i) {
         light.attenuation.x = 1e-3f;
     }
     if (changed) {
-        lights.set(i, light);
+        requests.emplace_back(SetLight{i, light});
     }
 }
 
 } // namespace
 
-void lightsSection(const PanelView& view) {
+void lightsSection(const PanelView& view, PanelRequests& requests) {
     if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
     }
     scene::LightSet& lights = view.scene.lights;
     glm::vec3 ambient = lights.ambient();
     if (ImGui::ColorEdit3("ambient Ia", glm::value_ptr(ambient), hdrColor)) {
-        lights.setAmbient(ambient);
+        requests.emplace_back(SetAmbient{ambient});
     }
     bool markers = view.lights.showsMarkers();
     if (ImGui::Checkbox("markers (M): drag one to move its light", &markers)) {
@@ -92,7 +94,7 @@ void lightsSection(const PanelView& view) {
                                      static_cast<std::size_t>(light.attachedTo));
         }
         if (ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "%s", label.c_str())) {
-            lightControls(view, i);
+            lightControls(view, i, requests);
             ImGui::TreePop();
         }
         ImGui::PopID();

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <imgui.h>
 
@@ -63,8 +64,9 @@ void materialParameters(lighting::Material& m) {
 
 void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& requests) {
     const auto models = lighting::models();
-    scene::Object& object = view.scene.objects[i];
-    lighting::Material& m = object.material;
+    const scene::Object& object = view.scene.objects[i];
+    // Edited on a copy and asked for as a SetMaterial, so undo sees every change.
+    lighting::Material m = object.material;
     std::optional<lighting::ModelId> newModel;
     std::optional<lighting::Shading> newShading;
     if (ImGui::BeginCombo("model", std::string(models[m.model].name).c_str())) {
@@ -87,6 +89,9 @@ void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& request
         }
     }
     materialParameters(m);
+    if (!(m == object.material)) {
+        requests.emplace_back(SetMaterial{i, m});
+    }
     if (ImGui::SmallButton("apply to every object")) {
         for (std::size_t k = 0; k < view.scene.objects.size(); ++k) {
             requests.emplace_back(SetMaterial{k, m});
@@ -120,7 +125,16 @@ void selectionSection(const PanelView& view, PanelRequests& requests) {
         return;
     }
     ImGui::Text("%s, object %zu", objectLabel(view.scene.objects[i], i).c_str(), i);
-    ImGui::TextUnformatted("Del deletes it, B shows its Bezier curve");
+    ImGui::TextUnformatted("Del deletes it, B shows its Bezier curve; T, R, S show handles "
+                           "that move, turn and scale it (Ctrl+Z undoes)");
+    const scene::Placement& placed = view.scene.objects[i].placement;
+    if (!placed.isIdentity()) {
+        ImGui::TextDisabled("gizmo: moved [%.3g, %.3g, %.3g], turned %.1f deg, scaled [%.3g, "
+                            "%.3g, %.3g]",
+                            placed.offset.x, placed.offset.y, placed.offset.z,
+                            static_cast<double>(glm::degrees(glm::angle(placed.rotation))),
+                            placed.scale.x, placed.scale.y, placed.scale.z);
+    }
     if (view.scene.objects[i].mesh) {
         ImGui::PushID("selected");
         objectMaterial(view, i, requests);

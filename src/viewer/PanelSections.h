@@ -22,6 +22,6 @@ void selectionSection(const PanelView& view, PanelRequests& requests);
 // Every object's material: model, shading and the parameters its model reads.
 void materialsSection(const PanelView& view, PanelRequests& requests);
 // The ambient light, the markers, and each light's place, direction, colour and cone.
-void lightsSection(const PanelView& view);
+void lightsSection(const PanelView& view, PanelRequests& requests);
 
 } // namespace shadelab::viewer

@@ -37,6 +37,8 @@ public:
         overlay_.reset();
     }
     int selected() const { return selected_; }
+    // Undo and redo put back what was selected (-1: nothing).
+    void select(int index) { selected_ = index; }
 
     // The outline of the selection and, with B, its curve; over the finished frame.
     void drawOverlay(const scene::Scene& scene, const scene::CameraState& camera,

@@ -12,7 +12,8 @@ void toggleShadows(render::Renderer& renderer) {
     renderer.setOptions(options);
 }
 
-void shadowsSection(scene::Scene& scene, render::Renderer* rendererOrNull) {
+void shadowsSection(const scene::Scene& scene, render::Renderer* rendererOrNull,
+                    std::vector<ViewerCommand>& requests) {
     if (rendererOrNull == nullptr || !ImGui::CollapsingHeader("Shadows")) {
         return;
     }
@@ -33,11 +34,11 @@ void shadowsSection(scene::Scene& scene, render::Renderer* rendererOrNull) {
         ImGui::BeginDisabled(full);
         if (ImGui::Checkbox(("light " + std::to_string(i) + " casts shadows").c_str(), &casts)) {
             light.castsShadows = casts;
-            scene.lights.set(i, light);
+            requests.emplace_back(SetLight{i, light});
         }
         ImGui::EndDisabled();
     }
-    scene::ShadowMaps& maps = scene.shadowMaps;
+    scene::ShadowMaps maps = scene.shadowMaps;
     int exponent = 8;
     while ((1 << exponent) < maps.size) {
         ++exponent;
@@ -53,6 +54,9 @@ void shadowsSection(scene::Scene& scene, render::Renderer* rendererOrNull) {
     ImGui::RadioButton("pcf", &filter, 1);
     maps.filter = filter == 1 ? scene::ShadowFilter::Pcf : scene::ShadowFilter::Hard;
     ImGui::SliderFloat("radius (texels)", &maps.radius, 0.0f, 8.0f, "%.2f");
+    if (!(maps == scene.shadowMaps)) {
+        requests.emplace_back(SetShadowMaps{maps});
+    }
     const render::FrameStats& stats = renderer.lastFrameStats();
     ImGui::Text("map layers drawn this frame: %zu", stats.shadowLayers);
 }

@@ -38,6 +38,7 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
     sceneCamera_ = session_->scene().camera.desc();
     // The router's callbacks go in before ImGui's, which then calls them after its own.
     router_ = std::make_unique<InputRouter>(*window_);
+    router_->setGizmoShown([this] { return gizmoShown(); });
     // A --frames run draws ImGui with --panel, or when its replay may open the panel (H) or
     // click it; without either, ImGui need not exist at all.
     if (!batch || options_.panel || options_.input) {
@@ -85,6 +86,8 @@ void Viewer::frame() {
         try {
             session_->renderer().render(session_->scene(), target_, time_);
             interaction_.drawOverlay(session_->scene(), session_->scene().camera.state(), time_);
+            gizmo_.draw(session_->scene(), interaction_.selected(), time_,
+                        session_->scene().camera.state(), {size.width, size.height});
             lights_.drawMarkers(session_->scene(), {size.width, size.height});
         } catch (const std::exception& e) {
             report(std::string(e.what()));
@@ -95,6 +98,7 @@ void Viewer::frame() {
             drawOverlay();
             imgui_->endFrame();
         }
+        settleHistory();
         capture_.afterPanel(target_, lastBatchFrame, showPanel_);
         try {
             if (const auto saved = capture_.saveRequested(session_->scene().name)) {

@@ -16,6 +16,7 @@
 #include "render/RenderTarget.h"
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
+#include "viewer/EditHistory.h"
 #include "viewer/FrameCapture.h"
 #include "viewer/FrameStats.h"
 #include "viewer/ImGuiLayer.h"
@@ -23,6 +24,7 @@
 #include "viewer/InputReplay.h"
 #include "viewer/InputRouter.h"
 #include "viewer/LightEditor.h"
+#include "viewer/ObjectGizmo.h"
 #include "viewer/SceneInteraction.h"
 #include "viewer/SceneSession.h"
 #include "viewer/ViewerCommand.h"
@@ -66,7 +68,8 @@ public:
     // Feeds one event as if it had come from the window.
     void handle(const InputEvent& event);
     // Carries out one command, whatever produced it; false when it did not take (a press on
-    // no light's marker, a light dragged after a scene change let go of it).
+    // no light's marker, a light dragged after a scene change let go of it). An edit is
+    // recorded in the undo history when it changed the scene (ViewerEdits.cpp).
     bool apply(const ViewerCommand& command);
 
     bool wantsToQuit() const;
@@ -78,13 +81,23 @@ public:
     CameraController& camera() { return controller_; }
     SceneInteraction& interaction() { return interaction_; }
     LightEditor& lightEditor() { return lights_; }
+    ObjectGizmo& gizmo() { return gizmo_; }
+    const EditHistory& history() const { return history_; }
     platform::Window& window() { return *window_; }
     const std::string& error() const { return error_; }
 
 private:
-    // The command groups of apply(), each in ViewerCommands.cpp.
+    // The command groups of apply(): the scene and the window in ViewerCommands.cpp, the
+    // panel's edits, the gizmo and the history in ViewerEdits.cpp.
+    bool carryOut(const ViewerCommand& command);
     bool applyToScene(const ViewerCommand& command);
     bool applyToWindow(const ViewerCommand& command);
+    bool applyEdit(const ViewerCommand& command);
+    bool applyGizmo(const ViewerCommand& command);
+    bool stepHistory(bool back);
+    // At the end of a frame: an edit group ends unless a drag or a panel widget still holds it.
+    void settleHistory();
+    bool gizmoShown() const;
     void reload();
     void report(const Failure& failure);
     void afterSceneChange(int generationBefore);
@@ -105,6 +118,9 @@ private:
     FrameCapture capture_;
     SceneInteraction interaction_;
     LightEditor lights_;
+    ObjectGizmo gizmo_;
+    EditHistory history_;
+    bool panelEdits_ = false; // the panel's requests being applied: they group by frame
 
     int frameIndex_ = 0;
     double time_ = 0.0;

@@ -81,6 +81,42 @@ struct DeleteSelected {};     // Delete: removes the selected object and what it
 struct ToggleCurves {};       // B: the selected object's Bezier curve and control polygon
 struct ToggleLightMarkers {}; // M: a marker at each point and spot light, to drag it by
 
+// -- edits that the panel makes, and the history (docs/viewer.md, Undo) ------------------------
+struct SetLight {
+    std::size_t light = 0;
+    scene::Light value; // colour, attenuation, castsShadows: as it is to be
+};
+struct MoveLight {
+    std::size_t light = 0;
+    glm::vec3 position{0.0f}; // world space; an attached light keeps riding its object
+};
+struct TurnLight {
+    std::size_t light = 0;
+    glm::vec3 direction{0.0f, -1.0f, 0.0f}; // world space, not zero
+};
+struct SetAmbient {
+    glm::vec3 ambient{1.0f};
+};
+struct SetShadowMaps {
+    scene::ShadowMaps maps;
+};
+struct Undo {}; // Ctrl+Z
+struct Redo {}; // Ctrl+Shift+Z, Ctrl+Y
+
+// -- the object gizmo (ObjectGizmo) ----------------------------------------------------------
+enum class GizmoMode { Hidden, Translate, Rotate, Scale };
+struct ChooseGizmo {
+    GizmoMode mode = GizmoMode::Translate; // T, then R or S; the same key again hides it
+};
+struct GrabGizmo {
+    FramebufferPoint at; // a left press on a handle takes hold of it
+};
+struct DragGizmo {
+    FramebufferPoint at;
+    bool snap = false; // Shift held: steps of 0.25, 15 degrees, 0.1
+};
+struct ReleaseGizmo {};
+
 // -- the window ---------------------------------------------------------------------------------
 struct ToggleFlashlight {}; // L: the camera's flashlight on and off (F is flat shading)
 struct ToggleSkyAnchor {};  // K: the sky stops following the camera and shows as a cube
@@ -97,6 +133,8 @@ using ViewerCommand =
                  ChooseShading, SetMaterial, SetObjectModel, NextScene, LoadScene, Reload,
                  SaveScene, Screenshot, Click, GrabLight, DragLight, ReleaseLight, DeleteSelected,
                  ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, ToggleShadows,
-                 TogglePanel, DismissError, ResizeWindow, Quit>;
+                 TogglePanel, DismissError, ResizeWindow, Quit, SetLight, MoveLight, TurnLight,
+                 SetAmbient, SetShadowMaps, Undo, Redo, ChooseGizmo, GrabGizmo, DragGizmo,
+                 ReleaseGizmo>;
 
 } // namespace shadelab::viewer

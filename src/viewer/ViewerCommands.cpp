@@ -9,22 +9,12 @@
 
 #include "io/PngFile.h"
 #include "scene/SceneWriter.h"
+#include "viewer/Overloaded.h"
 #include "viewer/ShadowPanel.h"
 #include "viewer/Viewer.h"
 #include "viewer/ViewerPanel.h"
 
 namespace shadelab::viewer {
-namespace {
-
-// std::visit over a set of lambdas, one per alternative.
-template <typename... F> struct Overloaded : F... { using F::operator()...; };
-template <typename... F> Overloaded(F...) -> Overloaded<F...>;
-
-} // namespace
-
-bool Viewer::apply(const ViewerCommand& command) {
-    return applyToScene(command) || applyToWindow(command);
-}
 
 // What changes the scene, its materials or what is selected in it. False for a command of the
 // other group, and for one that did not take.
@@ -181,6 +171,8 @@ void Viewer::reload() {
     if (!failure) {
         interaction_.forget(); // the reloaded scene's objects are new ones
         lights_.forget();
+        gizmo_.forget();
+        history_.clear(); // its snapshots are of the scene before
         error_.clear();
         std::printf("shadelab view: reloaded %s and the shaders in %s\n",
                     session_->scene().name.c_str(), session_->shaderDirectory().string().c_str());
@@ -198,6 +190,8 @@ void Viewer::afterSceneChange(int generationBefore) {
     if (session_->sceneGeneration() != generationBefore) {
         interaction_.forget();
         lights_.forget();
+        gizmo_.forget();
+        history_.clear();
         sceneCamera_ = session_->scene().camera.desc();
         controller_.reset(sceneCamera_);
         glfwSetWindowTitle(window_->handle(), ("shadelab view: " + session_->scene().name).c_str());
@@ -219,9 +213,11 @@ void Viewer::drawOverlay() {
                                                     .timeSeconds = time_,
                                                     .renderer = &session_->renderer()})
                                        : drawErrorOnly(error_);
+    panelEdits_ = true; // one frame's panel edits are one undo step
     for (const ViewerCommand& command : requests) {
         apply(command);
     }
+    panelEdits_ = false;
 }
 
 std::filesystem::path Viewer::savePath() const {

@@ -53,6 +53,13 @@ void scenesSection(const PanelView& view, PanelRequests& requests) {
     if (ImGui::Button("Save scene (Ctrl+S)")) {
         requests.emplace_back(SaveScene{});
     }
+    if (ImGui::Button("Undo (Ctrl+Z)")) {
+        requests.emplace_back(Undo{});
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Redo (Ctrl+Shift+Z)")) {
+        requests.emplace_back(Redo{});
+    }
     ImGui::TextDisabled("shaders: %s", view.diskShaders ? "from disk" : "built in");
 }
 
@@ -144,8 +151,8 @@ PanelRequests drawPanel(const PanelView& view) {
         scenesSection(view, requests);
         selectionSection(view, requests);
         materialsSection(view, requests);
-        lightsSection(view);
-        shadowsSection(view.scene, view.renderer);
+        lightsSection(view, requests);
+        shadowsSection(view.scene, view.renderer, requests);
         displaySection(view);
         cameraSection(view, requests);
         framesSection(view);

@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -53,15 +54,37 @@ TEST(KeyBindings, LettersAndSpecialKeys) {
 }
 
 TEST(KeyBindings, EveryChordHasOneCommandAndNoKeyIsBoundTwice) {
-    std::set<std::pair<int, bool>> seen;
+    std::set<std::tuple<int, bool, bool, bool>> seen;
     for (const Binding& binding : bindings()) {
         EXPECT_EQ(binding.chords.size(), binding.commands.size()) << binding.input;
         EXPECT_FALSE(binding.does.empty()) << binding.input;
         for (const KeyChord& chord : binding.chords) {
-            EXPECT_TRUE(seen.insert({chord.key, chord.control}).second)
+            EXPECT_TRUE(seen.insert({chord.key, chord.control, chord.shift, chord.gizmo}).second)
                 << binding.input << " binds a key another binding has";
         }
     }
+}
+
+TEST(KeyBindings, UndoRedoAndTheGizmosKeys) {
+    EXPECT_TRUE(std::holds_alternative<Undo>(*commandForKey(GLFW_KEY_Z, true)));
+    EXPECT_TRUE(std::holds_alternative<Redo>(*commandForKey(GLFW_KEY_Z, true, true)));
+    EXPECT_TRUE(std::holds_alternative<Redo>(*commandForKey(GLFW_KEY_Y, true)));
+    EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_T)).mode, GizmoMode::Translate);
+    // With the gizmo shown, R and S pick its handles and Esc hides it; else they do as before.
+    EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_R, false, false, true)).mode,
+              GizmoMode::Rotate);
+    EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_S, false, false, true)).mode,
+              GizmoMode::Scale);
+    EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_ESCAPE, false, false, true)).mode,
+              GizmoMode::Hidden);
+    EXPECT_TRUE(std::holds_alternative<Reload>(*commandForKey(GLFW_KEY_R)));
+    EXPECT_TRUE(std::holds_alternative<Quit>(*commandForKey(GLFW_KEY_ESCAPE)));
+    // W flies with the gizmo shown, and Shift (held to snap) stops nothing.
+    EXPECT_TRUE(std::holds_alternative<HoldMove>(*commandForKey(GLFW_KEY_W, false, false, true)));
+    EXPECT_TRUE(std::holds_alternative<HoldMove>(*commandForKey(GLFW_KEY_S, false, true)));
+    EXPECT_TRUE(std::holds_alternative<SaveScene>(*commandForKey(GLFW_KEY_S, true, false, true)))
+        << "Ctrl+S saves with the gizmo shown";
+    EXPECT_TRUE(isShiftKey(GLFW_KEY_LEFT_SHIFT));
 }
 
 TEST(KeyBindings, TheHelpLineNamesEveryBindingThatHasABrief) {
