@@ -12,6 +12,20 @@ bool sameObject(const scene::Object& a, const scene::Object& b) {
            a.placement == b.placement && a.castsShadows == b.castsShadows;
 }
 
+// Undo and redo are one move: the newest state of `from` comes back, and the present goes
+// onto `to`, labelled with the edit that stepping back the other way would do again.
+template <typename From, typename To>
+std::optional<SceneSnapshot> takeNewest(From& from, To& to, SceneSnapshot present) {
+    if (from.empty()) {
+        return std::nullopt;
+    }
+    SceneSnapshot newest = std::move(from.back());
+    from.pop_back();
+    present.label = newest.label;
+    to.push_back(std::move(present));
+    return newest;
+}
+
 } // namespace
 
 SceneSnapshot snapshotOf(const scene::Scene& scene, int selectedObject, int selectedLight) {
@@ -65,26 +79,12 @@ void EditHistory::record(SceneSnapshot before, std::string group) {
 
 std::optional<SceneSnapshot> EditHistory::undo(SceneSnapshot present) {
     open_ = false;
-    if (undo_.empty()) {
-        return std::nullopt;
-    }
-    SceneSnapshot back = std::move(undo_.back());
-    undo_.pop_back();
-    present.label = back.label; // redoing it does that again
-    redo_.push_back(std::move(present));
-    return back;
+    return takeNewest(undo_, redo_, std::move(present));
 }
 
 std::optional<SceneSnapshot> EditHistory::redo(SceneSnapshot present) {
     open_ = false;
-    if (redo_.empty()) {
-        return std::nullopt;
-    }
-    SceneSnapshot forward = std::move(redo_.back());
-    redo_.pop_back();
-    present.label = forward.label;
-    undo_.push_back(std::move(present));
-    return forward;
+    return takeNewest(redo_, undo_, std::move(present));
 }
 
 void EditHistory::clear() {

@@ -4,6 +4,9 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include "platform/Context.h"
 
 namespace shadelab::viewer {
@@ -15,6 +18,14 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window) {
     // No imgui.ini beside wherever the viewer happens to be started: the layout is fixed.
     io.IniFilename = nullptr;
     ImGui::StyleColorsDark();
+    // On a HiDPI screen the panel's text and spacing grow with the screen's content scale
+    // (1 under Xvfb); the panel's "text size" changes the text from there.
+    float scaleX = 1.0f, scaleY = 1.0f;
+    glfwGetWindowContentScale(window, &scaleX, &scaleY);
+    if (scaleY > 1.0f) {
+        io.FontGlobalScale = scaleY;
+        ImGui::GetStyle().ScaleAllSizes(scaleY);
+    }
     if (!ImGui_ImplGlfw_InitForOpenGL(window, true)) {
         ImGui::DestroyContext();
         throw platform::ContextError("Dear ImGui cannot use this GLFW window");

@@ -117,7 +117,7 @@ std::string objectLabel(const scene::Object& object, std::size_t i) {
 
 void selectionSection(const PanelView& view, PanelRequests& requests) {
     if (view.selected < 0 || static_cast<std::size_t>(view.selected) >= view.scene.objects.size()) {
-        ImGui::TextUnformatted("Click an object to select it; right-click plants a tree.");
+        ImGui::TextWrapped("Click an object to select it; right-click plants a tree.");
         return;
     }
     const auto i = static_cast<std::size_t>(view.selected);
@@ -125,8 +125,8 @@ void selectionSection(const PanelView& view, PanelRequests& requests) {
         return;
     }
     ImGui::Text("%s, object %zu", objectLabel(view.scene.objects[i], i).c_str(), i);
-    ImGui::TextUnformatted("Del deletes it, B shows its Bezier curve; T, R, S show handles "
-                           "that move, turn and scale it (Ctrl+Z undoes)");
+    ImGui::TextWrapped("Del deletes it, B shows its Bezier curve; T, R, S show handles that move, "
+                       "turn and scale it (Ctrl+Z undoes)");
     const scene::Placement& placed = view.scene.objects[i].placement;
     if (!placed.isIdentity()) {
         ImGui::TextDisabled("gizmo: moved [%.3g, %.3g, %.3g], turned %.1f deg, scaled [%.3g, "

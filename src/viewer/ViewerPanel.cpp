@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <imgui.h>
@@ -10,6 +12,7 @@
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 #include "viewer/KeyBindings.h"
+#include "viewer/PanelLayout.h"
 #include "viewer/PanelSections.h"
 #include "viewer/ShadowPanel.h"
 
@@ -31,6 +34,27 @@ void errorBox(const std::string& error, PanelRequests& requests) {
     ImGui::Separator();
 }
 
+// Buttons left to right, wrapping before one that would not fit, so no label is clipped
+// however narrow the panel is (PanelLayout.h).
+void buttonRows(const std::vector<std::pair<const char*, ViewerCommand>>& buttons,
+                PanelRequests& requests) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    std::vector<float> widths;
+    for (const auto& [label, command] : buttons) {
+        widths.push_back(ImGui::CalcTextSize(label).x + 2.0f * style.FramePadding.x);
+    }
+    const std::vector<bool> wraps =
+        wrapBefore(widths, ImGui::GetContentRegionAvail().x, style.ItemSpacing.x);
+    for (std::size_t i = 0; i < buttons.size(); ++i) {
+        if (!wraps[i]) {
+            ImGui::SameLine();
+        }
+        if (ImGui::Button(buttons[i].first)) {
+            requests.push_back(buttons[i].second);
+        }
+    }
+}
+
 void scenesSection(const PanelView& view, PanelRequests& requests) {
     if (!ImGui::CollapsingHeader("Scenes", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
@@ -42,24 +66,12 @@ void scenesSection(const PanelView& view, PanelRequests& requests) {
             requests.emplace_back(LoadScene{name});
         }
     }
-    if (ImGui::Button("Reload (R)")) {
-        requests.emplace_back(Reload{});
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Screenshot (F12)")) {
-        requests.emplace_back(Screenshot{});
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Save scene (Ctrl+S)")) {
-        requests.emplace_back(SaveScene{});
-    }
-    if (ImGui::Button("Undo (Ctrl+Z)")) {
-        requests.emplace_back(Undo{});
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Redo (Ctrl+Shift+Z)")) {
-        requests.emplace_back(Redo{});
-    }
+    buttonRows({{"Reload (R)", Reload{}},
+                {"Screenshot (F12)", Screenshot{}},
+                {"Save scene (Ctrl+S)", SaveScene{}},
+                {"Undo (Ctrl+Z)", Undo{}},
+                {"Redo (Ctrl+Shift+Z)", Redo{}}},
+               requests);
     ImGui::TextDisabled("shaders: %s", view.diskShaders ? "from disk" : "built in");
 }
 
@@ -79,6 +91,9 @@ void displaySection(const PanelView& view) {
     if (ImGui::Combo("tone map", &toneMap, names, 3)) {
         display.toneMap = static_cast<lighting::ToneMap>(toneMap);
     }
+    // The panel's own text: larger on a large or HiDPI window (it starts at the screen's
+    // content scale), smaller to see more of the scene.
+    ImGui::SliderFloat("text size", &ImGui::GetIO().FontGlobalScale, 0.75f, 2.5f, "%.2f x");
 }
 
 void cameraSection(const PanelView& view, PanelRequests& requests) {
@@ -138,9 +153,12 @@ void framesSection(const PanelView& view) {
 
 PanelRequests drawPanel(const PanelView& view) {
     PanelRequests requests;
+    // Placed once: from then on it is folded by its title bar's arrow, resized by its edges
+    // and its lower-right corner, and moved by its title bar.
+    const PanelSize size = initialPanelSize(view.framebuffer.width, view.framebuffer.height,
+                                            ImGui::GetIO().FontGlobalScale);
     ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Once);
-    ImGui::SetNextWindowSize(ImVec2(340.0f, static_cast<float>(view.framebuffer.height) - 16.0f),
-                             ImGuiCond_Once);
+    ImGui::SetNextWindowSize(ImVec2(size.width, size.height), ImGuiCond_Once);
     ImGui::SetNextWindowBgAlpha(0.85f);
     if (ImGui::Begin("shadelab")) {
         // Room on the right for the labels, which name the scene-file keys (rd, h, ...).

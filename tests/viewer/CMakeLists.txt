@@ -6,7 +6,7 @@ add_executable(viewer_tests
     InputReplayTest.cpp CameraControllerTest.cpp KeyBindingsTest.cpp
     ViewerTestSupport.cpp ViewerGlTest.cpp ViewerKeysGlTest.cpp ViewerCliTest.cpp
     ViewerPickTest.cpp ViewerLightsTest.cpp GizmoMathTest.cpp EditHistoryTest.cpp
-    ViewerUndoTest.cpp ViewerGizmoTest.cpp)
+    ViewerUndoTest.cpp ViewerGizmoTest.cpp PanelLayoutTest.cpp)
 target_link_libraries(viewer_tests PRIVATE
     shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
     GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)
@@ -19,7 +19,7 @@ add_dependencies(viewer_tests shadelab)
 
 set(SHADELAB_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/with-display.sh)
 add_test(NAME viewer_unit_tests
-         COMMAND $<TARGET_FILE:viewer_tests> --gtest_filter=InputReplay*:CameraController*:KeyBindings*:GizmoMath*:EditHistory*)
+         COMMAND $<TARGET_FILE:viewer_tests> --gtest_filter=InputReplay*:CameraController*:KeyBindings*:GizmoMath*:EditHistory*:PanelLayout*)
 add_test(NAME viewer_gl_tests
          COMMAND ${SHADELAB_WITH_DISPLAY} $<TARGET_FILE:viewer_tests> --gtest_filter=ViewerGl*:ViewerCli*:ViewerKeys*)
 set_tests_properties(viewer_unit_tests PROPERTIES LABELS viewer)

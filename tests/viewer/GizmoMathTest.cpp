@@ -61,7 +61,8 @@ TEST(GizmoMath, SnappingGoesToTheNearestStep) {
 TEST(GizmoMath, PixelsAndRaysAgree) {
     // four-spheres' camera: 8 above the origin looking down, up -z, fovY 60, 256 x 192.
     const glm::mat4 view = glm::lookAt(glm::vec3(0, 8, 0), glm::vec3(0), glm::vec3(0, 0, -1));
-    const glm::mat4 projection = glm::perspective(glm::radians(60.0f), 256.0f / 192.0f, 0.1f, 100.f);
+    const glm::mat4 projection =
+        glm::perspective(glm::radians(60.0f), 256.0f / 192.0f, 0.1f, 100.f);
     const glm::mat4 vp = projection * view;
     const scene::ImageSize size{256, 192};
     const auto centre = pixelOf(vp, size, {0.0, 0.0, 0.0});

@@ -3,8 +3,8 @@
 
 #include <fstream>
 #include <set>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 

@@ -109,9 +109,8 @@ TEST(ViewerGlGizmo, TheYRingTurnsEastAboutItsOrigin) {
     const Dragged d =
         drag("gizmo-turn", "2 key T down\n2 key T up\n2 key R down\n2 key R up\n",
              {eastX + c, eastY + c}, {{eastX, eastY + radius}, {eastX - c, eastY + c}});
-    const glm::mat4 expected =
-        glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(2, 0, 0)), glm::radians(-90.0f),
-                    glm::vec3(0, 1, 0));
+    const glm::mat4 expected = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(2, 0, 0)),
+                                           glm::radians(-90.0f), glm::vec3(0, 1, 0));
     std::printf("[ measured ] east's x axis now (%.5f, %.5f, %.5f), expected (0, 0, 1)\n",
                 d.world[0].x, d.world[0].y, d.world[0].z);
     for (int col = 0; col < 4; ++col) {

@@ -56,10 +56,10 @@ viewer::ViewerOptions replaying(const std::filesystem::path& dir, const std::str
 
 TEST(ViewerGlUndo, TheDeletedGroundComesBackToThePixelAndTheFileAndRedoDeletesItAgain) {
     const std::filesystem::path dir = testing::scratchDirectory("undo-ground");
-    auto viewer = openViewer("meshes", replaying(dir, saveAt(0) + "1 click 128 185\n" +
-                                                          "3 key DEL down\n3 key DEL up\n" +
-                                                          undoAt(5) + redoAt(7) + undoAt(9) +
-                                                          saveAt(10)));
+    auto viewer =
+        openViewer("meshes", replaying(dir, saveAt(0) + "1 click 128 185\n" +
+                                                "3 key DEL down\n3 key DEL up\n" + undoAt(5) +
+                                                redoAt(7) + undoAt(9) + saveAt(10)));
     frames(*viewer, 1);
     const std::string original = readText(dir / "saved.json");
     ASSERT_FALSE(original.empty()) << viewer->error();
