@@ -140,7 +140,7 @@ std::vector<Binding> makeBindings() {
          Chords{{GLFW_KEY_F12}}, Commands{Screenshot{}}},
         {"Ctrl+S", "Ctrl+S save scene", "save the scene as a scene file (below)",
          Chords{{GLFW_KEY_S, true}}, Commands{SaveScene{}}},
-        {"H", "H hides the panel (its title bar's arrow folds it, its edges resize it)",
+        {"H", "H panel (its arrow folds it)",
          "hide or show the panel; its title bar's arrow folds it, its edges and corner resize it, "
          "and the Display section's text size scales its text",
          Chords{{GLFW_KEY_H}}, Commands{TogglePanel{}}},
