@@ -4,9 +4,11 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <regex>
 
+#include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
 #include "lighting/Parameters.h"
@@ -219,6 +221,34 @@ void flattenObjects(ordered_json& list, std::vector<ordered_json*>& out) {
     }
 }
 
+// The viewer gizmo's Placement as ordinary steps around the file's own: the turn about the
+// pivot and the move before them, the scale after them (scene/Placement.h), so the loader
+// reads back the same matrix.
+void writePlacement(ordered_json& object, const Placement& placement) {
+    if (placement.isIdentity()) {
+        return;
+    }
+    ordered_json steps = ordered_json::array();
+    if (placement.turns()) {
+        const glm::vec3 axis = glm::axis(placement.rotation);
+        const float degrees = glm::degrees(glm::angle(placement.rotation));
+        steps.push_back({{"translate", vec(placement.pivot + placement.offset)}});
+        steps.push_back({{"rotate", {{"axis", vec(axis)}, {"degrees", shortest(degrees)}}}});
+        steps.push_back({{"translate", vec(glm::vec3(0.0f) - placement.pivot)}}); // no -0
+    } else if (placement.offset != glm::vec3(0.0f)) {
+        steps.push_back({{"translate", vec(placement.offset)}});
+    }
+    if (object.contains("transform") && object["transform"].is_array()) {
+        for (const ordered_json& step : object["transform"]) {
+            steps.push_back(step);
+        }
+    }
+    if (placement.scale != glm::vec3(1.0f)) {
+        steps.push_back({{"scale", vec(placement.scale)}});
+    }
+    object["transform"] = steps;
+}
+
 } // namespace
 
 std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
@@ -274,6 +304,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     for (std::size_t k = 0; k < listed.size(); ++k) {
         ordered_json& object = *fileObjects[k];
         const Object& drawn = scene.objects[listed[k]];
+        writePlacement(object, drawn.placement);
         // A group has no material; a model drawn with its file's materials has none in the
         // scene file either, and keeps taking them from its file.
         if (!object.contains("mesh") || !object.contains("material")) {

@@ -38,6 +38,7 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
     sceneCamera_ = session_->scene().camera.desc();
     // The router's callbacks go in before ImGui's, which then calls them after its own.
     router_ = std::make_unique<InputRouter>(*window_);
+    router_->setGizmoShown([this] { return gizmoShown(); });
     // A --frames run draws ImGui with --panel, or when its replay may open the panel (H) or
     // click it; without either, ImGui need not exist at all.
     if (!batch || options_.panel || options_.input) {
@@ -91,7 +92,10 @@ void Viewer::frame() {
             scene.camera.setAspectRatio(target_.aspectRatio());
             scene.placeAttachedLights(scene.worldMatrices(time_));
             session_->renderer().render(scene, target_, time_);
-            interaction_.drawOverlay(scene, session_->renderer().lastFrame());
+            const scene::Frame& frame = session_->renderer().lastFrame();
+            interaction_.drawOverlay(scene, frame);
+            gizmo_.draw(scene, interaction_.selected(), time_, frame.camera,
+                        {size.width, size.height});
             lights_.drawMarkers(session_->scene(), {size.width, size.height});
         } catch (const std::exception& e) {
             report(std::string(e.what()));
@@ -102,6 +106,7 @@ void Viewer::frame() {
             drawOverlay();
             imgui_->endFrame();
         }
+        settleHistory();
         capture_.afterPanel(target_, lastBatchFrame, showPanel_);
         try {
             if (const auto saved = capture_.saveRequested(session_->scene().name)) {

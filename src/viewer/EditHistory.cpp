@@ -1,0 +1,96 @@
+#include "viewer/EditHistory.h"
+
+#include <utility>
+
+namespace shadelab::viewer {
+namespace {
+
+bool sameObject(const scene::Object& a, const scene::Object& b) {
+    // The transform steps are the file's and never edited; the gizmo edits the placement.
+    return a.name == b.name && a.parent == b.parent && a.mesh == b.mesh &&
+           a.material == b.material && a.texture.texture == b.texture.texture &&
+           a.placement == b.placement && a.castsShadows == b.castsShadows;
+}
+
+// Undo and redo are one move: the newest state of `from` comes back, and the present goes
+// onto `to`, labelled with the edit that stepping back the other way would do again.
+template <typename From, typename To>
+std::optional<SceneSnapshot> takeNewest(From& from, To& to, SceneSnapshot present) {
+    if (from.empty()) {
+        return std::nullopt;
+    }
+    SceneSnapshot newest = std::move(from.back());
+    from.pop_back();
+    present.label = newest.label;
+    to.push_back(std::move(present));
+    return newest;
+}
+
+} // namespace
+
+SceneSnapshot snapshotOf(const scene::Scene& scene, int selectedObject, int selectedLight) {
+    return {.objects = scene.objects,
+            .materials = scene.materials,
+            .lights = scene.lights.state(),
+            .shadowMaps = scene.shadowMaps,
+            .selectedObject = selectedObject,
+            .selectedLight = selectedLight,
+            .label = {}};
+}
+
+void restoreSnapshot(scene::Scene& scene, const SceneSnapshot& snapshot) {
+    scene.objects = snapshot.objects;
+    scene.materials = snapshot.materials;
+    scene.lights.setAll(snapshot.lights);
+    scene.shadowMaps = snapshot.shadowMaps;
+}
+
+bool changedSince(const SceneSnapshot& before, const scene::Scene& scene) {
+    if (before.objects.size() != scene.objects.size() ||
+        before.materials.size() != scene.materials.size() ||
+        !(before.lights.lights == scene.lights.lights()) ||
+        before.lights.ambient != scene.lights.ambient() ||
+        !(before.shadowMaps == scene.shadowMaps)) {
+        return true;
+    }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (!sameObject(before.objects[i], scene.objects[i])) {
+            return true;
+        }
+    }
+    for (const auto& [name, material] : scene.materials) {
+        const auto it = before.materials.find(name);
+        if (it == before.materials.end() || !(it->second.params == material.params)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void EditHistory::record(SceneSnapshot before, std::string group) {
+    undo_.push_back(std::move(before));
+    while (undo_.size() > limit_) {
+        undo_.pop_front();
+    }
+    redo_.clear();
+    group_ = std::move(group);
+    open_ = !group_.empty();
+}
+
+std::optional<SceneSnapshot> EditHistory::undo(SceneSnapshot present) {
+    open_ = false;
+    return takeNewest(undo_, redo_, std::move(present));
+}
+
+std::optional<SceneSnapshot> EditHistory::redo(SceneSnapshot present) {
+    open_ = false;
+    return takeNewest(redo_, undo_, std::move(present));
+}
+
+void EditHistory::clear() {
+    undo_.clear();
+    redo_.clear();
+    open_ = false;
+}
+
+} // namespace shadelab::viewer
