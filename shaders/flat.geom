@@ -1,5 +1,6 @@
 // Flat shading: one evaluation per triangle, at its centroid, with the geometric face normal,
-// turned to agree with the vertex normals (so a mirroring transform cannot turn it inside out).
+// turned to agree with the vertex normals (so a mirroring transform cannot turn it inside out),
+// and then to the eye's side if the eye sees its back.
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -37,6 +38,13 @@ void main() {
         faceNormal = -faceNormal;
     }
     vec3 center = (p0 + p1 + p2) / 3.0;
+    // Seen from its back, the face is lit with its normal flipped (docs/lighting.md, "Back
+    // faces"), as the fragment stage of the other modes does; not in the pitfalls.
+#if !defined(TEACHING_ONE_SIDED)
+    if (dot(faceNormal, uEye - center) < 0.0) {
+        faceNormal = -faceNormal;
+    }
+#endif
     vec3 tangent = (vWorldTangent[0] + vWorldTangent[1] + vWorldTangent[2]) / 3.0;
 #if defined(SHADOWS) && defined(TEXTURED)
     vec3 K[SHADOW_PARTS], S[SHADOW_PARTS];

@@ -4,12 +4,16 @@
 out vec4 fragColor;
 
 #if defined(SHADOWS) && defined(SHADING_GOURAUD)
-// The parts of C (shadows.glsl): each shadow-casting light's weighted by its visibility here.
+// The parts of C (shadows.glsl): each shadow-casting light's weighted by its visibility here;
+// vBack* are the back side's (docs/lighting.md, "Back faces").
 #if defined(TEXTURED)
 in vec3 vK[SHADOW_PARTS];
 in vec3 vS[SHADOW_PARTS];
+in vec3 vBackK[SHADOW_PARTS];
+in vec3 vBackS[SHADOW_PARTS];
 #else
 in vec3 vParts[SHADOW_PARTS];
+in vec3 vBackParts[SHADOW_PARTS];
 #endif
 in vec3 vWorldPosition;
 in vec3 vWorldNormal;
@@ -29,8 +33,15 @@ in vec3 vWorldTangent;
 #elif defined(SHADING_GOURAUD) && defined(TEXTURED)
 in vec3 vK;
 in vec3 vS;
+in vec3 vBackK; // the back side's (docs/lighting.md, "Back faces")
+in vec3 vBackS;
+in vec3 vWorldPosition;
+in vec3 vWorldNormal;
 #elif defined(SHADING_GOURAUD)
 in vec3 vColor;
+in vec3 vBackColor;
+in vec3 vWorldPosition;
+in vec3 vWorldNormal;
 #elif defined(TEXTURED)
 flat in vec3 gK;
 flat in vec3 gS;
@@ -45,17 +56,39 @@ in vec2 vUv;
 #define SURFACE_UV vUv
 #endif
 
+#if defined(SHADING_PHONG) || defined(SHADING_GOURAUD)
+// docs/lighting.md, "Back faces": the fragment shows the back of its surface where the normal
+// N points away from the eye's side of the triangle's plane, whose normal comes from the
+// derivatives of P (so neither the winding nor a mirroring transform matters). The back is
+// lit with N flipped: Phong flips it here, Gouraud takes the vertex stage's back colours.
+// The CPU reference asks the same of its triangle (reference/ReferenceShading.cpp).
+bool seesBack(vec3 N, vec3 P) {
+#if defined(TEACHING_ONE_SIDED)
+    return false; // the pitfalls light one side, as the course's code (render/Teaching.h)
+#else
+    vec3 face = cross(dFdx(P), dFdy(P));
+    return dot(N, face) * dot(uEye - P, face) < 0.0;
+#endif
+}
+#endif
+
 void main() {
+#if defined(SHADING_PHONG) || defined(SHADING_GOURAUD)
+    vec3 N = normalize(vWorldNormal);
+    bool back = seesBack(N, vWorldPosition);
+    N = back ? -N : N;
+#endif
 #if defined(TEXTURED)
     vec3 texel = texture(uTexture, SURFACE_UV).rgb; // linear: the texture is sRGB8
 #endif
 #if defined(SHADOWS) && defined(SHADING_GOURAUD) && defined(TEXTURED)
-    vec3 color = clamp(exposeAndToneMap(sumAffineParts(texel, vK, vS, vWorldPosition,
-                                                       normalize(vWorldNormal))),
+    vec3 color = clamp(exposeAndToneMap(back ? sumAffineParts(texel, vBackK, vBackS,
+                                                              vWorldPosition, N)
+                                             : sumAffineParts(texel, vK, vS, vWorldPosition, N)),
                        0.0, 1.0);
 #elif defined(SHADOWS) && defined(SHADING_GOURAUD)
-    vec3 color = clamp(exposeAndToneMap(sumParts(vParts, vWorldPosition, normalize(vWorldNormal))),
-                       0.0, 1.0);
+    vec3 color =
+        clamp(exposeAndToneMap(sumParts(back ? vBackParts : vParts, vWorldPosition, N)), 0.0, 1.0);
 #elif defined(SHADOWS) && defined(SHADING_FLAT) && defined(TEXTURED)
     vec3 color =
         clamp(exposeAndToneMap(sumAffineParts(texel, gK, gS, gWorldPosition, gFaceNormal)), 0.0,
@@ -63,14 +96,13 @@ void main() {
 #elif defined(SHADOWS) && defined(SHADING_FLAT)
     vec3 color = clamp(exposeAndToneMap(sumParts(gParts, gWorldPosition, gFaceNormal)), 0.0, 1.0);
 #elif defined(SHADING_PHONG) && defined(TEXTURED)
-    vec3 color =
-        shadeTextured(texel, vWorldPosition, normalize(vWorldNormal), vWorldTangent);
+    vec3 color = shadeTextured(texel, vWorldPosition, N, vWorldTangent);
 #elif defined(SHADING_PHONG)
-    vec3 color = shade(vWorldPosition, normalize(vWorldNormal), vWorldTangent);
+    vec3 color = shade(vWorldPosition, N, vWorldTangent);
 #elif defined(SHADING_GOURAUD) && defined(TEXTURED)
-    vec3 color = clamp(exposeAndToneMap(texel * vK + vS), 0.0, 1.0);
+    vec3 color = clamp(exposeAndToneMap(back ? texel * vBackK + vBackS : texel * vK + vS), 0.0, 1.0);
 #elif defined(SHADING_GOURAUD)
-    vec3 color = vColor;
+    vec3 color = back ? vBackColor : vColor;
 #elif defined(TEXTURED)
     vec3 color = clamp(exposeAndToneMap(texel * gK + gS), 0.0, 1.0);
 #else

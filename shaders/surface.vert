@@ -37,8 +37,11 @@ flat out vec3 gColor;
 #if defined(TEXTURED)
 out vec3 vK[SHADOW_PARTS];
 out vec3 vS[SHADOW_PARTS];
+out vec3 vBackK[SHADOW_PARTS];
+out vec3 vBackS[SHADOW_PARTS];
 #else
 out vec3 vParts[SHADOW_PARTS];
+out vec3 vBackParts[SHADOW_PARTS];
 #endif
 out vec3 vWorldPosition;
 out vec3 vWorldNormal;
@@ -46,8 +49,15 @@ out vec3 vWorldNormal;
 // The texel is known only per fragment, so the two parts of C = t (.) K + S travel unclamped.
 out vec3 vK;
 out vec3 vS;
+out vec3 vBackK;
+out vec3 vBackS;
+out vec3 vWorldPosition;
+out vec3 vWorldNormal;
 #elif defined(SHADING_GOURAUD)
 out vec3 vColor;
+out vec3 vBackColor;
+out vec3 vWorldPosition;
+out vec3 vWorldNormal;
 #else
 out vec3 vWorldPosition;
 out vec3 vWorldNormal;
@@ -72,6 +82,9 @@ void main() {
     gl_Position = uProjection * uView * world;
 #if defined(FLAT_FACE_VERTICES)
     vec3 centre = (MODEL_MATRIX * vec4(aFaceCentre, 1.0)).xyz;
+#if !defined(TEACHING_ONE_SIDED)
+    normal = dot(normal, uEye - centre) < 0.0 ? -normal : normal; // the back, as flat.geom
+#endif
 #if defined(TEXTURED)
     gUv = aUv * uUvScale;
     shadeAffine(centre, normal, tangent, gK, gS);
@@ -83,22 +96,29 @@ void main() {
     vUv = aUv * uUvScale;
 #endif
 #endif
+// Gouraud lights both sides (docs/lighting.md, "Back faces"): only the fragment knows which
+// side it shows, from vWorldPosition and vWorldNormal.
 #if defined(FLAT_FACE_VERTICES)
 #elif defined(SHADING_GOURAUD) && defined(SHADOWS)
 #if defined(TEXTURED)
     shadeAffineParts(world.xyz, normal, tangent, vK, vS);
+    shadeAffineParts(world.xyz, -normal, tangent, vBackK, vBackS);
 #else
     shadeParts(world.xyz, normal, tangent, vParts);
+    shadeParts(world.xyz, -normal, tangent, vBackParts);
 #endif
-    vWorldPosition = world.xyz;
-    vWorldNormal = normal;
 #elif defined(SHADING_GOURAUD) && defined(TEXTURED)
     shadeAffine(world.xyz, normal, tangent, vK, vS);
+    shadeAffine(world.xyz, -normal, tangent, vBackK, vBackS);
 #elif defined(SHADING_GOURAUD)
     vColor = shade(world.xyz, normal, tangent);
-#else
+    vBackColor = shade(world.xyz, -normal, tangent);
+#endif
+#if !defined(FLAT_FACE_VERTICES)
     vWorldPosition = world.xyz;
     vWorldNormal = normal;
+#endif
+#if !defined(FLAT_FACE_VERTICES) && !defined(SHADING_GOURAUD)
     vWorldTangent = tangent;
 #endif
 }

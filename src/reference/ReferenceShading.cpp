@@ -184,11 +184,19 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
         out.blocked = blockedAt(ctx, P);
     }
     const Selection lit{-1, out.blocked};
+    // docs/lighting.md, "Back faces": where the interpolated normal points away from the eye's
+    // side of the triangle's plane, the back is seen, and every normal used is flipped (the
+    // fragment stage asks the same of the derivatives of P; flat.geom of the face, below).
+    const dvec3 plane =
+        glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position);
+    const dvec3 interpolated = b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal;
+    const double side =
+        glm::dot(interpolated, plane) * glm::dot(ctx.eye - P, plane) < 0.0 ? -1.0 : 1.0;
+    const dvec3 normals[3] = {side * v[0]->normal, side * v[1]->normal, side * v[2]->normal};
     AffineColor affine;
     switch (material.shading) {
     case lighting::Shading::Phong: {
-        const dvec3 N =
-            glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal);
+        const dvec3 N = side * glm::normalize(interpolated);
         const dvec3 T = b[0] * v[0]->tangent + b[1] * v[1]->tangent + b[2] * v[2]->tangent;
         if (!textured) {
             out.color = shadeAt(ctx, material, P, N, T, lit);
@@ -200,7 +208,7 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
     case lighting::Shading::Gouraud: {
         if (ctx.shadows) {
             const Evaluation at{{&v[0]->position, &v[1]->position, &v[2]->position},
-                                {&v[0]->normal, &v[1]->normal, &v[2]->normal},
+                                {&normals[0], &normals[1], &normals[2]},
                                 {&v[0]->tangent, &v[1]->tangent, &v[2]->tangent},
                                 {b[0], b[1], b[2]},
                                 3};
@@ -212,11 +220,11 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
         for (int k = 0; k < 3; ++k) {
             if (textured) {
                 const AffineColor at =
-                    shadeAffine(ctx, material, v[k]->position, v[k]->normal, v[k]->tangent);
+                    shadeAffine(ctx, material, v[k]->position, normals[k], v[k]->tangent);
                 affine.K += b[k] * at.K;
                 affine.S += b[k] * at.S;
             } else {
-                out.color += b[k] * glm::clamp(shadeAt(ctx, material, v[k]->position, v[k]->normal,
+                out.color += b[k] * glm::clamp(shadeAt(ctx, material, v[k]->position, normals[k],
                                                        v[k]->tangent),
                                                0.0, 1.0);
             }
@@ -227,12 +235,14 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
         break;
     }
     case lighting::Shading::Flat: {
-        dvec3 face = glm::normalize(
-            glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position));
+        dvec3 face = glm::normalize(plane);
         if (glm::dot(face, v[0]->normal + v[1]->normal + v[2]->normal) < 0.0) {
             face = -face;
         }
         const dvec3 centroid = (v[0]->position + v[1]->position + v[2]->position) / 3.0;
+        if (glm::dot(face, ctx.eye - centroid) < 0.0) {
+            face = -face; // the back of the face is seen
+        }
         const dvec3 tangent = (v[0]->tangent + v[1]->tangent + v[2]->tangent) / 3.0;
         if (ctx.shadows) {
             const Evaluation at{{&centroid}, {&face}, {&tangent}, {1.0}, 1};

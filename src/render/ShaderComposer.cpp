@@ -108,6 +108,9 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     if (variant.specularWithoutFacingGuard) {
         out.text += "#define TEACHING_NO_FACING_GUARD\n";
     }
+    if (variant.oneSided) {
+        out.text += "#define TEACHING_ONE_SIDED\n";
+    }
     out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
                               std::string(lighting::shadingName(shading)) + ">");
     appendGenerated(out, "<MaterialBlock from lighting/Parameters.cpp>", materialBlockGlsl());

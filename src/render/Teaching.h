@@ -39,11 +39,17 @@ struct ShaderVariant {
     // A light casts shadows: the SHADOWS variant reads the maps (shaders/shadows.glsl). A scene
     // without one never compiles it, so it renders exactly as before shadows existed.
     bool shadows = false;
+    // Any mistake at all: the back of a surface is lit as its front, as the course's code
+    // does, so each pitfall shows only its own mistake (docs/lighting.md, "Back faces").
+    bool oneSided = false;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 
 inline ShaderVariant shaderVariantOf(const TeachingMistakes& m, bool textured = false) {
-    return {m.normalsByModelMatrixW1, m.specularWithoutFacingGuard, textured};
+    return {.normalsByModelMatrixW1 = m.normalsByModelMatrixW1,
+            .specularWithoutFacingGuard = m.specularWithoutFacingGuard,
+            .textured = textured,
+            .oneSided = m.any()};
 }
 
 } // namespace shadelab::render
