@@ -116,6 +116,11 @@ void benchScene(const SceneBenchRequest& request) {
         paths.push_back(makePath("redrawn", request.scene, optimisedOptions));
         paths.back()->redrawShadows = true;
     }
+    // And the same path at full detail, as `render` and the resting viewer draw: what level of
+    // detail buys while the camera moves (docs/performance.md).
+    render::RendererOptions fullDetail = optimisedOptions;
+    fullDetail.levelOfDetail = false;
+    paths.push_back(makePath("full", request.scene, fullDetail));
     warmUp([&] {
         for (auto& path : paths) {
             path->frame(target);
@@ -153,13 +158,27 @@ void benchScene(const SceneBenchRequest& request) {
         printTimes(path->name.c_str(), path->name, collector);
     }
     const double fast = collector.medians["optimised"], slow = collector.medians["naive"];
-    if (paths.size() > 2) {
+    const auto named = [&](const std::string& name) -> const Path* {
+        for (const auto& path : paths) {
+            if (path->name == name) {
+                return path.get();
+            }
+        }
+        return nullptr;
+    };
+    if (const Path* separatePath = named("separate")) {
         const double separate = collector.medians["separate"];
         std::printf("instancing: %zu objects in %zu calls instead of %zu, median %.1f ms against "
                     "%.1f ms, separate/instanced %.2f\n",
-                    paths[0]->stats.instanced, paths[0]->stats.drawCalls, paths[2]->stats.drawCalls,
-                    fast, separate, fast > 0 ? separate / fast : 0.0);
+                    paths[0]->stats.instanced, paths[0]->stats.drawCalls,
+                    separatePath->stats.drawCalls, fast, separate,
+                    fast > 0 ? separate / fast : 0.0);
     }
+    const double full = collector.medians["full"];
+    std::printf("level of detail: %zu triangles instead of %zu, median %.1f ms against %.1f ms "
+                "at full detail, full/LOD %.2f\n",
+                paths[0]->stats.triangles, named("full")->stats.triangles, fast, full,
+                fast > 0 ? full / fast : 0.0);
     if (shadows) {
         const double without = collector.medians["unshadowed"];
         const double redrawn = collector.medians["redrawn"];
@@ -167,7 +186,7 @@ void benchScene(const SceneBenchRequest& request) {
                     "%.1f ms without (the lookups cost %.1f ms); every map redrawn each frame "
                     "(%zu layers) %.1f ms, so the shadow pass itself costs %.1f ms\n",
                     paths[0]->stats.shadowLayers, fast, without, fast - without,
-                    paths.back()->stats.shadowLayers, redrawn, redrawn - fast);
+                    named("redrawn")->stats.shadowLayers, redrawn, redrawn - fast);
     }
     std::printf("%s %dx%d: median %.1f ms, naive %.1f ms, naive/optimised %.1f\n",
                 paths[0]->scene->name.c_str(), size.width, size.height, fast, slow,

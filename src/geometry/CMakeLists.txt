@@ -2,7 +2,7 @@ add_library(shadelab_geometry STATIC
     Sphere.cpp Plane.cpp Cube.cpp Triangle.cpp Tangents.cpp ObjLoader.cpp SmoothNormals.cpp ObjText.cpp
     FloatText.cpp PolygonTriangulation.cpp RegularFile.cpp
     Frustum.cpp Cylinder.cpp Cone.cpp Torus.cpp SphericalSurface.cpp Icosphere.cpp
-    TeapotPatches.cpp Teapot.cpp PlantParts.cpp Tree.cpp Bush.cpp)
+    TeapotPatches.cpp Teapot.cpp PlantParts.cpp Tree.cpp Bush.cpp MeshDistance.cpp)
 target_include_directories(shadelab_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
 if(SHADELAB_FUZZ)
     # The fuzz build compiles tinyobjloader from Debian's header into the targets, with the

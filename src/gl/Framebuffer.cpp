@@ -77,18 +77,34 @@ Framebuffer::Framebuffer(int width, int height, int samples)
     }
 }
 
+static void blit(GLuint from, GLuint to, int width, int height) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+}
+
 std::vector<std::uint8_t> Framebuffer::readRgba() const {
     if (samples_ == 1) {
         return readRgbaTopDown(framebuffer_.id(), width_, height_);
     }
     // A multisampled buffer cannot be read directly; the blit averages its samples.
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.id());
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    blit(framebuffer_.id(), resolveFramebuffer_.id(), width_, height_);
     return readRgbaTopDown(resolveFramebuffer_.id(), width_, height_);
+}
+
+void Framebuffer::blitTo(GLuint target) const {
+    // Resolved into our own RGBA8 buffer first: a multisampled source may be blitted only into
+    // a buffer of exactly its format, which a window's need not be.
+    GLuint source = framebuffer_.id();
+    if (samples_ > 1) {
+        blit(source, resolveFramebuffer_.id(), width_, height_);
+        source = resolveFramebuffer_.id();
+    }
+    blit(source, target, width_, height_);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    glViewport(0, 0, width_, height_);
 }
 
 void Framebuffer::bind() const {

@@ -32,6 +32,9 @@ public:
 
     // The pixels drawn so far, multisampled ones resolved (averaged) first.
     std::vector<std::uint8_t> readRgba() const;
+    // Copies them, resolved the same way, into `target` (0: the window's back buffer) of the
+    // same size, and leaves `target` bound for drawing.
+    void blitTo(GLuint target) const;
 
 private:
     Handle<detail::deleteFramebuffer> framebuffer_;

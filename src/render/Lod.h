@@ -1,14 +1,27 @@
 #pragma once
-// Level of detail: which tessellation of a mesh to draw, from how large its bounding sphere
-// looks on screen. Plain maths, no GL. The choice depends only on the camera, the sphere and
-// the viewport's height, so the same view always draws the same triangles.
+// Level of detail: which tessellation of a mesh to draw, by an error bound. Plain maths, no GL.
+// How far each coarser level lies from full detail is measured once per mesh, in object space
+// (geometry/MeshDistance.h); the renderer draws the coarsest level whose distance, projected
+// where the mesh is nearest to the eye, is under half a pixel, so silhouettes stay where full
+// detail puts them. The choice depends only on the camera, the sphere and the viewport's
+// height, so the same view always draws the same triangles.
+
+#include <memory>
+#include <span>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "geometry/MeshData.h"
 #include "render/ViewFrustum.h"
 
 namespace shadelab::render {
+
+// The largest distance a coarser level may show, in pixels: below half a pixel, an edge
+// cannot cover a pixel centre that full detail leaves uncovered, or the other way round, by
+// more than rounding.
+inline constexpr float maxLodErrorPixels = 0.5f;
 
 // The sphere's radius on screen in pixels: r / (d tan(fovY / 2)) * height / 2, with
 // 1 / tan(fovY / 2) read from the projection (P[1][1]). Vertical, so the window's aspect ratio
@@ -16,12 +29,22 @@ namespace shadelab::render {
 float projectedRadiusPixels(const BoundingSphere& world, const glm::vec3& eye,
                             const glm::mat4& projection, int viewportHeight);
 
-// Level 0 is full detail, each next level about a quarter of the triangles. A mesh with
-// `levels` tessellations (1 to 4) gets the coarsest one it has below a threshold.
-int chooseLevel(float radiusPixels, int levels);
+// The same radius as if it stood at the sphere's nearest point (distance d - r): how many
+// pixels one radius covers there, where the mesh is closest to the eye. Infinite for a camera
+// inside the sphere.
+float nearestRadiusPixels(const BoundingSphere& world, const glm::vec3& eye,
+                          const glm::mat4& projection, int viewportHeight);
 
-// The thresholds, in pixels of radius: at or above the first, level 0, and so on.
-// Each level keeps a default sphere's silhouette edges under about 10 pixels long.
-inline constexpr float lodThresholdsPixels[3] = {40.0f, 20.0f, 10.0f};
+// Each level's distance from full detail over the bounding radius: 0 for level 0, then one
+// entry per coarser level. Scale-free, so it projects as the radius does.
+std::vector<float>
+relativeLevelErrors(const geometry::MeshData& full,
+                    std::span<const std::shared_ptr<const geometry::MeshData>> coarser,
+                    float radius);
+
+// `errorPixels[k]` is level k's distance from full detail projected to the screen (relative
+// error * nearestRadiusPixels); errorPixels[0] is full detail's own, 0. The coarsest level
+// under maxLodErrorPixels.
+int chooseLevel(std::span<const float> errorPixels);
 
 } // namespace shadelab::render

@@ -29,6 +29,9 @@ public:
 
     // The pixels drawn so far, row 0 at the top.
     io::Image readBack() const;
+    // Copies them (resolved) into the window's back buffer, of the same size, and binds it.
+    void copyToWindow() const { framebuffer_.blitTo(0); }
+    int samples() const { return framebuffer_.samples(); }
 
 private:
     gl::Framebuffer framebuffer_;

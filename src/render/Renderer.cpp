@@ -1,5 +1,7 @@
 #include "render/Renderer.h"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -51,11 +53,20 @@ const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const Boundi
         // Built the first time the object is seen with LOD on: a render at full detail never
         // pays for them.
         cached.levels = coarserLevels(object.meshLabel);
+        cached.relativeErrors =
+            relativeLevelErrors(*object.mesh, cached.levels, cached.bounds.radius);
         cached.levelsBuilt = true;
     }
-    const int level =
-        chooseLevel(projectedRadiusPixels(world, camera.eye, camera.projection, viewportHeight),
-                    static_cast<int>(cached.levels.size()) + 1);
+    // The coarsest level whose measured distance from full detail projects under half a pixel
+    // where the mesh is nearest the eye; the sphere carries the transform's largest scale.
+    const float radiusPixels =
+        nearestRadiusPixels(world, camera.eye, camera.projection, viewportHeight);
+    float errorPixels[4] = {};
+    const std::size_t levels = std::min<std::size_t>(cached.relativeErrors.size(), 4);
+    for (std::size_t k = 0; k < levels; ++k) {
+        errorPixels[k] = cached.relativeErrors[k] * radiusPixels;
+    }
+    const int level = chooseLevel(std::span<const float>(errorPixels, levels));
     const lighting::Shading shading = object.material.shading;
     if (level == 0) {
         return gpuMesh(object.mesh, shading);

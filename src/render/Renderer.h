@@ -66,6 +66,7 @@ private:
         BoundingSphere bounds; // object space
         bool levelsBuilt = false;
         std::vector<std::shared_ptr<const geometry::MeshData>> levels; // coarser, from 1
+        std::vector<float> relativeErrors; // render/Lod.h: level k's distance over the radius
     };
     // A world-space bounding sphere, recomputed only when the object's matrix or mesh changed.
     struct CachedBounds {

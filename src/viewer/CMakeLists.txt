@@ -3,7 +3,7 @@ add_library(shadelab_viewer STATIC
     InputEvent.cpp InputReplay.cpp CameraController.cpp KeyBindings.cpp FrameStats.cpp
     SceneSession.cpp SceneInteraction.cpp LightEditor.cpp ImGuiLayer.cpp ViewerPanel.cpp Viewer.cpp
     ViewerCommands.cpp InputRouter.cpp FrameCapture.cpp MaterialPanel.cpp LightPanel.cpp ShadowPanel.cpp
-    ViewCommand.cpp)
+    ViewCommand.cpp RestingDetail.cpp)
 target_include_directories(shadelab_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # render and platform are PUBLIC: Viewer.h hands out the Renderer, the Window and images,
 # which the tests use.

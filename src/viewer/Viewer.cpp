@@ -24,14 +24,14 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
       replay_(loadReplay(options_.input)), capture_({.batch = options_.frames > 0,
                                                      .panel = options_.panel,
                                                      .screenshot = options_.screenshot}),
-      time_(options_.startTimeSeconds) {
+      restingDetail_(options_.samples), time_(options_.startTimeSeconds) {
     const bool batch = options_.frames > 0;
     window_ = std::make_unique<platform::Window>(platform::Window::Options{
         .width = options_.windowSize.width,
         .height = options_.windowSize.height,
         .title = "shadelab view: " + scene.name,
         .vsync = !batch,
-        .samples = options_.samples,
+        .samples = 1, // multisampled offscreen at rest instead (viewer/RestingDetail.h)
     });
     session_ = std::make_unique<SceneSession>(std::move(scene), options_.overrides,
                                               options_.shaderDirectory);
@@ -83,9 +83,10 @@ void Viewer::frame() {
     if (size.width > 0 && size.height > 0) { // 0 x 0 while minimised
         target_.resize(size.width, size.height);
         try {
-            session_->renderer().render(session_->scene(), target_, time_);
+            restingDetail_.render(session_->renderer(), session_->scene(), target_, time_);
             interaction_.drawOverlay(session_->scene(), session_->scene().camera.state(), time_);
             lights_.drawMarkers(session_->scene(), {size.width, size.height});
+            restingDetail_.present(target_);
         } catch (const std::exception& e) {
             report(std::string(e.what()));
         }
@@ -94,6 +95,7 @@ void Viewer::frame() {
             imgui_->beginFrame(routeReplayToPanel_ ? &router_->replayedPointer() : nullptr);
             drawOverlay();
             imgui_->endFrame();
+            restingDetail_.notePanel();
         }
         capture_.afterPanel(target_, lastBatchFrame, showPanel_);
         try {

@@ -23,6 +23,7 @@
 #include "viewer/InputReplay.h"
 #include "viewer/InputRouter.h"
 #include "viewer/LightEditor.h"
+#include "viewer/RestingDetail.h"
 #include "viewer/SceneInteraction.h"
 #include "viewer/SceneSession.h"
 #include "viewer/ViewerCommand.h"
@@ -39,8 +40,8 @@ struct ViewerOptions {
     bool panel = false;                 // --panel: draw the panel in --frames mode and screenshots
     double startTimeSeconds = 0.0;      // --time: the scene time of frame 0
     double fixedDtSeconds = 1.0 / 60.0; // --frames mode's time step, for reproducible replays
-    // --samples: MSAA of the window. `view` asks for 4; 1 here keeps the window's pixels
-    // those of `render`, which the window tests compare against.
+    // --samples: MSAA of the window at rest (viewer/RestingDetail.h). `view` asks for 4; 1
+    // here keeps the window's pixels those of `render`, which the window tests compare against.
     int samples = 1;
     // --save: where Ctrl+S writes the scene; default <scene name>-view.json.
     std::optional<std::filesystem::path> saveScene;
@@ -78,6 +79,7 @@ public:
     CameraController& camera() { return controller_; }
     SceneInteraction& interaction() { return interaction_; }
     LightEditor& lightEditor() { return lights_; }
+    const RestingDetail& restingDetail() const { return restingDetail_; }
     platform::Window& window() { return *window_; }
     const std::string& error() const { return error_; }
 
@@ -105,6 +107,7 @@ private:
     FrameCapture capture_;
     SceneInteraction interaction_;
     LightEditor lights_;
+    RestingDetail restingDetail_; // 1 sample and LOD while moving, full quality at rest
 
     int frameIndex_ = 0;
     double time_ = 0.0;

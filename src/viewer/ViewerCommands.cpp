@@ -23,6 +23,7 @@ template <typename... F> Overloaded(F...) -> Overloaded<F...>;
 } // namespace
 
 bool Viewer::apply(const ViewerCommand& command) {
+    restingDetail_.noteCommand(command); // a light dragged: the next frame is a moving one
     return applyToScene(command) || applyToWindow(command);
 }
 

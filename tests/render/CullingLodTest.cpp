@@ -2,6 +2,10 @@
 // draws with it. Culling must drop only what cannot be seen, LOD must depend on the view alone
 // and grow coarser with distance, and neither may change a full-detail picture.
 
+#include <cmath>
+#include <numbers>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -62,29 +66,66 @@ TEST(Culling, WorldSpheresContainTheTransformedMesh) {
     }
 }
 
+// The unit sphere's levels and their measured distances over the radius 1, as the renderer
+// keeps them.
+std::vector<float> sphereErrors() {
+    const auto levels = render::coarserLevels("sphere 48x31");
+    return render::relativeLevelErrors(geometry::makeSphere(), levels, 1.0f);
+}
+
+int levelAt(const std::vector<float>& errors, const BoundingSphere& s, const glm::mat4& p) {
+    std::vector<float> pixels;
+    for (const float e : errors) {
+        pixels.push_back(e * render::nearestRadiusPixels(s, glm::vec3(0), p, 720));
+    }
+    return render::chooseLevel(pixels);
+}
+
 TEST(Lod, TheLevelIsReproducibleAndGrowsCoarserWithDistance) {
     const glm::mat4 p = projection();
+    const std::vector<float> errors = sphereErrors();
     int previous = 0;
-    for (float distance = 2.0f; distance < 200.0f; distance *= 1.1f) {
+    for (float distance = 2.0f; distance < 2000.0f; distance *= 1.1f) {
         const BoundingSphere s{{0, 0, -distance}, 1};
-        const int level =
-            render::chooseLevel(render::projectedRadiusPixels(s, glm::vec3(0), p, 720), 4);
-        EXPECT_EQ(level,
-                  render::chooseLevel(render::projectedRadiusPixels(s, glm::vec3(0), p, 720), 4))
-            << "the same view gives the same level";
+        const int level = levelAt(errors, s, p);
+        EXPECT_EQ(level, levelAt(errors, s, p)) << "the same view gives the same level";
         EXPECT_GE(level, previous) << "at distance " << distance;
         previous = level;
     }
     EXPECT_EQ(previous, 3) << "far away, the coarsest level";
-    EXPECT_EQ(render::chooseLevel(
-                  render::projectedRadiusPixels({{0, 0, -2}, 1}, glm::vec3(0), p, 720), 4),
-              0);
-    EXPECT_EQ(render::chooseLevel(1.0f, 2), 1) << "never past the levels a mesh has";
-    EXPECT_EQ(render::chooseLevel(1.0f, 1), 0);
-    EXPECT_EQ(render::chooseLevel(
-                  render::projectedRadiusPixels({{0, 0, -0.5f}, 1}, glm::vec3(0), p, 720), 4),
-              0)
+    EXPECT_EQ(levelAt(errors, {{0, 0, -2}, 1}, p), 0);
+    EXPECT_EQ(levelAt(errors, {{0, 0, -0.5f}, 1}, p), 0)
         << "a camera inside the sphere sees it at full detail";
+    EXPECT_EQ(render::chooseLevel(std::vector<float>{0.0f}), 0) << "a mesh without levels";
+}
+
+// The bound itself: the chosen level's distance from full detail projects under half a pixel,
+// and the next coarser level's would not.
+TEST(Lod, TheChosenLevelStraysLessThanHalfAPixel) {
+    const glm::mat4 p = projection();
+    const std::vector<float> errors = sphereErrors();
+    ASSERT_EQ(errors.size(), 4u);
+    EXPECT_EQ(errors[0], 0.0f);
+    for (std::size_t k = 1; k < errors.size(); ++k) {
+        EXPECT_GT(errors[k], errors[k - 1]) << "level " << k << " is coarser";
+    }
+    // Level 1 is the 24x15 sphere: its faces' centres sink below the unit sphere by about the
+    // sagitta of its longest chord, 1 - cos(a / 2) for the equator's 2 pi / 24 and the
+    // stacks' pi / 15, and no point strays farther than a diagonal's half angle would.
+    const double equator = 2.0 * std::numbers::pi / 24, stack = std::numbers::pi / 15;
+    EXPECT_GE(errors[1], 1.0 - std::cos(std::max(equator, stack) / 2.0));
+    EXPECT_LT(errors[1], 1.0 - std::cos(std::hypot(equator, stack)));
+    for (float distance = 2.0f; distance < 2000.0f; distance *= 1.3f) {
+        const BoundingSphere s{{0, 0, -distance}, 1};
+        const float radiusPixels = render::nearestRadiusPixels(s, glm::vec3(0), p, 720);
+        const auto level = static_cast<std::size_t>(levelAt(errors, s, p));
+        if (level > 0) {
+            EXPECT_LT(errors[level] * radiusPixels, render::maxLodErrorPixels);
+        }
+        if (level + 1 < errors.size()) {
+            EXPECT_GE(errors[level + 1] * radiusPixels, render::maxLodErrorPixels);
+        }
+    }
 }
 
 TEST(Lod, ProjectedSizeIgnoresTheAspectRatio) {

@@ -5,7 +5,8 @@
 add_executable(viewer_tests
     InputReplayTest.cpp CameraControllerTest.cpp KeyBindingsTest.cpp
     ViewerTestSupport.cpp ViewerGlTest.cpp ViewerKeysGlTest.cpp ViewerCliTest.cpp
-    ViewerPickTest.cpp ViewerLightsTest.cpp)
+    ViewerPickTest.cpp ViewerLightsTest.cpp ViewerEqualsRenderTest.cpp ViewerSavedSceneTest.cpp
+    RestingDetailTest.cpp)
 target_link_libraries(viewer_tests PRIVATE
     shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
     GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)
@@ -21,6 +22,12 @@ add_test(NAME viewer_unit_tests
          COMMAND $<TARGET_FILE:viewer_tests> --gtest_filter=InputReplay*:CameraController*:KeyBindings*)
 add_test(NAME viewer_gl_tests
          COMMAND ${SHADELAB_WITH_DISPLAY} $<TARGET_FILE:viewer_tests> --gtest_filter=ViewerGl*:ViewerCli*:ViewerKeys*)
+# The window against `render` at 320x240, 640x360 and 1280x720 for four scenes: its own entry,
+# with its own time limit.
+add_test(NAME viewer_equals_render_tests
+         COMMAND ${SHADELAB_WITH_DISPLAY} $<TARGET_FILE:viewer_tests> --gtest_filter=ViewerEqualsRender*)
+set_tests_properties(viewer_equals_render_tests PROPERTIES LABELS "gl;viewer" TIMEOUT 600
+                     ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}")
 set_tests_properties(viewer_unit_tests PROPERTIES LABELS viewer)
 # The child processes (shadelab render, shadelab view) inherit the same environment.
 set_tests_properties(viewer_gl_tests PROPERTIES LABELS "gl;viewer" TIMEOUT 180
