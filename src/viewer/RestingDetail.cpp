@@ -19,7 +19,7 @@ void RestingDetail::notePanel() {
     }
 }
 
-void RestingDetail::render(render::Renderer& renderer, scene::Scene& scene,
+void RestingDetail::render(render::Renderer& renderer, const scene::Scene& scene,
                            render::DefaultFramebufferTarget& window, double timeSeconds) {
     const scene::CameraState& camera = scene.camera.state();
     // The first frame always rests: what the window does while it opens (its first resize)

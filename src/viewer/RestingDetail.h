@@ -37,7 +37,7 @@ public:
     // Draws `scene` with the renderer's own options, except that LOD is on only while moving,
     // and leaves bound the target the overlay draws into (the window, or the multisampled
     // framebuffer at rest).
-    void render(render::Renderer& renderer, scene::Scene& scene,
+    void render(render::Renderer& renderer, const scene::Scene& scene,
                 render::DefaultFramebufferTarget& window, double timeSeconds);
     // After the overlay: the resting frame resolved into the window, which is then bound.
     void present(render::DefaultFramebufferTarget& window);
