@@ -1,6 +1,7 @@
 #include "render/MeshCache.h"
 
 #include "gl/Capabilities.h"
+#include "render/Lod.h"
 #include "render/LodMeshes.h"
 
 namespace shadelab::render {
@@ -44,9 +45,17 @@ MeshCache::coarserLevels(const std::shared_ptr<const geometry::MeshData>& mesh,
     Entry& cached = entry(mesh);
     if (!cached.levelsBuilt) {
         cached.levels = render::coarserLevels(label);
+        cached.relativeErrors = relativeLevelErrors(*mesh, cached.levels, cached.bounds.radius);
         cached.levelsBuilt = true;
     }
     return cached.levels;
+}
+
+const std::vector<float>&
+MeshCache::levelErrors(const std::shared_ptr<const geometry::MeshData>& mesh,
+                       const std::string& label) {
+    coarserLevels(mesh, label);
+    return entry(mesh).relativeErrors;
 }
 
 } // namespace shadelab::render

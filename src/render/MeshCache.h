@@ -33,6 +33,10 @@ public:
     // built the first time they are asked for, so a render at full detail never pays for them.
     const std::vector<std::shared_ptr<const geometry::MeshData>>&
     coarserLevels(const std::shared_ptr<const geometry::MeshData>& mesh, const std::string& label);
+    // Each level's measured distance from full detail over the bounding radius, 0 for level 0
+    // (render/Lod.h), measured with the levels, once.
+    const std::vector<float>& levelErrors(const std::shared_ptr<const geometry::MeshData>& mesh,
+                                          const std::string& label);
 
     // How many meshes are on the GPU (for the test that passes share them).
     std::size_t size() const { return entries_.size(); }
@@ -46,6 +50,7 @@ private:
         BoundingSphere bounds;
         bool levelsBuilt = false;
         std::vector<std::shared_ptr<const geometry::MeshData>> levels; // coarser, from 1
+        std::vector<float> relativeErrors;                             // from level 0
     };
     Entry& entry(const std::shared_ptr<const geometry::MeshData>& mesh);
 

@@ -1,5 +1,7 @@
 #include "render/Renderer.h"
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -19,9 +21,17 @@ Renderer::Renderer(std::unique_ptr<ShaderSources> sources) : programs_(std::move
 const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const BoundingSphere& world,
                                        int viewportHeight) {
     const auto& levels = meshes_->coarserLevels(object.mesh, object.meshLabel);
-    const int level = chooseLevel(
-        projectedRadiusPixels(world, frame_.camera.eye, frame_.camera.projection, viewportHeight),
-        static_cast<int>(levels.size()) + 1);
+    const std::vector<float>& relative = meshes_->levelErrors(object.mesh, object.meshLabel);
+    // The coarsest level whose measured distance from full detail projects under half a pixel
+    // where the mesh is nearest the eye; the sphere carries the transform's largest scale.
+    const float radiusPixels =
+        nearestRadiusPixels(world, frame_.camera.eye, frame_.camera.projection, viewportHeight);
+    float errorPixels[4] = {};
+    const std::size_t count = std::min<std::size_t>(relative.size(), 4);
+    for (std::size_t k = 0; k < count; ++k) {
+        errorPixels[k] = relative[k] * radiusPixels;
+    }
+    const int level = chooseLevel(std::span<const float>(errorPixels, count));
     const auto& mesh = level == 0 ? object.mesh : levels[static_cast<std::size_t>(level - 1)];
     return meshes_->of(mesh, object.material.shading, rules_.layout);
 }

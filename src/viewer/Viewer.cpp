@@ -24,14 +24,14 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
       replay_(loadReplay(options_.input)), capture_({.batch = options_.frames > 0,
                                                      .panel = options_.panel,
                                                      .screenshot = options_.screenshot}),
-      time_(options_.startTimeSeconds) {
+      restingDetail_(options_.samples), time_(options_.startTimeSeconds) {
     const bool batch = options_.frames > 0;
     window_ = std::make_unique<platform::Window>(platform::Window::Options{
         .width = options_.windowSize.width,
         .height = options_.windowSize.height,
         .title = "shadelab view: " + scene.name,
         .vsync = !batch,
-        .samples = options_.samples,
+        .samples = 1, // multisampled offscreen at rest instead (viewer/RestingDetail.h)
     });
     session_ = std::make_unique<SceneSession>(std::move(scene), options_.overrides,
                                               options_.shaderDirectory);
@@ -91,12 +91,13 @@ void Viewer::frame() {
             // and Ctrl+S; the renderer itself only reads the scene.
             scene.camera.setAspectRatio(target_.aspectRatio());
             scene.placeAttachedLights(scene.worldMatrices(time_));
-            session_->renderer().render(scene, target_, time_);
+            restingDetail_.render(session_->renderer(), scene, target_, time_);
             const scene::Frame& frame = session_->renderer().lastFrame();
             interaction_.drawOverlay(scene, frame);
             gizmo_.draw(scene, interaction_.selected(), time_, frame.camera,
                         {size.width, size.height});
             lights_.drawMarkers(session_->scene(), {size.width, size.height});
+            restingDetail_.present(target_);
         } catch (const std::exception& e) {
             report(std::string(e.what()));
         }
@@ -105,6 +106,7 @@ void Viewer::frame() {
             imgui_->beginFrame(routeReplayToPanel_ ? &router_->replayedPointer() : nullptr);
             drawOverlay();
             imgui_->endFrame();
+            restingDetail_.notePanel();
         }
         settleHistory();
         capture_.afterPanel(target_, lastBatchFrame, showPanel_);

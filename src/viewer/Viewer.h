@@ -25,6 +25,7 @@
 #include "viewer/InputRouter.h"
 #include "viewer/LightEditor.h"
 #include "viewer/ObjectGizmo.h"
+#include "viewer/RestingDetail.h"
 #include "viewer/SceneInteraction.h"
 #include "viewer/SceneSession.h"
 #include "viewer/ViewerCommand.h"
@@ -41,8 +42,8 @@ struct ViewerOptions {
     bool panel = false;                 // --panel: draw the panel in --frames mode and screenshots
     double startTimeSeconds = 0.0;      // --time: the scene time of frame 0
     double fixedDtSeconds = 1.0 / 60.0; // --frames mode's time step, for reproducible replays
-    // --samples: MSAA of the window. `view` asks for 4; 1 here keeps the window's pixels
-    // those of `render`, which the window tests compare against.
+    // --samples: MSAA of the window at rest (viewer/RestingDetail.h). `view` asks for 4; 1
+    // here keeps the window's pixels those of `render`, which the window tests compare against.
     int samples = 1;
     // --save: where Ctrl+S writes the scene; default <scene name>-view.json.
     std::optional<std::filesystem::path> saveScene;
@@ -83,6 +84,7 @@ public:
     LightEditor& lightEditor() { return lights_; }
     ObjectGizmo& gizmo() { return gizmo_; }
     const EditHistory& history() const { return history_; }
+    const RestingDetail& restingDetail() const { return restingDetail_; }
     platform::Window& window() { return *window_; }
     const std::string& error() const { return error_; }
 
@@ -121,6 +123,7 @@ private:
     ObjectGizmo gizmo_;
     EditHistory history_;
     bool panelEdits_ = false; // the panel's requests being applied: they group by frame
+    RestingDetail restingDetail_; // 1 sample and LOD while moving, full quality at rest
 
     int frameIndex_ = 0;
     double time_ = 0.0;

@@ -92,6 +92,7 @@ std::string describePlacement(const scene::Object& object) {
 } // namespace
 
 bool Viewer::apply(const ViewerCommand& command) {
+    restingDetail_.noteCommand(command); // a drag: the next frame is a moving one
     if (std::holds_alternative<Undo>(command) || std::holds_alternative<Redo>(command)) {
         return stepHistory(std::holds_alternative<Undo>(command));
     }
