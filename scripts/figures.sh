@@ -37,6 +37,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$bin" pitfalls -o "$tmp/pitfalls"
 "$bin" render lights --size 640x360 -o "$tmp/scene-lights.png"
 "$bin" render textures --size 640x360 -o "$tmp/scene-textures.png"
+"$bin" render materials --size 640x360 -o "$tmp/scene-materials.png"
 "$bin" render forest --size 640x360 -o "$tmp/forest.png"
 "$bin" render forest-night --size 640x360 --time 3 -o "$tmp/forest-night.png"
 for t in 0 6 12; do
@@ -163,6 +164,20 @@ cube and the column, wood on the teapot, and one bark-and-leaves image on the tr
 The sky is a cube map of six images; it turns with the camera and never moves with it.
 
 ![Textured meshes under a cube-map sky](images/scene-textures.png)
+
+## Maps on a material
+
+`shadelab render materials --size 640x360 -o scene-materials.png`: the same bricks twice, on
+the left with their normal and roughness maps (`scenes/textures/bricks-normal.png`,
+`bricks-roughness.png`, made by `make textures`), on the right without, both lit by a sun low
+from the right, so the mortar's grooves and the bevels show on the left wall only. In front:
+a Cook-Torrance sphere whose specular map lets only a checker's light squares shine, a lamp
+whose emissive map glows unlit, a crate whose occlusion map darkens the ambient light in the
+mortar, and a tree whose bark has a normal map. The ground's grass is filtered
+anisotropically. `shadelab scenes` lists what each object shows; docs/lighting.md, "Maps",
+has the rules.
+
+![Every map on a material](images/scene-materials.png)
 
 ## The built-in scenes of the semester
 

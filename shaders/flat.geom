@@ -8,13 +8,17 @@ in vec3 vWorldPosition[];
 in vec3 vWorldNormal[];
 in vec3 vWorldTangent[];
 
+#if defined(SURFACE_UVS)
+// The texture's and the maps' uvs, per vertex (SURFACE_UVS: TEXTURED or a map).
+in vec2 vUv[];
+out vec2 gUv;
+#endif
+
 #if defined(SHADOWS)
 // The face's parts (shadows.glsl), and where each fragment looks its visibility up.
 #if defined(TEXTURED)
-in vec2 vUv[];
 flat out vec3 gK[SHADOW_PARTS];
 flat out vec3 gS[SHADOW_PARTS];
-out vec2 gUv;
 #else
 flat out vec3 gParts[SHADOW_PARTS];
 #endif
@@ -22,10 +26,8 @@ out vec3 gWorldPosition;
 flat out vec3 gFaceNormal;
 #elif defined(TEXTURED)
 // The face's K and S of C = t (.) K + S; the texel is sampled per fragment at gUv.
-in vec2 vUv[];
 flat out vec3 gK;
 flat out vec3 gS;
-out vec2 gUv;
 #else
 flat out vec3 gColor;
 #endif
@@ -58,16 +60,17 @@ void main() {
 #if defined(TEXTURED)
         gK = K;
         gS = S;
-        gUv = vUv[i];
 #else
         gParts = parts;
 #endif
 #elif defined(TEXTURED)
         gK = K;
         gS = S;
-        gUv = vUv[i];
 #else
         gColor = color;
+#endif
+#if defined(SURFACE_UVS)
+        gUv = vUv[i];
 #endif
         EmitVertex();
     }

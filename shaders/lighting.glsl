@@ -58,6 +58,15 @@ float spotFactor(int i, vec3 L) {
     return cosTheta >= cosOuter ? 1.0 : 0.0;
 }
 
+// ---- Maps: the occlusion map scales the ambient light (maps.glsl sets it per fragment) ----
+#if defined(OCCLUSION_MAP)
+float gAmbientOcclusion = 1.0;
+#define AMBIENT_LIGHT (uAmbient * gAmbientOcclusion)
+#else
+#define AMBIENT_LIGHT uAmbient
+#endif
+// ---- end of the maps section ----
+
 #if defined(SHADOWS)
 // shaders/shadows.glsl, composed after this file: the weight of light i's term at P, and of
 // the ambient term, in the part of the sum being formed (LIGHTING.md, "With shadows").
@@ -78,7 +87,7 @@ vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
     return REFLECT(m, f);
 #endif
 #else
-    vec3 color = AMBIENT(m, uAmbient);
+    vec3 color = AMBIENT(m, AMBIENT_LIGHT); // uAmbient, times an occlusion map's value
 #if defined(SHADOWS)
     color *= ambientWeight();
 #endif
@@ -107,9 +116,11 @@ vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
 
 vec3 shadeUnclamped(vec3 P, vec3 N, vec3 tangent) { return shadeWith(uMaterial, P, N, tangent); }
 
+#if defined(SURFACE_UVS)
+uniform vec2 uUvScale; // the texture's and every map's (SURFACE_UVS: TEXTURED or a map)
+#endif
 #if defined(TEXTURED)
 uniform sampler2D uTexture; // unit 0, set once after linking
-uniform vec2 uUvScale;
 
 // LIGHTING.md, "With a texture": every model is affine in the texel t, C = t (.) K + S.
 // S is the colour with rd = ra = 0, and K what rd and ra add to it.

@@ -37,19 +37,28 @@ flat in vec3 gS;
 #else
 flat in vec3 gColor;
 #endif
-#if defined(TEXTURED) && defined(SHADING_FLAT)
+#if defined(SURFACE_UVS) && defined(SHADING_FLAT)
 in vec2 gUv;
 #define SURFACE_UV gUv
-#elif defined(TEXTURED)
+#elif defined(SURFACE_UVS)
 in vec2 vUv;
 #define SURFACE_UV vUv
+#endif
+#if defined(EMISSIVE_MAP)
+uniform sampler2D uEmissiveMap; // sRGB; maps section below
 #endif
 
 void main() {
 #if defined(TEXTURED)
     vec3 texel = texture(uTexture, SURFACE_UV).rgb; // linear: the texture is sRGB8
+#elif defined(LIGHTING_MAPS)
+    vec3 texel = vec3(1.0);
 #endif
-#if defined(SHADOWS) && defined(SHADING_GOURAUD) && defined(TEXTURED)
+#if defined(LIGHTING_MAPS)
+    // Maps (maps.glsl): Phong shading only, so these programs have the Phong inputs.
+    vec3 color = shadeMapped(texel, vWorldPosition, normalize(vWorldNormal), vWorldTangent,
+                             SURFACE_UV);
+#elif defined(SHADOWS) && defined(SHADING_GOURAUD) && defined(TEXTURED)
     vec3 color = clamp(exposeAndToneMap(sumAffineParts(texel, vK, vS, vWorldPosition,
                                                        normalize(vWorldNormal))),
                        0.0, 1.0);
@@ -76,5 +85,13 @@ void main() {
 #else
     vec3 color = gColor;
 #endif
+    // ---- Maps: emission (docs/lighting.md, "Maps"), in every mode and model. Unlit, added
+    // to the displayed colour after exposure and the tone curve, then clamped again.
+#if defined(EMISSIVE_MAP)
+    color = clamp(color + uMaterial.emissive * texture(uEmissiveMap, SURFACE_UV).rgb, 0.0, 1.0);
+#elif defined(EMISSIVE)
+    color = clamp(color + uMaterial.emissive, 0.0, 1.0);
+#endif
+    // ---- end of the maps section ----
     fragColor = vec4(encodeOutput(color), 1.0);
 }

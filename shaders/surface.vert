@@ -27,9 +27,11 @@ layout(location = ATTRIB_FACE_CENTRE) in vec3 aFaceCentre;
 #if defined(TEXTURED)
 flat out vec3 gK;
 flat out vec3 gS;
-out vec2 gUv;
 #else
 flat out vec3 gColor;
+#endif
+#if defined(SURFACE_UVS)
+out vec2 gUv; // the texture's and the maps' (SURFACE_UVS: TEXTURED or a map)
 #endif
 #elif defined(SHADING_GOURAUD) && defined(SHADOWS)
 // Each shadow-casting light's term travels apart from the rest (shadows.glsl), unclamped, and
@@ -53,7 +55,7 @@ out vec3 vWorldPosition;
 out vec3 vWorldNormal;
 out vec3 vWorldTangent;
 #endif
-#if defined(TEXTURED) && !defined(FLAT_FACE_VERTICES)
+#if defined(SURFACE_UVS) && !defined(FLAT_FACE_VERTICES)
 out vec2 vUv;
 #endif
 
@@ -72,14 +74,16 @@ void main() {
     gl_Position = uProjection * uView * world;
 #if defined(FLAT_FACE_VERTICES)
     vec3 centre = (MODEL_MATRIX * vec4(aFaceCentre, 1.0)).xyz;
-#if defined(TEXTURED)
+#if defined(SURFACE_UVS)
     gUv = aUv * uUvScale;
+#endif
+#if defined(TEXTURED)
     shadeAffine(centre, normal, tangent, gK, gS);
 #else
     gColor = shade(centre, normal, tangent);
 #endif
 #else
-#if defined(TEXTURED)
+#if defined(SURFACE_UVS)
     vUv = aUv * uUvScale;
 #endif
 #endif

@@ -95,19 +95,90 @@ dvec3 wood(double u, double v) {
                     0.35 + 0.5 * ring + 0.3 * (grain - 0.5));
 }
 
-dvec3 bricks(double u, double v) {
+// Where (u, v) falls in the wall of 8 courses of 4 bricks, each course shifted by half a brick.
+struct BrickCell {
+    double x, y;   // brick units: x along the course, y the course's number plus its fraction
+    double fx, fy; // the place within the brick, each in [0, 1)
+    int row;
+    bool mortar;
+};
+
+BrickCell brickAt(double u, double v) {
     const int rows = 8, columns = 4;
     const double y = v * rows;
     const int row = static_cast<int>(y);
     const double x = u * columns + (row % 2 == 0 ? 0.0 : 0.5);
     const double fx = x - std::floor(x), fy = y - row;
-    const bool mortar = fx < 0.04 || fx > 0.96 || fy < 0.08 || fy > 0.92;
-    if (mortar) {
+    return {x, y, fx, fy, row, fx < 0.04 || fx > 0.96 || fy < 0.08 || fy > 0.92};
+}
+
+dvec3 bricks(double u, double v) {
+    const int columns = 4;
+    const BrickCell cell = brickAt(u, v);
+    const int row = cell.row;
+    const double x = cell.x;
+    if (cell.mortar) {
         return dvec3(0.35, 0.33, 0.3) * (0.8 + 0.3 * fractal(u, v, 32, 1, 3));
     }
     const double tone = latticeValue(static_cast<int>(std::floor(x)) % columns, row, 17);
     return mixColor({0.32, 0.07, 0.04}, {0.55, 0.18, 0.09}, tone) *
            (0.85 + 0.3 * fractal(u, v, 16, 2, 4));
+}
+
+// The wall's relief, in brick heights: mortar at 0, each brick's face at 1 with bevelled
+// edges and a little pitting. Its slopes make bricks-normal.png.
+double brickHeight(double u, double v) {
+    const BrickCell cell = brickAt(u, v);
+    if (cell.mortar) {
+        return 0.1 * fractal(u, v, 32, 1, 3);
+    }
+    const double edge =
+        std::min({cell.fx - 0.04, 0.96 - cell.fx, (cell.fy - 0.08) * 0.5, (0.92 - cell.fy) * 0.5});
+    const double bevel = std::clamp(edge / 0.05, 0.0, 1.0);
+    return 0.3 + 0.7 * bevel * bevel * (3 - 2 * bevel) + 0.08 * fractal(u, v, 32, 2, 7);
+}
+
+// The bark's relief: vertical furrows below v = 0.5; the leaves above are flat.
+double barkHeight(double u, double v) {
+    if (v >= 0.5) {
+        return 0.0;
+    }
+    return 0.6 * fractal(u, v * 0.25, 16, 3, 31) + 0.4 * (0.5 + 0.5 * std::sin(2 * pi * 12 * u));
+}
+
+// A tangent-space normal map of `height` (OpenGL's +y up, docs/lighting.md "Maps"), from its
+// central differences over one texel; data, so written as stored, not sRGB-encoded.
+template <typename Height>
+io::Image normalMap(int width, int height, double depth, const Height& heightAt) {
+    io::Image image(width, height);
+    const double du = 1.0 / width, dv = 1.0 / height;
+    for (int row = 0; row < height; ++row) {
+        for (int x = 0; x < width; ++x) {
+            const double u = (x + 0.5) / width, v = 1.0 - (row + 0.5) / height;
+            const double slopeU = (heightAt(u + du, v) - heightAt(u - du, v)) / (2 * du);
+            const double slopeV = (heightAt(u, v + dv) - heightAt(u, v - dv)) / (2 * dv);
+            const dvec3 n = glm::normalize(dvec3(-depth * slopeU, -depth * slopeV, 1.0));
+            const auto byte = [](double c) {
+                return static_cast<std::uint8_t>(std::lround(127.5 * (c + 1.0)));
+            };
+            image.set(x, row, {byte(n.x), byte(n.y), byte(n.z), 255});
+        }
+    }
+    return image;
+}
+
+// A data map (a roughness map's red channel), written as stored.
+template <typename ValueAt> io::Image dataMap(int width, int height, const ValueAt& valueAt) {
+    io::Image image(width, height);
+    for (int row = 0; row < height; ++row) {
+        for (int x = 0; x < width; ++x) {
+            const double u = (x + 0.5) / width, v = 1.0 - (row + 0.5) / height;
+            const auto g =
+                static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(valueAt(u, v), 0.0, 1.0)));
+            image.set(x, row, {g, g, g, 255});
+        }
+    }
+    return image;
 }
 
 // The tree's and bush's atlas: bark below v = 0.5, leaves above (geometry/Plants.h).
@@ -223,6 +294,17 @@ const std::vector<GeneratedTexture>& generatedTextures() {
             {"textures/ground.png", [] { return paint(128, 128, grass); }},
             {"textures/wood.png", [] { return paint(128, 128, wood); }},
             {"textures/bricks.png", [] { return paint(128, 128, bricks); }},
+            // A roughness map multiplies the model's own parameter (docs/lighting.md, "Maps"):
+            // for the blinn bricks of the materials scene h, so the faces keep a third of it
+            // and the mortar almost none.
+            {"textures/bricks-normal.png", [] { return normalMap(128, 128, 0.02, brickHeight); }},
+            {"textures/bricks-roughness.png",
+             [] {
+                 return dataMap(128, 128, [](double u, double v) {
+                     return brickAt(u, v).mortar ? 0.05 : 0.25 + 0.2 * fractal(u, v, 16, 2, 5);
+                 });
+             }},
+            {"textures/plant-normal.png", [] { return normalMap(64, 64, 0.015, barkHeight); }},
             {"textures/plant.png", [] { return paint(64, 64, plant); }},
             {"textures/earth.png", [] { return paint(128, 64, earth); }},
             {"textures/mars.png", [] { return paint(128, 64, mars); }},

@@ -20,6 +20,13 @@ int scenesCommand(const Args& args) {
         std::printf("%-14s %4dx%-4d %3zu object(s), %2zu light(s)  %s\n",
                     std::string(builtin.name).c_str(), s.size.width, s.size.height,
                     s.objects.size(), s.lights.lights().size(), s.description.c_str());
+        // Objects that say what they show (the materials scene's), one line each.
+        for (const scene::Object& object : s.objects) {
+            if (!object.description.empty()) {
+                std::printf("%-14s   %s: %s\n", "", object.name.c_str(),
+                            object.description.c_str());
+            }
+        }
     }
     return 0;
 }

@@ -4,7 +4,7 @@
 add_library(shadelab_figures STATIC
     Drawing.cpp Font.cpp Raster.cpp SvgWriter.cpp PlotText.cpp
     ShininessPlot.cpp LobePlot.cpp MaterialOptions.cpp
-    ContactSheet.cpp CellMaterials.cpp CompareFigure.cpp SweepFigure.cpp Pitfalls.cpp ShadowPitfalls.cpp IndexHtml.cpp
+    ContactSheet.cpp CellMaterials.cpp CompareFigure.cpp SweepFigure.cpp Pitfalls.cpp ShadowPitfalls.cpp FilterPitfall.cpp IndexHtml.cpp
     CommandSupport.cpp SlideOptions.cpp CompareCommand.cpp SweepCommand.cpp PlotCommand.cpp PitfallsCommand.cpp)
 target_include_directories(shadelab_figures PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_figures

@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "figures/ContactSheet.h"
+#include "figures/FilterPitfall.h"
 #include "figures/Raster.h"
 #include "figures/ShadowPitfalls.h"
 #include "scene/SceneLoader.h"
@@ -330,6 +331,8 @@ std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font
     for (PitfallFigure& figure : renderShadowPitfalls(renderer, font, panelSize, samples)) {
         figures.push_back(std::move(figure));
     }
+    // (m), texture filtering, has its own file too.
+    figures.push_back(renderFilterPitfall(renderer, font, panelSize, samples));
     return figures;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// The lecture's classic mistakes (a)-(g) and the shadow maps' (h)-(l), each rendered for real with
-// the mistake in place (render/Teaching.h, Camera::setProjectionOverride) beside the same scene
-// done right.
+// The lecture's classic mistakes (a)-(g), the shadow maps' (h)-(l) and texture filtering's (m),
+// each rendered for real with the mistake in place (render/Teaching.h,
+// Camera::setProjectionOverride, a texture's "filter") beside the same scene done right.
 
 #include <string>
 #include <vector>
@@ -22,7 +22,7 @@ struct PitfallPanel {
 };
 
 struct PitfallFigure {
-    char letter;         // 'a' .. 'l', as in the issues and the lecture notes
+    char letter;         // 'a' .. 'm', as in the issues and the lecture notes
     std::string slug;    // file name stem, e.g. "a-no-depth-test"
     std::string title;   // e.g. "(a) The depth test is off"
     std::string caption; // one line for index.html and under the figure
@@ -32,7 +32,7 @@ struct PitfallFigure {
 
 inline constexpr scene::ImageSize defaultPanelSize{300, 210};
 
-// Renders all twelve, with `samples` MSAA samples per pixel. The renderer's teaching mistakes
+// Renders all thirteen, with `samples` MSAA samples per pixel. The renderer's teaching mistakes
 // are back to none afterwards, also when a render throws.
 std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font& font,
                                           scene::ImageSize panelSize = defaultPanelSize,

@@ -12,6 +12,9 @@ struct Capabilities {
     bool geometryShaders = true;
     // glReadPixels of GL_DEPTH_COMPONENT (the world point of a pick); absent from WebGL2.
     bool depthReadback = true;
+    // GL_TEXTURE_MAX_ANISOTROPY where the driver has it; WebGL2 only through an extension
+    // that the page does not enable, so there "anisotropic" is trilinear.
+    bool anisotropicFiltering = true;
     // "#version 330 core", or "#version 300 es" with precision qualifiers.
     std::string_view glslHeader = "#version 330 core\n";
 };

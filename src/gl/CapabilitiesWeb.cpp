@@ -10,6 +10,7 @@ Capabilities platformCapabilities() {
     Capabilities web;
     web.geometryShaders = false;
     web.depthReadback = false;
+    web.anisotropicFiltering = false;
     web.glslHeader = "#version 300 es\n"
                      "precision highp float;\n"
                      "precision highp int;\n"

@@ -1,6 +1,18 @@
 #include "gl/Texture.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "gl/Capabilities.h"
+
+// The enums of GL 4.6 and of the EXT/ARB extensions (the same values), which the 3.3 headers
+// may not name.
+#ifndef GL_TEXTURE_MAX_ANISOTROPY
+#define GL_TEXTURE_MAX_ANISOTROPY 0x84FE
+#endif
+#ifndef GL_MAX_TEXTURE_MAX_ANISOTROPY
+#define GL_MAX_TEXTURE_MAX_ANISOTROPY 0x84FF
+#endif
 
 namespace shadelab::gl {
 
@@ -18,25 +30,83 @@ static GLuint createTexture() {
 }
 
 static GLint wrapMode(Wrap wrap) {
-    return wrap == Wrap::Repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+    switch (wrap) {
+    case Wrap::Repeat:
+        return GL_REPEAT;
+    case Wrap::ClampToEdge:
+        return GL_CLAMP_TO_EDGE;
+    case Wrap::MirroredRepeat:
+        return GL_MIRRORED_REPEAT;
+    }
+    return GL_REPEAT;
+}
+
+float maxAnisotropy() {
+    if (!capabilities().anisotropicFiltering) {
+        return 1.0f;
+    }
+#if defined(__EMSCRIPTEN__)
+    return 1.0f;
+#else
+    if (epoxy_gl_version() < 46 && !epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") &&
+        !epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic")) {
+        return 1.0f;
+    }
+    GLfloat most = 1.0f;
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &most);
+    return std::max(most, 1.0f);
+#endif
+}
+
+// The min and mag filters of each Filter, and whether it reads mipmaps.
+static void applyFiltering(const Filtering& filtering) {
+    const bool nearest = filtering.filter == Filter::Nearest;
+    const bool mipmapped =
+        filtering.filter == Filter::Trilinear || filtering.filter == Filter::Anisotropic;
+    if (mipmapped) {
+        glGenerateMipmap(GL_TEXTURE_2D);
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                    nearest     ? GL_NEAREST
+                    : mipmapped ? GL_LINEAR_MIPMAP_LINEAR
+                                : GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, nearest ? GL_NEAREST : GL_LINEAR);
+    const float most = maxAnisotropy();
+    if (filtering.filter == Filter::Anisotropic && most > 1.0f) {
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY,
+                        std::clamp(filtering.anisotropy, 1.0f, most));
+    }
 }
 
 Texture::Texture(GLenum target) : handle_(createTexture()), target_(target) {}
 
 // glTexImage2D rather than immutable storage: glTexStorage2D is GL 4.2, and the 3.3 fallback
 // context must load the same textures.
-Texture Texture::srgb2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT) {
+Texture Texture::srgb2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT,
+                        Filtering filtering) {
+    return image2D(GL_SRGB8_ALPHA8, width, height, rgba, wrapS, wrapT, filtering);
+}
+
+Texture Texture::linear2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT,
+                          Filtering filtering) {
+    return image2D(GL_RGBA8, width, height, rgba, wrapS, wrapT, filtering);
+}
+
+Texture Texture::image2D(GLint internalFormat, int width, int height, const std::uint8_t* rgba,
+                         Wrap wrapS, Wrap wrapT, Filtering filtering) {
+    // Made while a draw's other textures are bound (a material's maps): the active unit's
+    // binding is put back afterwards, not left at 0, or that unit would sample nothing.
+    GLint previous = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
     Texture texture(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+    glTexImage2D(GL_TEXTURE_2D, 0, internalFormat, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  rgba);
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    applyFiltering(filtering);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrapMode(wrapS));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrapMode(wrapT));
-    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
     return texture;
 }
 

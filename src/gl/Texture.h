@@ -16,13 +16,30 @@ namespace detail {
 void deleteTexture(GLuint id);
 }
 
-enum class Wrap { Repeat, ClampToEdge };
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+// Nearest and linear read the base level only (no mipmaps are made); trilinear blends two
+// mipmap levels; anisotropic is trilinear with GL_TEXTURE_MAX_ANISOTROPY set.
+enum class Filter { Nearest, Linear, Trilinear, Anisotropic };
+
+struct Filtering {
+    Filter filter = Filter::Trilinear;
+    float anisotropy = 1.0f; // anisotropic only; capped at maxAnisotropy()
+};
+
+// GL_MAX_TEXTURE_MAX_ANISOTROPY, or 1 where the driver has no anisotropic filtering (GL 4.6
+// core, or the ARB or EXT extension; WebGL2 leaves it out, gl/Capabilities.h).
+float maxAnisotropy();
 
 class Texture {
 public:
     // rgba holds width x height texels, the first row being t = 0 (the bottom of a picture).
-    // Mipmaps are generated; filtering is trilinear.
-    static Texture srgb2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT);
+    // Mipmaps are generated where the filter reads them.
+    static Texture srgb2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT,
+                          Filtering filtering = {});
+    // The same for data, not colour (a normal, roughness or occlusion map): GL_RGBA8, each
+    // texel read as stored, with no sRGB decode.
+    static Texture linear2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT,
+                            Filtering filtering = {});
     // Six square faces of `side` texels in GL's order (+x, -x, +y, -y, +z, -z); each face's
     // first row is t = 0 in GL's cube-map convention. Clamped at the face edges.
     static Texture srgbCube(int side, const std::array<const std::uint8_t*, 6>& faces);
@@ -34,6 +51,8 @@ public:
 
 private:
     Texture(GLenum target);
+    static Texture image2D(GLint internalFormat, int width, int height, const std::uint8_t* rgba,
+                           Wrap wrapS, Wrap wrapT, Filtering filtering);
     Handle<detail::deleteTexture> handle_;
     GLenum target_;
 };

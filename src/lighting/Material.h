@@ -40,6 +40,11 @@ struct Material {
     float nu = 10.0f;  // Ashikhmin-Shirley exponent along the tangent, >= 0
     float nv = 100.0f; // Ashikhmin-Shirley exponent along the bitangent, >= 0
 
+    // Surface rows that no model's formula reads, so no model lists them and presets keep them
+    // (docs/lighting.md, "Maps"): every model, every mode.
+    glm::vec3 emissive{0.0f};    // added to the displayed colour, unlit; times an emissiveMap
+    float normalStrength = 1.0f; // scales a normal map's tangent-plane tilt, in [0, 8]
+
 #ifdef SHADELAB_TEST_PARAMETER
     float testGloss = 0.25f; // only in the build of tests/parameter-row (lighting/Parameters.cpp)
 #endif

@@ -117,6 +117,21 @@ const Parameter table[] = {
      .valid = {},
      .slider = {.min = 0.0f, .max = 1000.0f, .logarithmic = true},
      .scalar = &M::nv},
+    // Surface rows, read by every model and listed by none (docs/lighting.md, "Maps").
+    {.key = "emissive",
+     .label = "emissive",
+     .doc = "light the surface gives off, added unlit to its colour (times an emissiveMap)",
+     .kind = K::Colour,
+     .valid = {},
+     .slider = {},
+     .colour = &M::emissive},
+    {.key = "normalStrength",
+     .label = "normal strength",
+     .doc = "how far a normalMap tilts the normal: 0 flat, 1 as the map is",
+     .kind = K::Scalar,
+     .valid = {.min = 0.0, .max = 8.0},
+     .slider = {.min = 0.0f, .max = 2.0f},
+     .scalar = &M::normalStrength},
 #ifdef SHADELAB_TEST_PARAMETER
     // Only in the build of tests/parameter-row: proves that a row is all a parameter needs.
     {.key = "testGloss",

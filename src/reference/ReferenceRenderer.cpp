@@ -305,8 +305,10 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                        &verts[indices[hit.triangle + 2]]};
             const dvec3& b = hit.barycentric;
             const ShadedPixel shaded = shadePixel(ctx, object, v, b);
-            out.image.set(x, y,
-                          quantise(lighting::toDisplay(glm::clamp(shaded.color, 0.0, 1.0), srgb)));
+            // Emission joins the displayed colour (shaders/surface.frag, the maps section).
+            const dvec3 shown =
+                glm::clamp(glm::clamp(shaded.color, 0.0, 1.0) + shaded.emitted, 0.0, 1.0);
+            out.image.set(x, y, quantise(lighting::toDisplay(shown, srgb)));
             out.shadowed[static_cast<std::size_t>(y * width + x)] = shaded.blocked;
             out.objectIds[static_cast<std::size_t>(y * width + x)] = hit.object;
             // In flat shading the colour jumps across every edge. A centre this close to the

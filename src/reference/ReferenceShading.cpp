@@ -10,6 +10,7 @@
 #include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
 #include "lighting/Spot.h"
+#include "reference/MapShading.h"
 #include "reference/ShadowRays.h"
 #include "reference/TextureSampling.h"
 
@@ -25,6 +26,7 @@ using glm::dvec3;
 struct Selection {
     int part = -1;
     std::uint8_t blocked = 0;
+    double occlusion = 1.0; // an occlusion map's value: it multiplies the ambient light
     bool takes(const PlacedLight& light) const {
         if (part < 0) {
             return light.shadowSlot < 0 || (blocked & (1u << light.shadowSlot)) == 0;
@@ -63,7 +65,7 @@ dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, co
         samples.push_back({L, light.color * factor});
     }
     return lighting::evaluate(material, point, samples,
-                              selection.part <= 0 ? ctx.ambient : dvec3(0.0));
+                              selection.part <= 0 ? ctx.ambient * selection.occlusion : dvec3(0.0));
 }
 
 // LIGHTING.md, "With a texture": C = t (.) K + S, with S the colour at rd = ra = 0 and K
@@ -183,18 +185,27 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
     if (ctx.shadows) {
         out.blocked = blockedAt(ctx, P);
     }
-    const Selection lit{-1, out.blocked};
+    Selection lit{-1, out.blocked};
+    const glm::dvec2 uv = b[0] * v[0]->uv + b[1] * v[1]->uv + b[2] * v[2]->uv;
+    out.emitted = emittedAt(object, uv); // every mode: unlit, after the display transform
     AffineColor affine;
     switch (material.shading) {
     case lighting::Shading::Phong: {
-        const dvec3 N =
-            glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal);
+        dvec3 N = glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal);
         const dvec3 T = b[0] * v[0]->tangent + b[1] * v[1]->tangent + b[2] * v[2]->tangent;
+        lighting::Material mapped = material;
+        if (hasLightingMaps(object)) {
+            // The maps act per pixel in Phong shading only (docs/lighting.md, "Maps").
+            const MappedPoint point = applyLightingMaps(object, v, uv, N, T);
+            mapped = point.material;
+            N = point.N;
+            lit.occlusion = point.occlusion;
+        }
         if (!textured) {
-            out.color = shadeAt(ctx, material, P, N, T, lit);
+            out.color = shadeAt(ctx, mapped, P, N, T, lit);
             return out;
         }
-        affine = shadeAffine(ctx, material, P, N, T, lit);
+        affine = shadeAffine(ctx, mapped, P, N, T, lit);
         break;
     }
     case lighting::Shading::Gouraud: {
@@ -251,8 +262,7 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
         out.color = affine.S; // with shadows, the untextured parts sum in S
         return out;
     }
-    const glm::dvec2 uv = b[0] * v[0]->uv + b[1] * v[1]->uv + b[2] * v[2]->uv;
-    const dvec3 texel = sampleSurface(object.texture.texture->image, uv);
+    const dvec3 texel = sampleSurface(object.texture.texture->image, uv, object.texture.sampling);
     out.color = texel * affine.K + affine.S;
     return out;
 }

@@ -49,6 +49,7 @@ std::vector<PlacedLight> placeLights(const scene::Scene& scene,
 
 struct ShadedPixel {
     glm::dvec3 color{0.0};    // unclamped
+    glm::dvec3 emitted{0.0};  // added to the displayed colour, then clamped (MapShading.h)
     std::uint8_t blocked = 0; // bit k: shadow-casting light k is blocked at the pixel's point
 };
 

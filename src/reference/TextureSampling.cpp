@@ -9,18 +9,27 @@
 namespace shadelab::reference {
 namespace {
 
-enum class Wrap { Repeat, Clamp };
+using Wrap = scene::TextureWrap;
 
+// The GL specification's wrap of an integer texel index ("Texture Minification"): repeat is
+// i mod size; mirror runs i mod 2·size forwards and then backwards.
 int wrapIndex(int i, int size, Wrap wrap) {
     if (wrap == Wrap::Clamp) {
         return std::clamp(i, 0, size - 1);
     }
-    const int m = i % size;
-    return m < 0 ? m + size : m;
+    const int period = wrap == Wrap::Mirror ? 2 * size : size;
+    int m = i % period;
+    m = m < 0 ? m + period : m;
+    return m < size ? m : period - 1 - m;
 }
 
-glm::dvec3 texel(const io::Image& image, int x, int row) {
+// Colour images are sRGB-encoded; data maps (normal, roughness, occlusion) are read as stored,
+// as GL's RGBA8 does: value / 255. Decoded before filtering, as the GPU does.
+glm::dvec3 texel(const io::Image& image, int x, int row, bool srgb = true) {
     const io::Rgba c = image.at(x, row);
+    if (!srgb) {
+        return glm::dvec3(c.r, c.g, c.b) / 255.0;
+    }
     return {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)};
 }
 
@@ -28,7 +37,7 @@ glm::dvec3 texel(const io::Image& image, int x, int row) {
 // `topRowIsT0` says which image row holds t = 0: the top for cube faces, the bottom for 2D
 // textures (whose rows go up bottom first).
 glm::dvec3 bilinear(const io::Image& image, double s, double t, Wrap wrapS, Wrap wrapT,
-                    bool topRowIsT0) {
+                    bool topRowIsT0, bool srgb = true) {
     const int w = image.width(), h = image.height();
     const double x = s * w - 0.5, y = t * h - 0.5;
     const double x0f = std::floor(x), y0f = std::floor(y);
@@ -37,10 +46,18 @@ glm::dvec3 bilinear(const io::Image& image, double s, double t, Wrap wrapS, Wrap
     auto at = [&](int i, int j) {
         const int col = wrapIndex(i, w, wrapS);
         const int glRow = wrapIndex(j, h, wrapT);
-        return texel(image, col, topRowIsT0 ? glRow : h - 1 - glRow);
+        return texel(image, col, topRowIsT0 ? glRow : h - 1 - glRow, srgb);
     };
     return (1 - fx) * (1 - fy) * at(x0, y0) + fx * (1 - fy) * at(x0 + 1, y0) +
            (1 - fx) * fy * at(x0, y0 + 1) + fx * fy * at(x0 + 1, y0 + 1);
+}
+
+// GL_NEAREST: the texel whose square holds (s, t), rows as in bilinear.
+glm::dvec3 nearest(const io::Image& image, double s, double t, Wrap wrap, bool srgb) {
+    const int w = image.width(), h = image.height();
+    const int col = wrapIndex(static_cast<int>(std::floor(s * w)), w, wrap);
+    const int glRow = wrapIndex(static_cast<int>(std::floor(t * h)), h, wrap);
+    return texel(image, col, h - 1 - glRow, srgb);
 }
 
 } // namespace
@@ -50,8 +67,28 @@ double srgbToLinear(std::uint8_t encoded) {
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
-glm::dvec3 sampleSurface(const io::Image& image, const glm::dvec2& uv) {
-    return bilinear(image, uv.x, uv.y, Wrap::Repeat, Wrap::Repeat, false);
+namespace {
+
+// A material's texture or map, decoded from sRGB or not.
+glm::dvec3 sample2D(const io::Image& image, const glm::dvec2& uv, const scene::Sampling& sampling,
+                    bool srgb) {
+    if (sampling.filter == scene::TextureFilter::Nearest) {
+        return nearest(image, uv.x, uv.y, sampling.wrap, srgb);
+    }
+    // Magnified, linear, trilinear and anisotropic all read the base level bilinearly.
+    return bilinear(image, uv.x, uv.y, sampling.wrap, sampling.wrap, false, srgb);
+}
+
+} // namespace
+
+glm::dvec3 sampleSurface(const io::Image& image, const glm::dvec2& uv,
+                         const scene::Sampling& sampling) {
+    return sample2D(image, uv, sampling, true);
+}
+
+glm::dvec3 sampleData(const io::Image& image, const glm::dvec2& uv,
+                      const scene::Sampling& sampling) {
+    return sample2D(image, uv, sampling, false);
 }
 
 glm::dvec3 sampleDome(const io::Image& image, const glm::dvec2& uv) {

@@ -19,8 +19,13 @@ namespace shadelab::reference {
 // The sRGB decode of one 8-bit value.
 double srgbToLinear(std::uint8_t encoded);
 
-// A material's texture at uv: (0, 0) is the image's bottom-left corner; repeat in u and v.
-glm::dvec3 sampleSurface(const io::Image& image, const glm::dvec2& uv);
+// A material's texture at uv: (0, 0) is the image's bottom-left corner; wrapped and filtered
+// as `sampling` says (nearest, or bilinear for the other filters, which agree when magnified).
+glm::dvec3 sampleSurface(const io::Image& image, const glm::dvec2& uv,
+                         const scene::Sampling& sampling = {});
+// The same for a data map (normal, roughness, occlusion): texel bytes / 255, no sRGB decode.
+glm::dvec3 sampleData(const io::Image& image, const glm::dvec2& uv,
+                      const scene::Sampling& sampling);
 // An equirectangular sky at uv: repeat around in u, clamped at the poles in v.
 glm::dvec3 sampleDome(const io::Image& image, const glm::dvec2& uv);
 // A cube map in direction d, with GL's face selection and per-face coordinates, clamped at the

@@ -14,7 +14,7 @@ add_custom_command(
 
 add_library(shadelab_render STATIC
     ShaderSources.cpp ShaderComposer.cpp LightingProgram.cpp ProgramLibrary.cpp GpuMesh.cpp
-    RenderTarget.cpp Renderer.cpp TextureCache.cpp SkyPass.cpp PickPass.cpp
+    RenderTarget.cpp Renderer.cpp TextureCache.cpp SurfaceMaps.cpp SkyPass.cpp PickPass.cpp
     UniformBlocks.cpp SharedUniforms.cpp ViewFrustum.cpp Lod.cpp LodMeshes.cpp ClosedMeshes.cpp
     DrawList.cpp InstanceBuffer.cpp MaterialBlock.cpp ShadowFitting.cpp ShadowBlock.cpp ShadowPass.cpp
     FacedMesh.cpp ${SHADELAB_EMBEDDED_SHADERS})

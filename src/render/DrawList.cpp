@@ -20,7 +20,8 @@ void sortDrawItems(std::vector<DrawItem>& items) {
 bool drawTogether(const DrawItem& a, const DrawItem& b, const std::vector<scene::Object>& objects) {
     return a.program == b.program && a.material == b.material && a.texture == b.texture &&
            a.mesh == b.mesh && a.cullBackFaces == b.cullBackFaces &&
-           objects[a.object].texture.uvScale == objects[b.object].texture.uvScale;
+           objects[a.object].texture.uvScale == objects[b.object].texture.uvScale &&
+           objects[a.object].maps == objects[b.object].maps;
 }
 
 int MaterialIds::of(const lighting::Material& m) {

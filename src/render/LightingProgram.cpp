@@ -8,6 +8,7 @@
 #include "render/MaterialBlock.h"
 #include "render/ShaderComposer.h"
 #include "render/SharedUniforms.h"
+#include "render/SurfaceMaps.h"
 #include "scene/Transform.h"
 
 namespace shadelab::render {
@@ -48,6 +49,20 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
         // The sampler's unit is the program's own business, fixed once like its attributes.
         program_.use();
         gl::Program::set(at("uTexture"), static_cast<int>(textureUnit));
+    }
+    // Each map's sampler reads its own unit; a map the shading mode leaves out has no uniform.
+    const std::pair<const char*, GLuint> mapSamplers[] = {{"uNormalMap", mapUnit::normal},
+                                                          {"uSpecularMap", mapUnit::specular},
+                                                          {"uRoughnessMap", mapUnit::roughness},
+                                                          {"uOcclusionMap", mapUnit::occlusion},
+                                                          {"uEmissiveMap", mapUnit::emissive}};
+    if (variant.maps != 0) {
+        program_.use();
+        for (const auto& [name, unit] : mapSamplers) {
+            if (const GLint location = at(name); location >= 0) {
+                gl::Program::set(location, static_cast<int>(unit));
+            }
+        }
     }
 }
 
@@ -91,6 +106,14 @@ void LightingProgram::setMaterial(const lighting::Material& m) {
 
 void LightingProgram::setTexture(const gl::Texture& texture, const glm::vec2& uvScale) {
     texture.bind(textureUnit);
+    upload(uvScale_, uvScale);
+}
+
+void LightingProgram::bindMap(GLuint unit, const gl::Texture& texture) {
+    texture.bind(unit);
+}
+
+void LightingProgram::setUvScale(const glm::vec2& uvScale) {
     upload(uvScale_, uvScale);
 }
 

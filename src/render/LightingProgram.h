@@ -40,6 +40,10 @@ public:
     // Textured programs only: binds `texture` to the program's own unit, and the uv scale.
     void setTexture(const gl::Texture& texture, const glm::vec2& uvScale);
     bool isTextured() const { return textured_; }
+    // Programs with maps (ShaderVariant::maps): binds one map's texture to its unit
+    // (render/SurfaceMaps.h, mapUnit), and the uv scale that the texture and maps share.
+    void bindMap(GLuint unit, const gl::Texture& texture);
+    void setUvScale(const glm::vec2& uvScale);
 
     // The unit a textured program samples its surface texture from (set once, after linking).
     static constexpr GLuint textureUnit = 0;

@@ -1,5 +1,7 @@
 #include "render/Renderer.h"
 
+#include "render/SurfaceMaps.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -10,6 +12,7 @@
 #include "render/DrawList.h"
 #include "render/Lod.h"
 #include "render/LodMeshes.h"
+#include "render/SurfaceMaps.h"
 #include "scene/Transform.h"
 
 namespace shadelab::render {
@@ -123,9 +126,11 @@ void Renderer::render(scene::Scene& scene, RenderTarget& target, double timeSeco
     }
 }
 
-ShaderVariant Renderer::variant(bool textured, bool instanced) const {
+ShaderVariant Renderer::variant(const scene::Object& object, bool instanced) const {
+    const bool textured = static_cast<bool>(object.texture);
     ShaderVariant v = instanced ? instancedVariant(textured) : shaderVariantOf(mistakes_, textured);
     v.shadows = shadowsOn_;
+    v.maps = mapBitsOf(object); // render/SurfaceMaps.h: maps and emission
     return v;
 }
 
@@ -134,8 +139,9 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
     program.setDisplayTransform(display_);
     program.setMaterial(object.material);
     if (object.texture) {
-        program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);
+        program.setTexture(textures_.surface(object.texture), object.texture.uvScale);
     }
+    bindSurfaceMaps(program, textures_, object);
 }
 
 void Renderer::drawObject(LightingProgram& program, const scene::Object& object,
@@ -155,8 +161,8 @@ void Renderer::drawNaive(const scene::Scene& scene, const std::vector<glm::mat4>
             continue; // a group: it only carries its children
         }
         ++stats_.objects;
-        LightingProgram& program = programs_.get(object.material.model, object.material.shading,
-                                                 variant(static_cast<bool>(object.texture), false));
+        LightingProgram& program =
+            programs_.get(object.material.model, object.material.shading, variant(object, false));
         program.use();
         ++stats_.programSwitches;
         drawObject(program, object, world[i], gpuMesh(object.mesh, object.material.shading), srgb);
@@ -191,10 +197,10 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
         }
         const bool textured = static_cast<bool>(object.texture);
         DrawItem item;
-        item.program = &programs_.get(object.material.model, object.material.shading,
-                                      variant(textured, false));
+        item.program =
+            &programs_.get(object.material.model, object.material.shading, variant(object, false));
         item.material = materials.of(object.material);
-        item.texture = textured ? &textures_.surface(object.texture.texture) : nullptr;
+        item.texture = textured ? &textures_.surface(object.texture) : nullptr;
         item.mesh = options_.levelOfDetail
                         ? &levelOfDetail(object, bounds.world, camera, viewportHeight)
                         : &gpuMesh(object.mesh, object.material.shading);
@@ -226,7 +232,7 @@ void Renderer::drawSorted(const scene::Scene& scene, const std::vector<glm::mat4
         const scene::Object& object = scene.objects[item.object];
         LightingProgram& program =
             end - first > 1 ? programs_.get(object.material.model, object.material.shading,
-                                            variant(static_cast<bool>(object.texture), true))
+                                            variant(object, true))
                             : *item.program;
         if (&program != current) {
             program.use();

@@ -87,7 +87,7 @@ private:
     // What every draw of `object` sets before it draws: output, display transform, material
     // and texture (each skipped by the program when unchanged).
     // The program variant of a draw this frame: textured, instanced, with shadows.
-    ShaderVariant variant(bool textured, bool instanced) const;
+    ShaderVariant variant(const scene::Object& object, bool instanced) const;
     void setSurface(LightingProgram& program, const scene::Object& object, bool srgb);
     // Draws items [first, end), which drawTogether() grouped, as one instanced draw.
     void drawInstanced(LightingProgram& program, const scene::Scene& scene,

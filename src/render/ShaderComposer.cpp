@@ -7,6 +7,7 @@
 #include "lighting/Registry.h"
 #include "render/AttributeLocations.h"
 #include "render/MaterialBlock.h"
+#include "render/SurfaceMaps.h"
 #include "render/UniformBlocks.h"
 
 namespace shadelab::render {
@@ -91,6 +92,10 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     if (variant.textured) {
         out.text += "#define TEXTURED\n";
     }
+    // Maps and emission (render/SurfaceMaps.h); nothing at all for a material without them.
+    out.text += mapDefines(variant.maps, model, shading, variant.textured);
+    const bool lightingMaps = shading == lighting::Shading::Phong &&
+                              (variant.maps & mapBit::lighting) != 0 && stage == GL_FRAGMENT_SHADER;
     if (variant.instanced) {
         out.text += "#define INSTANCED\n";
         out.text +=
@@ -113,8 +118,10 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     appendGenerated(out, "<MaterialBlock from lighting/Parameters.cpp>", materialBlockGlsl());
     for (std::string_view file :
          {std::string_view("models.glsl"), std::string_view("output.glsl"),
-          std::string_view("lighting.glsl"), std::string_view("shadows.glsl"), stageFile(stage)}) {
-        if (file == "shadows.glsl" && !variant.shadows) {
+          std::string_view("lighting.glsl"), std::string_view("shadows.glsl"),
+          std::string_view("maps.glsl"), stageFile(stage)}) {
+        if ((file == "shadows.glsl" && !variant.shadows) ||
+            (file == "maps.glsl" && !lightingMaps)) {
             continue;
         }
         appendFile(out, sources, file);

@@ -39,6 +39,9 @@ struct ShaderVariant {
     // A light casts shadows: the SHADOWS variant reads the maps (shaders/shadows.glsl). A scene
     // without one never compiles it, so it renders exactly as before shadows existed.
     bool shadows = false;
+    // The material's maps and emission (render/SurfaceMaps.h, MapBit): each bound map and the
+    // EMISSIVE sum are compiled in only where used, so a material without them is unchanged.
+    std::uint8_t maps = 0;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 

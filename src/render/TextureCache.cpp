@@ -22,35 +22,67 @@ std::vector<std::uint8_t> bottomRowFirst(const io::Image& image) {
     return flipped;
 }
 
+// The GL names of a texture's scene-file sampling.
+gl::Wrap glWrap(scene::TextureWrap wrap) {
+    switch (wrap) {
+    case scene::TextureWrap::Repeat:
+        return gl::Wrap::Repeat;
+    case scene::TextureWrap::Clamp:
+        return gl::Wrap::ClampToEdge;
+    case scene::TextureWrap::Mirror:
+        return gl::Wrap::MirroredRepeat;
+    }
+    return gl::Wrap::Repeat;
+}
+
+gl::Filtering glFiltering(const scene::Sampling& sampling) {
+    static constexpr gl::Filter filters[] = {gl::Filter::Nearest, gl::Filter::Linear,
+                                             gl::Filter::Trilinear, gl::Filter::Anisotropic};
+    return {filters[static_cast<int>(sampling.filter)], sampling.anisotropy};
+}
+
 } // namespace
 
-const gl::Texture* TextureCache::find(const std::shared_ptr<const scene::Texture>& texture,
-                                      Use use) {
-    const auto it = textures_.find({texture.get(), use});
+const gl::Texture* TextureCache::find(const Key& key,
+                                      const std::shared_ptr<const scene::Texture>& texture) {
+    const auto it = textures_.find(key);
     if (it == textures_.end() || it->second.source.lock() != texture) {
         return nullptr;
     }
     return it->second.texture.get();
 }
 
-const gl::Texture& TextureCache::surface(const std::shared_ptr<const scene::Texture>& texture) {
-    if (const gl::Texture* cached = find(texture, Use::Surface)) {
+const gl::Texture& TextureCache::surface(const scene::SurfaceTexture& surface) {
+    return image(surface, Use::Surface);
+}
+
+const gl::Texture& TextureCache::data(const scene::SurfaceTexture& surface) {
+    return image(surface, Use::Data);
+}
+
+const gl::Texture& TextureCache::image(const scene::SurfaceTexture& surface, Use use) {
+    const std::shared_ptr<const scene::Texture>& texture = surface.texture;
+    const Key key{texture.get(), use, surface.sampling};
+    if (const gl::Texture* cached = find(key, texture)) {
         return *cached;
     }
     const std::vector<std::uint8_t> rows = bottomRowFirst(texture->image);
-    Entry& entry = textures_[{texture.get(), Use::Surface}];
-    entry = {texture, std::make_unique<gl::Texture>(
-                          gl::Texture::srgb2D(texture->image.width(), texture->image.height(),
-                                              rows.data(), gl::Wrap::Repeat, gl::Wrap::Repeat))};
+    const gl::Wrap wrap = glWrap(surface.sampling.wrap);
+    Entry& entry = textures_[key];
+    const auto make = use == Use::Data ? &gl::Texture::linear2D : &gl::Texture::srgb2D;
+    entry = {texture, std::make_unique<gl::Texture>(make(texture->image.width(),
+                                                         texture->image.height(), rows.data(), wrap,
+                                                         wrap, glFiltering(surface.sampling)))};
     return *entry.texture;
 }
 
 const gl::Texture& TextureCache::dome(const std::shared_ptr<const scene::Texture>& texture) {
-    if (const gl::Texture* cached = find(texture, Use::Dome)) {
+    const Key key{texture.get(), Use::Dome, scene::Sampling{}};
+    if (const gl::Texture* cached = find(key, texture)) {
         return *cached;
     }
     const std::vector<std::uint8_t> rows = bottomRowFirst(texture->image);
-    Entry& entry = textures_[{texture.get(), Use::Dome}];
+    Entry& entry = textures_[key];
     entry = {texture, std::make_unique<gl::Texture>(gl::Texture::srgb2D(
                           texture->image.width(), texture->image.height(), rows.data(),
                           gl::Wrap::Repeat, gl::Wrap::ClampToEdge))};

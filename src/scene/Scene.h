@@ -26,12 +26,14 @@ enum class ColorSpace { Linear, Srgb };
 // then the next object), which is also the numbering picking reports. A child names its
 // parent by index; a group has no mesh and draws nothing.
 struct Object {
-    std::string name;                               // optional, for messages and the UI
-    int parent = -1;                                // index into Scene::objects, -1 for none
-    std::string meshLabel;                          // e.g. "sphere 48x31", for the UI
+    std::string name;        // optional, for messages and the UI
+    std::string description; // optional: one line on what the object shows (`shadelab scenes`)
+    int parent = -1;         // index into Scene::objects, -1 for none
+    std::string meshLabel;   // e.g. "sphere 48x31", for the UI
     std::shared_ptr<const geometry::MeshData> mesh; // shared between objects; empty for a group
     lighting::Material material;
     SurfaceTexture texture; // optional: the texel multiplies rd and ra
+    SurfaceMaps maps;       // optional: normal, specular, roughness, emissive, occlusion
     Transform transform;
     bool castsShadows = true; // false: receives shadows but blocks no light (a sun sphere)
 };
@@ -40,6 +42,7 @@ struct Object {
 struct SurfaceMaterial {
     lighting::Material params;
     SurfaceTexture texture;
+    SurfaceMaps maps;
 };
 
 // How the rasteriser approximates the exact shadow rule ("shadowMaps" of the scene file).

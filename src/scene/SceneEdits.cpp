@@ -26,6 +26,7 @@ std::size_t plantAt(Scene& scene, const glm::vec3& ground, std::uint32_t seed) {
     if (const auto it = scene.materials.find("plant"); it != scene.materials.end()) {
         plant.material = it->second.params;
         plant.texture = it->second.texture;
+        plant.maps = it->second.maps;
     } else {
         plant.material.model = lighting::findModel("lambert").value_or(plant.material.model);
         plant.material.rd = {0.2f, 0.45f, 0.15f};

@@ -39,6 +39,32 @@ std::shared_ptr<const Texture> makeChecker(const CheckerDesc& desc) {
     return std::make_shared<const Texture>(std::move(texture));
 }
 
+const char* filterName(TextureFilter filter) {
+    switch (filter) {
+    case TextureFilter::Nearest:
+        return "nearest";
+    case TextureFilter::Linear:
+        return "linear";
+    case TextureFilter::Trilinear:
+        return "trilinear";
+    case TextureFilter::Anisotropic:
+        return "anisotropic";
+    }
+    return "trilinear";
+}
+
+const char* wrapName(TextureWrap wrap) {
+    switch (wrap) {
+    case TextureWrap::Repeat:
+        return "repeat";
+    case TextureWrap::Clamp:
+        return "clamp";
+    case TextureWrap::Mirror:
+        return "mirror";
+    }
+    return "repeat";
+}
+
 const char* skyKindName(Sky::Kind kind) {
     switch (kind) {
     case Sky::Kind::Gradient:

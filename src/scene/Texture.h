@@ -22,11 +22,44 @@ struct Texture {
     io::Image image;
 };
 
+// How a texture is looked up (a texture's "filter", "anisotropy" and "wrap" in the scene file).
+// Nearest takes the one texel under the sample; linear blends the four nearest of the full
+// image; trilinear also blends between mipmap levels, so a minified texture is averaged
+// instead of aliased; anisotropic takes up to `anisotropy` trilinear samples along the
+// footprint's long axis, so a ground at a grazing angle stays sharp without moire.
+enum class TextureFilter { Nearest, Linear, Trilinear, Anisotropic };
+// Beyond [0, 1]: the image repeats, its edge texels stretch, or every other copy is mirrored.
+enum class TextureWrap { Repeat, Clamp, Mirror };
+struct Sampling {
+    TextureFilter filter = TextureFilter::Trilinear;
+    TextureWrap wrap = TextureWrap::Repeat;
+    float anisotropy = 16.0f; // anisotropic only, in [1, 16]; the driver's limit caps it
+    auto operator<=>(const Sampling&) const = default;
+};
+// "nearest", "linear", ..., and "repeat", "clamp", "mirror": the names the scene file uses.
+const char* filterName(TextureFilter filter);
+const char* wrapName(TextureWrap wrap);
+
 // A material's texture: the texel multiplies rd and ra (LIGHTING.md).
 struct SurfaceTexture {
     std::shared_ptr<const Texture> texture; // empty: untextured
     glm::vec2 uvScale{1.0f};                // multiplies the uvs, so a ground repeats
+    Sampling sampling;
     explicit operator bool() const { return texture != nullptr; }
+    bool operator==(const SurfaceTexture&) const = default;
+};
+
+// A material's maps beside its colour texture (docs/lighting.md, "Maps"). Each is optional and
+// has its own sampling; all take the material's uvScale. Colour maps (specular, emissive) are
+// sRGB-encoded like the texture; data maps (normal, roughness, occlusion) are read as stored.
+struct SurfaceMaps {
+    SurfaceTexture normal;    // tangent space, OpenGL's +y: rgb = (n + 1) / 2
+    SurfaceTexture specular;  // rgb multiplies rs (f0 for cook-torrance)
+    SurfaceTexture roughness; // red multiplies the model's own parameter (h, roughness, ...)
+    SurfaceTexture emissive;  // rgb multiplies the material's emissive colour
+    SurfaceTexture occlusion; // red multiplies the ambient term
+    bool any() const { return normal || specular || roughness || emissive || occlusion; }
+    bool operator==(const SurfaceMaps&) const = default;
 };
 
 // The procedural checker of SCENE_FORMAT.md. It is made into an image with this many texels

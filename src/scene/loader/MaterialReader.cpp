@@ -12,10 +12,36 @@
 namespace shadelab::scene::loader {
 namespace {
 
+// The maps a material may have beside its texture (scene/Texture.h, SurfaceMaps).
+struct MapKey {
+    const char* key;
+    SurfaceTexture SurfaceMaps::*map;
+};
+const std::vector<MapKey>& mapKeys() {
+    static const std::vector<MapKey> keys{{"normalMap", &SurfaceMaps::normal},
+                                          {"specularMap", &SurfaceMaps::specular},
+                                          {"roughnessMap", &SurfaceMaps::roughness},
+                                          {"emissiveMap", &SurfaceMaps::emissive},
+                                          {"occlusionMap", &SurfaceMaps::occlusion}};
+    return keys;
+}
+
+bool isMapKey(const std::string& key) {
+    for (const MapKey& map : mapKeys()) {
+        if (key == map.key) {
+            return true;
+        }
+    }
+    return false;
+}
+
 // The keys a material may have: model, shading, the texture's and every parameter's.
 const std::vector<std::string>& materialKeys() {
     static const std::vector<std::string> keys = [] {
         std::vector<std::string> list{"model", "shading", "texture", "uvScale"};
+        for (const MapKey& map : mapKeys()) {
+            list.emplace_back(map.key);
+        }
         for (const lighting::Parameter& p : lighting::parameters()) {
             list.emplace_back(p.key);
         }
@@ -73,7 +99,7 @@ SurfaceMaterial readMaterial(const Validator& check, const Node& node, TextureRe
     }
     for (const auto& item : node.value.items()) {
         if (item.key() == "model" || item.key() == "shading" || item.key() == "texture" ||
-            item.key() == "uvScale") {
+            item.key() == "uvScale" || isMapKey(item.key())) {
             continue;
         }
         const lighting::Parameter* p = lighting::findParameter(item.key());
@@ -84,16 +110,30 @@ SurfaceMaterial readMaterial(const Validator& check, const Node& node, TextureRe
         }
         readParameter(check, *p, value, material);
     }
-    SurfaceMaterial surface{material, {}};
+    SurfaceMaterial surface{material, {}, {}};
     if (check.has(node, "texture")) {
-        surface.texture.texture = textures.readTexture(check, check.member(node, "texture"));
+        surface.texture = textures.readTexture(check, check.member(node, "texture"));
         // SCENE_FORMAT.md: a textured material's rd defaults to 1, so the texture shows as it is.
         if (!check.has(node, "rd")) {
             surface.params.rd = glm::vec3(1.0f);
         }
     }
+    for (const MapKey& map : mapKeys()) {
+        if (check.has(node, map.key)) {
+            surface.maps.*map.map = textures.readTexture(check, check.member(node, map.key));
+        }
+    }
+    // As rd for a texture: with an emissiveMap, emissive defaults to 1, so the map shows as it is.
+    if (surface.maps.emissive && !check.has(node, "emissive")) {
+        surface.params.emissive = glm::vec3(1.0f);
+    }
     if (check.has(node, "uvScale")) {
-        surface.texture.uvScale = textures.readUvScale(check, check.member(node, "uvScale"));
+        // One uv scale for the texture and every map, so they stay in register.
+        const glm::vec2 scale = textures.readUvScale(check, check.member(node, "uvScale"));
+        surface.texture.uvScale = scale;
+        for (const MapKey& map : mapKeys()) {
+            (surface.maps.*map.map).uvScale = scale;
+        }
     }
     return surface;
 }

@@ -29,6 +29,7 @@ void readNamedMaterial(const Validator& check, const Node& materialNode,
     }
     object.material = it->second.params;
     object.texture = it->second.texture;
+    object.maps = it->second.maps;
 }
 
 // The mesh and material of a drawn object; a group (children, no mesh) has neither.
@@ -57,6 +58,7 @@ void readSurface(const Validator& check, Readers& readers, const Node& node,
         SurfaceMaterial material = readMaterial(check, materialNode, readers.textures);
         object.material = material.params;
         object.texture = material.texture;
+        object.maps = material.maps;
     }
 }
 
@@ -76,8 +78,9 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
                 const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
                 int parent) {
     check.requireObject(node, "an object with a \"mesh\" and a \"material\"");
-    check.checkKeys(node, {"name", "mesh", "material", "transform", "children", "castsShadows"},
-                    " in an object");
+    check.checkKeys(
+        node, {"name", "description", "mesh", "material", "transform", "children", "castsShadows"},
+        " in an object");
     Object object;
     object.parent = parent;
     if (check.has(node, "name")) {
@@ -86,6 +89,9 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
         if (!object.name.empty()) {
             checkUniqueName(check, nameNode, object.name, objects);
         }
+    }
+    if (check.has(node, "description")) {
+        object.description = check.string(check.member(node, "description"));
     }
     if (check.has(node, "children")) {
         const Node children = check.member(node, "children");

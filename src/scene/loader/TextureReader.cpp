@@ -96,14 +96,61 @@ std::shared_ptr<const Texture> TextureReader::readChecker(const Validator& check
     return makeChecker(desc);
 }
 
-std::shared_ptr<const Texture> TextureReader::readTexture(const Validator& check,
-                                                          const Node& node) {
-    const std::string kind = onlyKind(check, node, {"file", "checker"}, "texture",
-                                      "{\"file\": \"textures/wood.png\"} or {\"checker\": {}}");
-    if (kind == "file") {
-        return readFile(check, check.member(node, "file"), "texture");
+// The keys a texture object may have beside its one source ("file" or "checker").
+const std::vector<std::string> samplingKeys{"filter", "anisotropy", "wrap"};
+
+Sampling TextureReader::readSampling(const Validator& check, const Node& node) const {
+    Sampling sampling;
+    if (check.has(node, "filter")) {
+        sampling.filter = check.choice(check.member(node, "filter"),
+                                       std::vector<std::pair<std::string, TextureFilter>>{
+                                           {"nearest", TextureFilter::Nearest},
+                                           {"linear", TextureFilter::Linear},
+                                           {"trilinear", TextureFilter::Trilinear},
+                                           {"anisotropic", TextureFilter::Anisotropic}},
+                                       "filter");
     }
-    return readChecker(check, check.member(node, "checker"));
+    if (check.has(node, "anisotropy")) {
+        const Node value = check.member(node, "anisotropy");
+        // Only anisotropic filtering reads it; elsewhere it would be silently ignored.
+        if (sampling.filter != TextureFilter::Anisotropic) {
+            check.fail(value, "\"anisotropy\" needs \"filter\": \"anisotropic\"; add that "
+                              "filter or remove the key");
+        }
+        sampling.anisotropy = check.ranged(value, 1.0, false, 16.0);
+    }
+    if (check.has(node, "wrap")) {
+        sampling.wrap = check.choice(
+            check.member(node, "wrap"),
+            std::vector<std::pair<std::string, TextureWrap>>{{"repeat", TextureWrap::Repeat},
+                                                             {"clamp", TextureWrap::Clamp},
+                                                             {"mirror", TextureWrap::Mirror}},
+            "wrap");
+    }
+    return sampling;
+}
+
+SurfaceTexture TextureReader::readTexture(const Validator& check, const Node& node) {
+    const std::string example = "{\"file\": \"textures/wood.png\"} or {\"checker\": {}}";
+    check.requireObject(node, "texture, e.g. " + example);
+    std::vector<std::string> keys{"file", "checker"};
+    keys.insert(keys.end(), samplingKeys.begin(), samplingKeys.end());
+    for (const auto& item : node.value.items()) {
+        if (std::find(keys.begin(), keys.end(), item.key()) == keys.end()) {
+            check.failKey(node, item.key(),
+                          "unknown texture type " + inQuotes(item.key()) + "; " +
+                              suggestion(item.key(), keys, "valid keys here"));
+        }
+    }
+    const bool file = check.has(node, "file"), checker = check.has(node, "checker");
+    if (file == checker) {
+        check.fail(node, "must have exactly one of \"file\" or \"checker\", e.g. " + example);
+    }
+    SurfaceTexture texture;
+    texture.sampling = readSampling(check, node);
+    texture.texture = file ? readFile(check, check.member(node, "file"), "texture")
+                           : readChecker(check, check.member(node, "checker"));
+    return texture;
 }
 
 glm::vec2 TextureReader::readUvScale(const Validator& check, const Node& node) const {

@@ -22,8 +22,9 @@ class TextureReader {
 public:
     explicit TextureReader(AssetReader assets) : assets_(std::move(assets)) {}
 
-    // A material's "texture": {"file": ...} or {"checker": {...}}.
-    std::shared_ptr<const Texture> readTexture(const Validator& check, const Node& node);
+    // A material's "texture" (or a map): {"file": ...} or {"checker": {...}}, with optional
+    // "filter", "anisotropy" and "wrap". The uv scale is left at 1 (the material's own key).
+    SurfaceTexture readTexture(const Validator& check, const Node& node);
     // A material's "uvScale": [su, sv], each > 0.
     glm::vec2 readUvScale(const Validator& check, const Node& node) const;
     // The top-level "sky": {"gradient": ...}, {"cubemap": ...} or {"dome": ...}.
@@ -33,6 +34,7 @@ private:
     std::shared_ptr<const Texture> readFile(const Validator& check, const Node& fileNode,
                                             const std::string& what);
     std::shared_ptr<const Texture> readChecker(const Validator& check, const Node& node) const;
+    Sampling readSampling(const Validator& check, const Node& node) const;
 
     AssetReader assets_;
     std::map<std::string, std::shared_ptr<const Texture>> files_; // by AssetReader key

@@ -1,0 +1,225 @@
+// A material's maps against the CPU reference (ReferenceCheck.h; docs/lighting.md, "Maps"):
+// each map in the models it acts on, the normal map's handedness on a mirrored uv, emission
+// in every mode, and the rule that Gouraud and flat ignore the lighting maps. Every case
+// also checks that the map changes the picture, so a renderer that ignored it would fail.
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "GlTestEnvironment.h"
+#include "ReferenceCheck.h"
+#include "TestAssets.h"
+#include "scene/SceneLoader.h"
+
+namespace shadelab {
+namespace {
+
+using testing::expectMatchesReference;
+using testing::referenceTestSize;
+
+std::uint8_t byte(double unit) {
+    return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(unit, 0.0, 1.0)));
+}
+
+// Gentle bumps: the normal tilts by up to about 30 degrees, smoothly, 2 periods across 16
+// texels, so every texel is magnified and neighbours differ little.
+io::Image bumps() {
+    io::Image image(16, 16);
+    for (int row = 0; row < 16; ++row) {
+        for (int x = 0; x < 16; ++x) {
+            const double a = 2.0 * std::numbers::pi * (x + 0.5) / 8.0;
+            const double b = 2.0 * std::numbers::pi * (row + 0.5) / 8.0;
+            const double nx = 0.4 * std::sin(a), ny = 0.4 * std::cos(b);
+            const double nz = std::sqrt(1.0 - nx * nx - ny * ny);
+            image.set(x, row,
+                      {byte(0.5 * nx + 0.5), byte(0.5 * ny + 0.5), byte(0.5 * nz + 0.5), 255});
+        }
+    }
+    return image;
+}
+
+// A normal tilted towards +v (the image's top) everywhere.
+io::Image tiltedUp() {
+    return io::Image(4, 4, io::Rgba{128, byte(0.5 * 0.6 + 0.5), byte(0.5 * 0.8 + 0.5), 255});
+}
+
+// A grey ramp from 0.25 at the left to 1 at the right, in 8 texels.
+io::Image greyRamp() {
+    io::Image image(8, 8);
+    for (int row = 0; row < 8; ++row) {
+        for (int x = 0; x < 8; ++x) {
+            const std::uint8_t g = byte(0.25 + 0.75 * x / 7.0);
+            image.set(x, row, {g, g, g, 255});
+        }
+    }
+    return image;
+}
+
+class MapAssets : public ::testing::Environment {
+public:
+    void SetUp() override {
+        testing::writeAsset("bumps.png", bumps());
+        testing::writeAsset("tilted-up.png", tiltedUp());
+        testing::writeAsset("grey-ramp.png", greyRamp());
+        testing::writeAsset("map-quadrants.png", testing::quadrants(16));
+    }
+};
+const auto* const mapAssets = ::testing::AddGlobalTestEnvironment(new MapAssets);
+
+// A sphere seen from its side and a floor tile from above, lit from the side and above, with
+// `material` (a JSON object's inside, without braces).
+scene::Scene sphereAndTile(const std::string& material) {
+    return scene::parseScene(R"({
+      "camera": {"eye": [0, 2.2, 5], "target": [0, 0.2, 0]},
+      "ambient": 0.3,
+      "lights": [{"type": "point", "position": [4, 3, 3]},
+                 {"type": "directional", "direction": [-0.6, -1, -0.3], "color": 0.5}],
+      "objects": [
+        {"mesh": "sphere", "material": {)" +
+                                 material + R"(},
+         "transform": [{"translate": [-1, 0.6, 0]}, {"scale": 0.9}]},
+        {"mesh": "plane", "material": {)" +
+                                 material + R"(},
+         "transform": [{"translate": [1.1, 0, 0.5]}, {"scale": 0.9}]}]
+    })",
+                             "maps", testing::assetDirectory());
+}
+
+io::Image gpuImage(scene::Scene& scene) {
+    return render::renderOffscreen(testing::sharedRenderer(), scene, referenceTestSize);
+}
+
+// The scene with `maps` matches the reference, and differs from the one without them.
+void expectMapMatchesAndShows(const std::string& base, const std::string& maps,
+                              const std::string& label) {
+    scene::Scene with = sphereAndTile(base + ", " + maps);
+    expectMatchesReference(with, referenceTestSize, label);
+    scene::Scene without = sphereAndTile(base);
+    EXPECT_NE(gpuImage(with).bytes(), gpuImage(without).bytes())
+        << label << ": the map shows nothing";
+}
+
+const char* allModels[] = {"constant",      "lambert", "phong", "blinn",
+                           "cook-torrance", "strauss", "ward",  "ashikhmin-shirley"};
+
+std::string modelIs(const char* model) {
+    return std::string(R"("model": ")") + model + "\"";
+}
+
+TEST(MapsMatch, NormalMapInEveryLitModel) {
+    for (const char* model : allModels) {
+        if (std::string(model) == "constant") {
+            continue; // no lights: a normal changes nothing (checked below)
+        }
+        expectMapMatchesAndShows(modelIs(model), R"("normalMap": {"file": "bumps.png"})",
+                                 std::string("normal map ") + model);
+    }
+    // Strength 0 is the flat surface: the picture without the map, to the reference's tolerance.
+    scene::Scene flat = sphereAndTile(
+        R"("model": "phong", "normalMap": {"file": "bumps.png"}, "normalStrength": 0)");
+    expectMatchesReference(flat, referenceTestSize, "normal map strength 0");
+}
+
+TEST(MapsMatch, NormalMapWithTheColourTexture) {
+    expectMapMatchesAndShows(R"("model": "blinn", "texture": {"file": "map-quadrants.png"})",
+                             R"("normalMap": {"file": "bumps.png"}, "normalStrength": 1.5)",
+                             "normal map textured");
+}
+
+// A quad whose u runs right to left (a mirrored uv) and one whose u runs left to right, both
+// with a map tilting every normal towards +v, lit from above: the handedness turns the
+// mirrored quad's bitangent round, so both tilt up and are lit alike.
+TEST(MapsMatch, NormalMapHandednessOnAMirroredUv) {
+    const std::filesystem::path dir = testing::assetDirectory();
+    std::ofstream(dir / "quad-plain.obj") << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                             "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
+                                             "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+    std::ofstream(dir / "quad-mirrored.obj") << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                                "vt 1 0\nvt 0 0\nvt 0 1\nvt 1 1\nvn 0 0 1\n"
+                                                "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+    const auto quad = [](const char* file) {
+        return scene::parseScene(std::string(R"({
+          "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+          "ambient": 0,
+          "lights": [{"type": "directional", "direction": [0, -1, -0.3]}],
+          "objects": [{"mesh": {"file": ")") +
+                                     file + R"("},
+                       "material": {"model": "lambert", "rd": 0.8, "normalMap": {"file": "tilted-up.png"}}}]
+        })",
+                                 "handedness", testing::assetDirectory());
+    };
+    scene::Scene plain = quad("quad-plain.obj"), mirrored = quad("quad-mirrored.obj");
+    expectMatchesReference(plain, referenceTestSize, "handedness plain");
+    expectMatchesReference(mirrored, referenceTestSize, "handedness mirrored");
+    const io::Image a = gpuImage(plain), b = gpuImage(mirrored);
+    const io::Rgba centreA = a.at(64, 48), centreB = b.at(64, 48);
+    EXPECT_NEAR(centreA.r, centreB.r, 2);
+    // Tilted towards the light the quad is brighter than an untilted one would be:
+    // 0.8 * (N'.L) with N' = (0, 0.6, 0.8), L = normalize(0, 1, 0.3).
+    const double lit = 0.8 * (0.6 + 0.8 * 0.3) / std::sqrt(1.09);
+    EXPECT_NEAR(centreA.r, 255.0 * lit, 3.0);
+}
+
+TEST(MapsMatch, SpecularMapMultipliesRsOrF0) {
+    for (const char* model : {"phong", "blinn", "cook-torrance", "ward", "ashikhmin-shirley"}) {
+        expectMapMatchesAndShows(modelIs(model) + R"(, "rs": 1, "f0": 0.9, "h": 16)",
+                                 R"("specularMap": {"file": "map-quadrants.png"})",
+                                 std::string("specular map ") + model);
+    }
+}
+
+TEST(MapsMatch, RoughnessMapScalesTheModelsOwnParameter) {
+    for (const char* model :
+         {"phong", "blinn", "cook-torrance", "strauss", "ward", "ashikhmin-shirley"}) {
+        expectMapMatchesAndShows(modelIs(model) + R"(, "smoothness": 0.8)",
+                                 R"("roughnessMap": {"file": "grey-ramp.png"})",
+                                 std::string("roughness map ") + model);
+    }
+}
+
+TEST(MapsMatch, OcclusionMapDarkensTheAmbientTerm) {
+    for (const char* model : {"lambert", "phong", "cook-torrance", "strauss"}) {
+        expectMapMatchesAndShows(modelIs(model) + R"(, "ra": 1)",
+                                 R"("occlusionMap": {"file": "grey-ramp.png"})",
+                                 std::string("occlusion map ") + model);
+    }
+}
+
+TEST(MapsMatch, EmissionInEveryModeAndModel) {
+    for (const char* shading : {"phong", "gouraud", "flat"}) {
+        for (const char* model : allModels) {
+            const std::string base = modelIs(model) + R"(, "shading": ")" + shading + "\"";
+            expectMapMatchesAndShows(base, R"("emissive": [0.3, 0.15, 0])",
+                                     std::string("emissive ") + model + "/" + shading);
+        }
+        expectMapMatchesAndShows(std::string(R"("model": "lambert", "shading": ")") + shading +
+                                     "\"",
+                                 R"("emissiveMap": {"file": "map-quadrants.png"}, "emissive": 0.5)",
+                                 std::string("emissive map ") + shading);
+    }
+}
+
+// Gouraud and flat light with the geometric normal and the material's own parameters: the
+// lighting maps change nothing there, on the GPU and in the reference alike.
+TEST(MapsMatch, GouraudAndFlatIgnoreTheLightingMaps) {
+    const std::string maps =
+        R"("normalMap": {"file": "bumps.png"}, "specularMap": {"file": "map-quadrants.png"},
+           "roughnessMap": {"file": "grey-ramp.png"}, "occlusionMap": {"file": "grey-ramp.png"})";
+    for (const char* shading : {"gouraud", "flat"}) {
+        for (const char* model : {"phong", "cook-torrance", "strauss"}) {
+            const std::string base = modelIs(model) + R"(, "shading": ")" + shading + "\"";
+            scene::Scene with = sphereAndTile(base + ", " + maps);
+            scene::Scene without = sphereAndTile(base);
+            EXPECT_EQ(gpuImage(with).bytes(), gpuImage(without).bytes()) << model << "/" << shading;
+            EXPECT_EQ(reference::renderReference(with, referenceTestSize).image.bytes(),
+                      reference::renderReference(without, referenceTestSize).image.bytes())
+                << model << "/" << shading;
+        }
+    }
+}
+
+} // namespace
+} // namespace shadelab
