@@ -39,7 +39,8 @@ PitfallFigure renderFilterPitfall(render::Renderer& renderer, const Font& font,
                                   scene::ImageSize panelSize, int samples) {
     const FilterPanel panels[] = {
         {PanelRole::Mistake, "\"filter\": \"nearest\"", R"("filter": "nearest")"},
-        {PanelRole::Mistake, "\"filter\": \"trilinear\"", R"("filter": "trilinear")"},
+        // The default: neither the mistake nor the fix, the picture most scenes get.
+        {PanelRole::Reference, "\"trilinear\", the default", R"("filter": "trilinear")"},
         {PanelRole::Fix, "\"anisotropic\", 16x", R"("filter": "anisotropic", "anisotropy": 16)"},
     };
     PitfallFigure figure{

@@ -258,7 +258,7 @@ TEST(FigureCommands, CompareRendersAGivenSceneFile) {
     EXPECT_NE(r.out.find("four-spheres"), std::string::npos) << r.out;
 }
 
-TEST(FigureCommands, PitfallsWritesTwelveFiguresAndAnIndex) {
+TEST(FigureCommands, PitfallsWritesThirteenFiguresAndAnIndex) {
     const Sandbox box;
     const RunResult r = box.run({"pitfalls", "-o", "out/pitfalls", "--size", "96x64"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -276,7 +276,8 @@ TEST(FigureCommands, PitfallsWritesTwelveFiguresAndAnIndex) {
                                             "out/pitfalls/index.html",
                                             "out/pitfalls/j-map-resolution.png",
                                             "out/pitfalls/k-hard-versus-pcf.png",
-                                            "out/pitfalls/l-shadow-swimming.png"};
+                                            "out/pitfalls/l-shadow-swimming.png",
+                                            "out/pitfalls/m-texture-filtering.png"};
     EXPECT_EQ(box.entries(), expected);
     const std::string html = readFile(box.work() / "out/pitfalls/index.html");
     for (std::size_t i = 2; i < expected.size(); ++i) {
