@@ -48,12 +48,15 @@ flat in vec3 gS;
 #else
 flat in vec3 gColor;
 #endif
-#if defined(TEXTURED) && defined(SHADING_FLAT)
+#if defined(SURFACE_UVS) && defined(SHADING_FLAT)
 in vec2 gUv;
 #define SURFACE_UV gUv
-#elif defined(TEXTURED)
+#elif defined(SURFACE_UVS)
 in vec2 vUv;
 #define SURFACE_UV vUv
+#endif
+#if defined(EMISSIVE_MAP)
+uniform sampler2D uEmissiveMap; // sRGB; maps section below
 #endif
 
 #if defined(SHADING_PHONG) || defined(SHADING_GOURAUD)
@@ -80,8 +83,14 @@ void main() {
 #endif
 #if defined(TEXTURED)
     vec3 texel = texture(uTexture, SURFACE_UV).rgb; // linear: the texture is sRGB8
+#elif defined(LIGHTING_MAPS)
+    vec3 texel = vec3(1.0);
 #endif
-#if defined(SHADOWS) && defined(SHADING_GOURAUD) && defined(TEXTURED)
+#if defined(LIGHTING_MAPS)
+    // Maps (maps.glsl): Phong shading only, so these programs have the Phong inputs. N is
+    // already turned to the side the eye sees ("Back faces" above).
+    vec3 color = shadeMapped(texel, vWorldPosition, N, vWorldTangent, SURFACE_UV);
+#elif defined(SHADOWS) && defined(SHADING_GOURAUD) && defined(TEXTURED)
     vec3 color = clamp(exposeAndToneMap(back ? sumAffineParts(texel, vBackK, vBackS,
                                                               vWorldPosition, N)
                                              : sumAffineParts(texel, vK, vS, vWorldPosition, N)),
@@ -108,5 +117,13 @@ void main() {
 #else
     vec3 color = gColor;
 #endif
+    // ---- Maps: emission (docs/lighting.md, "Maps"), in every mode and model. Unlit, added
+    // to the displayed colour after exposure and the tone curve, then clamped again.
+#if defined(EMISSIVE_MAP)
+    color = clamp(color + uMaterial.emissive * texture(uEmissiveMap, SURFACE_UV).rgb, 0.0, 1.0);
+#elif defined(EMISSIVE)
+    color = clamp(color + uMaterial.emissive, 0.0, 1.0);
+#endif
+    // ---- end of the maps section ----
     fragColor = vec4(encodeOutput(color), 1.0);
 }

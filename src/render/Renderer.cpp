@@ -10,6 +10,7 @@
 #include "render/ClosedMeshes.h"
 #include "render/DrawList.h"
 #include "render/Lod.h"
+#include "render/SurfaceMaps.h"
 #include "scene/Transform.h"
 
 namespace shadelab::render {
@@ -93,6 +94,7 @@ LightingProgram& Renderer::programFor(const scene::Object& object, bool instance
     ShaderVariant variant = instanced ? instancedVariant(textured) : rules_.variant;
     variant.textured = textured;
     variant.shadows = shadowsOn_;
+    variant.maps = mapBitsOf(object); // render/SurfaceMaps.h: maps and emission
     return programs_.get(object.material.model, object.material.shading, variant);
 }
 
@@ -101,8 +103,9 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
     program.setDisplayTransform(display_);
     program.setMaterial(object.material);
     if (object.texture) {
-        program.setTexture(textures_.surface(object.texture.texture), object.texture.uvScale);
+        program.setTexture(textures_.surface(object.texture), object.texture.uvScale);
     }
+    bindSurfaceMaps(program, textures_, object);
 }
 
 void Renderer::drawObject(LightingProgram& program, const scene::Object& object,
@@ -155,7 +158,7 @@ std::vector<DrawItem> Renderer::buildDrawList(const scene::Scene& scene, int vie
         DrawItem item;
         item.program = &programFor(object, false);
         item.material = materials.of(object.material);
-        item.texture = object.texture ? &textures_.surface(object.texture.texture) : nullptr;
+        item.texture = object.texture ? &textures_.surface(object.texture) : nullptr;
         item.mesh = options_.levelOfDetail
                         ? &levelOfDetail(object, bounds.world, viewportHeight)
                         : &meshes_->of(object.mesh, object.material.shading, rules_.layout);

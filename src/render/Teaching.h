@@ -45,6 +45,9 @@ struct ShaderVariant {
     // Any mistake at all: the back of a surface is lit as its front, as the course's code
     // does, so each pitfall shows only its own mistake (docs/lighting.md, "Back faces").
     bool oneSided = false;
+    // The material's maps and emission (render/SurfaceMaps.h, MapBit): each bound map and the
+    // EMISSIVE sum are compiled in only where used, so a material without them is unchanged.
+    std::uint8_t maps = 0;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 

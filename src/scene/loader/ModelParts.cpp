@@ -59,6 +59,7 @@ std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
                                    ModelReaders readers, Object& object) {
     object.material = base.params;
     object.texture = base.texture;
+    object.maps = base.maps;
     if (!choice.model) {
         object.mesh = choice.mesh;
         return {};
@@ -87,6 +88,7 @@ std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
         object.mesh = model.parts.front().mesh;
         object.material = material.params;
         object.texture = material.texture;
+        object.maps = material.maps;
         return {};
     }
     // Several parts: the object becomes their group, and each part an object of its own.
@@ -103,6 +105,7 @@ std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
         const SurfaceMaterial material = materialOf(model.parts[i].key.material);
         part.material = material.params;
         part.texture = material.texture;
+        part.maps = material.maps;
         part.filePart = true;
         parts.push_back(std::move(part));
     }

@@ -79,8 +79,9 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
                 const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
                 int parent) {
     check.requireObject(node, "an object with a \"mesh\" and a \"material\"");
-    check.checkKeys(node, {"name", "mesh", "material", "transform", "children", "castsShadows"},
-                    " in an object");
+    check.checkKeys(
+        node, {"name", "description", "mesh", "material", "transform", "children", "castsShadows"},
+        " in an object");
     Object object;
     object.parent = parent;
     if (check.has(node, "name")) {
@@ -89,6 +90,9 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
         if (!object.name.empty()) {
             checkUniqueName(check, nameNode, object.name, objects);
         }
+    }
+    if (check.has(node, "description")) {
+        object.description = check.string(check.member(node, "description"));
     }
     if (check.has(node, "children")) {
         const Node children = check.member(node, "children");
