@@ -20,7 +20,8 @@ GpuMesh::GpuMesh(const geometry::MeshData& mesh, VertexLayout layout)
     vao_.setAttribute(vertices_,
                       {attribute::position, 3, sizeof(Vertex), offsetof(Vertex, position)});
     // The teaching mistake passes 3 where 3 * sizeof(float) bytes were meant.
-    const std::size_t normalOffset = layout == VertexLayout::NormalOffsetThreeBytes ? 3 : offsetof(Vertex, normal);
+    const std::size_t normalOffset =
+        layout == VertexLayout::NormalOffsetThreeBytes ? 3 : offsetof(Vertex, normal);
     vao_.setAttribute(vertices_, {attribute::normal, 3, sizeof(Vertex), normalOffset});
     vao_.setAttribute(vertices_,
                       {attribute::tangent, 3, sizeof(Vertex), offsetof(Vertex, tangent)});

@@ -50,8 +50,8 @@ public:
 
     // Draws the maps that need it for this frame and uploads the block. Returns false,
     // drawing nothing, when no light that is switched on casts shadows.
-    bool update(const scene::Scene& scene, const scene::Frame& frame,
-                const ShaderSources& sources, MeshCache& meshes);
+    bool update(const scene::Scene& scene, const scene::Frame& frame, const ShaderSources& sources,
+                MeshCache& meshes);
     // The maps to their unit and the block to its binding, for the lighting programs.
     void bind() const;
 

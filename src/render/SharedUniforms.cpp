@@ -64,8 +64,8 @@ void SharedUniforms::bind(const scene::Frame& frame) {
         lights_.update(&block, sizeof(block));
         lightsStale_ = false;
         ++lightUploads_;
-        uploadedLights_ = frame.hasAttachedLights ? frame.lights.lights
-                                                  : std::vector<scene::Light>{};
+        uploadedLights_ =
+            frame.hasAttachedLights ? frame.lights.lights : std::vector<scene::Light>{};
     }
     glBindBufferBase(GL_UNIFORM_BUFFER, cameraBlockBinding, camera_.id());
     glBindBufferBase(GL_UNIFORM_BUFFER, lightsBlockBinding, lights_.id());

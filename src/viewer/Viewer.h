@@ -122,7 +122,7 @@ private:
     LightEditor lights_;
     ObjectGizmo gizmo_;
     EditHistory history_;
-    bool panelEdits_ = false; // the panel's requests being applied: they group by frame
+    bool panelEdits_ = false;     // the panel's requests being applied: they group by frame
     RestingDetail restingDetail_; // 1 sample and LOD while moving, full quality at rest
 
     int frameIndex_ = 0;

@@ -79,8 +79,7 @@ TEST(ViewerGl, ARightClickPlantsATreeWhereTheCursorPointsAndDeleteRemovesIt) {
     EXPECT_NEAR(base.z, expected.z, 0.01f);
     // Picked afterwards, the same pixel now shows the tree from above.
     render::PickPass pass;
-    pass.draw(scene,
-              scene::frameOf(scene, testing::smallSize.aspectRatio(), viewer->timeSeconds()),
+    pass.draw(scene, scene::frameOf(scene, testing::smallSize.aspectRatio(), viewer->timeSeconds()),
               testing::smallSize);
     const std::optional<render::PickHit> hit = pass.at(200, 50);
     ASSERT_TRUE(hit);

@@ -172,7 +172,7 @@ SurfaceMaterial ModelMaterials::apply(const Validator& check, const Node& fileNo
     const geometry::MtlMaterial& mtl = file.mtl;
     const std::string where = "material library " + nameInQuotes(file.library) + ", material " +
                               nameInQuotes(mtl.name) + " (line " + std::to_string(mtl.line) + ")";
-    SurfaceMaterial out{base.params, {}};
+    SurfaceMaterial out{base.params, {}, base.maps}; // the file gives no maps yet
     out.texture.uvScale = base.texture.uvScale;
     for (const MtlRow& row : rowsOf(mtl)) {
         if (!row.value) {

@@ -53,7 +53,7 @@ std::vector<Object> readSurface(const Validator& check, Readers& readers, const 
     const ModelReaders model{readers.textures, readers.models};
     // A model drawn with its file's materials needs no "material"; one given is the base that
     // the file's values are written over.
-    SurfaceMaterial base{lighting::Material{}, {}};
+    SurfaceMaterial base{lighting::Material{}, {}, {}};
     if (check.has(node, "material") || !usesFileMaterials(check, meshNode, choice, model)) {
         const Node materialNode = check.require(
             node, "material", "add \"material\": the name of a material or an inline one");
