@@ -7,8 +7,10 @@
 #
 # Off when a compiler launcher such as ccache is set: ccache does not cache a build that uses
 # a precompiled header unless its sloppiness settings are relaxed, so the cache that the
-# everyday builds share would miss every file. Off by default until a build without ccache
-# (as CI makes) has been timed and tested with it; -DSHADELAB_PCH=ON turns it on.
+# everyday builds share would miss every file. Off by default: a fresh build without ccache
+# with -DSHADELAB_PCH=ON was tried and fails on Debian 12's GCC 12, which then reports a false
+# -Wstringop-overflow inside <string> (char_traits.h) in BuiltinScenes.cpp and SceneWriter.cpp,
+# an error under -Werror. Turn it on only with a compiler that builds it.
 option(SHADELAB_PCH "Precompile nlohmann-json and GLM (builds without ccache)" OFF)
 
 function(shadelab_precompile target)
