@@ -41,6 +41,7 @@ endif()
 
 # shadelab_precompile(), which the libraries call on both targets.
 include(cmake/Precompile.cmake)
+include(cmake/EmbedFiles.cmake)
 
 # `make web`: the same engine for the browser (cmake/Web.cmake); no tests, no command line.
 if(EMSCRIPTEN)

@@ -13,14 +13,5 @@ target_link_libraries(shadelab_figures
             shadelab_warnings)
 # The pitfalls' scenes are the JSON files of scenes/pitfalls/, embedded like the built-in scenes.
 file(GLOB SHADELAB_PITFALL_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/pitfalls/*.json)
-set(SHADELAB_EMBEDDED_PITFALL_SCENES ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedPitfallScenes.inc)
-string(REPLACE ";" "|" SHADELAB_PITFALL_SCENE_FILES_JOINED "${SHADELAB_PITFALL_SCENE_FILES}")
-add_custom_command(
-    OUTPUT ${SHADELAB_EMBEDDED_PITFALL_SCENES}
-    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SHADELAB_EMBEDDED_PITFALL_SCENES}
-            "-DINPUTS=${SHADELAB_PITFALL_SCENE_FILES_JOINED}"
-            -P ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
-    DEPENDS ${SHADELAB_PITFALL_SCENE_FILES} ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
-    COMMENT "Embedding the pitfalls' scenes" VERBATIM)
-target_sources(shadelab_figures PRIVATE ${SHADELAB_EMBEDDED_PITFALL_SCENES})
-target_include_directories(shadelab_figures PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+shadelab_embed(TARGET shadelab_figures OUTPUT EmbeddedPitfallScenes.inc
+               COMMENT "Embedding the pitfalls' scenes" FILES ${SHADELAB_PITFALL_SCENE_FILES})

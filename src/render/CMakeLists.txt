@@ -2,29 +2,21 @@
 file(GLOB SHADELAB_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
      ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.geom
      ${PROJECT_SOURCE_DIR}/shaders/*.frag)
-set(SHADELAB_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.inc)
-# A CMake list would be split by the shell; pass it joined with "|".
-string(REPLACE ";" "|" SHADELAB_SHADER_FILES_JOINED "${SHADELAB_SHADER_FILES}")
-add_custom_command(
-    OUTPUT ${SHADELAB_EMBEDDED_SHADERS}
-    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SHADELAB_EMBEDDED_SHADERS}
-            "-DINPUTS=${SHADELAB_SHADER_FILES_JOINED}" -P ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
-    DEPENDS ${SHADELAB_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
-    COMMENT "Embedding the GLSL sources" VERBATIM)
 
 add_library(shadelab_render STATIC
     ShaderSources.cpp ShaderComposer.cpp LightingProgram.cpp ProgramLibrary.cpp GpuMesh.cpp
     RenderTarget.cpp Renderer.cpp MeshCache.cpp TextureCache.cpp SurfaceMaps.cpp SkyPass.cpp PickPass.cpp
     UniformBlocks.cpp SharedUniforms.cpp ViewFrustum.cpp Lod.cpp LodMeshes.cpp ClosedMeshes.cpp
     DrawList.cpp InstanceBuffer.cpp MaterialBlock.cpp ShadowFitting.cpp ShadowBlock.cpp ShadowPass.cpp
-    FacedMesh.cpp ${SHADELAB_EMBEDDED_SHADERS})
+    FacedMesh.cpp)
+shadelab_embed(TARGET shadelab_render OUTPUT EmbeddedShaders.inc
+               COMMENT "Embedding the GLSL sources" FILES ${SHADELAB_SHADER_FILES})
 # The viewer's wireframe outline needs glPolygonMode, which WebGL2 lacks: desktop only
 # (docs/web.md).
 if(NOT EMSCRIPTEN)
     target_sources(shadelab_render PRIVATE OverlayPass.cpp)
 endif()
-target_include_directories(shadelab_render PUBLIC ${PROJECT_SOURCE_DIR}/src
-                                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(shadelab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(shadelab_render PUBLIC SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(shadelab_render
     PUBLIC shadelab_gl shadelab_scene shadelab_lighting shadelab_io
