@@ -87,9 +87,22 @@ Texture Texture::srgb2D(int width, int height, const std::uint8_t* rgba, Wrap wr
     return image2D(GL_SRGB8_ALPHA8, width, height, rgba, wrapS, wrapT, filtering);
 }
 
+// Data maps are stored in 16 bits a channel, although their files hold 8: a driver may round
+// a filtered RGBA8 texel back to 8 bits (llvmpipe does), and a normal rounded to 1/255 moves a
+// sharp highlight by several 1/255 where neighbouring texels differ. Each 8-bit value k becomes
+// k * 257 / 65535, which is k / 255 exactly, so only the filtering gains precision. WebGL2 has
+// no 16-bit normalised format without an extension, so the page keeps RGBA8.
+static GLint dataFormat() {
+#if defined(__EMSCRIPTEN__)
+    return GL_RGBA8;
+#else
+    return GL_RGBA16;
+#endif
+}
+
 Texture Texture::linear2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT,
                           Filtering filtering) {
-    return image2D(GL_RGBA8, width, height, rgba, wrapS, wrapT, filtering);
+    return image2D(dataFormat(), width, height, rgba, wrapS, wrapT, filtering);
 }
 
 Texture Texture::image2D(GLint internalFormat, int width, int height, const std::uint8_t* rgba,

@@ -36,8 +36,9 @@ public:
     // Mipmaps are generated where the filter reads them.
     static Texture srgb2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT,
                           Filtering filtering = {});
-    // The same for data, not colour (a normal, roughness or occlusion map): GL_RGBA8, each
-    // texel read as stored, with no sRGB decode.
+    // The same for data, not colour (a normal, roughness or occlusion map): each texel read as
+    // stored, with no sRGB decode, and filtered at 16 bits a channel (GL_RGBA16; GL_RGBA8 on
+    // WebGL2), so that a filtered normal is not rounded to 8 bits.
     static Texture linear2D(int width, int height, const std::uint8_t* rgba, Wrap wrapS, Wrap wrapT,
                             Filtering filtering = {});
     // Six square faces of `side` texels in GL's order (+x, -x, +y, -y, +z, -z); each face's

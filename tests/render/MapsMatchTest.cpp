@@ -30,8 +30,9 @@ std::uint8_t byte(double unit) {
 // Gentle bumps: the normal tilts by up to about 20 degrees, smoothly, one period across 16
 // texels, each magnified on the sphere and the tile (more texels would be minified there, and
 // unfiltered minification aliases differently wherever uv differs by a hair). Neighbours
-// differ by about 0.1, which matters: llvmpipe blends texels with 8-bit weights, and a sharp
-// lobe turns that error of a blended normal into several 1/255 (see the lobes below).
+// differ by about 0.1. While data maps were RGBA8, llvmpipe rounded each filtered normal to
+// 8 bits, and the sharp lobes below turned that into 3-5/255 on 1.5-2.5 % of the pixels;
+// they are 16-bit now (gl/Texture.h, linear2D), and these cases hold to the threshold.
 io::Image bumps() {
     const int side = 16;
     io::Image image(side, side);
@@ -137,12 +138,9 @@ TEST(MapsMatch, NormalMapOfOneTiltInTheSharpLobes) {
     }
 }
 
-// OPEN (issue 20): with a varying normal map, ward and ashikhmin-shirley (even with widened
-// lobes) and blinn over the colour texture miss the 99.5 % target: 1.5-2.5 % of the interior
-// pixels differ by 3-5/255, none over 8. Under one tilt the same models match exactly
-// (NormalMapOfOneTiltInTheSharpLobes), so the frame is right; the cause in the sampled
-// normal is not found yet. Disabled rather than loosened; run with --gtest_also_run_disabled_tests.
-TEST(MapsMatch, DISABLED_NormalMapInTheAnisotropicModels) {
+// The sharp anisotropic lobes under a varying normal map, and a normal map over a colour
+// texture: the cases that failed while a filtered normal was rounded to 8 bits.
+TEST(MapsMatch, NormalMapInTheAnisotropicModels) {
     expectMapMatchesAndShows(R"("model": "ward", "alphaX": 0.3, "alphaY": 0.5)",
                              R"("normalMap": {"file": "bumps.png", "filter": "linear"})",
                              "normal map ward");
@@ -151,7 +149,7 @@ TEST(MapsMatch, DISABLED_NormalMapInTheAnisotropicModels) {
                              "normal map ashikhmin-shirley");
 }
 
-TEST(MapsMatch, DISABLED_NormalMapWithTheColourTexture) {
+TEST(MapsMatch, NormalMapWithTheColourTexture) {
     expectMapMatchesAndShows(
         R"("model": "blinn", "texture": {"file": "map-quadrants.png", "filter": "linear"})",
         R"("normalMap": {"file": "bumps.png", "filter": "linear"}, "normalStrength": 1.5)",
