@@ -192,8 +192,10 @@ dvec3 plant(double u, double v) {
 }
 
 // Planets, equirectangular (u around, v from the south pole to the north).
+// Nine octaves: the finest has a period of 2 texels at 2048 across, so a close view of the
+// coast shows detail rather than a magnified blur.
 dvec3 earth(double u, double v) {
-    const double land = fractal(u, v, 4, 5, 41);
+    const double land = fractal(u, v, 4, 9, 41);
     const double latitude = std::abs(v - 0.5) * 2;
     if (latitude > 0.85) {
         return {0.85, 0.88, 0.92};
@@ -306,7 +308,7 @@ const std::vector<GeneratedTexture>& generatedTextures() {
              }},
             {"textures/plant-normal.png", [] { return normalMap(64, 64, 0.015, barkHeight); }},
             {"textures/plant.png", [] { return paint(64, 64, plant); }},
-            {"textures/earth.png", [] { return paint(128, 64, earth); }},
+            {"textures/earth.png", [] { return paint(2048, 1024, earth); }},
             {"textures/mars.png", [] { return paint(128, 64, mars); }},
             {"textures/gas-giant.png", [] { return paint(128, 64, gasGiant); }},
             {"textures/moon.png", [] { return paint(64, 32, moon); }},
@@ -317,7 +319,7 @@ const std::vector<GeneratedTexture>& generatedTextures() {
         for (int i = 0; i < 6; ++i) {
             list.push_back(
                 {std::string("textures/sky-") + faces[static_cast<std::size_t>(i)] + ".png",
-                 [i] { return cubeFace(i, 64); }});
+                 [i] { return cubeFace(i, 512); }});
         }
         return list;
     }();
