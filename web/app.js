@@ -96,6 +96,7 @@ function writeUrl(state) {
   if (state.shading) q.set('shading', state.shading);
   if (state.preset) q.set('preset', '1');
   if (state.lod) q.set('lod', '1');
+  if (!state.maps) q.set('maps', '0');
   if (fixedSize) q.set('size', fixedSize[0]);
   history.replaceState(null, '', '?' + q.toString().replace(/%2F/g, '/'));
 }
@@ -107,6 +108,7 @@ function readUrl() {
   if (params.get('shading')) changes.shading = params.get('shading');
   if (params.get('preset')) changes.preset = params.get('preset') === '1';
   if (params.get('lod')) changes.lod = params.get('lod') === '1';
+  if (params.get('maps')) changes.maps = params.get('maps') === '1';
   return changes;
 }
 

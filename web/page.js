@@ -136,6 +136,7 @@ const page = (() => {
     $('shading').value = state.shading || '';
     $('preset').checked = state.preset;
     $('lod').checked = state.lod;
+    $('maps').checked = state.maps;
     $('tonemap').value = state.tonemap;
     $('exposure').value = state.exposure;
     $('exposure-value').textContent = Number(state.exposure).toFixed(2) + ' EV';
@@ -194,6 +195,7 @@ const page = (() => {
     }
     if (e.code === 'KeyL') return attempt({flashlight: true}), true;
     if (e.code === 'KeyK') return attempt({skyAnchor: true}), true;
+    if (e.code === 'KeyN') return attempt({maps: !$('maps').checked}), true;
     if (e.code === 'KeyO') return ctx.api.camera(4, 0, 0), ctx.changed(), true;
     return false;
   }
@@ -210,6 +212,7 @@ const page = (() => {
     $('shading').addEventListener('change', () => attempt({shading: $('shading').value || null}));
     $('preset').addEventListener('change', () => attempt({preset: $('preset').checked}));
     $('lod').addEventListener('change', () => attempt({lod: $('lod').checked}));
+    $('maps').addEventListener('change', () => attempt({maps: $('maps').checked}));
     $('tonemap').addEventListener('change', () => attempt({tonemap: $('tonemap').value}));
     $('exposure').addEventListener('input', () => attempt({exposure: Number($('exposure').value)}));
     $('save-png').addEventListener('click', () => {

@@ -94,7 +94,7 @@ LightingProgram& Renderer::programFor(const scene::Object& object, bool instance
     ShaderVariant variant = instanced ? instancedVariant(textured) : rules_.variant;
     variant.textured = textured;
     variant.shadows = shadowsOn_;
-    variant.maps = mapBitsOf(object); // render/SurfaceMaps.h: maps and emission
+    variant.maps = mapBitsDrawn(object, options_.surfaceMaps); // render/SurfaceMaps.h
     return programs_.get(object.material.model, object.material.shading, variant);
 }
 
@@ -105,7 +105,7 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
     if (object.texture) {
         program.setTexture(textures_.surface(object.texture), object.texture.uvScale);
     }
-    bindSurfaceMaps(program, textures_, object);
+    bindSurfaceMaps(program, textures_, object, mapBitsDrawn(object, options_.surfaceMaps));
 }
 
 void Renderer::drawObject(LightingProgram& program, const scene::Object& object,

@@ -25,6 +25,10 @@ struct RendererOptions {
     // Shadow maps for the lights that cast shadows (SCENE_FORMAT.md, "Shadows"); the viewer's
     // key and checkbox turn them off. A scene where no light casts shadows draws none either way.
     bool shadows = true;
+    // A material's normal, specular, roughness, occlusion and emissive maps (docs/lighting.md,
+    // "Maps"). Off, every surface is drawn as if it had none, so the viewer's key and the page's
+    // checkbox show what the maps add; the emissive colour, a material value, still glows.
+    bool surfaceMaps = true;
 };
 
 } // namespace shadelab::render

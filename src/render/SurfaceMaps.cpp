@@ -66,9 +66,13 @@ std::string mapDefines(std::uint8_t bits, lighting::ModelId model, lighting::Sha
     return out;
 }
 
-void bindSurfaceMaps(LightingProgram& program, TextureCache& textures,
-                     const scene::Object& object) {
+std::uint8_t mapBitsDrawn(const scene::Object& object, bool mapsOn) {
     const std::uint8_t bits = mapBitsOf(object);
+    return mapsOn ? bits : static_cast<std::uint8_t>(bits & mapBit::emission);
+}
+
+void bindSurfaceMaps(LightingProgram& program, TextureCache& textures, const scene::Object& object,
+                     std::uint8_t bits) {
     const scene::SurfaceMaps& maps = object.maps;
     if ((bits & mapBit::normal) != 0) {
         program.bindMap(mapUnit::normal, textures.data(maps.normal));

@@ -27,6 +27,10 @@ inline constexpr std::uint8_t emission = 32; // the EMISSIVE sum: a non-zero emi
 // whether it emits.
 std::uint8_t mapBitsOf(const scene::Object& object);
 
+// mapBitsOf, or with `mapsOn` false (RendererOptions::surfaceMaps) only the emission bit: the
+// bits a frame actually draws with.
+std::uint8_t mapBitsDrawn(const scene::Object& object, bool mapsOn);
+
 // The #defines of `bits` for `model` in `shading` (ShaderComposer): NORMAL_MAP, ...,
 // LIGHTING_MAPS, SURFACE_UVS, EMISSIVE, and the model's SPECULAR_MAP_F0 and
 // APPLY_ROUGHNESS_MAP (lighting/Maps.h).
@@ -45,8 +49,9 @@ inline constexpr GLuint emissive = 6;
 class LightingProgram;
 class TextureCache;
 
-// Binds the object's maps that its program compiled in, and the uv scale where only maps
-// (no colour texture) need uvs.
-void bindSurfaceMaps(LightingProgram& program, TextureCache& textures, const scene::Object& object);
+// Binds the object's maps of `bits` (those its program compiled in, mapBitsDrawn), and the uv
+// scale where only maps (no colour texture) need uvs.
+void bindSurfaceMaps(LightingProgram& program, TextureCache& textures, const scene::Object& object,
+                     std::uint8_t bits);
 
 } // namespace shadelab::render

@@ -81,6 +81,10 @@ std::vector<Binding> makeBindings() {
         {"X", "X shadows",
          "shadow maps off and on, for the lights that cast them (see [Shadows](#shadows))",
          Chords{{GLFW_KEY_X}}, Commands{ToggleShadows{}}},
+        {"N", "N maps",
+         "materials' normal, specular, roughness, occlusion and emissive maps off and on, to see "
+         "what they add (see [Maps](lighting.md#maps))",
+         Chords{{GLFW_KEY_N}}, Commands{ToggleSurfaceMaps{}}},
         {"left click",
          "click selects",
          "select the object under the cursor (see [Mouse](#mouse)); on the background, select "

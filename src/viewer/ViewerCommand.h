@@ -118,11 +118,12 @@ struct DragGizmo {
 struct ReleaseGizmo {};
 
 // -- the window ---------------------------------------------------------------------------------
-struct ToggleFlashlight {}; // L: the camera's flashlight on and off (F is flat shading)
-struct ToggleSkyAnchor {};  // K: the sky stops following the camera and shows as a cube
-struct ToggleShadows {};    // X: shadow maps off and on (render::RendererOptions::shadows)
-struct TogglePanel {};      // H
-struct DismissError {};     // the panel's "dismiss"
+struct ToggleFlashlight {};  // L: the camera's flashlight on and off (F is flat shading)
+struct ToggleSkyAnchor {};   // K: the sky stops following the camera and shows as a cube
+struct ToggleShadows {};     // X: shadow maps off and on (render::RendererOptions::shadows)
+struct ToggleSurfaceMaps {}; // N: materials' maps off and on (RendererOptions::surfaceMaps)
+struct TogglePanel {};       // H
+struct DismissError {};      // the panel's "dismiss"
 struct ResizeWindow {
     int width = 0, height = 0; // screen coordinates, from a replay
 };
@@ -133,8 +134,8 @@ using ViewerCommand =
                  ChooseShading, SetMaterial, SetObjectModel, NextScene, LoadScene, Reload,
                  SaveScene, Screenshot, Click, GrabLight, DragLight, ReleaseLight, DeleteSelected,
                  ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, ToggleShadows,
-                 TogglePanel, DismissError, ResizeWindow, Quit, SetLight, MoveLight, TurnLight,
-                 SetAmbient, SetShadowMaps, Undo, Redo, ChooseGizmo, GrabGizmo, DragGizmo,
-                 ReleaseGizmo>;
+                 ToggleSurfaceMaps, TogglePanel, DismissError, ResizeWindow, Quit, SetLight,
+                 MoveLight, TurnLight, SetAmbient, SetShadowMaps, Undo, Redo, ChooseGizmo,
+                 GrabGizmo, DragGizmo, ReleaseGizmo>;
 
 } // namespace shadelab::viewer

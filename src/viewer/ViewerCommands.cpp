@@ -101,6 +101,12 @@ bool Viewer::applyToScene(const ViewerCommand& command) {
                 toggleShadows(session_->renderer());
                 return true;
             },
+            [&](const ToggleSurfaceMaps&) {
+                render::RendererOptions options = session_->renderer().options();
+                options.surfaceMaps = !options.surfaceMaps;
+                session_->renderer().setOptions(options);
+                return true;
+            },
             [](const auto&) { return false; },
         },
         command);

@@ -77,9 +77,15 @@ void scenesSection(const PanelView& view, PanelRequests& requests) {
 
 // Exposure and tone mapping (docs/lighting.md): scene data the renderer reads every frame, so
 // an edit shows on the next one; 0 EV and "none" are LIGHTING.md's output exactly.
-void displaySection(const PanelView& view) {
+void displaySection(const PanelView& view, PanelRequests& requests) {
     if (!ImGui::CollapsingHeader("Display")) {
         return;
+    }
+    if (view.renderer != nullptr) {
+        bool maps = view.renderer->options().surfaceMaps;
+        if (ImGui::Checkbox("surface maps (N)", &maps)) {
+            requests.push_back(ToggleSurfaceMaps{});
+        }
     }
     lighting::DisplayTransform& display = view.scene.display;
     float ev = static_cast<float>(display.exposureEv);
@@ -171,7 +177,7 @@ PanelRequests drawPanel(const PanelView& view) {
         materialsSection(view, requests);
         lightsSection(view, requests);
         shadowsSection(view.scene, view.renderer, requests);
-        displaySection(view);
+        displaySection(view, requests);
         cameraSection(view, requests);
         framesSection(view);
         ImGui::PopItemWidth();

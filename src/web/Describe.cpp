@@ -113,6 +113,7 @@ json describe(WebSession& session) {
         {"exposure", c.display.exposureEv},
         {"tonemap", lighting::toneMapName(c.display.toneMap)},
         {"lod", session.levelOfDetail()},
+        {"maps", session.surfaceMaps()},
     };
     return {{"scenes", scenes},
             {"models", models},
@@ -179,6 +180,9 @@ void apply(WebSession& session, const json& changes) {
     }
     if (changes.contains("lod")) {
         session.setLevelOfDetail(changes["lod"].get<bool>());
+    }
+    if (changes.contains("maps")) {
+        session.setSurfaceMaps(changes["maps"].get<bool>());
     }
     if (changes.value("skyAnchor", false)) {
         session.toggleSkyAnchor();

@@ -173,6 +173,12 @@ void WebSession::setLevelOfDetail(bool on) {
     renderer_->setOptions(options);
 }
 
+void WebSession::setSurfaceMaps(bool on) {
+    render::RendererOptions options = renderer_->options();
+    options.surfaceMaps = on;
+    renderer_->setOptions(options);
+}
+
 void WebSession::resize(int width, int height) {
     context_.resize(width, height);
     target_.resize(width, height);

@@ -50,6 +50,9 @@ public:
     // `shadelab render` draws.
     void setLevelOfDetail(bool on);
     bool levelOfDetail() const { return renderer_->options().levelOfDetail; }
+    // The materials' maps (RendererOptions::surfaceMaps); on by default, off to compare.
+    void setSurfaceMaps(bool on);
+    bool surfaceMaps() const { return renderer_->options().surfaceMaps; }
 
     viewer::CameraController& camera() { return controller_; }
     void resize(int width, int height);

@@ -249,5 +249,25 @@ TEST(MapsMatch, GouraudAndFlatIgnoreTheLightingMaps) {
     }
 }
 
+// With the renderer's maps off (the viewer's N, the page's checkbox) a material draws as if
+// it had no maps: byte for byte the picture without them. Its emissive colour, a material
+// value and no map, still glows.
+TEST(MapsMatch, MapsSwitchedOffDrawTheSurfaceWithoutThem) {
+    render::Renderer& renderer = testing::sharedRenderer();
+    const render::RendererOptions before = renderer.options();
+    scene::Scene mapped = sphereAndTile(
+        R"("model": "phong", "emissive": [0.2, 0.1, 0], "normalMap": {"file": "bumps.png"},
+           "roughnessMap": {"file": "grey-ramp.png"}, "emissiveMap": {"file": "map-quadrants.png"})");
+    scene::Scene plain = sphereAndTile(R"("model": "phong", "emissive": [0.2, 0.1, 0])");
+    const io::Image withMaps = gpuImage(mapped);
+    render::RendererOptions off = before;
+    off.surfaceMaps = false;
+    renderer.setOptions(off);
+    const io::Image switchedOff = gpuImage(mapped);
+    renderer.setOptions(before);
+    EXPECT_TRUE(switchedOff.bytes() == gpuImage(plain).bytes());
+    EXPECT_NE(switchedOff.bytes(), withMaps.bytes()) << "the maps showed before";
+}
+
 } // namespace
 } // namespace shadelab

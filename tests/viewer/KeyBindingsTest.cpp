@@ -45,6 +45,7 @@ TEST(KeyBindings, LettersAndSpecialKeys) {
     EXPECT_TRUE(std::holds_alternative<ToggleCameraMode>(*commandForKey(GLFW_KEY_O)));
     EXPECT_TRUE(std::holds_alternative<ToggleLightMarkers>(*commandForKey(GLFW_KEY_M)));
     EXPECT_TRUE(std::holds_alternative<ToggleShadows>(*commandForKey(GLFW_KEY_X)));
+    EXPECT_TRUE(std::holds_alternative<ToggleSurfaceMaps>(*commandForKey(GLFW_KEY_N)));
     EXPECT_NE(keyHelp().find("M light markers"), std::string_view::npos) << "the panel says so";
     // Ctrl+S saves; with Ctrl held nothing else acts, so Ctrl+W does not also fly.
     EXPECT_TRUE(std::holds_alternative<SaveScene>(*commandForKey(GLFW_KEY_S, true)));

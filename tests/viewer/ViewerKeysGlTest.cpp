@@ -1,5 +1,6 @@
-// The viewer's L and K keys in a real window (Xvfb): L switches the camera's flashlight off
-// and on; K pins the sky to a cube around the origin, so that moving the camera shows it.
+// The viewer's L, K and N keys in a real window (Xvfb): L switches the camera's flashlight off
+// and on; K pins the sky to a cube around the origin, so that moving the camera shows it; N
+// switches the materials' maps off and on.
 
 #include <cstdlib>
 
@@ -76,6 +77,19 @@ TEST(ViewerKeys, KPinsTheSkyToABox) {
     EXPECT_GT(changedSkyPixels(free, pinned), 20u);
     press(*viewer, GLFW_KEY_K);
     EXPECT_EQ(changedSkyPixels(free, viewer->captureFrame()), 0u);
+}
+
+// N: the materials scene without its maps (the bricks' bevels, the lamp's glowing checker)
+// and with them again, as it was.
+TEST(ViewerKeys, NSwitchesTheMapsOffAndOn) {
+    auto viewer = openViewer("materials");
+    const io::Image on = viewer->captureFrame();
+    press(*viewer, GLFW_KEY_N);
+    EXPECT_FALSE(viewer->renderer().options().surfaceMaps);
+    EXPECT_GT(testing::countDifferent(on, viewer->captureFrame(), 8), 200u);
+    press(*viewer, GLFW_KEY_N);
+    EXPECT_TRUE(viewer->renderer().options().surfaceMaps);
+    EXPECT_EQ(testing::countDifferent(on, viewer->captureFrame(), 1), 0u);
 }
 
 } // namespace

@@ -185,6 +185,25 @@ try {
     if (scene === 'forest') await shot(linked, 'forest');
   }
 
+  // The maps checkbox (the viewer's N): off, the materials scene loses its bricks' bevels and
+  // the lamp's glowing checker; the URL says so; on again, the same picture as before.
+  await apply(linked, {scene: 'materials'});
+  const mapped = Buffer.from(await pixels(linked));
+  await linked.click('#maps');
+  await linked.evaluate(() => window.shadelab.drawn());
+  const unmapped = Buffer.from(await pixels(linked));
+  const mapsState = (await linked.evaluate(() => window.shadelab.describe())).state.maps;
+  let changedByMaps = 0;
+  for (let i = 0; i < mapped.length; i += 4) {
+    changedByMaps += Math.max(Math.abs(mapped[i] - unmapped[i]), Math.abs(mapped[i + 1] - unmapped[i + 1]),
+                              Math.abs(mapped[i + 2] - unmapped[i + 2])) > 8;
+  }
+  check(mapsState === false && changedByMaps > 200 && (await linked.evaluate(() => location.search)).includes('maps=0'),
+        `maps checkbox off: ${changedByMaps} pixels change by more than 8/255, and the URL says maps=0`);
+  await linked.click('#maps');
+  await linked.evaluate(() => window.shadelab.drawn());
+  check(Buffer.compare(Buffer.from(await pixels(linked)), mapped) === 0, 'maps checkbox on again: the same picture');
+
   // Frame times (requestAnimationFrame intervals) for docs/performance.md.
   for (const [scene, lod] of [['four-spheres', false], ['forest', false], ['forest', true]]) {
     await apply(linked, {scene, lod});
