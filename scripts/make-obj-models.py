@@ -9,7 +9,9 @@
     groups.obj               two groups, one material (none named): two named parts
     missing-mtl.obj          names a library that is not there (a warning, not an error)
     undefined-usemtl.obj     uses a material its library does not define (a warning)
-    unused-maps.obj/.mtl     a material with map_Bump and d 0.5 (not drawn yet: warnings)
+    unused-maps.obj/.mtl     a material with map_Bump (not drawn yet: a warning) and d 0.5
+    glass.obj/.mtl           "clear" (d 0.25) on the left, "smoked" (Tr 0.5) on the right:
+                             both blended (alphaMode blend, docs/lighting.md "Transparency")
     bad-kd.obj/.mtl          Kd -0.5: out of rd's range (an error naming the .mtl)
     escape.obj, absolute.obj mtllib ../escape.mtl and mtllib /dev/zero: refused
     illum.obj/.mtl           illum 0 (constant) on the left, illum 1 (lambert) on the right
@@ -159,6 +161,8 @@ def files():
         TESTS / "undefined-usemtl.obj": panel(("left", "paint"), ("right", "lacquer"), "two-materials.mtl"),
         TESTS / "unused-maps.obj": panel(("left", "glass"), ("right", "glass"), "unused-maps.mtl"),
         TESTS / "unused-maps.mtl": HEADER + "newmtl glass\nKd 0.6 0.7 0.8\nd 0.5\nmap_Bump -bm 0.5 bumps.png\n",
+        TESTS / "glass.obj": panel(("left", "clear"), ("right", "smoked"), "glass.mtl"),
+        TESTS / "glass.mtl": HEADER + "newmtl clear\nKd 0.6 0.8 0.9\nd 0.25\n\nnewmtl smoked\nKd 0.3 0.3 0.3\nTr 0.5\n",
         TESTS / "bad-kd.obj": panel(("left", "bad"), ("right", "bad"), "bad-kd.mtl"),
         TESTS / "bad-kd.mtl": HEADER + "newmtl bad\nKd -0.5 0.2 0.2\n",
         TESTS / "escape.obj": panel(("left", "paint"), ("right", "paint"), "../escape.mtl"),

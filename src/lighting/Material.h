@@ -16,6 +16,9 @@ using ModelId = std::uint8_t;
 
 enum class Shading : std::uint8_t { Flat, Gouraud, Phong };
 enum class Distribution : std::uint8_t { Beckmann, Ggx };
+// How the surface's alpha is used (docs/lighting.md, "Transparency"): ignored, blended over
+// what is behind, or a cut-out at alphaCutoff.
+enum class AlphaMode : std::uint8_t { Opaque, Blend, Mask };
 
 struct Material {
     ModelId model = 2; // phong: Registry.cpp asserts that entry 2 is phong (defaultModel())
@@ -44,6 +47,11 @@ struct Material {
     // (docs/lighting.md, "Maps"): every model, every mode.
     glm::vec3 emissive{0.0f};    // added to the displayed colour, unlit; times an emissiveMap
     float normalStrength = 1.0f; // scales a normal map's tangent-plane tilt, in [0, 8]
+    // Transparency (docs/lighting.md, "Transparency"): the surface's alpha is opacity times the
+    // colour texture's alpha; alphaMode says what it does, opaque (the default) nothing.
+    float opacity = 1.0f; // in [0, 1]
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f; // mask: alpha below it is cut out, in [0, 1]
 
 #ifdef SHADELAB_TEST_PARAMETER
     float testGloss = 0.25f; // only in the build of tests/parameter-row (lighting/Parameters.cpp)

@@ -13,7 +13,8 @@ using namespace std::string_view_literals;
 using K = ParameterKind;
 using M = Material;
 
-constexpr std::array distributionNames{"beckmann"sv, "ggx"sv}; // Distribution's order
+constexpr std::array distributionNames{"beckmann"sv, "ggx"sv};        // Distribution's order
+constexpr std::array alphaModeNames{"opaque"sv, "blend"sv, "mask"sv}; // AlphaMode's order
 
 // The ranges are LIGHTING.md's: what the formulas are defined for. The sliders cover where the
 // picture changes; a scene file may go past them within the valid range.
@@ -66,7 +67,7 @@ const Parameter table[] = {
      .kind = K::Choice,
      .valid = {},
      .slider = {},
-     .choice = &M::distribution,
+     .choice = choiceField<&M::distribution>(),
      .choices = distributionNames},
     {.key = "smoothness",
      .label = "smoothness",
@@ -132,6 +133,29 @@ const Parameter table[] = {
      .valid = {.min = 0.0, .max = 8.0},
      .slider = {.min = 0.0f, .max = 2.0f},
      .scalar = &M::normalStrength},
+    // Transparency rows, read by every model (docs/lighting.md, "Transparency").
+    {.key = "opacity",
+     .label = "opacity",
+     .doc = "alpha of the surface, times the colour texture's alpha: 0 clear, 1 solid",
+     .kind = K::Scalar,
+     .valid = {.min = 0.0, .max = 1.0},
+     .slider = {},
+     .scalar = &M::opacity},
+    {.key = "alphaMode",
+     .label = "alpha mode",
+     .doc = "what alpha does: opaque (ignored), blend (over what is behind) or mask (cut-out)",
+     .kind = K::Choice,
+     .valid = {},
+     .slider = {},
+     .choice = choiceField<&M::alphaMode>(),
+     .choices = alphaModeNames},
+    {.key = "alphaCutoff",
+     .label = "alpha cutoff",
+     .doc = "mask: the alpha below which the surface is cut out",
+     .kind = K::Scalar,
+     .valid = {.min = 0.0, .max = 1.0},
+     .slider = {},
+     .scalar = &M::alphaCutoff},
 #ifdef SHADELAB_TEST_PARAMETER
     // Only in the build of tests/parameter-row: proves that a row is all a parameter needs.
     {.key = "testGloss",
@@ -185,7 +209,7 @@ glm::vec3 valueOf(const Parameter& p, const Material& m) {
     case ParameterKind::Scalar:
         return glm::vec3(m.*p.scalar);
     case ParameterKind::Choice:
-        return glm::vec3(static_cast<float>(m.*p.choice));
+        return glm::vec3(static_cast<float>(p.choice.get(m)));
     }
     return {};
 }
@@ -199,7 +223,7 @@ void setValue(const Parameter& p, Material& m, const glm::vec3& value) {
         m.*p.scalar = value.x;
         break;
     case ParameterKind::Choice:
-        m.*p.choice = static_cast<Distribution>(static_cast<int>(value.x));
+        p.choice.set(m, static_cast<int>(value.x));
         break;
     }
 }
@@ -208,7 +232,7 @@ std::string_view choiceName(const Parameter& p, const Material& m) {
     if (p.kind != ParameterKind::Choice) {
         return {};
     }
-    const auto index = static_cast<std::size_t>(m.*p.choice);
+    const auto index = static_cast<std::size_t>(p.choice.get(m));
     return index < p.choices.size() ? p.choices[index] : std::string_view{};
 }
 

@@ -14,6 +14,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include <glm/vec3.hpp>
 
@@ -52,6 +53,21 @@ struct SliderRange {
     bool logarithmic = false; // exponents (h, nu, nv) span orders of magnitude
 };
 
+// A choice row's field, read and written as the index of its name. Through functions because
+// each choice is its own enum type (Distribution, AlphaMode), so one member pointer cannot.
+struct ChoiceField {
+    int (*get)(const Material&) = nullptr;
+    void (*set)(Material&, int) = nullptr;
+};
+
+template <auto Field> constexpr ChoiceField choiceField() {
+    return {[](const Material& m) { return static_cast<int>(m.*Field); },
+            [](Material& m, int index) {
+                using Enum = std::remove_reference_t<decltype(m.*Field)>;
+                m.*Field = static_cast<Enum>(index);
+            }};
+}
+
 struct Parameter {
     std::string_view key;   // the scene-file key, the option --key and the GLSL field
     std::string_view label; // the panel's and the page's label, e.g. "rd diffuse"
@@ -62,7 +78,7 @@ struct Parameter {
     // Exactly one member pointer is set, the one of `kind`.
     glm::vec3 Material::*colour = nullptr;
     float Material::*scalar = nullptr;
-    Distribution Material::*choice = nullptr;
+    ChoiceField choice = {};
     std::span<const std::string_view> choices = {};
 };
 

@@ -32,7 +32,7 @@ TEST(Parameters, EachRowHasTheMemberOfItsKindAndNoOther) {
     for (const Parameter& p : parameters()) {
         EXPECT_EQ(p.colour != nullptr, p.kind == ParameterKind::Colour) << p.key;
         EXPECT_EQ(p.scalar != nullptr, p.kind == ParameterKind::Scalar) << p.key;
-        EXPECT_EQ(p.choice != nullptr, p.kind == ParameterKind::Choice) << p.key;
+        EXPECT_EQ(p.choice.get != nullptr, p.kind == ParameterKind::Choice) << p.key;
         EXPECT_EQ(p.choices.empty(), p.kind != ParameterKind::Choice) << p.key;
         EXPECT_FALSE(p.label.empty()) << p.key;
         EXPECT_FALSE(p.doc.empty()) << p.key;

@@ -116,12 +116,27 @@ TEST(ObjMaterials, WhatMainstreamLoadersReadPastIsAWarning) {
     EXPECT_NE(undefined.meshWarnings[0].find("usemtl 'lacquer' is in none"), std::string::npos);
     EXPECT_EQ(undefined.objects[2].material.rd, glm::vec3(0.5f));
     const Scene unused = load(R"({"file": "unused-maps.obj"})");
-    ASSERT_EQ(unused.meshWarnings.size(), 2u);
+    ASSERT_EQ(unused.meshWarnings.size(), 1u); // d 0.5 is drawn now, so only map_Bump is said
     EXPECT_NE(unused.meshWarnings[0].find("has map_Bump, which shadelab does not draw yet"),
               std::string::npos)
         << unused.meshWarnings[0];
-    EXPECT_NE(unused.meshWarnings[1].find("'d' 0.5 asks for transparency"), std::string::npos)
-        << unused.meshWarnings[1];
+}
+
+TEST(ObjMaterials, DOrTrBelowOneIsABlendedPart) {
+    const Scene glass = load(R"({"file": "glass.obj"})");
+    EXPECT_TRUE(glass.meshWarnings.empty());
+    ASSERT_EQ(glass.objects.size(), 3u);
+    const lighting::Material& clear = glass.objects[1].material;  // d 0.25
+    const lighting::Material& smoked = glass.objects[2].material; // Tr 0.5: d = 1 - Tr
+    EXPECT_EQ(clear.opacity, 0.25f);
+    EXPECT_EQ(clear.alphaMode, lighting::AlphaMode::Blend);
+    EXPECT_EQ(smoked.opacity, 0.5f);
+    EXPECT_EQ(smoked.alphaMode, lighting::AlphaMode::Blend);
+    // d 1 (or no d) leaves the scene material's mode: the crate-like parts stay opaque.
+    const Scene paint = load(R"({"file": "two-materials.obj"})");
+    for (const scene::Object& part : paint.objects) {
+        EXPECT_EQ(part.material.alphaMode, lighting::AlphaMode::Opaque) << part.name;
+    }
 }
 
 TEST(ObjMaterials, RefusedFilesAndBadValuesAreOneLocatedError) {

@@ -33,7 +33,7 @@ std::string number(float value) {
 }
 
 // An MTL statement and the parameter row (lighting/Parameters.h) it sets, by key: so a value
-// is checked against the row's range, and "opacity" is used as soon as the table has it.
+// is checked against the row's range.
 struct MtlRow {
     const char* statement;
     const char* parameter;
@@ -179,15 +179,6 @@ SurfaceMaterial ModelMaterials::apply(const Validator& check, const Node& fileNo
             continue;
         }
         const lighting::Parameter* p = lighting::findParameter(row.parameter);
-        if (p == nullptr) {
-            // No such parameter yet (opacity, until shadelab draws transparency): said once.
-            if (row.value->x < 1.0f) {
-                warnOnce(where + ": '" + row.statement + "' " + number(row.value->x) +
-                         " asks for transparency, which shadelab does not draw yet; the part is "
-                         "drawn opaque");
-            }
-            continue;
-        }
         const int channels = p->kind == lighting::ParameterKind::Colour ? 3 : 1;
         for (int c = 0; c < channels; ++c) {
             if (!p->valid.contains((*row.value)[c])) {
@@ -198,6 +189,11 @@ SurfaceMaterial ModelMaterials::apply(const Validator& check, const Node& fileNo
             }
         }
         lighting::setValue(*p, out.params, *row.value);
+    }
+    // A `d` (or `Tr`) below 1 asks for a see-through part: it is blended over what is behind
+    // (docs/lighting.md, "Transparency"); d 1 keeps the scene material's own alpha mode.
+    if (mtl.opacity && *mtl.opacity < 1.0f) {
+        out.params.alphaMode = lighting::AlphaMode::Blend;
     }
     // illum 0 is "colour on, ambient off" and 1 "diffuse only"; 2 and above keep the model.
     if (mtl.illum == 0 || mtl.illum == 1) {
