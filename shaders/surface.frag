@@ -125,5 +125,24 @@ void main() {
     color = clamp(color + uMaterial.emissive, 0.0, 1.0);
 #endif
     // ---- end of the maps section ----
+    // ---- Transparency (alpha.glsl, docs/lighting.md "Transparency"): at the end, so that
+    // the derivatives above are taken before any fragment of the quad is discarded.
+#if defined(ALPHA_BLEND) || defined(ALPHA_MASK)
+#if defined(TEXTURED)
+    float alpha = surfaceAlpha(texture(uTexture, SURFACE_UV).a);
+#else
+    float alpha = surfaceAlpha(1.0);
+#endif
+#endif
+#if defined(ALPHA_MASK)
+    if (alpha < uMaterial.alphaCutoff) {
+        discard;
+    }
+#endif
+#if defined(ALPHA_BLEND)
+    fragColor = blendedOutput(encodeOutput(color), alpha);
+#else
     fragColor = vec4(encodeOutput(color), 1.0);
+#endif
+    // ---- end of the transparency section ----
 }

@@ -20,6 +20,13 @@ bool isInterior(const ReferenceImage& reference, int x, int y) {
             if (reference.objectAt(x + dx, y + dy) != id) {
                 return false;
             }
+            const auto at = [&](int px, int py) {
+                return reference
+                    .layerKeys[static_cast<std::size_t>(py * reference.image.width() + px)];
+            };
+            if (!reference.layerKeys.empty() && at(x + dx, y + dy) != at(x, y)) {
+                return false; // a blended layer starts or ends here
+            }
         }
     }
     return true;

@@ -10,26 +10,19 @@
 #include <glm/trigonometric.hpp>
 
 #include "lighting/Evaluate.h"
+#include "reference/BlendLayers.h"
+#include "reference/Rasteriser.h"
 #include "reference/ReferenceShading.h"
 #include "reference/ShadowRays.h"
 #include "reference/TextureSampling.h"
 #include "reference/TriangleBvh.h"
+#include "scene/BlendOrder.h"
 #include "scene/Transform.h"
 
 namespace shadelab::reference {
 namespace {
 
 using glm::dvec3;
-
-struct Ray {
-    dvec3 origin, direction;
-};
-
-// The ray against one triangle, in front of the ray's origin only.
-bool intersect(const Ray& ray, const dvec3& p0, const dvec3& p1, const dvec3& p2, double& t,
-               dvec3& barycentric) {
-    return intersectTriangle(ray.origin, ray.direction, {p0, p1, p2}, t, barycentric) && t > 0.0;
-}
 
 struct PixelHit {
     double t = std::numeric_limits<double>::infinity(); // window depth of the nearest hit
@@ -40,131 +33,6 @@ struct PixelHit {
     // clipped that triangle; infinite otherwise.
     double edgeDistance = std::numeric_limits<double>::infinity();
 };
-
-// A vertex in GL window coordinates (y up), as the rasteriser sees it.
-struct ScreenVertex {
-    double x = 0, y = 0; // snapped to 1/256 pixel
-    double depth = 0;    // window z in [0, 1]
-    double inverseW = 0; // for perspective-correct interpolation
-    bool inFront = false;
-};
-
-ScreenVertex toWindow(const glm::vec4& clip, int width, int height) {
-    ScreenVertex v;
-    if (clip.w <= 1e-6f) {
-        return v;
-    }
-    // The viewport transform in float, as the GPU computes it, then the subpixel snap.
-    const float x = (clip.x / clip.w + 1.0f) * 0.5f * static_cast<float>(width);
-    const float y = (clip.y / clip.w + 1.0f) * 0.5f * static_cast<float>(height);
-    v.x = std::round(static_cast<double>(x) * 256.0) / 256.0;
-    v.y = std::round(static_cast<double>(y) * 256.0) / 256.0;
-    v.depth = 0.5 * (static_cast<double>(clip.z) / clip.w + 1.0);
-    v.inverseW = 1.0 / static_cast<double>(clip.w);
-    v.inFront = true;
-    return v;
-}
-
-// The top-left rule in GL's y-up window space, for an edge a->b of a counter-clockwise
-// triangle: left edges run downwards, top edges run leftwards.
-bool ownsEdge(const ScreenVertex& a, const ScreenVertex& b) {
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    return dy < 0.0 || (dy == 0.0 && dx < 0.0);
-}
-
-void rasterise(const ScreenVertex* const v[3], int object, std::size_t triangle, int width,
-               int height, std::vector<PixelHit>& hits) {
-    const double area =
-        (v[1]->x - v[0]->x) * (v[2]->y - v[0]->y) - (v[2]->x - v[0]->x) * (v[1]->y - v[0]->y);
-    if (area == 0.0) {
-        return; // no pixel centre is strictly inside a degenerate triangle
-    }
-    // Walk the corners counter-clockwise; `corner[k]` keeps each corner's original index.
-    const int corner[3] = {0, area > 0 ? 1 : 2, area > 0 ? 2 : 1};
-    const ScreenVertex* c[3] = {v[corner[0]], v[corner[1]], v[corner[2]]};
-    const double signedArea = std::abs(area);
-    const double minX = std::min({c[0]->x, c[1]->x, c[2]->x});
-    const double maxX = std::max({c[0]->x, c[1]->x, c[2]->x});
-    const double minY = std::min({c[0]->y, c[1]->y, c[2]->y});
-    const double maxY = std::max({c[0]->y, c[1]->y, c[2]->y});
-    const int x0 = std::max(0, static_cast<int>(std::floor(minX - 0.5)));
-    const int x1 = std::min(width - 1, static_cast<int>(std::ceil(maxX - 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(minY - 0.5)));
-    const int y1 = std::min(height - 1, static_cast<int>(std::ceil(maxY - 0.5)));
-    const bool owns[3] = {ownsEdge(*c[1], *c[2]), ownsEdge(*c[2], *c[0]), ownsEdge(*c[0], *c[1])};
-    // A triangle reaching outside the viewport is clipped by the GPU, whose new corners are
-    // rounded floats; only such triangles' edges can move, so only they record a distance.
-    bool mayBeClipped = false;
-    for (const ScreenVertex* corner3 : c) {
-        mayBeClipped = mayBeClipped || corner3->x < 0 || corner3->y < 0 || corner3->x > width ||
-                       corner3->y > height || corner3->depth < 0 || corner3->depth > 1;
-    }
-    for (int yUp = y0; yUp <= y1; ++yUp) {
-        const double py = yUp + 0.5;
-        for (int x = x0; x <= x1; ++x) {
-            const double px = x + 0.5;
-            double lambda[3], nearestEdge = std::numeric_limits<double>::infinity();
-            bool inside = true;
-            for (int k = 0; k < 3 && inside; ++k) {
-                // Edge opposite corner k; positive inside a counter-clockwise triangle.
-                const ScreenVertex& a = *c[(k + 1) % 3];
-                const ScreenVertex& b = *c[(k + 2) % 3];
-                const double e = (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
-                inside = e > 0.0 || (e == 0.0 && owns[k]);
-                lambda[k] = e / signedArea;
-                if (mayBeClipped) {
-                    nearestEdge = std::min(nearestEdge, e / std::hypot(b.x - a.x, b.y - a.y));
-                }
-            }
-            if (!inside) {
-                continue;
-            }
-            const double depth =
-                lambda[0] * c[0]->depth + lambda[1] * c[1]->depth + lambda[2] * c[2]->depth;
-            const int row = height - 1 - yUp; // PNG rows run top-down
-            PixelHit& hit = hits[static_cast<std::size_t>(row * width + x)];
-            if (!(depth < hit.t)) {
-                continue; // GL_LESS: the first of two equal depths stays
-            }
-            // Screen-space weights made perspective-correct, then put back in vertex order.
-            double perspective[3], sum = 0.0;
-            for (int k = 0; k < 3; ++k) {
-                perspective[k] = lambda[k] * c[k]->inverseW;
-                sum += perspective[k];
-            }
-            dvec3 barycentric(0.0);
-            for (int k = 0; k < 3; ++k) {
-                barycentric[corner[k]] = perspective[k] / sum;
-            }
-            hit = {depth, object, triangle, barycentric, nearestEdge};
-        }
-    }
-}
-
-template <typename RayThrough>
-void castRays(const RayThrough& rayThrough, const dvec3& p0, const dvec3& p1, const dvec3& p2,
-              int object, std::size_t triangle, int width, int height, std::vector<PixelHit>& hits,
-              const glm::dmat4& viewProjection) {
-    for (int y = 0; y < height; ++y) {
-        for (int x = 0; x < width; ++x) {
-            double t = 0.0;
-            dvec3 barycentric;
-            if (!intersect(rayThrough(x + 0.5, y + 0.5), p0, p1, p2, t, barycentric)) {
-                continue;
-            }
-            // Compare in window depth, as rasterised triangles are compared.
-            const dvec3 p = barycentric[0] * p0 + barycentric[1] * p1 + barycentric[2] * p2;
-            const glm::dvec4 clip = viewProjection * glm::dvec4(p, 1.0);
-            const double depth = 0.5 * (clip.z / clip.w + 1.0);
-            PixelHit& hit = hits[static_cast<std::size_t>(y * width + x)];
-            if (depth < hit.t) {
-                // Rays are only cast for triangles that cross the eye plane; treat their
-                // edges as far, since no clipper of ours could predict the GPU's there.
-                hit = {depth, object, triangle, barycentric, 1.0};
-            }
-        }
-    }
-}
 
 // Every pixel within shadowBandPixels (Chebyshev distance) of a pixel on which another set of
 // lights is blocked: there a filtered shadow map may legitimately differ from the exact rule.
@@ -216,7 +84,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         const glm::dvec4 nearPoint = inverseViewProjection * glm::dvec4(ndcX, ndcY, -1.0, 1.0);
         const glm::dvec4 farPoint = inverseViewProjection * glm::dvec4(ndcX, ndcY, 1.0, 1.0);
         const dvec3 a = dvec3(nearPoint) / nearPoint.w, b = dvec3(farPoint) / farPoint.w;
-        return Ray{a, glm::normalize(b - a)};
+        return PixelRay{a, glm::normalize(b - a)};
     };
 
     // Every object's vertices in world space, as the vertex stage computes them.
@@ -237,17 +105,15 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         }
     }
 
-    // Visibility. The ray through a pixel centre hits a triangle exactly when the centre lies
-    // inside the triangle's projection, so coverage is decided in window space, the way GL
-    // decides it: vertices in float, snapped to 1/256 pixel (8 subpixel bits), and the
-    // top-left rule for a centre that lies exactly on an edge. Only then do pixels on an edge
-    // shared by two triangles go to the same triangle as on the GPU, which matters wherever
-    // the colour jumps there (flat shading).
+    // Visibility of the opaque and masked objects (reference/Rasteriser.h: coverage decided
+    // in window space, the way GL decides it). Blended ones are composed after shading.
     const glm::mat4 viewProjectionF = camera.projection * camera.view;
     std::vector<PixelHit> hits(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    bool anyBlended = false;
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const scene::Object& object = scene.objects[o];
-        if (!object.mesh) {
+        if (!object.mesh || scene::isBlended(object)) {
+            anyBlended = anyBlended || scene::isBlended(object);
             continue;
         }
         const glm::mat4& model = models[o];
@@ -259,31 +125,46 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         }
         const auto& indices = object.mesh->indices;
         const auto& verts = worldVertices[o];
+        const bool masked = object.material.alphaMode == lighting::AlphaMode::Mask;
         for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
+            const auto take = [&](const Fragment& f) {
+                PixelHit& hit = hits[f.pixel];
+                if (!(f.depth < hit.t)) {
+                    return; // GL_LESS: the first of two equal depths stays
+                }
+                if (masked) {
+                    const dvec3& b = f.barycentric;
+                    const glm::dvec2 uv = b[0] * verts[indices[i]].uv +
+                                          b[1] * verts[indices[i + 1]].uv +
+                                          b[2] * verts[indices[i + 2]].uv;
+                    if (isCutOut(object, uv)) {
+                        return; // discarded: neither colour nor depth is written
+                    }
+                }
+                hit = {f.depth, static_cast<int>(o), i, f.barycentric, f.edgeDistance};
+            };
             const ScreenVertex* s3[3] = {&screen[indices[i]], &screen[indices[i + 1]],
                                          &screen[indices[i + 2]]};
             if (s3[0]->inFront && s3[1]->inFront && s3[2]->inFront) {
-                rasterise(s3, static_cast<int>(o), i, width, height, hits);
+                rasterise(s3, width, height, take);
             } else {
                 // A triangle reaching behind the eye would need clipping; test its rays instead.
-                castRays(rayThrough, verts[indices[i]].position, verts[indices[i + 1]].position,
-                         verts[indices[i + 2]].position, static_cast<int>(o), i, width, height,
-                         hits, viewProjection);
+                castRays(rayThrough,
+                         WorldTriangle{verts[indices[i]].position, verts[indices[i + 1]].position,
+                                       verts[indices[i + 2]].position},
+                         viewProjection, width, height, take);
             }
         }
     }
 
     // Shading, once per pixel for Phong; per vertex or per face for the others.
-    ReferenceImage out{io::Image(width, height), std::vector<int>(hits.size(), -1),
+    ReferenceImage out{io::Image(width, height),
+                       std::vector<int>(hits.size(), -1),
                        std::vector<bool>(hits.size(), false),
                        std::vector<std::uint8_t>(hits.size(), 0),
-                       std::vector<bool>(hits.size(), false)};
+                       std::vector<bool>(hits.size(), false),
+                       {}};
     const dvec3 background = lighting::toDisplay(dvec3(scene.background), srgb);
-    auto quantise = [](const dvec3& c) {
-        return io::Rgba{static_cast<std::uint8_t>(std::lround(255.0 * c.r)),
-                        static_cast<std::uint8_t>(std::lround(255.0 * c.g)),
-                        static_cast<std::uint8_t>(std::lround(255.0 * c.b)), 255};
-    };
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             const PixelHit& hit = hits[static_cast<std::size_t>(y * width + x)];
@@ -305,10 +186,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                        &verts[indices[hit.triangle + 2]]};
             const dvec3& b = hit.barycentric;
             const ShadedPixel shaded = shadePixel(ctx, object, v, b);
-            // Emission joins the displayed colour (shaders/surface.frag, the maps section).
-            const dvec3 shown =
-                glm::clamp(glm::clamp(shaded.color, 0.0, 1.0) + shaded.emitted, 0.0, 1.0);
-            out.image.set(x, y, quantise(lighting::toDisplay(shown, srgb)));
+            out.image.set(x, y, quantise(shownColor(shaded, srgb)));
             out.shadowed[static_cast<std::size_t>(y * width + x)] = shaded.blocked;
             out.objectIds[static_cast<std::size_t>(y * width + x)] = hit.object;
             // In flat shading the colour jumps across every edge. A centre this close to the
@@ -319,6 +197,14 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                 object.material.shading == lighting::Shading::Flat &&
                 hit.edgeDistance < flatEdgeMargin;
         }
+    }
+    if (anyBlended) {
+        std::vector<double> opaqueDepth(hits.size());
+        std::transform(hits.begin(), hits.end(), opaqueDepth.begin(),
+                       [](const PixelHit& hit) { return hit.t; });
+        blendLayers({scene, models, worldVertices, ctx, camera.view, viewProjectionF,
+                     viewProjection, rayThrough, opaqueDepth, srgb},
+                    out);
     }
     markShadowBoundaries(out);
     return out;

@@ -26,6 +26,9 @@ struct ReferenceImage {
     // Per pixel: within shadowBandPixels of a change of `shadowed`, where a filtered shadow
     // map may differ from the exact rule, so it is not compared (ImageCompare).
     std::vector<bool> nearShadowBoundary;
+    // Per pixel, which blended layers were composed there (BlendLayers.h); empty in a scene
+    // without blended objects. Comparisons skip the pixels where it changes.
+    std::vector<std::uint64_t> layerKeys;
     int objectAt(int x, int y) const {
         return objectIds[static_cast<std::size_t>(y * image.width() + x)];
     }

@@ -24,11 +24,19 @@ int wrapIndex(int i, int size, Wrap wrap) {
 }
 
 // Colour images are sRGB-encoded; data maps (normal, roughness, occlusion) are read as stored,
-// as GL's RGBA8 does: value / 255. Decoded before filtering, as the GPU does.
-glm::dvec3 texel(const io::Image& image, int x, int row, bool srgb = true) {
+// as GL's RGBA8 does: value / 255; so is alpha, which sRGB8_ALPHA8 never decodes (in all three
+// channels). Decoded before filtering, as the GPU does.
+enum class Decode { Srgb, Data, Alpha };
+
+glm::dvec3 texel(const io::Image& image, int x, int row, Decode decode = Decode::Srgb) {
     const io::Rgba c = image.at(x, row);
-    if (!srgb) {
+    switch (decode) {
+    case Decode::Data:
         return glm::dvec3(c.r, c.g, c.b) / 255.0;
+    case Decode::Alpha:
+        return glm::dvec3(c.a / 255.0);
+    case Decode::Srgb:
+        break;
     }
     return {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)};
 }
@@ -37,7 +45,7 @@ glm::dvec3 texel(const io::Image& image, int x, int row, bool srgb = true) {
 // `topRowIsT0` says which image row holds t = 0: the top for cube faces, the bottom for 2D
 // textures (whose rows go up bottom first).
 glm::dvec3 bilinear(const io::Image& image, double s, double t, Wrap wrapS, Wrap wrapT,
-                    bool topRowIsT0, bool srgb = true) {
+                    bool topRowIsT0, Decode decode = Decode::Srgb) {
     const int w = image.width(), h = image.height();
     const double x = s * w - 0.5, y = t * h - 0.5;
     const double x0f = std::floor(x), y0f = std::floor(y);
@@ -46,18 +54,18 @@ glm::dvec3 bilinear(const io::Image& image, double s, double t, Wrap wrapS, Wrap
     auto at = [&](int i, int j) {
         const int col = wrapIndex(i, w, wrapS);
         const int glRow = wrapIndex(j, h, wrapT);
-        return texel(image, col, topRowIsT0 ? glRow : h - 1 - glRow, srgb);
+        return texel(image, col, topRowIsT0 ? glRow : h - 1 - glRow, decode);
     };
     return (1 - fx) * (1 - fy) * at(x0, y0) + fx * (1 - fy) * at(x0 + 1, y0) +
            (1 - fx) * fy * at(x0, y0 + 1) + fx * fy * at(x0 + 1, y0 + 1);
 }
 
 // GL_NEAREST: the texel whose square holds (s, t), rows as in bilinear.
-glm::dvec3 nearest(const io::Image& image, double s, double t, Wrap wrap, bool srgb) {
+glm::dvec3 nearest(const io::Image& image, double s, double t, Wrap wrap, Decode decode) {
     const int w = image.width(), h = image.height();
     const int col = wrapIndex(static_cast<int>(std::floor(s * w)), w, wrap);
     const int glRow = wrapIndex(static_cast<int>(std::floor(t * h)), h, wrap);
-    return texel(image, col, h - 1 - glRow, srgb);
+    return texel(image, col, h - 1 - glRow, decode);
 }
 
 } // namespace
@@ -71,24 +79,28 @@ namespace {
 
 // A material's texture or map, decoded from sRGB or not.
 glm::dvec3 sample2D(const io::Image& image, const glm::dvec2& uv, const scene::Sampling& sampling,
-                    bool srgb) {
+                    Decode decode) {
     if (sampling.filter == scene::TextureFilter::Nearest) {
-        return nearest(image, uv.x, uv.y, sampling.wrap, srgb);
+        return nearest(image, uv.x, uv.y, sampling.wrap, decode);
     }
     // Magnified, linear, trilinear and anisotropic all read the base level bilinearly.
-    return bilinear(image, uv.x, uv.y, sampling.wrap, sampling.wrap, false, srgb);
+    return bilinear(image, uv.x, uv.y, sampling.wrap, sampling.wrap, false, decode);
 }
 
 } // namespace
 
 glm::dvec3 sampleSurface(const io::Image& image, const glm::dvec2& uv,
                          const scene::Sampling& sampling) {
-    return sample2D(image, uv, sampling, true);
+    return sample2D(image, uv, sampling, Decode::Srgb);
 }
 
 glm::dvec3 sampleData(const io::Image& image, const glm::dvec2& uv,
                       const scene::Sampling& sampling) {
-    return sample2D(image, uv, sampling, false);
+    return sample2D(image, uv, sampling, Decode::Data);
+}
+
+double sampleAlpha(const io::Image& image, const glm::dvec2& uv, const scene::Sampling& sampling) {
+    return sample2D(image, uv, sampling, Decode::Alpha).x;
 }
 
 glm::dvec3 sampleDome(const io::Image& image, const glm::dvec2& uv) {

@@ -26,6 +26,9 @@ glm::dvec3 sampleSurface(const io::Image& image, const glm::dvec2& uv,
 // The same for a data map (normal, roughness, occlusion): texel bytes / 255, no sRGB decode.
 glm::dvec3 sampleData(const io::Image& image, const glm::dvec2& uv,
                       const scene::Sampling& sampling);
+// A colour texture's alpha at uv, filtered as sampleSurface filters colour: linear, never
+// sRGB-decoded (GL_SRGB8_ALPHA8 decodes only rgb).
+double sampleAlpha(const io::Image& image, const glm::dvec2& uv, const scene::Sampling& sampling);
 // An equirectangular sky at uv: repeat around in u, clamped at the poles in v.
 glm::dvec3 sampleDome(const io::Image& image, const glm::dvec2& uv);
 // A cube map in direction d, with GL's face selection and per-face coordinates, clamped at the

@@ -11,6 +11,8 @@
 #include "render/DrawList.h"
 #include "render/Lod.h"
 #include "render/SurfaceMaps.h"
+#include "render/Transparency.h"
+#include "scene/BlendOrder.h"
 #include "scene/Transform.h"
 
 namespace shadelab::render {
@@ -73,10 +75,20 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     if (shadowsOn_) {
         shadows_.bind();
     }
+    // Blended objects wait until the opaque ones and the sky are drawn (docs/lighting.md,
+    // "Transparency"); without any, this is the frame it always was.
+    std::vector<DrawItem> blended;
     if (options_.naive) {
-        drawNaive(scene, srgb);
+        drawNaive(scene, srgb, blended);
     } else {
-        submit(buildDrawList(scene, target.height()), scene, srgb);
+        std::vector<DrawItem> items = buildDrawList(scene, target.height());
+        const auto firstBlended =
+            std::stable_partition(items.begin(), items.end(), [&](const DrawItem& item) {
+                return !scene::isBlended(scene.objects[item.object]);
+            });
+        blended.assign(firstBlended, items.end());
+        items.erase(firstBlended, items.end());
+        submit(items, scene, srgb);
     }
     std::size_t uniformsAfter = 0;
     programs_.forEach([&](LightingProgram& p) { uniformsAfter += p.uniformUploads(); });
@@ -87,6 +99,33 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     if (scene.sky) {
         sky_.draw(programs_.sources(), *scene.sky, frame_.camera, srgb, skyAnchor_, textures_);
     }
+    if (!blended.empty()) {
+        drawBlended(blended, scene, srgb);
+    }
+}
+
+void Renderer::drawBlended(const std::vector<DrawItem>& blended, const scene::Scene& scene,
+                           bool srgb) {
+    // The order of scene/BlendOrder.h, which the CPU reference follows too; culled objects
+    // simply have no item. One object at a time, never instanced: the order is the point.
+    BlendedPassState state;
+    for (const std::size_t index : scene::blendOrder(scene, frame_.world, frame_.camera.view)) {
+        const auto item = std::find_if(blended.begin(), blended.end(),
+                                       [&](const DrawItem& d) { return d.object == index; });
+        if (item == blended.end()) {
+            continue;
+        }
+        const scene::Object& object = scene.objects[index];
+        const glm::mat4& model = frame_.world[index];
+        const bool mirrored = glm::determinant(glm::mat3(model)) < 0.0f;
+        LightingProgram& program = *item->program;
+        program.use();
+        ++stats_.programSwitches;
+        state.drawBackFaces(mirrored);
+        drawObject(program, object, model, *item->mesh, srgb);
+        state.drawFrontFaces(mirrored);
+        drawObject(program, object, model, *item->mesh, srgb);
+    }
 }
 
 LightingProgram& Renderer::programFor(const scene::Object& object, bool instanced) {
@@ -94,7 +133,8 @@ LightingProgram& Renderer::programFor(const scene::Object& object, bool instance
     ShaderVariant variant = instanced ? instancedVariant(textured) : rules_.variant;
     variant.textured = textured;
     variant.shadows = shadowsOn_;
-    variant.maps = mapBitsOf(object); // render/SurfaceMaps.h: maps and emission
+    variant.maps = mapBitsOf(object);                // render/SurfaceMaps.h: maps and emission
+    variant.alpha = alphaVariantOf(object.material); // render/Transparency.h
     return programs_.get(object.material.model, object.material.shading, variant);
 }
 
@@ -117,7 +157,7 @@ void Renderer::drawObject(LightingProgram& program, const scene::Object& object,
     stats_.triangles += static_cast<std::size_t>(mesh.indexCount()) / 3;
 }
 
-void Renderer::drawNaive(const scene::Scene& scene, bool srgb) {
+void Renderer::drawNaive(const scene::Scene& scene, bool srgb, std::vector<DrawItem>& blended) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const scene::Object& object = scene.objects[i];
         if (!object.mesh) {
@@ -125,6 +165,14 @@ void Renderer::drawNaive(const scene::Scene& scene, bool srgb) {
         }
         ++stats_.objects;
         LightingProgram& program = programFor(object, false);
+        if (scene::isBlended(object)) {
+            DrawItem item;
+            item.program = &program;
+            item.mesh = &meshes_->of(object.mesh, object.material.shading, rules_.layout);
+            item.object = i;
+            blended.push_back(item);
+            continue;
+        }
         program.use();
         ++stats_.programSwitches;
         drawObject(program, object, frame_.world[i],

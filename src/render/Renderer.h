@@ -77,7 +77,10 @@ private:
     // the rules, its texture, instancing and the shadows ask for.
     LightingProgram& programFor(const scene::Object& object, bool instanced);
     // The course's way: every object in scene order, its program bound each time.
-    void drawNaive(const scene::Scene& scene, bool srgb);
+    // Blended objects are only collected, for drawBlended after the sky.
+    void drawNaive(const scene::Scene& scene, bool srgb, std::vector<DrawItem>& blended);
+    // The blended pass (render/Transparency.h): back to front, back faces then front faces.
+    void drawBlended(const std::vector<DrawItem>& blended, const scene::Scene& scene, bool srgb);
     // The fast way, in two steps: the visible objects as draw items in the cheapest order,
     // then those items submitted, runs of equal ones as one instanced draw.
     std::vector<DrawItem> buildDrawList(const scene::Scene& scene, int viewportHeight);

@@ -8,6 +8,7 @@
 #include "render/AttributeLocations.h"
 #include "render/MaterialBlock.h"
 #include "render/SurfaceMaps.h"
+#include "render/Transparency.h"
 #include "render/UniformBlocks.h"
 
 namespace shadelab::render {
@@ -94,6 +95,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     }
     // Maps and emission (render/SurfaceMaps.h); nothing at all for a material without them.
     out.text += mapDefines(variant.maps, model, shading, variant.textured);
+    out.text += alphaDefines(variant.alpha, model); // render/Transparency.h; none when opaque
     const bool lightingMaps = shading == lighting::Shading::Phong &&
                               (variant.maps & mapBit::lighting) != 0 && stage == GL_FRAGMENT_SHADER;
     if (variant.instanced) {
@@ -122,9 +124,11 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     for (std::string_view file :
          {std::string_view("models.glsl"), std::string_view("output.glsl"),
           std::string_view("lighting.glsl"), std::string_view("shadows.glsl"),
-          std::string_view("maps.glsl"), stageFile(stage)}) {
+          std::string_view("maps.glsl"), std::string_view("alpha.glsl"), stageFile(stage)}) {
         if ((file == "shadows.glsl" && !variant.shadows) ||
-            (file == "maps.glsl" && !lightingMaps)) {
+            (file == "maps.glsl" && !lightingMaps) ||
+            (file == "alpha.glsl" &&
+             (variant.alpha == alphaVariant::opaque || stage != GL_FRAGMENT_SHADER))) {
             continue;
         }
         appendFile(out, sources, file);

@@ -48,6 +48,9 @@ struct ShaderVariant {
     // The material's maps and emission (render/SurfaceMaps.h, MapBit): each bound map and the
     // EMISSIVE sum are compiled in only where used, so a material without them is unchanged.
     std::uint8_t maps = 0;
+    // The material's alphaMode (render/Transparency.h, alphaVariant): blend or mask compile
+    // shaders/alpha.glsl; opaque (0) compiles exactly what it did before transparency.
+    std::uint8_t alpha = 0;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 

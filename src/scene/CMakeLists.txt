@@ -1,7 +1,7 @@
 # Transform, Camera, Light, Scene and the scene-file loader. No GL at all.
 add_library(shadelab_scene STATIC
     Transform.cpp BezierPath.cpp Camera.cpp Frame.cpp Lights.cpp Scene.cpp Texture.cpp Suggestions.cpp
-    Text.cpp Budget.cpp OutputName.cpp FiniteCheck.cpp Placement.cpp
+    Text.cpp Budget.cpp OutputName.cpp FiniteCheck.cpp Placement.cpp BlendOrder.cpp
     SceneLoader.cpp SceneWriter.cpp BuiltinScenes.cpp SceneEdits.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Positions.cpp
     loader/LineMap.cpp loader/Validator.cpp
