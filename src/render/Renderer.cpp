@@ -48,7 +48,8 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     // The shadow maps that need it, before the frame's own target is cleared (the pass
     // leaves the target bound as it found it). Nothing at all without a casting light.
     stats_ = FrameStats{};
-    shadowsOn_ = options_.shadows && shadows_.update(scene, frame_, programs_.sources(), *meshes_);
+    shadowsOn_ = options_.shadows &&
+                 shadows_.update(scene, frame_, programs_.sources(), *meshes_, textures_);
     stats_.shadowLayers = shadowsOn_ ? shadows_.layersDrawnLastUpdate() : 0;
 
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;

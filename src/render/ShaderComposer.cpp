@@ -174,9 +174,19 @@ ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
     return composePositionsStage(sources, stage, "picking", "pick.vert", "pick.frag");
 }
 
-ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage) {
-    return composePositionsStage(sources, stage, "the shadow pass", "shadow-depth.vert",
-                                 "shadow-depth.frag");
+ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage, bool mask) {
+    if (!mask) {
+        return composePositionsStage(sources, stage, "the shadow pass", "shadow-depth.vert",
+                                     "shadow-depth.frag");
+    }
+    // A masked caster's cut-out (docs/lighting.md, "Transparency"): its uvs and texture too.
+    ComposedSource out;
+    out.text = std::string(gl::capabilities().glslHeader) + "#define SHADOW_MASK\n" +
+               "#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n" +
+               "#define ATTRIB_UV " + std::to_string(attribute::uv) + "\n";
+    out.sourceNames.push_back("<defines for the shadow pass of masks>");
+    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "shadow-depth.vert" : "shadow-depth.frag");
+    return out;
 }
 
 ComposedSource composeOverlayStage(const ShaderSources& sources, GLenum stage) {

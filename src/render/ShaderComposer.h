@@ -39,7 +39,9 @@ namespace shadelab::render {
 // The pick pass's two stages (pick.vert, pick.frag): object numbers, not colours.
 ComposedSource composePickStage(const ShaderSources& sources, GLenum stage);
 // The shadow pass's stages (shadow-depth.vert, shadow-depth.frag): depth only.
-ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage);
+// mask: the variant for casters whose alphaMode is mask, which discards their cut-outs.
+ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage,
+                                       bool mask = false);
 // The viewer overlay's stages: pick.vert's positions, overlay.frag's flat colour.
 ComposedSource composeOverlayStage(const ShaderSources& sources, GLenum stage);
 

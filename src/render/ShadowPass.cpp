@@ -6,6 +6,7 @@
 
 #include "gl/Shader.h"
 #include "render/ShaderComposer.h"
+#include "render/TextureCache.h"
 #include "render/ViewFrustum.h"
 
 namespace shadelab::render {
@@ -22,7 +23,7 @@ const ShadowBias& ShadowPass::biasFor(scene::LightType type) const {
 }
 
 bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
-                        const ShaderSources& sources, MeshCache& meshes) {
+                        const ShaderSources& sources, MeshCache& meshes, TextureCache& textures) {
     const std::vector<glm::mat4>& world = frame.world;
     const scene::CameraState& camera = frame.camera;
     lastLayers_ = 0;
@@ -38,7 +39,11 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
         if (!object.mesh || !object.castsShadows) {
             continue;
         }
-        casters.push_back({object.mesh.get(), world[i]});
+        const bool masked = object.material.alphaMode == lighting::AlphaMode::Mask;
+        casters.push_back({object.mesh.get(), world[i],
+                           masked && object.texture ? object.texture.texture.get() : nullptr,
+                           masked ? object.material.opacity : 1.0f,
+                           masked ? object.material.alphaCutoff : 0.0f});
         bounds[i] = transformSphere(meshes.bounds(object.mesh), world[i]);
         casterBounds.push_back(bounds[i]);
     }
@@ -105,7 +110,7 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
         for (std::size_t v = 0; v < slot.views.size(); ++v) {
             maps_->bindLayer(slot.firstLayer + static_cast<int>(v));
             glClear(GL_DEPTH_BUFFER_BIT);
-            drawLayer(slot.views[v], scene, world, bounds, meshes);
+            drawLayer(slot.views[v], scene, world, bounds, meshes, textures, sources);
             ++lastLayers_;
         }
     }
@@ -130,16 +135,54 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
 
 void ShadowPass::drawLayer(const ShadowView& view, const scene::Scene& scene,
                            const std::vector<glm::mat4>& world,
-                           const std::vector<BoundingSphere>& bounds, MeshCache& meshes) {
+                           const std::vector<BoundingSphere>& bounds, MeshCache& meshes,
+                           TextureCache& textures, const ShaderSources& sources) {
     const ViewFrustum frustum(view.matrix);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const scene::Object& object = scene.objects[i];
         if (!object.mesh || !object.castsShadows || !frustum.intersects(bounds[i])) {
             continue;
         }
+        const lighting::Material& m = object.material;
+        if (m.alphaMode == lighting::AlphaMode::Mask) {
+            if (!object.texture) {
+                if (m.opacity < m.alphaCutoff) {
+                    continue; // cut out everywhere: no shadow at all
+                }
+            } else {
+                // Its cut-outs are discarded (shadow-depth.frag), then back to the plain program.
+                useMaskProgram(sources);
+                textures.surface(object.texture).bind(0);
+                gl::Program::set(maskUvScale_, object.texture.uvScale);
+                gl::Program::set(maskOpacity_, m.opacity);
+                gl::Program::set(maskCutoff_, m.alphaCutoff);
+                gl::Program::set(maskLightMatrix_, view.matrix * world[i]);
+                meshes.of(object.mesh).draw();
+                depthProgram_->use();
+                continue;
+            }
+        }
         gl::Program::set(lightMatrix_, view.matrix * world[i]);
         meshes.of(object.mesh).draw();
     }
+}
+
+void ShadowPass::useMaskProgram(const ShaderSources& sources) {
+    if (!maskProgram_) {
+        const ComposedSource vs = composeShadowDepthStage(sources, GL_VERTEX_SHADER, true);
+        const ComposedSource fs = composeShadowDepthStage(sources, GL_FRAGMENT_SHADER, true);
+        const gl::Shader vertex(GL_VERTEX_SHADER, vs.text, vs.sourceNames);
+        const gl::Shader fragment(GL_FRAGMENT_SHADER, fs.text, fs.sourceNames);
+        maskProgram_.emplace(std::initializer_list<const gl::Shader*>{&vertex, &fragment},
+                             "shadow depth of masks");
+        maskLightMatrix_ = maskProgram_->uniformLocation("uLightMatrix");
+        maskUvScale_ = maskProgram_->uniformLocation("uUvScale");
+        maskOpacity_ = maskProgram_->uniformLocation("uOpacity");
+        maskCutoff_ = maskProgram_->uniformLocation("uAlphaCutoff");
+        maskProgram_->use();
+        gl::Program::set(maskProgram_->uniformLocation("uTexture"), 0); // unit 0, set once
+    }
+    maskProgram_->use();
 }
 
 void ShadowPass::bind() const {

@@ -18,6 +18,7 @@
 #include "render/MeshCache.h"
 #include "render/ShaderSources.h"
 #include "render/ShadowBlock.h"
+#include "render/TextureCache.h"
 #include "scene/Frame.h"
 #include "scene/Scene.h"
 
@@ -50,8 +51,10 @@ public:
 
     // Draws the maps that need it for this frame and uploads the block. Returns false,
     // drawing nothing, when no light that is switched on casts shadows.
+    // A caster whose alphaMode is mask casts only where it is not cut out (its colour texture
+    // from `textures`; docs/lighting.md, "Transparency").
     bool update(const scene::Scene& scene, const scene::Frame& frame, const ShaderSources& sources,
-                MeshCache& meshes);
+                MeshCache& meshes, TextureCache& textures);
     // The maps to their unit and the block to its binding, for the lighting programs.
     void bind() const;
 
@@ -71,15 +74,22 @@ private:
     struct Caster {
         const geometry::MeshData* mesh;
         glm::mat4 model;
+        // A mask's cut-out: its texture's image, opacity and cutoff (null: casts wholly).
+        const void* maskImage = nullptr;
+        float opacity = 1.0f, cutoff = 0.0f;
         bool operator==(const Caster&) const = default;
     };
+    // The depth program for masked casters, made when the first one is drawn.
+    void useMaskProgram(const ShaderSources& sources);
     const ShadowBias& biasFor(scene::LightType type) const;
     void drawLayer(const ShadowView& view, const scene::Scene& scene,
                    const std::vector<glm::mat4>& world, const std::vector<BoundingSphere>& bounds,
-                   MeshCache& meshes);
+                   MeshCache& meshes, TextureCache& textures, const ShaderSources& sources);
 
     std::optional<gl::Program> depthProgram_;
     GLint lightMatrix_ = -1;
+    std::optional<gl::Program> maskProgram_;
+    GLint maskLightMatrix_ = -1, maskUvScale_ = -1, maskOpacity_ = -1, maskCutoff_ = -1;
     std::optional<gl::DepthLayers> maps_;
     std::optional<gl::Buffer> block_;
     std::vector<Caster> casters_;   // what the maps show now

@@ -43,11 +43,25 @@ io::Image alphaRamp() {
     return image;
 }
 
+// 2 x 2 squares of 4 x 4 texels, the top-left and bottom-right clear: large holes, whose
+// shadows are wider than the band that shadow comparisons leave out.
+io::Image quarterAlpha() {
+    io::Image image(8, 8);
+    for (int row = 0; row < 8; ++row) {
+        for (int x = 0; x < 8; ++x) {
+            const bool solid = (x < 4) != (row < 4);
+            image.set(x, row, {200, 200, 200, static_cast<std::uint8_t>(solid ? 255 : 0)});
+        }
+    }
+    return image;
+}
+
 class TransparencyAssets : public ::testing::Environment {
 public:
     void SetUp() override {
         testing::writeAsset("checker-alpha.png", checkerAlpha());
         testing::writeAsset("alpha-ramp.png", alphaRamp());
+        testing::writeAsset("quarter-alpha.png", quarterAlpha());
     }
 };
 const auto* const transparencyAssets = ::testing::AddGlobalTestEnvironment(new TransparencyAssets);
@@ -138,6 +152,32 @@ TEST(TransparencyMatch, MaskCutsACheckerOutOfACard) {
         "texture": {"file": "checker-alpha.png", "filter": "nearest"}},
         "transform": [{"rotate": {"axis": [1, 0, 0], "degrees": 90}}, {"scale": 1.4}]})",
                                 "opaque card");
+    EXPECT_NE(gpuImage(masked).bytes(), gpuImage(opaque).bytes());
+}
+
+TEST(TransparencyMatch, AMaskCastsACutOutShadow) {
+    // A card above the floor under the sun: its shadow has the card's holes in it.
+    const auto card = [](const std::string& mode) {
+        return scene::parseScene(R"({
+          "camera": {"eye": [0, 5, 4], "target": [0, -0.5, 0], "fovY": 50},
+          "ambient": 0.2,
+          "lights": [{"type": "directional", "direction": [-0.2, -1, -0.1], "castsShadows": true}],
+          "objects": [
+            {"mesh": "plane", "material": {"model": "lambert", "rd": 0.8},
+             "transform": [{"translate": [0, -1, 0]}, {"scale": 4}]},
+            {"mesh": "plane", "material": {"model": "lambert", "rd": 1, )" +
+                                     mode + R"(
+             "texture": {"file": "quarter-alpha.png", "filter": "nearest"}},
+             "transform": [{"translate": [-0.6, 0.5, 0]}, {"scale": 1.2}]}]
+        })",
+                                 "mask shadow", testing::assetDirectory());
+    };
+    scene::Scene masked = card(R"("alphaMode": "mask",)");
+    expectMatchesReference(masked, referenceTestSize, "mask shadow");
+    scene::Scene opaque = card("");
+    expectMatchesReference(opaque, referenceTestSize, "opaque card shadow");
+    // Under the card's clear top-left quarter, light reaches the floor only when masked. The
+    // floor there lies to the right of and below the card on screen; compare whole pictures.
     EXPECT_NE(gpuImage(masked).bytes(), gpuImage(opaque).bytes());
 }
 
