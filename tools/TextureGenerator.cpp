@@ -191,6 +191,50 @@ dvec3 plant(double u, double v) {
     return mixColor({0.03, 0.14, 0.02}, {0.2, 0.45, 0.07}, leaves * 1.5 - 0.25);
 }
 
+// One leaf for alphaMode mask (docs/lighting.md, "Transparency"), at `along` its axis from
+// the stalk (0) to the tip (1) and `across` it (0 on the midrib, 0.5 at the card's edge): the
+// blade's colour with alpha 1, or alpha 0 around it, so the cut-out follows the blade at any
+// alphaCutoff in (0, 1). Green with a paler midrib and veins.
+io::Rgba leafTexel(double along, double across, double u, double v) {
+    const double a = std::clamp((along - 0.08) / 0.88, 0.0, 1.0);
+    const double halfWidth = 0.36 * std::pow(std::sin(3.14159265 * a), 0.8) * (1.0 - 0.35 * a);
+    const bool blade = across < halfWidth && along > 0.08 && along < 0.96;
+    const bool stalk = across < 0.02 && along <= 0.08;
+    const bool vein = across < 0.015 || std::abs(std::fmod(along - across * 0.8, 0.12)) < 0.012;
+    const dvec3 c =
+        vein ? dvec3(0.3, 0.5, 0.12)
+             : mixColor({0.05, 0.2, 0.03}, {0.18, 0.42, 0.06}, fractal(u, v, 8, 3, 41) * 1.4 - 0.2);
+    return {toByte(c.r), toByte(c.g), toByte(c.b),
+            static_cast<std::uint8_t>(blade || stalk ? 255 : 0)};
+}
+
+// A leaf card: the leaf upright, from the bottom edge's middle to the top.
+io::Image leafCard(int side) {
+    io::Image image(side, side);
+    for (int row = 0; row < side; ++row) {
+        for (int x = 0; x < side; ++x) {
+            const double u = (x + 0.5) / side, v = 1.0 - (row + 0.5) / side;
+            image.set(x, row, leafTexel(v, std::abs(u - 0.5), u, v));
+        }
+    }
+    return image;
+}
+
+// The leaf-card trees' atlas (TreeDesc::leafCards): bark below v = 0.5 as in plant.png, and
+// above it one leaf lying along u across the canopy band (geometry/Plants.h), clear elsewhere.
+io::Image plantCards(int width, int height) {
+    io::Image image = paint(width, height, plant);
+    for (int row = 0; row < height / 2; ++row) {
+        for (int x = 0; x < width; ++x) {
+            const double u = (x + 0.5) / width, v = 1.0 - (row + 0.5) / height;
+            // Across the band, as a share of the card's width (the band is 3/4 as high).
+            const double w = (v - 9.0 / 16.0) / (6.0 / 16.0);
+            image.set(x, row, leafTexel(u, std::abs(w - 0.5) * 0.75, u, v));
+        }
+    }
+    return image;
+}
+
 // Planets, equirectangular (u around, v from the south pole to the north).
 dvec3 earth(double u, double v) {
     const double land = fractal(u, v, 4, 5, 41);
@@ -306,6 +350,8 @@ const std::vector<GeneratedTexture>& generatedTextures() {
              }},
             {"textures/plant-normal.png", [] { return normalMap(64, 64, 0.015, barkHeight); }},
             {"textures/plant.png", [] { return paint(64, 64, plant); }},
+            {"textures/leaf.png", [] { return leafCard(64); }},
+            {"textures/plant-cards.png", [] { return plantCards(64, 128); }},
             {"textures/earth.png", [] { return paint(128, 64, earth); }},
             {"textures/mars.png", [] { return paint(128, 64, mars); }},
             {"textures/gas-giant.png", [] { return paint(128, 64, gasGiant); }},

@@ -37,7 +37,68 @@ glm::mat3 turnUpTo(const glm::vec3& up) {
     return glm::mat3(1.0f) + s * cross + (1.0f - c) * cross * cross;          // Rodrigues
 }
 
+// One card centred at p, facing n (unit), turned by `spin` about n; u along its width.
+void appendCard(MeshData& mesh, const glm::vec3& p, const glm::vec3& n, float spin,
+                float halfWidth) {
+    glm::vec3 t = glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), n);
+    t = glm::dot(t, t) < 1e-6f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::normalize(t);
+    t = t * std::cos(spin) + glm::cross(n, t) * std::sin(spin);
+    const glm::vec3 b = glm::cross(n, t); // (t, b, n) right-handed: counter-clockwise from n
+    // The canopy band is 6/16 of the atlas high and all of it wide: the card keeps its aspect.
+    const float halfHeight = 0.75f * halfWidth;
+    const auto first = static_cast<std::uint32_t>(mesh.vertices.size());
+    const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (const auto& c : corners) {
+        mesh.vertices.push_back({p + t * (c[0] * halfWidth) + b * (c[1] * halfHeight),
+                                 n,
+                                 t,
+                                 {0.5f + 0.5f * c[0], c[1] < 0 ? canopyVMin : canopyVMax}});
+    }
+    for (const std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) {
+        mesh.indices.push_back(first + k);
+    }
+}
+
+// A unit direction, tilted away from `d` by up to about 30 degrees at random.
+glm::vec3 tilted(Random& random, const glm::vec3& d) {
+    const glm::vec3 wobble(random.between(-0.5, 0.5), random.between(-0.5, 0.5),
+                           random.between(-0.5, 0.5));
+    const glm::vec3 n = d + wobble;
+    return glm::dot(n, n) < 1e-6f ? d : glm::normalize(n);
+}
+
 } // namespace
+
+MeshData leafCards(Random& random, const glm::vec3& centre, const glm::vec3& radii, int count) {
+    MeshData part;
+    const float halfWidth = 0.3f * (radii.x + radii.y + radii.z) / 3.0f;
+    for (int k = 0; k < count; ++k) {
+        // More cards on the upper half, where a crown's leaves catch the light.
+        const float z = random.between(-0.6, 1.0);
+        const float angle = random.between(0.0, 2.0 * std::numbers::pi);
+        const float ring = std::sqrt(std::max(0.0f, 1.0f - z * z));
+        const glm::vec3 d(ring * std::cos(angle), z, ring * std::sin(angle));
+        const glm::vec3 p = centre + radii * d * random.between(0.7, 1.0);
+        const glm::vec3 n = tilted(random, d);
+        appendCard(part, p, n, random.between(0.0, 2.0 * std::numbers::pi), halfWidth);
+    }
+    return part;
+}
+
+MeshData coneCards(Random& random, float baseY, float height, float radius, int count) {
+    MeshData part;
+    const float slope = radius / height;
+    for (int k = 0; k < count; ++k) {
+        const float h = random.between(0.0, 0.85);
+        const float angle = random.between(0.0, 2.0 * std::numbers::pi);
+        const glm::vec3 out(std::cos(angle), 0.0f, std::sin(angle));
+        const glm::vec3 p = out * (radius * (1.0f - h)) + glm::vec3(0.0f, baseY + h * height, 0.0f);
+        const glm::vec3 d = glm::normalize(out + glm::vec3(0.0f, slope, 0.0f));
+        appendCard(part, p, tilted(random, d), random.between(0.0, 2.0 * std::numbers::pi),
+                   0.25f * radius + 0.08f);
+    }
+    return part;
+}
 
 MeshData stem(const glm::vec3& base, const glm::vec3& up, float height, float bottomRadius,
               float topRadius, int slices) {

@@ -23,6 +23,13 @@ MeshData crown(Random& random, const glm::vec3& centre, const glm::vec3& radii, 
 // with the canopy's half of the atlas.
 MeshData tier(float baseY, float height, float radius, int slices);
 
+// `count` leaf cards scattered over a crown's ellipsoid (centre, radii), each a quad facing
+// outwards with a random tilt and turn, mapped onto the whole canopy band of the atlas, for a
+// leaf texture with alpha drawn with alphaMode mask (geometry/Plants.h, TreeDesc::leafCards).
+MeshData leafCards(Random& random, const glm::vec3& centre, const glm::vec3& radii, int count);
+// The same over a conifer's cone tier (as tier() takes it).
+MeshData coneCards(Random& random, float baseY, float height, float radius, int count);
+
 // Appends `part` to `mesh`, renumbering its indices.
 void append(MeshData& mesh, const MeshData& part);
 

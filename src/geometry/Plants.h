@@ -30,6 +30,10 @@ struct TreeDesc {
     // 0 is full detail; 1 and 2 are the renderer's coarser levels, about a quarter of the
     // triangles each. The shape is the same: the random draws do not depend on it.
     int detail = 0;
+    // The canopy as cut-out leaf cards (quads over each crown or cone, mapped onto the canopy
+    // band of a leaf atlas with alpha, textures/plant-cards.png, drawn with alphaMode mask)
+    // instead of solid crowns. The trunk, the crowns' places and sizes are the same tree's.
+    bool leafCards = false;
 };
 // Height 2. A broadleaf tree has 3 or 4 lumpy crowns (320 triangles each) on a trunk; a conifer
 // has 3 to 5 stacked cones. At most 1500 triangles.

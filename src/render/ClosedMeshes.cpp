@@ -10,7 +10,7 @@ bool isClosedMesh(const std::string& label) {
     in >> type;
     if (type == "sphere" || type == "icosphere" || type == "torus" || type == "tree" ||
         type == "bush" || type == "cube") {
-        return true;
+        return label.find(" cards") == std::string::npos; // leaf cards are open quads
     }
     if (type == "cylinder" || type == "cone") {
         return label.find(" open") == std::string::npos;

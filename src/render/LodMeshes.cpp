@@ -69,9 +69,12 @@ Levels coarserLevels(const std::string& label) {
         if (!(in >> seedWord >> seed)) {
             return {};
         }
+        std::string cardsWord;
+        const bool cards = (in >> cardsWord) && cardsWord == "cards"; // TreeDesc::leafCards
         return build(2, [=](int level) {
-            return type == "tree" ? geometry::makeTree({.seed = seed, .detail = level})
-                                  : geometry::makeBush({.seed = seed, .detail = level});
+            return type == "tree"
+                       ? geometry::makeTree({.seed = seed, .detail = level, .leafCards = cards})
+                       : geometry::makeBush({.seed = seed, .detail = level});
         });
     }
     if (type == "teapot") {

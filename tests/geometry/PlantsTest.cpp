@@ -86,6 +86,47 @@ TEST(Bush, ManySeedsAreWellFormedAndWithinBudget) {
     }
 }
 
+// Leaf cards (TreeDesc::leafCards): the trunk of the same seed, then quads on the whole canopy
+// band, each a flat card facing one way, at every level of detail and the same every time.
+TEST(Tree, LeafCardsAreQuadsOnTheCanopyBandOverTheSameTrunk) {
+    for (std::uint32_t seed = 0; seed < 30; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const MeshData solid = makeTree({.seed = seed});
+        for (int detail = 0; detail <= 2; ++detail) {
+            const MeshData cards = makeTree({.seed = seed, .detail = detail, .leafCards = true});
+            checks::expectWellFormed(cards);
+            checks::expectTangentsAlongU(cards);
+            expectStandsInTheUnitCube(cards);
+            expectAtlasBands(cards);
+            EXPECT_LE(cards.triangleCount(), 1500u);
+            std::size_t trunk = 0, solidTrunk = 0;
+            for (const Vertex& v : solid.vertices) {
+                solidTrunk += v.uv.y < 0.5f ? 1 : 0;
+            }
+            for (const Vertex& v : cards.vertices) {
+                trunk += v.uv.y < 0.5f ? 1 : 0;
+            }
+            if (detail == 0) {
+                EXPECT_EQ(trunk, solidTrunk); // the same trunk (scaled with the whole plant)
+            }
+            // After the trunk, every 4 vertices are one card: 2 triangles, one normal, the
+            // band's corners (0 or 1 in u, its bottom or top in v).
+            const std::size_t cardVertices = cards.vertices.size() - trunk;
+            ASSERT_EQ(cardVertices % 4, 0u);
+            for (std::size_t i = trunk; i < cards.vertices.size(); ++i) {
+                const Vertex& v = cards.vertices[i];
+                EXPECT_EQ(v.normal, cards.vertices[i - (i - trunk) % 4].normal);
+                EXPECT_TRUE(v.uv.x == 0.0f || v.uv.x == 1.0f);
+                EXPECT_TRUE(v.uv.y == canopyVMin || v.uv.y == canopyVMax);
+            }
+            EXPECT_GE(cardVertices / 4, 3u * 4u); // at least a few cards a crown or cone
+        }
+    }
+    EXPECT_TRUE(identical(makeTree({.seed = 7, .leafCards = true}),
+                          makeTree({.seed = 7, .leafCards = true})));
+    EXPECT_FALSE(identical(makeTree({.seed = 7, .leafCards = true}), makeTree({.seed = 7})));
+}
+
 TEST(Plants, TheSameSeedGivesTheSameMeshAndAnotherSeedAnother) {
     EXPECT_TRUE(identical(makeTree({.seed = 7}), makeTree({.seed = 7})));
     EXPECT_TRUE(identical(makeBush({.seed = 7}), makeBush({.seed = 7})));

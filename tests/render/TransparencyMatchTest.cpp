@@ -181,6 +181,16 @@ TEST(TransparencyMatch, AMaskCastsACutOutShadow) {
     EXPECT_NE(gpuImage(masked).bytes(), gpuImage(opaque).bytes());
 }
 
+TEST(TransparencyMatch, ALeafCardTreeIsMasked) {
+    // The cards of a tree (TreeDesc::leafCards) cut out by a mask, over the background.
+    scene::Scene tree = parse(R"({"mesh": {"type": "tree", "seed": 3, "leafCards": true},
+        "material": {"model": "lambert", "rd": [0.4, 0.9, 0.3], "alphaMode": "mask",
+        "texture": {"file": "quarter-alpha.png", "filter": "nearest"}},
+        "transform": [{"scale": 1.6}]})",
+                              "leaf cards", "[0, 0.5, 4]");
+    expectMatchesReference(tree, referenceTestSize, "leaf-card tree");
+}
+
 TEST(TransparencyMatch, OpaqueIgnoresAlpha) {
     // alphaMode opaque (the default): opacity and the texture's alpha change nothing.
     scene::Scene solid = parse(R"({"mesh": "sphere", "material": {"model": "phong"}})", "solid");

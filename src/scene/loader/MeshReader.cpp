@@ -151,15 +151,20 @@ BuiltinMesh readBuiltinMesh(const Validator& check, const Node& node, const std:
                 64ull * static_cast<std::uint64_t>(d.tessellation) *
                     static_cast<std::uint64_t>(d.tessellation)};
     }
-    if (type == "tree" || type == "bush") {
+    if (type == "bush") {
         const Parameters p(check, node, type, {"seed"});
-        const std::uint32_t seed = p.seed("seed", TreeDesc{}.seed);
-        const std::string key = type + " seed " + std::to_string(seed);
+        const std::uint32_t seed = p.seed("seed", BushDesc{}.seed);
         // The largest of 2000 seeds measured: 712 and 1320 triangles (geometry/Plants.h).
-        if (type == "bush") {
-            return {key, [seed] { return makeBush({.seed = seed}); }, 800};
-        }
-        return {key, [seed] { return makeTree({.seed = seed}); }, 1500};
+        return {"bush seed " + std::to_string(seed), [seed] { return makeBush({.seed = seed}); },
+                800};
+    }
+    if (type == "tree") {
+        const Parameters p(check, node, type, {"seed", "leafCards"});
+        const std::uint32_t seed = p.seed("seed", TreeDesc{}.seed);
+        const bool cards = p.boolean("leafCards", false);
+        // The label carries the option, so the renderer's coarser levels keep it (LodMeshes).
+        const std::string key = "tree seed " + std::to_string(seed) + (cards ? " cards" : "");
+        return {key, [seed, cards] { return makeTree({.seed = seed, .leafCards = cards}); }, 1500};
     }
     const Parameters p(check, node, type, {});
     if (type == "plane") {
