@@ -71,7 +71,7 @@ glm::vec3 tilted(Random& random, const glm::vec3& d) {
 
 MeshData leafCards(Random& random, const glm::vec3& centre, const glm::vec3& radii, int count) {
     MeshData part;
-    const float halfWidth = 0.3f * (radii.x + radii.y + radii.z) / 3.0f;
+    const float halfWidth = 0.2f * (radii.x + radii.y + radii.z) / 3.0f;
     for (int k = 0; k < count; ++k) {
         // More cards on the upper half, where a crown's leaves catch the light.
         const float z = random.between(-0.6, 1.0);
@@ -95,7 +95,7 @@ MeshData coneCards(Random& random, float baseY, float height, float radius, int 
         const glm::vec3 p = out * (radius * (1.0f - h)) + glm::vec3(0.0f, baseY + h * height, 0.0f);
         const glm::vec3 d = glm::normalize(out + glm::vec3(0.0f, slope, 0.0f));
         appendCard(part, p, tilted(random, d), random.between(0.0, 2.0 * std::numbers::pi),
-                   0.25f * radius + 0.08f);
+                   0.16f * radius + 0.05f);
     }
     return part;
 }

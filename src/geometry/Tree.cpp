@@ -21,7 +21,7 @@ void canopy(Random& random, Random* cards, MeshData& tree, const glm::vec3& cent
             const glm::vec3& radii, int detail) {
     const MeshData crown = plants::crown(random, centre, radii, plantSubdivisions(2, detail));
     plants::append(tree,
-                   cards ? plants::leafCards(*cards, centre, radii, cardCount(28, detail)) : crown);
+                   cards ? plants::leafCards(*cards, centre, radii, cardCount(64, detail)) : crown);
 }
 
 void broadleaf(Random& random, Random* cards, MeshData& tree, int detail) {
@@ -64,7 +64,7 @@ void conifer(Random& random, Random* cards, MeshData& tree, int detail) {
         const float baseY = trunkHeight + static_cast<float>(i) * step;
         const float height = 2.0f * step * random.between(0.9, 1.1);
         plants::append(
-            tree, cards ? plants::coneCards(*cards, baseY, height, radius, cardCount(24, detail))
+            tree, cards ? plants::coneCards(*cards, baseY, height, radius, cardCount(40, detail))
                         : plants::tier(baseY, height, radius, plantSlices(20, detail, 6)));
     }
 }
