@@ -8,6 +8,7 @@
 #include "render/AttributeLocations.h"
 #include "render/MaterialBlock.h"
 #include "render/SurfaceMaps.h"
+#include "render/Transparency.h"
 #include "render/UniformBlocks.h"
 
 namespace shadelab::render {
@@ -94,6 +95,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     }
     // Maps and emission (render/SurfaceMaps.h); nothing at all for a material without them.
     out.text += mapDefines(variant.maps, model, shading, variant.textured);
+    out.text += alphaDefines(variant.alpha, model); // render/Transparency.h; none when opaque
     const bool lightingMaps = shading == lighting::Shading::Phong &&
                               (variant.maps & mapBit::lighting) != 0 && stage == GL_FRAGMENT_SHADER;
     if (variant.instanced) {
@@ -122,9 +124,11 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     for (std::string_view file :
          {std::string_view("models.glsl"), std::string_view("output.glsl"),
           std::string_view("lighting.glsl"), std::string_view("shadows.glsl"),
-          std::string_view("maps.glsl"), stageFile(stage)}) {
+          std::string_view("maps.glsl"), std::string_view("alpha.glsl"), stageFile(stage)}) {
         if ((file == "shadows.glsl" && !variant.shadows) ||
-            (file == "maps.glsl" && !lightingMaps)) {
+            (file == "maps.glsl" && !lightingMaps) ||
+            (file == "alpha.glsl" &&
+             (variant.alpha == alphaVariant::opaque || stage != GL_FRAGMENT_SHADER))) {
             continue;
         }
         appendFile(out, sources, file);
@@ -170,9 +174,19 @@ ComposedSource composePickStage(const ShaderSources& sources, GLenum stage) {
     return composePositionsStage(sources, stage, "picking", "pick.vert", "pick.frag");
 }
 
-ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage) {
-    return composePositionsStage(sources, stage, "the shadow pass", "shadow-depth.vert",
-                                 "shadow-depth.frag");
+ComposedSource composeShadowDepthStage(const ShaderSources& sources, GLenum stage, bool mask) {
+    if (!mask) {
+        return composePositionsStage(sources, stage, "the shadow pass", "shadow-depth.vert",
+                                     "shadow-depth.frag");
+    }
+    // A masked caster's cut-out (docs/lighting.md, "Transparency"): its uvs and texture too.
+    ComposedSource out;
+    out.text = std::string(gl::capabilities().glslHeader) + "#define SHADOW_MASK\n" +
+               "#define ATTRIB_POSITION " + std::to_string(attribute::position) + "\n" +
+               "#define ATTRIB_UV " + std::to_string(attribute::uv) + "\n";
+    out.sourceNames.push_back("<defines for the shadow pass of masks>");
+    appendFile(out, sources, stage == GL_VERTEX_SHADER ? "shadow-depth.vert" : "shadow-depth.frag");
+    return out;
 }
 
 ComposedSource composeOverlayStage(const ShaderSources& sources, GLenum stage) {
