@@ -56,7 +56,17 @@ const page = (() => {
     const model = description.models.find((m) => m.name === state.activeModel);
     const box = $('parameters');
     box.replaceChildren();
+    let surface = false;
     for (const p of model.parameters) {
+      // The surface rows (emission, normal strength, opacity, alpha mode, cutoff) follow the
+      // model's own under a heading, as in the viewer's panel.
+      if (p.surface && !surface) {
+        surface = true;
+        const heading = document.createElement('p');
+        heading.className = 'subhead';
+        heading.textContent = 'surface';
+        box.append(heading);
+      }
       const current = state.values[p.key] || p.default;
       const label = document.createElement('label');
       label.title = `${p.key}: default ${p.default.join(', ')}; preset ${p.preset.join(', ')}`;

@@ -202,6 +202,15 @@ bool modelReads(ModelId id, std::string_view key) {
     return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
+bool isSurfaceParameter(const Parameter& p) {
+    for (std::size_t k = 0; k < models().size(); ++k) {
+        if (modelReads(static_cast<ModelId>(k), p.key)) {
+            return false;
+        }
+    }
+    return true;
+}
+
 glm::vec3 valueOf(const Parameter& p, const Material& m) {
     switch (p.kind) {
     case ParameterKind::Colour:

@@ -89,6 +89,9 @@ std::span<const Parameter> parameters();
 const Parameter* findParameter(std::string_view key);
 // The parameters that `model` reads, in the table's order.
 bool modelReads(ModelId model, std::string_view key);
+// A surface row (emission, normal strength, opacity, alpha mode and cutoff): read by every
+// model and so listed by none. The panel and the page show these after the model's own.
+bool isSurfaceParameter(const Parameter& p);
 
 // -- reading and writing a value --------------------------------------------------------------
 

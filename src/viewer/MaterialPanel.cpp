@@ -52,17 +52,6 @@ void parameterWidget(const lighting::Parameter& p, lighting::Material& m) {
     }
 }
 
-// A surface row (emission, normal strength, opacity, alpha mode and cutoff) is read by every
-// model and listed by none (lighting/Parameters.cpp).
-bool isSurfaceRow(const lighting::Parameter& p) {
-    for (std::size_t k = 0; k < lighting::models().size(); ++k) {
-        if (lighting::modelReads(static_cast<lighting::ModelId>(k), p.key)) {
-            return false;
-        }
-    }
-    return true;
-}
-
 void materialParameters(lighting::Material& m) {
     for (const lighting::Parameter& p : lighting::parameters()) {
         if (lighting::modelReads(m.model, p.key)) {
@@ -74,7 +63,7 @@ void materialParameters(lighting::Material& m) {
     ImGui::Separator();
     ImGui::TextDisabled("surface");
     for (const lighting::Parameter& p : lighting::parameters()) {
-        if (isSurfaceRow(p)) {
+        if (lighting::isSurfaceParameter(p)) {
             parameterWidget(p, m);
         }
     }

@@ -1,6 +1,8 @@
 #include "web/Describe.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
@@ -12,27 +14,24 @@ using nlohmann::json;
 
 namespace {
 
-std::string_view kindName(WebParameter::Kind kind) {
+std::string_view kindName(lighting::ParameterKind kind) {
     switch (kind) {
-    case WebParameter::Kind::Color:
+    case lighting::ParameterKind::Colour:
         return "color";
-    case WebParameter::Kind::Distribution:
+    case lighting::ParameterKind::Choice:
         return "choice";
-    case WebParameter::Kind::Scalar:
+    case lighting::ParameterKind::Scalar:
         break;
     }
     return "scalar";
 }
 
-json valueIn(const WebParameter& p, const lighting::Material& m) {
-    if (p.scalar != nullptr) {
-        return json::array({m.*(p.scalar)});
-    }
-    if (p.color != nullptr) {
-        const glm::vec3 c = m.*(p.color);
-        return json::array({c.r, c.g, c.b});
-    }
-    return json::array({static_cast<int>(m.distribution)});
+// A value as the page moves it: three numbers for a colour, one for a scalar or a choice
+// (the index of its name).
+json valueIn(const lighting::Parameter& p, const lighting::Material& m) {
+    const glm::vec3 v = lighting::valueOf(p, m);
+    return p.kind == lighting::ParameterKind::Colour ? json::array({v.r, v.g, v.b})
+                                                     : json::array({v.x});
 }
 
 json modelJson(const lighting::ModelInfo& info) {
@@ -41,22 +40,52 @@ json modelJson(const lighting::ModelInfo& info) {
     lighting::Material preset = defaults;
     preset.model = *lighting::findModel(info.name);
     preset = lighting::withPreset(preset);
-    for (const WebParameter& p : parametersOf(info)) {
-        json entry{{"key", p.key},
-                   {"label", p.label},
-                   {"kind", kindName(p.kind)},
-                   {"min", p.min},
-                   {"max", p.max},
-                   {"log", p.logarithmic},
-                   {"default", valueIn(p, defaults)},
-                   {"preset", valueIn(p, preset)}};
-        if (p.kind == WebParameter::Kind::Distribution) {
-            entry["options"] = {lighting::distributionName(lighting::Distribution::Beckmann),
-                                lighting::distributionName(lighting::Distribution::Ggx)};
+    for (const lighting::Parameter* p : parametersOf(info)) {
+        json entry{{"key", p->key},
+                   {"label", p->label},
+                   {"kind", kindName(p->kind)},
+                   {"surface", lighting::isSurfaceParameter(*p)},
+                   {"min", p->slider.min},
+                   {"max", p->slider.max},
+                   {"log", p->slider.logarithmic},
+                   {"default", valueIn(*p, defaults)},
+                   {"preset", valueIn(*p, preset)}};
+        if (p->kind == lighting::ParameterKind::Choice) {
+            entry["options"] = json::array();
+            for (std::string_view name : p->choices) {
+                entry["options"].push_back(name);
+            }
         }
         parameters.push_back(entry);
     }
     return {{"name", info.name}, {"summary", info.summary}, {"parameters", parameters}};
+}
+
+// A slider's value as the page sends it, held to the row's range, as a scene file's would be.
+std::vector<float> checkedValue(const std::string& key, const std::vector<float>& value) {
+    const lighting::Parameter* p = lighting::findParameter(key);
+    if (p == nullptr) {
+        throw std::invalid_argument("values." + key + ": no such material parameter");
+    }
+    const bool colour = p->kind == lighting::ParameterKind::Colour;
+    if (value.size() != (colour ? 3u : 1u)) {
+        throw std::invalid_argument("values." + key + ": give " +
+                                    (colour ? "3 numbers" : "1 number"));
+    }
+    for (float v : value) {
+        const bool valid =
+            p->kind == lighting::ParameterKind::Choice
+                ? v >= 0 && v < static_cast<float>(p->choices.size()) && v == std::floor(v)
+                : p->valid.contains(v);
+        if (!valid) {
+            throw std::invalid_argument(
+                "values." + key + ": " + std::to_string(v) + " is out of range; " +
+                (p->kind == lighting::ParameterKind::Choice
+                     ? "the index of one of its " + std::to_string(p->choices.size()) + " choices"
+                     : p->valid.describe(p->kind)));
+        }
+    }
+    return value;
 }
 
 template <typename Find>
@@ -92,8 +121,8 @@ json describe(WebSession& session) {
     const Choices& c = session.choices();
     const lighting::ModelInfo& active = lighting::model(session.activeModel());
     json values = json::object();
-    for (const WebParameter& p : parametersOf(active)) {
-        values[std::string(p.key)] = session.valueOf(std::string(p.key));
+    for (const lighting::Parameter* p : parametersOf(active)) {
+        values[std::string(p->key)] = session.valueOf(std::string(p->key));
     }
     const glm::vec3 light = session.lightVector();
     const auto& lights = session.scene().lights.lights();
@@ -157,7 +186,7 @@ void apply(WebSession& session, const json& changes) {
     }
     if (changes.contains("values")) {
         for (const auto& [key, value] : changes["values"].items()) {
-            next.values[key] = value.get<std::vector<float>>();
+            next.values[key] = checkedValue(key, value.get<std::vector<float>>());
         }
     }
     if (changes.contains("exposure")) {

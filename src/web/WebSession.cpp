@@ -86,19 +86,14 @@ void WebSession::rebuildMaterials() {
         if (object.material.model != active) {
             continue;
         }
-        for (const WebParameter& p : parameters) {
-            const auto value = choices_.values.find(std::string(p.key));
+        for (const lighting::Parameter* p : parameters) {
+            const auto value = choices_.values.find(std::string(p->key));
             if (value == choices_.values.end() || value->second.empty()) {
                 continue;
             }
             const std::vector<float>& v = value->second;
-            if (p.scalar != nullptr) {
-                object.material.*(p.scalar) = v[0];
-            } else if (p.color != nullptr && v.size() >= 3) {
-                object.material.*(p.color) = glm::vec3(v[0], v[1], v[2]);
-            } else if (p.kind == WebParameter::Kind::Distribution) {
-                object.material.distribution = static_cast<lighting::Distribution>(v[0] > 0.5f);
-            }
+            lighting::setValue(*p, object.material,
+                               v.size() >= 3 ? glm::vec3(v[0], v[1], v[2]) : glm::vec3(v[0]));
         }
     }
     scene_->display = choices_.display;
@@ -110,18 +105,15 @@ std::vector<float> WebSession::valueOf(const std::string& key) const {
         if (!object.mesh || object.material.model != active) {
             continue;
         }
-        for (const WebParameter& p : parametersOf(lighting::model(active))) {
-            if (p.key != key) {
+        for (const lighting::Parameter* p : parametersOf(lighting::model(active))) {
+            if (p->key != key) {
                 continue;
             }
-            if (p.scalar != nullptr) {
-                return {object.material.*(p.scalar)};
+            const glm::vec3 v = lighting::valueOf(*p, object.material);
+            if (p->kind == lighting::ParameterKind::Colour) {
+                return {v.r, v.g, v.b};
             }
-            if (p.color != nullptr) {
-                const glm::vec3 c = object.material.*(p.color);
-                return {c.r, c.g, c.b};
-            }
-            return {static_cast<float>(object.material.distribution)};
+            return {v.x};
         }
     }
     return {};

@@ -86,6 +86,26 @@ try {
   const narrow = brightness(await pixels(page), W, H);
   check(wide.mean > narrow.mean, `h slider: a lower exponent spreads the highlight (${wide.mean.toFixed(1)} > ${narrow.mean.toFixed(1)})`);
   await shot(page, 'after-slider');
+  // The surface rows follow the model's own, from the same table: opacity with alphaMode
+  // blend lets the black background through; a value out of its row's range is refused.
+  const phongRows = (await page.evaluate(() => window.shadelab.describe())).models.find((m) => m.name === 'phong').parameters;
+  const surfaceKeys = phongRows.filter((p) => p.surface).map((p) => p.key);
+  const alphaSelect = await page.$('#parameters select[data-key="alphaMode"]');
+  check(['opacity', 'alphaMode', 'alphaCutoff'].every((k) => surfaceKeys.includes(k)) && alphaSelect !== null,
+        `surface rows on the page: ${surfaceKeys.join(', ')}`);
+  const opaque = brightness(await pixels(page), W, H);
+  await apply(page, {values: {opacity: [0.3], alphaMode: [1]}});
+  const glass = brightness(await pixels(page), W, H);
+  check(glass.mean < opaque.mean * 0.6, `opacity 0.3, blend: the spheres let the background through (${glass.mean.toFixed(1)} < ${opaque.mean.toFixed(1)})`);
+  await shot(page, 'after-opacity');
+  let refused = '';
+  try {
+    await apply(page, {values: {opacity: [5]}});
+  } catch (e) {
+    refused = String(e.message || e);
+  }
+  check(/values\.opacity: 5[.0]* is out of range/.test(refused), `an opacity of 5 is refused: "${refused.split('\n')[0]}"`);
+  await apply(page, {values: {opacity: [1], alphaMode: [0]}});
   await apply(page, {model: 'lambert', values: {}});
   const lambert = await pixels(page);
   await apply(page, {model: 'phong'});
