@@ -61,6 +61,7 @@ pkg_check_modules(IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED) # glTF 2.0 models (geometry/GltfModel.h)
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -6,7 +6,7 @@
 
 set(SHADELAB_WEB_INCLUDE ${PROJECT_BINARY_DIR}/web-include)
 file(MAKE_DIRECTORY ${SHADELAB_WEB_INCLUDE})
-foreach(entry glm nlohmann stb tiny_obj_loader.h)
+foreach(entry glm nlohmann stb tiny_obj_loader.h tiny_gltf.h)
     if(NOT EXISTS /usr/include/${entry})
         message(FATAL_ERROR "/usr/include/${entry} is missing: run scripts/deps.sh web")
     endif()
@@ -27,6 +27,11 @@ add_library(PkgConfig::EPOXY INTERFACE IMPORTED)
 add_library(shadelab_tinyobjloader STATIC ${PROJECT_SOURCE_DIR}/src/web/TinyObjLoader.cpp)
 target_include_directories(shadelab_tinyobjloader SYSTEM PUBLIC ${SHADELAB_WEB_INCLUDE})
 add_library(tinyobjloader::tinyobjloader ALIAS shadelab_tinyobjloader)
+# tinygltf likewise, without stb (shadelab decodes a model's images with its own decoders).
+add_library(shadelab_tinygltf STATIC ${PROJECT_SOURCE_DIR}/src/geometry/TinyGltfImplementation.cpp)
+target_include_directories(shadelab_tinygltf SYSTEM PUBLIC ${SHADELAB_WEB_INCLUDE})
+target_compile_definitions(shadelab_tinygltf PUBLIC TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
+add_library(TinyGLTF::TinyGLTF ALIAS shadelab_tinygltf)
 
 # The scene loader reports errors by exception: without -fexceptions emscripten aborts
 # instead of catching them.

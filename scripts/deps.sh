@@ -14,6 +14,8 @@ packages=(
     build-essential cmake pkg-config make
     libegl-dev libegl-mesa0 libgl1-mesa-dri libgl1 libglx-mesa0 libepoxy-dev
     libglfw3-dev libimgui-dev libglm-dev libstb-dev libpng-dev libjpeg62-turbo-dev nlohmann-json3-dev libtinyobjloader-dev
+    # glTF 2.0 models (geometry/GltfModel.h): tinygltf's header and Debian's shared library.
+    libtinygltf-dev
     # shadelab animate's GIFs: giflib (MIT) writes them, libimagequant (GPL-3.0+) picks the
     # palette; docs/animate.md says what its licence means for the binary.
     libgif-dev libimagequant-dev

@@ -7,7 +7,8 @@ add_library(shadelab_scene STATIC
     loader/LineMap.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp
     loader/MeshReader.cpp loader/MeshFileReader.cpp loader/ModelFiles.cpp
-    loader/ModelMaterials.cpp loader/ModelParts.cpp loader/TransformReader.cpp loader/AssetReader.cpp
+    loader/ModelMaterials.cpp loader/ModelParts.cpp
+    loader/GltfFileReader.cpp loader/GltfMaterials.cpp loader/GltfParts.cpp loader/TransformReader.cpp loader/AssetReader.cpp
     loader/TextureReader.cpp loader/ObjectReader.cpp loader/ShadowReader.cpp)
 target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_scene
@@ -24,6 +25,8 @@ shadelab_embed(TARGET shadelab_scene OUTPUT EmbeddedScenes.inc
 # the same way as byte arrays.
 file(GLOB SHADELAB_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/textures/*.png
      ${PROJECT_SOURCE_DIR}/scenes/models/*.obj
-     ${PROJECT_SOURCE_DIR}/scenes/models/*.mtl ${PROJECT_SOURCE_DIR}/scenes/models/*.png)
+     ${PROJECT_SOURCE_DIR}/scenes/models/*.mtl ${PROJECT_SOURCE_DIR}/scenes/models/*.png
+     ${PROJECT_SOURCE_DIR}/scenes/models/*.gltf ${PROJECT_SOURCE_DIR}/scenes/models/*.glb
+     ${PROJECT_SOURCE_DIR}/scenes/models/*.bin)
 shadelab_embed(TARGET shadelab_scene OUTPUT EmbeddedAssets.inc BINARY BASE ${PROJECT_SOURCE_DIR}/scenes
                COMMENT "Embedding the built-in scenes' images" FILES ${SHADELAB_ASSET_FILES})

@@ -34,6 +34,10 @@ std::unique_ptr<TransformStep> Scale::clone() const {
     return std::make_unique<Scale>(*this);
 }
 
+std::unique_ptr<TransformStep> MatrixStep::clone() const {
+    return std::make_unique<MatrixStep>(*this);
+}
+
 Spin::Spin(const glm::vec3& axis, float degreesPerSecond)
     : axis_(axis), degreesPerSecond_(degreesPerSecond) {
     if (glm::length(axis) == 0.0f) {

@@ -56,6 +56,18 @@ private:
     glm::vec3 factors_;
 };
 
+// A fixed matrix, as a model file gives it (a glTF node's matrix or its T * R * S); not written
+// in scene files, whose steps say what they do.
+class MatrixStep final : public TransformStep {
+public:
+    explicit MatrixStep(const glm::mat4& matrix) : matrix_(matrix) {}
+    glm::mat4 matrix(double) const override { return matrix_; }
+    std::unique_ptr<TransformStep> clone() const override;
+
+private:
+    glm::mat4 matrix_;
+};
+
 // A rotation by degreesPerSecond * t: the lecture's dynamic step.
 class Spin final : public TransformStep {
 public:

@@ -23,3 +23,9 @@ if(SHADELAB_PYTHON3)
     add_test(NAME generated_obj_models
              COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make-obj-models.py --check)
 endif()
+# The glTF models of tests/data/gltf-models, the built-in gem and the fuzz seeds are what
+# scripts/make-gltf-models.py writes.
+if(SHADELAB_PYTHON3)
+    add_test(NAME generated_gltf_models
+             COMMAND ${SHADELAB_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make-gltf-models.py --check)
+endif()

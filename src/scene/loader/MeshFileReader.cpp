@@ -147,12 +147,17 @@ MeshChoice MeshReader::readFile(const Validator& check, const Node& node, std::s
                           materials};
     };
     if (auto it = models_.find(meshKey); it != models_.end()) {
-        std::uint64_t triangles = 0;
+        std::uint64_t triangles = it->second->gltf ? it->second->gltf->drawnTriangles : 0;
         for (const FilePart& part : it->second->parts) {
             triangles += part.mesh->triangleCount();
         }
         check.charge(node, Resource::Triangles, triangles);
         return choiceOf(it->second);
+    }
+    if (geometry::isGltfFile(file)) {
+        const MeshChoice choice = readGltf(check, node, file, embedded, key, materials);
+        models_.emplace(meshKey, choice.model);
+        return choice;
     }
     std::string text = readFileText(check, fileNode, file, embedded);
     try {

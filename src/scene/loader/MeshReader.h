@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "geometry/GltfModel.h"
 #include "geometry/MeshData.h"
 #include "geometry/Meshes.h"
 #include "geometry/ObjText.h"
@@ -24,14 +25,23 @@ struct FilePart {
     std::shared_ptr<const geometry::MeshData> mesh;
 };
 
-// An OBJ model as read: where it is, what libraries it names, and its parts.
+// A glTF model as read (GltfParts.h makes its objects): the file's data, with each
+// primitive's mesh shared, by mesh and then primitive.
+struct GltfFileModel {
+    geometry::GltfModel model; // its meshes' MeshData moved out into `meshes`
+    std::vector<std::vector<std::shared_ptr<const geometry::MeshData>>> meshes;
+    std::uint64_t drawnTriangles = 0; // over every node, what an object that uses it is charged
+};
+
+// An OBJ or glTF model as read: where it is, what libraries it names, and its parts.
 struct FileModel {
     std::string key;              // the mesh cache's, without the normals; equal keys, same file
     std::string shownName;        // the file as messages name it
     std::filesystem::path folder; // where its mtllib names are looked up: on disk, or embedded
     bool embedded = false;
     std::vector<geometry::ObjLibrary> libraries;
-    std::vector<FilePart> parts; // at least one
+    std::vector<FilePart> parts;               // at least one for an OBJ file; none for glTF
+    std::shared_ptr<const GltfFileModel> gltf; // only for a .gltf or .glb file
 };
 
 // The "materials" key of a file mesh (docs/scene-format.md).
@@ -60,6 +70,8 @@ public:
 
 private:
     MeshChoice readFile(const Validator& check, const Node& node, std::string& label);
+    MeshChoice readGltf(const Validator& check, const Node& node, const std::filesystem::path& file,
+                        bool embedded, const std::string& key, MaterialSource materials);
     static geometry::ObjOptions readObjOptions(const Validator& check, const Node& node);
     std::string readFileText(const Validator& check, const Node& fileNode,
                              const std::filesystem::path& file, bool embedded) const;

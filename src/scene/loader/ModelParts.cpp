@@ -6,6 +6,7 @@
 #include <map>
 
 #include "scene/Text.h"
+#include "scene/loader/GltfParts.h"
 #include "scene/loader/Messages.h"
 
 namespace shadelab::scene::loader {
@@ -39,6 +40,9 @@ std::vector<std::string> partLabels(const std::vector<FilePart>& parts) {
 
 bool usesFileMaterials(const Validator& check, const Node& meshNode, const MeshChoice& choice,
                        ModelReaders readers) {
+    if (choice.model && choice.model->gltf) {
+        return usesGltfMaterials(check, meshNode, choice);
+    }
     if (!choice.model || choice.materials == MaterialSource::Scene) {
         return false;
     }
@@ -63,6 +67,9 @@ std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
     if (!choice.model) {
         object.mesh = choice.mesh;
         return {};
+    }
+    if (choice.model->gltf) {
+        return readGltfParts(check, meshNode, choice, base, readers, object);
     }
     const Node fileNode = check.member(meshNode, "file");
     const bool fromFile = usesFileMaterials(check, meshNode, choice, readers);

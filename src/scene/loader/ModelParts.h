@@ -27,7 +27,9 @@ bool usesFileMaterials(const Validator& check, const Node& meshNode, const MeshC
 
 // Sets `object`'s mesh and material from `choice` (`base` is the object's own material, or the
 // default), and returns the objects of its parts, without their parent index, which the caller
-// sets; empty for a model of one part. The parts are charged to the objects budget.
+// sets: -1 for `object`, else the index of the part's parent among the returned parts (a glTF
+// model's node tree, GltfParts.h); empty for a model of one part. The parts are charged to the
+// objects budget.
 std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
                                    const MeshChoice& choice, const SurfaceMaterial& base,
                                    ModelReaders readers, Object& object);

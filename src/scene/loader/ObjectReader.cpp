@@ -121,7 +121,7 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
         if (!part.name.empty()) {
             checkUniqueName(check, check.member(node, "name"), part.name, objects);
         }
-        part.parent = index;
+        part.parent = part.parent < 0 ? index : index + 1 + part.parent;
         part.castsShadows = object.castsShadows;
     }
     objects.push_back(std::move(object));

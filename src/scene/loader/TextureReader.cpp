@@ -77,6 +77,12 @@ std::shared_ptr<const Texture> TextureReader::decodeNamed(const Validator& check
     }
 }
 
+std::shared_ptr<const Texture> TextureReader::adopt(const std::string& key, Texture texture) {
+    auto kept = std::make_shared<const Texture>(std::move(texture));
+    files_.emplace(key, kept);
+    return kept;
+}
+
 std::shared_ptr<const Texture> TextureReader::readChecker(const Validator& check,
                                                           const Node& node) const {
     check.requireObject(node, "a checker, e.g. {\"squares\": [8, 8], \"colors\": [1, 0]}");

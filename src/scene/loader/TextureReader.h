@@ -37,6 +37,9 @@ public:
                                                const std::string& key,
                                                const std::vector<std::uint8_t>& bytes,
                                                const std::string& name, const std::string& what);
+    // Keeps `texture` (an image made from a decoded one, such as a glTF roughness map) under
+    // `key`, so that later uses share it; the caller has charged its texels.
+    std::shared_ptr<const Texture> adopt(const std::string& key, Texture texture);
     // The texture already decoded under `key`, if any: so a shared image is read only once.
     std::shared_ptr<const Texture> find(const std::string& key) const;
 
