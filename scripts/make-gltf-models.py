@@ -10,6 +10,9 @@
     sphere.bin               a UV sphere (32 x 16), positions, normals and uvs
     metal-sphere.gltf        gold, metallic 1, roughness 0.35
     rough-sphere.gltf        brick red, metallic 0, roughness 0.9
+    lights.gltf              the rough sphere with KHR_lights_punctual lights on two nodes (a
+                             point "lamp" at (0, 2, 2) and a directional "sun" turned -90 degrees
+                             about x, so it shines down) and a camera node at (0, 0, 5)
   and hostile ones, each refused with one line:
     escape.gltf              a buffer uri "../escape.bin"
     absolute.gltf            a buffer uri "/etc/hostname"
@@ -143,10 +146,11 @@ def glb(document, binary):
     return b"glTF" + struct.pack("<II", 2, 12 + len(chunks)) + chunks
 
 
-def binary_model(mesh, mat, image=None):
-    """A .glb of one mesh and one material; `image` (PNG bytes) goes into a buffer view."""
+def binary_model(name, mesh, mat, image=None):
+    """A .glb of one node `name`, one mesh and one material; `image` (PNG bytes) goes into a
+    buffer view."""
     data, views, accessors = pack(mesh)
-    document = json.loads(gltf({}, views, accessors, [mat], [{"name": "model", "mesh": 0}]))
+    document = json.loads(gltf({}, views, accessors, [mat], [{"name": name, "mesh": 0}]))
     if image is not None:
         views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(image)})
         data += image + b"\0" * (-len(image) % 4)
@@ -191,7 +195,7 @@ def files():
     out[TESTS / "cube.gltf"] = gltf({"uri": "cube.bin", "byteLength": len(cube_data)}, cube_views,
                                     cube_accessors, [textured], [{"name": "cube", "mesh": 0}],
                                     images=[{"uri": "checker.png"}], textures=[{"source": 0}])
-    out[TESTS / "cube.glb"] = binary_model(cube(), textured, checker)
+    out[TESTS / "cube.glb"] = binary_model("cube", cube(), textured, checker)
     # Node "base": scale 0.5 then move by (-0.6, -0.3, 0), as a column-major matrix.
     base = [0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, -0.6, -0.3, 0, 1]
     half = math.radians(45) / 2
@@ -211,6 +215,20 @@ def files():
         out[TESTS / (name + ".gltf")] = gltf({"uri": "sphere.bin", "byteLength": len(sphere_data)},
                                              sphere_views, sphere_accessors, [mat],
                                              [{"name": "sphere", "mesh": 0}])
+    lit = json.loads(out[TESTS / "rough-sphere.gltf"])
+    lit["scenes"] = [{"nodes": [0, 1, 2, 3]}]
+    quarter = round(math.sin(math.radians(-45)), 7), round(math.cos(math.radians(-45)), 7)
+    lit["nodes"] += [
+        {"name": "lamp", "translation": [0, 2, 2], "extensions": {"KHR_lights_punctual": {"light": 0}}},
+        {"name": "sun", "rotation": [quarter[0], 0, 0, quarter[1]],
+         "extensions": {"KHR_lights_punctual": {"light": 1}}},
+        {"name": "eye", "translation": [0, 0, 5], "camera": 0}]
+    lit["extensionsUsed"] = ["KHR_lights_punctual"]
+    lit["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"name": "lamp", "type": "point", "color": [1, 0.9, 0.8], "intensity": 6.283185},
+        {"name": "sun", "type": "directional", "intensity": 1.570796}]}}
+    lit["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.6, "znear": 0.1, "zfar": 50}}]
+    out[TESTS / "lights.gltf"] = json.dumps(lit, indent=1) + "\n"
     out[TESTS / "escape.gltf"] = hostile("../escape.bin")
     out[TESTS / "absolute.gltf"] = hostile("/etc/hostname")
     out[TESTS / "devzero.gltf"] = hostile("/dev/zero")
@@ -223,13 +241,13 @@ def files():
     out[TESTS / "two-parents.gltf"] = hostile(
         **{"nodes": [{"children": [2]}, {"children": [2]}, {"mesh": 0}],
            "scenes": [{"nodes": [0, 1]}]})
-    outside = binary_model(cube(), textured, checker)
+    outside = binary_model("cube", cube(), textured, checker)
     document = json.loads(outside[20:20 + struct.unpack("<I", outside[12:16])[0]])
     document["bufferViews"][-1]["byteLength"] += 65536
     binary = outside[20 + struct.unpack("<I", outside[12:16])[0] + 8:]
     out[TESTS / "image-outside.glb"] = glb(document, binary)
     out[REGRESSIONS / "image-outside.glb"] = out[TESTS / "image-outside.glb"]
-    out[MODELS / "gem.glb"] = binary_model(sphere(), material("gold", [1.0, 0.78, 0.34], 1.0, 0.3))
+    out[MODELS / "gem.glb"] = binary_model("gem", sphere(), material("gold", [1.0, 0.78, 0.34], 1.0, 0.3))
     for name in ("hierarchy.gltf", "cube.glb", "bad-accessor.gltf", "bad-index.gltf",
                  "two-parents.gltf"):
         out[SEEDS / ("model-" + name)] = out[TESTS / name]

@@ -249,7 +249,7 @@ std::uint64_t primitiveCost(const tinygltf::Model& model, const tinygltf::Primit
 }
 
 MeshData readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& p,
-                       const std::string& where, std::vector<std::string>& warnings) {
+                       const std::string& where) {
     const View positions = positionsOf(model, p, where);
     const std::vector<std::uint32_t> corners = cornersOf(model, p, positions.count, where);
     MeshData mesh;
@@ -304,7 +304,8 @@ MeshData readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& 
     const int tangentIndex = attribute(p, "TANGENT");
     if (tangentIndex >= 0 && normalIndex >= 0) {
         const View tangents = checkedView(model, tangentIndex, where, "TANGENT", 4, true);
-        bool mirrored = false;
+        // Only the direction is kept: the sign w (mirrored uvs) is what the shaders take from
+        // the uvs' screen-space derivatives (docs/lighting.md, "Maps"), so it needs no carrying.
         for (std::size_t i = 0; i < std::min(tangents.count, mesh.vertices.size()); ++i) {
             Vertex& v = mesh.vertices[i];
             const glm::vec3 t(component(tangents, i, 0), component(tangents, i, 1),
@@ -313,12 +314,6 @@ MeshData readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& 
             const float length = glm::length(orthogonal);
             v.tangent = std::isfinite(length) && length > 1e-6f ? orthogonal / length
                                                                 : fallbackTangent(v.normal);
-            mirrored = mirrored || component(tangents, i, 3) < 0.0;
-        }
-        if (mirrored) {
-            warnings.push_back(where + ": TANGENT has w = -1 (mirrored uvs), which shadelab's "
-                                       "tangent frame does not carry; the normal map's bitangent "
-                                       "there points the other way");
         }
     } else if (uvIndex >= 0) {
         computeTangentsFromUvs(mesh);

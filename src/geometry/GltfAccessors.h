@@ -23,6 +23,6 @@ std::uint64_t primitiveCost(const tinygltf::Model& model, const tinygltf::Primit
 // glTF specification asks), uvs with v flipped to shadelab's bottom-left origin, and tangents
 // (the file's, else from the uvs). Throws GltfError naming `where` and the accessor.
 MeshData readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                       const std::string& where, std::vector<std::string>& warnings);
+                       const std::string& where);
 
 } // namespace shadelab::geometry::gltf

@@ -247,7 +247,7 @@ void readMeshes(const tinygltf::Model& in, const GltfSources& sources, GltfModel
                 throw GltfError(where + ": material " + std::to_string(primitive.material) +
                                 " does not exist; fix the index");
             }
-            GltfPrimitive g{readPrimitive(in, primitive, where, out.warnings), primitive.material};
+            GltfPrimitive g{readPrimitive(in, primitive, where), primitive.material};
             if (g.mesh.indices.empty()) {
                 out.warnings.push_back(where + " has no whole triangle; it is left out");
                 continue;

@@ -8,7 +8,7 @@ add_library(shadelab_scene STATIC
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp
     loader/MeshReader.cpp loader/MeshFileReader.cpp loader/ModelFiles.cpp
     loader/ModelMaterials.cpp loader/ModelParts.cpp
-    loader/GltfFileReader.cpp loader/GltfMaterials.cpp loader/GltfParts.cpp loader/TransformReader.cpp loader/AssetReader.cpp
+    loader/GltfFileReader.cpp loader/GltfMaterials.cpp loader/GltfParts.cpp loader/GltfLights.cpp loader/TransformReader.cpp loader/AssetReader.cpp
     loader/TextureReader.cpp loader/ObjectReader.cpp loader/ShadowReader.cpp)
 target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_scene

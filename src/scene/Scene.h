@@ -87,6 +87,9 @@ public:
     // What the mesh files it read got wrong but could be read past (an OBJ face's undefined
     // `vn`), one line each, without the scene's name; printed as warnings too.
     std::vector<std::string> meshWarnings;
+    // How many of the lights, the last ones, a glTF model brought ("useFileLights"): the
+    // loader's, not the file's, so the writer leaves them out as it leaves out model parts.
+    std::size_t modelLights = 0;
 
     // Keeps every flashlight at the camera (LightSet::carryFlashlights); the loader calls it.
     void carryFlashlights() { lights.carryFlashlights(camera); }

@@ -189,11 +189,18 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
     if (check.has(root, "lights")) {
         attachLights(check, check.member(root, "lights"), scene.objects, lights);
     }
+    // A glTF model's own lights ("useFileLights"), after the scene's, carried by their nodes.
+    lights.lights.insert(lights.lights.end(), readers.modelLights.lights.begin(),
+                         readers.modelLights.lights.end());
+    scene.modelLights = readers.modelLights.lights.size();
     scene.lights.setAll(std::move(lights));
     // Attached lights start where their objects are at t = 0; the renderer moves them on.
     scene.placeAttachedLights(scene.worldMatrices(0.0));
     if (check.has(root, "sky")) {
         scene.sky = readers.textures.readSky(check, check.member(root, "sky"));
+    }
+    if (readers.modelLights.camera) {
+        loader::placeFileCamera(*readers.modelLights.camera, scene.worldMatrices(0.0), scene);
     }
     scene.carryFlashlights();
     scene.loadWarnings = check.warnings();
@@ -216,8 +223,10 @@ Scene parseScene(std::string_view json, const std::string& fileLabel,
         check.failAt(parsed.error->offset, parsed.error->path, parsed.error->message);
     }
     // Stage 2: validate and convert.
-    Readers readers{
-        MeshReader(baseDirectory, assets), TextureReader(AssetReader(baseDirectory, assets)), {}};
+    Readers readers{MeshReader(baseDirectory, assets),
+                    TextureReader(AssetReader(baseDirectory, assets)),
+                    {},
+                    {}};
     const Node root{parsed.document, "", loader::Positions::root};
     try {
         return readScene(check, readers, root, fileLabel);

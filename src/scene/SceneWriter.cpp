@@ -274,7 +274,9 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     cameraJson["near"] = shortest(camera.near);
     cameraJson["far"] = shortest(camera.far);
 
-    const auto& lights = scene.lights.lights();
+    const std::vector<Light> lights(scene.lights.lights().begin(),
+                                    scene.lights.lights().end() -
+                                        static_cast<std::ptrdiff_t>(scene.modelLights));
     ordered_json lightsJson = root.contains("lights") ? root["lights"] : ordered_json::array();
     while (lightsJson.size() > lights.size()) {
         lightsJson.erase(lightsJson.size() - 1);

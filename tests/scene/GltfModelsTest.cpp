@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -38,6 +39,22 @@ std::string errorOf(const std::string& file, const std::string& rest = "") {
         return error.what();
     }
     return "loaded";
+}
+
+// Saves `scene` (read from a file, as the writer needs) and reads it back.
+Scene savedAndRead(const std::string& mesh) {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                       ("shadelab-gltf-" + std::to_string(::getpid()) + ".json");
+    {
+        std::ofstream out(file);
+        out << R"({"camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+                   "objects": [{"name": "model", "mesh": )"
+            << mesh << "}]}";
+    }
+    const Scene scene = loadSceneFile(file);
+    const std::string saved = sceneToJson(scene);
+    std::filesystem::remove(file);
+    return parseScene(saved, "again.json", models);
 }
 
 // Sets an environment variable for one test's scope.
@@ -105,8 +122,10 @@ TEST(GltfModels, TheNodeTreeBecomesChildrenWithTheirMatrices) {
 
 TEST(GltfModels, MetallicRoughnessMapsOntoCookTorranceGgx) {
     const Object metal = load("metal-sphere.gltf").objects[1];
-    expectNear(metal.material.rd, glm::vec3(0.0f)) << "a metal has no diffuse term";
-    expectNear(metal.material.f0, glm::vec3(1.0f, 0.78f, 0.34f)) << "f0 = its base colour";
+    // a metal has no diffuse term
+    expectNear(metal.material.rd, glm::vec3(0.0f));
+    // f0 = its base colour
+    expectNear(metal.material.f0, glm::vec3(1.0f, 0.78f, 0.34f));
     EXPECT_NEAR(metal.material.roughness, 0.35f * 0.35f, 1e-6f);
     const Object rough = load("rough-sphere.gltf").objects[1];
     expectNear(rough.material.rd, glm::vec3(0.8f, 0.2f, 0.15f));
@@ -125,9 +144,39 @@ TEST(GltfModels, MaterialsSceneDrawsEveryPrimitiveWithTheScenesMaterial) {
 }
 
 TEST(GltfModels, TheWriterLeavesTheModelsPartsToTheFile) {
-    const Scene scene = load("hierarchy.gltf");
-    const Scene again = parseScene(sceneToJson(scene), "again.json", models);
-    EXPECT_EQ(again.objects.size(), scene.objects.size());
+    const Scene again =
+        savedAndRead(R"({"file": ")" + (models / "hierarchy.gltf").string() + R"("})");
+    EXPECT_EQ(again.objects.size(), 3u);
+}
+
+TEST(GltfModels, UseFileLightsBringsTheLightsOnTheirNodesAndTheFirstCamera) {
+    EXPECT_EQ(load("lights.gltf").lights.lights().size(), 0u) << "off by default";
+    const Scene scene = load("lights.gltf", R"(, "useFileLights": true)");
+    ASSERT_EQ(scene.objects.size(), 5u);
+    EXPECT_EQ(scene.objects[2].name, "model/lamp");
+    const auto& lights = scene.lights.lights();
+    ASSERT_EQ(lights.size(), 2u);
+    EXPECT_EQ(scene.modelLights, 2u);
+    EXPECT_EQ(lights[0].type, LightType::Point);
+    EXPECT_EQ(lights[0].attachedTo, 2);
+    expectNear(lights[0].position, glm::vec3(0.0f, 2.0f, 2.0f));
+    // Li = colour * intensity / pi, with inverse-square attenuation.
+    expectNear(lights[0].color, glm::vec3(2.0f, 1.8f, 1.6f));
+    expectNear(lights[0].attenuation, glm::vec3(0.0f, 0.0f, 1.0f));
+    EXPECT_EQ(lights[1].type, LightType::Directional);
+    // the sun's -z turned down
+    expectNear(lights[1].direction, glm::vec3(0.0f, -1.0f, 0.0f));
+    expectNear(lights[1].color, glm::vec3(0.5f));
+    expectNear(scene.camera.desc().eye, glm::vec3(0.0f, 0.0f, 5.0f));
+    expectNear(scene.camera.desc().target, glm::vec3(0.0f, 0.0f, 4.0f));
+    EXPECT_NEAR(scene.camera.desc().fovYDegrees, 34.3775f, 1e-3f);
+    // The file's lights are the loader's: a saved scene does not list them.
+    const Scene again = savedAndRead(R"({"file": ")" + (models / "lights.gltf").string() +
+                                     R"(", "useFileLights": true})");
+    EXPECT_EQ(again.lights.lights().size(), 2u);
+    EXPECT_NE(errorOf("../obj-models/groups.obj", R"(, "useFileLights": true)")
+                  .find("applies to glTF files only"),
+              std::string::npos);
 }
 
 TEST(GltfModels, HostileFilesAreRefusedWithOneLineNamingTheFileAndTheFix) {
@@ -136,7 +185,7 @@ TEST(GltfModels, HostileFilesAreRefusedWithOneLineNamingTheFileAndTheFix) {
         {"escape.gltf", "lies outside the model's folder; keep the model's files in its folder"},
         {"absolute.gltf", "is an absolute path; write it relative to the model's folder"},
         {"devzero.gltf", "\"/dev/zero\" that it names is an absolute path"},
-        {"big-data-uri.gltf", "a data: URI of 20000 bytes is larger than the limit of 16384"},
+        {"big-data-uri.gltf", "a data: URI of 20037 bytes is larger than the limit of 16384"},
         {"bad-accessor.gltf", "accessors[0]: reads 100 elements past the end of its bufferView"},
         {"bad-index.gltf", "index 2 is 7, past the 3 vertices; fix the index buffer"},
         {"two-parents.gltf", "nodes[2] has two parents"},

@@ -140,6 +140,9 @@ readGltfMaterials(const Validator& check, const Node& fileNode, const FileModel&
         p.rd = baseColor * (1.0f - metallic);
         p.f0 = glm::mix(glm::vec3(0.04f), baseColor, metallic);
         p.rs = glm::vec3(1.0f);
+        // glTF has no ambient term (a viewer adds image-based light); the scene's ambient
+        // lights the surface by its base colour, metal or not, so a metal is not black there.
+        p.ra = baseColor;
         // glTF's alpha is r^2, and LIGHTING.md's GGX takes m as its alpha; m must be > 0.
         p.roughness = std::max(g.roughness * g.roughness, 1e-3f);
         p.emissive = glm::max(g.emissive, 0.0f);

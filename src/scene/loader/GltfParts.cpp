@@ -5,6 +5,7 @@
 #include <map>
 
 #include "scene/Text.h"
+#include "scene/loader/GltfLights.h"
 #include "scene/loader/GltfMaterials.h"
 
 namespace shadelab::scene::loader {
@@ -24,6 +25,9 @@ std::vector<std::string> nodeLabels(const geometry::GltfModel& model) {
 }
 
 struct TreeBuilder {
+    const Validator& check;
+    const Node& meshNode;
+    ModelLights* lights; // null: the file's lights and cameras are not used
     const FileModel& model;
     const Object& object;
     const std::vector<SurfaceMaterial>& materials; // empty: `base` for every primitive
@@ -59,6 +63,15 @@ struct TreeBuilder {
         p.transform.then<MatrixStep>(node.matrix);
         const int self = static_cast<int>(parts.size());
         parts.push_back(std::move(p));
+        if (lights != nullptr && node.light >= 0) {
+            check.charge(meshNode, Resource::Lights, 1);
+            lights->pending.push_back(
+                {sceneLight(gltf.lights[static_cast<std::size_t>(node.light)]), self});
+        }
+        if (lights != nullptr && node.camera >= 0 && !lights->pendingCamera && !lights->camera) {
+            lights->pendingCamera =
+                ModelLights::Camera{gltf.cameras[static_cast<std::size_t>(node.camera)], self};
+        }
         if (node.mesh >= 0) {
             const auto m = static_cast<std::size_t>(node.mesh);
             const auto& primitives = gltf.meshes[m].primitives;
@@ -118,7 +131,15 @@ std::vector<Object> readGltfParts(const Validator& check, const Node& meshNode,
             readGltfMaterials(check, fileNode, model, base, readers.textures,
                               [&](const std::string& line) { readers.materials.warnOnce(line); });
     }
-    TreeBuilder tree{model, object, materials, base, nodeLabels(model.gltf->model), {}};
+    TreeBuilder tree{check,
+                     meshNode,
+                     choice.useFileLights ? &readers.lights : nullptr,
+                     model,
+                     object,
+                     materials,
+                     base,
+                     nodeLabels(model.gltf->model),
+                     {}};
     for (const int root : model.gltf->model.roots) {
         tree.add(root, -1);
     }

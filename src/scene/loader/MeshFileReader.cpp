@@ -107,7 +107,8 @@ std::string MeshReader::readFileText(const Validator& check, const Node& fileNod
 }
 
 MeshChoice MeshReader::readFile(const Validator& check, const Node& node, std::string& label) {
-    check.checkKeys(node, {"file", "normals", "creaseDegrees", "materials"}, " in a file mesh");
+    check.checkKeys(node, {"file", "normals", "creaseDegrees", "materials", "useFileLights"},
+                    " in a file mesh");
     const Node fileNode = check.member(node, "file");
     const std::string name = check.string(fileNode);
     if (name.empty()) {
@@ -122,6 +123,8 @@ MeshChoice MeshReader::readFile(const Validator& check, const Node& node, std::s
                              {"file", MaterialSource::File}, {"scene", MaterialSource::Scene}},
                          "materials value");
     }
+    const bool useFileLights =
+        check.has(node, "useFileLights") && check.boolean(check.member(node, "useFileLights"));
     const bool builtin = name.starts_with(builtinPrefix);
     const bool embedded = builtin || source_ == AssetSource::Embedded;
     std::filesystem::path file(builtin ? name.substr(builtinPrefix.size()) : name);
@@ -129,6 +132,10 @@ MeshChoice MeshReader::readFile(const Validator& check, const Node& node, std::s
         file = base_ / file;
     }
     file = file.lexically_normal();
+    if (check.has(node, "useFileLights") && !geometry::isGltfFile(file)) {
+        check.failKey(node, "useFileLights",
+                      "applies to glTF files only (an OBJ file has no lights); remove it");
+    }
     std::string key;
     if (embedded) {
         key = "embedded:" + file.generic_string();
@@ -142,9 +149,10 @@ MeshChoice MeshReader::readFile(const Validator& check, const Node& node, std::s
                                 std::to_string(static_cast<int>(options.normals)) + " " +
                                 std::to_string(options.creaseDegrees);
     label = name;
-    const auto choiceOf = [materials](const std::shared_ptr<const FileModel>& model) {
+    const auto choiceOf = [materials,
+                           useFileLights](const std::shared_ptr<const FileModel>& model) {
         return MeshChoice{model->parts.size() == 1 ? model->parts.front().mesh : nullptr, model,
-                          materials};
+                          materials, useFileLights};
     };
     if (auto it = models_.find(meshKey); it != models_.end()) {
         std::uint64_t triangles = it->second->gltf ? it->second->gltf->drawnTriangles : 0;
@@ -155,8 +163,9 @@ MeshChoice MeshReader::readFile(const Validator& check, const Node& node, std::s
         return choiceOf(it->second);
     }
     if (geometry::isGltfFile(file)) {
-        const MeshChoice choice = readGltf(check, node, file, embedded, key, materials);
+        MeshChoice choice = readGltf(check, node, file, embedded, key, materials);
         models_.emplace(meshKey, choice.model);
+        choice.useFileLights = useFileLights;
         return choice;
     }
     std::string text = readFileText(check, fileNode, file, embedded);

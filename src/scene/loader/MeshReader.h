@@ -52,6 +52,7 @@ struct MeshChoice {
     std::shared_ptr<const geometry::MeshData> mesh; // empty for a model of several parts
     std::shared_ptr<const FileModel> model;         // only for an OBJ file
     MaterialSource materials = MaterialSource::Default;
+    bool useFileLights = false; // a glTF model's lights and first camera (GltfLights.h)
 };
 
 class MeshReader {

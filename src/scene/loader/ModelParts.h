@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/Scene.h"
+#include "scene/loader/GltfLights.h"
 #include "scene/loader/MeshReader.h"
 #include "scene/loader/ModelMaterials.h"
 #include "scene/loader/TextureReader.h"
@@ -18,6 +19,7 @@ namespace shadelab::scene::loader {
 struct ModelReaders {
     TextureReader& textures;
     ModelMaterials& materials;
+    ModelLights& lights; // a glTF model's, with "useFileLights" (GltfLights.h)
 };
 
 // Whether the object's own "material" may be left out: when the model's file materials are

@@ -50,7 +50,7 @@ std::vector<Object> readSurface(const Validator& check, Readers& readers, const 
                       "add \"mesh\": \"sphere\" (or plane, cube, triangle, a parametric "
                       "or a file form), or \"children\" to make it a group");
     const MeshChoice choice = readers.meshes.read(check, meshNode, object.meshLabel);
-    const ModelReaders model{readers.textures, readers.models};
+    const ModelReaders model{readers.textures, readers.models, readers.modelLights};
     // A model drawn with its file's materials needs no "material"; one given is the base that
     // the file's values are written over.
     SurfaceMaterial base{lighting::Material{}, {}, {}};
@@ -117,6 +117,7 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
         object.castsShadows = check.boolean(check.member(node, "castsShadows"));
     }
     const int index = static_cast<int>(objects.size());
+    readers.modelLights.resolve(index);
     for (Object& part : parts) {
         if (!part.name.empty()) {
             checkUniqueName(check, check.member(node, "name"), part.name, objects);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/Scene.h"
+#include "scene/loader/GltfLights.h"
 #include "scene/loader/MeshReader.h"
 #include "scene/loader/ModelMaterials.h"
 #include "scene/loader/TextureReader.h"
@@ -19,7 +20,8 @@ namespace shadelab::scene::loader {
 struct Readers {
     MeshReader meshes;
     TextureReader textures;
-    ModelMaterials models; // the materials of OBJ models' own libraries
+    ModelMaterials models;   // the materials of OBJ models' own libraries
+    ModelLights modelLights; // glTF models' lights and camera ("useFileLights")
 };
 
 // Appends the objects of the list `list` (and all their children) to `objects`, in depth-first
