@@ -45,7 +45,8 @@ MODELS = ROOT / "scenes" / "models"
 SEEDS = ROOT / "tests" / "fuzz" / "corpus" / "gltf"
 REGRESSIONS = ROOT / "tests" / "fuzz" / "regressions" / "gltf"
 
-# The PNG writer and the checker of the OBJ models' script: the same texture, the same bytes.
+# The PNG writer, the checker and the write-or-check of the OBJ models' script: the same
+# texture, the same bytes, the same --check.
 _spec = importlib.util.spec_from_file_location("obj_models", ROOT / "scripts" / "make-obj-models.py")
 obj_models = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(obj_models)
@@ -255,20 +256,7 @@ def files():
 
 
 def main():
-    check = "--check" in sys.argv[1:]
-    stale = []
-    for path, data in files().items():
-        if check:
-            if not path.exists() or path.read_bytes() != data:
-                stale.append(str(path.relative_to(ROOT)))
-        else:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_bytes(data)
-    if stale:
-        print("make-gltf-models: stale: " + ", ".join(stale) + "; run scripts/make-gltf-models.py",
-              file=sys.stderr)
-        return 1
-    return 0
+    return obj_models.write_or_check(files(), "make-gltf-models")
 
 
 if __name__ == "__main__":

@@ -178,10 +178,12 @@ def files():
     return {path: data if isinstance(data, bytes) else data.encode() for path, data in out.items()}
 
 
-def main():
+def write_or_check(written, script):
+    """Writes `written` ({path: bytes}), or with --check lists the files that differ from it;
+    `script` is the script's name for the message. Shared by make-gltf-models.py."""
     check = "--check" in sys.argv[1:]
     stale = []
-    for path, data in files().items():
+    for path, data in written.items():
         if check:
             if not path.exists() or path.read_bytes() != data:
                 stale.append(str(path.relative_to(ROOT)))
@@ -189,10 +191,14 @@ def main():
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_bytes(data)
     if stale:
-        print("make-obj-models: stale: " + ", ".join(stale) + "; run scripts/make-obj-models.py",
+        print(script + ": stale: " + ", ".join(stale) + "; run scripts/" + script + ".py",
               file=sys.stderr)
         return 1
     return 0
+
+
+def main():
+    return write_or_check(files(), "make-obj-models")
 
 
 if __name__ == "__main__":
