@@ -22,6 +22,7 @@
     bad-accessor.gltf        an accessor of 100 positions in a 36-byte buffer view
     bad-index.gltf           index 7 of a triangle of 3 vertices
     two-parents.gltf         a node that two nodes list as their child
+    deep.gltf                a chain of 300 nodes, each the child of the one before
     image-outside.glb        an image whose buffer view runs 64 KiB past its buffer (tinygltf
                              2.7 hands such a view to the image callback unchecked)
   scenes/models/gem.glb      the built-in `models` scene's glTF sample: a metallic sphere
@@ -248,9 +249,11 @@ def files():
     binary = outside[20 + struct.unpack("<I", outside[12:16])[0] + 8:]
     out[TESTS / "image-outside.glb"] = glb(document, binary)
     out[REGRESSIONS / "image-outside.glb"] = out[TESTS / "image-outside.glb"]
+    chain = [{"children": [k + 1]} for k in range(299)] + [{"mesh": 0}]
+    out[TESTS / "deep.gltf"] = hostile(**{"nodes": chain})
     out[MODELS / "gem.glb"] = binary_model("gem", sphere(), material("gold", [1.0, 0.78, 0.34], 1.0, 0.3))
     for name in ("hierarchy.gltf", "cube.glb", "bad-accessor.gltf", "bad-index.gltf",
-                 "two-parents.gltf"):
+                 "two-parents.gltf", "deep.gltf"):
         out[SEEDS / ("model-" + name)] = out[TESTS / name]
     return {path: data if isinstance(data, bytes) else data.encode() for path, data in out.items()}
 

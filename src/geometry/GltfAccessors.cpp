@@ -110,7 +110,7 @@ View viewOf(const tinygltf::Model& model, int index, const std::string& where) {
     // The last element's end, in 64 bits: count * stride cannot wrap for count < 2^56.
     const std::uint64_t end = static_cast<std::uint64_t>(a.byteOffset) +
                               (static_cast<std::uint64_t>(a.count) - 1) * stride + element;
-    if (a.count > (std::uint64_t{1} << 40) || end > bv.byteLength) {
+    if (static_cast<std::uint64_t>(a.count) > (std::uint64_t{1} << 40) || end > bv.byteLength) {
         fail(at, "reads " + std::to_string(a.count) + " elements past the end of its bufferView (" +
                      std::to_string(bv.byteLength) + " bytes); fix its count or byteOffset");
     }
@@ -245,7 +245,7 @@ std::uint64_t primitiveCost(const tinygltf::Model& model, const tinygltf::Primit
     const std::uint64_t triangles = p.mode == -1 || p.mode == TINYGLTF_MODE_TRIANGLES
                                         ? listed / 3
                                         : (listed > 2 ? listed - 2 : 0);
-    return std::max(triangles, (positions.count + 2) / 3);
+    return std::max<std::uint64_t>(triangles, (positions.count + 2) / 3);
 }
 
 MeshData readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& p,

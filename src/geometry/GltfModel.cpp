@@ -54,7 +54,12 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
         loading.bytesRead += out->size();
         return true;
     } catch (const FileReadError& error) {
-        const std::string why = error.what();
+        std::string why = error.what();
+        if (error.reason() == FileReadError::Reason::TooLarge &&
+            loading.bytesRead + limits.fileBytes > limits.totalBytes) {
+            why = "does not fit: the model's files together may hold " +
+                  std::to_string(limits.totalBytes) + " bytes (four times SHADELAB_MAX_OBJ_BYTES)";
+        }
         if (error.reason() != FileReadError::Reason::NotFound && loading.refusal.empty()) {
             loading.refusal = "the file \"" + path + "\" that it names " + why;
         }

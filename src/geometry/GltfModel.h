@@ -100,6 +100,10 @@ struct GltfModel {
 
 enum class GltfCharge { Triangles, Objects };
 
+// The deepest node tree read: far past what exporters write (a rig is some 30 levels), and
+// a bound on the recursion of whoever walks it.
+inline constexpr int maxGltfDepth = 256;
+
 // What a load may read, and how big a data: URI may be.
 struct GltfLimits {
     std::size_t fileBytes = 64u * 1024u * 1024u;     // each .bin or image file

@@ -200,10 +200,19 @@ void readNodes(const tinygltf::Model& in, GltfModel& out) {
 
 void readMeshes(const tinygltf::Model& in, const GltfSources& sources, GltfModel& out) {
     // Every node reachable from the roots once (readNodes made it a forest).
+    // Breadth first, so each node's depth is known: the scene layer walks the tree
+    // recursively, so its depth is bounded as a scene file's nesting is.
     std::vector<int> reached(out.roots.begin(), out.roots.end());
+    std::vector<int> depth(reached.size(), 1);
     for (std::size_t k = 0; k < reached.size(); ++k) {
         const GltfNode& node = out.nodes[static_cast<std::size_t>(reached[k])];
+        if (depth[k] > maxGltfDepth) {
+            throw GltfError(indexed("nodes", static_cast<std::size_t>(reached[k])) +
+                            " lies more than " + std::to_string(maxGltfDepth) +
+                            " levels deep in the node tree; flatten the hierarchy");
+        }
         reached.insert(reached.end(), node.children.begin(), node.children.end());
+        depth.insert(depth.end(), node.children.size(), depth[k] + 1);
     }
     std::vector<std::uint64_t> cost(in.meshes.size(), 0);
     std::vector<bool> used(in.meshes.size(), false);

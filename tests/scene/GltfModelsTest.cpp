@@ -189,6 +189,7 @@ TEST(GltfModels, HostileFilesAreRefusedWithOneLineNamingTheFileAndTheFix) {
         {"bad-accessor.gltf", "accessors[0]: reads 100 elements past the end of its bufferView"},
         {"bad-index.gltf", "index 2 is 7, past the 3 vertices; fix the index buffer"},
         {"two-parents.gltf", "nodes[2] has two parents"},
+        {"deep.gltf", "nodes[256] lies more than 256 levels deep in the node tree; flatten"},
         {"image-outside.glb", "images[0]: its bufferView lies outside its buffer"},
     };
     for (const auto& [file, expected] : cases) {
