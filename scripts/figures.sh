@@ -38,6 +38,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$bin" render lights --size 640x360 -o "$tmp/scene-lights.png"
 "$bin" render textures --size 640x360 -o "$tmp/scene-textures.png"
 "$bin" render materials --size 640x360 -o "$tmp/scene-materials.png"
+"$bin" render "$root/docs/scenes/sky-light.json" --size 640x320 -o "$tmp/sky-light.png"
 "$bin" render forest --size 640x360 -o "$tmp/forest.png"
 "$bin" render forest-night --size 640x360 --time 3 -o "$tmp/forest-night.png"
 for t in 0 6 12; do
@@ -257,7 +258,7 @@ rm -rf "$images/pitfalls"
 mv "$tmp/pitfalls" "$images/pitfalls"
 for f in compare-grid.png models.png compare-slide.png sweep-phong-h.png \
     sweep-cook-torrance-roughness.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png \
-    scene-lights.png scene-textures.png forest.png forest-night.png solar-system-t0.png \
+    scene-lights.png scene-textures.png sky-light.png forest.png forest-night.png solar-system-t0.png \
     solar-system-t6.png solar-system-t12.png showcase.png vase-t0.png vase-t2.png models-scene.png; do
     mv "$tmp/$f" "$images/$f"
 done

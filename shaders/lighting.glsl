@@ -62,8 +62,10 @@ float spotFactor(int i, vec3 L) {
 #if defined(OCCLUSION_MAP)
 float gAmbientOcclusion = 1.0;
 #define AMBIENT_LIGHT (uAmbient * gAmbientOcclusion)
+#define AMBIENT_OCCLUSION gAmbientOcclusion
 #else
 #define AMBIENT_LIGHT uAmbient
+#define AMBIENT_OCCLUSION 1.0
 #endif
 // ---- end of the maps section ----
 
@@ -88,6 +90,11 @@ vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
 #endif
 #else
     vec3 color = AMBIENT(m, AMBIENT_LIGHT); // uAmbient, times an occlusion map's value
+#if defined(ENVIRONMENT_LIGHT)
+    // The sky's light (environment.glsl) is ambient light as Ia is: an occlusion map scales
+    // it, and with shadows it is in the part without lights.
+    color += environmentLight(m, f) * AMBIENT_OCCLUSION;
+#endif
 #if defined(SHADOWS)
     color *= ambientWeight();
 #endif

@@ -136,6 +136,8 @@ const page = (() => {
     $('shading').value = state.shading || '';
     $('preset').checked = state.preset;
     $('lod').checked = state.lod;
+    $('environment').checked = state.environmentLight === true;
+    $('environment').disabled = state.environmentLight === null; // no sky to light with
     $('tonemap').value = state.tonemap;
     $('exposure').value = state.exposure;
     $('exposure-value').textContent = Number(state.exposure).toFixed(2) + ' EV';
@@ -210,6 +212,8 @@ const page = (() => {
     $('shading').addEventListener('change', () => attempt({shading: $('shading').value || null}));
     $('preset').addEventListener('change', () => attempt({preset: $('preset').checked}));
     $('lod').addEventListener('change', () => attempt({lod: $('lod').checked}));
+    $('environment').addEventListener('change',
+                                      () => attempt({environmentLight: $('environment').checked}));
     $('tonemap').addEventListener('change', () => attempt({tonemap: $('tonemap').value}));
     $('exposure').addEventListener('input', () => attempt({exposure: Number($('exposure').value)}));
     $('save-png').addEventListener('click', () => {

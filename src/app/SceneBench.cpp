@@ -64,10 +64,14 @@ struct Path {
     render::FrameStats stats;
     std::optional<std::uint64_t> fragments;
     bool redrawShadows = false; // every frame draws every shadow map, to time the pass
+    bool remakeSkyMaps = false; // every frame makes the environment maps again, to time that
 
     void frame(render::RenderTarget& target) {
         if (redrawShadows) {
             renderer->shadowPass().invalidate();
+        }
+        if (remakeSkyMaps) {
+            renderer->environmentMaps().invalidate();
         }
         renderer->render(*scene, target);
     }
@@ -115,6 +119,14 @@ void benchScene(const SceneBenchRequest& request) {
         paths.push_back(makePath("unshadowed", request.scene, unshadowed));
         paths.push_back(makePath("redrawn", request.scene, optimisedOptions));
         paths.back()->redrawShadows = true;
+    }
+    // With the environment light, the same frame without it, and with its maps made again
+    // every frame: the lookups' cost, and one build of the maps (the difference of the two).
+    if (paths[0]->scene->environmentLightOn()) {
+        paths.push_back(makePath("unlit-sky", request.scene, optimisedOptions));
+        paths.back()->scene->environmentLight.reset();
+        paths.push_back(makePath("sky-maps", request.scene, optimisedOptions));
+        paths.back()->remakeSkyMaps = true;
     }
     // And the same path at full detail, as `render` and the resting viewer draw: what level of
     // detail buys while the camera moves (docs/performance.md).

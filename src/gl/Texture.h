@@ -30,6 +30,11 @@ struct Filtering {
 // core, or the ARB or EXT extension; WebGL2 leaves it out, gl/Capabilities.h).
 float maxAnisotropy();
 
+// Whether cube maps filter across their faces' edges (desktop GL's
+// GL_TEXTURE_CUBE_MAP_SEAMLESS; WebGL2 always does). The environment maps' small levels need
+// it; it is switched on only around the draws that read them, so no other picture changes.
+void setSeamlessCubeMaps(bool seamless);
+
 class Texture {
 public:
     // rgba holds width x height texels, the first row being t = 0 (the bottom of a picture).
@@ -43,6 +48,12 @@ public:
     // Six square faces of `side` texels in GL's order (+x, -x, +y, -y, +z, -z); each face's
     // first row is t = 0 in GL's cube-map convention. Clamped at the face edges.
     static Texture srgbCube(int side, const std::array<const std::uint8_t*, 6>& faces);
+    // Half-float RGBA for light beyond 8 bits (the environment maps, render/EnvironmentMaps.h),
+    // clamped at the edges and filtered linearly. A cube of `levels` mipmap levels that a
+    // TextureFramebuffer draws into (undefined until then), read trilinearly; and a 2D table
+    // from width x height x 4 floats, first row t = 0.
+    static Texture halfFloatCube(int side, int levels);
+    static Texture halfFloat2D(int width, int height, const float* rgba);
 
     GLuint id() const { return handle_.id(); }
     GLenum target() const { return target_; }

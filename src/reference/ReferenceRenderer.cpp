@@ -11,6 +11,7 @@
 
 #include "lighting/Evaluate.h"
 #include "reference/ReferenceShading.h"
+#include "reference/EnvironmentIntegrals.h"
 #include "reference/ShadowRays.h"
 #include "reference/TextureSampling.h"
 #include "reference/TriangleBvh.h"
@@ -205,8 +206,14 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
     const std::optional<ShadowRays> shadows =
         scene.castsShadows() ? std::optional<ShadowRays>(std::in_place, scene, models)
                              : std::nullopt;
+    const std::optional<EnvironmentIntegrals> environment =
+        scene.environmentLightOn()
+            ? std::optional<EnvironmentIntegrals>(std::in_place, *scene.sky,
+                                                  scene.environmentLight->intensity)
+            : std::nullopt;
     const LightingContext ctx{placeLights(scene, models), dvec3(camera.eye),
-                              dvec3(scene.lights.ambient()), shadows ? &*shadows : nullptr};
+                              dvec3(scene.lights.ambient()), shadows ? &*shadows : nullptr,
+                              environment ? &*environment : nullptr};
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
 
     // Rays through pixel centres; row 0 is the top of the image.

@@ -11,6 +11,7 @@
 #include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
 #include "lighting/Spot.h"
+#include "reference/EnvironmentIntegrals.h"
 #include "reference/MapShading.h"
 #include "reference/ShadowRays.h"
 #include "reference/TextureSampling.h"
@@ -64,8 +65,13 @@ dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, co
         }
         samples.push_back({L, light.color * factor});
     }
-    return lighting::evaluate(material, point, samples,
-                              selection.part <= 0 ? ctx.ambient * selection.occlusion : dvec3(0.0));
+    const dvec3 color = lighting::evaluate(
+        material, point, samples, selection.part <= 0 ? ctx.ambient * selection.occlusion : dvec3(0.0));
+    if (ctx.environment && selection.part <= 0 && lighting::model(material.model).usesLights) {
+        // With the ambient term: unshadowed, and scaled by an occlusion map.
+        return color + ctx.environment->term(material, point) * selection.occlusion;
+    }
+    return color;
 }
 
 // LIGHTING.md, "With a texture": C = t (.) K + S, with S the colour at rd = ra = 0 and K

@@ -16,6 +16,7 @@
 namespace shadelab::reference {
 
 class ShadowRays;
+class EnvironmentIntegrals;
 
 // One vertex as the GPU's vertex stage sees it, in world space and double precision.
 struct WorldVertex {
@@ -38,6 +39,9 @@ struct LightingContext {
     glm::dvec3 eye;
     glm::dvec3 ambient;
     const ShadowRays* shadows = nullptr; // null: no light casts shadows, the old rule exactly
+    // The sky's light, ambient light as Ia is (docs/lighting.md, "Environment light"); null
+    // where the scene has none switched on.
+    const EnvironmentIntegrals* environment = nullptr;
 };
 
 // The scene's lights with every flashlight placed at the camera: at the eye, pointing at the

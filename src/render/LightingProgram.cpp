@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lighting/Registry.h"
+#include "render/EnvironmentMaps.h"
 #include "render/MaterialBlock.h"
 #include "render/ShaderComposer.h"
 #include "render/SharedUniforms.h"
@@ -63,6 +64,35 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
                 gl::Program::set(location, static_cast<int>(unit));
             }
         }
+    }
+    if (variant.environment) {
+        bindEnvironmentSamplers();
+    }
+}
+
+void LightingProgram::bindEnvironmentSamplers() {
+    const auto at = [this](const std::string& name) { return program_.uniformLocation(name); };
+    environmentIntensity_ = at("uEnvironmentIntensity");
+    const std::pair<const char*, GLuint> samplers[] = {
+        {"uEnvironmentBeckmann", environmentUnit::beckmann},
+        {"uEnvironmentGgx", environmentUnit::ggx},
+        {"uEnvironmentIrradiance", environmentUnit::irradiance},
+        {"uEnvironmentBrdf", environmentUnit::brdf}};
+    program_.use();
+    for (const auto& [name, unit] : samplers) {
+        if (const GLint location = at(name); location >= 0) {
+            gl::Program::set(location, static_cast<int>(unit));
+        }
+    }
+    // The maps' shape is fixed (EnvironmentMaps), so it is set once, like the units.
+    gl::Program::set(at("uEnvironmentMaxLevel"), static_cast<float>(EnvironmentMaps::levels - 1));
+    gl::Program::set(at("uEnvironmentBrdfSize"), static_cast<float>(EnvironmentMaps::brdfSide));
+}
+
+void LightingProgram::setEnvironmentIntensity(float intensity) {
+    if (environmentIntensity_ >= 0 && currentEnvironmentIntensity_ != intensity) {
+        upload(environmentIntensity_, intensity);
+        currentEnvironmentIntensity_ = intensity;
     }
 }
 

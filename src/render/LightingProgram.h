@@ -44,6 +44,9 @@ public:
     // (render/SurfaceMaps.h, mapUnit), and the uv scale that the texture and maps share.
     void bindMap(GLuint unit, const gl::Texture& texture);
     void setUvScale(const glm::vec2& uvScale);
+    // Programs lit by the sky (ShaderVariant::environment): the environment light's intensity.
+    // The maps themselves are bound to their units once a frame (render/EnvironmentMaps.h).
+    void setEnvironmentIntensity(float intensity);
 
     // The unit a textured program samples its surface texture from (set once, after linking).
     static constexpr GLuint textureUnit = 0;
@@ -65,6 +68,9 @@ private:
     GLint modelMatrix_, normalMatrix_, srgb_, uvScale_;
     GLint exposureEv_, toneMap_;
     gl::Buffer materialBlock_;
+    GLint environmentIntensity_ = -1;
+    std::optional<float> currentEnvironmentIntensity_;
+    void bindEnvironmentSamplers();
 
     std::optional<bool> currentSrgb_;
     std::optional<lighting::DisplayTransform> currentTransform_;

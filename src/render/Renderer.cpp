@@ -7,6 +7,7 @@
 #include <glm/matrix.hpp>
 
 #include "lighting/Evaluate.h"
+#include "lighting/Registry.h"
 #include "render/ClosedMeshes.h"
 #include "render/DrawList.h"
 #include "render/Lod.h"
@@ -37,7 +38,23 @@ const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const Boundi
     return meshes_->of(mesh, object.material.shading, rules_.layout);
 }
 
+// Whether a material of the scene needs the GGX-prefiltered sky (cook-torrance with GGX).
+static bool needsGgx(const scene::Scene& scene) {
+    const std::optional<lighting::ModelId> cookTorrance = lighting::findModel("cook-torrance");
+    return std::any_of(scene.objects.begin(), scene.objects.end(), [&](const scene::Object& o) {
+        return o.mesh && o.material.model == cookTorrance &&
+               o.material.distribution == lighting::Distribution::Ggx;
+    });
+}
+
 void Renderer::render(const scene::Scene& scene, RenderTarget& target, double timeSeconds) {
+    // The sky's light: its maps are made once per sky (EnvironmentMaps), drawn into their own
+    // framebuffer, so before the target is bound.
+    environmentOn_ = scene.environmentLightOn();
+    if (environmentOn_) {
+        environment_.prepare(programs_.sources(), *scene.sky, needsGgx(scene), textures_);
+        environmentIntensity_ = scene.environmentLight->intensity;
+    }
     target.bind();
     rules_ = drawRules(options_, mistakes_);
     // Everything derived from the scene, once: the camera at this target's aspect ratio,
@@ -73,10 +90,16 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     if (shadowsOn_) {
         shadows_.bind();
     }
+    if (environmentOn_) {
+        gl::setSeamlessCubeMaps(true); // only around the draws that read the maps
+    }
     if (options_.naive) {
         drawNaive(scene, srgb);
     } else {
         submit(buildDrawList(scene, target.height()), scene, srgb);
+    }
+    if (environmentOn_) {
+        gl::setSeamlessCubeMaps(false);
     }
     std::size_t uniformsAfter = 0;
     programs_.forEach([&](LightingProgram& p) { uniformsAfter += p.uniformUploads(); });
@@ -95,6 +118,7 @@ LightingProgram& Renderer::programFor(const scene::Object& object, bool instance
     variant.textured = textured;
     variant.shadows = shadowsOn_;
     variant.maps = mapBitsOf(object); // render/SurfaceMaps.h: maps and emission
+    variant.environment = environmentOn_;
     return programs_.get(object.material.model, object.material.shading, variant);
 }
 
@@ -106,6 +130,9 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
         program.setTexture(textures_.surface(object.texture), object.texture.uvScale);
     }
     bindSurfaceMaps(program, textures_, object);
+    if (environmentOn_) {
+        program.setEnvironmentIntensity(environmentIntensity_);
+    }
 }
 
 void Renderer::drawObject(LightingProgram& program, const scene::Object& object,

@@ -6,6 +6,7 @@
 
 #include "io/Image.h"
 #include "render/DrawList.h"
+#include "render/EnvironmentMaps.h"
 #include "render/FrameStats.h"
 #include "render/GpuMesh.h"
 #include "render/InstanceBuffer.h"
@@ -62,6 +63,8 @@ public:
     ShadowPass& shadowPass() { return shadows_; }
     // Whether the last frame drew with shadows (a light casts them and options().shadows).
     bool shadowsOn() const { return shadowsOn_; }
+    // The environment light's maps (their build count, for the bench and the tests).
+    EnvironmentMaps& environmentMaps() { return environment_; }
 
 private:
     // A world-space bounding sphere, recomputed only when the object's matrix or mesh changed.
@@ -109,6 +112,9 @@ private:
     SkyAnchor skyAnchor_;
     ShadowPass shadows_;
     bool shadowsOn_ = false;
+    EnvironmentMaps environment_;
+    bool environmentOn_ = false; // this frame's: the scene's environment light is on
+    float environmentIntensity_ = 1.0f;
 };
 
 // Renders into a new offscreen framebuffer of `size` (MSAA with samples > 1) and reads it back.

@@ -4,6 +4,7 @@
 
 #include "gl/Capabilities.h"
 #include "gl/Shader.h"
+#include "lighting/Environment.h"
 #include "lighting/Registry.h"
 #include "render/AttributeLocations.h"
 #include "render/MaterialBlock.h"
@@ -106,6 +107,11 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     if (variant.shadows) {
         out.text += "#define SHADOWS\n";
     }
+    const bool environment = variant.environment && info.usesLights;
+    if (environment) {
+        out.text += "#define ENVIRONMENT_LIGHT\n#define ENVIRONMENT " +
+                    std::string(lighting::environmentRule(model).glslFunction) + "\n";
+    }
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
         out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
@@ -121,9 +127,10 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     appendGenerated(out, "<MaterialBlock from lighting/Parameters.cpp>", materialBlockGlsl());
     for (std::string_view file :
          {std::string_view("models.glsl"), std::string_view("output.glsl"),
-          std::string_view("lighting.glsl"), std::string_view("shadows.glsl"),
-          std::string_view("maps.glsl"), stageFile(stage)}) {
-        if ((file == "shadows.glsl" && !variant.shadows) ||
+          std::string_view("environment.glsl"), std::string_view("lighting.glsl"),
+          std::string_view("shadows.glsl"), std::string_view("maps.glsl"), stageFile(stage)}) {
+        if ((file == "environment.glsl" && !environment) ||
+            (file == "shadows.glsl" && !variant.shadows) ||
             (file == "maps.glsl" && !lightingMaps)) {
             continue;
         }
@@ -132,25 +139,39 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     return out;
 }
 
-ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind kind, GLenum stage) {
-    ComposedSource out;
-    out.text = std::string(gl::capabilities().glslHeader);
+static std::string skyDefine(scene::Sky::Kind kind) {
     switch (kind) {
     case scene::Sky::Kind::Gradient:
-        out.text += "#define SKY_GRADIENT\n";
-        break;
+        return "#define SKY_GRADIENT\n";
     case scene::Sky::Kind::Cubemap:
-        out.text += "#define SKY_CUBEMAP\n";
-        break;
+        return "#define SKY_CUBEMAP\n";
     case scene::Sky::Kind::Dome:
-        out.text += "#define SKY_DOME\n";
-        break;
+        return "#define SKY_DOME\n";
     }
+    return "#define SKY_GRADIENT\n";
+}
+
+ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind kind, GLenum stage) {
+    ComposedSource out;
+    out.text = std::string(gl::capabilities().glslHeader) + skyDefine(kind);
     out.sourceNames.push_back("<defines for the sky>");
     if (stage == GL_FRAGMENT_SHADER) {
         appendFile(out, sources, "output.glsl");
     }
     appendFile(out, sources, stage == GL_VERTEX_SHADER ? "sky.vert" : "sky.frag");
+    return out;
+}
+
+ComposedSource composeEnvironmentFilterStage(const ShaderSources& sources, scene::Sky::Kind kind,
+                                             bool irradiance, GLenum stage) {
+    if (stage == GL_VERTEX_SHADER) {
+        return composeSkyStage(sources, kind, stage); // the same full-screen triangle
+    }
+    ComposedSource out;
+    out.text = std::string(gl::capabilities().glslHeader) + skyDefine(kind) +
+               (irradiance ? "#define FILTER_IRRADIANCE\n" : "#define FILTER_SPECULAR\n");
+    out.sourceNames.push_back("<defines for the environment maps>");
+    appendFile(out, sources, "environment-filter.frag");
     return out;
 }
 

@@ -31,6 +31,10 @@ namespace shadelab::render {
 
 // The sky's two stages (sky.vert, and output.glsl + sky.frag) for one kind of sky.
 ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind kind, GLenum stage);
+// The environment maps' prefiltering (render/EnvironmentMaps.h): sky.vert, and
+// environment-filter.frag for the specular maps or, with `irradiance`, the irradiance map.
+ComposedSource composeEnvironmentFilterStage(const ShaderSources& sources, scene::Sky::Kind kind,
+                                             bool irradiance, GLenum stage);
 
 } // namespace shadelab::render
 

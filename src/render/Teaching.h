@@ -48,6 +48,9 @@ struct ShaderVariant {
     // The material's maps and emission (render/SurfaceMaps.h, MapBit): each bound map and the
     // EMISSIVE sum are compiled in only where used, so a material without them is unchanged.
     std::uint8_t maps = 0;
+    // The sky lights the scene (shaders/environment.glsl, render/EnvironmentMaps.h); a scene
+    // without an environment light never compiles it.
+    bool environment = false;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 

@@ -59,6 +59,16 @@ struct ShadowMaps {
     bool operator==(const ShadowMaps&) const = default;
 };
 
+// "environmentLight": the sky lights the scene (docs/lighting.md, "Environment light"). Absent
+// from a file, the scene has none and renders exactly as before; the viewer's toggle switches
+// `on` without forgetting the intensity.
+inline constexpr float maxEnvironmentIntensity = 16.0f;
+struct EnvironmentLight {
+    float intensity = 1.0f; // multiplies the sky's radiance, in [0, 16]
+    bool on = true;
+    bool operator==(const EnvironmentLight&) const = default;
+};
+
 struct ImageSize {
     int width = 1280;
     int height = 720;
@@ -77,6 +87,7 @@ public:
     Camera camera;
     LightSet lights;
     std::optional<Sky> sky; // drawn where no object is, instead of the background
+    std::optional<EnvironmentLight> environmentLight; // needs a sky, which is the environment
     std::map<std::string, SurfaceMaterial> materials; // the named materials of the file
     std::vector<Object> objects;
     ShadowMaps shadowMaps;
@@ -99,6 +110,11 @@ public:
     // Carries every attachedTo light with its object (LightSet::placeAttached), from this
     // frame's world matrices; a frame in which no carrier moved notifies no one.
     void placeAttachedLights(const std::vector<glm::mat4>& world) { lights.placeAttached(world); }
+
+    // Whether the sky lights the scene: an environment light, switched on, and a sky.
+    bool environmentLightOn() const {
+        return environmentLight && environmentLight->on && sky.has_value();
+    }
 
     // Whether any light that is switched on casts shadows (the renderer then draws maps).
     bool castsShadows() const;

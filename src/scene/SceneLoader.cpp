@@ -110,7 +110,8 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
     readFormat(check, root);
     check.checkKeys(root,
                     {"format", "name", "description", "size", "background", "colorSpace", "ambient",
-                     "camera", "lights", "materials", "objects", "sky", "shadowMaps"},
+                     "camera", "lights", "materials", "objects", "sky", "shadowMaps",
+                     "environmentLight"},
                     " at the top level");
 
     Scene scene;
@@ -194,6 +195,10 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
     scene.placeAttachedLights(scene.worldMatrices(0.0));
     if (check.has(root, "sky")) {
         scene.sky = readers.textures.readSky(check, check.member(root, "sky"));
+    }
+    if (check.has(root, "environmentLight")) {
+        scene.environmentLight = loader::readEnvironmentLight(
+            check, check.member(root, "environmentLight"), scene.sky.has_value());
     }
     scene.carryFlashlights();
     scene.loadWarnings = check.warnings();

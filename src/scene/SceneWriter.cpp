@@ -127,6 +127,16 @@ void writeShadowMaps(ordered_json& root, const ShadowMaps& maps) {
                           {"radius", shortest(maps.radius)}};
 }
 
+// The environment light as the scene has it now (the viewer edits its intensity); a scene
+// without one, or with it switched off, saves without the key, as before.
+void writeEnvironmentLight(ordered_json& root, const std::optional<EnvironmentLight>& light) {
+    if (!light || !light->on) {
+        root.erase("environmentLight");
+        return;
+    }
+    root["environmentLight"] = {{"intensity", shortest(light->intensity)}};
+}
+
 // dump(2) puts every number of a vector on its own line; a scene file is for people to read
 // and edit, so [x, y, z] and [w, h] go back on one line, as the shipped scenes write them.
 std::string compactNumberArrays(const std::string& json) {
@@ -336,6 +346,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
         }
     }
     writeShadowMaps(root, scene.shadowMaps);
+    writeEnvironmentLight(root, scene.environmentLight);
     makePathsAbsolute(root, base, scene.sourceFile ? Images::OnDisk : Images::Builtin);
     return compactNumberArrays(root.dump(2)) + "\n";
 }

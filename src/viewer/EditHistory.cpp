@@ -33,6 +33,7 @@ SceneSnapshot snapshotOf(const scene::Scene& scene, int selectedObject, int sele
             .materials = scene.materials,
             .lights = scene.lights.state(),
             .shadowMaps = scene.shadowMaps,
+            .environmentLight = scene.environmentLight,
             .selectedObject = selectedObject,
             .selectedLight = selectedLight,
             .label = {}};
@@ -43,6 +44,7 @@ void restoreSnapshot(scene::Scene& scene, const SceneSnapshot& snapshot) {
     scene.materials = snapshot.materials;
     scene.lights.setAll(snapshot.lights);
     scene.shadowMaps = snapshot.shadowMaps;
+    scene.environmentLight = snapshot.environmentLight;
 }
 
 bool changedSince(const SceneSnapshot& before, const scene::Scene& scene) {
@@ -50,7 +52,8 @@ bool changedSince(const SceneSnapshot& before, const scene::Scene& scene) {
         before.materials.size() != scene.materials.size() ||
         !(before.lights.lights == scene.lights.lights()) ||
         before.lights.ambient != scene.lights.ambient() ||
-        !(before.shadowMaps == scene.shadowMaps)) {
+        !(before.shadowMaps == scene.shadowMaps) ||
+        before.environmentLight != scene.environmentLight) {
         return true;
     }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

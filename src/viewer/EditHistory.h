@@ -26,6 +26,7 @@ struct SceneSnapshot {
     std::map<std::string, scene::SurfaceMaterial> materials;
     scene::LightsState lights;
     scene::ShadowMaps shadowMaps;
+    std::optional<scene::EnvironmentLight> environmentLight;
     int selectedObject = -1; // what was selected comes back with it
     int selectedLight = -1;
     std::string label; // what the edit after it did, for the console: "delete", "plant"

@@ -76,6 +76,10 @@ std::vector<Binding> makeBindings() {
          "switch the camera's flashlight off and on; a scene without one gets one (a spot of 10 "
          "to 14 degrees at the eye, pointing where you look)",
          Chords{{GLFW_KEY_L}}, Commands{ToggleFlashlight{}}},
+        {"I", "I sky light",
+         "switch the environment light, the sky lighting the scene, on and off; a scene with a "
+         "sky but without one gets one of intensity 1",
+         Chords{{GLFW_KEY_I}}, Commands{ToggleEnvironmentLight{}}},
         {"K", "K pin the sky", "pin the sky: stop it following the camera (below)",
          Chords{{GLFW_KEY_K}}, Commands{ToggleSkyAnchor{}}},
         {"X", "X shadows",

@@ -73,6 +73,18 @@ void lightsSection(const PanelView& view, PanelRequests& requests) {
     if (ImGui::ColorEdit3("ambient Ia", glm::value_ptr(ambient), hdrColor)) {
         requests.emplace_back(SetAmbient{ambient});
     }
+    if (view.scene.sky) {
+        // The sky's light (docs/lighting.md, "Environment light"): off until switched on.
+        scene::EnvironmentLight environment =
+            view.scene.environmentLight.value_or(scene::EnvironmentLight{.on = false});
+        bool changed = ImGui::Checkbox("environment light (I): the sky lights", &environment.on);
+        changed |= ImGui::SliderFloat("sky intensity", &environment.intensity, 0.0f,
+                                      scene::maxEnvironmentIntensity, "%.2f",
+                                      ImGuiSliderFlags_Logarithmic);
+        if (changed) {
+            requests.emplace_back(SetEnvironmentLight{environment});
+        }
+    }
     bool markers = view.lights.showsMarkers();
     if (ImGui::Checkbox("markers (M): drag one to move its light", &markers)) {
         view.lights.toggleMarkers();

@@ -100,6 +100,11 @@ struct SetAmbient {
 struct SetShadowMaps {
     scene::ShadowMaps maps;
 };
+// The panel's environment light (its switch and intensity); the I key toggles it.
+struct SetEnvironmentLight {
+    scene::EnvironmentLight light;
+};
+struct ToggleEnvironmentLight {}; // I: the sky's light on and off; a sky without one gets one
 struct Undo {}; // Ctrl+Z
 struct Redo {}; // Ctrl+Shift+Z, Ctrl+Y
 
@@ -134,7 +139,7 @@ using ViewerCommand =
                  SaveScene, Screenshot, Click, GrabLight, DragLight, ReleaseLight, DeleteSelected,
                  ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, ToggleShadows,
                  TogglePanel, DismissError, ResizeWindow, Quit, SetLight, MoveLight, TurnLight,
-                 SetAmbient, SetShadowMaps, Undo, Redo, ChooseGizmo, GrabGizmo, DragGizmo,
+                 SetAmbient, SetShadowMaps, SetEnvironmentLight, ToggleEnvironmentLight, Undo, Redo, ChooseGizmo, GrabGizmo, DragGizmo,
                  ReleaseGizmo>;
 
 } // namespace shadelab::viewer

@@ -61,6 +61,12 @@ std::optional<EditGroup> editGroupOf(const ViewerCommand& command, bool fromPane
             [](const SetShadowMaps&) -> Edit {
                 return EditGroup{"", "shadow map edit"};
             },
+            [](const SetEnvironmentLight&) -> Edit {
+                return EditGroup{"", "environment light edit"};
+            },
+            [](const ToggleEnvironmentLight&) -> Edit {
+                return EditGroup{"", "environment light switch"};
+            },
             [](const DragLight&) -> Edit {
                 return EditGroup{"light drag", "light move"};
             },
@@ -136,6 +142,22 @@ bool Viewer::applyEdit(const ViewerCommand& command) {
                           },
                           [&](const SetShadowMaps& c) {
                               scene.shadowMaps = c.maps;
+                              return true;
+                          },
+                          [&](const SetEnvironmentLight& c) {
+                              if (scene.sky) { // the sky is the light: none without one
+                                  scene.environmentLight = c.light;
+                              }
+                              return true;
+                          },
+                          [&](const ToggleEnvironmentLight&) {
+                              if (!scene.sky) {
+                                  std::printf("the scene has no sky to light it with\n");
+                              } else if (!scene.environmentLight) {
+                                  scene.environmentLight = scene::EnvironmentLight{};
+                              } else {
+                                  scene.environmentLight->on = !scene.environmentLight->on;
+                              }
                               return true;
                           },
                           [](const auto&) { return false; },

@@ -113,6 +113,9 @@ json describe(WebSession& session) {
         {"exposure", c.display.exposureEv},
         {"tonemap", lighting::toneMapName(c.display.toneMap)},
         {"lod", session.levelOfDetail()},
+        // The sky's light: null where the scene has no sky to light with.
+        {"environmentLight", session.scene().sky ? json(session.scene().environmentLightOn())
+                                                 : json(nullptr)},
     };
     return {{"scenes", scenes},
             {"models", models},
@@ -179,6 +182,13 @@ void apply(WebSession& session, const json& changes) {
     }
     if (changes.contains("lod")) {
         session.setLevelOfDetail(changes["lod"].get<bool>());
+    }
+    if (changes.contains("environmentLight") && session.scene().sky) {
+        scene::Scene& scene = session.scene();
+        if (!scene.environmentLight) {
+            scene.environmentLight = scene::EnvironmentLight{};
+        }
+        scene.environmentLight->on = changes["environmentLight"].get<bool>();
     }
     if (changes.value("skyAnchor", false)) {
         session.toggleSkyAnchor();

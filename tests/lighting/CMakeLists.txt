@@ -7,7 +7,8 @@ add_executable(lighting_tests
     PresetTest.cpp
     ParametersTest.cpp
     ToneMapTest.cpp
-    LightFalloffTest.cpp)
+    LightFalloffTest.cpp
+    EnvironmentTest.cpp)
 target_link_libraries(lighting_tests PRIVATE shadelab_lighting GTest::gtest_main shadelab_warnings)
 # The shader source is read at run time from the source tree, not copied, so the test always sees
 # the file that the composer includes.

@@ -36,6 +36,21 @@ ShadowMaps readShadowMaps(const Validator& check, const Node& node) {
     return maps;
 }
 
+EnvironmentLight readEnvironmentLight(const Validator& check, const Node& node, bool hasSky) {
+    check.requireObject(node, "an object, e.g. {\"intensity\": 1}");
+    check.checkKeys(node, {"intensity"}, " in \"environmentLight\"");
+    if (!hasSky) {
+        check.fail(node, "needs a sky to light the scene with; add \"sky\": {\"gradient\": {}} "
+                         "or remove \"environmentLight\"");
+    }
+    EnvironmentLight light;
+    if (check.has(node, "intensity")) {
+        light.intensity = check.ranged(check.member(node, "intensity"), 0.0, false,
+                                       static_cast<double>(maxEnvironmentIntensity));
+    }
+    return light;
+}
+
 void checkShadowLightCount(const Validator& check, const Node& list,
                            const std::vector<Light>& lights) {
     std::size_t casting = 0;

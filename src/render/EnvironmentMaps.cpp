@@ -1,0 +1,172 @@
+#include "render/EnvironmentMaps.h"
+
+#include <cmath>
+#include <vector>
+
+#include "gl/Shader.h"
+#include "gl/TextureFramebuffer.h"
+#include "lighting/Environment.h"
+#include "render/ShaderComposer.h"
+
+namespace shadelab::render {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr unsigned kBrdfSamples = 1024;
+
+// The split sum's table, texel (i, j) at N.V = i / (side - 1), m = j / (side - 1): Beckmann's
+// (A, B) in red and green, GGX's in blue and alpha. The same for every sky: made once.
+const std::vector<float>& brdfTable(int side) {
+    static const std::vector<float> table = [side] {
+        std::vector<float> texels(static_cast<std::size_t>(side * side * 4));
+        for (int j = 0; j < side; ++j) {
+            for (int i = 0; i < side; ++i) {
+                const double nv = static_cast<double>(i) / (side - 1);
+                const double m = static_cast<double>(j) / (side - 1);
+                const glm::dvec2 b = lighting::splitSumBrdf(nv, m, lighting::Distribution::Beckmann,
+                                                            kBrdfSamples);
+                const glm::dvec2 g =
+                    lighting::splitSumBrdf(nv, m, lighting::Distribution::Ggx, kBrdfSamples);
+                float* texel = &texels[static_cast<std::size_t>((j * side + i) * 4)];
+                texel[0] = static_cast<float>(b.x);
+                texel[1] = static_cast<float>(b.y);
+                texel[2] = static_cast<float>(g.x);
+                texel[3] = static_cast<float>(g.y);
+            }
+        }
+        return texels;
+    }();
+    return table;
+}
+
+// The solid angle of one texel of the sky image's base level, for the filter's mipmap choice.
+float skyTexelSolidAngle(const scene::Sky& sky) {
+    if (sky.kind == scene::Sky::Kind::Cubemap && sky.faces[0]) {
+        const double side = sky.faces[0]->image.width();
+        return static_cast<float>(4.0 * kPi / (6.0 * side * side));
+    }
+    if (sky.kind == scene::Sky::Kind::Dome && sky.dome) {
+        const double texels = static_cast<double>(sky.dome->image.width()) * sky.dome->image.height();
+        return static_cast<float>(4.0 * kPi / texels);
+    }
+    return 1.0f;
+}
+
+} // namespace
+
+EnvironmentMaps::FilterProgram& EnvironmentMaps::filterFor(const ShaderSources& sources,
+                                                           scene::Sky::Kind kind, bool irradiance) {
+    if (builtFrom_ != &sources) {
+        filters_.clear();
+        builtFrom_ = &sources;
+    }
+    auto& slot = filters_[{kind, irradiance}];
+    if (!slot) {
+        const ComposedSource vertex =
+            composeEnvironmentFilterStage(sources, kind, irradiance, GL_VERTEX_SHADER);
+        const ComposedSource fragment =
+            composeEnvironmentFilterStage(sources, kind, irradiance, GL_FRAGMENT_SHADER);
+        const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
+        const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
+        auto built = std::make_unique<FilterProgram>(
+            FilterProgram{gl::Program({&vs, &fs}, "environment filter")});
+        const auto at = [&built](const char* name) { return built->program.uniformLocation(name); };
+        built->face = at("uFace");
+        built->size = at("uSize");
+        built->roughness = at("uRoughness");
+        built->distribution = at("uDistribution");
+        built->samples = at("uSamples");
+        built->skyTexelSolidAngle = at("uSkyTexelSolidAngle");
+        built->zenith = at("uZenith");
+        built->horizon = at("uHorizon");
+        built->nadir = at("uNadir");
+        built->program.use();
+        gl::Program::set(at("uSkyTexture"), 0);
+        slot = std::move(built);
+    }
+    return *slot;
+}
+
+void EnvironmentMaps::drawCube(FilterProgram& filter, const scene::Sky& sky,
+                               const gl::Texture& target, int side, int levelCount,
+                               int distribution, TextureCache& textures) {
+    filter.program.use();
+    switch (sky.kind) {
+    case scene::Sky::Kind::Gradient:
+        gl::Program::set(filter.zenith, sky.zenith);
+        gl::Program::set(filter.horizon, sky.horizon);
+        gl::Program::set(filter.nadir, sky.nadir);
+        break;
+    case scene::Sky::Kind::Cubemap:
+        textures.cube(sky.faces).bind(0);
+        break;
+    case scene::Sky::Kind::Dome:
+        textures.dome(sky.dome).bind(0);
+        break;
+    }
+    gl::Program::set(filter.distribution, distribution);
+    gl::Program::set(filter.samples, samples);
+    gl::Program::set(filter.skyTexelSolidAngle, skyTexelSolidAngle(sky));
+    gl::TextureFramebuffer framebuffer;
+    empty_->bind();
+    for (int level = 0; level < levelCount; ++level) {
+        const int size = side >> level;
+        gl::Program::set(filter.size, static_cast<float>(size));
+        gl::Program::set(filter.roughness,
+                         levelCount > 1 ? static_cast<float>(level) / (levelCount - 1) : 1.0f);
+        for (int face = 0; face < 6; ++face) {
+            framebuffer.attach(target, GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(face),
+                               level, size);
+            gl::Program::set(filter.face, face);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+    }
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+bool EnvironmentMaps::sameSky(const scene::Sky& sky) const {
+    return sky_ && sky_->kind == sky.kind && sky_->zenith == sky.zenith &&
+           sky_->horizon == sky.horizon && sky_->nadir == sky.nadir && sky_->faces == sky.faces &&
+           sky_->dome == sky.dome;
+}
+
+void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sky, bool needsGgx,
+                              TextureCache& textures) {
+    const bool fresh = !sameSky(sky) || builtFrom_ != &sources;
+    if (fresh || (needsGgx && !ggx_)) {
+        if (!empty_) {
+            empty_ = std::make_unique<gl::VertexArray>();
+        }
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        if (fresh) {
+            ggx_.reset();
+            beckmann_ = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(specularSide, levels));
+            drawCube(filterFor(sources, sky.kind, false), sky, *beckmann_, specularSide, levels, 0,
+                     textures);
+            irradiance_ = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(irradianceSide, 1));
+            drawCube(filterFor(sources, sky.kind, true), sky, *irradiance_, irradianceSide, 1, 0,
+                     textures);
+        }
+        if (needsGgx) {
+            ggx_ = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(specularSide, levels));
+            drawCube(filterFor(sources, sky.kind, false), sky, *ggx_, specularSide, levels, 1,
+                     textures);
+        }
+        glEnable(GL_DEPTH_TEST);
+        sky_ = sky;
+        ++builds_;
+    }
+    if (!brdf_) {
+        brdf_ = std::make_unique<gl::Texture>(
+            gl::Texture::halfFloat2D(brdfSide, brdfSide, brdfTable(brdfSide).data()));
+    }
+    beckmann_->bind(environmentUnit::beckmann);
+    (ggx_ ? *ggx_ : *beckmann_).bind(environmentUnit::ggx); // never an unbound unit
+    irradiance_->bind(environmentUnit::irradiance);
+    brdf_->bind(environmentUnit::brdf);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+} // namespace shadelab::render
