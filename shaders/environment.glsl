@@ -14,6 +14,10 @@ uniform sampler2D uEnvironmentBrdf;         // (A, B) at (N.V, m): rg beckmann, 
 uniform float uEnvironmentIntensity;
 uniform float uEnvironmentMaxLevel;         // the mipmap level of roughness 1
 uniform float uEnvironmentBrdfSize;         // the table's side in texels
+// A narrow lobe's own cube, prefiltered at the material's exact roughness: below the first
+// level a blend of two levels is too far from the integral (EnvironmentMaps).
+uniform samplerCube uEnvironmentExact;
+uniform bool uEnvironmentUsesExact;
 
 struct EnvironmentLobes {
     vec3 diffuse;    // times E(N)
@@ -108,8 +112,9 @@ vec3 environmentLight(MaterialParams m, Frame f) {
     }
     vec3 R = normalize(2.0 * nDotV * f.N - f.V);
     float level = lobes.roughness * uEnvironmentMaxLevel;
-    vec3 prefiltered = lobes.distribution == 1 ? textureLod(uEnvironmentGgx, R, level).rgb
-                                               : textureLod(uEnvironmentBeckmann, R, level).rgb;
+    vec3 prefiltered = uEnvironmentUsesExact ? textureLod(uEnvironmentExact, R, 0.0).rgb
+                       : lobes.distribution == 1 ? textureLod(uEnvironmentGgx, R, level).rgb
+                                                 : textureLod(uEnvironmentBeckmann, R, level).rgb;
     return uEnvironmentIntensity * (color + specular * prefiltered);
 }
 // ---- end of the environment light -----------------------------------------------------------

@@ -1,5 +1,6 @@
 #include "render/EnvironmentMaps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -89,7 +90,7 @@ EnvironmentMaps::FilterProgram& EnvironmentMaps::filterFor(const ShaderSources& 
 
 void EnvironmentMaps::drawCube(FilterProgram& filter, const scene::Sky& sky,
                                const gl::Texture& target, int side, int levelCount,
-                               int distribution, TextureCache& textures) {
+                               int distribution, float onlyRoughness, TextureCache& textures) {
     filter.program.use();
     switch (sky.kind) {
     case scene::Sky::Kind::Gradient:
@@ -112,8 +113,9 @@ void EnvironmentMaps::drawCube(FilterProgram& filter, const scene::Sky& sky,
     for (int level = 0; level < levelCount; ++level) {
         const int size = side >> level;
         gl::Program::set(filter.size, static_cast<float>(size));
-        gl::Program::set(filter.roughness,
-                         levelCount > 1 ? static_cast<float>(level) / (levelCount - 1) : 1.0f);
+        gl::Program::set(filter.roughness, levelCount > 1
+                                               ? static_cast<float>(level) / (levelCount - 1)
+                                               : onlyRoughness);
         for (int face = 0; face < 6; ++face) {
             framebuffer.attach(target, GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(face),
                                level, size);
@@ -131,10 +133,27 @@ bool EnvironmentMaps::sameSky(const scene::Sky& sky) const {
            sky_->dome == sky.dome;
 }
 
+std::optional<EnvironmentLobe> EnvironmentMaps::exactLobeOf(const scene::Object& object) {
+    if (!object.mesh || object.maps.roughness) {
+        return std::nullopt;
+    }
+    // The lobe's roughness and distribution depend on the material only, not on the frame.
+    const lighting::Frame facing{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}};
+    const lighting::EnvironmentLobes lobes =
+        lighting::environmentRule(object.material.model).lobes(object.material, facing);
+    if (lobes.specular == glm::dvec3(0.0) || lobes.roughness >= exactBelowRoughness) {
+        return std::nullopt;
+    }
+    return EnvironmentLobe{static_cast<float>(lobes.roughness), lobes.distribution};
+}
+
 void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sky, bool needsGgx,
-                              TextureCache& textures) {
+                              const std::vector<EnvironmentLobe>& exact, TextureCache& textures) {
     const bool fresh = !sameSky(sky) || builtFrom_ != &sources;
-    if (fresh || (needsGgx && !ggx_)) {
+    const bool missingExact = std::any_of(exact.begin(), exact.end(), [this](const auto& lobe) {
+        return exact_.count(lobe) == 0;
+    });
+    if (fresh || (needsGgx && !ggx_) || missingExact) {
         if (!empty_) {
             empty_ = std::make_unique<gl::VertexArray>();
         }
@@ -142,17 +161,35 @@ void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sk
         glDisable(GL_CULL_FACE);
         if (fresh) {
             ggx_.reset();
-            beckmann_ = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(specularSide, levels));
+            exact_.clear();
+            beckmann_ =
+                std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(specularSide, levels));
             drawCube(filterFor(sources, sky.kind, false), sky, *beckmann_, specularSide, levels, 0,
-                     textures);
-            irradiance_ = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(irradianceSide, 1));
+                     0.0f, textures);
+            irradiance_ =
+                std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(irradianceSide, 1));
             drawCube(filterFor(sources, sky.kind, true), sky, *irradiance_, irradianceSide, 1, 0,
-                     textures);
+                     0.0f, textures);
         }
-        if (needsGgx) {
+        if (needsGgx && !ggx_) {
             ggx_ = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(specularSide, levels));
             drawCube(filterFor(sources, sky.kind, false), sky, *ggx_, specularSide, levels, 1,
-                     textures);
+                     0.0f, textures);
+        }
+        for (const EnvironmentLobe& lobe : exact) {
+            auto& cube = exact_[lobe];
+            if (!cube) {
+                cube = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(exactSide, 1));
+                drawCube(filterFor(sources, sky.kind, false), sky, *cube, exactSide, 1,
+                         lobe.distribution == lighting::Distribution::Ggx ? 1 : 0,
+                         lobe.roughness, textures);
+            }
+        }
+        // Lobes no longer drawn (a slider dragged through many roughnesses) are let go.
+        if (exact_.size() > exact.size() + 16) {
+            std::erase_if(exact_, [&exact](const auto& entry) {
+                return std::find(exact.begin(), exact.end(), entry.first) == exact.end();
+            });
         }
         glEnable(GL_DEPTH_TEST);
         sky_ = sky;
@@ -166,6 +203,7 @@ void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sk
     (ggx_ ? *ggx_ : *beckmann_).bind(environmentUnit::ggx); // never an unbound unit
     irradiance_->bind(environmentUnit::irradiance);
     brdf_->bind(environmentUnit::brdf);
+    beckmann_->bind(environmentUnit::exactLobe); // until a draw binds its own
     glActiveTexture(GL_TEXTURE0);
 }
 

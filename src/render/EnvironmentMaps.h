@@ -13,12 +13,15 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "gl/Program.h"
 #include "gl/Texture.h"
 #include "gl/VertexArray.h"
 #include "render/ShaderSources.h"
+#include "lighting/Material.h"
 #include "render/TextureCache.h"
+#include "scene/Scene.h"
 #include "scene/Texture.h"
 
 namespace shadelab::render {
@@ -29,7 +32,15 @@ inline constexpr GLuint beckmann = 7;
 inline constexpr GLuint ggx = 8;
 inline constexpr GLuint irradiance = 9;
 inline constexpr GLuint brdf = 10;
+inline constexpr GLuint exactLobe = 11; // a material's own lobe, below exactBelowRoughness
 } // namespace environmentUnit
+
+// One specular lobe of a material: its roughness and distribution (lighting::EnvironmentLobes).
+struct EnvironmentLobe {
+    float roughness = 1.0f;
+    lighting::Distribution distribution = lighting::Distribution::Beckmann;
+    auto operator<=>(const EnvironmentLobe&) const = default;
+};
 
 class EnvironmentMaps {
 public:
@@ -38,12 +49,24 @@ public:
     static constexpr int irradianceSide = 32;
     static constexpr int brdfSide = 32;
     static constexpr int samples = 384; // per texel
+    // Below the first level's roughness, S changes too fast with m for a blend of two levels
+    // (up to 20/255 from the brute-force integral at m = 0.1, measured): a material whose lobe
+    // is narrower gets a cube of its own, prefiltered at its exact roughness.
+    static constexpr float exactBelowRoughness = 0.25f;
+    static constexpr int exactSide = 64;
+
+    // The lobe a material's draws read from a cube of its own, if any: a specular lobe below
+    // exactBelowRoughness, and no roughness map (whose m varies over the surface).
+    static std::optional<EnvironmentLobe> exactLobeOf(const scene::Object& object);
 
     // Makes the maps of `sky` unless they are already made (the same sky, and GGX when
     // `needsGgx`), then binds them to their units. Leaves no framebuffer, program or texture
     // unit but those bound; the caller binds its target after.
+    // `exact` lists the lobes that get a cube of their own (exactLobeOf of each object).
     void prepare(const ShaderSources& sources, const scene::Sky& sky, bool needsGgx,
-                 TextureCache& textures);
+                 const std::vector<EnvironmentLobe>& exact, TextureCache& textures);
+    // The cube of one of the lobes prepare() was given.
+    const gl::Texture& exactCube(const EnvironmentLobe& lobe) const { return *exact_.at(lobe); }
 
     // How many times a map set was drawn, for the bench and the tests.
     int builds() const { return builds_; }
@@ -57,8 +80,11 @@ private:
               skyTexelSolidAngle = -1, zenith = -1, horizon = -1, nadir = -1;
     };
     FilterProgram& filterFor(const ShaderSources& sources, scene::Sky::Kind kind, bool irradiance);
+    // Level k of `levelCount` holds roughness k / (levelCount - 1); a single level holds
+    // `onlyRoughness`.
     void drawCube(FilterProgram& filter, const scene::Sky& sky, const gl::Texture& target,
-                  int side, int levelCount, int distribution, TextureCache& textures);
+                  int side, int levelCount, int distribution, float onlyRoughness,
+                  TextureCache& textures);
     bool sameSky(const scene::Sky& sky) const;
 
     std::map<std::pair<scene::Sky::Kind, bool>, std::unique_ptr<FilterProgram>> filters_;
@@ -66,6 +92,7 @@ private:
     std::unique_ptr<gl::VertexArray> empty_;
     std::optional<scene::Sky> sky_; // the sky the maps are of
     std::unique_ptr<gl::Texture> beckmann_, ggx_, irradiance_, brdf_;
+    std::map<EnvironmentLobe, std::unique_ptr<gl::Texture>> exact_;
     int builds_ = 0;
 };
 

@@ -73,11 +73,13 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
 void LightingProgram::bindEnvironmentSamplers() {
     const auto at = [this](const std::string& name) { return program_.uniformLocation(name); };
     environmentIntensity_ = at("uEnvironmentIntensity");
+    environmentUsesExact_ = at("uEnvironmentUsesExact");
     const std::pair<const char*, GLuint> samplers[] = {
         {"uEnvironmentBeckmann", environmentUnit::beckmann},
         {"uEnvironmentGgx", environmentUnit::ggx},
         {"uEnvironmentIrradiance", environmentUnit::irradiance},
-        {"uEnvironmentBrdf", environmentUnit::brdf}};
+        {"uEnvironmentBrdf", environmentUnit::brdf},
+        {"uEnvironmentExact", environmentUnit::exactLobe}};
     program_.use();
     for (const auto& [name, unit] : samplers) {
         if (const GLint location = at(name); location >= 0) {
@@ -89,10 +91,18 @@ void LightingProgram::bindEnvironmentSamplers() {
     gl::Program::set(at("uEnvironmentBrdfSize"), static_cast<float>(EnvironmentMaps::brdfSide));
 }
 
-void LightingProgram::setEnvironmentIntensity(float intensity) {
+void LightingProgram::setEnvironment(float intensity, const gl::Texture* exactLobe) {
     if (environmentIntensity_ >= 0 && currentEnvironmentIntensity_ != intensity) {
         upload(environmentIntensity_, intensity);
         currentEnvironmentIntensity_ = intensity;
+    }
+    if (exactLobe) {
+        exactLobe->bind(environmentUnit::exactLobe);
+    }
+    const bool usesExact = exactLobe != nullptr;
+    if (environmentUsesExact_ >= 0 && currentUsesExact_ != usesExact) {
+        upload(environmentUsesExact_, usesExact ? 1 : 0);
+        currentUsesExact_ = usesExact;
     }
 }
 

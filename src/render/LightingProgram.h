@@ -44,9 +44,10 @@ public:
     // (render/SurfaceMaps.h, mapUnit), and the uv scale that the texture and maps share.
     void bindMap(GLuint unit, const gl::Texture& texture);
     void setUvScale(const glm::vec2& uvScale);
-    // Programs lit by the sky (ShaderVariant::environment): the environment light's intensity.
-    // The maps themselves are bound to their units once a frame (render/EnvironmentMaps.h).
-    void setEnvironmentIntensity(float intensity);
+    // Programs lit by the sky (ShaderVariant::environment): the environment light's intensity,
+    // and the cube of the material's own lobe where it has one (EnvironmentMaps::exactLobeOf).
+    // The shared maps are bound to their units once a frame (render/EnvironmentMaps.h).
+    void setEnvironment(float intensity, const gl::Texture* exactLobe);
 
     // The unit a textured program samples its surface texture from (set once, after linking).
     static constexpr GLuint textureUnit = 0;
@@ -68,8 +69,9 @@ private:
     GLint modelMatrix_, normalMatrix_, srgb_, uvScale_;
     GLint exposureEv_, toneMap_;
     gl::Buffer materialBlock_;
-    GLint environmentIntensity_ = -1;
+    GLint environmentIntensity_ = -1, environmentUsesExact_ = -1;
     std::optional<float> currentEnvironmentIntensity_;
+    std::optional<bool> currentUsesExact_;
     void bindEnvironmentSamplers();
 
     std::optional<bool> currentSrgb_;

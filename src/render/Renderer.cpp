@@ -52,7 +52,14 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     // framebuffer, so before the target is bound.
     environmentOn_ = scene.environmentLightOn();
     if (environmentOn_) {
-        environment_.prepare(programs_.sources(), *scene.sky, needsGgx(scene), textures_);
+        std::vector<EnvironmentLobe> exact;
+        for (const scene::Object& object : scene.objects) {
+            if (const auto lobe = EnvironmentMaps::exactLobeOf(object);
+                lobe && std::find(exact.begin(), exact.end(), *lobe) == exact.end()) {
+                exact.push_back(*lobe);
+            }
+        }
+        environment_.prepare(programs_.sources(), *scene.sky, needsGgx(scene), exact, textures_);
         environmentIntensity_ = scene.environmentLight->intensity;
     }
     target.bind();
@@ -131,7 +138,9 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
     }
     bindSurfaceMaps(program, textures_, object);
     if (environmentOn_) {
-        program.setEnvironmentIntensity(environmentIntensity_);
+        const std::optional<EnvironmentLobe> exact = EnvironmentMaps::exactLobeOf(object);
+        program.setEnvironment(environmentIntensity_,
+                               exact ? &environment_.exactCube(*exact) : nullptr);
     }
 }
 

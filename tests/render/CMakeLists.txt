@@ -17,7 +17,7 @@ target_compile_definitions(render_gl_tests PRIVATE
 gtest_discover_tests(render_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)
 
 # The reference's exact shadow rays, without GL.
-add_executable(reference_tests ShadowReferenceTest.cpp ShadowScenes.cpp)
+add_executable(reference_tests ShadowReferenceTest.cpp ShadowScenes.cpp SplitSumErrorTest.cpp)
 target_link_libraries(reference_tests PRIVATE shadelab_reference shadelab_scene
     GTest::gtest_main shadelab_warnings)
 gtest_discover_tests(reference_tests)

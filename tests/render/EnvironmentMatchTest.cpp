@@ -57,6 +57,12 @@ const EnvironmentCase cases[] = {
     {"plastic-ggx-0.5", R"({"model": "cook-torrance", "distribution": "ggx",
                             "rd": [0.7, 0.12, 0.08], "f0": 0.04, "roughness": 0.5})"},
     {"phong-h32", R"({"model": "phong", "rd": [0.2, 0.4, 0.6], "rs": 0.5, "h": 32})"},
+    // Polished: below the first level, a cube of the material's own (EnvironmentMaps).
+    {"copper-ggx-0.1", R"({"model": "cook-torrance", "distribution": "ggx", "rd": 0,
+                           "f0": [0.95, 0.64, 0.54], "roughness": 0.1})"},
+    // Between two levels: the blend of the two nearest.
+    {"copper-ggx-0.375", R"({"model": "cook-torrance", "distribution": "ggx", "rd": 0,
+                             "f0": [0.95, 0.64, 0.54], "roughness": 0.375})"},
 };
 
 class UnderTheSky : public ::testing::TestWithParam<EnvironmentCase> {};
