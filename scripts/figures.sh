@@ -176,10 +176,25 @@ from the right, so the mortar's grooves and the bevels show on the left wall onl
 a Cook-Torrance sphere whose specular map lets only a checker's light squares shine, a lamp
 whose emissive map glows unlit, a crate whose occlusion map darkens the ambient light in the
 mortar, and a tree whose bark has a normal map. The ground's grass is filtered
-anisotropically. `shadelab scenes` lists what each object shows; docs/lighting.md, "Maps",
-has the rules.
+anisotropically. Between the walls and the front row, a polished copper and a rough plastic
+sphere: the whole scene is lit by its sky too (`environmentLight`, below). `shadelab scenes`
+lists what each object shows; docs/lighting.md, "Maps", has the rules.
 
 ![Every map on a material](images/scene-materials.png)
+
+## Reflections of the sky
+
+`shadelab render docs/scenes/sky-light.json --size 640x320 -o sky-light.png`: a polished copper
+sphere (Cook-Torrance, GGX, roughness 0.1, f0 (0.95, 0.64, 0.54), no diffuse colour) and a rough
+plastic one (GGX, roughness 0.6, f0 0.04, an orange-red rd) under the textures scene's cube-map
+sky, with `"environmentLight": {"intensity": 1}` and no ambient term. The copper mirrors the
+sky: blue at the top, the pale horizon band, the brown ground below, tinted by its own f0,
+and the sun's highlight; the plastic shows its own colour lit from every side, brighter on top
+where the sky is, with only a faint, blurred sheen. docs/lighting.md, "Environment light",
+has each model's rule; the GL tests hold both kinds of sphere to a brute-force integral of
+the sky.
+
+![A polished copper and a rough plastic sphere lit by the sky](images/sky-light.png)
 
 ## The built-in scenes of the semester
 
@@ -258,7 +273,7 @@ rm -rf "$images/pitfalls"
 mv "$tmp/pitfalls" "$images/pitfalls"
 for f in compare-grid.png models.png compare-slide.png sweep-phong-h.png \
     sweep-cook-torrance-roughness.png shininess.svg shininess.png lobe-isotropic.png lobe-anisotropic.png \
-    scene-lights.png scene-textures.png sky-light.png forest.png forest-night.png solar-system-t0.png \
+    scene-lights.png scene-textures.png scene-materials.png sky-light.png forest.png forest-night.png solar-system-t0.png \
     solar-system-t6.png solar-system-t12.png showcase.png vase-t0.png vase-t2.png models-scene.png; do
     mv "$tmp/$f" "$images/$f"
 done

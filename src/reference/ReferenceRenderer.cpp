@@ -10,8 +10,8 @@
 #include <glm/trigonometric.hpp>
 
 #include "lighting/Evaluate.h"
-#include "reference/ReferenceShading.h"
 #include "reference/EnvironmentIntegrals.h"
+#include "reference/ReferenceShading.h"
 #include "reference/ShadowRays.h"
 #include "reference/TextureSampling.h"
 #include "reference/TriangleBvh.h"

@@ -65,8 +65,9 @@ dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, co
         }
         samples.push_back({L, light.color * factor});
     }
-    const dvec3 color = lighting::evaluate(
-        material, point, samples, selection.part <= 0 ? ctx.ambient * selection.occlusion : dvec3(0.0));
+    const dvec3 color =
+        lighting::evaluate(material, point, samples,
+                           selection.part <= 0 ? ctx.ambient * selection.occlusion : dvec3(0.0));
     if (ctx.environment && selection.part <= 0 && lighting::model(material.model).usesLights) {
         // With the ambient term: unshadowed, and scaled by an occlusion map.
         return color + ctx.environment->term(material, point) * selection.occlusion;

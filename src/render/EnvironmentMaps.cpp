@@ -24,8 +24,8 @@ const std::vector<float>& brdfTable(int side) {
             for (int i = 0; i < side; ++i) {
                 const double nv = static_cast<double>(i) / (side - 1);
                 const double m = static_cast<double>(j) / (side - 1);
-                const glm::dvec2 b = lighting::splitSumBrdf(nv, m, lighting::Distribution::Beckmann,
-                                                            kBrdfSamples);
+                const glm::dvec2 b =
+                    lighting::splitSumBrdf(nv, m, lighting::Distribution::Beckmann, kBrdfSamples);
                 const glm::dvec2 g =
                     lighting::splitSumBrdf(nv, m, lighting::Distribution::Ggx, kBrdfSamples);
                 float* texel = &texels[static_cast<std::size_t>((j * side + i) * 4)];
@@ -47,7 +47,8 @@ float skyTexelSolidAngle(const scene::Sky& sky) {
         return static_cast<float>(4.0 * kPi / (6.0 * side * side));
     }
     if (sky.kind == scene::Sky::Kind::Dome && sky.dome) {
-        const double texels = static_cast<double>(sky.dome->image.width()) * sky.dome->image.height();
+        const double texels =
+            static_cast<double>(sky.dome->image.width()) * sky.dome->image.height();
         return static_cast<float>(4.0 * kPi / texels);
     }
     return 1.0f;
@@ -150,9 +151,8 @@ std::optional<EnvironmentLobe> EnvironmentMaps::exactLobeOf(const scene::Object&
 void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sky, bool needsGgx,
                               const std::vector<EnvironmentLobe>& exact, TextureCache& textures) {
     const bool fresh = !sameSky(sky) || builtFrom_ != &sources;
-    const bool missingExact = std::any_of(exact.begin(), exact.end(), [this](const auto& lobe) {
-        return exact_.count(lobe) == 0;
-    });
+    const bool missingExact = std::any_of(
+        exact.begin(), exact.end(), [this](const auto& lobe) { return exact_.count(lobe) == 0; });
     if (fresh || (needsGgx && !ggx_) || missingExact) {
         if (!empty_) {
             empty_ = std::make_unique<gl::VertexArray>();
@@ -173,16 +173,16 @@ void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sk
         }
         if (needsGgx && !ggx_) {
             ggx_ = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(specularSide, levels));
-            drawCube(filterFor(sources, sky.kind, false), sky, *ggx_, specularSide, levels, 1,
-                     0.0f, textures);
+            drawCube(filterFor(sources, sky.kind, false), sky, *ggx_, specularSide, levels, 1, 0.0f,
+                     textures);
         }
         for (const EnvironmentLobe& lobe : exact) {
             auto& cube = exact_[lobe];
             if (!cube) {
                 cube = std::make_unique<gl::Texture>(gl::Texture::halfFloatCube(exactSide, 1));
                 drawCube(filterFor(sources, sky.kind, false), sky, *cube, exactSide, 1,
-                         lobe.distribution == lighting::Distribution::Ggx ? 1 : 0,
-                         lobe.roughness, textures);
+                         lobe.distribution == lighting::Distribution::Ggx ? 1 : 0, lobe.roughness,
+                         textures);
             }
         }
         // Lobes no longer drawn (a slider dragged through many roughnesses) are let go.

@@ -18,8 +18,8 @@
 #include "gl/Program.h"
 #include "gl/Texture.h"
 #include "gl/VertexArray.h"
-#include "render/ShaderSources.h"
 #include "lighting/Material.h"
+#include "render/ShaderSources.h"
 #include "render/TextureCache.h"
 #include "scene/Scene.h"
 #include "scene/Texture.h"
@@ -82,9 +82,8 @@ private:
     FilterProgram& filterFor(const ShaderSources& sources, scene::Sky::Kind kind, bool irradiance);
     // Level k of `levelCount` holds roughness k / (levelCount - 1); a single level holds
     // `onlyRoughness`.
-    void drawCube(FilterProgram& filter, const scene::Sky& sky, const gl::Texture& target,
-                  int side, int levelCount, int distribution, float onlyRoughness,
-                  TextureCache& textures);
+    void drawCube(FilterProgram& filter, const scene::Sky& sky, const gl::Texture& target, int side,
+                  int levelCount, int distribution, float onlyRoughness, TextureCache& textures);
     bool sameSky(const scene::Sky& sky) const;
 
     std::map<std::pair<scene::Sky::Kind, bool>, std::unique_ptr<FilterProgram>> filters_;

@@ -105,8 +105,8 @@ struct SetEnvironmentLight {
     scene::EnvironmentLight light;
 };
 struct ToggleEnvironmentLight {}; // I: the sky's light on and off; a sky without one gets one
-struct Undo {}; // Ctrl+Z
-struct Redo {}; // Ctrl+Shift+Z, Ctrl+Y
+struct Undo {};                   // Ctrl+Z
+struct Redo {};                   // Ctrl+Shift+Z, Ctrl+Y
 
 // -- the object gizmo (ObjectGizmo) ----------------------------------------------------------
 enum class GizmoMode { Hidden, Translate, Rotate, Scale };
@@ -139,7 +139,7 @@ using ViewerCommand =
                  SaveScene, Screenshot, Click, GrabLight, DragLight, ReleaseLight, DeleteSelected,
                  ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, ToggleShadows,
                  TogglePanel, DismissError, ResizeWindow, Quit, SetLight, MoveLight, TurnLight,
-                 SetAmbient, SetShadowMaps, SetEnvironmentLight, ToggleEnvironmentLight, Undo, Redo, ChooseGizmo, GrabGizmo, DragGizmo,
-                 ReleaseGizmo>;
+                 SetAmbient, SetShadowMaps, SetEnvironmentLight, ToggleEnvironmentLight, Undo, Redo,
+                 ChooseGizmo, GrabGizmo, DragGizmo, ReleaseGizmo>;
 
 } // namespace shadelab::viewer

@@ -114,8 +114,8 @@ json describe(WebSession& session) {
         {"tonemap", lighting::toneMapName(c.display.toneMap)},
         {"lod", session.levelOfDetail()},
         // The sky's light: null where the scene has no sky to light with.
-        {"environmentLight", session.scene().sky ? json(session.scene().environmentLightOn())
-                                                 : json(nullptr)},
+        {"environmentLight",
+         session.scene().sky ? json(session.scene().environmentLightOn()) : json(nullptr)},
     };
     return {{"scenes", scenes},
             {"models", models},

@@ -35,9 +35,11 @@ scene::Scene sphereUnder(const std::string& sky, const std::string& material,
       "colorSpace": "srgb", "ambient": 0,
       "camera": {"eye": [0, 0.9, 3.2], "target": [0, 0, 0], "fovY": 45},
       "sky": )" + sky + R"(,
-      "environmentLight": )" + environment + R"(,
+      "environmentLight": )" + environment +
+                                 R"(,
       "objects": [{"mesh": {"type": "sphere", "slices": 128, "stacks": 64},
-                   "material": )" + material + R"(}]
+                   "material": )" +
+                                 material + R"(}]
     })",
                              "environment", "", scene::loader::AssetSource::Embedded);
 }
@@ -79,14 +81,13 @@ TEST_P(UnderTheSky, TexturesSceneSkyMatchesTheBruteForceReference) {
                            std::string("environment cubemap ") + GetParam().label);
 }
 
-INSTANTIATE_TEST_SUITE_P(Materials, UnderTheSky, ::testing::ValuesIn(cases),
-                         [](const auto& info) {
-                             std::string name = info.param.label;
-                             for (char& c : name) {
-                                 c = (c == '-' || c == '.') ? '_' : c;
-                             }
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Materials, UnderTheSky, ::testing::ValuesIn(cases), [](const auto& info) {
+    std::string name = info.param.label;
+    for (char& c : name) {
+        c = (c == '-' || c == '.') ? '_' : c;
+    }
+    return name;
+});
 
 // The intensity scales the sky's light and nothing else; 0 leaves only the sky behind.
 TEST(EnvironmentLight, IntensityScalesItAndZeroIsDark) {
@@ -111,7 +112,8 @@ TEST(EnvironmentLight, OffIsTheSceneWithoutIt) {
     with.environmentLight->on = false;
     scene::Scene without = sphereUnder(gradientSky, cases[0].material);
     without.environmentLight.reset();
-    const io::Image a = render::renderOffscreen(testing::sharedRenderer(), with, environmentTestSize);
+    const io::Image a =
+        render::renderOffscreen(testing::sharedRenderer(), with, environmentTestSize);
     const io::Image b =
         render::renderOffscreen(testing::sharedRenderer(), without, environmentTestSize);
     EXPECT_EQ(a.bytes(), b.bytes());
@@ -119,6 +121,7 @@ TEST(EnvironmentLight, OffIsTheSceneWithoutIt) {
 
 // The maps are made once per sky, not once a frame.
 TEST(EnvironmentLight, MapsAreMadeOncePerSky) {
+    testing::glContext(); // current before a renderer of its own is made
     render::Renderer renderer;
     scene::Scene scene = sphereUnder(gradientSky, cases[0].material);
     render::renderOffscreen(renderer, scene, {32, 32});

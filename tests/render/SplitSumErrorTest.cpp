@@ -81,8 +81,9 @@ TEST(SplitSum, ItsDistanceFromTheWholeIntegral) {
     gradient.zenith = glm::vec3(0.15f, 0.35f, 0.85f);
     gradient.horizon = glm::vec3(0.9f, 0.85f, 0.75f);
     gradient.nadir = glm::vec3(0.25f, 0.2f, 0.15f);
-    for (const auto& [name, sky] : {std::pair<const char*, const scene::Sky*>{"gradient", &gradient},
-                                    {"cubemap", &*scene.sky}}) {
+    for (const auto& [name, sky] :
+         {std::pair<const char*, const scene::Sky*>{"gradient", &gradient},
+          {"cubemap", &*scene.sky}}) {
         for (float m : {0.01f, 0.1f, 0.25f, 0.5f, 0.75f}) {
             const SplitError e = measure(*sky, copper(m));
             std::printf("[ split sum ] %-8s copper GGX m = %.2f: %.1f%% within 2/255, max %d/255\n",

@@ -1,7 +1,7 @@
 # Loader-level tests of the scene format: the happy path and malformed scenes.
 add_executable(scene_tests SceneLoaderTest.cpp SceneErrorsTest.cpp SemesterErrorsTest.cpp
     BezierPathTest.cpp MeshAndBezierReaderTest.cpp PresetSceneTest.cpp SceneWriterTest.cpp
-    HierarchyTest.cpp SceneEditsTest.cpp BuiltinScenesTest.cpp ShadowKeysTest.cpp MessageRulesTest.cpp
+    HierarchyTest.cpp SceneEditsTest.cpp BuiltinScenesTest.cpp ShadowKeysTest.cpp EnvironmentKeysTest.cpp MessageRulesTest.cpp
     ObjMaterialsTest.cpp PlacementTest.cpp TextureSamplingTest.cpp)
 find_package(ZLIB REQUIRED) # MessageRulesTest writes a huge PNG
 target_link_libraries(scene_tests PRIVATE shadelab_scene GTest::gtest_main shadelab_warnings
