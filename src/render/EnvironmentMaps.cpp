@@ -4,10 +4,10 @@
 #include <cmath>
 #include <vector>
 
-#include "gl/Shader.h"
 #include "gl/TextureFramebuffer.h"
 #include "lighting/Environment.h"
 #include "render/ShaderComposer.h"
+#include "render/SkyPass.h"
 
 namespace shadelab::render {
 namespace {
@@ -64,14 +64,10 @@ EnvironmentMaps::FilterProgram& EnvironmentMaps::filterFor(const ShaderSources& 
     }
     auto& slot = filters_[{kind, irradiance}];
     if (!slot) {
-        const ComposedSource vertex =
-            composeEnvironmentFilterStage(sources, kind, irradiance, GL_VERTEX_SHADER);
-        const ComposedSource fragment =
-            composeEnvironmentFilterStage(sources, kind, irradiance, GL_FRAGMENT_SHADER);
-        const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
-        const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
-        auto built = std::make_unique<FilterProgram>(
-            FilterProgram{gl::Program({&vs, &fs}, "environment filter")});
+        auto built = std::make_unique<FilterProgram>(FilterProgram{
+            linkStages(composeEnvironmentFilterStage(sources, kind, irradiance, GL_VERTEX_SHADER),
+                       composeEnvironmentFilterStage(sources, kind, irradiance, GL_FRAGMENT_SHADER),
+                       "environment filter")});
         const auto at = [&built](const char* name) { return built->program.uniformLocation(name); };
         built->face = at("uFace");
         built->size = at("uSize");
@@ -93,30 +89,20 @@ void EnvironmentMaps::drawCube(FilterProgram& filter, const scene::Sky& sky,
                                const gl::Texture& target, int side, int levelCount,
                                int distribution, float onlyRoughness, TextureCache& textures) {
     filter.program.use();
-    switch (sky.kind) {
-    case scene::Sky::Kind::Gradient:
-        gl::Program::set(filter.zenith, sky.zenith);
-        gl::Program::set(filter.horizon, sky.horizon);
-        gl::Program::set(filter.nadir, sky.nadir);
-        break;
-    case scene::Sky::Kind::Cubemap:
-        textures.cube(sky.faces).bind(0);
-        break;
-    case scene::Sky::Kind::Dome:
-        textures.dome(sky.dome).bind(0);
-        break;
-    }
+    SkyPass::bindSky(sky, {filter.zenith, filter.horizon, filter.nadir}, textures);
     gl::Program::set(filter.distribution, distribution);
-    gl::Program::set(filter.samples, samples);
     gl::Program::set(filter.skyTexelSolidAngle, skyTexelSolidAngle(sky));
     gl::TextureFramebuffer framebuffer;
     empty_->bind();
     for (int level = 0; level < levelCount; ++level) {
         const int size = side >> level;
+        const float roughness =
+            levelCount > 1 ? static_cast<float>(level) / (levelCount - 1) : onlyRoughness;
+        // A mirror's lobe is one direction: one sample gives it (384 cost 3/4 of the build).
+        const bool mirror = levelCount > 1 && level == 0;
+        gl::Program::set(filter.samples, mirror ? 1 : samples);
         gl::Program::set(filter.size, static_cast<float>(size));
-        gl::Program::set(filter.roughness, levelCount > 1
-                                               ? static_cast<float>(level) / (levelCount - 1)
-                                               : onlyRoughness);
+        gl::Program::set(filter.roughness, roughness);
         for (int face = 0; face < 6; ++face) {
             framebuffer.attach(target, GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(face),
                                level, size);

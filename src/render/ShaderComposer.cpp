@@ -175,6 +175,13 @@ ComposedSource composeEnvironmentFilterStage(const ShaderSources& sources, scene
     return out;
 }
 
+gl::Program linkStages(const ComposedSource& vertex, const ComposedSource& fragment,
+                       const std::string& label) {
+    const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
+    const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
+    return gl::Program({&vs, &fs}, label);
+}
+
 // A pass that reads positions only: its vertex or fragment file after the one #define.
 static ComposedSource composePositionsStage(const ShaderSources& sources, GLenum stage,
                                             const std::string& purpose, std::string_view vertexFile,

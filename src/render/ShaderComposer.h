@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gl/Api.h"
+#include "gl/Program.h"
 
 #include "lighting/Material.h"
 #include "render/ShaderSources.h"
@@ -39,6 +40,11 @@ ComposedSource composeEnvironmentFilterStage(const ShaderSources& sources, scene
 } // namespace shadelab::render
 
 namespace shadelab::render {
+
+// Compiles and links a vertex and a fragment stage composed above; `label` names the program
+// in a link error.
+gl::Program linkStages(const ComposedSource& vertex, const ComposedSource& fragment,
+                       const std::string& label);
 
 // The pick pass's two stages (pick.vert, pick.frag): object numbers, not colours.
 ComposedSource composePickStage(const ShaderSources& sources, GLenum stage);

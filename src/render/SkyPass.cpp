@@ -2,7 +2,6 @@
 
 #include <glm/matrix.hpp>
 
-#include "gl/Shader.h"
 #include "render/ShaderComposer.h"
 
 namespace shadelab::render {
@@ -19,11 +18,9 @@ SkyPass::SkyProgram& SkyPass::programFor(const ShaderSources& sources, scene::Sk
     }
     auto& slot = programs_[kind];
     if (!slot) {
-        const ComposedSource vertex = composeSkyStage(sources, kind, GL_VERTEX_SHADER);
-        const ComposedSource fragment = composeSkyStage(sources, kind, GL_FRAGMENT_SHADER);
-        const gl::Shader vs(GL_VERTEX_SHADER, vertex.text, vertex.sourceNames);
-        const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
-        auto built = std::make_unique<SkyProgram>(SkyProgram{gl::Program({&vs, &fs}, "sky")});
+        auto built = std::make_unique<SkyProgram>(
+            SkyProgram{linkStages(composeSkyStage(sources, kind, GL_VERTEX_SHADER),
+                                  composeSkyStage(sources, kind, GL_FRAGMENT_SHADER), "sky")});
         const auto at = [&built](const char* name) { return built->program.uniformLocation(name); };
         built->inverseViewProjection = at("uInverseViewProjection");
         built->anchored = at("uAnchored");
@@ -40,6 +37,23 @@ SkyPass::SkyProgram& SkyPass::programFor(const ShaderSources& sources, scene::Sk
     return *slot;
 }
 
+void SkyPass::bindSky(const scene::Sky& sky, const GradientUniforms& gradient,
+                      TextureCache& textures) {
+    switch (sky.kind) {
+    case scene::Sky::Kind::Gradient:
+        gl::Program::set(gradient.zenith, sky.zenith);
+        gl::Program::set(gradient.horizon, sky.horizon);
+        gl::Program::set(gradient.nadir, sky.nadir);
+        break;
+    case scene::Sky::Kind::Cubemap:
+        textures.cube(sky.faces).bind(0);
+        break;
+    case scene::Sky::Kind::Dome:
+        textures.dome(sky.dome).bind(0);
+        break;
+    }
+}
+
 void SkyPass::draw(const ShaderSources& sources, const scene::Sky& sky,
                    const scene::CameraState& camera, bool srgb, const SkyAnchor& anchor,
                    TextureCache& textures) {
@@ -54,19 +68,7 @@ void SkyPass::draw(const ShaderSources& sources, const scene::Sky& sky,
     gl::Program::set(sp.eye, camera.eye);
     gl::Program::set(sp.boxHalfSize, anchor.boxHalfSize);
     gl::Program::set(sp.srgb, srgb ? 1 : 0);
-    switch (sky.kind) {
-    case scene::Sky::Kind::Gradient:
-        gl::Program::set(sp.zenith, sky.zenith);
-        gl::Program::set(sp.horizon, sky.horizon);
-        gl::Program::set(sp.nadir, sky.nadir);
-        break;
-    case scene::Sky::Kind::Cubemap:
-        textures.cube(sky.faces).bind(0);
-        break;
-    case scene::Sky::Kind::Dome:
-        textures.dome(sky.dome).bind(0);
-        break;
-    }
+    bindSky(sky, {sp.zenith, sp.horizon, sp.nadir}, textures);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     empty_->bind();

@@ -29,6 +29,14 @@ public:
     // The view without its translation: how the sky is seen, for the CPU reference too.
     static glm::mat4 inverseSkyViewProjection(const scene::CameraState& camera);
 
+    // A sky program's sky: a gradient's three colours in its uniforms, or the image on unit 0.
+    // The environment maps' filter reads the sky the same way (render/EnvironmentMaps.h).
+    struct GradientUniforms {
+        GLint zenith = -1, horizon = -1, nadir = -1;
+    };
+    static void bindSky(const scene::Sky& sky, const GradientUniforms& gradient,
+                        TextureCache& textures);
+
     void draw(const ShaderSources& sources, const scene::Sky& sky, const scene::CameraState& camera,
               bool srgb, const SkyAnchor& anchor, TextureCache& textures);
 
