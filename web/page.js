@@ -147,6 +147,8 @@ const page = (() => {
     $('preset').checked = state.preset;
     $('lod').checked = state.lod;
     $('maps').checked = state.maps;
+    $('environment').checked = state.environmentLight === true;
+    $('environment').disabled = state.environmentLight === null; // no sky to light with
     $('tonemap').value = state.tonemap;
     $('exposure').value = state.exposure;
     $('exposure-value').textContent = Number(state.exposure).toFixed(2) + ' EV';
@@ -223,6 +225,8 @@ const page = (() => {
     $('preset').addEventListener('change', () => attempt({preset: $('preset').checked}));
     $('lod').addEventListener('change', () => attempt({lod: $('lod').checked}));
     $('maps').addEventListener('change', () => attempt({maps: $('maps').checked}));
+    $('environment').addEventListener('change',
+                                      () => attempt({environmentLight: $('environment').checked}));
     $('tonemap').addEventListener('change', () => attempt({tonemap: $('tonemap').value}));
     $('exposure').addEventListener('input', () => attempt({exposure: Number($('exposure').value)}));
     $('save-png').addEventListener('click', () => {

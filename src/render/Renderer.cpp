@@ -7,6 +7,7 @@
 #include <glm/matrix.hpp>
 
 #include "lighting/Evaluate.h"
+#include "lighting/Registry.h"
 #include "render/ClosedMeshes.h"
 #include "render/DrawList.h"
 #include "render/Lod.h"
@@ -39,7 +40,30 @@ const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const Boundi
     return meshes_->of(mesh, object.material.shading, rules_.layout);
 }
 
+// Whether a material of the scene needs the GGX-prefiltered sky (cook-torrance with GGX).
+static bool needsGgx(const scene::Scene& scene) {
+    const std::optional<lighting::ModelId> cookTorrance = lighting::findModel("cook-torrance");
+    return std::any_of(scene.objects.begin(), scene.objects.end(), [&](const scene::Object& o) {
+        return o.mesh && o.material.model == cookTorrance &&
+               o.material.distribution == lighting::Distribution::Ggx;
+    });
+}
+
 void Renderer::render(const scene::Scene& scene, RenderTarget& target, double timeSeconds) {
+    // The sky's light: its maps are made once per sky (EnvironmentMaps), drawn into their own
+    // framebuffer, so before the target is bound.
+    environmentOn_ = scene.environmentLightOn();
+    if (environmentOn_) {
+        std::vector<EnvironmentLobe> exact;
+        for (const scene::Object& object : scene.objects) {
+            if (const auto lobe = EnvironmentMaps::exactLobeOf(object);
+                lobe && std::find(exact.begin(), exact.end(), *lobe) == exact.end()) {
+                exact.push_back(*lobe);
+            }
+        }
+        environment_.prepare(programs_.sources(), *scene.sky, needsGgx(scene), exact, textures_);
+        environmentIntensity_ = scene.environmentLight->intensity;
+    }
     target.bind();
     rules_ = drawRules(options_, mistakes_);
     // Everything derived from the scene, once: the camera at this target's aspect ratio,
@@ -79,6 +103,9 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     // Blended objects wait until the opaque ones and the sky are drawn (docs/lighting.md,
     // "Transparency"); without any, this is the frame it always was.
     std::vector<DrawItem> blended;
+    if (environmentOn_) {
+        gl::setSeamlessCubeMaps(true); // only around the draws that read the maps
+    }
     if (options_.naive) {
         drawNaive(scene, srgb, blended);
     } else {
@@ -91,6 +118,9 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
         items.erase(firstBlended, items.end());
         submit(items, scene, srgb);
     }
+    if (environmentOn_) {
+        gl::setSeamlessCubeMaps(false);
+    }
     std::size_t uniformsAfter = 0;
     programs_.forEach([&](LightingProgram& p) { uniformsAfter += p.uniformUploads(); });
     stats_.uniformUploads = uniformsAfter - uniformsBefore;
@@ -101,7 +131,10 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
         sky_.draw(programs_.sources(), *scene.sky, frame_.camera, srgb, skyAnchor_, textures_);
     }
     if (!blended.empty()) {
+        // Blended surfaces read the environment's maps too, with the same seamless filtering.
+        gl::setSeamlessCubeMaps(environmentOn_);
         drawBlended(blended, scene, srgb);
+        gl::setSeamlessCubeMaps(false);
     }
 }
 
@@ -136,6 +169,7 @@ LightingProgram& Renderer::programFor(const scene::Object& object, bool instance
     variant.shadows = shadowsOn_;
     variant.maps = mapBitsDrawn(object, options_.surfaceMaps); // render/SurfaceMaps.h
     variant.alpha = alphaVariantOf(object.material);           // render/Transparency.h
+    variant.environment = environmentOn_;
     return programs_.get(object.material.model, object.material.shading, variant);
 }
 
@@ -147,6 +181,11 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
         program.setTexture(textures_.surface(object.texture), object.texture.uvScale);
     }
     bindSurfaceMaps(program, textures_, object, mapBitsDrawn(object, options_.surfaceMaps));
+    if (environmentOn_) {
+        const std::optional<EnvironmentLobe> exact = EnvironmentMaps::exactLobeOf(object);
+        program.setEnvironment(environmentIntensity_,
+                               exact ? &environment_.exactCube(*exact) : nullptr);
+    }
 }
 
 void Renderer::drawObject(LightingProgram& program, const scene::Object& object,

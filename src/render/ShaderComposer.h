@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gl/Api.h"
+#include "gl/Program.h"
 
 #include "lighting/Material.h"
 #include "render/ShaderSources.h"
@@ -31,10 +32,19 @@ namespace shadelab::render {
 
 // The sky's two stages (sky.vert, and output.glsl + sky.frag) for one kind of sky.
 ComposedSource composeSkyStage(const ShaderSources& sources, scene::Sky::Kind kind, GLenum stage);
+// The environment maps' prefiltering (render/EnvironmentMaps.h): sky.vert, and
+// environment-filter.frag for the specular maps or, with `irradiance`, the irradiance map.
+ComposedSource composeEnvironmentFilterStage(const ShaderSources& sources, scene::Sky::Kind kind,
+                                             bool irradiance, GLenum stage);
 
 } // namespace shadelab::render
 
 namespace shadelab::render {
+
+// Compiles and links a vertex and a fragment stage composed above; `label` names the program
+// in a link error.
+gl::Program linkStages(const ComposedSource& vertex, const ComposedSource& fragment,
+                       const std::string& label);
 
 // The pick pass's two stages (pick.vert, pick.frag): object numbers, not colours.
 ComposedSource composePickStage(const ShaderSources& sources, GLenum stage);

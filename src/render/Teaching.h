@@ -51,6 +51,9 @@ struct ShaderVariant {
     // The material's alphaMode (render/Transparency.h, alphaVariant): blend or mask compile
     // shaders/alpha.glsl; opaque (0) compiles exactly what it did before transparency.
     std::uint8_t alpha = 0;
+    // The sky lights the scene (shaders/environment.glsl, render/EnvironmentMaps.h); a scene
+    // without an environment light never compiles it.
+    bool environment = false;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 

@@ -100,8 +100,13 @@ struct SetAmbient {
 struct SetShadowMaps {
     scene::ShadowMaps maps;
 };
-struct Undo {}; // Ctrl+Z
-struct Redo {}; // Ctrl+Shift+Z, Ctrl+Y
+// The panel's environment light (its switch and intensity); the I key toggles it.
+struct SetEnvironmentLight {
+    scene::EnvironmentLight light;
+};
+struct ToggleEnvironmentLight {}; // I: the sky's light on and off; a sky without one gets one
+struct Undo {};                   // Ctrl+Z
+struct Redo {};                   // Ctrl+Shift+Z, Ctrl+Y
 
 // -- the object gizmo (ObjectGizmo) ----------------------------------------------------------
 enum class GizmoMode { Hidden, Translate, Rotate, Scale };
@@ -135,7 +140,8 @@ using ViewerCommand =
                  SaveScene, Screenshot, Click, GrabLight, DragLight, ReleaseLight, DeleteSelected,
                  ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, ToggleShadows,
                  ToggleSurfaceMaps, TogglePanel, DismissError, ResizeWindow, Quit, SetLight,
-                 MoveLight, TurnLight, SetAmbient, SetShadowMaps, Undo, Redo, ChooseGizmo,
-                 GrabGizmo, DragGizmo, ReleaseGizmo>;
+                 MoveLight, TurnLight, SetAmbient, SetShadowMaps, SetEnvironmentLight,
+                 ToggleEnvironmentLight, Undo, Redo, ChooseGizmo, GrabGizmo, DragGizmo,
+                 ReleaseGizmo>;
 
 } // namespace shadelab::viewer

@@ -143,6 +143,9 @@ json describe(WebSession& session) {
         {"tonemap", lighting::toneMapName(c.display.toneMap)},
         {"lod", session.levelOfDetail()},
         {"maps", session.surfaceMaps()},
+        // The sky's light: null where the scene has no sky to light with.
+        {"environmentLight",
+         session.scene().sky ? json(session.scene().environmentLightOn()) : json(nullptr)},
     };
     return {{"scenes", scenes},
             {"models", models},
@@ -212,6 +215,13 @@ void apply(WebSession& session, const json& changes) {
     }
     if (changes.contains("maps")) {
         session.setSurfaceMaps(changes["maps"].get<bool>());
+    }
+    if (changes.contains("environmentLight") && session.scene().sky) {
+        scene::Scene& scene = session.scene();
+        if (!scene.environmentLight) {
+            scene.environmentLight = scene::EnvironmentLight{};
+        }
+        scene.environmentLight->on = changes["environmentLight"].get<bool>();
     }
     if (changes.value("skyAnchor", false)) {
         session.toggleSkyAnchor();

@@ -7,7 +7,7 @@ add_executable(render_gl_tests
     InstancingTest.cpp SmoothObjMatchTest.cpp MaterialBlockTest.cpp ShadowMatchTest.cpp ShadowScenes.cpp
     ShadowFailureTest.cpp ShadowPassTest.cpp WebPathsTest.cpp ObjQuirksMatchTest.cpp FrameTest.cpp
     ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
-    TransparencyMatchTest.cpp GltfMatchTest.cpp)
+    TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)
@@ -18,7 +18,7 @@ target_compile_definitions(render_gl_tests PRIVATE
 gtest_discover_tests(render_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)
 
 # The reference's exact shadow rays, without GL.
-add_executable(reference_tests ShadowReferenceTest.cpp ShadowScenes.cpp)
+add_executable(reference_tests ShadowReferenceTest.cpp ShadowScenes.cpp SplitSumErrorTest.cpp)
 target_link_libraries(reference_tests PRIVATE shadelab_reference shadelab_scene
     GTest::gtest_main shadelab_warnings)
 gtest_discover_tests(reference_tests)
