@@ -29,11 +29,15 @@ const char* texturesSky =
 
 // One sphere of `material`, seen a little from above so that both the sky and the ground
 // half of the sky reflect in it; no lights and no ambient, so only the environment shows.
+// From far away through a narrow field of view (11 degrees over 72 pixels, 0.15 a pixel), so
+// that the 512-texel faces of the sky behind the sphere are magnified, not minified: the
+// reference reads a sky's base level only (TextureSampling.h), where the GPU would blend in
+// coarser mipmap levels.
 scene::Scene sphereUnder(const std::string& sky, const std::string& material,
                          const std::string& environment = R"({"intensity": 1})") {
     return scene::parseScene(R"({
       "colorSpace": "srgb", "ambient": 0,
-      "camera": {"eye": [0, 0.9, 3.2], "target": [0, 0, 0], "fovY": 45},
+      "camera": {"eye": [0, 3.87, 13.76], "target": [0, 0, 0], "fovY": 11},
       "sky": )" + sky + R"(,
       "environmentLight": )" + environment +
                                  R"(,
