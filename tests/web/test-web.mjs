@@ -224,6 +224,28 @@ try {
   await linked.evaluate(() => window.shadelab.drawn());
   check(Buffer.compare(Buffer.from(await pixels(linked)), mapped) === 0, 'maps checkbox on again: the same picture');
 
+  // The sky light checkbox (the viewer's I): on in the materials scene, which asks for it;
+  // off, the copper loses its reflection of the sky; on again, the same picture. A scene
+  // without a sky has nothing to light with, so the checkbox is disabled there.
+  const lit = Buffer.from(await pixels(linked));
+  const litState = (await linked.evaluate(() => window.shadelab.describe())).state.environmentLight;
+  await linked.click('#environment');
+  await linked.evaluate(() => window.shadelab.drawn());
+  const unlit = Buffer.from(await pixels(linked));
+  let changedBySky = 0;
+  for (let i = 0; i < lit.length; i += 4) {
+    changedBySky += Math.max(Math.abs(lit[i] - unlit[i]), Math.abs(lit[i + 1] - unlit[i + 1]),
+                             Math.abs(lit[i + 2] - unlit[i + 2])) > 8;
+  }
+  const unlitState = (await linked.evaluate(() => window.shadelab.describe())).state.environmentLight;
+  check(litState === true && unlitState === false && changedBySky > 200,
+        `sky light checkbox off: ${changedBySky} pixels change by more than 8/255`);
+  await linked.click('#environment');
+  await linked.evaluate(() => window.shadelab.drawn());
+  check(Buffer.compare(Buffer.from(await pixels(linked)), lit) === 0, 'sky light checkbox on again: the same picture');
+  await apply(linked, {scene: 'four-spheres'});
+  check(await linked.$eval('#environment', (e) => e.disabled), 'sky light checkbox: disabled in a scene without a sky');
+
   // Frame times (requestAnimationFrame intervals) for docs/performance.md.
   for (const [scene, lod] of [['four-spheres', false], ['forest', false], ['forest', true]]) {
     await apply(linked, {scene, lod});
