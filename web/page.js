@@ -208,6 +208,9 @@ const page = (() => {
     if (e.code === 'KeyL') return attempt({flashlight: true}), true;
     if (e.code === 'KeyK') return attempt({skyAnchor: true}), true;
     if (e.code === 'KeyN') return attempt({maps: !$('maps').checked}), true;
+    if (e.code === 'KeyI' && !$('environment').disabled) {
+      return attempt({environmentLight: !$('environment').checked}), true;
+    }
     if (e.code === 'KeyO') return ctx.api.camera(4, 0, 0), ctx.changed(), true;
     return false;
   }
