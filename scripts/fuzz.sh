@@ -15,10 +15,10 @@ if ! command -v clang++ >/dev/null; then
     echo "fuzz: clang++ is missing; run 'make deps' (package clang)" >&2
     exit 1
 fi
-if [[ ! -f $build/CMakeCache.txt ]]; then
-    CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        -DSHADELAB_FUZZ=ON
-fi
+# Configured every time, not only the first: a target added since the last run (a new
+# corpus folder) is unknown to the generated build files until CMake runs again.
+CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DSHADELAB_FUZZ=ON >/dev/null
 targets=()
 for dir in tests/fuzz/corpus/*/; do
     targets+=("$(basename "$dir")")
