@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "lighting/Models.h"
 #include "lighting/Registry.h"
 
 // Every lobe function here has a twin of the same name in shaders/environment.glsl.
@@ -35,18 +36,6 @@ EnvironmentLobes diffuseAndBeckmann(const glm::dvec3& diffuse, const glm::dvec3&
     lobes.specular = seen(f) ? specular : glm::dvec3(0.0);
     lobes.roughness = clamp01(roughness);
     return lobes;
-}
-
-// Strauss' F and G (LIGHTING.md) at a normalised angle x, and the angle of a cosine.
-double straussF(double x) {
-    const double kf = 1.12;
-    return (1.0 / ((x - kf) * (x - kf)) - 1.0 / (kf * kf)) /
-           (1.0 / ((1.0 - kf) * (1.0 - kf)) - 1.0 / (kf * kf));
-}
-double straussG(double x) {
-    const double kg = 1.01;
-    return (1.0 / ((1.0 - kg) * (1.0 - kg)) - 1.0 / ((x - kg) * (x - kg))) /
-           (1.0 / ((1.0 - kg) * (1.0 - kg)) - 1.0 / (kg * kg));
 }
 
 } // namespace
@@ -84,9 +73,9 @@ EnvironmentLobes environmentStrauss(const Material& m, const Frame& f) {
     const double t = m.transparency;
     const double rdS = (1.0 - s * s * s) * (1.0 - t);
     const double rn = (1.0 - t) - rdS;
-    const double gamma = clamp01(std::acos(clamp01(glm::dot(f.N, f.V))) / (0.5 * kPi));
-    const double fGamma = straussF(gamma);
-    const double g = straussG(gamma);
+    const double gamma = straussAngle(glm::dot(f.N, f.V));
+    const double fGamma = straussFresnel(gamma);
+    const double g = straussShadow(gamma);
     const double rj = std::min(1.0, rn + (rn + 0.1) * fGamma * g * g);
     const glm::dvec3 specularColor = 1.0 + metal * (1.0 - fGamma) * (d(m.rd) - 1.0);
     return diffuseAndBeckmann(d(m.rd) * ((1.0 - metal * s) * rdS), specularColor * rj,

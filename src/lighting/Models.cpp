@@ -75,6 +75,8 @@ glm::dvec3 halfVector(const Frame& f) {
     return length2 > kMinHalfLength2 ? v * (1.0 / std::sqrt(length2)) : f.N;
 }
 
+} // namespace
+
 // F and G of Strauss. x is a normalised angle in [0, 1]; x - k never vanishes there because
 // both constants exceed 1.
 double straussFresnel(double x) {
@@ -88,11 +90,9 @@ double straussShadow(double x) {
            (1.0 / ((1.0 - kg) * (1.0 - kg)) - 1.0 / (kg * kg));
 }
 // acos(cosine) / (pi/2), clamped to [0, 1] as LIGHTING.md says; a negative cosine gives 1.
-double normalisedAngle(double cosine) {
+double straussAngle(double cosine) {
     return std::clamp(std::acos(clampCosine(cosine)) / (0.5 * kPi), 0.0, 1.0);
 }
-
-} // namespace
 
 glm::dvec3 reflectConstant(const Material& m, const Frame&) {
     return d(m.rd);
@@ -171,8 +171,8 @@ glm::dvec3 reflectStrauss(const Material& m, const Frame& f) {
         return c;
     }
     // Angles, not cosines: feeding N.L to F and G is the pitfall LIGHTING.md names.
-    const double alpha = normalisedAngle(nDotL);
-    const double gamma = normalisedAngle(glm::dot(f.N, f.V));
+    const double alpha = straussAngle(nDotL);
+    const double gamma = straussAngle(glm::dot(f.N, f.V));
     const double fAlpha = straussFresnel(alpha);
     const double j = fAlpha * straussShadow(alpha) * straussShadow(gamma);
     const double rj = std::min(1.0, rn + (rn + kStraussKj) * j);

@@ -23,4 +23,10 @@ glm::dvec3 ambientNone(const Material& m, const glm::dvec3& ambientIntensity);
 // Strauss: A = Ia (.) rd * (1 - s^3)(1 - t).
 glm::dvec3 ambientStrauss(const Material& m, const glm::dvec3& ambientIntensity);
 
+// Strauss's F and G at a normalised angle x in [0, 1], and that angle of a cosine; shared by
+// reflectStrauss and the environment light's Strauss lobe (lighting/Environment.cpp).
+double straussFresnel(double x);
+double straussShadow(double x);
+double straussAngle(double cosine);
+
 } // namespace shadelab::lighting
