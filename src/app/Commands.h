@@ -14,5 +14,9 @@ int scenesCommand(const Args& args);
 int modelsCommand(const Args& args);
 int benchCommand(const Args& args);
 int pickCommand(const Args& args);
+int gradeCommand(const Args& args);
+int exerciseCommand(const Args& args);
+// The hidden `__grade-file`: one file of a grade batch, in a process of its own.
+int gradeFileCommand(const Args& args);
 
 } // namespace shadelab::app

@@ -39,6 +39,10 @@ const std::vector<Command>& commandTable() {
         {"pitfalls", "render the lecture's classic mistakes beside their fixes",
          shadelab::figures::pitfallsCommand},
         {"bench", "measure frame times (Google Benchmark)", benchCommand},
+        {"grade", "grade model files against a built-in model, naming their mistakes",
+         gradeCommand},
+        {"exercise", "write a starter model file for the exercise of writing a model",
+         exerciseCommand},
     };
     return table;
 }
@@ -72,6 +76,16 @@ int main(int argc, char** argv) {
         return 0;
     }
     const std::vector<std::string> rest(all.begin() + 1, all.end());
+    if (all[0] == "__grade-file") {
+        // Not in the table: the batch of `grade` starts it, one process per file.
+        try {
+            return shadelab::app::gradeFileCommand(rest);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "shadelab grade: error: %s\n",
+                         shadelab::scene::escapeControls(e.what()).c_str());
+            return 2;
+        }
+    }
     for (const Command& c : commandTable()) {
         if (all[0] == c.name) {
             try {

@@ -24,14 +24,21 @@ SurfacePoint makeSurfacePoint(const glm::dvec3& N, const glm::dvec3& tangent, co
 
 glm::dvec3 evaluate(const Material& material, const SurfacePoint& point,
                     std::span<const LightSample> lights, const glm::dvec3& ambientIntensity) {
+    return evaluate(material, point, lights, ambientIntensity, nullptr);
+}
+
+glm::dvec3 evaluate(const Material& material, const SurfacePoint& point,
+                    std::span<const LightSample> lights, const glm::dvec3& ambientIntensity,
+                    ReflectOverride reflectOverride) {
     const ModelInfo& info = model(material.model);
+    const ReflectFunction reflect = reflectOverride ? reflectOverride : info.reflect;
     glm::dvec3 color = info.ambient(material, ambientIntensity);
     if (!info.usesLights) {
-        return info.reflect(material, Frame{point.N, point.T, point.B, point.V, point.N});
+        return reflect(material, Frame{point.N, point.T, point.B, point.V, point.N});
     }
     for (const LightSample& light : lights) {
         const Frame frame{point.N, point.T, point.B, point.V, light.L};
-        color += light.radiance * info.reflect(material, frame);
+        color += light.radiance * reflect(material, frame);
     }
     return color;
 }

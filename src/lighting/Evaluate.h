@@ -25,6 +25,13 @@ SurfacePoint makeSurfacePoint(const glm::dvec3& N, const glm::dvec3& tangent, co
 glm::dvec3 evaluate(const Material& material, const SurfacePoint& point,
                     std::span<const LightSample> lights, const glm::dvec3& ambientIntensity);
 
+// The same with `reflect` in place of the model's c(L) (null: the model's own): the grader's
+// catalogue of mistakes evaluates a wrong c(L) with everything else as it is (docs/exercises.md).
+using ReflectOverride = glm::dvec3 (*)(const Material&, const Frame&);
+glm::dvec3 evaluate(const Material& material, const SurfacePoint& point,
+                    std::span<const LightSample> lights, const glm::dvec3& ambientIntensity,
+                    ReflectOverride reflect);
+
 // --exposure and --tonemap: what happens to C after lighting and before the clamp and the
 // sRGB encode (docs/lighting.md, "Exposure and tone mapping"). The defaults change nothing,
 // so LIGHTING.md's output rule holds as written.

@@ -63,6 +63,11 @@ void markShadowBoundaries(ReferenceImage& out) {
 
 ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                double timeSeconds) {
+    return renderReference(scene, size, timeSeconds, ReferenceMistake{});
+}
+
+ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size, double timeSeconds,
+                               const ReferenceMistake& mistake) {
     const int width = size.width, height = size.height;
     const scene::CameraState camera =
         scene::computeCameraState(scene.camera.desc(), size.aspectRatio());
@@ -79,9 +84,12 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
             ? std::optional<EnvironmentIntegrals>(std::in_place, *scene.sky,
                                                   scene.environmentLight->intensity)
             : std::nullopt;
-    const LightingContext ctx{placeLights(scene, models), dvec3(camera.eye),
-                              dvec3(scene.lights.ambient()), shadows ? &*shadows : nullptr,
-                              environment ? &*environment : nullptr};
+    const LightingContext ctx{placeLights(scene, models),
+                              dvec3(camera.eye),
+                              dvec3(scene.lights.ambient()),
+                              shadows ? &*shadows : nullptr,
+                              environment ? &*environment : nullptr,
+                              mistake};
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
 
     // Rays through pixel centres; row 0 is the top of the image.

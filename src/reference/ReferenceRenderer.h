@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/Image.h"
+#include "reference/ReferenceMistake.h"
 #include "scene/Scene.h"
 
 namespace shadelab::reference {
@@ -44,5 +45,8 @@ inline constexpr int shadowBandPixels = 2;
 
 ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                double timeSeconds = 0.0);
+// The same with a mistake in place (ReferenceMistake.h), for `shadelab grade`.
+ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size, double timeSeconds,
+                               const ReferenceMistake& mistake);
 
 } // namespace shadelab::reference

@@ -58,16 +58,17 @@ dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, co
         const dvec3 toLight = light.position - P;
         const double d = glm::length(toLight);
         const dvec3 L = toLight / d;
-        double factor = lighting::attenuation(light.attenuation, d);
+        double factor =
+            ctx.mistake.noAttenuation ? 1.0 : lighting::attenuation(light.attenuation, d);
         if (light.type == scene::LightType::Spot || light.type == scene::LightType::Flashlight) {
             const double cosTheta = glm::dot(-L, glm::normalize(light.direction));
             factor *= lighting::spotFactor(cosTheta, light.cosInner, light.cosOuter);
         }
         samples.push_back({L, light.color * factor});
     }
-    const dvec3 color =
-        lighting::evaluate(material, point, samples,
-                           selection.part <= 0 ? ctx.ambient * selection.occlusion : dvec3(0.0));
+    const dvec3 color = lighting::evaluate(
+        material, point, samples,
+        selection.part <= 0 ? ctx.ambient * selection.occlusion : dvec3(0.0), ctx.mistake.reflect);
     if (ctx.environment && selection.part <= 0 && lighting::model(material.model).usesLights) {
         // With the ambient term: unshadowed, and scaled by an occlusion map.
         return color + ctx.environment->term(material, point) * selection.occlusion;
@@ -207,7 +208,8 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
     AffineColor affine;
     switch (material.shading) {
     case lighting::Shading::Phong: {
-        dvec3 N = side * glm::normalize(interpolated);
+        dvec3 N =
+            side * (ctx.mistake.unnormalisedNormal ? interpolated : glm::normalize(interpolated));
         const dvec3 T = b[0] * v[0]->tangent + b[1] * v[1]->tangent + b[2] * v[2]->tangent;
         lighting::Material mapped = material;
         if (hasLightingMaps(object)) {

@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "reference/ReferenceMistake.h"
 #include "scene/Scene.h"
 
 namespace shadelab::reference {
@@ -42,6 +43,7 @@ struct LightingContext {
     // The sky's light, ambient light as Ia is (docs/lighting.md, "Environment light"); null
     // where the scene has none switched on.
     const EnvironmentIntegrals* environment = nullptr;
+    ReferenceMistake mistake{}; // none but for `shadelab grade`'s catalogue
 };
 
 // The scene's lights with every flashlight placed at the camera: at the eye, pointing at the
