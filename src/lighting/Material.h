@@ -6,6 +6,8 @@
 // (SCENE_FORMAT.md: "a parameter that the chosen model does not use is allowed, and ignored").
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -13,6 +15,8 @@ namespace shadelab::lighting {
 
 // Index into models() (lighting/Registry.h). Stable for one build of the program.
 using ModelId = std::uint8_t;
+
+struct ModelFile; // lighting/ModelFile.h
 
 enum class Shading : std::uint8_t { Flat, Gouraud, Phong };
 enum class Distribution : std::uint8_t { Beckmann, Ggx };
@@ -52,6 +56,13 @@ struct Material {
     float opacity = 1.0f; // in [0, 1]
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f; // mask: alpha below it is cut out, in [0, 1]
+
+    // A model file's model (docs/model-files.md) instead of `model`'s built-in one: the file
+    // and its parameters' values in the file's order (a scalar in x). A colour parameter named
+    // rd or ra keeps its value in rd or ra above too, so textures work as for a built-in
+    // (lighting/ModelFile.h, setModelFileValue). Null and empty for a built-in model.
+    std::shared_ptr<const ModelFile> file;
+    std::vector<glm::vec3> fileValues;
 
 #ifdef SHADELAB_TEST_PARAMETER
     float testGloss = 0.25f; // only in the build of tests/parameter-row (lighting/Parameters.cpp)

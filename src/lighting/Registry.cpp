@@ -84,7 +84,8 @@ std::optional<ModelId> findModel(std::string_view name) {
 }
 
 ModelId defaultModel() {
-    static_assert(Material{}.model == 2, "Material's default model must be registry entry 2");
+    // Checked when first asked rather than by static_assert: Material is not a literal type
+    // since it may carry a model file (lighting/Material.h).
     static const ModelId phong = *findModel("phong");
     if (phong != Material{}.model) {
         throw std::logic_error("registry entry 2 must be phong, Material's default model");

@@ -8,9 +8,11 @@ add_executable(lighting_tests
     ParametersTest.cpp
     ToneMapTest.cpp
     LightFalloffTest.cpp
-    EnvironmentTest.cpp)
+    EnvironmentTest.cpp
+    ModelFileTest.cpp)
 target_link_libraries(lighting_tests PRIVATE shadelab_lighting GTest::gtest_main shadelab_warnings)
 # The shader source is read at run time from the source tree, not copied, so the test always sees
 # the file that the composer includes.
 target_compile_definitions(lighting_tests PRIVATE SHADELAB_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 gtest_discover_tests(lighting_tests)
+target_compile_definitions(lighting_tests PRIVATE SHADELAB_MODEL_FILE_DIR="${PROJECT_SOURCE_DIR}/tests/data/model-files")
