@@ -3,14 +3,39 @@
 
 #include "app/GradeCandidate.h"
 
+#include <memory>
 #include <stdexcept>
 
-#include "cli/Arguments.h"
+#include "lighting/ModelFile.h"
+#include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 
 namespace shadelab::app {
+namespace {
 
-Candidate loadCandidate(const std::string& file, const GradeRequest&) {
+// The contract's values rule: a file parameter named as one of MODEL's takes the value the
+// reference draws with (MODEL's defaults, --values, a probe's own h); the rest keep the file's
+// defaults. A colour read into a float takes its first channel, a choice its index.
+void shareValues(lighting::Material& drawn, const lighting::Material& shared,
+                 lighting::ModelId against) {
+    const lighting::ModelFile& file = *drawn.file;
+    for (std::size_t i = 0; i < file.parameters.size(); ++i) {
+        const lighting::ModelParameter& p = file.parameters[i];
+        const lighting::Parameter* row = lighting::findParameter(p.name);
+        if (!row || !lighting::modelReads(against, row->key)) {
+            continue;
+        }
+        glm::vec3 value = lighting::valueOf(*row, shared);
+        if (p.type != lighting::ModelParameterType::Colour) {
+            value = glm::vec3(value.x);
+        }
+        lighting::setModelFileValue(drawn, i, value);
+    }
+}
+
+} // namespace
+
+Candidate loadCandidate(const std::string& file, const GradeRequest& request) {
     const std::string prefix = "builtin:";
     if (file.rfind(prefix, 0) == 0) {
         const auto id = lighting::findModel(file.substr(prefix.size()));
@@ -23,7 +48,14 @@ Candidate loadCandidate(const std::string& file, const GradeRequest&) {
             }
         }};
     }
-    throw std::runtime_error(file + ":1:1: model files are not read yet");
+    const std::shared_ptr<const lighting::ModelFile> model = lighting::loadModelFile(file, file);
+    return {[model, against = request.against](scene::Scene& scene) {
+        for (scene::Object& object : scene.objects) {
+            const lighting::Material shared = object.material;
+            lighting::useModelFile(object.material, model);
+            shareValues(object.material, shared, against);
+        }
+    }};
 }
 
 } // namespace shadelab::app

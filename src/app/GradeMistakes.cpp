@@ -131,6 +131,8 @@ const Mistake catalogue[] = {
     {"no light at all: lighting() returns vec3(0.0), as the untouched starter does",
      "lambert phong blinn cook-torrance strauss ward ashikhmin-shirley",
      "return vec3(0.0); the TODO of `shadelab exercise` still there", reflecting<noLight>},
+    {"the highlight missing: the diffuse term alone", "phong blinn cook-torrance",
+     "rd * max(dot(N, L), 0.0) and nothing else", reflecting<lighting::reflectLambert>},
     {"specular without the facing guard", "phong blinn",
      "the highlight added where N.L <= 0 too: no `if (dot(N, L) > 0.0)` around it",
      [](lighting::ModelId id) {

@@ -4,10 +4,11 @@
 // right file is never blamed; TIMEOUT, CRASH and ERROR verdicts; exit 0, 1 and 2. The grading
 // itself holds each picture to the CPU reference by the project's bounds (2/255, 8/255).
 //
-// To keep the tests quick they grade on two probes (SHADELAB_GRADE_PROBES), six cases a file;
-// the command's default is every probe. The two are the ones where every mistake of the
-// catalogue that a model file can make shows: Test 2's light behind the sphere, and two
-// attenuated coloured lights with a dark side between them.
+// To keep the tests quick they grade on three probes (SHADELAB_GRADE_PROBES), nine cases a
+// file; the command's default is every probe. The three are where every mistake of the
+// catalogue that a model file can make shows: Test 2's light behind the sphere, two
+// attenuated coloured lights with a dark side between them, and a grazing light seen from its
+// own side, where reflect(L, N)'s wrong highlight lies.
 
 #include <cstdlib>
 #include <fstream>
@@ -23,7 +24,7 @@
 namespace shadelab::testing {
 namespace {
 
-const char* quickProbes = "light-behind,two-lights";
+const char* quickProbes = "light-behind,two-lights,grazing-plane";
 
 std::string dataFile(const std::string& name) {
     std::ifstream in(std::string(SHADELAB_GRADE_DATA) + "/" + name);
@@ -81,6 +82,10 @@ struct Named {
     const char* file;
     const char* against;
     const char* mistake; // the start of the name the verdict must give
+    // Another mistake that draws the same pictures on the probes, named beside it: in Blinn
+    // with h = 32, H = normalize(L - V) is so far from N wherever the eye sees the surface that
+    // the highlight vanishes, as if it were left out.
+    const char* alike = nullptr;
 };
 
 TEST_F(GradeCli, EachMistakeWrittenAsAStudentWouldIsNamedAndRightFilesPass) {
@@ -94,7 +99,8 @@ TEST_F(GradeCli, EachMistakeWrittenAsAStudentWouldIsNamedAndRightFilesPass) {
     const std::vector<Named> blinn{
         {"blinn-no-guard.brdf", "blinn", "specular without the facing guard"},
         {"blinn-h-unnormalised.brdf", "blinn", "H not normalised"},
-        {"blinn-eye-to-point.brdf", "blinn", "V pointing from the eye to the point"},
+        {"blinn-eye-to-point.brdf", "blinn", "the highlight missing: the diffuse term alone",
+         "V pointing from the eye to the point"},
         {"blinn-mirror-vector.brdf", "blinn", "Phong's R.V where Blinn's N.H is asked"},
         {"blinn-no-clamp.brdf", "blinn", "the clamp x+ missing"},
     };
@@ -124,31 +130,37 @@ TEST_F(GradeCli, EachMistakeWrittenAsAStudentWouldIsNamedAndRightFilesPass) {
             EXPECT_NE(found.at(n.file).find("; it matches the mistake \"" + std::string(n.mistake)),
                       std::string::npos)
                 << n.file << ": " << found.at(n.file);
-            EXPECT_EQ(found.at(n.file).find("\" or \""), std::string::npos)
-                << "one mistake only: " << found.at(n.file);
+            if (n.alike) {
+                EXPECT_NE(found.at(n.file).find("\" or \"" + std::string(n.alike) + "\""),
+                          std::string::npos)
+                    << found.at(n.file);
+            } else {
+                EXPECT_EQ(found.at(n.file).find("\" or \""), std::string::npos)
+                    << "one mistake only: " << found.at(n.file);
+            }
         }
         if (*right) {
             ASSERT_TRUE(found.count(right)) << r.out;
-            EXPECT_EQ(found.at(right), "PASS 6/6") << r.out;
+            EXPECT_EQ(found.at(right), "PASS 9/9") << r.out;
         }
     }
     // The Cook-Torrance mistake is graded against its own model.
     const RunResult ct =
         grade({"cook-torrance-fresnel-nv.brdf", "cook-torrance-right.brdf"}, "cook-torrance");
     const auto found = verdicts(ct.out);
-    EXPECT_EQ(found["cook-torrance-right.brdf"], "PASS 6/6") << ct.out << ct.err;
+    EXPECT_EQ(found["cook-torrance-right.brdf"], "PASS 9/9") << ct.out << ct.err;
     EXPECT_NE(found["cook-torrance-fresnel-nv.brdf"].find("Fresnel of N.V instead of V.H"),
               std::string::npos)
         << ct.out;
     const RunResult lambert = grade({"lambert-right.brdf"}, "lambert");
     EXPECT_EQ(lambert.exitCode, 0) << lambert.out << lambert.err;
-    EXPECT_EQ(verdicts(lambert.out)["lambert-right.brdf"], "PASS 6/6") << lambert.out;
+    EXPECT_EQ(verdicts(lambert.out)["lambert-right.brdf"], "PASS 9/9") << lambert.out;
 }
 
 TEST_F(GradeCli, BuiltinModelsCheckTheGraderItself) {
     const RunResult r = grade({"builtin:phong"}, "phong");
     EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
-    EXPECT_EQ(verdicts(r.out)["builtin:phong"], "PASS 6/6") << r.out;
+    EXPECT_EQ(verdicts(r.out)["builtin:phong"], "PASS 9/9") << r.out;
     const RunResult wrong = grade({"builtin:blinn"}, "phong");
     EXPECT_EQ(wrong.exitCode, 1);
     EXPECT_NE(verdicts(wrong.out)["builtin:blinn"].find("Blinn's N.H with Phong's exponent"),
@@ -167,7 +179,7 @@ TEST_F(GradeCli, TimeoutCrashAndErrorAreVerdictsAndTheBatchFinishes) {
     EXPECT_EQ(found["crash-me.brdf"].rfind("CRASH (the grading process died of signal 6", 0), 0u)
         << r.out;
     EXPECT_EQ(found["compile-error.brdf"].rfind("ERROR compile-error.brdf:13:", 0), 0u) << r.out;
-    EXPECT_EQ(found["phong-right.brdf"], "PASS 6/6") << r.out;
+    EXPECT_EQ(found["phong-right.brdf"], "PASS 9/9") << r.out;
 }
 
 TEST_F(GradeCli, PicturesAndJsonOfTheFailingCases) {
@@ -216,7 +228,7 @@ TEST_F(GradeCli, AnUntouchedStarterFailsClearlyAndARightAnswerPasses) {
         EXPECT_EQ(untouched.exitCode, 1) << untouched.err;
         // Test 2's cases pass: with the light behind, only the ambient term is right anyway.
         const std::string verdict = verdicts(untouched.out)[file];
-        EXPECT_EQ(verdict.rfind("FAIL 3/6; it matches the mistake \"no light at all: lighting() "
+        EXPECT_EQ(verdict.rfind("FAIL 3/9; it matches the mistake \"no light at all: lighting() "
                                 "returns vec3(0.0), as the untouched starter does\"",
                                 0),
                   0u)
@@ -231,7 +243,7 @@ TEST_F(GradeCli, AnUntouchedStarterFailsClearlyAndARightAnswerPasses) {
         sandbox.write(file, text);
         const RunResult answered = sandbox.run({"grade", file, "--against", model});
         EXPECT_EQ(answered.exitCode, 0) << answered.out << answered.err;
-        EXPECT_EQ(verdicts(answered.out)[file], "PASS 6/6") << answered.out;
+        EXPECT_EQ(verdicts(answered.out)[file], "PASS 9/9") << answered.out;
     }
 }
 
