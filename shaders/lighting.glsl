@@ -144,6 +144,9 @@ vec3 shadeTextured(vec3 texel, vec3 P, vec3 N, vec3 tangent) {
     MaterialParams m = uMaterial;
     m.rd *= texel;
     m.ra *= texel;
+#if defined(MODEL_FILE)
+    shadelabTexelNow = texel; // a model file reads it as shadelabTexel (docs/model-files.md)
+#endif
     return clamp(exposeAndToneMap(shadeWith(m, P, N, tangent)), 0.0, 1.0);
 }
 #endif

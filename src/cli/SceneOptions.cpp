@@ -1,5 +1,6 @@
 #include "cli/SceneOptions.h"
 
+#include "cli/ModelChoice.h"
 #include "cli/SceneWarnings.h"
 #include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
@@ -9,7 +10,7 @@ namespace shadelab::cli {
 
 std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra) {
     for (const char* name :
-         {"--size", "--model", "--shading", "--time", "--exposure", "--tonemap"}) {
+         {"--size", "--model", "--shading", "--time", "--exposure", "--tonemap", "--set"}) {
         extra.push_back({name, "", true});
     }
     extra.push_back({"--preset", "", false});
@@ -44,9 +45,9 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     if (const auto text = parsed.value("--size")) {
         size = parseSize(*text, "--size");
     }
-    std::optional<lighting::ModelId> model;
+    std::optional<ModelChoice> model;
     if (const auto text = parsed.value("--model")) {
-        model = parseModel(*text, "--model");
+        model = parseModelChoice(*text, "--model"); // a .brdf file is read and checked here
     }
     std::optional<lighting::Shading> shading;
     if (const auto text = parsed.value("--shading")) {
@@ -75,8 +76,9 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     request.scene.display = display;
     request.warnings = sceneWarnings(request.scene);
     if (model) {
-        request.scene.overrideModel(*model);
+        model->applyTo(request.scene);
     }
+    applySetOptions(parsed.values("--set"), request.scene);
     if (shading) {
         request.scene.overrideShading(*shading);
     }

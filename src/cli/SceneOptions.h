@@ -17,8 +17,8 @@ struct SceneRequest {
     std::vector<std::string> warnings; // sceneWarnings(), to print once the command worked
 };
 
-// `extra` plus --size, --model, --shading, --time, --exposure, --tonemap and --preset (a flag:
-// lighting::Preset).
+// `extra` plus --size, --model (a name or a .brdf file, cli/ModelChoice.h), --set, --shading,
+// --time, --exposure, --tonemap and --preset (a flag: lighting::Preset).
 std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra);
 
 // Loads positional SCENE (default four-spheres) and applies the options. Throws UsageError

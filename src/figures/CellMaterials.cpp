@@ -12,7 +12,8 @@ CellMaterials::CellMaterials(const scene::Scene& scene)
 }
 
 void CellMaterials::prepare(scene::Scene& scene, lighting::ModelId model, lighting::Shading shading,
-                            const MaterialRecipe& recipe) const {
+                            const MaterialRecipe& recipe,
+                            const std::shared_ptr<const lighting::ModelFile>& file) const {
     if (scene.objects.size() != objects_.size()) {
         throw std::logic_error("CellMaterials: the scene's objects changed since it was made");
     }
@@ -21,6 +22,9 @@ void CellMaterials::prepare(scene::Scene& scene, lighting::ModelId model, lighti
     }
     scene.materials = named_;
     scene.overrideModel(model);
+    if (file) {
+        scene.overrideModelFile(file);
+    }
     scene.overrideShading(shading);
     if (recipe.preset) {
         scene.applyPresets(ambient_);

@@ -4,6 +4,7 @@
 // again from the scene's own materials and Ia, so one cell's preset cannot leak into the next.
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 
 #include "figures/MaterialOptions.h"
 #include "lighting/Material.h"
+#include "lighting/ModelFile.h"
 #include "scene/Scene.h"
 
 namespace shadelab::figures {
@@ -26,8 +28,10 @@ public:
     explicit CellMaterials(const scene::Scene& scene);
 
     // Restores them, then applies the model, the shading and the recipe to every material.
+    // With `file`, the model is that model file's (Scene::overrideModelFile) instead.
     void prepare(scene::Scene& scene, lighting::ModelId model, lighting::Shading shading,
-                 const MaterialRecipe& recipe) const;
+                 const MaterialRecipe& recipe,
+                 const std::shared_ptr<const lighting::ModelFile>& file = nullptr) const;
 
 private:
     std::vector<lighting::Material> objects_;

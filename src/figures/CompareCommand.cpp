@@ -6,6 +6,7 @@
 #include <iterator>
 #include <utility>
 
+#include "cli/ModelChoice.h"
 #include "cli/SceneOptions.h"
 #include "cli/SceneWarnings.h"
 #include "figures/CommandSupport.h"
@@ -33,7 +34,8 @@ const char* compareHelp =
     "  SCENE            a scene file or built-in scene name; default compare-sphere, one\n"
     "                   coarse sphere lit from the upper left\n"
     "  -o FILE.png      output; default compare.png\n"
-    "  --models LIST    e.g. lambert,phong,blinn; default: all 8 models\n"
+    "  --models LIST    e.g. lambert,phong,blinn; default: all 8 models; a model file\n"
+    "                   (PATH.brdf) may stand beside them, e.g. phong,my-phong.brdf\n"
     "  --shadings LIST  e.g. flat,phong; default: flat,gouraud,phong\n"
     "  --size WxH       the size of one cell in pixels; default 240x180; text grows with it\n"
     "  --time T         seconds, for the scene's spin steps; default 0\n"
@@ -74,7 +76,10 @@ int compareCommand(const std::vector<std::string>& args) {
         outputFormat(r.output, "-o", false);
         if (const auto text = parsed.value("--models")) {
             for (const std::string& name : cli::splitList(*text, "--models")) {
-                r.request.models.push_back(cli::parseModel(name, "--models"));
+                // A built-in name or a model file (cli/ModelChoice.h).
+                const cli::ModelChoice choice = cli::parseModelChoice(name, "--models");
+                r.request.models.push_back(choice.file ? lighting::defaultModel() : choice.id);
+                r.request.modelFiles.push_back(choice.file);
             }
         } else {
             for (std::size_t i = 0; i < lighting::models().size(); ++i) {

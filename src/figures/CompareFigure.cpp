@@ -1,5 +1,7 @@
 #include "figures/CompareFigure.h"
 
+#include <filesystem>
+
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 
@@ -13,6 +15,20 @@ static std::string shadingLabel(lighting::Shading s) {
     return std::string(lighting::shadingName(s)) + " shading";
 }
 
+// Row `i`'s model: a model file (null for a built-in) and its label, the file's own name.
+static const std::shared_ptr<const lighting::ModelFile>& fileOf(const CompareRequest& request,
+                                                                std::size_t i) {
+    static const std::shared_ptr<const lighting::ModelFile> none;
+    return i < request.modelFiles.size() ? request.modelFiles[i] : none;
+}
+
+static std::string modelLabel(const CompareRequest& request, std::size_t i) {
+    if (const auto& file = fileOf(request, i)) {
+        return std::filesystem::path(file->fileName).filename().string();
+    }
+    return std::string(lighting::model(request.models[i]).name);
+}
+
 static std::vector<std::string> rowNames(const CompareRequest& request) {
     std::vector<std::string> rows;
     if (request.layout == Layout::Landscape) {
@@ -20,8 +36,8 @@ static std::vector<std::string> rowNames(const CompareRequest& request) {
             rows.push_back(shadingLabel(s));
         }
     } else {
-        for (const lighting::ModelId id : request.models) {
-            rows.emplace_back(lighting::model(id).name);
+        for (std::size_t i = 0; i < request.models.size(); ++i) {
+            rows.emplace_back(modelLabel(request, i));
         }
     }
     return rows;
@@ -50,8 +66,8 @@ io::Image renderCompareFigure(scene::Scene& scene, const CompareRequest& request
                                 : ": lighting model (rows) \u00d7 shading mode (columns)");
     labels.rows = rowNames(request);
     if (landscape) {
-        for (const lighting::ModelId id : request.models) {
-            labels.columns.emplace_back(lighting::model(id).name);
+        for (std::size_t i = 0; i < request.models.size(); ++i) {
+            labels.columns.emplace_back(modelLabel(request, i));
         }
     } else {
         for (const lighting::Shading s : request.shadings) {
@@ -69,12 +85,13 @@ io::Image renderCompareFigure(scene::Scene& scene, const CompareRequest& request
             const auto shadingIndex = static_cast<std::size_t>(landscape ? r : c);
             const lighting::ModelId id = request.models[modelIndex];
             const lighting::Shading s = request.shadings[shadingIndex];
-            materials.prepare(scene, id, s, request.materials);
+            const auto& file = fileOf(request, modelIndex);
+            materials.prepare(scene, id, s, request.materials, file);
             cells.push_back(render::renderOffscreen(renderer, scene, request.cell,
                                                     request.timeSeconds, request.samples));
-            std::string caption = std::string(lighting::model(id).name) + " \u00b7 " +
+            std::string caption = modelLabel(request, modelIndex) + " \u00b7 " +
                                   std::string(lighting::shadingName(s));
-            if (request.parameterLabels && !scene.objects.empty()) {
+            if (request.parameterLabels && !scene.objects.empty() && !file) {
                 caption = describeKeyParameters(id, scene.objects.front().material);
                 if (lighting::model(id).preset.ambient && request.materials.preset) {
                     caption += (caption.empty() ? "" : ", ") + std::string("Ia ") +

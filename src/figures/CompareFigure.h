@@ -3,6 +3,7 @@
 // shading mode, on one labelled contact sheet. Portrait puts the models in rows and the
 // shading modes in columns; landscape turns it round, for 16:9 slides.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "figures/GridLayout.h"
 #include "io/Image.h"
 #include "lighting/Material.h"
+#include "lighting/ModelFile.h"
 #include "render/Renderer.h"
 #include "scene/Scene.h"
 
@@ -26,6 +28,9 @@ enum class Layout { Portrait, Landscape };
 
 struct CompareRequest {
     std::vector<lighting::ModelId> models;
+    // Empty, or one per entry of `models`: a non-null entry draws that model file instead (a
+    // student's model beside the lecture's, docs/model-files.md), its row named by the file.
+    std::vector<std::shared_ptr<const lighting::ModelFile>> modelFiles;
     std::vector<lighting::Shading> shadings;
     scene::ImageSize cell{240, 180};
     double timeSeconds = 0.0;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "cli/ModelChoice.h"
 #include "cli/SceneOptions.h"
 #include "cli/SceneWarnings.h"
 #include "figures/CommandSupport.h"
@@ -52,6 +53,57 @@ std::string readsList(const lighting::ModelInfo& info) {
 
 } // namespace
 
+namespace {
+
+// --param must be one of the model's parameters.
+void checkSweptParameter(lighting::ModelId model, const std::string& param) {
+    const lighting::ModelInfo& info = lighting::model(model);
+    bool reads = false;
+    for (const std::string_view key : info.parameters) {
+        reads = reads || key == param;
+    }
+    if (!reads || !isMaterialParameter(param)) {
+        std::vector<std::string> keys;
+        for (const std::string_view key : info.parameters) {
+            keys.emplace_back(key);
+        }
+        throw cli::UsageError("--param '" + param + "' is not a parameter of " +
+                              std::string(info.name) + cli::didYouMean(param, keys) + " (" +
+                              std::string(info.name) + " reads " + readsList(info) + ")");
+    }
+}
+
+// A model file's parameter swept over `values`: each checked against the file's declaration.
+std::vector<MaterialEdit> fileParameterEdits(const lighting::ModelFile& file,
+                                             const std::string& param, const std::string& values) {
+    const std::optional<std::size_t> index = file.indexOf(param);
+    if (!index) {
+        std::vector<std::string> names;
+        for (const lighting::ModelParameter& p : file.parameters) {
+            names.push_back(p.name);
+        }
+        throw cli::UsageError("--param '" + param + "' is not a parameter of " + file.fileName +
+                              cli::didYouMean(param, names));
+    }
+    std::vector<MaterialEdit> edits;
+    for (const std::string& text : cli::splitList(values, "--values")) {
+        const glm::vec3 value(static_cast<float>(cli::parseNumber(text, "--values")));
+        const lighting::ModelParameter& p = file.parameters[*index];
+        if (const std::string problem = lighting::modelValueProblem(p, value); !problem.empty()) {
+            throw cli::UsageError("--values " + text + ": " + param + " of " + file.fileName +
+                                  " is " + problem);
+        }
+        edits.push_back([i = *index, value](lighting::Material& m) {
+            if (m.file && i < m.fileValues.size()) {
+                lighting::setModelFileValue(m, i, value);
+            }
+        });
+    }
+    return edits;
+}
+
+} // namespace
+
 int sweepCommand(const std::vector<std::string>& args) {
     const std::string command = "sweep";
     struct Parsed {
@@ -83,24 +135,20 @@ int sweepCommand(const std::vector<std::string>& args) {
                 "--model, --param and --values are all needed, e.g. shadelab sweep --model "
                 "phong --param h --values 1,4,16,64,128");
         }
-        r.request.model = cli::parseModel(*model, "--model");
-        const lighting::ModelInfo& info = lighting::model(r.request.model);
-        bool reads = false;
-        for (const std::string_view key : info.parameters) {
-            reads = reads || key == *param;
-        }
-        if (!reads || !isMaterialParameter(*param)) {
-            std::vector<std::string> keys;
-            for (const std::string_view key : info.parameters) {
-                keys.emplace_back(key);
-            }
-            throw cli::UsageError("--param '" + *param + "' is not a parameter of " +
-                                  std::string(info.name) + cli::didYouMean(*param, keys) + " (" +
-                                  std::string(info.name) + " reads " + readsList(info) + ")");
+        const cli::ModelChoice choice = cli::parseModelChoice(*model, "--model");
+        r.request.modelFile = choice.file;
+        if (choice.file) {
+            r.request.parameter = *param;
+            r.request.edits = fileParameterEdits(*choice.file, *param, *values);
+            r.request.values = cli::splitList(*values, "--values");
+        } else {
+            r.request.model = choice.id;
+            checkSweptParameter(r.request.model, *param);
         }
         r.request.parameter = *param;
         // A colour's value is one grey here, so the commas can separate the values.
-        for (const std::string& value : cli::splitList(*values, "--values")) {
+        for (const std::string& value :
+             choice.file ? std::vector<std::string>{} : cli::splitList(*values, "--values")) {
             r.request.edits.push_back(parseParameterEdit(*param, value, "--values"));
             r.request.values.push_back(value);
         }
@@ -144,10 +192,10 @@ int sweepCommand(const std::vector<std::string>& args) {
         std::chrono::steady_clock::now() - start);
     cli::printWarnings(warnings, command);
     std::printf("shadelab: swept %s's %s over %zu value%s of %s (%dx%d) in %lld ms -> %s\n",
-                std::string(lighting::model(p.request.model).name).c_str(),
-                p.request.parameter.c_str(), p.request.values.size(),
-                p.request.values.size() == 1 ? "" : "s", scene.name.c_str(), sheet.width(),
-                sheet.height(), static_cast<long long>(elapsed.count()), p.output.c_str());
+                sweepModelName(p.request).c_str(), p.request.parameter.c_str(),
+                p.request.values.size(), p.request.values.size() == 1 ? "" : "s",
+                scene.name.c_str(), sheet.width(), sheet.height(),
+                static_cast<long long>(elapsed.count()), p.output.c_str());
     return 0;
 }
 

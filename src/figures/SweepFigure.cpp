@@ -1,13 +1,22 @@
 #include "figures/SweepFigure.h"
 
+#include <filesystem>
+
 #include <stdexcept>
 
 #include "lighting/Registry.h"
 
 namespace shadelab::figures {
 
+std::string sweepModelName(const SweepRequest& request) {
+    if (request.modelFile) {
+        return std::filesystem::path(request.modelFile->fileName).filename().string();
+    }
+    return std::string(lighting::model(request.model).name);
+}
+
 static std::vector<std::string> rowNames(const SweepRequest& request) {
-    return {std::string(lighting::model(request.model).name)};
+    return {sweepModelName(request)};
 }
 
 GridLayout sweepLayout(const SweepRequest& request, const Font& font) {
@@ -30,7 +39,7 @@ io::Image renderSweepFigure(scene::Scene& scene, const SweepRequest& request,
     }
     const GridLayout layout = sweepLayout(request, font);
     GridLabels labels;
-    labels.title = std::string(lighting::model(request.model).name) + ", " +
+    labels.title = sweepModelName(request) + ", " +
                    std::string(lighting::shadingName(request.shading)) +
                    " shading: " + request.parameter + " from " + request.values.front() + " to " +
                    request.values.back();
@@ -50,7 +59,7 @@ io::Image renderSweepFigure(scene::Scene& scene, const SweepRequest& request,
             }
             value(m);
         };
-        materials.prepare(scene, request.model, request.shading, recipe);
+        materials.prepare(scene, request.model, request.shading, recipe, request.modelFile);
         cells.push_back(render::renderOffscreen(renderer, scene, request.cell, request.timeSeconds,
                                                 request.samples));
         labels.columns.push_back(request.parameter + " = " + request.values[i]);

@@ -2,6 +2,7 @@
 // The sweep figure: one model, one parameter, one row of spheres, one value each; the
 // lecture's shininess slide, rendered (shadelab sweep --model phong --param h --values 1,4,16).
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace shadelab::figures {
 
 struct SweepRequest {
     lighting::ModelId model = 2;
+    std::shared_ptr<const lighting::ModelFile> modelFile; // --model PATH.brdf, over `model`
     lighting::Shading shading = lighting::Shading::Phong;
     std::string parameter;           // a scene-file key, e.g. "h"
     std::vector<std::string> values; // as written, each already checked: the column labels
@@ -27,6 +29,9 @@ struct SweepRequest {
     Theme theme = Theme::Dark;
     int samples = 4;
 };
+
+// The model's name, or the model file's.
+std::string sweepModelName(const SweepRequest& request);
 
 GridLayout sweepLayout(const SweepRequest& request, const Font& font);
 

@@ -19,7 +19,7 @@ static GLuint createProgram() {
     return id;
 }
 
-Program::Program(std::initializer_list<const Shader*> shaders, const std::string& label)
+Program::Program(std::span<const Shader* const> shaders, const std::string& label)
     : handle_(createProgram()) {
     for (const Shader* shader : shaders) {
         glAttachShader(handle_.id(), shader->id());
@@ -36,8 +36,9 @@ Program::Program(std::initializer_list<const Shader*> shaders, const std::string
         std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
         glGetProgramInfoLog(handle_.id(), length, nullptr, log.data());
         log.resize(std::strlen(log.c_str()));
-        std::replace(log.begin(), log.end(), '\n', ' ');
-        throw ShaderError("the program " + label + " failed to link: " + log);
+        std::string oneLine = log;
+        std::replace(oneLine.begin(), oneLine.end(), '\n', ' ');
+        throw ShaderError("the program " + label + " failed to link: " + oneLine, log);
     }
 }
 

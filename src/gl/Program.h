@@ -3,6 +3,7 @@
 // wrappers in render/; nothing here looks a name up per frame.
 
 #include <initializer_list>
+#include <span>
 #include <string>
 
 #include <glm/mat3x3.hpp>
@@ -21,7 +22,11 @@ void deleteProgram(GLuint id);
 class Program {
 public:
     // `label` names the program in a link error, e.g. "phong/gouraud".
-    Program(std::initializer_list<const Shader*> shaders, const std::string& label);
+    Program(std::initializer_list<const Shader*> shaders, const std::string& label)
+        : Program(std::span<const Shader* const>(shaders.begin(), shaders.size()), label) {}
+    // Any number of shaders, several of one stage among them (a model file's own unit beside
+    // the surface stage that calls it, render/ModelFileProgram.h).
+    Program(std::span<const Shader* const> shaders, const std::string& label);
 
     GLuint id() const { return handle_.id(); }
     void use() const { glUseProgram(handle_.id()); }

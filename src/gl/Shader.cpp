@@ -76,7 +76,8 @@ Shader::Shader(GLenum stage, const std::string& source, const std::vector<std::s
         glGetShaderInfoLog(handle_.id(), length, nullptr, log.data());
         log.resize(std::strlen(log.c_str()));
         throw ShaderError("the " + stageName(stage) +
-                          " shader failed to compile: " + describeCompileLog(log, sourceNames));
+                              " shader failed to compile: " + describeCompileLog(log, sourceNames),
+                          log);
     }
 }
 

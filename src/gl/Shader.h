@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gl/Handle.h"
@@ -13,6 +14,13 @@ namespace shadelab::gl {
 class ShaderError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
+    // `log`: the driver's own log, kept for callers that locate it in their own terms.
+    ShaderError(const std::string& what, std::string log)
+        : std::runtime_error(what), log_(std::move(log)) {}
+    const std::string& driverLog() const { return log_; }
+
+private:
+    std::string log_;
 };
 
 namespace detail {

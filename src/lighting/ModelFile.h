@@ -81,6 +81,9 @@ ModelFile parseModelFile(std::string_view text, const std::string& fileName);
 inline constexpr std::size_t maxModelFileBytes = 1 << 20;
 std::shared_ptr<const ModelFile> loadModelFile(const std::filesystem::path& path,
                                                const std::string& fileName = {});
+// The functions defined at the top level of any GLSL text (the composer's own files too, to
+// tell a file's function that would clash with one of them at link time), lines from 1.
+std::vector<ModelFunction> glslFunctionDefinitions(const std::string& glsl);
 // True for a `model` value that names a file rather than a built-in model.
 bool isModelFileName(std::string_view model);
 
@@ -100,6 +103,10 @@ bool isTexturedColour(const ModelParameter& p);
 // `material` drawn with `file`'s model, every parameter at its default; `shading` and the
 // surface rows (emissive, opacity...) stay. A null file gives the built-in `model` back.
 void useModelFile(Material& material, std::shared_ptr<const ModelFile> file);
+// useModelFile, then each parameter that shares a name and kind with a row of
+// lighting/Parameters.h (rd, ra, rs, h...) takes the material's value of that row where the
+// file's range holds it: the file's model drawn with the material's colours.
+void useModelFileKeeping(Material& material, std::shared_ptr<const ModelFile> file);
 // One parameter's value by its index in file->parameters (a scalar in x, a bool 0 or 1).
 void setModelFileValue(Material& material, std::size_t index, const glm::vec3& value);
 glm::vec3 modelFileValue(const Material& material, std::size_t index);

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "lighting/ModelFile.h"
+#include "lighting/Parameters.h"
 
 namespace shadelab::lighting {
 
@@ -19,6 +20,28 @@ void useModelFile(Material& material, std::shared_ptr<const ModelFile> file) {
     material.fileValues = material.file->defaults();
     for (std::size_t i = 0; i < material.fileValues.size(); ++i) {
         setModelFileValue(material, i, material.fileValues[i]);
+    }
+}
+
+void useModelFileKeeping(Material& material, std::shared_ptr<const ModelFile> file) {
+    const Material before = material;
+    useModelFile(material, std::move(file));
+    if (!material.file) {
+        return;
+    }
+    for (std::size_t i = 0; i < material.file->parameters.size(); ++i) {
+        const ModelParameter& p = material.file->parameters[i];
+        const Parameter* row = findParameter(p.name);
+        if (row == nullptr) {
+            continue;
+        }
+        const bool sameKind =
+            (row->kind == ParameterKind::Colour) == (p.type == ModelParameterType::Colour) &&
+            row->kind != ParameterKind::Choice;
+        const glm::vec3 value = valueOf(*row, before);
+        if (sameKind && modelValueProblem(p, value).empty()) {
+            setModelFileValue(material, i, value);
+        }
     }
 }
 

@@ -140,13 +140,12 @@ void checkSignature(const ModelFile& file, const GlslToken& returnType, const Gl
     }
 }
 
-} // namespace
-
-void readShaderFunctions(ModelFile& file, int beginLine) {
-    const std::vector<GlslToken> t = tokenise(file.shader, beginLine + 1);
+// Every function defined at the top level of `t` (not prototypes), in order; `check` sees
+// each definition's return type, name and parameter types first.
+template <typename Check>
+std::vector<ModelFunction> definitions(const std::vector<GlslToken>& t, Check check) {
+    std::vector<ModelFunction> out;
     int braces = 0;
-    const ModelFunction* brdf = nullptr;
-    const ModelFunction* lighting = nullptr;
     for (std::size_t k = 0; k < t.size(); ++k) {
         const std::string& s = t[k].text;
         if (s == "{") {
@@ -157,15 +156,30 @@ void readShaderFunctions(ModelFile& file, int beginLine) {
                    isIdentifier(t[k + 1].text)) {
             std::size_t close = 0;
             const std::vector<std::string> types = parameterTypes(t, k + 2, close);
-            if (close + 1 >= t.size() || t[close + 1].text != "{") {
-                k = close; // a prototype or a call in a global initialiser
-                continue;
+            if (close + 1 < t.size() && t[close + 1].text == "{") {
+                check(t[k], t[k + 1], types);
+                out.push_back({t[k + 1].text, t[k + 1].line, t[k + 1].column});
             }
-            checkSignature(file, t[k], t[k + 1], types);
-            file.functions.push_back({t[k + 1].text, t[k + 1].line, t[k + 1].column});
-            k = close;
+            k = close; // past a prototype or a call in a global initialiser too
         }
     }
+    return out;
+}
+
+} // namespace
+
+std::vector<ModelFunction> glslFunctionDefinitions(const std::string& glsl) {
+    return definitions(tokenise(glsl, 1), [](const auto&, const auto&, const auto&) {});
+}
+
+void readShaderFunctions(ModelFile& file, int beginLine) {
+    file.functions = definitions(tokenise(file.shader, beginLine + 1),
+                                 [&](const GlslToken& returnType, const GlslToken& name,
+                                     const std::vector<std::string>& types) {
+                                     checkSignature(file, returnType, name, types);
+                                 });
+    const ModelFunction* brdf = nullptr;
+    const ModelFunction* lighting = nullptr;
     for (const ModelFunction& f : file.functions) {
         const bool isBrdf = f.name == "BRDF", isLighting = f.name == "lighting";
         const ModelFunction*& slot = isBrdf ? brdf : lighting;

@@ -1,5 +1,7 @@
 #include "render/DrawList.h"
 
+#include <cstdint>
+
 #include <algorithm>
 #include <tuple>
 
@@ -31,6 +33,13 @@ int MaterialIds::of(const lighting::Material& m) {
     Key key(reinterpret_cast<const char*>(block.data()), block.size());
     key += static_cast<char>(m.model);
     key += static_cast<char>(m.shading);
+    if (m.file) {
+        // A model file's values reach the shader as uniforms, beside the block.
+        const auto address = reinterpret_cast<std::uintptr_t>(m.file.get());
+        key.append(reinterpret_cast<const char*>(&address), sizeof address);
+        key.append(reinterpret_cast<const char*>(m.fileValues.data()),
+                   m.fileValues.size() * sizeof(glm::vec3));
+    }
     const auto [it, added] = ids_.emplace(std::move(key), static_cast<int>(ids_.size()));
     return it->second;
 }

@@ -7,6 +7,7 @@
 #include "lighting/Registry.h"
 #include "render/EnvironmentMaps.h"
 #include "render/MaterialBlock.h"
+#include "render/ModelFileProgram.h"
 #include "render/ShaderComposer.h"
 #include "render/SharedUniforms.h"
 #include "render/SurfaceMaps.h"
@@ -16,26 +17,52 @@ namespace shadelab::render {
 namespace {
 
 gl::Program link(const ShaderSources& sources, lighting::ModelId model, lighting::Shading shading,
-                 ShaderVariant variant) {
+                 ShaderVariant variant, const lighting::ModelFile* file) {
     std::vector<std::unique_ptr<gl::Shader>> shaders;
+    std::vector<ComposedSource> composed;
     for (GLenum stage : stagesFor(shading)) {
-        ComposedSource source = composeStage(sources, model, shading, stage, variant);
-        shaders.push_back(std::make_unique<gl::Shader>(stage, source.text, source.sourceNames));
+        composed.push_back(composeStage(sources, model, shading, stage, variant, file));
     }
-    const std::string label = std::string(lighting::model(model).name) + "/" +
-                              std::string(lighting::shadingName(shading));
-    if (shaders.size() == 3) {
-        return gl::Program({shaders[0].get(), shaders[1].get(), shaders[2].get()}, label);
+    if (file != nullptr) {
+        std::vector<std::string> texts;
+        for (const ComposedSource& c : composed) {
+            texts.push_back(c.text);
+        }
+        checkModelFileNames(*file, texts);
     }
-    return gl::Program({shaders[0].get(), shaders[1].get()}, label);
+    const std::vector<GLenum> stages = stagesFor(shading);
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+        shaders.push_back(
+            std::make_unique<gl::Shader>(stages[i], composed[i].text, composed[i].sourceNames));
+        if (file != nullptr) {
+            // The file's unit beside each stage: each stage's lighting.glsl may call it.
+            shaders.push_back(compileModelFileUnit(*file, stages[i]));
+        }
+    }
+    const std::string label =
+        (file != nullptr ? file->fileName : std::string(lighting::model(model).name)) + "/" +
+        std::string(lighting::shadingName(shading));
+    std::vector<const gl::Shader*> attached;
+    for (const auto& shader : shaders) {
+        attached.push_back(shader.get());
+    }
+    try {
+        return gl::Program(attached, label);
+    } catch (const gl::ShaderError& e) {
+        if (file != nullptr) {
+            throwModelFileLinkError(*file, e);
+        }
+        throw;
+    }
 }
 
 } // namespace
 
 LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId model,
-                                 lighting::Shading shading, ShaderVariant variant)
-    : program_(link(sources, model, shading, variant)), model_(model), shading_(shading),
-      textured_(variant.textured),
+                                 lighting::Shading shading, ShaderVariant variant,
+                                 std::shared_ptr<const lighting::ModelFile> file)
+    : program_(link(sources, model, shading, variant, file.get())), model_(model),
+      shading_(shading), textured_(variant.textured),
       materialBlock_(GL_UNIFORM_BUFFER, nullptr, materialBlockLayout().sizeInBytes,
                      GL_DYNAMIC_DRAW) {
     const auto at = [this](const std::string& name) { return program_.uniformLocation(name); };
@@ -46,6 +73,10 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
     exposureEv_ = at("uExposureEv");
     toneMap_ = at("uToneMap");
     SharedUniforms::connect(program_.id());
+    if (file) {
+        fileUniforms_ = ModelFileUniforms(program_, *file);
+        file_ = std::move(file);
+    }
     if (textured_) {
         // The sampler's unit is the program's own business, fixed once like its attributes.
         program_.use();
@@ -142,6 +173,9 @@ void LightingProgram::setMaterial(const lighting::Material& m) {
     // Fresh storage, so draws still queued with the old material need not be waited for.
     materialBlock_.replace(block.data(), block.size(), GL_DYNAMIC_DRAW);
     ++uniformUploads_;
+    if (file_) {
+        uniformUploads_ += fileUniforms_.upload(m);
+    }
 }
 
 void LightingProgram::setTexture(const gl::Texture& texture, const glm::vec2& uvScale) {

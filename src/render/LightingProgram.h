@@ -8,6 +8,7 @@
 // one piece and skipped when the material is the one it already holds.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 
 #include <glm/mat4x4.hpp>
@@ -17,6 +18,7 @@
 #include "gl/Texture.h"
 #include "lighting/Evaluate.h"
 #include "lighting/Material.h"
+#include "render/ModelFileProgram.h"
 #include "render/Teaching.h"
 
 namespace shadelab::render {
@@ -26,11 +28,15 @@ class ShaderSources;
 class LightingProgram {
 public:
     // Throws gl::ShaderError naming the stage, file and line on a compile or link error.
+    // With `file`, the model is the file's (render/ModelFileProgram.h): a mistake in it throws
+    // lighting::ModelFileError, located in the file.
     LightingProgram(const ShaderSources& sources, lighting::ModelId model,
-                    lighting::Shading shading, ShaderVariant variant = {});
+                    lighting::Shading shading, ShaderVariant variant = {},
+                    std::shared_ptr<const lighting::ModelFile> file = nullptr);
 
     lighting::ModelId model() const { return model_; }
     lighting::Shading shading() const { return shading_; }
+    const lighting::ModelFile* modelFile() const { return file_.get(); }
 
     void use();
     void setOutputSrgb(bool srgb);
@@ -77,6 +83,8 @@ private:
     std::optional<bool> currentSrgb_;
     std::optional<lighting::DisplayTransform> currentTransform_;
     std::optional<lighting::Material> currentMaterial_;
+    std::shared_ptr<const lighting::ModelFile> file_;
+    ModelFileUniforms fileUniforms_;
     std::size_t uniformUploads_ = 0;
 };
 

@@ -6,12 +6,13 @@ ProgramLibrary::ProgramLibrary(std::unique_ptr<ShaderSources> sources)
     : sources_(std::move(sources)) {}
 
 LightingProgram& ProgramLibrary::get(lighting::ModelId model, lighting::Shading shading,
-                                     ShaderVariant variant) {
-    const Key key{model, shading, variant};
+                                     ShaderVariant variant,
+                                     const std::shared_ptr<const lighting::ModelFile>& file) {
+    const Key key{model, shading, variant, file};
     auto& slot = programs_[key];
     if (!slot) {
         try {
-            slot = std::make_unique<LightingProgram>(*sources_, model, shading, variant);
+            slot = std::make_unique<LightingProgram>(*sources_, model, shading, variant, file);
         } catch (...) {
             programs_.erase(key);
             throw;

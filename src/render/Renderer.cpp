@@ -170,7 +170,7 @@ LightingProgram& Renderer::programFor(const scene::Object& object, bool instance
     variant.maps = mapBitsDrawn(object, options_.surfaceMaps); // render/SurfaceMaps.h
     variant.alpha = alphaVariantOf(object.material);           // render/Transparency.h
     variant.environment = environmentOn_;
-    return programs_.get(object.material.model, object.material.shading, variant);
+    return programs_.get(object.material, variant);
 }
 
 void Renderer::setSurface(LightingProgram& program, const scene::Object& object, bool srgb) {

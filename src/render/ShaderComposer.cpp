@@ -8,6 +8,7 @@
 #include "lighting/Registry.h"
 #include "render/AttributeLocations.h"
 #include "render/MaterialBlock.h"
+#include "render/ModelFileProgram.h"
 #include "render/SurfaceMaps.h"
 #include "render/Transparency.h"
 #include "render/UniformBlocks.h"
@@ -71,8 +72,16 @@ static void appendGenerated(ComposedSource& out, std::string label, const std::s
     out.sourceNames.push_back(std::move(label));
 }
 
+// REFLECT and AMBIENT name a built-in model's functions in shaders/models.glsl.
+static std::string builtinModelDefines(const lighting::ModelInfo& info) {
+    return "#define REFLECT " + std::string(info.glslFunction) + "\n" + "#define AMBIENT " +
+           std::string(info.glslAmbient) + "\n" + "#define MODEL_USES_LIGHTS " +
+           (info.usesLights ? "1" : "0") + "\n";
+}
+
 ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
-                            lighting::Shading shading, GLenum stage, ShaderVariant variant) {
+                            lighting::Shading shading, GLenum stage, ShaderVariant variant,
+                            const lighting::ModelFile* file) {
     const lighting::ModelInfo& info = lighting::model(model);
     ComposedSource out;
     // GLSL 3.30 core runs on every desktop context we create (4.5 core or the 3.3 fallback);
@@ -83,9 +92,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     out.text += "#define ATTRIB_NORMAL " + std::to_string(attribute::normal) + "\n";
     out.text += "#define ATTRIB_TANGENT " + std::to_string(attribute::tangent) + "\n";
     out.text += "#define ATTRIB_UV " + std::to_string(attribute::uv) + "\n";
-    out.text += "#define REFLECT " + std::string(info.glslFunction) + "\n";
-    out.text += "#define AMBIENT " + std::string(info.glslAmbient) + "\n";
-    out.text += std::string("#define MODEL_USES_LIGHTS ") + (info.usesLights ? "1" : "0") + "\n";
+    out.text += file != nullptr ? modelFileDefines() : builtinModelDefines(info);
     out.text += glslLightDefines();
     if (flatByFaceVertices(shading)) {
         out.text += "#define FLAT_FACE_VERTICES\n";
@@ -109,7 +116,8 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     if (variant.shadows) {
         out.text += "#define SHADOWS\n";
     }
-    const bool environment = variant.environment && info.usesLights;
+    // The sky's light has a rule per built-in model only (docs/model-files.md).
+    const bool environment = variant.environment && info.usesLights && file == nullptr;
     if (environment) {
         out.text += "#define ENVIRONMENT_LIGHT\n#define ENVIRONMENT " +
                     std::string(lighting::environmentRule(model).glslFunction) + "\n";
@@ -124,22 +132,25 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     if (variant.oneSided) {
         out.text += "#define TEACHING_ONE_SIDED\n";
     }
-    out.sourceNames.push_back("<defines for " + std::string(info.name) + "/" +
-                              std::string(lighting::shadingName(shading)) + ">");
+    out.sourceNames.push_back("<defines for " + (file ? file->fileName : std::string(info.name)) +
+                              "/" + std::string(lighting::shadingName(shading)) + ">");
     appendGenerated(out, "<MaterialBlock from lighting/Parameters.cpp>", materialBlockGlsl());
-    for (std::string_view file :
+    for (std::string_view name :
          {std::string_view("models.glsl"), std::string_view("output.glsl"),
           std::string_view("environment.glsl"), std::string_view("lighting.glsl"),
           std::string_view("shadows.glsl"), std::string_view("maps.glsl"),
           std::string_view("alpha.glsl"), stageFile(stage)}) {
-        if ((file == "environment.glsl" && !environment) ||
-            (file == "shadows.glsl" && !variant.shadows) ||
-            (file == "maps.glsl" && !lightingMaps) ||
-            (file == "alpha.glsl" &&
+        if ((name == "environment.glsl" && !environment) ||
+            (name == "shadows.glsl" && !variant.shadows) ||
+            (name == "maps.glsl" && !lightingMaps) ||
+            (name == "alpha.glsl" &&
              (variant.alpha == alphaVariant::opaque || stage != GL_FRAGMENT_SHADER))) {
             continue;
         }
-        appendFile(out, sources, file);
+        appendFile(out, sources, name);
+        if (name == "models.glsl" && file != nullptr) {
+            appendGenerated(out, "<the adapter of " + file->fileName + ">", modelFileAdapterGlsl());
+        }
     }
     return out;
 }

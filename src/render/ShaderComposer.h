@@ -9,6 +9,7 @@
 #include "gl/Program.h"
 
 #include "lighting/Material.h"
+#include "lighting/ModelFile.h"
 #include "render/ShaderSources.h"
 #include "render/Teaching.h"
 #include "scene/Texture.h"
@@ -23,8 +24,11 @@ struct ComposedSource {
 // The stages a shading mode needs: flat adds a geometry stage.
 std::vector<GLenum> stagesFor(lighting::Shading shading);
 
+// With `file`, the stage calls the model file's unit instead of `model`'s functions
+// (render/ModelFileProgram.h); `model` still picks the maps' and alpha's defines.
 ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId model,
-                            lighting::Shading shading, GLenum stage, ShaderVariant variant = {});
+                            lighting::Shading shading, GLenum stage, ShaderVariant variant = {},
+                            const lighting::ModelFile* file = nullptr);
 
 } // namespace shadelab::render
 

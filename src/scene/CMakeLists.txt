@@ -5,7 +5,8 @@ add_library(shadelab_scene STATIC
     SceneLoader.cpp SceneWriter.cpp BuiltinScenes.cpp SceneEdits.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Positions.cpp
     loader/LineMap.cpp loader/Validator.cpp
-    loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp
+    loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp loader/BrdfMaterialReader.cpp
+    loader/BrdfFileReader.cpp
     loader/MeshReader.cpp loader/MeshFileReader.cpp loader/ModelFiles.cpp
     loader/ModelMaterials.cpp loader/ModelParts.cpp
     loader/GltfFileReader.cpp loader/GltfMaterials.cpp loader/GltfParts.cpp loader/GltfLights.cpp loader/TransformReader.cpp loader/AssetReader.cpp

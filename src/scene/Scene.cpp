@@ -1,5 +1,7 @@
 #include "scene/Scene.h"
 
+#include "lighting/ModelFile.h"
+
 #include "lighting/Registry.h"
 
 namespace shadelab::scene {
@@ -38,11 +40,23 @@ int Scene::objectIndex(const std::string& objectName) const {
 }
 
 void Scene::overrideModel(lighting::ModelId model) {
+    // A built-in model replaces a model file's too.
     for (Object& object : objects) {
+        lighting::useModelFile(object.material, nullptr);
         object.material.model = model;
     }
     for (auto& [name, material] : materials) {
+        lighting::useModelFile(material.params, nullptr);
         material.params.model = model;
+    }
+}
+
+void Scene::overrideModelFile(const std::shared_ptr<const lighting::ModelFile>& file) {
+    for (Object& object : objects) {
+        lighting::useModelFileKeeping(object.material, file);
+    }
+    for (auto& [name, material] : materials) {
+        lighting::useModelFileKeeping(material.params, file);
     }
 }
 

@@ -127,6 +127,10 @@ public:
 
     // --model / --shading: override every material.
     void overrideModel(lighting::ModelId model);
+    // Every material drawn with a model file's model (--model PATH.brdf): each keeps its
+    // shading and surface rows, and the file's parameters that share a built-in row's name
+    // and kind (rd, rs, h...) keep the material's value where the file's range holds it.
+    void overrideModelFile(const std::shared_ptr<const lighting::ModelFile>& file);
     void overrideShading(lighting::Shading shading);
     // --preset: every material takes its model's preset (lighting::withPreset), keeping its rd.
     // Ia becomes the preset's ambient when every object's model has the same one (a scene

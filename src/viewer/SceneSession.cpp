@@ -18,6 +18,9 @@ void SceneOverrides::applyTo(scene::Scene& scene) const {
     if (model) {
         scene.overrideModel(*model);
     }
+    if (modelFile) {
+        scene.overrideModelFile(modelFile);
+    }
     if (shading) {
         scene.overrideShading(*shading);
     }
@@ -46,14 +49,17 @@ SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
 }
 
 void SceneSession::prepare(render::Renderer& renderer, const scene::Scene& scene) {
-    std::set<std::tuple<lighting::ModelId, lighting::Shading, bool>> needed;
+    std::set<std::tuple<lighting::ModelId, lighting::Shading, bool, const lighting::ModelFile*>>
+        needed;
     for (const scene::Object& object : scene.objects) {
-        needed.emplace(object.material.model, object.material.shading,
-                       static_cast<bool>(object.texture));
-    }
-    for (const auto& [model, shading, textured] : needed) {
-        renderer.programs().get(model, shading,
-                                render::shaderVariantOf(renderer.teachingMistakes(), textured));
+        const bool textured = static_cast<bool>(object.texture);
+        if (needed
+                .emplace(object.material.model, object.material.shading, textured,
+                         object.material.file.get())
+                .second) {
+            renderer.programs().get(object.material,
+                                    render::shaderVariantOf(renderer.teachingMistakes(), textured));
+        }
     }
 }
 
@@ -132,7 +138,7 @@ Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Mater
     try {
         // After a reload the programs come from disk, where a model's GLSL may not compile.
         const bool textured = static_cast<bool>(scene_->objects.at(objectIndex).texture);
-        renderer_->programs().get(material.model, material.shading,
+        renderer_->programs().get(material,
                                   render::shaderVariantOf(renderer_->teachingMistakes(), textured));
     } catch (const std::exception& e) {
         return std::string(e.what());

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "lighting/Material.h"
+#include "lighting/ModelFile.h"
 #include "render/Renderer.h"
 #include "scene/Scene.h"
 
@@ -23,6 +24,7 @@ namespace shadelab::viewer {
 // applies them.
 struct SceneOverrides {
     std::optional<lighting::ModelId> model;
+    std::shared_ptr<const lighting::ModelFile> modelFile; // --model PATH.brdf, over `model`
     std::optional<lighting::Shading> shading;
     bool preset = false;
     void applyTo(scene::Scene& scene) const;

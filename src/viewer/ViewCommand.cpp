@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "cli/Arguments.h"
+#include "cli/ModelChoice.h"
 #include "cli/SceneOptions.h"
 #include "cli/SceneWarnings.h"
 #include "viewer/Viewer.h"
@@ -93,7 +94,13 @@ int viewCommand(const std::vector<std::string>& args) {
         options.frames = parseFrames(*text);
     }
     if (const auto text = parsed.value("--model")) {
-        options.overrides.model = cli::parseModel(*text, "--model");
+        // A model file too (cli/ModelChoice.h); a reload keeps it, as it keeps a name.
+        const cli::ModelChoice choice = cli::parseModelChoice(*text, "--model");
+        if (choice.file) {
+            options.overrides.modelFile = choice.file;
+        } else {
+            options.overrides.model = choice.id;
+        }
     }
     if (const auto text = parsed.value("--shading")) {
         options.overrides.shading = cli::parseShading(*text, "--shading");

@@ -7,14 +7,16 @@ add_executable(render_gl_tests
     InstancingTest.cpp SmoothObjMatchTest.cpp MaterialBlockTest.cpp ShadowMatchTest.cpp ShadowScenes.cpp
     ShadowFailureTest.cpp ShadowPassTest.cpp WebPathsTest.cpp ObjQuirksMatchTest.cpp FrameTest.cpp
     ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
-    TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp)
+    TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp
+    ModelFileMatchTest.cpp ModelFileErrorsTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)
 target_compile_definitions(render_gl_tests PRIVATE
     SHADELAB_OBJ_QUIRKS_DIR="${PROJECT_SOURCE_DIR}/tests/data/obj-quirks"
     SHADELAB_OBJ_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/data/obj-models"
-    SHADELAB_GLTF_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/data/gltf-models")
+    SHADELAB_GLTF_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/data/gltf-models"
+    SHADELAB_MODEL_FILE_DIR="${PROJECT_SOURCE_DIR}/tests/data/model-files")
 gtest_discover_tests(render_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)
 
 # The reference's exact shadow rays, without GL.

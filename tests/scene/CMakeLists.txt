@@ -2,7 +2,8 @@
 add_executable(scene_tests SceneLoaderTest.cpp SceneErrorsTest.cpp SemesterErrorsTest.cpp
     BezierPathTest.cpp MeshAndBezierReaderTest.cpp PresetSceneTest.cpp SceneWriterTest.cpp
     HierarchyTest.cpp SceneEditsTest.cpp BuiltinScenesTest.cpp ShadowKeysTest.cpp EnvironmentKeysTest.cpp MessageRulesTest.cpp
-    ObjMaterialsTest.cpp PlacementTest.cpp TextureSamplingTest.cpp GltfModelsTest.cpp)
+    ObjMaterialsTest.cpp PlacementTest.cpp TextureSamplingTest.cpp GltfModelsTest.cpp
+    BrdfMaterialTest.cpp)
 find_package(ZLIB REQUIRED) # MessageRulesTest writes a huge PNG
 target_link_libraries(scene_tests PRIVATE shadelab_scene GTest::gtest_main shadelab_warnings
                                           nlohmann_json::nlohmann_json ZLIB::ZLIB)
@@ -11,5 +12,6 @@ target_compile_definitions(scene_tests PRIVATE
     SHADELAB_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
     SHADELAB_OBJ_QUIRKS_DIR="${PROJECT_SOURCE_DIR}/tests/data/obj-quirks"
     SHADELAB_OBJ_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/data/obj-models"
-    SHADELAB_GLTF_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/data/gltf-models")
+    SHADELAB_GLTF_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/data/gltf-models"
+    SHADELAB_MODEL_FILE_DIR="${PROJECT_SOURCE_DIR}/tests/data/model-files")
 gtest_discover_tests(scene_tests)

@@ -50,6 +50,8 @@ const std::vector<std::string>& materialKeys() {
     return keys;
 }
 
+} // namespace
+
 // One parameter's value, checked against its row's kind and valid range.
 void readParameter(const Validator& check, const lighting::Parameter& p, const Node& value,
                    lighting::Material& material) {
@@ -74,43 +76,8 @@ void readParameter(const Validator& check, const lighting::Parameter& p, const N
     }
 }
 
-} // namespace
-
-SurfaceMaterial readMaterial(const Validator& check, const Node& node, TextureReader& textures) {
-    check.requireObject(node, "a material object, e.g. {\"model\": \"phong\", \"rd\": 0.8}, or the "
-                              "name of a material");
-    check.checkKeys(node, materialKeys(), " in a material");
-    lighting::Material material;
-    material.model = lighting::defaultModel();
-    if (check.has(node, "model")) {
-        std::vector<std::pair<std::string, lighting::ModelId>> options;
-        const auto all = lighting::models();
-        for (std::size_t i = 0; i < all.size(); ++i) {
-            options.emplace_back(std::string(all[i].name), static_cast<lighting::ModelId>(i));
-        }
-        material.model = check.choice(check.member(node, "model"), options, "model");
-    }
-    if (check.has(node, "shading")) {
-        std::vector<std::pair<std::string, lighting::Shading>> options;
-        for (lighting::Shading s : lighting::allShadings) {
-            options.emplace_back(std::string(lighting::shadingName(s)), s);
-        }
-        material.shading = check.choice(check.member(node, "shading"), options, "shading");
-    }
-    for (const auto& item : node.value.items()) {
-        if (item.key() == "model" || item.key() == "shading" || item.key() == "texture" ||
-            item.key() == "uvScale" || isMapKey(item.key())) {
-            continue;
-        }
-        const lighting::Parameter* p = lighting::findParameter(item.key());
-        const Node value = check.member(node, item.key());
-        if (p == nullptr) {
-            check.fail(value, "no lighting model parameter of this name is known to the loader; "
-                              "this is a bug in shadelab");
-        }
-        readParameter(check, *p, value, material);
-    }
-    SurfaceMaterial surface{material, {}, {}};
+void readSurfaceTextures(const Validator& check, const Node& node, TextureReader& textures,
+                         SurfaceMaterial& surface) {
     if (check.has(node, "texture")) {
         surface.texture = textures.readTexture(check, check.member(node, "texture"));
         // SCENE_FORMAT.md: a textured material's rd defaults to 1, so the texture shows as it is.
@@ -135,6 +102,68 @@ SurfaceMaterial readMaterial(const Validator& check, const Node& node, TextureRe
             (surface.maps.*map.map).uvScale = scale;
         }
     }
+}
+
+std::vector<std::string> keysOfEveryModel() {
+    std::vector<std::string> list{"model", "shading", "texture", "uvScale"};
+    for (const MapKey& map : mapKeys()) {
+        list.emplace_back(map.key);
+    }
+    for (const lighting::Parameter& p : lighting::parameters()) {
+        if (lighting::isSurfaceParameter(p)) {
+            list.emplace_back(p.key);
+        }
+    }
+    return list;
+}
+
+lighting::Shading readShading(const Validator& check, const Node& node) {
+    std::vector<std::pair<std::string, lighting::Shading>> options;
+    for (lighting::Shading s : lighting::allShadings) {
+        options.emplace_back(std::string(lighting::shadingName(s)), s);
+    }
+    return check.choice(node, options, "shading");
+}
+
+SurfaceMaterial readMaterial(const Validator& check, const Node& node, TextureReader& textures) {
+    check.requireObject(node, "a material object, e.g. {\"model\": \"phong\", \"rd\": 0.8}, or the "
+                              "name of a material");
+    if (check.has(node, "model")) {
+        const Node model = check.member(node, "model");
+        if (model.value.is_string() &&
+            lighting::isModelFileName(model.value.get_ref<const std::string&>())) {
+            return readBrdfMaterial(check, node, textures.readModelFile(check, model), textures);
+        }
+    }
+    check.checkKeys(node, materialKeys(), " in a material");
+    lighting::Material material;
+    material.model = lighting::defaultModel();
+    if (check.has(node, "model")) {
+        std::vector<std::pair<std::string, lighting::ModelId>> options;
+        const auto all = lighting::models();
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            options.emplace_back(std::string(all[i].name), static_cast<lighting::ModelId>(i));
+        }
+        material.model = check.choice(check.member(node, "model"), options, "model");
+    }
+    if (check.has(node, "shading")) {
+        material.shading = readShading(check, check.member(node, "shading"));
+    }
+    for (const auto& item : node.value.items()) {
+        if (item.key() == "model" || item.key() == "shading" || item.key() == "texture" ||
+            item.key() == "uvScale" || isMapKey(item.key())) {
+            continue;
+        }
+        const lighting::Parameter* p = lighting::findParameter(item.key());
+        const Node value = check.member(node, item.key());
+        if (p == nullptr) {
+            check.fail(value, "no lighting model parameter of this name is known to the loader; "
+                              "this is a bug in shadelab");
+        }
+        readParameter(check, *p, value, material);
+    }
+    SurfaceMaterial surface{material, {}, {}};
+    readSurfaceTextures(check, node, textures, surface);
     return surface;
 }
 

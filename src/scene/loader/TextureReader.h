@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lighting/ModelFile.h"
 #include "scene/Texture.h"
 #include "scene/loader/AssetReader.h"
 #include "scene/loader/Validator.h"
@@ -40,6 +41,10 @@ public:
     // Keeps `texture` (an image made from a decoded one, such as a glTF roughness map) under
     // `key`, so that later uses share it; the caller has charged its texels.
     std::shared_ptr<const Texture> adopt(const std::string& key, Texture texture);
+    // A material's model file (docs/model-files.md), read confined as a texture file is and
+    // parsed once however many materials name it. Fails with the file's own located line.
+    std::shared_ptr<const lighting::ModelFile> readModelFile(const Validator& check,
+                                                             const Node& fileNode);
     // The texture already decoded under `key`, if any: so a shared image is read only once.
     std::shared_ptr<const Texture> find(const std::string& key) const;
 
@@ -50,6 +55,7 @@ private:
     Sampling readSampling(const Validator& check, const Node& node) const;
 
     AssetReader assets_;
+    std::map<std::string, std::shared_ptr<const lighting::ModelFile>> modelFiles_;
     std::map<std::string, std::shared_ptr<const Texture>> files_; // by AssetReader key
 };
 
