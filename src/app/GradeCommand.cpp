@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <thread>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
@@ -175,6 +177,12 @@ int gradeFileCommand(const Args& args) {
     if (const char* crash = std::getenv("SHADELAB_GRADE_CRASH_ON");
         crash && *crash && file.find(crash) != std::string::npos) {
         std::abort(); // the test hook of docs/exercises.md: a grading process that dies
+    }
+    if (const char* hang = std::getenv("SHADELAB_GRADE_HANG_ON");
+        hang && *hang && file.find(hang) != std::string::npos) {
+        for (;;) {
+            pause(); // the other hook: a grading process that never finishes
+        }
     }
     try {
         platform::HeadlessContext context;

@@ -11,6 +11,7 @@
 // own side, where reflect(L, N)'s wrong highlight lies.
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -60,13 +61,14 @@ protected:
     void TearDown() override {
         unsetenv("SHADELAB_GRADE_PROBES");
         unsetenv("SHADELAB_GRADE_CRASH_ON");
+        unsetenv("SHADELAB_GRADE_HANG_ON");
     }
     // Copies the data files into the sandbox and grades them in one batch.
     RunResult grade(const std::vector<std::string>& files, const std::string& against,
                     std::vector<std::string> extra = {}) {
         std::vector<std::string> args{"grade"};
         for (const std::string& f : files) {
-            if (f.rfind("builtin:", 0) != 0) {
+            if (f.rfind("builtin:", 0) != 0 && !std::filesystem::exists(sandbox.dir() / f)) {
                 sandbox.write(f, dataFile(f));
             }
             args.push_back(f);
@@ -120,7 +122,7 @@ TEST_F(GradeCli, EachMistakeWrittenAsAStudentWouldIsNamedAndRightFilesPass) {
         }
         const RunResult r = grade(files, group.front().against);
         EXPECT_EQ(r.exitCode, 1) << r.err;
-        const auto found = verdicts(r.out);
+        auto found = verdicts(r.out);
         for (const Named& n : group) {
             if (std::string(n.against) != group.front().against) {
                 continue;
@@ -147,7 +149,7 @@ TEST_F(GradeCli, EachMistakeWrittenAsAStudentWouldIsNamedAndRightFilesPass) {
     // The Cook-Torrance mistake is graded against its own model.
     const RunResult ct =
         grade({"cook-torrance-fresnel-nv.brdf", "cook-torrance-right.brdf"}, "cook-torrance");
-    const auto found = verdicts(ct.out);
+    auto found = verdicts(ct.out);
     EXPECT_EQ(found["cook-torrance-right.brdf"], "PASS 9/9") << ct.out << ct.err;
     EXPECT_NE(found["cook-torrance-fresnel-nv.brdf"].find("Fresnel of N.V instead of V.H"),
               std::string::npos)
@@ -169,13 +171,19 @@ TEST_F(GradeCli, BuiltinModelsCheckTheGraderItself) {
 }
 
 TEST_F(GradeCli, TimeoutCrashAndErrorAreVerdictsAndTheBatchFinishes) {
+    // The hooks of docs/exercises.md: a process that dies, one that never finishes. A file's
+    // own endless loop does not hang: llvmpipe cuts a loop off after 65535 iterations, so it
+    // is drawn, and fails.
     setenv("SHADELAB_GRADE_CRASH_ON", "crash-me", 1);
-    const RunResult r =
-        grade({"endless-loop.brdf", "crash-me.brdf", "compile-error.brdf", "phong-right.brdf"},
-              "phong", {"--timeout", "4"});
+    setenv("SHADELAB_GRADE_HANG_ON", "hang-me", 1);
+    sandbox.write("hang-me.brdf", dataFile("phong-right.brdf"));
+    const RunResult r = grade({"endless-loop.brdf", "crash-me.brdf", "compile-error.brdf",
+                               "phong-right.brdf", "hang-me.brdf"},
+                              "phong", {"--timeout", "15"});
     EXPECT_EQ(r.exitCode, 1) << r.err;
-    const auto found = verdicts(r.out);
-    EXPECT_EQ(found["endless-loop.brdf"], "TIMEOUT (killed after 4 s)") << r.out;
+    auto found = verdicts(r.out);
+    EXPECT_EQ(found["hang-me.brdf"], "TIMEOUT (killed after 15 s)") << r.out;
+    EXPECT_EQ(found["endless-loop.brdf"].rfind("FAIL 0/9", 0), 0u) << r.out;
     EXPECT_EQ(found["crash-me.brdf"].rfind("CRASH (the grading process died of signal 6", 0), 0u)
         << r.out;
     EXPECT_EQ(found["compile-error.brdf"].rfind("ERROR compile-error.brdf:13:", 0), 0u) << r.out;
