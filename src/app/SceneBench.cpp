@@ -21,9 +21,10 @@ namespace {
 void printStats(const char* label, const render::FrameStats& s) {
     std::printf("%-9s per frame: %zu objects, %zu culled, %zu draw calls (%zu objects instanced), "
                 "%zu triangles, %zu program switches, %zu uniform + %zu buffer uploads, "
-                "%zu shadow-map layers\n",
+                "%zu shadow-map layers, %zu render-state changes\n",
                 label, s.objects, s.culled, s.drawCalls, s.instanced, s.triangles,
-                s.programSwitches, s.uniformUploads, s.bufferUploads, s.shadowLayers);
+                s.programSwitches, s.uniformUploads, s.bufferUploads, s.shadowLayers,
+                s.stateChanges);
 }
 
 void printTimes(const char* label, const std::string& name, const MedianCollector& c) {

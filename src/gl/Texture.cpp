@@ -58,14 +58,6 @@ float maxAnisotropy() {
 #endif
 }
 
-void setSeamlessCubeMaps(bool seamless) {
-#if defined(__EMSCRIPTEN__)
-    (void)seamless;
-#else
-    seamless ? glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS) : glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-#endif
-}
-
 // The min and mag filters of each Filter, and whether it reads mipmaps.
 static void applyFiltering(const Filtering& filtering) {
     const bool nearest = filtering.filter == Filter::Nearest;

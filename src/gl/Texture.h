@@ -30,11 +30,6 @@ struct Filtering {
 // core, or the ARB or EXT extension; WebGL2 leaves it out, gl/Capabilities.h).
 float maxAnisotropy();
 
-// Whether cube maps filter across their faces' edges (desktop GL's
-// GL_TEXTURE_CUBE_MAP_SEAMLESS; WebGL2 always does). The environment maps' small levels need
-// it; it is switched on only around the draws that read them, so no other picture changes.
-void setSeamlessCubeMaps(bool seamless);
-
 class Texture {
 public:
     // rgba holds width x height texels, the first row being t = 0 (the bottom of a picture).

@@ -6,6 +6,7 @@
 
 #include "gl/TextureFramebuffer.h"
 #include "lighting/Environment.h"
+#include "render/Pass.h"
 #include "render/ShaderComposer.h"
 #include "render/SkyPass.h"
 
@@ -93,7 +94,9 @@ void EnvironmentMaps::drawCube(FilterProgram& filter, const scene::Sky& sky,
     gl::Program::set(filter.distribution, distribution);
     gl::Program::set(filter.skyTexelSolidAngle, skyTexelSolidAngle(sky));
     gl::TextureFramebuffer framebuffer;
-    empty_->bind();
+    // Every texel of every face is computed: no depth, no culling.
+    gl::RenderState state;
+    state.depthTest = false;
     for (int level = 0; level < levelCount; ++level) {
         const int size = side >> level;
         const float roughness =
@@ -104,13 +107,13 @@ void EnvironmentMaps::drawCube(FilterProgram& filter, const scene::Sky& sky,
         gl::Program::set(filter.size, static_cast<float>(size));
         gl::Program::set(filter.roughness, roughness);
         for (int face = 0; face < 6; ++face) {
-            framebuffer.attach(target, GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(face),
-                               level, size);
+            const GLenum side = GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(face);
+            const Pass pass([&] { framebuffer.attach(target, side, level, size); }, {}, state);
             gl::Program::set(filter.face, face);
+            empty_->bind();
             glDrawArrays(GL_TRIANGLES, 0, 3);
         }
     }
-    glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -143,8 +146,6 @@ void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sk
         if (!empty_) {
             empty_ = std::make_unique<gl::VertexArray>();
         }
-        glDisable(GL_DEPTH_TEST);
-        glDisable(GL_CULL_FACE);
         if (fresh) {
             ggx_.reset();
             exact_.clear();
@@ -177,7 +178,6 @@ void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sk
                 return std::find(exact.begin(), exact.end(), entry.first) == exact.end();
             });
         }
-        glEnable(GL_DEPTH_TEST);
         sky_ = sky;
         ++builds_;
     }

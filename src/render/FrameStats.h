@@ -16,6 +16,8 @@ struct FrameStats {
     std::size_t uniformUploads = 0;  // glUniform* calls of the lighting programs
     std::size_t bufferUploads = 0;   // glBufferSubData of the shared camera and light buffers
     std::size_t shadowLayers = 0;    // shadow-map layers drawn (0 in a frame where none changed)
+    std::size_t stateChanges = 0;    // render-state GL calls of the opaque, sky and blended passes
+    bool shadowed = false;           // drawn with shadows: a light casts them, options allow it
 };
 
 } // namespace shadelab::render

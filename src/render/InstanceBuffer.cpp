@@ -24,6 +24,9 @@ void instanceMatrix(GLuint location, GLint rows, int columns, std::size_t offset
 
 } // namespace
 
+// The two matrices' columns are one run of locations, switched off together after a draw.
+static_assert(attribute::instanceNormalMatrix == attribute::instanceModel + 4);
+
 void InstanceBuffer::draw(const GpuMesh& mesh, const std::vector<InstanceData>& instances) {
     const std::size_t bytes = instances.size() * sizeof(InstanceData);
     // Fresh storage for every run: a software rasteriser still drawing the previous run from
@@ -35,6 +38,12 @@ void InstanceBuffer::draw(const GpuMesh& mesh, const std::vector<InstanceData>& 
     instanceMatrix(attribute::instanceNormalMatrix, 3, 3, offsetof(InstanceData, normalMatrix));
     glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount(), GL_UNSIGNED_INT, nullptr,
                             static_cast<GLsizei>(instances.size()));
+    // The mesh's VAO is shared with every other draw of it (the plain programs, the shadow,
+    // pick and overlay passes): it is left as it was, with no per-instance array switched on.
+    for (GLuint at = attribute::instanceModel; at < attribute::instanceNormalMatrix + 3; ++at) {
+        glVertexAttribDivisor(at, 0);
+        glDisableVertexAttribArray(at);
+    }
     glBindVertexArray(0);
 }
 

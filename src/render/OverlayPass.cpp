@@ -4,9 +4,16 @@
 #include "gl/Shader.h"
 #include "gl/VertexArray.h"
 #include "render/AttributeLocations.h"
+#include "render/Pass.h"
 #include "render/ShaderComposer.h"
 
 namespace shadelab::render {
+namespace {
+
+// The overlay draws over the picture just drawn, into the target that is still bound.
+void drawnPicture() {}
+
+} // namespace
 
 OverlayPass::OverlayPass(std::shared_ptr<MeshCache> meshes)
     : sources_(embeddedShaderSources()), meshes_(std::move(meshes)) {
@@ -29,16 +36,14 @@ void OverlayPass::drawWireframe(const std::shared_ptr<const geometry::MeshData>&
     program_->use();
     gl::Program::set(modelViewProjection_, viewProjection * model);
     gl::Program::set(color_, color);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
     // Lines at the surface's own depth would fight it; pulled forwards they win.
-    glEnable(GL_POLYGON_OFFSET_LINE);
-    glPolygonOffset(-1.0f, -1.0f);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    gl::RenderState state;
+    state.depthFunc = gl::DepthFunc::LessEqual;
+    state.offsetSlope = -1.0f;
+    state.offsetUnits = -1.0f;
+    state.polygonMode = gl::PolygonMode::Line;
+    const Pass pass(drawnPicture, {}, state);
     meshes_->of(mesh).draw();
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glDisable(GL_POLYGON_OFFSET_LINE);
-    glDepthFunc(GL_LESS);
 }
 
 void OverlayPass::drawPolyline(const std::vector<glm::vec3>& points,
@@ -64,11 +69,11 @@ void OverlayPass::drawOnTop(const std::vector<glm::vec3>& points, const glm::mat
     program_->use();
     gl::Program::set(modelViewProjection_, viewProjection);
     gl::Program::set(color_, color);
-    glDisable(GL_DEPTH_TEST);
+    gl::RenderState state;
+    state.depthTest = false; // handles and markers stay visible through the scene
+    const Pass pass(drawnPicture, {}, state);
     vao.bind();
     glDrawArrays(mode, 0, static_cast<GLsizei>(points.size()));
-    glBindVertexArray(0);
-    glEnable(GL_DEPTH_TEST);
 }
 
 } // namespace shadelab::render

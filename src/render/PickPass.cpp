@@ -8,6 +8,7 @@
 
 #include "gl/Capabilities.h"
 #include "gl/Shader.h"
+#include "render/Pass.h"
 #include "render/ShaderComposer.h"
 
 namespace shadelab::render {
@@ -53,10 +54,10 @@ void PickPass::draw(const scene::Scene& scene, const scene::Frame& frame, scene:
 
 void PickPass::drawIds(const gl::IdFramebuffer& target, const scene::Scene& scene,
                        const std::vector<glm::mat4>& world, bool depthAsId) {
-    target.bindAndClear();
+    // The nearest surface wins, both faces of everything: a pick sees what the picture shows,
+    // open planes and leaf cards included, whatever the last frame culled.
+    const Pass pass([&target] { target.bindAndClear(); }, {}, gl::RenderState{});
     const glm::mat4 viewProjection = projection_ * view_;
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
     program_->use();
     glUniform1i(depthAsId_, depthAsId ? 1 : 0);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

@@ -7,10 +7,12 @@
 #include "io/Image.h"
 #include "render/DrawList.h"
 #include "render/EnvironmentMaps.h"
+#include "render/FrameContext.h"
 #include "render/FrameStats.h"
 #include "render/GpuMesh.h"
 #include "render/InstanceBuffer.h"
 #include "render/MeshCache.h"
+#include "render/Pass.h"
 #include "render/ProgramLibrary.h"
 #include "render/RenderTarget.h"
 #include "render/RendererOptions.h"
@@ -62,7 +64,7 @@ public:
     // The shadow maps (render/ShadowPass.h): their tuning for the pitfalls, their counters.
     ShadowPass& shadowPass() { return shadows_; }
     // Whether the last frame drew with shadows (a light casts them and options().shadows).
-    bool shadowsOn() const { return shadowsOn_; }
+    bool shadowsOn() const { return stats_.shadowed; }
     // The environment light's maps (their build count, for the bench and the tests).
     EnvironmentMaps& environmentMaps() { return environment_; }
 
@@ -75,32 +77,36 @@ private:
     };
 
     const GpuMesh& levelOfDetail(const scene::Object& object, const BoundingSphere& world,
-                                 int viewportHeight);
+                                 const FrameContext& f, int viewportHeight);
     // The program of a draw this frame: the object's model and shading, in the variant that
     // the rules, its texture, instancing and the shadows ask for.
-    LightingProgram& programFor(const scene::Object& object, bool instanced);
+    LightingProgram& programFor(const scene::Object& object, bool instanced, const FrameContext& f);
+    // The opaque pass, the sky and the blended pass, each a Pass of its own (render/Pass.h).
+    void drawOpaque(RenderTarget& target, const FrameContext& f, std::vector<DrawItem>& blended);
+    void drawSky(RenderTarget& target, const FrameContext& f);
     // The course's way: every object in scene order, its program bound each time.
     // Blended objects are only collected, for drawBlended after the sky.
-    void drawNaive(const scene::Scene& scene, bool srgb, std::vector<DrawItem>& blended);
+    void drawNaive(const FrameContext& f, std::vector<DrawItem>& blended);
     // The blended pass (render/Transparency.h): back to front, back faces then front faces.
-    void drawBlended(const std::vector<DrawItem>& blended, const scene::Scene& scene, bool srgb);
+    void drawBlended(RenderTarget& target, const std::vector<DrawItem>& blended,
+                     const FrameContext& f);
     // The fast way, in two steps: the visible objects as draw items in the cheapest order,
     // then those items submitted, runs of equal ones as one instanced draw.
-    std::vector<DrawItem> buildDrawList(const scene::Scene& scene, int viewportHeight);
-    void submit(const std::vector<DrawItem>& items, const scene::Scene& scene, bool srgb);
+    std::vector<DrawItem> buildDrawList(const FrameContext& f, int viewportHeight);
+    void submit(const std::vector<DrawItem>& items, const FrameContext& f, Pass& pass);
     // What every draw of `object` sets before it draws: output, display transform, material
     // and texture (each skipped by the program when unchanged).
-    void setSurface(LightingProgram& program, const scene::Object& object, bool srgb);
+    void setSurface(LightingProgram& program, const scene::Object& object, const FrameContext& f);
     // Draws items [first, end), which drawTogether() grouped, as one instanced draw.
-    void drawInstanced(LightingProgram& program, const scene::Scene& scene,
-                       const std::vector<DrawItem>& items, std::size_t first, std::size_t end,
-                       bool srgb);
+    void drawInstanced(LightingProgram& program, const std::vector<DrawItem>& items,
+                       std::size_t first, std::size_t end, const FrameContext& f);
     void drawObject(LightingProgram& program, const scene::Object& object, const glm::mat4& model,
-                    const GpuMesh& mesh, bool srgb);
+                    const GpuMesh& mesh, const FrameContext& f);
 
     TeachingMistakes mistakes_;
     RendererOptions options_;
-    DrawRules rules_; // this frame's, from options_ and mistakes_
+    // The last frame's results, kept for the passes drawn over the picture and the counters;
+    // everything else a frame needs lives in its FrameContext.
     scene::Frame frame_;
     FrameStats stats_;
     ProgramLibrary programs_;
@@ -108,16 +114,12 @@ private:
     std::shared_ptr<MeshCache> meshes_ = std::make_shared<MeshCache>();
     std::vector<CachedBounds> bounds_; // by object index
     TextureCache textures_;
-    lighting::DisplayTransform display_; // this frame's exposure and tone curve
     SkyPass sky_;
     InstanceBuffer instances_;
     std::vector<InstanceData> instanceData_; // one run's matrices, reused frame to frame
     SkyAnchor skyAnchor_;
     ShadowPass shadows_;
-    bool shadowsOn_ = false;
     EnvironmentMaps environment_;
-    bool environmentOn_ = false; // this frame's: the scene's environment light is on
-    float environmentIntensity_ = 1.0f;
 };
 
 // Renders into a new offscreen framebuffer of `size` (MSAA with samples > 1) and reads it back.

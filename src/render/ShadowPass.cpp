@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl/Shader.h"
+#include "render/Pass.h"
 #include "render/ShaderComposer.h"
 #include "render/TextureCache.h"
 #include "render/ViewFrustum.h"
@@ -71,11 +72,6 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
         }
         ++lightIndex;
     }
-    // The caller's target, put back at the end (making the maps binds their framebuffer).
-    GLint viewport[4];
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    GLint framebuffer = 0;
-    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
     const bool pcf = scene.shadowMaps.filter == scene::ShadowFilter::Pcf;
     bool redrawAll = casters != casters_ || tuning_ != drawnTuning_;
     if (!maps_ || maps_->size() != scene.shadowMaps.size || maps_->layers() < layers) {
@@ -95,28 +91,25 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
 
     // Only the layers whose view or casters changed are drawn.
     depthProgram_->use();
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE); // both faces, so open meshes and planes cast too
-    glEnable(GL_POLYGON_OFFSET_FILL);
     for (std::size_t s = 0; s < slots.size(); ++s) {
         const ShadowSlot& slot = slots[s];
         if (!redrawAll && s < slots_.size() && slots_[s].views == slot.views &&
             slots_[s].firstLayer == slot.firstLayer) {
             continue; // nothing it shows changed
         }
+        // Both faces, so open meshes and planes cast too; the depth pushed back by the bias.
         const ShadowBias& bias = biasFor(slot.type);
-        glPolygonOffset(bias.slopeFactor, bias.constantUnits);
+        gl::RenderState state;
+        state.offsetSlope = bias.slopeFactor;
+        state.offsetUnits = bias.constantUnits;
         for (std::size_t v = 0; v < slot.views.size(); ++v) {
-            maps_->bindLayer(slot.firstLayer + static_cast<int>(v));
-            glClear(GL_DEPTH_BUFFER_BIT);
+            const int layer = slot.firstLayer + static_cast<int>(v);
+            const Pass pass([&] { maps_->bindLayer(layer); },
+                            {.color = std::nullopt, .depth = true}, state);
             drawLayer(slot.views[v], scene, world, bounds, meshes, textures, sources);
             ++lastLayers_;
         }
     }
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     totalLayers_ += lastLayers_;
     casters_ = std::move(casters);
     slots_ = slots;

@@ -54,6 +54,13 @@ void SkyPass::bindSky(const scene::Sky& sky, const GradientUniforms& gradient,
     }
 }
 
+gl::RenderState SkyPass::renderState() {
+    gl::RenderState state;
+    state.depthFunc = gl::DepthFunc::LessEqual; // the sky is at the far plane, where depth is 1
+    state.depthWrite = false;
+    return state;
+}
+
 void SkyPass::draw(const ShaderSources& sources, const scene::Sky& sky,
                    const scene::CameraState& camera, bool srgb, const SkyAnchor& anchor,
                    TextureCache& textures) {
@@ -69,13 +76,9 @@ void SkyPass::draw(const ShaderSources& sources, const scene::Sky& sky,
     gl::Program::set(sp.boxHalfSize, anchor.boxHalfSize);
     gl::Program::set(sp.srgb, srgb ? 1 : 0);
     bindSky(sky, {sp.zenith, sp.horizon, sp.nadir}, textures);
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE);
     empty_->bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
 }
 
 } // namespace shadelab::render

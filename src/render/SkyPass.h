@@ -10,6 +10,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "gl/Program.h"
+#include "gl/RenderState.h"
 #include "gl/VertexArray.h"
 #include "render/ShaderSources.h"
 #include "render/TextureCache.h"
@@ -37,6 +38,10 @@ public:
     static void bindSky(const scene::Sky& sky, const GradientUniforms& gradient,
                         TextureCache& textures);
 
+    // The state of the pass that draws it (render/Pass.h): tested against the far plane,
+    // writing no depth, so it covers only the pixels no object did.
+    static gl::RenderState renderState();
+    // Draws within a pass begun with renderState().
     void draw(const ShaderSources& sources, const scene::Sky& sky, const scene::CameraState& camera,
               bool srgb, const SkyAnchor& anchor, TextureCache& textures);
 

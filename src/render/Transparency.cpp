@@ -1,6 +1,5 @@
 #include "render/Transparency.h"
 
-#include "gl/Api.h"
 #include "lighting/Parameters.h"
 
 namespace shadelab::render {
@@ -31,29 +30,15 @@ std::string alphaDefines(std::uint8_t alpha, lighting::ModelId model) {
     return text;
 }
 
-BlendedPassState::BlendedPassState() {
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // the fragment is premultiplied (alpha.glsl)
-    glDepthMask(GL_FALSE);
-    glEnable(GL_CULL_FACE);
-}
-
-BlendedPassState::~BlendedPassState() {
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-}
-
-void BlendedPassState::drawBackFaces(bool mirrored) {
-    glFrontFace(mirrored ? GL_CW : GL_CCW);
-    glCullFace(GL_FRONT);
-}
-
-void BlendedPassState::drawFrontFaces(bool mirrored) {
-    glFrontFace(mirrored ? GL_CW : GL_CCW);
-    glCullFace(GL_BACK);
+gl::RenderState blendedState(bool depthTest, bool seamlessCubeMaps, bool mirrored, bool backFaces) {
+    gl::RenderState state;
+    state.depthTest = depthTest;
+    state.depthWrite = false;
+    state.blend = gl::Blend::Premultiplied;
+    state.cull = backFaces ? gl::Cull::Front : gl::Cull::Back;
+    state.frontFace = mirrored ? gl::Winding::Clockwise : gl::Winding::CounterClockwise;
+    state.seamlessCubeMaps = seamlessCubeMaps;
+    return state;
 }
 
 } // namespace shadelab::render

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "gl/RenderState.h"
 #include "lighting/Material.h"
 
 namespace shadelab::render {
@@ -22,19 +23,10 @@ std::uint8_t alphaVariantOf(const lighting::Material& material);
 // transparency; empty for opaque.
 std::string alphaDefines(std::uint8_t alpha, lighting::ModelId model);
 
-// The blended pass's GL state for its lifetime: premultiplied blending, no depth writes (the
-// depth test stays), faces culled as cullFront() says. Restores the opaque state on exit.
-class BlendedPassState {
-public:
-    BlendedPassState();
-    ~BlendedPassState();
-    BlendedPassState(const BlendedPassState&) = delete;
-    BlendedPassState& operator=(const BlendedPassState&) = delete;
-
-    // Back faces first, then front faces, for each object: a closed blended solid shows its
-    // far side through its near one. `mirrored`: the model matrix turns the winding round.
-    void drawBackFaces(bool mirrored);
-    void drawFrontFaces(bool mirrored);
-};
+// The blended pass's state: premultiplied blending, no depth writes (the depth test stays, as
+// the opaque pass had it), and one side of the faces culled. Back faces first, then front
+// faces, for each object: a closed blended solid shows its far side through its near one.
+// `mirrored`: the model matrix turns the winding round.
+gl::RenderState blendedState(bool depthTest, bool seamlessCubeMaps, bool mirrored, bool backFaces);
 
 } // namespace shadelab::render
