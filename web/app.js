@@ -1,6 +1,7 @@
 // The bridge between the page and the engine (shadelab.wasm): start-up, the frame loop, the
-// camera's input, the URL state and the hooks for tests (window.shadelab, window.shadelabReady).
-// The controls themselves are built by page.js from what the engine describes.
+// drawing buffer's size, the URL state and the hooks for tests (window.shadelab,
+// window.shadelabReady). The controls are built by page.js from what the engine describes; the
+// canvas's input is input.js's, the user's files files.js's.
 'use strict';
 
 const canvas = document.getElementById('canvas');
@@ -9,7 +10,13 @@ const fixedSize = /^(\d+)x(\d+)$/.exec(params.get('size') || '');
 
 // false while a change is waiting for its frame; true once a frame of the current state is drawn.
 window.shadelabReady = false;
-const engine = {call: null, dirty: true, held: 0, last: 0, frameTimes: [], waiters: []};
+const engine = {
+  call: null, dirty: true, held: 0, last: 0, frameTimes: [], waiters: [], frames: 0,
+  // Frames that keep up (docs/web.md): while something moves, frames are drawn at `scale` of
+  // each side, adjusted so that the time between frames stays under `budgetMs`.
+  movingUntil: 0, wasMoving: false, scale: 0.5, budgetMs: 50, lastMovingAt: 0,
+  state: null, devicePixels: null, file: null, sizeLog: [],
+};
 
 var Module = {
   canvas,
@@ -26,31 +33,62 @@ const api = {
   describe: () => JSON.parse(call('shadelab_describe', {ret: 'string', args: []}, [])),
   apply: (changes) => JSON.parse(call('shadelab_apply', {ret: 'string', args: ['string']}, [JSON.stringify(changes)])),
   open: (name, text) => JSON.parse(call('shadelab_open', {ret: 'string', args: ['string', 'string']}, [name, text])),
+  openPath: (path) => JSON.parse(call('shadelab_open_path', {ret: 'string', args: ['string']}, [path])),
+  builtinCopy: (relative, to) => call('shadelab_builtin_copy', {ret: 'number', args: ['string', 'string']}, [relative, to]) === 1,
   sceneJson: () => call('shadelab_scene_json', {ret: 'string', args: []}, []),
   resize: (w, h) => call('shadelab_resize', {ret: null, args: ['number', 'number']}, [w, h]),
-  frame: (dt) => call('shadelab_frame', {ret: 'string', args: ['number']}, [dt]),
+  frame: (dt, scale) => call('shadelab_frame', {ret: 'string', args: ['number', 'number']}, [dt, scale]),
+  drawnSize: () => {
+    const packed = call('shadelab_drawn_size', {ret: 'number', args: []}, []);
+    return [Math.floor(packed / 65536), packed % 65536];
+  },
   pixels: () => call('shadelab_pixels', {ret: 'number', args: []}, []),
   camera: (what, a, b) => call('shadelab_camera', {ret: null, args: ['number', 'number', 'number']}, [what, a, b]),
   pick: (x, y) => JSON.parse(call('shadelab_pick', {ret: 'string', args: ['number', 'number']}, [x, y])),
 };
 
-// The drawing buffer's size: size=WxH exactly, else the canvas's CSS box.
+// The drawing buffer: size=WxH exactly, else the canvas's content box in device pixels, so
+// that one pixel of the picture is one pixel of the screen at any devicePixelRatio.
 function bufferSize() {
   if (fixedSize) return [Number(fixedSize[1]), Number(fixedSize[2])];
-  const box = canvas.getBoundingClientRect();
-  return [Math.max(1, Math.round(box.width)), Math.max(1, Math.round(box.height))];
+  if (engine.devicePixels) return engine.devicePixels;
+  const ratio = window.devicePixelRatio || 1;
+  return [Math.max(1, Math.round(canvas.clientWidth * ratio)),
+          Math.max(1, Math.round(canvas.clientHeight * ratio))];
 }
 
 function fitCanvas() {
+  if (fixedSize) {
+    // W x H device pixels: W / devicePixelRatio CSS pixels. Custom properties, because
+    // emscripten's GLFW clears the canvas's inline width and height when it resizes it.
+    const ratio = window.devicePixelRatio || 1;
+    canvas.classList.add('fixed');
+    canvas.style.setProperty('--fixed-width', `${Number(fixedSize[1]) / ratio}px`);
+    canvas.style.setProperty('--fixed-height', `${Number(fixedSize[2]) / ratio}px`);
+  }
   const [w, h] = bufferSize();
   if (canvas.width !== w || canvas.height !== h) {
     api.resize(w, h);
     changed();
   }
-  if (fixedSize) {
-    canvas.classList.add('fixed');
-    canvas.style.width = w + 'px';
-    canvas.style.height = h + 'px';
+}
+
+// The device-pixel box where the browser reports it (Chrome, Edge, Firefox 93+); the rounded
+// CSS box times devicePixelRatio elsewhere (Safari). A change of ratio (a zoom, a window moved
+// to another screen) changes the box, so the observer sees it too.
+function observeSize() {
+  window.addEventListener('resize', fitCanvas);
+  if (!('ResizeObserver' in window)) return;
+  const observer = new ResizeObserver((entries) => {
+    const entry = entries[entries.length - 1];
+    const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
+    engine.devicePixels = box ? [Math.max(1, box.inlineSize), Math.max(1, box.blockSize)] : null;
+    fitCanvas();
+  });
+  try {
+    observer.observe(canvas, {box: 'device-pixel-content-box'});
+  } catch (error) {
+    observer.observe(canvas, {box: 'content-box'});
   }
 }
 
@@ -60,28 +98,62 @@ function changed() {
   window.shadelabReady = false;
 }
 
+// A continuous change (a drag, the wheel, a slider held): cheap frames until it rests.
+function moving() {
+  engine.movingUntil = performance.now() + 200;
+  changed();
+}
+
+const playingAnimation = () => engine.state && engine.state.animated && engine.state.playing;
+
+// The next moving frame's scale, from the time between the last two: the share of pixels
+// follows the budget, within a quarter of each side and the full picture.
+function adjustScale(now) {
+  if (engine.wasMoving && engine.lastMovingAt) {
+    const interval = now - engine.lastMovingAt;
+    if (interval > engine.budgetMs) {
+      engine.scale *= Math.sqrt(engine.budgetMs / interval);
+    } else if (interval < 0.6 * engine.budgetMs) {
+      engine.scale *= 1.1;
+    }
+    engine.scale = Math.min(1, Math.max(0.25, engine.scale));
+  }
+  engine.lastMovingAt = now;
+}
+
 function loop(now) {
-  const dt = engine.last ? Math.min((now - engine.last) / 1000, 0.1) : 0;
+  const dt = engine.last ? Math.min((now - engine.last) / 1000, 0.5) : 0;
   engine.last = now;
-  if (engine.dirty || engine.held > 0 || engine.continuous) {
+  const isMoving = now < engine.movingUntil || engine.held > 0 || playingAnimation();
+  // The first frame at rest after moving is the full picture.
+  if (engine.wasMoving && !isMoving) engine.dirty = true;
+  if (engine.dirty || isMoving || engine.continuous) {
+    if (isMoving && !engine.continuous) adjustScale(now);
+    const scale = isMoving && !engine.continuous ? engine.scale : 1;
     const t0 = performance.now();
-    const failure = api.frame(dt);
+    const failure = api.frame(dt, scale);
     // Measuring: a one-pixel read waits for the GPU (here the GPU process's SwiftShader),
     // so the call's time is the frame's whole cost, not only its submission.
     if (engine.continuous) engine.gl.readPixels(0, 0, 1, 1, engine.gl.RGBA, engine.gl.UNSIGNED_BYTE, engine.pixel);
     if (failure && failure !== engine.failure) page.showError(failure);
     engine.failure = failure;
-    engine.frameTimes.push({at: now, cpu: performance.now() - t0});
+    engine.frames += 1;
+    engine.drawn = api.drawnSize();
+    engine.frameTimes.push({at: now, cpu: performance.now() - t0, size: engine.drawn});
     if (engine.frameTimes.length > 600) engine.frameTimes.shift();
+    if (engine.sizeLog.length < 1000) engine.sizeLog.push(engine.drawn);
     engine.dirty = false;
-    window.shadelabReady = true;
-    const waiting = engine.waiters.splice(0);
-    waiting.forEach((resolve) => resolve());
+    if (playingAnimation()) page.clockTick();
+    window.shadelabReady = !isMoving || playingAnimation();
+    if (window.shadelabReady) engine.waiters.splice(0).forEach((resolve) => resolve());
   }
+  if (!isMoving) engine.lastMovingAt = 0;
+  engine.wasMoving = isMoving;
   requestAnimationFrame(loop);
 }
 
-// Resolves once a frame of the state as it is now has been drawn.
+// Resolves once a frame of the state as it is now has been drawn (the full picture, unless an
+// animation plays).
 function drawn() {
   if (window.shadelabReady) return Promise.resolve();
   return new Promise((resolve) => engine.waiters.push(resolve));
@@ -90,13 +162,18 @@ function drawn() {
 // The URL follows the state, so a link restores it (a teacher's slide).
 function writeUrl(state) {
   const q = new URLSearchParams();
-  // A file opened from disk has no address to link to; the link then names no scene.
+  // A file opened from disk has no address to link to: the link names it, to be opened again.
   if (!state.scene.startsWith('/')) q.set('scene', state.scene);
+  else if (engine.file) q.set('file', engine.file);
   if (state.model) q.set('model', state.model);
   if (state.shading) q.set('shading', state.shading);
   if (state.preset) q.set('preset', '1');
   if (state.lod) q.set('lod', '1');
   if (!state.maps) q.set('maps', '0');
+  // Paused, the moment shown; while playing, the time runs on and a link starts from 0.
+  if (state.animated && !state.playing) q.set('t', String(Math.round(state.time * 100) / 100));
+  if (state.animated && !state.playing) q.set('play', '0');
+  if (state.speed !== 1) q.set('speed', String(state.speed));
   if (fixedSize) q.set('size', fixedSize[0]);
   history.replaceState(null, '', '?' + q.toString().replace(/%2F/g, '/'));
 }
@@ -109,6 +186,9 @@ function readUrl() {
   if (params.get('preset')) changes.preset = params.get('preset') === '1';
   if (params.get('lod')) changes.lod = params.get('lod') === '1';
   if (params.get('maps')) changes.maps = params.get('maps') === '1';
+  if (params.get('t')) changes.time = Number(params.get('t'));
+  if (params.get('play')) changes.playing = params.get('play') !== '0';
+  if (params.get('speed')) changes.speed = Number(params.get('speed'));
   return changes;
 }
 
@@ -116,9 +196,16 @@ function readUrl() {
 function applyChanges(changes) {
   const result = api.apply(changes);
   if (result.error) throw new Error(result.error);
+  adopted(result);
+  return result;
+}
+
+// A new state from the engine (a change, or a file opened): the loop and the URL follow it.
+function adopted(result) {
+  if (!result.state.scene.startsWith('/')) engine.file = null;
+  engine.state = result.state;
   changed();
   writeUrl(result.state);
-  return result;
 }
 
 function start() {
@@ -136,6 +223,7 @@ function start() {
   } catch (error) {
     page.showError(error.message);
     description = api.describe();
+    engine.state = description.state;
   }
   const gl = canvas.getContext('webgl2');
   const unmasked = gl && gl.getExtension('WEBGL_debug_renderer_info');
@@ -143,59 +231,16 @@ function start() {
   engine.pixel = new Uint8Array(4);
   engine.renderer = !gl ? 'no WebGL2'
     : gl.getParameter(gl.VERSION) + ', ' + gl.getParameter(unmasked ? unmasked.UNMASKED_RENDERER_WEBGL : gl.RENDERER);
-  page.build(description, {apply: applyChanges, api, changed, engine});
-  window.addEventListener('resize', fitCanvas);
-  installInput();
+  const context = {apply: applyChanges, adopted, api, changed, moving, engine};
+  page.build(description, context);
+  files.install(context);
+  input.install(context);
+  observeSize();
   requestAnimationFrame(loop);
-  document.getElementById('status').textContent = 'ready';
+  const status = document.getElementById('status');
+  status.textContent = params.get('file') && !params.get('scene')
+    ? `ready: ${params.get('file')} was opened from disk; open it again to see it` : 'ready';
   window.shadelab = testHooks();
-}
-
-// Mouse and keyboard on the canvas: the viewer's camera and keys (viewer/KeyBindings.cpp).
-function installInput() {
-  let dragging = null;
-  let moved = false;
-  canvas.addEventListener('pointerdown', (e) => {
-    dragging = {x: e.clientX, y: e.clientY, button: e.button};
-    moved = false;
-    canvas.setPointerCapture(e.pointerId);
-    canvas.focus();
-  });
-  canvas.addEventListener('pointermove', (e) => {
-    if (!dragging) return;
-    const dx = e.clientX - dragging.x, dy = e.clientY - dragging.y;
-    if (dx === 0 && dy === 0) return;
-    moved = moved || Math.abs(dx) + Math.abs(dy) > 2;
-    api.camera(dragging.button === 1 ? 2 : 0, dx, dy);
-    dragging.x = e.clientX;
-    dragging.y = e.clientY;
-    changed();
-  });
-  canvas.addEventListener('pointerup', (e) => {
-    if (dragging && !moved && e.button === 0) page.pickAt(e);
-    dragging = null;
-  });
-  canvas.addEventListener('wheel', (e) => {
-    e.preventDefault();
-    api.camera(1, e.deltaY < 0 ? 1 : -1, 0);
-    changed();
-  }, {passive: false});
-  const moves = {KeyW: 0, KeyS: 1, KeyA: 2, KeyD: 3, KeyQ: 4, KeyE: 5};
-  const down = new Set();
-  const hold = (e, pressed) => {
-    if (!(e.code in moves)) return false;
-    if (pressed === down.has(e.code)) return true;
-    pressed ? down.add(e.code) : down.delete(e.code);
-    engine.held = down.size;
-    api.camera(3, moves[e.code], pressed ? 1 : 0);
-    changed();
-    return true;
-  };
-  canvas.addEventListener('keydown', (e) => {
-    if (hold(e, true) || page.key(e)) e.preventDefault();
-  });
-  canvas.addEventListener('keyup', (e) => hold(e, false));
-  canvas.addEventListener('blur', () => [...down].forEach((code) => hold({code}, false)));
 }
 
 // For any test tool: the state, changes that resolve once drawn, and the canvas's pixels.
@@ -208,7 +253,7 @@ function testHooks() {
       await drawn();
       return result;
     },
-    // RGBA, row 0 at the top, of a frame drawn now: exactly what the canvas shows.
+    // RGBA, row 0 at the top, of a full frame drawn now: exactly what the canvas then shows.
     pixels: () => {
       const pointer = api.pixels();
       return Array.from(Module.HEAPU8.subarray(pointer, pointer + canvas.width * canvas.height * 4));
@@ -222,6 +267,12 @@ function testHooks() {
     },
     sceneJson: () => api.sceneJson(),
     drawn,
+    // Frames drawn since the page started, and the size the last was drawn at.
+    frames: () => engine.frames,
+    drawnSize: () => engine.drawn,
+    buffer: () => [canvas.width, canvas.height],
+    // The sizes frames were drawn at since the last call.
+    measureSizes: () => engine.sizeLog.splice(0),
     // Frame times of `frames` continuous frames: rAF intervals and the engine's own calls.
     measure: async (frames) => {
       engine.frameTimes = [];

@@ -14,6 +14,13 @@ const page = (() => {
     box.hidden = !message;
   }
 
+  // What the page did for the user that they should know (a built-in image used instead of a
+  // missing one); not an error.
+  function showNote(message) {
+    $('note').textContent = message || '';
+    $('note').hidden = !message;
+  }
+
   // Runs a change; a failure shows its one line and leaves the state as it was.
   function attempt(changes) {
     try {
@@ -47,7 +54,10 @@ const page = (() => {
     input.min = 0;
     input.max = 1000;
     input.value = slider.toPosition(p, value);
-    input.addEventListener('input', () => onInput(slider.toValue(p, Number(input.value))));
+    input.addEventListener('input', () => {
+      ctx.moving();
+      onInput(slider.toValue(p, Number(input.value)));
+    });
     return input;
   }
 
@@ -141,7 +151,18 @@ const page = (() => {
   // Shows `result`'s state in every control (after a change from a key, the URL or a test).
   function refresh(result) {
     const state = result.state;
-    $('scene').value = state.scene.startsWith('/') ? '' : state.scene;
+    // A file opened from disk joins the list under its own name.
+    const own = $('scene').querySelector('option[data-opened]');
+    if (state.scene.startsWith('/')) {
+      const option = own || new Option('', '');
+      option.dataset.opened = '1';
+      option.value = state.scene;
+      option.textContent = `${ctx.engine.file || state.scene.split('/').pop()} (opened)`;
+      if (!own) $('scene').prepend(option);
+    } else if (own) {
+      own.remove();
+    }
+    $('scene').value = state.scene;
     $('model').value = state.model || '';
     $('shading').value = state.shading || '';
     $('preset').checked = state.preset;
@@ -154,7 +175,33 @@ const page = (() => {
     $('exposure-value').textContent = Number(state.exposure).toFixed(2) + ' EV';
     buildParameters(state);
     buildLight(state);
+    refreshClock(state);
   }
+
+  // The time row: play or pause, the scene time, the speed; only for a scene that moves.
+  function refreshClock(state) {
+    for (const id of ['play', 'time', 'speed']) $(id).disabled = !state.animated;
+    $('play').textContent = state.playing ? 'pause' : 'play';
+    $('play').setAttribute('aria-pressed', String(!state.playing));
+    $('speed').value = String(state.speed);
+    showTime(state.time);
+  }
+  function showTime(seconds) {
+    $('time').max = Math.max(60, Math.ceil(seconds));
+    $('time').value = seconds;
+    $('time-value').textContent = seconds.toFixed(2) + ' s';
+  }
+  // While an animation plays: the row follows the clock, four times a second.
+  let lastTick = 0;
+  function clockTick() {
+    const now = performance.now();
+    if (now - lastTick < 250) return;
+    lastTick = now;
+    showTime(ctx.api.describe().state.time);
+  }
+
+  // Downloads are named after the scene shown: a built-in's name, or the file's stem.
+  const downloadStem = () => (ctx.engine.file || $('scene').value || 'scene').replace(/\.[^.]*$/, '');
 
   function download(name, blob) {
     const a = document.createElement('a');
@@ -172,15 +219,19 @@ const page = (() => {
       return result;
     }
     showError('');
-    ctx.changed();
+    ctx.engine.file = name;
+    ctx.adopted(result);
     refresh(result);
     return result;
   }
 
   function pickAt(event) {
     const box = $('canvas').getBoundingClientRect();
-    const x = Math.floor((event.clientX - box.left) * $('canvas').width / box.width);
-    const y = Math.floor((event.clientY - box.top) * $('canvas').height / box.height);
+    // The content box, inside the border, holds the picture.
+    const canvas = $('canvas');
+    const left = box.left + canvas.clientLeft, top = box.top + canvas.clientTop;
+    const x = Math.floor((event.clientX - left) * canvas.width / canvas.clientWidth);
+    const y = Math.floor((event.clientY - top) * canvas.height / canvas.clientHeight);
     const hit = ctx.api.pick(x, y);
     $('pick').textContent = hit.error ? hit.error : hit.object === null && hit.index === null
       ? `pixel ${x}, ${y}: nothing (sky or background)`
@@ -199,12 +250,15 @@ const page = (() => {
     }
     const shadings = {KeyF: 'flat', KeyG: 'gouraud', KeyP: 'phong'};
     if (e.code in shadings) return attempt({shading: shadings[e.code]}), true;
-    if (e.code === 'Tab') {
+    // [ and ] switch scenes (the viewer's Tab): the page's Tab moves focus, as everywhere.
+    if (e.code === 'BracketRight' || e.code === 'BracketLeft') {
       const names = description.scenes;
       const now = names.indexOf($('scene').value);
-      attempt({scene: names[(now + 1) % names.length]});
+      const step = e.code === 'BracketRight' ? 1 : names.length - 1;
+      attempt({scene: names[now < 0 ? 0 : (now + step) % names.length]});
       return true;
     }
+    if (e.code === 'Space') return togglePlay(), true;
     if (e.code === 'KeyL') return attempt({flashlight: true}), true;
     if (e.code === 'KeyK') return attempt({skyAnchor: true}), true;
     if (e.code === 'KeyN') return attempt({maps: !$('maps').checked}), true;
@@ -213,6 +267,14 @@ const page = (() => {
     }
     if (e.code === 'KeyO') return ctx.api.camera(4, 0, 0), ctx.changed(), true;
     return false;
+  }
+
+  function togglePlay() {
+    const state = ctx.api.describe().state;
+    // A pause lands on a hundredth of a second, the moment the URL then names exactly.
+    if (state.animated) {
+      attempt(state.playing ? {playing: false, time: Math.round(state.time * 100) / 100} : {playing: true});
+    }
   }
 
   function build(first, context) {
@@ -234,21 +296,22 @@ const page = (() => {
     $('exposure').addEventListener('input', () => attempt({exposure: Number($('exposure').value)}));
     $('save-png').addEventListener('click', () => {
       ctx.api.frame(0); // drawn in this task, so the canvas still holds it for toBlob
-      $('canvas').toBlob((blob) => download(($('scene').value || 'scene') + '.png', blob));
+      $('canvas').toBlob((blob) => download(downloadStem() + '.png', blob));
     });
     $('save-scene').addEventListener('click', () => {
-      download(($('scene').value || 'scene') + '.json',
-               new Blob([ctx.api.sceneJson()], {type: 'application/json'}));
+      download(downloadStem() + '.json', new Blob([ctx.api.sceneJson()], {type: 'application/json'}));
     });
-    $('open').addEventListener('change', async () => {
-      const file = $('open').files[0];
-      if (file) openText(file.name, await file.text());
-      $('open').value = '';
+    $('play').addEventListener('click', togglePlay);
+    $('time').addEventListener('input', () => {
+      ctx.moving();
+      attempt({time: Number($('time').value)});
     });
+    [0.25, 0.5, 1, 2, 4].forEach((v) => $('speed').append(new Option(`${v}×`, String(v))));
+    $('speed').addEventListener('change', () => attempt({speed: Number($('speed').value)}));
     $('theme').addEventListener('click', () => document.documentElement.classList.toggle('light'));
     $('info').textContent = 'WebGL2: ' + ctx.engine.renderer;
     refresh(first);
   }
 
-  return {build, refresh, showError, openText, pickAt, key};
+  return {build, refresh, showError, showNote, openText, pickAt, key, clockTick};
 })();

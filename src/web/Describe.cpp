@@ -107,6 +107,29 @@ std::string modelNames() {
     return names;
 }
 
+// "time" (seconds, >= 0), "playing" (bool), "speed" (0 < speed <= 16).
+void applyClock(Clock& clock, const json& changes) {
+    if (changes.contains("time")) {
+        const double t = changes["time"].get<double>();
+        if (!(t >= 0.0 && t < 1e6)) {
+            throw std::invalid_argument("time: " + std::to_string(t) +
+                                        " is out of range; seconds from 0");
+        }
+        clock.time = t;
+    }
+    if (changes.contains("speed")) {
+        const double speed = changes["speed"].get<double>();
+        if (!(speed > 0.0 && speed <= 16.0)) {
+            throw std::invalid_argument("speed: " + std::to_string(speed) +
+                                        " is out of range; more than 0, at most 16");
+        }
+        clock.speed = speed;
+    }
+    if (changes.contains("playing")) {
+        clock.playing = changes["playing"].get<bool>();
+    }
+}
+
 } // namespace
 
 json describe(WebSession& session) {
@@ -146,6 +169,10 @@ json describe(WebSession& session) {
         // The sky's light: null where the scene has no sky to light with.
         {"environmentLight",
          session.scene().sky ? json(session.scene().environmentLightOn()) : json(nullptr)},
+        {"animated", session.animated()},
+        {"time", session.clock().time},
+        {"playing", session.clock().playing},
+        {"speed", session.clock().speed},
     };
     return {{"scenes", scenes},
             {"models", models},
@@ -226,6 +253,7 @@ void apply(WebSession& session, const json& changes) {
     if (changes.value("skyAnchor", false)) {
         session.toggleSkyAnchor();
     }
+    applyClock(session.clock(), changes);
 }
 
 json pickJson(WebSession& session, int x, int y) {

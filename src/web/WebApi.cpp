@@ -1,10 +1,13 @@
 // The functions the page calls (web/app.js, through emscripten's ccall). State travels as
 // JSON text both ways; a returned string lives until the next call that returns one.
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <emscripten/emscripten.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +15,7 @@
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
+#include "scene/loader/AssetReader.h"
 #include "web/Describe.h"
 #include "web/WebSession.h"
 
@@ -80,6 +84,32 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_open(const char* name, const char* tex
     return shadelab_describe();
 }
 
+// A file the page wrote into the memory file system with the others the user gave (docs/web.md,
+// The user's files): a scene file, or an OBJ or glTF model, which gets a default scene.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_open_path(const char* path) {
+    const std::string file(path);
+    const std::string extension = file.substr(std::min(file.size(), file.rfind('.') + 1));
+    const bool model = extension == "obj" || extension == "gltf" || extension == "glb" ||
+                       extension == "OBJ" || extension == "GLTF" || extension == "GLB";
+    if (const auto failure = model ? session()->loadModel(file) : session()->load(file)) {
+        return errorReply(*failure);
+    }
+    return shadelab_describe();
+}
+
+// Copies the built-in file `relative` (a path under scenes/, "textures/bricks.png") to
+// `destination`: for a scene opened from disk without a file it names. 0: no such built-in.
+EMSCRIPTEN_KEEPALIVE int shadelab_builtin_copy(const char* relative, const char* destination) {
+    const std::vector<std::uint8_t>* bytes = shadelab::scene::loader::embeddedAsset(relative);
+    if (bytes == nullptr) {
+        return 0;
+    }
+    std::ofstream out(destination, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes->data()),
+              static_cast<std::streamsize>(bytes->size()));
+    return out ? 1 : 0;
+}
+
 // The scene as a self-contained format-1 file, like the viewer's Ctrl+S.
 EMSCRIPTEN_KEEPALIVE const char* shadelab_scene_json() {
     WebSession& s = *session();
@@ -90,10 +120,11 @@ EMSCRIPTEN_KEEPALIVE void shadelab_resize(int width, int height) {
     session()->resize(width, height);
 }
 
-// Draws a frame; "" or the error (a shader that does not compile, say) in one line.
-EMSCRIPTEN_KEEPALIVE const char* shadelab_frame(double dtSeconds) {
+// Draws a frame, at `scale` of the canvas's sides while moving (1 at rest); "" or the error
+// (a shader that does not compile, say) in one line.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_frame(double dtSeconds, double scale) {
     try {
-        session()->frame(dtSeconds);
+        session()->frame(dtSeconds, scale);
         return reply("");
     } catch (const std::exception& error) {
         return reply(error.what());
@@ -103,9 +134,14 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_frame(double dtSeconds) {
 // Draws a frame and returns its RGBA pixels, row 0 at the top (width * height * 4 bytes).
 EMSCRIPTEN_KEEPALIVE const unsigned char* shadelab_pixels() {
     static shadelab::io::Image image;
-    shadelab_frame(0.0);
+    shadelab_frame(0.0, 1.0);
     image = session()->readBack();
     return image.bytes().data();
+}
+
+// The size the last frame was drawn at, as width * 65536 + height.
+EMSCRIPTEN_KEEPALIVE int shadelab_drawn_size() {
+    return session()->drawnWidth() * 65536 + session()->drawnHeight();
 }
 
 // The camera: drag (dx, dy), scroll (offset), pan (dx, dy), hold (move 0-5, 1/0), orbit.

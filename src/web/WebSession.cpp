@@ -2,6 +2,7 @@
 
 #include "gl/Api.h"
 #include "scene/SceneLoader.h"
+#include "web/ModelScene.h"
 #include "web/ParameterTable.h"
 
 namespace shadelab::web {
@@ -27,9 +28,23 @@ std::optional<std::string> WebSession::load(const std::string& pathOrName) {
     }
 }
 
+std::optional<std::string> WebSession::loadModel(const std::string& path) {
+    try {
+        adopt(std::make_unique<scene::Scene>(loadModelScene(path)), path);
+        return std::nullopt;
+    } catch (const std::exception& error) {
+        return std::string(error.what());
+    }
+}
+
 void WebSession::adopt(std::unique_ptr<scene::Scene> next, const std::string& name) {
     scene_ = std::move(next);
     sceneName_ = name;
+    animated_ = false;
+    for (const scene::Object& object : scene_->objects) {
+        animated_ = animated_ || object.transform.isDynamic();
+    }
+    clock_.time = 0.0;
     loadedObjects_.clear();
     for (const scene::Object& object : scene_->objects) {
         loadedObjects_.push_back(object.material);
@@ -176,9 +191,24 @@ void WebSession::resize(int width, int height) {
     target_.resize(width, height);
 }
 
-void WebSession::frame(double dtSeconds) {
+void WebSession::frame(double dtSeconds, double scale) {
     controller_.update(dtSeconds, scene_->camera);
-    renderer_->render(*scene_, target_);
+    if (animated_ && clock_.playing) {
+        clock_.time += dtSeconds * clock_.speed;
+    }
+    if (animated_) {
+        // The lights carried by moving objects (a firefly, the sun) go with them.
+        scene_->placeAttachedLights(scene_->worldMatrices(clock_.time));
+    }
+    if (scale < 1.0) {
+        moving_.render(*renderer_, *scene_, target_, clock_.time, scale);
+        drawnWidth_ = moving_.width();
+        drawnHeight_ = moving_.height();
+        return;
+    }
+    renderer_->render(*scene_, target_, clock_.time);
+    drawnWidth_ = target_.width();
+    drawnHeight_ = target_.height();
 }
 
 std::optional<render::PickHit> WebSession::pick(int x, int y) {
@@ -186,7 +216,7 @@ std::optional<render::PickHit> WebSession::pick(int x, int y) {
         pick_ = std::make_unique<render::PickPass>(renderer_->meshes());
     }
     const scene::ImageSize size{target_.width(), target_.height()};
-    pick_->draw(*scene_, scene::frameOf(*scene_, size.aspectRatio(), 0.0), size);
+    pick_->draw(*scene_, scene::frameOf(*scene_, size.aspectRatio(), clock_.time), size);
     const std::optional<render::PickHit> hit = pick_->at(x, y);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return hit;

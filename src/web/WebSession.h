@@ -18,8 +18,17 @@
 #include "render/Renderer.h"
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
+#include "web/MovingFrame.h"
 
 namespace shadelab::web {
+
+// Scene time (docs/web.md, Time): it runs while playing, in a scene whose transforms move,
+// at `speed` times real time.
+struct Clock {
+    double time = 0.0; // seconds
+    bool playing = true;
+    double speed = 1.0;
+};
 
 struct Choices {
     std::optional<lighting::ModelId> model; // empty: each object's own
@@ -35,6 +44,8 @@ public:
     // A built-in scene's name or a file in the page's memory file system. On an error the
     // last good scene stays, and the loader's one-line message is returned.
     std::optional<std::string> load(const std::string& pathOrName);
+    // An OBJ or glTF file alone: placed in a default scene (ModelScene.h), the camera framing it.
+    std::optional<std::string> loadModel(const std::string& path);
     // Replaces the choices; the materials are rebuilt from the scene as loaded.
     void choose(const Choices& choices);
     const Choices& choices() const { return choices_; }
@@ -56,7 +67,16 @@ public:
 
     viewer::CameraController& camera() { return controller_; }
     void resize(int width, int height);
-    void frame(double dtSeconds);
+    // Advances the clock by dt, then draws. `scale` < 1 is a moving frame: that share of each
+    // side, with level of detail, stretched over the canvas (MovingFrame.h); 1 is the full
+    // picture, what `shadelab render` draws.
+    void frame(double dtSeconds, double scale = 1.0);
+    // The size the last frame was drawn at.
+    int drawnWidth() const { return drawnWidth_; }
+    int drawnHeight() const { return drawnHeight_; }
+    Clock& clock() { return clock_; }
+    // Whether some object's transform changes with time (a spin step, a Bezier path).
+    bool animated() const { return animated_; }
     io::Image readBack() const { return target_.readBack(); }
     std::optional<render::PickHit> pick(int x, int y);
 
@@ -79,6 +99,10 @@ private:
     Choices choices_;
     viewer::CameraController controller_;
     std::unique_ptr<render::PickPass> pick_;
+    Clock clock_;
+    bool animated_ = false;
+    MovingFrame moving_;
+    int drawnWidth_ = 0, drawnHeight_ = 0;
 };
 
 } // namespace shadelab::web

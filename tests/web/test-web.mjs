@@ -5,6 +5,7 @@
 import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {resolve, join} from 'node:path';
 import puppeteer from 'puppeteer-core';
+import {pageTests} from './page-tests.mjs';
 import {serve, readPng, compareInterior, brightness, distinctColours, coveredShare, median} from './support.mjs';
 
 const [webDir, nativeDir, shotDir = ''] = process.argv.slice(2).map((p) => p && resolve(p));
@@ -21,7 +22,7 @@ const browser = await puppeteer.launch({
   headless: true,
   userDataDir: join(process.env.TMPDIR || '/tmp', `shadelab-chromium-${process.pid}`),
   args: ['--headless=new', '--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader',
-         '--enable-unsafe-swiftshader', '--disable-background-networking',
+         '--enable-unsafe-swiftshader', '--disable-background-networking', '--force-color-profile=srgb',
          '--disable-component-update', '--disable-sync', '--no-first-run'],
 });
 const server = await serve(webDir);
@@ -254,6 +255,9 @@ try {
                 `${median(t.frame).toFixed(2)} ms to draw one (until its pixels are there)`);
   }
   await linked.close();
+
+  // The page as a user sees it: tests/web/page-tests.mjs.
+  await pageTests({browser, server, nativeDir, shotDir, check, messages});
 
   const unexpected = messages.filter((m) => !/GPU stall due to ReadPixels/.test(m));
   check(unexpected.length === 0, `no console error or warning${unexpected.length ? ': ' + unexpected.join(' | ') : ''}`);
