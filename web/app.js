@@ -82,7 +82,12 @@ function observeSize() {
   const observer = new ResizeObserver((entries) => {
     const entry = entries[entries.length - 1];
     const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
-    engine.devicePixels = box ? [Math.max(1, box.inlineSize), Math.max(1, box.blockSize)] : null;
+    const ratio = window.devicePixelRatio || 1;
+    // Trusted where it agrees with the CSS box times the ratio, up to the snapping of the
+    // edges: an emulated ratio (a browser's device mode) leaves it at the screen's own.
+    const agrees = box && Math.abs(box.inlineSize - canvas.clientWidth * ratio) <= 2 &&
+                   Math.abs(box.blockSize - canvas.clientHeight * ratio) <= 2;
+    engine.devicePixels = agrees ? [Math.max(1, box.inlineSize), Math.max(1, box.blockSize)] : null;
     fitCanvas();
   });
   try {
@@ -116,7 +121,10 @@ function adjustScale(now) {
     } else if (interval < 0.6 * engine.budgetMs) {
       engine.scale *= 1.1;
     }
-    engine.scale = Math.min(1, Math.max(0.25, engine.scale));
+    // An animation that only plays keeps at least half of each side: nothing is held still
+    // to look at, so it is watched, not steered.
+    const floor = now < engine.movingUntil || engine.held > 0 ? 0.25 : 0.5;
+    engine.scale = Math.min(1, Math.max(floor, engine.scale));
   }
   engine.lastMovingAt = now;
 }

@@ -71,7 +71,7 @@ const files = (() => {
     } catch (error) {
       return []; // the loader names the line
     }
-    const notes = [];
+    const notes = [], builtins = [];
     for (const named of new Set(namedPaths(scene))) {
       const relative = normalise(parentOf(scenePath).slice(root.length + 1) + '/' + named);
       if (relative === null) continue; // outside the files given: the loader refuses it
@@ -80,9 +80,12 @@ const files = (() => {
       const same = given.filter((g) => baseName(g.path) === baseName(named));
       if (same.length === 1) {
         write(target, same[0].bytes);
-      } else if (ctx.api.builtinCopy(normalise(named), target)) {
-        notes.push(`${named}: not among the files opened, so the built-in ${normalise(named)} is drawn`);
+      } else if (Module.FS.mkdirTree(parentOf(target)), ctx.api.builtinCopy(normalise(named), target)) {
+        builtins.push(normalise(named));
       }
+    }
+    if (builtins.length) {
+      notes.push(`not among the files opened, so the page's built-in files are drawn: ${builtins.join(', ')}`);
     }
     return notes;
   }

@@ -114,5 +114,12 @@ const input = (() => {
     canvas.addEventListener('blur', () => [...held].forEach((code) => hold({code}, false)));
   }
 
+  // Emscripten's GLFW cancels every Tab and Backspace on the window, in the capture phase,
+  // which would trap the focus in the page. Registered before it (this script runs before the
+  // engine's), this listener keeps both keys from it, so Tab does what it does on any page.
+  window.addEventListener('keydown', (e) => {
+    if (e.code === 'Tab' || e.code === 'Backspace') e.stopImmediatePropagation();
+  }, true);
+
   return {install};
 })();

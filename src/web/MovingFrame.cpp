@@ -31,6 +31,7 @@ void MovingFrame::render(render::Renderer& renderer, const scene::Scene& scene,
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &source);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(source));
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glDisable(GL_SCISSOR_TEST); // a blit is clipped by the scissor box
     glBlitFramebuffer(0, 0, w, h, 0, 0, window.width(), window.height(), GL_COLOR_BUFFER_BIT,
                       GL_LINEAR);
     window.bind();

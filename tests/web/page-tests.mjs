@@ -128,6 +128,7 @@ export async function pageTests({browser, server, nativeDir, shotDir, check, mes
 
     // 7. Keyboard: Tab and Shift+Tab leave the canvas, Esc too, ] switches the scene, the
     // focus ring shows, the hint says so.
+    await page.bringToFront(); // Tab moves focus only in the page that has the window's
     await page.focus('#canvas');
     const ring = await page.$eval('#canvas', (e) => [getComputedStyle(e).outlineStyle, parseFloat(getComputedStyle(e).outlineWidth)]);
     await page.keyboard.press('Tab');
