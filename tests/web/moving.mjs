@@ -41,7 +41,9 @@ if (process.argv[1] && import.meta.url.endsWith(process.argv[1].split('/').pop()
     await page.setViewport({width: 1366, height: 768});
     await page.goto(`${server.url}?scene=${scene}`);
     await page.waitForFunction(() => window.shadelabReady === true && window.shadelab, {timeout: 60000});
-    const m = await movingFrames(page, 3000);
+    await movingFrames(page, 1500); // first moving frames build the coarser meshes and programs
+    await page.evaluate(() => window.shadelab.drawn());
+    const m = await movingFrames(page, 4000);
     console.log(`${scene}: median ${median(m.intervals).toFixed(1)} ms between moving frames (${m.intervals.length}), buffer ${m.buffer.join('x')}` +
                 (m.sizes.length ? `, drawn at ${m.sizes[Math.floor(m.sizes.length / 2)].join('x')}` : ''));
     await page.close();
