@@ -197,6 +197,8 @@ export async function pageTests({browser, server, nativeDir, shotDir, check, mes
   // Frames that keep up: the median moving frame at the default laptop layout.
   for (const scene of ['four-spheres', 'forest', 'materials']) {
     const page = await open(`?scene=${scene}`, {width: 1366, height: 768});
+    await movingFrames(page, 1000); // the first moving frames build the coarser meshes
+    await page.evaluate(() => window.shadelab.drawn());
     const m = await movingFrames(page, 2500);
     console.log(`moving ${scene} at 1366x768: median ${median(m.intervals).toFixed(1)} ms between frames over ${m.intervals.length}, ` +
                 `drawn at ${m.sizes.length ? m.sizes[Math.floor(m.sizes.length / 2)].join('x') : '?'} of ${m.buffer.join('x')}`);
