@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The two commands of the quick start are `make run` and `make test`.
 # Each installs what is missing, builds what it needs, and then renders or tests: `make run`
 # builds only the shadelab binary (the first picture comes sooner), `make test` everything.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Writes each file of INPUTS into OUTPUT as an entry {"stem", R"(contents)"} of a C++
 # initializer list, so text files (scenes, GLSL) can be compiled into the binary.
 # A raw-string delimiter that no file contains keeps the contents verbatim.

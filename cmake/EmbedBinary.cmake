@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Writes each file of INPUTS (paths under BASE) into OUTPUT as a byte array and an entry
 # {"relative/path", bytes, size} of the table `embeddedAssets[]`, so images can be compiled
 # into the binary next to the built-in scenes that use them.

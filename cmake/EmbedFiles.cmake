@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # shadelab_embed(TARGET OUTPUT INC [BINARY BASE DIR] COMMENT TEXT FILES ...): compiles FILES
 # into TARGET as the entries of INC, made again whenever one of them changes; the target
 # includes INC from its own binary folder. Text files go through cmake/Embed.cmake as

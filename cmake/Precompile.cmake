@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Precompiled headers for the heaviest third-party headers, where many files of one target
 # include them: nlohmann-json and GLM in the scene library (every loader file reaches json
 # through Validator.h). A fresh build then parses them once instead of once per file: a loader

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The browser build (make web): the shared engine compiled by Debian's emscripten for WebGL2.
 # Included from the top-level CMakeLists.txt when emcmake configures, in place of the
 # pkg-config look-ups: emscripten has no pkg-config of its own, and em++ must not search

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The scaling table of docs/performance.md: frame time against object count, optimised and
 # naive in the same run. N small spheres (1 to 10 000) on a grid that fills the view, and the
 # same N with nine in ten behind the camera. Usage: scripts/bench-scaling.sh [build/shadelab]

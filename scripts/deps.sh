@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages that shadelab needs to build, test and run.
 #   scripts/deps.sh        what `make build` and `make test` need
 #   scripts/deps.sh docs   that and graphviz, for `make docs` (the UML diagram) only

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Regenerates docs/gallery.md and its figures in docs/images/ (`make figures`).
 #
 #   scripts/figures.sh [PATH/TO/shadelab]      default: build/shadelab

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # scripts/fuzz.sh [SECONDS]: builds the libFuzzer targets of tests/fuzz with clang (ASan +
 # UBSan) in build-fuzz/, then runs each for SECONDS (default FUZZ_SECONDS or 300), starting
 # from its seed corpus and past findings, with its dictionary. A target is found by name:

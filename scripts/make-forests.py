@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes scenes/forest.json and scenes/forest-night.json: one forest, by day and by night.
 
     scripts/make-forests.py          (rerun after a change here; commit the JSON it writes)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes the glTF 2.0 models of issue 21, all the project's own:
 
   tests/data/gltf-models/

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes the OBJ models with materials and groups of issue 21, all the project's own:
 
   tests/data/obj-models/   test files, each a flat shape in the z = 0 plane facing +z inside

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes tests/data/obj-quirks/ (and the same as seeds tests/fuzz/corpus/obj/quirk-*): small OBJ files, one for each exporter quirk that mainstream
 loaders (tinyobjloader, assimp) read and shadelab must read too (issue 21).
 

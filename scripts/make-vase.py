@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes scenes/models/vase.obj: a fluted vase turned on a lathe, the project's own sample model.
 
     scripts/make-vase.py            (rerun after a change here; commit the OBJ it writes)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Runs every test of a build directory with CTest. The viewer's tests open a real window,
 # so CTest itself runs under one Xvfb server that every test shares.
 set -euo pipefail

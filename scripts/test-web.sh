@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make test-web: native renders and picks from build/shadelab, then the page of build-web/ in
 # headless chromium (tests/web/test-web.mjs) compared with them.
 #   scripts/test-web.sh WEB_DIR NATIVE_BUILD_DIR

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ---- Transparency (docs/lighting.md, "Transparency"; section owner: issue 20 point 2) -------
 // Composed into the fragment stage only, after lighting.glsl, when the material's alphaMode is
 // blend or mask (ShaderVariant::alpha, render/Transparency.h); an opaque material compiles

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Prefilters the sky into the environment maps once per sky (render/EnvironmentMaps.h;
 // docs/lighting.md, "Environment light"). Each texel of one face and level of a cube map gets,
 // for its direction d:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ---- The environment light (docs/lighting.md, "Environment light"; issue 20, point 3) -------
 // Composed after models.glsl and before lighting.glsl, only into programs of a scene whose sky
 // lights it (ShaderVariant::environment): a scene without it compiles what it always did.

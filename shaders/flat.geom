@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Flat shading: one evaluation per triangle, at its centroid, with the geometric face normal,
 // turned to agree with the vertex normals (so a mirroring transform cannot turn it inside out),
 // and then to the eye's side if the eye sees its back.

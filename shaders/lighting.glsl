@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // C = A + sum over lights of att * Li (.) c(L), clamped to [0, 1] (LIGHTING.md).
 // REFLECT and AMBIENT are #defined by the composer to the chosen model's functions.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ---- Maps (docs/lighting.md, "Maps"; section owner: the surfaces work, issue 20) ----------
 // Composed into the fragment stage only, after lighting.glsl, when the material has a map
 // that changes its lighting (ShaderVariant::maps). The C++ twin is lighting/Maps.cpp plus

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The lighting models of LIGHTING.md, one function each: c(L) and the ambient term A.
 // Each mirrors the C++ function of the same name in src/lighting/Models.cpp; the registry
 // (src/lighting/Registry.cpp) names them, and the composer calls the chosen one through

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The output transform that every pixel goes through, surfaces and sky alike (LIGHTING.md):
 // a clamped linear colour, sRGB-encoded where the scene asks for it. Lit surfaces first go
 // through exposure and a tone curve (exposeAndToneMap); with the defaults that is no change.

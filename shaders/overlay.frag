@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's overlay (the selected object's outline, a Bezier curve and its control
 // polygon): one flat colour, unlit, so it reads the same in every scene. Drawn through
 // pick.vert, which places vertices exactly where the surface programs do.

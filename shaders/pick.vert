@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Picking: the same positions as every surface program, transformed the same way, so the
 // pick pass covers exactly the pixels the picture shows.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shadow pass writes depth only; no colour attachment is bound. With SHADOW_MASK a cut-out
 // casts no shadow: the fragment is discarded where the surface's alpha, opacity times the
 // colour texture's alpha (shaders/alpha.glsl), is below the cutoff.

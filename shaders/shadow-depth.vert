@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shadow pass: every shadow-casting object's triangles into one layer of the depth map,
 // from the light's view. Only depth is written. With SHADOW_MASK (a caster whose alphaMode is
 // mask, docs/lighting.md "Transparency") the texture's uvs go on to the fragment stage.

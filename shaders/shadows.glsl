@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shadows (LIGHTING.md, "With shadows"), composed after lighting.glsl in the SHADOWS variant
 // only, so a scene without a shadow-casting light compiles none of this.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sky's colour for the view direction d through each pixel (SCENE_FORMAT.md, Sky).
 // SKY_GRADIENT, SKY_CUBEMAP or SKY_DOME is #defined by the composer.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sky: one triangle that covers the whole viewport, at the far plane (z = w, so depth 1),
 // drawn after the objects with GL_LEQUAL, so only the pixels no object covered pay for it.
 

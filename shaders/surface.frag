@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fragment stage of every shading mode. Only Phong shading evaluates lighting here; with a
 // texture, every mode samples the texel here, per fragment, so the texture stays sharp.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The vertex stage of every shading mode. Positions, normals and tangents go to world space;
 // in Gouraud mode the lighting is evaluated here, once per vertex.
 

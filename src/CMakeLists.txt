@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # One target per layer. Each links only the layers below it, PRIVATE where it can; the
 # `layering` test checks that includes keep to the same rules (docs/architecture.md).
 add_subdirectory(geometry)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -29,3 +30,6 @@ add_test(NAME layering COMMAND ${PROJECT_SOURCE_DIR}/tests/layering/check-layeri
 # The UML diagram of docs/architecture.md names only classes that exist.
 add_test(NAME uml COMMAND ${PROJECT_SOURCE_DIR}/tests/docs/check-uml.sh
                           ${PROJECT_SOURCE_DIR}/docs/uml/core-classes.dot ${PROJECT_SOURCE_DIR}/src)
+
+# Every source file names its licence (scripts/spdx.sh says which files and prints the fix).
+add_test(NAME spdx COMMAND ${PROJECT_SOURCE_DIR}/scripts/spdx.sh ${PROJECT_SOURCE_DIR})

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tools that make the repository's own data: the built-in scenes' textures (`make textures`).
 add_library(shadelab_texture_generator STATIC TextureGenerator.cpp)
 target_include_directories(shadelab_texture_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

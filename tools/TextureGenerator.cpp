@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "TextureGenerator.h"
 
 #include <algorithm>

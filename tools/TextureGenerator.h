@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The images of the built-in scenes (scenes/textures/), made by code rather than taken from
 // any asset pack: tileable value noise, rings, bricks, planets and a sky. Deterministic, so

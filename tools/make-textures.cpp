@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // make-textures DIR: writes every image of the built-in scenes under DIR (scenes/), as
 // `make textures` does. The images are the project's own, made by TextureGenerator.cpp.
 

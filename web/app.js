@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The bridge between the page and the engine (shadelab.wasm): start-up, the frame loop, the
 // camera's input, the URL state and the hooks for tests (window.shadelab, window.shadelabReady).
 // The controls themselves are built by page.js from what the engine describes.

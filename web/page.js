@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The page's HTML controls, built from the engine's description (src/web/Describe.cpp): the
 // scene and model lists and each model's sliders come from the C++ registry, never from a
 // table here. Every change goes through app.js's apply(), which redraws and updates the URL.

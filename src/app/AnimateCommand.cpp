@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab animate [SCENE] --to T1 [--from T0] [--fps N] [-o OUT] [--orbit DEG_PER_S] ...
 // The frames `render --time` gives, over a range of times, as numbered PNGs, a GIF or an MP4.
 // Everything is checked before the first frame is drawn, so a mistake writes nothing; frames

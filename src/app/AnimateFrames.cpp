@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/AnimateFrames.h"
 
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Drawing an animation's frames into its FrameFolder, one GL context and one Renderer for all
 // of them, so frame i is the picture `render --time` gives for frame i's time.

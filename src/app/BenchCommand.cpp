@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab bench [--models | --scene NAME|FILE] [--naive] [--size WxH] [--repetitions N]
 //                [--min-time S]
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/BenchSupport.h"
 
 #include <algorithm>

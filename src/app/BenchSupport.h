@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What every `shadelab bench` mode shares: the Google Benchmark run with interleaved
 // repetitions, and a reporter that keeps each benchmark's median, p10, p90 and CV.

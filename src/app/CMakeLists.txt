@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The shadelab command line: the only code that knows every layer.
 find_package(benchmark REQUIRED)
 add_executable(shadelab

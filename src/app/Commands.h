@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Each subcommand is one function in its own file. main.cpp's table lists them for --help.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/Ffmpeg.h"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // MP4 files through Debian's `ffmpeg` program (found on PATH, run as a child process; nothing
 // of it is linked in): H.264 (libx264) in yuv420p, which every player and slide program reads.

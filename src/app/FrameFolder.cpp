@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/FrameFolder.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The folder of an animation's numbered frames (frame-0000.png, frame-0001.png, ...) and the
 // record of what made them (animate.txt), so that running the same command again renders only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/Interrupt.h"
 
 #include <signal.h>

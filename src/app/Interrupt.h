@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Ctrl+C during a long command: the first SIGINT (or SIGTERM) only asks the command to stop at
 // the next safe point, between two frames, so that every file it wrote is complete and a

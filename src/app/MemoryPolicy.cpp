@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/MemoryPolicy.h"
 
 #include <cstdlib> // defines __GLIBC__ where the C library is glibc

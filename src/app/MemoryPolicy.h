@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // How the process hands memory back to the system, set once at the start of main.
 

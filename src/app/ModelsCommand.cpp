@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab models: every lighting model with its parameters and their defaults.
 
 #include <cstdio>

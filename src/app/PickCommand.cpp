@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab pick [SCENE] --at X,Y [--at X,Y ...] [--size WxH] [--time T]
 // SCENE_FORMAT.md's Picking: one JSON line per --at, from the pick pass's id attachment and
 // depth buffer. Every pixel is checked before anything is drawn, and every line is composed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/Progress.h"
 
 #include <unistd.h>

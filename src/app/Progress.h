@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A progress bar for long commands, on stderr, only where stderr is a terminal: a log or a
 // pipe gets nothing from it (the command's summary line says what was done), and --quiet

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/RawGlFrame.h"
 
 #include <cstddef>

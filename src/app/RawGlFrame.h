@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The benchmark's yardstick: the four-spheres frame drawn with bare GL calls and nothing of
 // the engine in between: the same triangles, the same GLSL, the same uniforms.

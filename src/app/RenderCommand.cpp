@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time T]
 //                 [--preset] [--samples N] [--exposure EV] [--tonemap T]
 // The contract is SCENE_FORMAT.md's: on any error, one line on stderr, a non-zero exit,

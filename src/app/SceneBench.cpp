@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "app/SceneBench.h"
 
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // `shadelab bench --scene NAME|FILE`: any scene's frame, the optimised renderer beside the
 // naive one in the same run, with what each frame asks of GL.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab scenes: the built-in scenes, with their size and what they contain.
 
 #include <cstdio>

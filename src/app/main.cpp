@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab: the lighting and shading models of a computer-graphics course, rendered headless
 // to PNG or in an interactive window. This file only dispatches to the subcommands.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The timeline of `shadelab animate`: which times become frames, where the camera is at each,
 // and what kind of output they go to. It is parsed and checked whole before anything is

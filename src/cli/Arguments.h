@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A small command-line parser: positionals, and options written "--name VALUE" or "--name=VALUE".
 // Every mistake throws UsageError with one line that says what is wrong and how to fix it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 #Argument parsing and the options that choose a scene, shared by every command : app /, viewer /
 #and figures / all parse through it, so it sits below them and includes only scene and lighting.
 add_library(shadelab_cli STATIC AnimationPlan.cpp Arguments.cpp ModelsListing.cpp SceneOptions.cpp SceneWarnings.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The text of `shadelab models` (see ModelsListing.h).
 
 #include "cli/ModelsListing.h"

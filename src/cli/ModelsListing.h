@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The text of `shadelab models`: every lighting model with the parameters it reads, their
 // defaults and its preset, then every row of the parameter table (lighting/Parameters.h).

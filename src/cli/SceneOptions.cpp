@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "cli/SceneOptions.h"
 
 #include "cli/SceneWarnings.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The options that choose and adjust a scene, shared by render, view, compare and bench:
 // SCENE, --size, --model, --shading, --time, --preset, --exposure, --tonemap.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "cli/SceneWarnings.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Scenes that load but are almost surely not what was meant: each gets one warning line on
 // stderr, and the command goes on and exits 0 (the scene is valid, only suspicious).

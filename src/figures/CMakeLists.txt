@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Teaching figures: comparison grids, shininess and lobe plots, the lecture's pitfalls.
 # Plots are built as a Drawing and written by two back ends (SVG, raster); the grid and the
 # pitfalls are rendered with the ordinary Renderer and labelled with a Debian TrueType font.

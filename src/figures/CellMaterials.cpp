@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/CellMaterials.h"
 
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What a figure does to a scene before each cell: the cell's model and shading, then the
 // model's preset (--preset), then the material options given (--h 40 ...). Every cell starts

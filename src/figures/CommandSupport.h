@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the figure commands share: command-named usage errors and output-file checks.
 //

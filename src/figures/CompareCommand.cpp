@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab compare [SCENE] [-o grid.png] [--models a,b] [--shadings x,y] [--size WxH] [--time T]
 //                  [--layout L] [--preset] [--h 40 ...] [--labels params] [--theme T] [--samples N]
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/CompareFigure.h"
 
 #include "lighting/Registry.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The compare figure: one scene rendered under every chosen lighting model in every chosen
 // shading mode, on one labelled contact sheet. Portrait puts the models in rows and the

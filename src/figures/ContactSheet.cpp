@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/ContactSheet.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Paints a GridLayout: the cells' images, and every title, row, column and cell label.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/Drawing.h"
 
 #include <array>

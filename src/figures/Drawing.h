@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A vector figure as plain data: rectangles, polylines and text, in pixel units with y down.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The figure commands: compare, sweep, plot and pitfalls.
 

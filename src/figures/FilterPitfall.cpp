@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/FilterPitfall.h"
 
 #include <string>

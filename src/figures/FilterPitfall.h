@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Pitfall (m) of `shadelab pitfalls`: a checker ground at a grazing angle under the three
 // filters a texture may ask for, side by side: nearest (the mistake: moire), trilinear (the

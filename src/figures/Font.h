@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Text for figures: a TrueType font (stb_truetype) measured and drawn onto io::Image.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where everything goes in a labelled grid of equal cells (the compare figure): a title, a
 // header of column labels, a column of row labels, and a caption strip under every cell.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/IndexHtml.h"
 
 #include "figures/SvgWriter.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // DIR/index.html for `shadelab pitfalls`: every figure with its one-line caption.
 

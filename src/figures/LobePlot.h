@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Polar plots of reflected light: c(L) of LIGHTING.md for a fixed light direction L, with the
 // view direction V swept over the plane of incidence.

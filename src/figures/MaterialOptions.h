@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Material parameters as command-line options (--h 40 --roughness 0.3 --rd 0.5,0.2,0.1 ...),
 // for `shadelab plot lobe`, `compare` and `sweep`. The option names are the scene-file keys, with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The scenes of the pitfalls figures: the JSON files of scenes/pitfalls/, embedded at build
 // time like the built-in scenes, so a teacher can open, render and change each one as an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The lecture's classic mistakes (a)-(g), the shadow maps' (h)-(l) and texture filtering's (m),
 // each rendered for real with the mistake in place (render/Teaching.h,

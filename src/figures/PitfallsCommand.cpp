@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab pitfalls [-o DIR] [--size WxH] [--samples N]
 //
 // Everything is rendered in memory first. Only then is DIR created (if it does not exist) and

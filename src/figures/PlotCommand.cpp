@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab plot shininess [-o FILE] [--h 1,2,4,...]
 // shadelab plot lobe --model M[,M2...] [material parameters] [--incidence DEG] [-o FILE]
 // FILE ending in .svg gives SVG, .png gives PNG; anything else is an error before any work.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/PlotText.h"
 
 #include <cmath>

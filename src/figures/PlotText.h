@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Number formatting for plot labels: short, and with a real minus sign.
 

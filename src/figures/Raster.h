@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The PNG back end for Drawing: anti-aliased strokes, rectangles and text onto io::Image.
 

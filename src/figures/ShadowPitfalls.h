@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The shadow-map mistakes (h)-(l) of `shadelab pitfalls`, each rendered for real beside the
 // same scene done right: acne with no bias, peter-panning with too much, a 128² map beside a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The lecture's cos^h figure: Phong's specular falloff against the angle between R and V.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/SlideOptions.h"
 
 #include "figures/MaterialOptions.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The options that every slide figure (compare, sweep) reads the same way: --theme,
 // --samples (4 by default), --preset and the material options.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "figures/SvgWriter.h"
 
 #include <cstdio>

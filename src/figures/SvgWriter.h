@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The SVG back end for Drawing: one self-contained SVG 1.1 document.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab sweep [SCENE] --model M --param P --values a,b,c [-o sweep.png] [--shading S]
 //                [--size WxH] [--time T] [--preset] [--h 40 ...] [--theme T] [--samples N]
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The sweep figure: one model, one parameter, one row of spheres, one value each; the
 // lecture's shininess slide, rendered (shadelab sweep --model phong --param h --values 1,4,16).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bushes: short leaning stems under a low cluster of crowns.
 
 #include <cmath>

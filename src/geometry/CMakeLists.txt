@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 add_library(shadelab_geometry STATIC
     Sphere.cpp Plane.cpp Cube.cpp Triangle.cpp Tangents.cpp ObjLoader.cpp SmoothNormals.cpp ObjText.cpp
     FloatText.cpp PolygonTriangulation.cpp RegularFile.cpp ObjParts.cpp MtlText.cpp TextLines.cpp

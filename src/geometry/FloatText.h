@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Doubles to and from text, locale-free, as std::from_chars / std::to_chars do them. Debian's
 // emscripten ships libc++ 13, which has those only for integers, so the browser build takes a

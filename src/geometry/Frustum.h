@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The surface of revolution that the cylinder, the cone and the plants' trunks share: a tube
 // around the y axis whose radius runs linearly from the bottom to the top, with optional discs

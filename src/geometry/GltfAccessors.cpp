@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading a glTF primitive's accessors (see GltfAccessors.h). tinygltf parses the JSON and
 // loads the buffers, but checks neither a buffer view against its buffer nor an accessor
 // against its view: every such range is checked here, in 64-bit arithmetic, before a read.

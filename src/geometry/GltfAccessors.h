@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading a glTF primitive's accessors into a MeshData, with every range checked against the
 // buffer it points into before a byte is read (GltfModel.h). Private to GltfModel.cpp and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Loading a glTF 2.0 model through tinygltf (see GltfModel.h). tinygltf never touches the file
 // system here: every one of its file callbacks is ours, and ours reads only through
 // GltfSources::read (the caller's readFileInside). Its image decoder (stb_image, which this

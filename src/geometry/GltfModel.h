@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A glTF 2.0 model (.gltf with its buffers and images, or .glb) as plain data: its node tree,
 // one mesh per primitive, its metallic-roughness materials, the image bytes (not decoded: the

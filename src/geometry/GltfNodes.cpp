@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A parsed glTF model's materials, nodes, meshes, lights and cameras (see GltfNodes.h).
 
 #include "geometry/GltfNodes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The parts of a parsed glTF model beside its accessors (see GltfModel.h): materials, the node
 // tree, the meshes (charged to the budget first) and the KHR_lights_punctual lights and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // MeshData: triangles as plain data, with no GL and no knowledge of shaders.
 //

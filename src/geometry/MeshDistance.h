@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // How far apart two tessellations of one surface are, for level of detail (render/Lod.h): the
 // largest distance from a vertex or a triangle centre of either mesh to the nearest point of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The procedural meshes of SCENE_FORMAT.md, all centred at the origin, and the OBJ loader.
 

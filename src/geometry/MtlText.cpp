@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading a material library (see MtlText.h).
 
 #include "geometry/MtlText.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A Wavefront material library (.mtl) read as plain data, with no file access: the caller
 // reads the file through its confined access (scene/loader/ModelFiles.h) and maps the values

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An OBJ model as its author made it: one mesh per part, where a part is the faces that share
 // a name (`o`/`g`) and a material (`usemtl`), and the material libraries it names (`mtllib`,

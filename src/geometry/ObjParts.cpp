@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Cutting a model's mesh into its parts (see ObjModel.h).
 
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Making OBJ text safe for tinyobjloader (see ObjText.h).
 
 #include "geometry/ObjText.h"

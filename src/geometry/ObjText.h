@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The OBJ text that reaches tinyobjloader, made safe first. An OBJ file is untrusted input,
 // and tinyobjloader trusts it: `mtllib` makes it open other files (/dev/zero, a FIFO), `vw 0

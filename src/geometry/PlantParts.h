@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The parts that trees and bushes are made of, and how they are put together. Not part of the
 // scene format; Plants.h describes the meshes they make.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Trees and bushes for a forest: a trunk and a canopy, different for every seed and the same
 // for the same seed on every platform (std::mt19937's sequence is fixed by the standard; the

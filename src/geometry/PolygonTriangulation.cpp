@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Ear clipping on the best-fit plane (see PolygonTriangulation.h).
 
 #include "geometry/PolygonTriangulation.h"

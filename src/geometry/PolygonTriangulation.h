@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Triangulating one OBJ polygon, convex or concave, by ear clipping on its best-fit plane.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A seeded random source that gives the same numbers on every platform: std::mt19937's output
 // sequence is fixed by the C++ standard, but std::uniform_real_distribution and friends are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading an input file safely (see RegularFile.h). POSIX calls rather than std::ifstream:
 // the stream cannot say why an open failed, and it opens a FIFO by blocking until a writer
 // comes, which may be never.

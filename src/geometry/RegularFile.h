@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading an input file that a scene names, safely: only a regular file, never a device, a
 // FIFO or a directory (opening a FIFO would hang, /dev/zero would never end), and never more

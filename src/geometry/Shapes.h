@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The solids beyond the lecture's four meshes: cylinder, cone, torus, icosphere and the Utah
 // teapot. Each is centred at the origin, fits in the cube [-1,1]^3, winds its triangles

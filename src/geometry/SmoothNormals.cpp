@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Angle-weighted smooth normals with a crease angle (see SmoothNormals.h).
 
 #include "geometry/SmoothNormals.h"

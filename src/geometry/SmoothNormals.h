@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Angle-weighted vertex normals with a crease angle, for OBJ files loaded with
 // "normals": "smooth" (docs/scene-format.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The icosphere's two stages, shared with the plants' crowns, which displace the sphere before
 // the second stage: a subdivided icosahedron as shared vertices, then the split into a

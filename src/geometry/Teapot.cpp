@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The teapot: Newell's 32 bicubic Bezier patches, each evaluated on an (n+1) x (n+1) grid.
 
 #include <algorithm>

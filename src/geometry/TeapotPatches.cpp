@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The teapot's patches and control points, as Newell measured them (published in many places,
 // e.g. Crow, "The Origins of the Teapot", IEEE CG&A 1987). Retyped here in our own layout.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The Utah teapot's control data, in the compact form that stores one quarter of the rotational
 // parts (rim, body, lid, bottom) and one half of the mirror-symmetric ones (handle, spout).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shared line rules of the OBJ and MTL readers (see TextLines.h).
 
 #include "geometry/TextLines.h"

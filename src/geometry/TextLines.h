@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The line and word rules that the OBJ and MTL readers share, as mainstream loaders read them:
 // a line ends at LF, CR (old Mac OS) or CRLF (Windows), a UTF-8 byte-order mark is skipped, a

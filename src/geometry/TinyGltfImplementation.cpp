@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tinygltf's implementation, compiled from Debian's header where the shared library will not
 // do: the fuzz build (SHADELAB_FUZZ=ON), so libFuzzer's coverage and ASan see inside the
 // parser, and the browser build, where emscripten needs it as source (cmake/Web.cmake).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Trees: a broadleaf (lumpy crowns on a trunk) or a conifer (stacked cones), chosen by the seed.
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where the GL declarations come from: libepoxy on the desktop (GL 3.3 / 4.5 core), and
 // emscripten's OpenGL ES 3.0 headers in the browser, which it maps onto WebGL2. The only

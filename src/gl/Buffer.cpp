@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/Buffer.h"
 
 #include <stdexcept>

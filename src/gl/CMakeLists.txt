@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Move-only RAII wrappers over single GL objects. Knows nothing of scenes.
 # What the target's GL offers (gl/Capabilities.h) is decided by which file is compiled.
 if(EMSCRIPTEN)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the current GL offers beyond what the desktop's 3.3 core and WebGL2 share. The renderer
 // asks here and takes a path both can run, instead of spreading #ifdefs through render/.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The desktop: every context we make is 3.3 core or newer (platform/), which has geometry
 // shaders and depth readback.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // WebGL2 (OpenGL ES 3.0): no geometry stage, no depth readback, and GLSL ES
 // 3.00, whose fragment stage has no default float precision; highp everywhere matches the
 // desktop's 32-bit floats, which the pixel comparison with the native renders needs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A depth array texture with hardware comparison (GL_COMPARE_REF_TO_TEXTURE, read by a
 // sampler2DArrayShadow) and the framebuffer that draws into one layer of it at a time: the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An offscreen framebuffer: an RGBA8 colour renderbuffer and a 24-bit depth renderbuffer.
 // With samples > 1 both are multisampled (MSAA), and reading resolves them first into a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one piece every wrapper shares: a GL name that is owned, moved, and deleted exactly once.
 

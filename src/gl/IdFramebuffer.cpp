@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/IdFramebuffer.h"
 
 #include <stdexcept>

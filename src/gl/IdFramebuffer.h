@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An offscreen framebuffer for picking: one unsigned-integer colour attachment (GL_R32UI) for
 // object numbers, and a 32-bit float depth attachment from which a pixel's world point is

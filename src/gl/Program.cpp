@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/Program.h"
 
 #include <algorithm>

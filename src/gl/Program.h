@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A linked program. Uniform locations are looked up once, after linking, by the typed
 // wrappers in render/; nothing here looks a name up per frame.

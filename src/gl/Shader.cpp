@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/Shader.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One compiled shader stage. A failed compile throws; a live Shader is always a valid one.
 

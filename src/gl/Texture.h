@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A texture object: a 2D image or a cube map, sRGB-encoded 8-bit RGBA, so the driver decodes
 // each texel to linear before it filters (filtering in sRGB would darken every edge).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A framebuffer that draws into one level of one face of a texture (no depth), for passes
 // that compute a texture on the GPU: the environment maps' prefiltering. Move-only.

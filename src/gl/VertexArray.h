@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A vertex array object: which buffer feeds which attribute, with which stride and offset.
 

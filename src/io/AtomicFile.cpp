@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writing a file atomically, leaving nothing behind (see AtomicFile.h).
 
 #include "io/AtomicFile.h"

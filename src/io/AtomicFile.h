@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writing a file so that it is either the old file untouched or the complete new one, and so
 // that nothing else is ever left behind, even when the process is killed while writing.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Images in memory, and PNG and GIF files written atomically. No GL.
 # Images are decoded by libpng and libjpeg-turbo (Decoders.h), never by stb_image. The browser
 # build has neither (emscripten's ports cannot be fetched offline), so there stb's writer

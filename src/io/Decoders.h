@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The two decoders behind ImageDecode.h, each a hardened library that OSS-Fuzz fuzzes and
 // Debian patches: PNG by libpng, JPEG by libjpeg-turbo. Both give stored 8-bit values as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The browser build's decoders (Decoders.h) through stb_image, whose implementation
 // PngEncodeStb.cpp compiles: emscripten's libpng and libjpeg ports cannot be fetched offline.
 // The page decodes only the images embedded in the build and those of the scenes it ships,

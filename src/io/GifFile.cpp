@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Animated GIFs: libimagequant chooses the palette, giflib writes the file (see GifFile.h).
 
 #include "io/GifFile.h"

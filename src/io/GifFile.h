@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Animated GIFs, written atomically as PNGs are (AtomicFile.h): the target is the old file
 // untouched or the complete new one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "io/Image.h"
 
 #include <stdexcept>

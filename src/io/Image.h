@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An 8-bit RGBA image, row 0 at the top, as PNG stores it.
 

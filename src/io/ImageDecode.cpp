@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Texture images: the format from the file's first bytes, then the hardened decoder for it
 // (Decoders.h). stb_image is not used on this path: scene textures, sky images and the images
 // a model names are untrusted input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Decoding PNG and JPEG images held in memory, for textures: PNG by libpng, JPEG by
 // libjpeg-turbo (Decoders.h), both hardened and fuzzed upstream.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // JPEG by libjpeg-turbo (see Decoders.h): baseline, progressive and arithmetic-coded files,
 // grey, YCbCr, RGB, and CMYK or YCCK (as Photoshop writes them, inverted), all to RGBA.
 // libjpeg only warns about corrupt entropy data and a file that ends early, filling the rest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // PNG by libpng (see Decoders.h). Every bit depth and colour type becomes 8-bit RGBA the way
 // the texture path always read them: palette and low-bit grey expanded, tRNS as alpha, 16-bit
 // samples cut to their high byte, grey copied to RGB, opaque alpha added; interlaced images

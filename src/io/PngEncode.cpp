@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "io/PngEncode.h"
 
 #include <csetjmp>

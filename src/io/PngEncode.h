@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // RGBA8 pixels to PNG bytes with libpng at zlib's fastest level. stb's writer spent longer on
 // a 1280x720 frame than rendering it (its own deflate, every filter tried on every row); a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // encodePng for the browser build, with stb's writer: slower than libpng (PngEncode.h says
 // why the desktop does not use it), but emscripten offers no libpng offline, and the page
 // saves its PNGs from the canvas, so this only backs io::writePng there.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "io/PngFile.h"
 
 #include "io/AtomicFile.h"

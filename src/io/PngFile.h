@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // PNG files. Writing goes to a temporary file beside the target, then a rename, so the target
 // is either the old file untouched or the complete new one: never half-written.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A point or spot light's attenuation with distance (LIGHTING.md, Notation), in double:
 // att = 1 / (kc + kl d + kq d^2). Beside the spot's cone factor (lighting/Spot.h): the CPU

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The formulas of LIGHTING.md in double precision, and the registry of lighting models.
 # No GL: the scene loader, the CPU reference and the renderer all read the registry.
 add_library(shadelab_lighting STATIC Registry.cpp Parameters.cpp Models.cpp Evaluate.cpp Maps.cpp

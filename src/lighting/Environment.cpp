@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lighting/Environment.h"
 
 #include <algorithm>

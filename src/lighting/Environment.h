@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The environment light (docs/lighting.md, "Environment light"): how each model reflects the
 // sky, as two lobes, and the integrals that the lobes are weights of.

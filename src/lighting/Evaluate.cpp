@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lighting/Evaluate.h"
 
 #include <cmath>

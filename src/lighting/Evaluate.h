@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // C = A + sum over lights of att * Li (.) c(L), then clamp(C, 0, 1): LIGHTING.md in double.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The local geometry one lighting evaluation needs, in double precision (LIGHTING.md, Notation).
 

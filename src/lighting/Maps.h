@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What a material's maps do to its parameters at one point (docs/lighting.md, "Maps"), in
 // double for the CPU reference; shaders/maps.glsl is the GLSL twin, and the composer picks

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Material: every parameter of every lighting model, each with the default of LIGHTING.md.
 // lighting/Parameters.h has a row for each field, which every reader and writer iterates.

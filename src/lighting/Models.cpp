@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lighting/Models.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One function per lighting model: c(L) of LIGHTING.md, and the ambient term A.
 // Each mirrors a GLSL function of the same name in shaders/models.glsl.

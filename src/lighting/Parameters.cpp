@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lighting/Parameters.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one table of the material's parameters: a row per parameter, which everything that
 // reads, writes, shows, edits or uploads a material iterates (the scene loader and writer, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The registry of lighting models: the one table that names each model, its parameters,
 // its C++ reference function and its GLSL function. Adding a model is one entry here, one

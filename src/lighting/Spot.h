@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The cone factor of a spot light (LIGHTING.md, Notation), in double.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Where GL contexts come from: HeadlessContext (EGL) and Window (GLFW) on the desktop,
 # WebContext (WebGL2 through emscripten's GLFW) in the browser.
 if(EMSCRIPTEN)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "platform/DebugOutput.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 namespace shadelab::platform {
 // Installs a KHR_debug callback that prints the driver's messages to stderr, where the

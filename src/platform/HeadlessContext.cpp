@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "platform/HeadlessContext.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "platform/WebContext.h"
 
 #include <GLFW/glfw3.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The browser's context: a WebGL2 context on the page's canvas, made through emscripten's GLFW
 // (-sUSE_GLFW=3). It takes the place of HeadlessContext (EGL) and Window in the web build; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A GLFW window with its own GL context: GL 4.5 core, falling back to 3.3 core.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Transparency in the CPU reference (docs/lighting.md, "Transparency"): the twin of
 // shaders/alpha.glsl and of the renderer's blended pass (render/Transparency.h).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The CPU reference renderer: the formulas of LIGHTING.md in double precision, over the same
 # triangles the GPU draws, one ray per pixel centre. No GL at all.
 add_library(shadelab_reference STATIC ReferenceRenderer.cpp ImageCompare.cpp TextureSampling.cpp

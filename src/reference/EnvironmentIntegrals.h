@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The environment light of the CPU reference (docs/lighting.md, "Environment light"): the
 // integrals of lighting/Environment.h computed by brute force, each pixel's own, with many

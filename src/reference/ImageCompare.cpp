@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "reference/ImageCompare.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Compares a GPU image with the reference on interior pixels only: those whose 3x3
 // neighbourhood shows one object, so rasterisation rules at silhouettes cannot count.

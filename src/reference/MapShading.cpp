@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "reference/MapShading.h"
 
 #include <glm/geometric.hpp>

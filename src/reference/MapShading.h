@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The reference's side of a material's maps (docs/lighting.md, "Maps"), the twin of
 // shaders/maps.glsl and the emission lines of shaders/surface.frag: the material, normal and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "reference/Rasteriser.h"
 
 namespace shadelab::reference {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Which pixel centres a triangle covers, decided the way GL decides it: vertices in float,
 // snapped to 1/256 pixel (8 subpixel bits), the top-left rule for a centre exactly on an edge,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The CPU reference renderer. For every pixel it casts a ray through the pixel centre, finds
 // the nearest of the same triangles the GPU draws, interpolates with that triangle's

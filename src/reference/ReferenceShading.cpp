@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shading one pixel of the reference (see ReferenceShading.h).
 
 #include "reference/ReferenceShading.h"

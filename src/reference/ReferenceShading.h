@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The colour of one pixel of a triangle, where each shading mode evaluates it (LIGHTING.md, in
 // double): per pixel (Phong), at the vertices and interpolated (Gouraud), at the centroid with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exact shadow rays (see ShadowRays.h).
 
 #include "reference/ShadowRays.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The exact shadow rule of SCENE_FORMAT.md ("Shadows"): a point receives a shadow-casting
 // light only where the segment from it to the light (for a directional light, the ray towards

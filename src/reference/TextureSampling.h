@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Texture lookups for the CPU reference, in double: bilinear filtering of the base level, on
 // colours decoded from sRGB to linear first, as GL does for an sRGB texture.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The reference's BVH (see TriangleBvh.h): median splits along the widest axis of the
 // triangles' centroids, leaves of at most 4 triangles, and a stack walk with slab tests.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A bounding-volume hierarchy over world-space triangles, for the reference's exact shadow
 // rays: "does this segment meet any triangle?" in O(log n) instead of a loop over every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one place that numbers the vertex attributes. The composer passes these to GLSL as
 // #defines (ATTRIB_POSITION, ...), so the shaders can never disagree with the buffers.

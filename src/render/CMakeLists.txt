@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The Renderer and what it draws with: programs per model x shading, GPU meshes, targets.
 file(GLOB SHADELAB_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
      ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.geom

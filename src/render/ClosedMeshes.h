@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Which meshes are closed solids, by the key the scene's reader gives each built-in mesh
 // ("sphere 48x31", "tree seed 7", "cylinder 32 open", ...). From outside a closed solid, its

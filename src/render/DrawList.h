@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One frame's draws in the order that costs least: by program (few glUseProgram), then
 // material (few uploads; LightingProgram skips an equal one) and texture, then front to back,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The environment light's textures (docs/lighting.md, "Environment light"), made once per sky:
 //   - the sky prefiltered by roughness, one cube map a distribution (Beckmann, and GGX only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/FacedMesh.h"
 
 #include <glm/geometric.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Flat shading without a geometry stage (WebGL2 has none): every triangle gets three vertices
 // of its own, and each carries what flat.geom would compute for the face, in object space:

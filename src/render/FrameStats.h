@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What one frame asked of GL, counted by the Renderer: `shadelab bench` prints it, and tests
 // check culling and the shared uniform buffers with it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // MeshData on the GPU: one interleaved vertex buffer, one index buffer, one VAO.
 // It knows nothing of shaders; a program draws it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Instanced draws: one glDrawElementsInstanced for a run of objects that share a program, a
 // material, a texture and a mesh, each instance with its own model and normal matrix read from

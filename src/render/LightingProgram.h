@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One linked program for one model x shading pair, with typed setters over uniform locations
 // that are looked up once, after linking.

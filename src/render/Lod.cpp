@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/Lod.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Level of detail: which tessellation of a mesh to draw, by an error bound. Plain maths, no GL.
 // How far each coarser level lies from full detail is measured once per mesh, in object space

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The coarser tessellations of a procedural mesh, for level of detail. The scene names each
 // built-in mesh by the key its reader gives it ("sphere 48x31", "tree seed 7", "torus 48x24

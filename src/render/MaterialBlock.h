@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The material's uniforms as one std140 block, MaterialBlock at binding 2, laid out from the
 // parameter table (lighting/Parameters.h): the GLSL declaration, the byte offsets and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/MeshCache.h"
 
 #include "gl/Capabilities.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The one GPU copy of every mesh: the picture, the shadow maps, the pick pass and the overlay
 // all draw from it, so a mesh is uploaded once however many passes draw it. An entry is keyed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/OverlayPass.h"
 
 #include "gl/Buffer.h"

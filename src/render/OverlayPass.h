@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's overlay, drawn over a finished frame: the selected object as a wireframe in one
 // colour (the outline that says what a click selected), and polylines such as a Bezier curve

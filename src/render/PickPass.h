@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Picking by ID output (SCENE_FORMAT.md, Picking): every drawn object's number + 1 goes into a
 // GL_R32UI attachment, in a pass of its own that draws the picture's GPU meshes (a shared

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // model x shading -> LightingProgram. Each program is built once, when first needed, so a
 // render of one model never pays for compiling the other 23.

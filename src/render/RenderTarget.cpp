@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/RenderTarget.h"
 
 namespace shadelab::render {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where the Renderer draws: an offscreen framebuffer (PNG output, tests) or a window.
 // The target owns the size, so the camera's aspect ratio always comes from it.

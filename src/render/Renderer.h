@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The Renderer draws a Scene into a RenderTarget. PNG output, tests and the viewer all use it,
 // so what the window shows is what the tests proved.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // How the Renderer draws. The defaults are what headless renders need: every object at full
 // detail, so they match the CPU reference exactly. Culling and sorting never change a pixel

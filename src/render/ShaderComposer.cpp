@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/ShaderComposer.h"
 
 #include <string_view>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Builds the GLSL of one program stage from a handful of files and #defines: every
 // model x shading pair comes from the same few files, never from copies; so does the sky.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/ShaderSources.h"
 
 #include <fstream>

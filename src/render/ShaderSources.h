@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where GLSL text comes from: compiled into the binary by default, or read from a directory
 // (the viewer's R key reloads shaders from disk while it runs).

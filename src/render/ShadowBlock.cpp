@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/ShadowBlock.h"
 
 namespace shadelab::render {

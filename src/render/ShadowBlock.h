@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The C++ mirror of the std140 block Shadows of shaders/shadows.glsl (binding 2), read only by
 // the SHADOWS variant of the lighting programs. Plain data, no GL.

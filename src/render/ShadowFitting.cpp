@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fitting the shadow maps (see ShadowFitting.h).
 
 #include "render/ShadowFitting.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where each shadow map looks (no GL): the light's view and projection, fitted to the objects
 // that cast shadows. A directional light's orthographic map covers the casters that the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The shadow maps of one scene: a depth pass per map, into the layers of one depth array
 // texture, and the Shadows uniform block that the SHADOWS programs read.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/SharedUniforms.h"
 
 #include "render/ShadowBlock.h"

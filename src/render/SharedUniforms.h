@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The camera and the lights in two uniform buffers that every program reads (std140, bindings
 // of render/UniformBlocks.h). It observes the camera and the light set: a notification only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/SkyPass.h"
 
 #include <glm/matrix.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Draws a scene's sky after its objects: one full-screen triangle at the far plane, with the
 // depth test at GL_LEQUAL and depth writes off, so it fills exactly the pixels no object

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/SurfaceMaps.h"
 
 #include "lighting/Maps.h"

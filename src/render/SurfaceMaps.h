@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A material's maps on the GPU (docs/lighting.md, "Maps"): which of them a program compiles
 // in (ShaderVariant::maps), the #defines that say so, and the texture units they are bound to.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The lecture's classic mistakes, reproduced on purpose for `shadelab pitfalls`.
 //

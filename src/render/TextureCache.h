@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One GL texture object per scene texture, however many materials or frames use it. Entries
 // are keyed by the scene::Texture they were made from, and a freed and reused address is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/Transparency.h"
 
 #include "gl/Api.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Transparency on the GPU (docs/lighting.md, "Transparency"): which alpha variant a program
 // compiles (ShaderVariant::alpha), its #defines for shaders/alpha.glsl, and the GL state of

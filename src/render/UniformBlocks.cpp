@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/UniformBlocks.h"
 
 #include <cmath>

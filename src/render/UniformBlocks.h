@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The C++ mirror of the two std140 uniform blocks of shaders/lighting.glsl, shared by every
 // program: Camera at binding 0, Lights at binding 1. std140 fixes every offset, so these

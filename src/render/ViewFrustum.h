@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Bounding spheres and the view frustum, for culling. Plain maths, no GL.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scene/BezierPath.h"
 
 #include <algorithm>

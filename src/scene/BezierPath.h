@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A piecewise cubic Bezier curve traversed over time, the maths of the `bezier` transform step
 // (SCENE_FORMAT.md, "Moving along a Bezier curve"). No GL and no scene file: the loader and the

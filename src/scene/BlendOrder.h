@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The order in which blended objects are drawn (docs/lighting.md, "Transparency"): after every
 // opaque one, back to front by view depth. The renderer and the CPU reference both take their

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The resource budget of one scene (see Budget.h).
 
 #include "scene/Budget.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The resource budget of one scene: how much a scene file may ask for before anything is
 // allocated. A 900-byte file can otherwise ask for eight 4096x4096 spheres (about 19 GB).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Transform, Camera, Light, Scene and the scene-file loader. No GL at all.
 add_library(shadelab_scene STATIC
     Transform.cpp BezierPath.cpp Camera.cpp Frame.cpp Lights.cpp Scene.cpp Texture.cpp Suggestions.cpp

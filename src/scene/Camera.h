@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Camera: data and maths only. It knows no shader and calls no GL; programs observe it.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Refusing a frame whose maths is not finite (see FiniteCheck.h).
 
 #include "scene/FiniteCheck.h"

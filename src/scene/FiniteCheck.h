@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Refusing a frame whose maths is not finite. Every number of a scene file is finite, and yet
 // the matrices made from them may not be: a spin at --time 1e308 turns by infinity degrees, a

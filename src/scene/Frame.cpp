@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scene/Frame.h"
 
 #include "scene/Scene.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One frame's derived state: what a scene looks like at time t through a target of a given
 // aspect ratio. It is computed once per frame from a scene that it does not change, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scene/Lights.h"
 
 #include <stdexcept>

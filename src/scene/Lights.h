@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Point, directional and spot lights, the flashlight that the camera carries, and the set of
 // them that programs observe.

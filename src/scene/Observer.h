@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Observer, as the lecture builds it: a subject notifies its observers with a *value*.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The default output file of a scene (see OutputName.h).
 
 #include "scene/OutputName.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The default output file of a scene, made from its name. A scene's "name" is untrusted text:
 // "../escaped", "/etc/x", an ESC sequence or a newline must never become part of a path. So the

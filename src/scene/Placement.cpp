@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scene/Placement.h"
 
 #include <glm/gtc/matrix_transform.hpp>

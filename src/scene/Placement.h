@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where the viewer's gizmo put an object (docs/viewer.md, The object gizmo), on top of the
 // transform steps of its file: moved by `offset`, turned by `rotation` about its own origin,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scene/Scene.h"
 
 #include "lighting/Registry.h"

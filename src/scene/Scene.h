@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Scene: what to draw, as plain data plus the two subjects (camera, lights) that programs observe.
 

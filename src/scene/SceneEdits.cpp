@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scene/SceneEdits.h"
 
 #include <memory>

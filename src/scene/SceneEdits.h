@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's edits of a loaded scene, kept here (no GL) so they are tested without a window:
 // planting a tree on a clicked point, and deleting an object with everything it carries. Both

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scene-file loader, format 1 (docs/scene-format.md): the public entry points and the
 // top level of the file. The work is in loader/, in two stages:
 //  1. PositionedJson: one SAX pass over the text builds the document and, for every JSON path

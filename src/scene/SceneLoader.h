@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The scene-file loader for format 1 (docs/scene-format.md).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writes a Scene back as a format-1 scene file (the viewer's Ctrl+S), which the loader reads
 // back to the same picture.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // "Did you mean ...?": the nearest known word to a mistyped one, for every error message that
 // names an unknown key, model, mesh, option or command.

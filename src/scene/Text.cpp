@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Quoting untrusted text in messages (see Text.h).
 
 #include "scene/Text.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Quoting untrusted text in messages. A scene file, an OBJ file or an argument can hold any
 // bytes: a 5 MB word, a multi-byte character, an ESC sequence or a newline. A message that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Textures and the sky as scene data: decoded images, no GL. The renderer turns each Texture
 // into one GL texture object, however many materials share it; the CPU reference samples the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Transform as a Composite (the lecture's pattern): a list of steps, each a small object that
 // yields one matrix at time t. A Composite is itself a step, which gives hierarchies for free.

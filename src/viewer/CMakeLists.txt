@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The interactive viewer: a GLFW window, camera control, live switching, a Dear ImGui panel.
 add_library(shadelab_viewer STATIC
     InputEvent.cpp InputReplay.cpp CameraController.cpp KeyBindings.cpp FrameStats.cpp

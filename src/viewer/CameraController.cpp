@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/CameraController.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Flies a scene::Camera the way the course does: the eye moves with W/A/S/D (forward, left,
 // back, right) and Q/E (down, up); dragging the mouse turns the view direction, kept as two

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Undo and redo (docs/viewer.md, Undo): a bounded history of what the scene was before each
 // edit. Every edit is a ViewerCommand carried out by Viewer::apply, which takes a snapshot of

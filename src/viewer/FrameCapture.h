@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading frames back: for a test (Viewer::captureFrame), for F12, and for the last frame of a
 // --frames run. It decides when a frame is read and whether the panel is in it, names F12's

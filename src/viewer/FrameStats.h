@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Frame times for the panel: the last few, for a small graph, and a smoothed FPS.
 

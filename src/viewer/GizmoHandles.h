@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The gizmo's handles as they show on screen, in framebuffer pixels: the one description from
 // which ObjectGizmo both picks (which handle a press is on) and draws, so what is drawn is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The object gizmo's geometry (docs/viewer.md, The object gizmo), pure functions without GL or
 // state so the tests check them by hand: the ray under a pixel, the point of an axis nearest

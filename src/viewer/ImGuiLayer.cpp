@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/ImGuiLayer.h"
 
 #include <backends/imgui_impl_glfw.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Dear ImGui over a GLFW window, as one RAII object: made after the window, gone before it.
 

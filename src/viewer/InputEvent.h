@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One input event, the same whether it came from the window (GLFW callbacks) or from an
 // --input replay file, so a replay drives exactly the code a person drives.

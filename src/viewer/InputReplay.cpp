@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/InputReplay.h"
 
 #include <charconv>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // --input FILE: timed key and mouse events, replayed frame by frame (docs/viewer.md).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // From input events to ViewerCommands: the window's GLFW callbacks and replayed events both come
 // here, so a replay drives exactly what a person drives. The router knows what a key, a click

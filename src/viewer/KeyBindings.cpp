@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/KeyBindings.h"
 
 #define GLFW_INCLUDE_NONE

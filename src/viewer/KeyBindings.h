@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Which key does what: one table of bindings, from which the key lookup, the panel's help line
 // and docs/viewer.md's key table are all made (a test holds the page to the table), so the

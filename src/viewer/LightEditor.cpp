@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Light markers and light dragging in the viewer (see LightEditor.h).
 
 #include "viewer/LightEditor.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Moving the scene's lights in the viewer (docs/viewer.md, Lights): which light is selected,
 // a small marker at each point and spot light (M shows them), and dragging a marker so that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The panel's lights section: the ambient light, the markers and every light's controls.
 
 #include <string_view>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The panel's material sections: one widget per parameter-table row the model reads.
 
 #include <optional>

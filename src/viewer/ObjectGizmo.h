@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The object gizmo (docs/viewer.md, The object gizmo): with an object selected, T, R and S
 // show handles at its origin: three arrows and three plane squares that move it, three rings

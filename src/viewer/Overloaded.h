@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // std::visit over a set of lambdas, one per alternative of a ViewerCommand.
 

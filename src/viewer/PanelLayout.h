@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The panel's layout rules (docs/viewer.md, The panel), pure so they are tested without a
 // window: a row of buttons wraps before a button that would not fit, so no label is clipped

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The panel's sections that have files of their own (ViewerPanel.cpp draws them in order):
 // the selected object and every object's material (MaterialPanel.cpp), and the lights

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewer/RestingDetail.h"
 
 #include <variant>

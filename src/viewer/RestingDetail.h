@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Cheap frames while something moves, `render`'s frames at rest (docs/viewer.md, docs/
 // performance.md). While the camera moves or an edit is under way, a frame is drawn with level

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the mouse does to the scene in the viewer (docs/viewer.md, Mouse): a left click selects
 // the object under the cursor, a right click plants the scene's plant on the surface there,

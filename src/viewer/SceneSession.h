@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The scene on screen and the Renderer that draws it, with every change that may fail:
 // switching a model or a scene, and R's reload of the scene file and shaders from disk.

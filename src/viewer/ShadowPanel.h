@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The panel's "Shadows" section: shadows on and off (the X key does the same), which lights
 // cast them (at most 4), and the map settings of the scene file's "shadowMaps", live.

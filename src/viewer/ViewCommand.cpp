@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T] [--frames N]
 //               [--screenshot OUT.png] [--input FILE] [--shaders DIR] [--panel] [--preset]
 //               [--exposure EV] [--tonemap T] [--samples N] [--save FILE.json]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's loop: window events and replayed events in (InputRouter), turned into
 // ViewerCommands that apply() carries out in one place (ViewerCommands.cpp), one frame through

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Everything a person can ask of the viewer, as one type. Keys (KeyBindings), the panel
 // (ViewerPanel), the mouse (InputRouter) and replayed input all produce ViewerCommands, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Viewer::apply: every ViewerCommand, from a key, the panel, the mouse or a replay, carried out
 // in this one place (viewer/ViewerCommand.h lists them).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Viewer::apply and the undo history (docs/viewer.md, Undo and redo): every command passes
 // here; an edit is carried out between a snapshot of the scene and the check of what it
 // changed, so whatever produced it (a key, the mouse, the panel, a replay) it can be undone.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The Dear ImGui panel: scenes, materials, lights, camera, frame times and the last error.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The page's engine: the shared layers, the camera controller of the viewer, and the few
 # functions the page calls (WebApi.cpp). Linked into shadelab.js + shadelab.wasm beside the
 # hand-written index.html, style.css, page.js and app.js of web/, copied next to them.

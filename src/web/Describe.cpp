@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "web/Describe.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The page's view of a WebSession as JSON: describe() lists what the controls offer (every
 // built-in scene, every model with its parameters from the registry, the shading modes and

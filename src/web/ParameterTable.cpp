@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "web/ParameterTable.h"
 
 namespace shadelab::web {

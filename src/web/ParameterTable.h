@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The page's controls, from the parameter table (lighting/Parameters.h): for each model, the
 // rows it reads and then the surface rows every model reads (emission, normal strength,

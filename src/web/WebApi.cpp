@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The functions the page calls (web/app.js, through emscripten's ccall). State travels as
 // JSON text both ways; a returned string lives until the next call that returns one.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "web/WebSession.h"
 
 #include "gl/Api.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the page shows: one scene as loaded, the page's choices on top of it (model, shading,
 // preset, slider values, light, exposure, tone map), the camera the user flies, and the

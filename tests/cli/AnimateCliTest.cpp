@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `shadelab animate`: every frame is the picture `render --time` gives for its time, in a GIF,
 // a folder of PNGs or an MP4; a re-run resumes; a mistake writes nothing.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `shadelab animate` on bad input, on Ctrl+C, and with or without ffmpeg: one line, a non-zero
 // exit and no output file; an interrupted run leaves only complete frames.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The command line as a user meets it: the built binary run as a subprocess.
 add_executable(cli_tests RunShadelab.cpp RenderErrorsTest.cpp RenderCliTest.cpp PickCliTest.cpp
     MessageRulesCliTest.cpp AnimateCliTest.cpp AnimateErrorsTest.cpp GifFrames.cpp)

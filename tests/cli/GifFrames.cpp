@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "GifFrames.h"
 
 #include <gif_lib.h>

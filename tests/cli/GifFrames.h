@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reads an animated GIF back with giflib's decoder, as a viewer shows it: each frame composed
 // onto the one before, its colours from its local table or else the global one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every picture shadelab shows stays what it was: each built-in scene, compare grids, sweeps
 // and the pitfalls, rendered at 160x90 by the binary and compared pixel for pixel with the
 // images committed in tests/goldens/. A refactor must keep them byte-identical; a change that

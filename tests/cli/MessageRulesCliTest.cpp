@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The command line's messages follow the scene file's rules: "shadelab COMMAND: error: ...",
 // a guess only when one is close, and a usage line that names every option the help explains.
 

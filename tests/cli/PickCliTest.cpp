@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `shadelab pick` as SCENE_FORMAT.md's Picking says: one JSON line per --at, null for the
 // background, and one error line with a non-zero exit and nothing on stdout for bad input.
 

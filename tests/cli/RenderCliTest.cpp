@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `shadelab render` and friends on good input.
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `shadelab render` on bad input, as SCENE_FORMAT.md's contract says: a non-zero exit, one line
 // on stderr that says what is wrong and where, and no output file (an existing one untouched).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "RunShadelab.h"
 
 #include <sys/wait.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Runs the shadelab binary in a fresh temporary directory and captures what a user would see.
 

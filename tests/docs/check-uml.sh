@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Every class that docs/uml/core-classes.dot draws must still be a class or struct in src/, so
 # the diagram of docs/architecture.md cannot silently outlive a rename.
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Figure tests. figures_tests: layout, text, SVG and raster back ends and plot contents (no GL),
 # the compare grid and the pitfalls through headless EGL, and the commands run as a user would
 # run them, as subprocesses of the built binary.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Figure building blocks that need no GL context: layout arithmetic, text, the two back ends,
 // the plots' contents, and the material options.
 

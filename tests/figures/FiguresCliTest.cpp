@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The figure commands as a user runs them: the built shadelab binary in a fresh directory.
 // Good arguments write exactly the files named; bad ones print one line naming the option,
 // exit non-zero and leave the directory empty.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The rendered figures, through headless EGL: the compare grid's geometry and labels, cells
 // that differ where the models or modes differ, and every pitfall's mistake against its fix.
 

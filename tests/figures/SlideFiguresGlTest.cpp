@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The figures for slides, through headless EGL: landscape grids, text that grows with the
 // cells, presets and material options per cell, the light theme, MSAA, and the sweep.
 

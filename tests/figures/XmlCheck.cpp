@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "XmlCheck.h"
 
 #include <cctype>

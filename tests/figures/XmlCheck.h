@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A small XML well-formedness checker for the figure tests, so that "the SVG parses as XML"
 // needs no extra package. It checks what the writers could get wrong: tags nest and match,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzz targets (issue 12). Each target is one entry file, NAME.dict beside it, a seed corpus
 # in corpus/NAME and past findings in regressions/NAME. Adding one is one shadelab_fuzz_target
 # line here; `make fuzz` and the replay test pick it up by name.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the glTF loader on arbitrary bytes, as a .glb when they start with "glTF"
 // and as a .gltf otherwise: tinygltf's parser (compiled in and instrumented in the fuzz build),
 // then our checks of every index and range and the mesh builder. No file is ever opened: every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the texture decoder on arbitrary bytes, as the scene loader calls it:
 // the header first (so the texel budget is checked before anything is allocated), then the
 // image. Every input must end in an image or an io::IoError.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the MTL reader (geometry/MtlText.h) on arbitrary bytes. An OBJ model's
 // material library is untrusted input like the model itself; every input must end in a list
 // of materials or a std::runtime_error. The seeds are scripts/make-obj-models.py's libraries.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the OBJ loader on arbitrary bytes: sanitizeObj, then tinyobjloader (compiled
 // in and instrumented in the fuzz build), the ear clipper and the mesh builder on what it keeps,
 // warnings included. Every input must end in a mesh or a std::runtime_error. The seeds include

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replays files through a fuzz target's entry point, in the normal build: `make test` runs
 // every seed and every past finding this way, so a fixed bug stays fixed without clang.
 // Usage: fuzz_replay_NAME FILE_OR_DIRECTORY...

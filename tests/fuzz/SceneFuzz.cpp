@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the scene loader on arbitrary bytes. Every input must end in a Scene or a
 // SceneError; anything else (another exception, a crash, a sanitizer report, a timeout or
 // memory past the fuzzer's limit) is a finding. The same entry point is replayed over the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 add_executable(geometry_tests MeshTest.cpp ShapesTest.cpp TeapotTest.cpp PlantsTest.cpp
     UvMappingTest.cpp SmoothNormalsTest.cpp TriangulationTest.cpp ObjQuirksTest.cpp
     ObjModelTest.cpp MeshDistanceTest.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Checks that every procedural mesh must pass, shared by the mesh tests. Each reports the first
 // few offending triangles or vertices by number rather than flooding the log.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // geometry/MeshDistance.h, the measure level of detail is chosen by: known distances between
 // simple meshes, and a cone's coarser tessellation as far off as its base ring's sagitta, which
 // the normals' turn towards the apex does not inflate.

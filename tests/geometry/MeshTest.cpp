@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The procedural meshes: counts, winding, normals and tangents.
 
 #include <cmath>

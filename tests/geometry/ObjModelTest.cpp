@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // OBJ models as their authors made them (issue 21, point 2), in the geometry layer: the parts
 // that `o`/`g` and `usemtl` make, the material libraries an OBJ names (recorded, never opened
 // by the parser), the MTL reader, and readFileInside's confinement to the model's folder.

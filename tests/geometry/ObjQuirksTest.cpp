@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The exporter quirks of issue 21, as scripts/make-obj-quirks.py writes them
 // (tests/data/obj-quirks): each is read as tinyobjloader and assimp read it, with one warning
 // line a kind, and the concave polygons are covered exactly (triangulated area = polygon area).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Trees and bushes: well formed, outward, within budget, in the unit cube, on the atlas, and
 // the same for the same seed but different for different seeds.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The solids of Shapes.h: counts, winding, outward normals, uvs and tangents.
 
 #include <array>

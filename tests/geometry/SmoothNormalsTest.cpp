@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // "normals": "smooth" for OBJ files: angle-weighted vertex normals with a crease angle
 // (geometry/SmoothNormals.h). A cube keeps its faces, a fine sphere turns radial, and the
 // weights are the corner angles, checked on a configuration computed by hand.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Utah teapot: its count, its shape, no NaN at the points where patches close, and every
 // patch wound outwards (the test that catches a patch mirrored without reversing its rows).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Ear clipping by coverage: for simple polygons, convex and concave, every sample point inside
 // the polygon lies in exactly one triangle and every point outside in none, and the triangles'
 // areas add up to the polygon's. Hostile polygons (self-crossing, 65 536 corners) end in time.

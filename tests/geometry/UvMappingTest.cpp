@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The texture coordinates of SCENE_FORMAT.md, pinned vertex by vertex, so a flipped image or a
 // mirrored seam fails here before it reaches a picture.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Item 9: a write that is killed part way leaves nothing behind, and the old file untouched;
 // and a legal name of 255 bytes can be written, the temporary name being short.
 

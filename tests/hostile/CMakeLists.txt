@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Hostile input (issue 12): every case runs under bounded.sh with a memory and time bound of
 # its own, so unbounded or quadratic behaviour fails the test run, whatever the assertions say.
 set(SHADELAB_BOUNDED ${CMAKE_CURRENT_SOURCE_DIR}/bounded.sh)

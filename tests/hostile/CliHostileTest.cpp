@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hostile input through the command line, as a user meets it: the built binary in a sandbox
 // directory (tests/cli/RunShadelab.h). Items 1, 3, 4, 8 and --version. The whole suite runs
 // under bounded.sh (CMakeLists.txt), which bounds every subprocess too.

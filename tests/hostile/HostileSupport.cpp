@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "HostileSupport.h"
 
 #include <unistd.h>

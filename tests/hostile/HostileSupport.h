@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Shared by the hostile-input tests: a scratch directory, and the one-line error of a scene.
 // Time and memory are not asserted here: CTest runs each case under bounded.sh, which kills

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hostile scene files and OBJ files, read by the loader in-process: issue 12, items 1, 2, 4,
 // 5, 6, 7 and 10. Each suite runs as its own CTest case under bounded.sh, with the time and
 // address-space bound given in CMakeLists.txt: the quadratic or unbounded behaviour these

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hostile OBJ files, read by the loader in-process: issue 12, items 2 and 6, and issue 21's
 // larger polygon cap and file-size budget. The suite runs as the CTest case hostile.obj under
 // bounded.sh (CMakeLists.txt): quadratic time or memory fails there.

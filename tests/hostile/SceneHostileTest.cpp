@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Items 3 and 8 at the scene level: output names made from untrusted scene names, and
 // matrices that are not finite at the time rendered.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # bounded.sh MEMORY_MB SECONDS COMMAND...: runs COMMAND with its address space limited to
 # MEMORY_MB (ulimit -v, inherited by every child) and kills it after SECONDS. A case that used
 # to take quadratic memory or time fails here, by the harness, rather than by a timed

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The image decoders (libpng, libjpeg-turbo), on images written by their own encoders.
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)

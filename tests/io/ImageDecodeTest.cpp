@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The texture decoders (libpng, libjpeg-turbo) on every variant real files come in, and on
 // truncated and corrupt files, which must give one clear IoError line and never a picture.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writing the test images (see TestImages.h). libpng and libjpeg report errors by longjmp;
 // these writers are given valid input only, so an error is a test failure (abort).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Test images written with libpng and libjpeg-turbo's encoders, in the variants the decoders
 // must read: every PNG colour type and bit depth, interlaced or not, and baseline,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Checks that every source file includes only the layers its layer may use
 # (docs/architecture.md). Every target sees all of src/, so the compiler cannot tell; this can.
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tests of the lighting layer: the formulas of LIGHTING.md in double, and the GLSL twins' names.
 add_executable(lighting_tests
     WorkedValuesTest.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The environment light's rules and integrals (lighting/Environment.h; docs/lighting.md,
 // "Environment light"): every model has a rule and a GLSL twin, the equivalent roughnesses,
 // the split sum's table at its known limits, and the samplers' densities.

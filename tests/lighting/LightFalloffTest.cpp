@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // How a positional light falls off (LIGHTING.md, Notation): the attenuation
 // 1 / (kc + kl d + kq d^2) and the spot's cone factor, with values worked out by hand.
 

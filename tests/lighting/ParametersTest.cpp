@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The parameter table (lighting/Parameters.h) is the one place a material parameter is
 // described: every model's keys are rows, every row reaches its own field and no other, the
 // defaults lie in the valid ranges, and the presets are rows that only touch what their model

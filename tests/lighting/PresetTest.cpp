@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The presets of the registry (lighting::Preset): what each changes, what it leaves alone, and
 // that the three models the defaults misrepresent look like themselves with theirs. The
 // defaults of LIGHTING.md stay those of Material (and so of a scene file).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Properties every model must have, checked over many random and hand-picked degenerate
 // configurations: finite output, Helmholtz reciprocity where the registry claims it (and its
 // absence where it does not), nothing but A from a light behind the surface, and T/B use that

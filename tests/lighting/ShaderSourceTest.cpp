@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shaders/models.glsl must define every function the registry names: the composer #defines
 // REFLECT and AMBIENT to them, and a missing one only fails when a GL context compiles it.
 

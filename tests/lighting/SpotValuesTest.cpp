@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hand-computed values of the four physically based models in the canonical frame (N = +z,
 // T = +x, B = +y). Each expectation is worked out from LIGHTING.md in the comment beside it and
 // written as a literal (evaluated independently, to 15 digits), so a wrong term, a swapped

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Shared helpers of the lighting tests: frames built from angles, and materials by model name.
 

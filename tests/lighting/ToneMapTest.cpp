@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The transfer functions of --exposure and --tonemap (docs/lighting.md), at values worked by
 // hand. The default transform must be no transform at all: LIGHTING.md's output rule.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The "Worked values" table of LIGHTING.md, one test per row.
 //
 // The table states no tolerance. These are double-precision evaluations of short formulas, so

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The proof that a new material parameter is one row: the lighting layer, the scene loader and
 # writer, the models listing, the figure options and the MaterialBlock are compiled again here
 # with SHADELAB_TEST_PARAMETER, which adds one field to lighting::Material and one row to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A new material parameter is one row: built with SHADELAB_TEST_PARAMETER, Material has one
 // more field (testGloss) and lighting/Parameters.cpp one more row, and no other file knows of
 // it. Yet the loader reads and checks it, the writer saves it, `shadelab models` lists it, the

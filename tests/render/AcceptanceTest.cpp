@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The lecture's acceptance tests.
 //   Test 1: four spheres around a light at the origin, h = 40: ambient, diffuse and specular on
 //           every sphere, and the four spheres are rotations of one another.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The back of an open surface (docs/lighting.md, "Back faces"): seen from below, a plane is
 // lit as a surface whose normal points down, in every shading mode, textured or not, and the
 // GPU agrees with the CPU reference (ReferenceCheck.h).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # GL tests: they render small images through headless EGL (llvmpipe here) and compare them
 # with the CPU reference renderer.
 add_executable(render_gl_tests

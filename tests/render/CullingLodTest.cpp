@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Culling and level of detail: the maths on its own (no context), then what the Renderer
 // draws with it. Culling must drop only what cannot be seen, LOD must depend on the view alone
 // and grow coarser with distance, and neither may change a full-detail picture.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The environment light (docs/lighting.md, "Environment light") against the CPU reference,
 // which integrates the sky itself by brute force for every pixel (reference/
 // EnvironmentIntegrals.h) where the GPU reads the prefiltered maps (render/EnvironmentMaps.h).

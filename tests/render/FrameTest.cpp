@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The renderer only reads the scene: what a frame derives from it (the camera at the target's
 // aspect ratio, the world matrices, the lights that objects carry) is the frame object, which
 // the pick pass and the overlay read too, and every pass draws the one cache of GPU meshes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "GlTestEnvironment.h"
 
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One headless context for the whole test binary, made before the first GL test runs.
 // A machine that cannot make one fails the GL tests: a skip would not be a pass.

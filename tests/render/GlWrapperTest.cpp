@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The gl/ wrappers: move-only RAII, and loud, precise failures.
 
 #include <filesystem>

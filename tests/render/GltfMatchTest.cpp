@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // glTF models (scripts/make-gltf-models.py) drawn by the GPU against the CPU reference within
 // the usual targets (ReferenceCheck.h): the textured cube, turned so three faces show, the
 // metallic and the rough sphere (Cook-Torrance GGX from metallic-roughness), and the two-node

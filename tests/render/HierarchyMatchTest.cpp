@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hierarchies, Bezier motion and lights attached to moving objects against the CPU reference
 // (ReferenceCheck.h) at several times: the renderer carries attached lights through the
 // LightSet's Observer, the reference places them itself from the world matrices.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Instanced draws (RendererOptions::instancing): runs of objects that share program, material,
 // texture and mesh become one glDrawElementsInstanced. It must change no pixel (the matrices
 // are the same floats, read from attributes instead of uniforms), in every shading mode, with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A material's maps against the CPU reference (ReferenceCheck.h; docs/lighting.md, "Maps"):
 // each map in the models it acts on, the normal map's handedness on a mirrored uv, emission
 // in every mode, and the rule that Gouraud and flat ignore the lighting maps. Every case

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The MaterialBlock is laid out from the parameter table (render/MaterialBlock.h): the driver's
 // std140 layout of the composed shaders puts every row where the packer writes it, in every
 // model's program, and the packed bytes hold each row's value.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // OBJ models with their own materials (scripts/make-obj-models.py) drawn by the GPU against
 // the CPU reference within the usual targets (ReferenceCheck.h): the 2-material panel head-on
 // and turned, and the built-in crate, each texture magnified (reference/TextureSampling.h). And the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The OBJ quirk files of issue 21 (scripts/make-obj-quirks.py) drawn by the GPU against the
 // CPU reference, head-on and lit, within the usual targets (ReferenceCheck.h); and the concave
 // polygons' coverage: the 7-gon and the 100-gon, ear-clipped, cover exactly the pixels their

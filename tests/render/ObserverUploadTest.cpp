@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Observer pattern as the lecture wants it: camera and light data go to the GPU only when
 // they changed, into uniform buffers that every program shares. A second frame with no
 // change uploads nothing; one camera move uploads once in total, however many programs draw.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Picking against the CPU reference's own ray cast: for every pixel, the object the pick pass
 // reports is the one the reference sees, and the point it reports lies within 0.01 of where
 // the ray through the pixel's centre meets that object's triangles. With 300 objects, so ids

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "ReferenceCheck.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The GPU against the CPU reference, on interior pixels (3x3 neighbourhood on one object), and
 // on the open sky. Targets from the core issue: >= 99.5% of them within 2/255, none over 8/255.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The GPU against the CPU reference for the lecture's models and modes (ReferenceCheck.h).
 
 #include <algorithm>

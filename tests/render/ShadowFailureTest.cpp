@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests that fail on the classic shadow-map mistakes, each shown to fail on the mistake
 // itself: acne on a lit floor (no bias), light leaking under a sphere resting on the floor
 // (peter-panning, too much bias), and a shadow on the faces turned away from the light.

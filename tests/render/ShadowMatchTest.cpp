@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shadow maps against the reference's exact shadow rays (issue 18, point 3): every model in
 // every shading mode, textures and instancing, on the scenes of ShadowScenes.h. Pixels within
 // reference::shadowBandPixels of a shadow boundary are left out (a band 6 pixels wide), where

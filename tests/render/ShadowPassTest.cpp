@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shadow pass's own promises: instanced and hard-filtered draws match the reference too,
 // so does the flashlight, and a map is drawn again only when something it shows changed.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The CPU reference's exact shadow rays (no GL): the BVH finds what a loop over every triangle
 // finds, and a shadowed pixel is exactly the pixel without that light's term.
 

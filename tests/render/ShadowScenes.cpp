@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "ShadowScenes.h"
 
 namespace shadelab::testing {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The scenes of the shadow tests (issue 18, point 3), as scene-file text, so each test says
 // exactly what it draws: a sun over a plane with spheres, a spot with one sphere shadowing

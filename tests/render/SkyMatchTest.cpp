@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sky against the CPU reference (ReferenceCheck.h compares the open sky too): a
 // gradient, a cube map and a dome; and the sky stays put when the camera only translates.
 

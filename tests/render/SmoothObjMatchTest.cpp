@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An OBJ file with "normals": "smooth" (the project's vase) against the CPU reference, in every
 // shading mode: both read the same MeshData, so the smoothed normals must agree pixel for pixel
 // within the usual targets (ReferenceCheck.h), as the built-in meshes do.

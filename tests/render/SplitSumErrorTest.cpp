@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the split sum leaves out (docs/lighting.md, "Environment light"): Cook-Torrance's
 // specular reflection of the sky integrated whole, by brute force, against the split sum's two
 // factors each integrated by brute force, over the directions a sphere shows the eye, as

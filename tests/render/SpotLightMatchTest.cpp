@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Spot lights and the flashlight against the CPU reference (ReferenceCheck.h): the soft and
 // the hard edge of the cone, in every shading mode, and a flashlight that follows the camera.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "TestAssets.h"
 
 #include <cstdlib>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Small images the GL tests write for themselves, in one temporary folder per test binary.
 

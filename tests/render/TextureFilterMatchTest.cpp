@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A texture's "filter" and "wrap" against the CPU reference (ReferenceCheck.h), with texels
 // magnified so that the reference's base-level lookups are what the GPU does
 // (TextureSampling.h). Each case also shows that the key changes the picture, so a renderer

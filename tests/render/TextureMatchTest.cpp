@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Textures against the CPU reference (ReferenceCheck.h) in every shading mode, on each mesh's
 // uv mapping, and the orientation of the picture on the plane and the sphere: a flipped or
 // mirrored image moves a quadrant's colour, which these tests see.

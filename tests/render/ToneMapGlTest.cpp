@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // --exposure and --tonemap on the GPU against lighting::toDisplay on the CPU. The constant
 // model's C is rd everywhere, so the middle of the sphere must be exactly the CPU's transform
 // of rd, to the one LSB that float against double rounding may cost.

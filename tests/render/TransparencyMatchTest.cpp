@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Transparency against the CPU reference (ReferenceCheck.h; docs/lighting.md, "Transparency"):
 // a blended sphere over the background, two overlapping blended spheres in both orders, a mask
 // card with a checker alpha texture, and Strauss's transmitting surface. Each case also checks

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The paths the browser takes (gl/Capabilities.h), run on the desktop: flat shading without a
 // geometry stage (faced meshes, render/FacedMesh.h) against the CPU reference with the bounds
 // of ReferenceCheck.h, for every model, with a texture and with instancing; and picking without

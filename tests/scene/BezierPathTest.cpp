@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Bezier path's maths and the `bezier` step: end points, continuity at the joints, the
 // tangent, loop against clamp, and align's rotation.
 

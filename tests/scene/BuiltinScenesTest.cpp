@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The semester's built-in scenes hold what issue 9 asks of them: the forest's plants, the
 // night forest's fireflies with their lights, the solar system's nested orbits, the
 // showcase's models, and the first triangle's spin.

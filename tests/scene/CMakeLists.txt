@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Loader-level tests of the scene format: the happy path and malformed scenes.
 add_executable(scene_tests SceneLoaderTest.cpp SceneErrorsTest.cpp SemesterErrorsTest.cpp
     BezierPathTest.cpp MeshAndBezierReaderTest.cpp PresetSceneTest.cpp SceneWriterTest.cpp

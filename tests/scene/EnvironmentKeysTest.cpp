@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The environment light's key (docs/scene-format.md, "Environment light"): off without it,
 // its intensity, the located one-line errors, and the round trip through the scene writer.
 

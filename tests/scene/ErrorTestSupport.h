@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Helpers of the scene-error tests: where a snippet is in the text, and the check that an error
 // is one line "t.json:LINE:COLUMN: PATH: problem; hint" holding the expected fragments.

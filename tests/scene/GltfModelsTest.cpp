@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // glTF 2.0 models in the scene loader (issue 21, point 3): the node tree becomes pickable parts
 // named OBJECT/NODE with their matrices, metallic-roughness maps onto Cook-Torrance GGX by the
 // rules of docs/lighting.md, every file the model names stays inside its folder, and each

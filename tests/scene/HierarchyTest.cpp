@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The hierarchy of SCENE_FORMAT.md (children, groups, unique names, depth-first numbering) and
 // lights attached to objects: what the loader builds, and its errors.
 

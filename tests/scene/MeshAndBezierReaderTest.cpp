@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading the built-in meshes' parametric forms and the `bezier` step from scene files: the
 // happy path, sharing, and one located line for every mistake.
 

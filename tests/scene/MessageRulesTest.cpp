@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The one rule of "did you mean" (scene/Suggestions.h): a synonym, or the nearest word of the
 // same key set if it is close, and nothing otherwise; and the size message of a huge texture.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // OBJ models with their materials and groups, in the scene loader (issue 21, point 2): the
 // parts become pickable child objects named OBJECT/PART, the .mtl maps onto the parameter
 // table, "materials": "file" | "scene" chooses, every file the model names stays inside its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer gizmo's Placement (scene/Placement.h): its matrix around an object's transform
 // steps, a pivot moved without changing it, and Ctrl+S writing it as ordinary steps that read
 // back as the same matrix; and a saved scene with children (solar-system) keeps its shape.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scene::applyPresets: every material takes its model's preset, and Ia follows the preset only
 // where every object's model asks for the same one (a scene switched to Strauss).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's scene edits without a window: planting stands a tree on the point, deleting
 // takes the subtree and keeps parents and attached lights pointing at the right objects.
 

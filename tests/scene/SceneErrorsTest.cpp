@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Malformed scenes: every error is one line "FILE:LINE:COLUMN: PATH: problem; hint".
 //
 // Each case names where the error must point. Positions are given either literally or as the

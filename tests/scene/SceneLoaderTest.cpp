@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The loader's happy path: the shipped scenes, defaults, mesh sharing and transforms.
 
 #include <filesystem>

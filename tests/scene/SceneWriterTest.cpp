@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sceneToJson: what the viewer saves reads back as the scene it was, and keeps what it does
 // not itself rewrite (meshes, transforms, names).
 

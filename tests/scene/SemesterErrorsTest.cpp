@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Malformed spot lights, flashlights, textures and skies: each is one located line, like every
 // other scene error (ErrorTestSupport.h).
 

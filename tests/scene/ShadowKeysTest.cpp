@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shadow keys of SCENE_FORMAT.md ("Shadows"): what they read as, their defaults, the
 // located one-line errors, and the round trip through the scene writer.
 

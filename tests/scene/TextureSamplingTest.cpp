@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A texture's "filter", "anisotropy" and "wrap", and a material's maps: read onto the
 // material, defaults when absent, and one located line for each mistake (ErrorTestSupport.h).
 

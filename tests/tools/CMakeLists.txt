@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The repository's generated data matches its generator.
 add_executable(tools_tests GeneratedTexturesTest.cpp)
 target_link_libraries(tools_tests PRIVATE shadelab_texture_generator shadelab_io GTest::gtest_main

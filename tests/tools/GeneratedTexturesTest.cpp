@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The committed images of the built-in scenes are exactly what the generator makes, so
 // `make textures` is the whole story of where they come from.
 

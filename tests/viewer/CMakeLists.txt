@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Viewer tests. The pure ones (replay parsing, the camera controller, key bindings) need
 # nothing; the GL ones open a real GLFW window and so need an X display. with-display.sh
 # uses the display it is given (scripts/run-tests.sh shares one Xvfb server) or starts its

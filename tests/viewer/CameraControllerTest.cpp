@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The camera controller's maths, without a window: moves, the sphere of directions, zoom,
 // and that a still camera notifies nobody.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The undo history (viewer/EditHistory.h) on a scene without a window: snapshots, what counts
 // as a change, the bound, groups, and redo dropped by a new edit.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The object gizmo's pure geometry (viewer/GizmoMath.h), against values worked by hand.
 
 #include <cmath>

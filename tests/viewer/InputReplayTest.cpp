@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The --input format: what each line means, and errors that name FILE:LINE.
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Keys 1-8 are the registry's models in order; the letters do what docs/viewer.md says, and
 // the page's key table and the panel's help line are the bindings' own.
 

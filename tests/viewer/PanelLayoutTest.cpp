@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The panel's layout (viewer/PanelLayout.h): rows of buttons wrap instead of clipping a label
 // (the Scenes section's "Save scene (Ctrl+S)" was cut at a 1024-pixel-wide window), and the
 // panel's first size follows the window and the text scale.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // viewer/RestingDetail.h: one sample and level of detail while the camera or an edit moves,
 // the window's full sample count at rest, and a resting window that shows what `render
 // --samples 4` makes, so the default viewer keeps its picture's quality.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `shadelab view` as a user runs it: --frames/--screenshot/--input, and no display at all.
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The window draws what `render` draws, at every size (docs/viewer.md): `view SCENE --size WxH
 // --samples 1 --frames 1 --screenshot` against `render SCENE --size WxH`, for the scenes where
 // level of detail used to change the picture. Every pixel is compared, not only the interior

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The object gizmo (docs/viewer.md, The object gizmo), through replayed input: east of
 // four-spheres selected, then T, R or S and a drag of a handle. Seen from 8 above with fovY 60
 // in the 256 x 192 window, the plane y = 0 has s = 20.7846 pixels a unit; east's centre

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer in a real window (Xvfb here): what it shows is what `shadelab render` makes,
 // replayed input moves the camera as the controller says, keys switch models, the Observer
 // uploads only on change, a resize keeps spheres round, and R keeps the last good state.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's L, K and N keys in a real window (Xvfb): L switches the camera's flashlight off
 // and on; K pins the sky to a cube around the origin, so that moving the camera shows it; N
 // switches the materials' maps off and on.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Moving lights in the viewer (docs/viewer.md, Lights): M shows a marker at each point and spot
 // light, exactly where the light projects, and a replayed drag of a marker moves its light in
 // the plane through it that faces the camera, so it stays under the cursor; the Observer

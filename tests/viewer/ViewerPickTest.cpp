@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's mouse (docs/viewer.md, Mouse) in a real window: replayed clicks select the
 // object under the cursor, a drag selects nothing, a right click plants a tree where the
 // cursor points (found again by picking), Delete removes it, and Tab into the forest and back

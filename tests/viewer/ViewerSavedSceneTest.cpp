@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A scene saved with Ctrl+S needs nothing but the binary (docs/viewer.md, "Saving"): a built-in
 // scene's images are written as "builtin:" names, never as paths into the source or build
 // tree, and a copy of the binary in an empty folder renders the saved file as the window

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the viewer's GL and CLI tests share: a small viewer, sphere measurements, and running
 // the real shadelab binary.

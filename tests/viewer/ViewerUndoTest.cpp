@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Undo and redo in the viewer (docs/viewer.md, Undo and redo), through replayed input: the
 // ground deleted and given back to the pixel and to the saved file, redo, the bound of the
 // history, a light drag as one step, a plant and a model key, and the panel's commands.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Runs a command with an X display: the one in $DISPLAY if there is one, else a private Xvfb.
 set -euo pipefail
 if [[ -n "${DISPLAY:-}" ]]; then

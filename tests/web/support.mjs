@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the browser test needs besides puppeteer: a static server for build-web/ on
 // 127.0.0.1, a PNG reader for the native renders (node's zlib; no more packages), and the
 // comparison of two RGBA pictures on interior pixels, with the bounds of the GL tests.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // make test-web: the page of build-web/ in Debian's headless chromium (puppeteer-core, the
 // system browser), against native renders that scripts/test-web.sh made with build/shadelab.
 //   node tests/web/test-web.mjs WEB_DIR NATIVE_DIR [SCREENSHOT_DIR]

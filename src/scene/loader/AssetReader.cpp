@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading the files a scene names (see AssetReader.h).
 
 #include "scene/loader/AssetReader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The bytes of a file that a scene names (a texture image), found relative to the scene file's
 // folder on disk, or, for a built-in scene, among the files compiled into the binary

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading the scene file's "camera" object (see CameraReader.h).
 
 #include "scene/loader/CameraReader.h"

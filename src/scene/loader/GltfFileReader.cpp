@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading a glTF file mesh (see MeshReader.h): its bytes through the same bounded read as an
 // OBJ file, then geometry::loadGltf with every file it names opened by readModelFile (inside
 // the model's folder, on disk or among the embedded files) and the budget charged before the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A glTF model's lights and camera (see GltfLights.h; the conversion is in
 // docs/scene-format.md, "glTF models").
 

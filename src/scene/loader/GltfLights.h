@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A glTF model's KHR_lights_punctual lights and its first camera, for an object whose mesh says
 // "useFileLights": true (docs/scene-format.md, "glTF models"). Each light is carried by the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A glTF model's materials as shadelab materials (see GltfMaterials.h; the rules and why are
 // in docs/lighting.md, "glTF materials").
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A glTF model's metallic-roughness materials as shadelab materials: Cook-Torrance with the GGX
 // distribution, by the rules of docs/lighting.md ("glTF materials"): rd = baseColor (1 -

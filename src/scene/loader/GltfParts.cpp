@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A glTF model's node tree as the parts of an object (see GltfParts.h).
 
 #include "scene/loader/GltfParts.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An object whose mesh is a glTF model: the model's node tree becomes the object's parts, one
 // object per node (its matrix a MatrixStep) and, where a node's mesh has several primitives, one

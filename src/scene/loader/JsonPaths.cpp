@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The JSON path syntax of messages and of the position map (see JsonPaths.h).
 
 #include "scene/loader/JsonPaths.h"

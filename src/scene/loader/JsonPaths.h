@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The JSON path syntax that names a value in messages and in the position map, e.g.
 // "objects[2].material.h". Every message spells a path through these functions. Paths are for

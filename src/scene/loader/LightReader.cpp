@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading one light of the scene file (see LightReader.h).
 
 #include "scene/loader/LightReader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading one element of the scene file's "lights" list: a point or a directional light.
 

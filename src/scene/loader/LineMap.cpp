@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Byte offsets to lines and columns (see LineMap.h).
 
 #include "scene/loader/LineMap.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // From a byte offset of a text to its line and column, for messages.
 

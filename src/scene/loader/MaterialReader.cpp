@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading a material object (see MaterialReader.h).
 
 #include "scene/loader/MaterialReader.h"

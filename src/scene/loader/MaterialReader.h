@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading a material object of the scene file, named or inline: its model, its shading and the
 // parameters of the lighting models, each checked against its valid range, and its texture.

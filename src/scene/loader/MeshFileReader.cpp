@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading an OBJ file mesh as a model of parts (see MeshReader.h): its options, its bytes
 // (a bounded read of a regular file, or the embedded copy) and its parts, charged to the
 // triangle budget before they are built.

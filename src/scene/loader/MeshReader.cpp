@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading and sharing an object's mesh (see MeshReader.h).
 
 #include "scene/loader/MeshReader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading an object's "mesh": a built-in mesh by name, its parametric form or an OBJ file.
 // Objects that name the same mesh share one MeshData, so each is built or loaded only once.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The wording shared by the loader's error messages (see Messages.h).
 
 #include "scene/loader/Messages.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The wording shared by the loader's error messages: how numbers, quoted words, lists, JSON
 // values, ranges and "did you mean" hints are written, so every message says them alike.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading the files a model names, inside its folder (see ModelFiles.h).
 
 #include "scene/loader/ModelFiles.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The files that a model names (an OBJ's material libraries, the images those name): every one
 // is opened through this one function, which keeps it inside the model's folder. On disk that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading an OBJ model's material libraries and mapping their materials (see ModelMaterials.h).
 
 #include "scene/loader/ModelMaterials.h"

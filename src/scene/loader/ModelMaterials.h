@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The materials of an OBJ model's own libraries (`mtllib`), read once per model through the
 // confined file access of ModelFiles.h, with the images their `map_Kd` name; and the mapping

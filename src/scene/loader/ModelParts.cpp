@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An OBJ model's object and its parts (see ModelParts.h).
 
 #include "scene/loader/ModelParts.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An object whose mesh is an OBJ model: its material (the file's, the scene's, or both) and,
 // for a model of several parts, one object per part, each a child of the object, named

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading the objects of the scene file and their children (see ObjectReader.h).
 
 #include "scene/loader/ObjectReader.h"

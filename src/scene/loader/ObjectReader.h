@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading the scene file's "objects": each object, its "children" depth first, and the rules
 // of the hierarchy (SCENE_FORMAT.md, Hierarchy): a group has children and no mesh, names are

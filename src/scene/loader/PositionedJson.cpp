@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Parsing JSON into a document plus the position of every path in it (see PositionedJson.h).
 
 #include "scene/loader/PositionedJson.h"

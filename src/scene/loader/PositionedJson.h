@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Parsing the scene file's JSON while remembering where every value came from: one SAX pass
 // builds the document and, for every JSON path (e.g. "objects[2].material.h"), the byte offset

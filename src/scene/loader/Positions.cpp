@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The tree of value positions (see Positions.h).
 
 #include "scene/loader/Positions.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where every value of a parsed JSON document starts (see PositionedJson.h, which fills it).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading the shadow keys of the scene file (see ShadowReader.h).
 
 #include "scene/loader/ShadowReader.h"

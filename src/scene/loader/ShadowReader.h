@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading the scene-wide lighting settings: the shadow keys of the scene file (SCENE_FORMAT.md,
 // "Shadows": the top-level "shadowMaps" settings, and the rule that at most 4 lights cast

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading textures and the sky (see TextureReader.h).
 
 #include "scene/loader/TextureReader.h"

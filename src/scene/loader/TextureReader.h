@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading a material's "texture" and "uvScale", and the scene's "sky". Every image is decoded
 // here, at load time, so a missing or corrupt file is reported at its place in the scene file.

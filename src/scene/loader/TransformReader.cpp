@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading an object's transform steps (see TransformReader.h).
 
 #include "scene/loader/TransformReader.h"

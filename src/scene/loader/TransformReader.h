@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading an object's "transform": the list of translate, scale, rotate, spin and bezier steps.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Typed reads of the document and the position-carrying error messages (see Validator.h).
 
 #include "scene/loader/Validator.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Reading typed values out of the parsed document, and the one way to report a problem with
 // one: "FILE:LINE:COLUMN: PATH: problem; hint", at the position the parser recorded for PATH.
