@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
-project(shadelab VERSION 0.1.0 LANGUAGES CXX)
+# The one place of the version: `shadelab --version`, the man page and the package read it.
+project(shadelab VERSION 1.0.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -56,9 +57,8 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-# `shadelab animate`'s GIFs: giflib writes them, libimagequant chooses their palette.
+# `shadelab animate`'s GIFs: giflib writes them; the palette is our own (io/GifPalette.h).
 pkg_check_modules(GIF REQUIRED IMPORTED_TARGET libgif)
-pkg_check_modules(IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
@@ -66,6 +66,7 @@ find_package(TinyGLTF REQUIRED) # glTF 2.0 models (geometry/GltfModel.h)
 
 add_subdirectory(src)
 add_subdirectory(tools)
+include(cmake/Install.cmake)
 if(SHADELAB_FUZZ)
     add_subdirectory(tests/fuzz)
 elseif(SHADELAB_TESTS)

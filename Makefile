@@ -6,7 +6,9 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build app run test bench figures textures docs web serve-web test-web sanitize fuzz format clean
+PREFIX ?= /usr/local
+
+.PHONY: all deps build app install deb run test bench figures textures docs web serve-web test-web sanitize fuzz format clean
 
 all: build
 
@@ -22,6 +24,18 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 # The binary and the libraries it links, none of the tests or tools.
 app: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j$(JOBS) --target shadelab
+
+# The binary, its man page and bash completion, and the docs under PREFIX (cmake/Install.cmake);
+# `make install PREFIX=$HOME/.local` needs no root.
+install: app
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target shadelab_install_files
+	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
+
+# A Debian package in $(BUILD_DIR)/package/ (CPack), its Depends from dpkg-shlibdeps.
+deb: app
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target shadelab_install_files
+	cd $(BUILD_DIR) && cpack -G DEB
+	@ls $(BUILD_DIR)/package/*.deb
 
 run: app
 	$(BUILD_DIR)/shadelab render four-spheres -o four-spheres.png

@@ -17,9 +17,10 @@ packages=(
     libglfw3-dev libimgui-dev libglm-dev libstb-dev libpng-dev libjpeg62-turbo-dev nlohmann-json3-dev libtinyobjloader-dev
     # glTF 2.0 models (geometry/GltfModel.h): tinygltf's header and Debian's shared library.
     libtinygltf-dev
-    # shadelab animate's GIFs: giflib (MIT) writes them, libimagequant (GPL-3.0+) picks the
-    # palette; docs/animate.md says what its licence means for the binary.
-    libgif-dev libimagequant-dev
+    # shadelab animate's GIFs: giflib (MIT) writes them; the palette is shadelab's own.
+    libgif-dev
+    # make install's man page (made from shadelab --help) and make deb's dependencies.
+    help2man dpkg-dev
     googletest libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth fonts-dejavu-core libxml2-utils
     # libFuzzer and clang's sanitizer runtimes: clang only recommends them, and recommends are

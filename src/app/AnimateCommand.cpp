@@ -17,6 +17,7 @@
 #include "app/Ffmpeg.h"
 #include "app/FrameFolder.h"
 #include "app/Interrupt.h"
+#include "app/Version.h"
 #include "cli/AnimationPlan.h"
 #include "cli/Arguments.h"
 #include "cli/SceneOptions.h"
@@ -92,7 +93,7 @@ FrameSettings frameSettings(const cli::Arguments& parsed, const cli::SceneReques
         parsed.positionals().empty() ? "four-spheres" : parsed.positionals()[0];
     std::error_code ec;
     FrameSettings settings{
-        {"--version", SHADELAB_VERSION},
+        {"--version", versionText},
         {"--scene", scene},
         {"--scene-digest", fs::is_regular_file(scene, ec) ? fileDigest(scene) : "built-in"},
         {"--size", std::to_string(request.size.width) + "x" + std::to_string(request.size.height)},

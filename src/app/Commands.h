@@ -15,5 +15,9 @@ int scenesCommand(const Args& args);
 int modelsCommand(const Args& args);
 int benchCommand(const Args& args);
 int pickCommand(const Args& args);
+// `shadelab --version` (VersionCommand.cpp) and `shadelab completion bash` (Completion.cpp),
+// which main.cpp runs before the command table.
+int versionCommand(const Args& args);
+int completionCommand(const Args& args, const std::vector<std::string>& commands);
 
 } // namespace shadelab::app

@@ -56,7 +56,9 @@ void printHelp() {
                 "  shadelab render four-spheres --model blinn --shading gouraud -o blinn.png\n"
                 "  shadelab render scenes/triangle.json --size 320x240\n"
                 "  shadelab animate triangle --to 7.2 --fps 25 -o triangle.gif\n\n"
-                "Run 'shadelab COMMAND --help' for a command's options.\n");
+                "Run 'shadelab COMMAND --help' for a command's options.\n"
+                "Also: shadelab --version (the version, the GL renderer, the licences);\n"
+                "      shadelab completion bash (a bash completion script).\n");
 }
 
 } // namespace
@@ -68,11 +70,17 @@ int main(int argc, char** argv) {
         printHelp();
         return all.empty() ? 2 : 0;
     }
-    if (all[0] == "--version" || all[0] == "-V" || all[0] == "version") {
-        std::printf("shadelab %s\n", SHADELAB_VERSION);
-        return 0;
-    }
     const std::vector<std::string> rest(all.begin() + 1, all.end());
+    if (all[0] == "--version" || all[0] == "-V" || all[0] == "version") {
+        return shadelab::app::versionCommand(rest);
+    }
+    if (all[0] == "completion") {
+        std::vector<std::string> names;
+        for (const Command& c : commandTable()) {
+            names.push_back(c.name);
+        }
+        return shadelab::app::completionCommand(rest, names);
+    }
     for (const Command& c : commandTable()) {
         if (all[0] == c.name) {
             try {

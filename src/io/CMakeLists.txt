@@ -10,10 +10,10 @@ if(EMSCRIPTEN)
 else()
     find_package(PNG REQUIRED)
     find_package(JPEG REQUIRED)
-    # GIFs (GifFile.cpp, for `shadelab animate`) are desktop only: giflib and libimagequant.
+    # GIFs (GifFile.cpp, for `shadelab animate`) are desktop only: giflib writes them, the
+    # palette and the dithering are our own (GifPalette.cpp, GifDither.cpp).
     add_library(shadelab_io STATIC PngFile.cpp PngEncode.cpp Image.cpp ImageDecode.cpp PngDecode.cpp
-        JpegDecode.cpp AtomicFile.cpp GifFile.cpp)
-    target_link_libraries(shadelab_io PRIVATE shadelab_warnings PNG::PNG JPEG::JPEG
-        PkgConfig::GIF PkgConfig::IMAGEQUANT)
+        JpegDecode.cpp AtomicFile.cpp GifFile.cpp GifPalette.cpp GifDither.cpp)
+    target_link_libraries(shadelab_io PRIVATE shadelab_warnings PNG::PNG JPEG::JPEG PkgConfig::GIF)
 endif()
 target_include_directories(shadelab_io PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -3,12 +3,11 @@
 // Animated GIFs, written atomically as PNGs are (AtomicFile.h): the target is the old file
 // untouched or the complete new one.
 //
-// A GIF holds at most 256 colours a frame. libimagequant chooses them, once, from a histogram
-// of every frame, so a colour does not flicker from frame to frame as it would with a palette
-// per frame; each frame is then mapped onto it with Floyd-Steinberg dithering (libimagequant
-// refines the palette's colours a little for each frame, so each frame carries its own copy of
-// it, a local colour table). giflib writes the file. Frames come from a callback, twice each
-// (once for the histogram, once to write), so only one is ever in memory.
+// A GIF holds at most 256 colours a frame. They are chosen once, from a histogram of every
+// frame (io/GifPalette.h), so a colour does not flicker from frame to frame as it would with a
+// palette per frame; the file carries them as its one global table. Each frame is then mapped
+// onto it with Floyd-Steinberg dithering. giflib writes the file. Frames come from a callback,
+// twice each (once for the histogram, once to write), so only one is ever in memory.
 
 #include <filesystem>
 #include <functional>
@@ -20,7 +19,7 @@ namespace shadelab::io {
 struct GifAnimation {
     int frameCount = 0;
     double fps = 25.0;      // delays are hundredths of a second, rounded so the total stays exact
-    float dithering = 1.0f; // 0 (none) to 1 (libimagequant's full Floyd-Steinberg)
+    float dithering = 1.0f; // 0 (none) to 1 (full Floyd-Steinberg)
     // Frame i, every one of the same size. May throw; the file is then not written.
     std::function<Image(int)> frame;
 };

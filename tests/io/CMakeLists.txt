@@ -2,7 +2,7 @@
 # The image decoders (libpng, libjpeg-turbo), on images written by their own encoders.
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
-add_executable(io_tests TestImages.cpp ImageDecodeTest.cpp)
+add_executable(io_tests TestImages.cpp ImageDecodeTest.cpp GifPaletteTest.cpp)
 target_link_libraries(io_tests PRIVATE shadelab_io PNG::PNG JPEG::JPEG GTest::gtest_main
                                        shadelab_warnings)
 target_compile_definitions(io_tests PRIVATE
