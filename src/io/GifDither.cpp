@@ -56,7 +56,8 @@ std::vector<std::uint8_t> PaletteMapper::map(const Image& frame, float dithering
             const std::uint8_t index = nearest(key);
             indices[pixel] = index;
             const auto ahead = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(at) + 3 * step);
-            const auto behind = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(at) - 3 * step);
+            const auto behind =
+                static_cast<std::size_t>(static_cast<std::ptrdiff_t>(at) - 3 * step);
             for (int c = 0; c < 3; ++c) {
                 const float error = (wanted[c] - palette_[index][c]) * scale;
                 here[ahead + c] += error * (7.0f / 16.0f);

@@ -60,6 +60,40 @@ void cmykToRgba(std::uint8_t* out, const std::uint8_t* in, std::size_t width) {
     }
 }
 
+// Huffman coding spends at least one bit on each 8x8 block's DC value, and a sequential scan
+// one more on its end-of-block code, so a file smaller than its blocks need is truncated for
+// certain: refused before the decoder allocates its buffers (a progressive image's
+// coefficients for the whole picture). Arithmetic coding has no such floor; those files are
+// decoded, and stop at the first sign of missing data.
+bool tooShortForItsBlocks(const jpeg_decompress_struct& info, std::size_t bytes, char* message,
+                          std::size_t size) {
+    if (info.arith_code) {
+        return false;
+    }
+    unsigned long long blocks = 0;
+    for (int c = 0; c < info.num_components; ++c) {
+        const jpeg_component_info& component = info.comp_info[c];
+        const auto across =
+            (static_cast<unsigned long long>(info.image_width) * component.h_samp_factor +
+             info.max_h_samp_factor * 8ull - 1) /
+            (info.max_h_samp_factor * 8ull);
+        const auto down =
+            (static_cast<unsigned long long>(info.image_height) * component.v_samp_factor +
+             info.max_v_samp_factor * 8ull - 1) /
+            (info.max_v_samp_factor * 8ull);
+        blocks += across * down;
+    }
+    const unsigned long long bits = blocks * (info.progressive_mode ? 1 : 2);
+    if (bits / 8 <= bytes) {
+        return false;
+    }
+    std::snprintf(message, size,
+                  "the header's %ux%u is %llu blocks, which need at least %llu bytes; the file "
+                  "has %zu: it is truncated",
+                  info.image_width, info.image_height, blocks, bits / 8, bytes);
+    return true;
+}
+
 // libjpeg reports errors by longjmp: nothing here may need a destructor between setjmp and the
 // end, so the caller owns the buffers.
 bool decodeInto(std::span<const std::uint8_t> bytes, ErrorManager& errors, ImageInfo& out,
@@ -81,6 +115,11 @@ bool decodeInto(std::span<const std::uint8_t> bytes, ErrorManager& errors, Image
     if (out.width > maxDecodedSide || out.height > maxDecodedSide) {
         std::snprintf(errors.message, sizeof errors.message, "%d x %d is larger than %d a side",
                       out.width, out.height, maxDecodedSide);
+        jpeg_destroy_decompress(&info);
+        return false;
+    }
+    if (!headerOnly &&
+        tooShortForItsBlocks(info, bytes.size(), errors.message, sizeof errors.message)) {
         jpeg_destroy_decompress(&info);
         return false;
     }

@@ -7,6 +7,7 @@
 #include <png.h>
 
 #include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -39,6 +40,30 @@ void readBytes(png_structp png, png_bytep out, png_size_t length) {
 }
 
 void onWarning(png_structp, png_const_charp) {} // benign: an unknown chunk, a bad CRC of one
+
+// Deflate turns one byte into at most 1032 (a 258-byte match in two bits is its best), so an
+// image whose rows need more than that from the bytes the file has left is truncated for
+// certain. Refusing it here, before the rows are allocated, keeps the work in proportion to
+// the file: a 335-byte file that claims 8000 x 8000 16-bit RGBA would otherwise cost 512 MB.
+void checkDeflateBound(png_structp png, png_infop pngInfo, const Reader& reader) {
+    constexpr unsigned long long deflateRatio = 1032;
+    const unsigned long long height = png_get_image_height(png, pngInfo);
+    const unsigned long long rowBytes = png_get_rowbytes(png, pngInfo);
+    const bool interlaced = png_get_interlace_type(png, pngInfo) != PNG_INTERLACE_NONE;
+    // Each row is its filter byte and its samples (an interlaced image has more filter bytes,
+    // so this is a floor for it too).
+    const unsigned long long needed = height * (rowBytes + (interlaced ? 0 : 1));
+    const unsigned long long left = reader.bytes.size() - reader.at;
+    if (needed > deflateRatio * left + deflateRatio) {
+        char message[sizeof reader.error];
+        std::snprintf(message, sizeof message,
+                      "the header's %lux%lu needs %llu bytes of image data, more than deflate "
+                      "can make from the %llu bytes left in the file: it is truncated",
+                      static_cast<unsigned long>(png_get_image_width(png, pngInfo)),
+                      static_cast<unsigned long>(height), needed, left);
+        png_error(png, message);
+    }
+}
 
 void sizeRows(ImageInfo& info, std::vector<std::uint8_t>& pixels, std::vector<png_bytep>& rows) {
     const auto width = static_cast<std::size_t>(info.width);
@@ -74,6 +99,7 @@ bool decodeInto(Reader& reader, ImageInfo& info, std::vector<std::uint8_t>& pixe
     info.width = static_cast<int>(png_get_image_width(png, pngInfo));
     info.height = static_cast<int>(png_get_image_height(png, pngInfo));
     if (!headerOnly) {
+        checkDeflateBound(png, pngInfo, reader);
         png_set_expand(png);
         png_set_strip_16(png);
         png_set_gray_to_rgb(png);

@@ -156,25 +156,38 @@ std::string compactNumberArrays(const std::string& json) {
 
 // Where a saved path points. A built-in scene's images and models are compiled into the binary, so
 // they are written as "builtin:" names (loader/AssetReader.h), never as a path into the source or
-// build tree that made the binary; every other relative path is made absolute against `base`.
+// build tree that made the binary; every other relative path is resolved against `base` and
+// written relative to the saved file's folder, `savedIn` (so the scene and its files can be
+// sent together), or absolute where there is no saved file or no relative path to it.
 enum class Images { OnDisk, Builtin };
 
-void makeAbsolute(ordered_json& path, const std::filesystem::path& base, Images images) {
+struct PathBases {
+    std::filesystem::path base;
+    std::optional<std::filesystem::path> savedIn;
+};
+
+void makeAbsolute(ordered_json& path, const PathBases& bases, Images images) {
     if (!path.is_string() || path.get<std::string>().rfind(loader::builtinPrefix, 0) == 0) {
         return;
     }
     const std::filesystem::path file = path.get<std::string>();
-    if (file.is_relative()) {
-        path = images == Images::Builtin
-                   ? std::string(loader::builtinPrefix) + file.lexically_normal().generic_string()
-                   : (base / file).lexically_normal().string();
+    if (!file.is_relative()) {
+        return;
     }
+    if (images == Images::Builtin) {
+        path = std::string(loader::builtinPrefix) + file.lexically_normal().generic_string();
+        return;
+    }
+    const std::filesystem::path absolute = (bases.base / file).lexically_normal();
+    const std::filesystem::path relative =
+        bases.savedIn ? absolute.lexically_relative(*bases.savedIn) : std::filesystem::path();
+    path = relative.empty() ? absolute.string() : relative.generic_string();
 }
 
 // Every file the scene names, so the saved file may lie anywhere: each "file" key (an OBJ
 // mesh, a texture of a material or an object, the sky's dome) wherever it is, and the six
 // faces of a cube-map sky. A built-in scene's OBJ meshes become "builtin:" names too.
-void makePathsAbsolute(ordered_json& node, const std::filesystem::path& base, Images images) {
+void makePathsAbsolute(ordered_json& node, const PathBases& base, Images images) {
     if (node.is_array()) {
         for (ordered_json& element : node) {
             makePathsAbsolute(element, base, images);
@@ -263,14 +276,17 @@ void writePlacement(ordered_json& object, const Placement& placement) {
 } // namespace
 
 std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
-                        const std::optional<std::filesystem::path>& builtinFolder) {
+                        const std::optional<std::filesystem::path>& builtinFolder,
+                        const std::optional<std::filesystem::path>& savedFile) {
     ordered_json root = ordered_json::parse(sourceText(scene));
     const std::filesystem::path base =
         scene.sourceFile ? std::filesystem::absolute(*scene.sourceFile).parent_path()
         : builtinFolder  ? std::filesystem::absolute(*builtinFolder)
                          : std::filesystem::current_path();
     root["format"] = 1;
-    root["name"] = scene.name;
+    // A saved scene is named after its file, so `render` of it writes its own picture and not
+    // over the picture of the scene it came from.
+    root["name"] = savedFile ? savedFile->stem().string() : scene.name;
     if (size) {
         root["size"] = {size->width, size->height};
     }
@@ -312,7 +328,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     }
     if (fileObjects.size() != listed.size()) {
         throw SceneError("the scene's source no longer has its " + std::to_string(listed.size()) +
-                         " objects; reload it (R) before saving");
+                         " objects; reload it (F5) before saving");
     }
     for (std::size_t k = 0; k < listed.size(); ++k) {
         ordered_json& object = *fileObjects[k];
@@ -350,7 +366,11 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     }
     writeShadowMaps(root, scene.shadowMaps);
     writeEnvironmentLight(root, scene.environmentLight);
-    makePathsAbsolute(root, base, scene.sourceFile ? Images::OnDisk : Images::Builtin);
+    PathBases bases{base, std::nullopt};
+    if (savedFile) {
+        bases.savedIn = std::filesystem::absolute(*savedFile).parent_path().lexically_normal();
+    }
+    makePathsAbsolute(root, bases, scene.sourceFile ? Images::OnDisk : Images::Builtin);
     return compactNumberArrays(root.dump(2)) + "\n";
 }
 

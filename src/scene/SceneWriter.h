@@ -22,8 +22,11 @@ namespace shadelab::scene {
 // images, any OBJ mesh) becomes absolute. Throws SceneError when the scene's source JSON cannot
 // be read, or its objects no longer match the scene's. `builtinFolder` is where a built-in
 // scene's OBJ paths are made absolute against (the repository's scenes/, where its models lie
-// on disk); without it, the working directory.
+// on disk); without it, the working directory. `savedFile`, where the text will be written,
+// names the scene after the file ("name" is its stem) and makes those paths relative to its
+// folder instead of absolute, so the scene and its files can be moved or sent together.
 std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size = std::nullopt,
-                        const std::optional<std::filesystem::path>& builtinFolder = std::nullopt);
+                        const std::optional<std::filesystem::path>& builtinFolder = std::nullopt,
+                        const std::optional<std::filesystem::path>& savedFile = std::nullopt);
 
 } // namespace shadelab::scene

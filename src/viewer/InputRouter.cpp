@@ -116,8 +116,9 @@ void InputRouter::key(int key, bool pressed, const Apply& apply) {
     // A key let go is released whatever Ctrl or the gizmo is doing, so nothing stays held
     // for ever (an S held to fly back while the gizmo came up).
     const bool gizmo = pressed && gizmoShown_ && gizmoShown_();
+    const bool selection = pressed && objectSelected_ && objectSelected_();
     std::optional<ViewerCommand> command =
-        commandForKey(key, controlHeld_ && pressed, shiftHeld_ && pressed, gizmo);
+        commandForKey(key, controlHeld_ && pressed, shiftHeld_ && pressed, gizmo, selection);
     if (!command) {
         return;
     }

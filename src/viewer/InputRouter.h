@@ -38,8 +38,12 @@ public:
     // One event at once, as if it had come from the window.
     void handle(const InputEvent& event, const Apply& apply);
 
-    // Whether the object gizmo is shown, which gives R, S and Esc its meanings (KeyBindings).
+    // Whether the object gizmo is shown, which gives Esc its meaning (KeyBindings).
     void setGizmoShown(std::function<bool()> shown) { gizmoShown_ = std::move(shown); }
+    // Whether an object is selected: then R and S choose the gizmo's handles.
+    void setObjectSelected(std::function<bool()> selected) {
+        objectSelected_ = std::move(selected);
+    }
 
     // The pointer that ImGui sees in a replay (ImGuiLayer::Pointer); its wheel is per frame.
     ImGuiLayer::Pointer& replayedPointer() { return replayedPointer_; }
@@ -68,6 +72,7 @@ private:
     bool controlHeld_ = false;             // for Ctrl+S
     bool shiftHeld_ = false;               // for Ctrl+Shift+Z and the gizmo's snapping
     std::function<bool()> gizmoShown_;
+    std::function<bool()> objectSelected_;
     int pressedButton_ = -1;             // a press that may become a click
     double pressX_ = 0.0, pressY_ = 0.0; // where it went down
 };

@@ -117,14 +117,13 @@ std::vector<Binding> makeBindings() {
          "show the object gizmo's move handles on the selected object (see [The object "
          "gizmo](#the-object-gizmo)); T again hides them",
          Chords{{GLFW_KEY_T}}, Commands{ChooseGizmo{GizmoMode::Translate}}},
-        {"R / S / Esc with the gizmo shown", "",
-         "the gizmo's rotate or scale handles instead; the key of the handles shown hides them, "
-         "and so does Esc. Without the gizmo, R reloads, S flies back and Esc quits",
-         Chords{{GLFW_KEY_R, false, false, true},
-                {GLFW_KEY_S, false, false, true},
-                {GLFW_KEY_ESCAPE, false, false, true}},
-         Commands{ChooseGizmo{GizmoMode::Rotate}, ChooseGizmo{GizmoMode::Scale},
-                  ChooseGizmo{GizmoMode::Hidden}}},
+        {"R / S with an object selected", "",
+         "the gizmo's rotate or scale handles, whether or not T came first; the key of the "
+         "handles shown hides them. With nothing selected, S flies back and R does nothing",
+         Chords{{.key = GLFW_KEY_R, .selection = true}, {.key = GLFW_KEY_S, .selection = true}},
+         Commands{ChooseGizmo{GizmoMode::Rotate}, ChooseGizmo{GizmoMode::Scale}}},
+        {"Esc with the gizmo shown", "", "hide the gizmo (without it, Esc quits)",
+         Chords{{.key = GLFW_KEY_ESCAPE, .gizmo = true}}, Commands{ChooseGizmo{GizmoMode::Hidden}}},
         {"left drag on a handle",
          "",
          "arrow: move along its axis; square: move in its plane; ring: turn about its axis; box: "
@@ -142,8 +141,10 @@ std::vector<Binding> makeBindings() {
          "the next built-in scene (wrapping round); its own camera comes "
          "with it",
          Chords{{GLFW_KEY_TAB}}, Commands{NextScene{}}},
-        {"R", "R reload", "reload the scene file and the shaders from disk (below)",
-         Chords{{GLFW_KEY_R}}, Commands{Reload{}}},
+        {"F5 / Ctrl+R", "F5 reload",
+         "reload the scene file and the shaders from disk (below); with edits not saved, it "
+         "asks first: press it again to discard them",
+         Chords{{GLFW_KEY_F5}, {GLFW_KEY_R, true}}, Commands{Reload{}, Reload{}}},
         {"F12", "F12 screenshot",
          "save a screenshot PNG (`--screenshot`, else `SCENE-view-001.png`, `-002`, ...)",
          Chords{{GLFW_KEY_F12}}, Commands{Screenshot{}}},
@@ -173,7 +174,8 @@ bool isShiftKey(int key) {
     return key == GLFW_KEY_LEFT_SHIFT || key == GLFW_KEY_RIGHT_SHIFT;
 }
 
-std::optional<ViewerCommand> commandForKey(int key, bool control, bool shift, bool gizmo) {
+std::optional<ViewerCommand> commandForKey(int key, bool control, bool shift, bool gizmo,
+                                           bool selection) {
     const auto find = [&](const auto& accepts) -> std::optional<ViewerCommand> {
         for (const Binding& binding : bindings()) {
             for (std::size_t i = 0; i < binding.chords.size(); ++i) {
@@ -192,11 +194,17 @@ std::optional<ViewerCommand> commandForKey(int key, bool control, bool shift, bo
             return command;
         }
     }
-    if (auto command = find([&](const KeyChord& c) { return !c.gizmo && c.shift == shift; })) {
+    if (selection) {
+        if (auto command = find([](const KeyChord& c) { return c.selection; })) {
+            return command;
+        }
+    }
+    const auto plain = [](const KeyChord& c) { return !c.gizmo && !c.selection; };
+    if (auto command = find([&](const KeyChord& c) { return plain(c) && c.shift == shift; })) {
         return command;
     }
     // Shift held for snapping does not stop W from flying.
-    return find([](const KeyChord& c) { return !c.gizmo && !c.shift; });
+    return find([&](const KeyChord& c) { return plain(c) && !c.shift; });
 }
 
 const std::string& keyHelp() {
@@ -210,6 +218,62 @@ const std::string& keyHelp() {
         return line;
     }();
     return help;
+}
+
+namespace {
+
+// A "does" cell without its Markdown: **bold**, `code` and [text](#link) become plain text.
+std::string plainText(const std::string& markdown) {
+    std::string text;
+    for (std::size_t i = 0; i < markdown.size(); ++i) {
+        const char c = markdown[i];
+        if (c == '*' || c == '`' || c == '[') {
+            continue;
+        }
+        if (c == ']' && i + 1 < markdown.size() && markdown[i + 1] == '(') {
+            i = markdown.find(')', i);
+            if (i == std::string::npos) {
+                break;
+            }
+            continue;
+        }
+        text += c;
+    }
+    return text;
+}
+
+// `words` wrapped at `width` columns, each line after the first indented by `indent`.
+std::string wrapped(const std::string& words, std::size_t indent, std::size_t width) {
+    std::string out, line;
+    std::size_t start = 0;
+    while (start < words.size()) {
+        std::size_t end = words.find(' ', start);
+        if (end == std::string::npos) {
+            end = words.size();
+        }
+        const std::string word = words.substr(start, end - start);
+        if (!line.empty() && indent + line.size() + 1 + word.size() > width) {
+            out += line + "\n" + std::string(indent, ' ');
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + word;
+        start = end + 1;
+    }
+    return out + line + "\n";
+}
+
+} // namespace
+
+std::string keyTableText() {
+    constexpr std::size_t column = 24, width = 100;
+    std::string text;
+    for (const Binding& binding : bindings()) {
+        std::string input = "  " + binding.input;
+        input += input.size() + 1 < column ? std::string(column - input.size(), ' ')
+                                           : "\n" + std::string(column, ' ');
+        text += input + wrapped(plainText(binding.does), column, width);
+    }
+    return text;
 }
 
 std::string keyTableMarkdown() {

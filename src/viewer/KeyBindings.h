@@ -13,10 +13,11 @@
 namespace shadelab::viewer {
 
 struct KeyChord {
-    int key = 0;          // a GLFW key code
-    bool control = false; // with a Ctrl key held
-    bool shift = false;   // with a Shift key held (a chord without it takes either)
-    bool gizmo = false;   // only while the object gizmo is shown, where it comes first
+    int key = 0;            // a GLFW key code
+    bool control = false;   // with a Ctrl key held
+    bool shift = false;     // with a Shift key held (a chord without it takes either)
+    bool gizmo = false;     // only while the object gizmo is shown, where it comes first
+    bool selection = false; // only while an object is selected, where it comes first
 };
 
 struct Binding {
@@ -33,10 +34,11 @@ struct Binding {
 const std::vector<Binding>& bindings();
 
 // The command bound to a GLFW key code, if any; `control` and `shift` say whether a Ctrl or
-// a Shift key is held, `gizmo` whether the object gizmo is shown (then R and S choose its
-// handles). A HoldMove comes as a key-down; the router sets `held` from the key's state.
+// a Shift key is held, `gizmo` whether the object gizmo is shown (then Esc hides it),
+// `selection` whether an object is selected (then R and S choose the gizmo's handles). A
+// HoldMove comes as a key-down; the router sets `held` from the key's state.
 std::optional<ViewerCommand> commandForKey(int key, bool control = false, bool shift = false,
-                                           bool gizmo = false);
+                                           bool gizmo = false, bool selection = false);
 // Whether `key` is one of the Ctrl keys, which the router tracks for Ctrl+S.
 bool isControlKey(int key);
 // Whether `key` is one of the Shift keys (Ctrl+Shift+Z, and the gizmo's snapping).
@@ -46,5 +48,7 @@ bool isShiftKey(int key);
 const std::string& keyHelp();
 // docs/viewer.md's "Keys and mouse" table, as Markdown.
 std::string keyTableMarkdown();
+// Every binding as plain text for `view --help`: the input, then what it does, wrapped.
+std::string keyTableText();
 
 } // namespace shadelab::viewer

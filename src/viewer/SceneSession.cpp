@@ -197,7 +197,7 @@ std::filesystem::path SceneSession::reloadSource() const {
         return *scene_->sourceFile;
     }
     // A built-in scene is compiled from the repository's scenes/NAME.json beside shaders/;
-    // reading that file lets R show edits to it without rebuilding.
+    // reading that file lets F5 show edits to it without rebuilding.
     const std::optional<std::filesystem::path> folder = builtinSceneFolder();
     if (!folder) {
         return {};

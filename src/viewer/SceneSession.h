@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The scene on screen and the Renderer that draws it, with every change that may fail:
-// switching a model or a scene, and R's reload of the scene file and shaders from disk.
+// switching a model or a scene, and F5's reload of the scene file and shaders from disk.
 //
 // Each change is tried on the side first (the new scene loaded, its programs compiled into
 // a fresh ProgramLibrary) and swapped in only when all of it worked. So an error leaves the

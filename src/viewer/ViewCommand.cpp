@@ -13,6 +13,7 @@
 #include "cli/Arguments.h"
 #include "cli/SceneOptions.h"
 #include "cli/SceneWarnings.h"
+#include "viewer/KeyBindings.h"
 #include "viewer/Viewer.h"
 
 namespace shadelab::viewer {
@@ -37,15 +38,14 @@ const char* const viewHelp =
     "  --frames N         draw N frames (fixed 1/60 s steps), then exit\n"
     "  --screenshot OUT   with --frames: save the last frame as a PNG; without: F12's file\n"
     "  --input FILE       replay timed key and mouse events, e.g. '12 key W down'\n"
-    "  --shaders DIR      where R reloads the GLSL from; default: the source tree's shaders/\n"
+    "  --shaders DIR      where F5 reloads the GLSL from; default: the source tree's shaders/\n"
     "  --panel            draw the panel in --frames runs and in screenshots\n"
     "  --samples N        MSAA samples per pixel, 1 to 16; default 4 (1: render's pixels)\n"
     "  --save FILE.json   where Ctrl+S saves the scene; default <scene name>-view.json\n"
     "\n"
-    "keys: WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly, 1-8 model\n"
-    "with its preset, F/G/P shading, Tab next scene, R reload scene and shaders, F12\n"
-    "screenshot, Ctrl+S save the scene, H panel, Esc quit.\n"
-    "Needs a display; without one, `shadelab render` makes the same picture headless.\n";
+    "Needs a display; without one, `shadelab render` makes the same picture headless.\n"
+    "\n"
+    "keys and mouse (every binding; docs/viewer.md has the same table):\n";
 
 int parseFrames(const std::string& text) {
     const double value = cli::parseNumber(text, "--frames");
@@ -87,6 +87,7 @@ int viewCommand(const std::vector<std::string>& args) {
                                 1);
     if (parsed.wantsHelp()) {
         std::fputs(viewHelp, stdout);
+        std::fputs(keyTableText().c_str(), stdout);
         return 0;
     }
     ViewerOptions options;

@@ -40,6 +40,7 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
     // The router's callbacks go in before ImGui's, which then calls them after its own.
     router_ = std::make_unique<InputRouter>(*window_);
     router_->setGizmoShown([this] { return gizmoShown(); });
+    router_->setObjectSelected([this] { return objectSelected(); });
     // A --frames run draws ImGui with --panel, or when its replay may open the panel (H) or
     // click it; without either, ImGui need not exist at all.
     if (!batch || options_.panel || options_.input) {

@@ -39,7 +39,7 @@ struct ViewerOptions {
     int frames = 0;              // --frames N: draw N frames, then stop; 0 = interactive
     std::optional<std::filesystem::path> screenshot; // --screenshot: the last frame's PNG
     std::optional<std::filesystem::path> input;      // --input: a replay file
-    std::filesystem::path shaderDirectory = SHADELAB_SOURCE_SHADER_DIR; // what R reloads
+    std::filesystem::path shaderDirectory = SHADELAB_SOURCE_SHADER_DIR; // what F5 reloads
     bool panel = false;                 // --panel: draw the panel in --frames mode and screenshots
     double startTimeSeconds = 0.0;      // --time: the scene time of frame 0
     double fixedDtSeconds = 1.0 / 60.0; // --frames mode's time step, for reproducible replays
@@ -101,6 +101,8 @@ private:
     // At the end of a frame: an edit group ends unless a drag or a panel widget still holds it.
     void settleHistory();
     bool gizmoShown() const;
+    bool objectSelected() const;
+    // F5's reload, which asks first (a second F5) when there are edits not yet saved.
     void reload();
     void report(const Failure& failure);
     void afterSceneChange(int generationBefore);
@@ -132,6 +134,8 @@ private:
     bool showPanel_ = true;
     bool quit_ = false;
     bool saveSceneRequested_ = false; // done after the camera's update, for the frame's view
+    bool unsavedEdits_ = false;       // an edit, undo or redo since the scene was loaded or saved
+    bool reloadAsked_ = false;        // F5 asked whether to discard them; F5 again does
     // --frames runs with --input: the replay's pointer is what ImGui sees.
     bool routeReplayToPanel_ = false;
     std::string error_;

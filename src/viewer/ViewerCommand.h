@@ -56,7 +56,7 @@ struct NextScene {}; // Tab
 struct LoadScene {
     std::string name; // a built-in's name or a file, from the panel
 };
-struct Reload {};     // R: the scene file and the shaders from disk
+struct Reload {};     // F5 or Ctrl+R: the scene file and the shaders from disk
 struct SaveScene {};  // Ctrl+S (S alone is a HoldMove)
 struct Screenshot {}; // F12
 

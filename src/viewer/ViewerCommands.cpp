@@ -173,9 +173,20 @@ bool Viewer::applyToWindow(const ViewerCommand& command) {
 }
 
 void Viewer::reload() {
+    // Reloading drops every edit and the undo history with them, so it asks first; the panel's
+    // line and the console say how to go on.
+    if (unsavedEdits_ && !reloadAsked_) {
+        reloadAsked_ = true;
+        error_ = "the scene has edits that are not saved: F5 again discards them and reloads; "
+                 "Ctrl+S saves them first";
+        std::printf("shadelab view: %s\n", error_.c_str());
+        return;
+    }
+    reloadAsked_ = false;
     const Failure failure = session_->reload();
     report(failure);
     if (!failure) {
+        unsavedEdits_ = false;
         interaction_.forget(); // the reloaded scene's objects are new ones
         lights_.forget();
         gizmo_.forget();
@@ -199,6 +210,8 @@ void Viewer::afterSceneChange(int generationBefore) {
         lights_.forget();
         gizmo_.forget();
         history_.clear();
+        unsavedEdits_ = false;
+        reloadAsked_ = false;
         sceneCamera_ = session_->scene().camera.desc();
         controller_.reset(sceneCamera_);
         glfwSetWindowTitle(window_->handle(), ("shadelab view: " + session_->scene().name).c_str());
@@ -240,9 +253,10 @@ void Viewer::saveScene() {
     try {
         io::writeFileAtomically(path, scene::sceneToJson(session_->scene(),
                                                          scene::ImageSize{size.width, size.height},
-                                                         session_->builtinSceneFolder()));
+                                                         session_->builtinSceneFolder(), path));
         std::printf("shadelab view: saved the scene to %s; shadelab render %s reproduces it\n",
                     path.string().c_str(), path.string().c_str());
+        unsavedEdits_ = false;
     } catch (const std::exception& e) {
         report(std::string(e.what()));
     }

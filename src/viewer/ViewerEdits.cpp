@@ -101,9 +101,15 @@ std::string describePlacement(const scene::Object& object) {
 bool Viewer::apply(const ViewerCommand& command) {
     restingDetail_.noteCommand(command); // a drag: the next frame is a moving one
     if (std::holds_alternative<Undo>(command) || std::holds_alternative<Redo>(command)) {
-        return stepHistory(std::holds_alternative<Undo>(command));
+        reloadAsked_ = false;
+        const bool stepped = stepHistory(std::holds_alternative<Undo>(command));
+        unsavedEdits_ = unsavedEdits_ || stepped;
+        return stepped;
     }
     const std::optional<EditGroup> edit = editGroupOf(command, panelEdits_);
+    if (edit) {
+        reloadAsked_ = false; // an edit after F5 asked: the next F5 asks again
+    }
     if (!edit || history_.continues(edit->group)) {
         return carryOut(command);
     }
@@ -113,6 +119,7 @@ bool Viewer::apply(const ViewerCommand& command) {
     const bool took = carryOut(command);
     if (session_->sceneGeneration() == generation && changedSince(before, scene())) {
         history_.record(std::move(before), edit->group);
+        unsavedEdits_ = true;
     }
     return took;
 }
@@ -170,6 +177,11 @@ bool Viewer::gizmoShown() const {
     const int selected = interaction_.selected();
     return gizmo_.mode() != GizmoMode::Hidden && selected >= 0 &&
            static_cast<std::size_t>(selected) < session_->scene().objects.size();
+}
+
+bool Viewer::objectSelected() const {
+    const int selected = interaction_.selected();
+    return selected >= 0 && static_cast<std::size_t>(selected) < session_->scene().objects.size();
 }
 
 bool Viewer::applyGizmo(const ViewerCommand& command) {

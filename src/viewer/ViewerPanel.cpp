@@ -67,7 +67,7 @@ void scenesSection(const PanelView& view, PanelRequests& requests) {
             requests.emplace_back(LoadScene{name});
         }
     }
-    buttonRows({{"Reload (R)", Reload{}},
+    buttonRows({{"Reload (F5)", Reload{}},
                 {"Screenshot (F12)", Screenshot{}},
                 {"Save scene (Ctrl+S)", SaveScene{}},
                 {"Undo (Ctrl+Z)", Undo{}},

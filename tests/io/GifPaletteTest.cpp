@@ -22,7 +22,8 @@ Image mapped(const Image& frame, const std::vector<PaletteColor>& palette, float
     Image out(frame.width(), frame.height());
     for (int y = 0; y < frame.height(); ++y) {
         for (int x = 0; x < frame.width(); ++x) {
-            const PaletteColor& c = palette[indices[static_cast<std::size_t>(y) * frame.width() + x]];
+            const PaletteColor& c =
+                palette[indices[static_cast<std::size_t>(y) * frame.width() + x]];
             out.set(x, y, {c[0], c[1], c[2], 255});
         }
     }

@@ -8,7 +8,7 @@ add_executable(viewer_tests
     ViewerTestSupport.cpp ViewerGlTest.cpp ViewerKeysGlTest.cpp ViewerCliTest.cpp
     ViewerPickTest.cpp ViewerLightsTest.cpp GizmoMathTest.cpp EditHistoryTest.cpp
     ViewerUndoTest.cpp ViewerGizmoTest.cpp PanelLayoutTest.cpp ViewerEqualsRenderTest.cpp
-    ViewerSavedSceneTest.cpp RestingDetailTest.cpp)
+    ViewerSavedSceneTest.cpp RestingDetailTest.cpp ViewerSafeKeysTest.cpp)
 target_link_libraries(viewer_tests PRIVATE
     shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
     GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)

@@ -37,7 +37,10 @@ TEST(KeyBindings, LettersAndSpecialKeys) {
     EXPECT_EQ(std::get<HoldMove>(*commandForKey(GLFW_KEY_W)).move, Move::Forward);
     EXPECT_EQ(std::get<HoldMove>(*commandForKey(GLFW_KEY_Q)).move, Move::Down);
     EXPECT_TRUE(std::holds_alternative<NextScene>(*commandForKey(GLFW_KEY_TAB)));
-    EXPECT_TRUE(std::holds_alternative<Reload>(*commandForKey(GLFW_KEY_R)));
+    // Reload discards edits, so it is on keys no one hits by mistake: F5 and Ctrl+R, never R.
+    EXPECT_TRUE(std::holds_alternative<Reload>(*commandForKey(GLFW_KEY_F5)));
+    EXPECT_TRUE(std::holds_alternative<Reload>(*commandForKey(GLFW_KEY_R, true)));
+    EXPECT_FALSE(commandForKey(GLFW_KEY_R));
     EXPECT_TRUE(std::holds_alternative<Screenshot>(*commandForKey(GLFW_KEY_F12)));
     EXPECT_TRUE(std::holds_alternative<Quit>(*commandForKey(GLFW_KEY_ESCAPE)));
     EXPECT_TRUE(std::holds_alternative<ToggleFlashlight>(*commandForKey(GLFW_KEY_L)));
@@ -56,12 +59,14 @@ TEST(KeyBindings, LettersAndSpecialKeys) {
 }
 
 TEST(KeyBindings, EveryChordHasOneCommandAndNoKeyIsBoundTwice) {
-    std::set<std::tuple<int, bool, bool, bool>> seen;
+    std::set<std::tuple<int, bool, bool, bool, bool>> seen;
     for (const Binding& binding : bindings()) {
         EXPECT_EQ(binding.chords.size(), binding.commands.size()) << binding.input;
         EXPECT_FALSE(binding.does.empty()) << binding.input;
         for (const KeyChord& chord : binding.chords) {
-            EXPECT_TRUE(seen.insert({chord.key, chord.control, chord.shift, chord.gizmo}).second)
+            EXPECT_TRUE(
+                seen.insert({chord.key, chord.control, chord.shift, chord.gizmo, chord.selection})
+                    .second)
                 << binding.input << " binds a key another binding has";
         }
     }
@@ -72,14 +77,21 @@ TEST(KeyBindings, UndoRedoAndTheGizmosKeys) {
     EXPECT_TRUE(std::holds_alternative<Redo>(*commandForKey(GLFW_KEY_Z, true, true)));
     EXPECT_TRUE(std::holds_alternative<Redo>(*commandForKey(GLFW_KEY_Y, true)));
     EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_T)).mode, GizmoMode::Translate);
-    // With the gizmo shown, R and S pick its handles and Esc hides it; else they do as before.
-    EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_R, false, false, true)).mode,
-              GizmoMode::Rotate);
-    EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_S, false, false, true)).mode,
-              GizmoMode::Scale);
+    // With an object selected, R and S pick the gizmo's handles, whether or not it is shown;
+    // with it shown Esc hides it. With nothing selected S flies back, R does nothing and Esc
+    // quits.
+    for (const bool shown : {false, true}) {
+        EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_R, false, false, shown, true)).mode,
+                  GizmoMode::Rotate);
+        EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_S, false, false, shown, true)).mode,
+                  GizmoMode::Scale);
+    }
     EXPECT_EQ(std::get<ChooseGizmo>(*commandForKey(GLFW_KEY_ESCAPE, false, false, true)).mode,
               GizmoMode::Hidden);
-    EXPECT_TRUE(std::holds_alternative<Reload>(*commandForKey(GLFW_KEY_R)));
+    EXPECT_TRUE(
+        std::holds_alternative<Quit>(*commandForKey(GLFW_KEY_ESCAPE, false, false, false, true)));
+    EXPECT_TRUE(std::holds_alternative<HoldMove>(*commandForKey(GLFW_KEY_S)));
+    EXPECT_FALSE(commandForKey(GLFW_KEY_R));
     EXPECT_TRUE(std::holds_alternative<Quit>(*commandForKey(GLFW_KEY_ESCAPE)));
     // W flies with the gizmo shown, and Shift (held to snap) stops nothing.
     EXPECT_TRUE(std::holds_alternative<HoldMove>(*commandForKey(GLFW_KEY_W, false, false, true)));
@@ -97,6 +109,19 @@ TEST(KeyBindings, TheHelpLineNamesEveryBindingThatHasABrief) {
     }
     EXPECT_NE(keyHelp().find("1-" + std::to_string(lighting::models().size())), std::string::npos)
         << "the model keys follow the registry";
+}
+
+TEST(KeyBindings, TheHelpTextNamesEveryBinding) {
+    const std::string text = keyTableText();
+    for (const Binding& binding : bindings()) {
+        EXPECT_NE(text.find("  " + binding.input), std::string::npos) << binding.input;
+    }
+    EXPECT_EQ(text.find("]("), std::string::npos) << "no Markdown links in plain text:\n" << text;
+    EXPECT_EQ(text.find("**"), std::string::npos) << text;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        EXPECT_LE(line.size(), 100u) << line;
+    }
 }
 
 TEST(KeyBindings, DocsViewerMdHasTheBindingsOwnTable) {

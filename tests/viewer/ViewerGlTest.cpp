@@ -330,17 +330,17 @@ TEST(ViewerGl, ReloadShowsEditsAndKeepsTheLastGoodStateOnAnError) {
     viewer->handle(key(GLFW_KEY_W, false));
     const glm::vec3 flownEye = viewer->scene().camera.desc().eye;
 
-    // A syntax error in the GLSL: R reports it and changes nothing.
+    // A syntax error in the GLSL: F5 reports it and changes nothing.
     std::ofstream(shaders / "surface.frag", std::ios::app) << "\nthis is not GLSL;\n";
     const render::Renderer* before = &viewer->renderer();
-    viewer->handle(key(GLFW_KEY_R, true));
+    viewer->handle(key(GLFW_KEY_F5, true));
     const io::Image afterError = viewer->captureFrame();
     std::printf("[ measured ] reload error shown: %s\n", viewer->error().c_str());
     EXPECT_NE(viewer->error().find("surface.frag"), std::string::npos) << viewer->error();
     EXPECT_EQ(&viewer->renderer(), before) << "the old renderer stays";
     EXPECT_FALSE(viewer->session().usesDiskShaders());
 
-    // Fixed shaders and an edited scene file: R takes both, and the camera stays put.
+    // Fixed shaders and an edited scene file: F5 takes both, and the camera stays put.
     std::filesystem::copy_file(SHADELAB_SOURCE_SHADER_DIR "/surface.frag", shaders / "surface.frag",
                                std::filesystem::copy_options::overwrite_existing);
     std::string json;
@@ -350,7 +350,7 @@ TEST(ViewerGl, ReloadShowsEditsAndKeepsTheLastGoodStateOnAnError) {
     }
     json.replace(json.find("\"h\": 40"), 7, "\"h\": 4");
     testing::writeText(scenes / "four-spheres.json", json);
-    viewer->handle(key(GLFW_KEY_R, true));
+    viewer->handle(key(GLFW_KEY_F5, true));
     viewer->frame();
     EXPECT_TRUE(viewer->error().empty()) << viewer->error();
     EXPECT_TRUE(viewer->session().usesDiskShaders());
