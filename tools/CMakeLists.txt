@@ -6,3 +6,7 @@ target_link_libraries(shadelab_texture_generator PUBLIC shadelab_io glm::glm PRI
 
 add_executable(make-textures make-textures.cpp)
 target_link_libraries(make-textures PRIVATE shadelab_texture_generator shadelab_io shadelab_warnings)
+
+# How much a GIF's palette bands a gradient (docs/animate.md measures with it).
+add_executable(gif-banding gif-banding.cpp)
+target_link_libraries(gif-banding PRIVATE shadelab_io PkgConfig::GIF shadelab_warnings)

@@ -242,6 +242,15 @@ std::string plainText(const std::string& markdown) {
     return text;
 }
 
+// The columns a UTF-8 string takes: its bytes less the continuation bytes ("1 – 8", "×0.9").
+std::size_t columnsOf(const std::string& text) {
+    std::size_t columns = 0;
+    for (const char c : text) {
+        columns += (static_cast<unsigned char>(c) & 0xC0) == 0x80 ? 0 : 1;
+    }
+    return columns;
+}
+
 // `words` wrapped at `width` columns, each line after the first indented by `indent`.
 std::string wrapped(const std::string& words, std::size_t indent, std::size_t width) {
     std::string out, line;
@@ -252,7 +261,7 @@ std::string wrapped(const std::string& words, std::size_t indent, std::size_t wi
             end = words.size();
         }
         const std::string word = words.substr(start, end - start);
-        if (!line.empty() && indent + line.size() + 1 + word.size() > width) {
+        if (!line.empty() && indent + columnsOf(line) + 1 + columnsOf(word) > width) {
             out += line + "\n" + std::string(indent, ' ');
             line.clear();
         }
@@ -269,8 +278,9 @@ std::string keyTableText() {
     std::string text;
     for (const Binding& binding : bindings()) {
         std::string input = "  " + binding.input;
-        input += input.size() + 1 < column ? std::string(column - input.size(), ' ')
-                                           : "\n" + std::string(column, ' ');
+        const std::size_t used = columnsOf(input);
+        input +=
+            used + 1 < column ? std::string(column - used, ' ') : "\n" + std::string(column, ' ');
         text += input + wrapped(plainText(binding.does), column, width);
     }
     return text;

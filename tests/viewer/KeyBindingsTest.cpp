@@ -120,7 +120,11 @@ TEST(KeyBindings, TheHelpTextNamesEveryBinding) {
     EXPECT_EQ(text.find("**"), std::string::npos) << text;
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);) {
-        EXPECT_LE(line.size(), 100u) << line;
+        std::size_t columns = 0; // UTF-8: the continuation bytes take no column
+        for (const char c : line) {
+            columns += (static_cast<unsigned char>(c) & 0xC0) == 0x80 ? 0 : 1;
+        }
+        EXPECT_LE(columns, 100u) << line;
     }
 }
 
