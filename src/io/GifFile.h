@@ -19,7 +19,9 @@ namespace shadelab::io {
 struct GifAnimation {
     int frameCount = 0;
     double fps = 25.0;      // delays are hundredths of a second, rounded so the total stays exact
-    float dithering = 1.0f; // 0 (none) to 1 (full Floyd-Steinberg)
+    // 0 (none) to 1 (full Floyd-Steinberg). Three quarters of the error passed on keeps a sky
+    // free of bands with less grain (docs/animate.md measures it).
+    float dithering = 0.75f;
     // Frame i, every one of the same size. May throw; the file is then not written.
     std::function<Image(int)> frame;
 };

@@ -71,7 +71,7 @@ Image gradient() {
 }
 
 TEST(GifPalette, AFrameOfFewColoursKeepsEachExactly) {
-    Image frame(40, 30, {10, 20, 30, 255});
+    Image frame(40, 30, Rgba{10, 20, 30, 255});
     for (int x = 0; x < 40; ++x) {
         frame.set(x, 5, {static_cast<std::uint8_t>(x * 6), 200, 7, 255});
     }
