@@ -4,6 +4,10 @@
 # its own command table. Shaders, built-in scenes and their images are compiled into the
 # binary, so nothing else is needed at run time.
 include(GNUInstallDirs)
+# `make install` and CPack install what is built: without this their preinstall step builds the
+# whole tree, tests included. The Makefile's install and deb targets build the binary, its man
+# page and its completion (shadelab_install_files) first.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 set(SHADELAB_MAN_PAGE ${PROJECT_BINARY_DIR}/shadelab.1)
 set(SHADELAB_COMPLETION ${PROJECT_BINARY_DIR}/shadelab.bash-completion)

@@ -107,7 +107,7 @@ TEST(ProportionalDecode, ImagesThatHoldTheirPixelsStillDecode) {
         EXPECT_EQ(decodeImage(testing::writeJpeg(kind)).width(), testing::patternWidth);
     }
     EXPECT_EQ(decodeImage(testing::writePng(6, 16, false)).width(), testing::patternWidth);
-    EXPECT_EQ(decodeImage(testing::writePng(3, 1, true)).width(), testing::patternWidth);
+    EXPECT_EQ(decodeImage(testing::writePng(2, 8, true)).width(), testing::patternWidth);
 }
 
 } // namespace
