@@ -33,6 +33,8 @@ if [[ $depends == *imagequant* ]]; then
     echo "check-deb: Depends names libimagequant (GPL-3.0+): $depends" >&2
     exit 1
 fi
-dpkg-deb -c "$deb" | grep -q '\./usr/bin/shadelab$' ||
+listing=$(dpkg-deb -c "$deb")
+grep -q '\./usr/bin/shadelab$' <<<"$listing" ||
     { echo "check-deb: the package holds no ./usr/bin/shadelab" >&2; exit 1; }
-echo "check-deb: $(basename "$deb"), Depends: $depends"
+dpkg-deb -I "$deb" control
+echo "check-deb: $(basename "$deb"): $(wc -l <<<"$listing") entries"
