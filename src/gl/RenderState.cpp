@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/RenderState.h"
 
 #include "gl/Api.h"

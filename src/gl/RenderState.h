@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The fixed-function state a draw depends on, as one value (sokol_gfx's pipeline idea, our own
 // shape): depth, culling, blending, polygon offset and mode, and seamless cube maps. A pass

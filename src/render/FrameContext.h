@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What one frame's passes share, made once at the start of Renderer::render and handed to
 // each of them: the scene and its frame, the rules and display transform of this frame, which

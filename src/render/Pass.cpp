@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/Pass.h"
 
 #include "gl/Api.h"

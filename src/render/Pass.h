@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A pass: one target, what is cleared in it, and the whole render state that its draws start
 // from (docs/architecture.md, "Passes and render state"). Every pass of the renderer (opaque,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Passes state what they need (render/Pass.h): a frame drawn after another kind of frame, or a
 // pick after a frame, equals the same thing done alone in a fresh renderer. The scene is made
 // so that a leak shows: the last opaque draw of an optimised frame culls back faces (a closed
