@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Each subcommand is one function in its own file. main.cpp's table lists them for --help.
 
@@ -18,5 +19,9 @@ int gradeCommand(const Args& args);
 int exerciseCommand(const Args& args);
 // The hidden `__grade-file`: one file of a grade batch, in a process of its own.
 int gradeFileCommand(const Args& args);
+// `shadelab --version` (VersionCommand.cpp) and `shadelab completion bash` (Completion.cpp),
+// which main.cpp runs before the command table.
+int versionCommand(const Args& args);
+int completionCommand(const Args& args, const std::vector<std::string>& commands);
 
 } // namespace shadelab::app
