@@ -1,5 +1,5 @@
-// shadelab bench [--models | --scene NAME|FILE] [--naive] [--size WxH] [--repetitions N]
-//                [--min-time S]
+// shadelab bench [--models | --scene NAME|FILE [--json]] [--naive] [--size WxH]
+//                [--repetitions N] [--min-time S]
 //
 // Google Benchmark times whole frames (draw + glFinish) into a 1920x1080 offscreen target.
 // The engine's frame and a bare-GL frame of the same scene are timed side by side in one run,
@@ -27,7 +27,7 @@ namespace shadelab::app {
 namespace {
 
 const char* benchHelp =
-    "usage: shadelab bench [--models | --scene NAME|FILE] [--naive] [--size WxH]\n"
+    "usage: shadelab bench [--models | --scene NAME|FILE [--json]] [--naive] [--size WxH]\n"
     "                      [--repetitions N] [--min-time SECONDS]\n"
     "\n"
     "Times the four-spheres frame (draw + glFinish) at 1920x1080 with Google Benchmark:\n"
@@ -37,6 +37,8 @@ const char* benchHelp =
     "  --scene S       instead, scene S (a built-in name or a file) at its own size: the\n"
     "                  optimised renderer (culling, LOD, sorting) beside the naive one, with\n"
     "                  draw calls, triangles, program switches and uploads per frame\n"
+    "  --json          with --scene: every path's times and per-frame counters as JSON on\n"
+    "                  stdout (the text goes to stderr)\n"
     "  --naive         the engine of the four-spheres bench draws the naive way\n"
     "  --size WxH      frame size; default 1920x1080, or the scene's own with --scene\n"
     "  --repetitions N repetitions per benchmark; default 9\n"
@@ -51,7 +53,8 @@ int benchCommand(const Args& args) {
                                  {"--repetitions", "", true},
                                  {"--min-time", "", true},
                                  {"--scene", "", true},
-                                 {"--naive", "", false}},
+                                 {"--naive", "", false},
+                                 {"--json", "", false}},
                                 0);
     if (parsed.wantsHelp()) {
         std::fputs(benchHelp, stdout);
@@ -79,8 +82,11 @@ int benchCommand(const Args& args) {
         if (const auto text = parsed.value("--size")) {
             sceneSize = cli::parseSize(*text, "--size");
         }
-        benchScene({*sceneName, sceneSize, repetitions, minTime});
+        benchScene({*sceneName, sceneSize, repetitions, minTime, parsed.has("--json")});
         return 0;
+    }
+    if (parsed.has("--json")) {
+        throw cli::UsageError("bench: --json reports a --scene bench; add --scene NAME");
     }
     const scene::ImageSize size =
         cli::parseSize(parsed.value("--size").value_or("1920x1080"), "--size");

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include <epoxy/gl.h>
 
 #include "app/BenchSupport.h"
+#include "app/SceneBenchJson.h"
 #include "platform/HeadlessContext.h"
 #include "render/Renderer.h"
 #include "scene/SceneLoader.h"
@@ -18,16 +20,17 @@
 namespace shadelab::app {
 namespace {
 
-void printStats(const char* label, const render::FrameStats& s) {
-    std::printf("%-9s per frame: %zu objects, %zu culled, %zu draw calls (%zu objects instanced), "
+void printStats(std::FILE* out, const char* label, const render::FrameStats& s) {
+    std::fprintf(out, "%-9s per frame: %zu objects, %zu culled, %zu draw calls (%zu objects instanced), "
                 "%zu triangles, %zu program switches, %zu uniform + %zu buffer uploads, "
                 "%zu shadow-map layers\n",
                 label, s.objects, s.culled, s.drawCalls, s.instanced, s.triangles,
                 s.programSwitches, s.uniformUploads, s.bufferUploads, s.shadowLayers);
 }
 
-void printTimes(const char* label, const std::string& name, const MedianCollector& c) {
-    std::printf("%-9s median %.2f ms, p10 %.2f ms, p90 %.2f ms, CV %.0f%%\n", label,
+void printTimes(std::FILE* out, const char* label, const std::string& name,
+                const MedianCollector& c) {
+    std::fprintf(out, "%-9s median %.2f ms, p10 %.2f ms, p90 %.2f ms, CV %.0f%%\n", label,
                 c.medians.at(name), c.p10.at(name), c.p90.at(name), 100.0 * c.variation.at(name));
 }
 
@@ -90,6 +93,8 @@ std::unique_ptr<Path> makePath(const std::string& name, const std::string& scene
 } // namespace
 
 void benchScene(const SceneBenchRequest& request) {
+    // With --json the document is all that goes to stdout; the text goes to stderr.
+    std::FILE* const out = request.json ? stderr : stdout;
     platform::HeadlessContext context;
     const render::RendererOptions optimisedOptions{.levelOfDetail = true, .instancing = true};
     std::vector<std::unique_ptr<Path>> paths;
@@ -97,7 +102,7 @@ void benchScene(const SceneBenchRequest& request) {
     paths.push_back(makePath("naive", request.scene, {.naive = true}));
     const scene::ImageSize size = request.size.value_or(paths[0]->scene->size);
     render::FramebufferTarget target(size.width, size.height);
-    std::printf("shadelab bench: %s at %dx%d on %s (GL %s), %d repetitions\n",
+    std::fprintf(out, "shadelab bench: %s at %dx%d on %s (GL %s), %d repetitions\n",
                 paths[0]->scene->name.c_str(), size.width, size.height,
                 context.info().renderer.c_str(), context.info().version.c_str(),
                 request.repetitions);
@@ -154,20 +159,23 @@ void benchScene(const SceneBenchRequest& request) {
                                                }));
     }
     MedianCollector collector;
+    if (request.json) {
+        collector.SetOutputStream(&std::cerr);
+    }
     runBenchmarks(request.repetitions, request.minTime, collector);
 
-    std::printf("\n");
+    std::fprintf(out, "\n");
     const double pixels = static_cast<double>(size.width) * size.height;
     for (const auto& path : paths) {
-        printStats(path->name.c_str(), path->stats);
+        printStats(out, path->name.c_str(), path->stats);
         if (path->fragments) {
-            std::printf("%-9s fragment shader invocations per frame: %llu (%.2f a pixel)\n",
+            std::fprintf(out, "%-9s fragment shader invocations per frame: %llu (%.2f a pixel)\n",
                         path->name.c_str(), static_cast<unsigned long long>(*path->fragments),
                         static_cast<double>(*path->fragments) / pixels);
         }
     }
     for (const auto& path : paths) {
-        printTimes(path->name.c_str(), path->name, collector);
+        printTimes(out, path->name.c_str(), path->name, collector);
     }
     const double fast = collector.medians["optimised"], slow = collector.medians["naive"];
     const auto named = [&](const std::string& name) -> const Path* {
@@ -180,29 +188,38 @@ void benchScene(const SceneBenchRequest& request) {
     };
     if (const Path* separatePath = named("separate")) {
         const double separate = collector.medians["separate"];
-        std::printf("instancing: %zu objects in %zu calls instead of %zu, median %.1f ms against "
+        std::fprintf(out, "instancing: %zu objects in %zu calls instead of %zu, median %.1f ms against "
                     "%.1f ms, separate/instanced %.2f\n",
                     paths[0]->stats.instanced, paths[0]->stats.drawCalls,
                     separatePath->stats.drawCalls, fast, separate,
                     fast > 0 ? separate / fast : 0.0);
     }
     const double full = collector.medians["full"];
-    std::printf("level of detail: %zu triangles instead of %zu, median %.1f ms against %.1f ms "
+    std::fprintf(out, "level of detail: %zu triangles instead of %zu, median %.1f ms against %.1f ms "
                 "at full detail, full/LOD %.2f\n",
                 paths[0]->stats.triangles, named("full")->stats.triangles, fast, full,
                 fast > 0 ? full / fast : 0.0);
     if (shadows) {
         const double without = collector.medians["unshadowed"];
         const double redrawn = collector.medians["redrawn"];
-        std::printf("shadows: a steady frame draws %zu map layers; median %.1f ms with shadows, "
+        std::fprintf(out, "shadows: a steady frame draws %zu map layers; median %.1f ms with shadows, "
                     "%.1f ms without (the lookups cost %.1f ms); every map redrawn each frame "
                     "(%zu layers) %.1f ms, so the shadow pass itself costs %.1f ms\n",
                     paths[0]->stats.shadowLayers, fast, without, fast - without,
                     named("redrawn")->stats.shadowLayers, redrawn, redrawn - fast);
     }
-    std::printf("%s %dx%d: median %.1f ms, naive %.1f ms, naive/optimised %.1f\n",
+    std::fprintf(out, "%s %dx%d: median %.1f ms, naive %.1f ms, naive/optimised %.1f\n",
                 paths[0]->scene->name.c_str(), size.width, size.height, fast, slow,
                 fast > 0 ? slow / fast : 0.0);
+    if (request.json) {
+        BenchRun run{paths[0]->scene->name, size, context.info().renderer, request.repetitions, {}};
+        for (const auto& path : paths) {
+            const std::string& n = path->name;
+            run.paths.push_back({n, path->stats, path->fragments, collector.medians[n],
+                                 collector.p10[n], collector.p90[n], collector.variation[n]});
+        }
+        std::fputs(benchJson(run).c_str(), stdout);
+    }
 }
 
 } // namespace shadelab::app

@@ -14,10 +14,13 @@ struct SceneBenchRequest {
     std::optional<scene::ImageSize> size; // the scene's own when empty
     int repetitions = 9;
     double minTime = 0.3;
+    bool json = false; // --json: the results as JSON on stdout, the text on stderr
 };
 
 // Prints Google Benchmark's table, the frame statistics of both paths, and last the line
-// "NAME WxH: median A ms, naive B ms, naive/optimised R" for scripts.
+// "NAME WxH: median A ms, naive B ms, naive/optimised R" for scripts; with `json`, that text
+// on stderr and a JSON document of every path's times and counters on stdout
+// (app/SceneBenchJson.h).
 void benchScene(const SceneBenchRequest& request);
 
 } // namespace shadelab::app

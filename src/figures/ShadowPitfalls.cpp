@@ -79,9 +79,9 @@ const std::vector<ShadowPitfall>& shadowPitfalls() {
         {'l',
          "l-shadow-swimming",
          "(l) The sun's map swimming without texel snapping",
-         "The sun's map follows the view. Fitted for a camera moved by a fraction of a texel, an "
-         "unsnapped map resamples the casters and shadow edges crawl (the difference of the two "
-         "frames, \u00d732); snapped to whole texels, the frames are the same.",
+         "A map window moved by a fraction of a texel (a map fitted to the view, or to a caster "
+         "that moves) resamples the casters, and unsnapped, shadow edges crawl (the difference "
+         "of the two frames, \u00d732); snapped to whole texels, the frames are the same.",
          {{PanelRole::Mistake,
            "no snapping: frame difference x32",
            unsnapped(false),
@@ -136,7 +136,7 @@ io::Image renderShadowPanel(render::Renderer& renderer, const ShadowPanel& panel
     if (panel.show == Show::Frame) {
         return renderFrame(renderer, panel, panel.tuning, size, samples);
     }
-    // The second frame's map is fitted for a camera a third of a texel of the sun's map away.
+    // The second frame's map window is fitted a fraction of a texel of the sun's map away.
     render::ShadowTuning moved = panel.tuning;
     moved.fittingShift = glm::vec3(0.011f, 0.0f, 0.007f);
     return difference(renderFrame(renderer, panel, panel.tuning, size, samples),

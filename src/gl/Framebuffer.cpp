@@ -107,6 +107,21 @@ void Framebuffer::blitTo(GLuint target) const {
     glViewport(0, 0, width_, height_);
 }
 
+void Framebuffer::blitScaledTo(GLuint target, int width, int height) const {
+    GLuint source = framebuffer_.id();
+    if (samples_ > 1) {
+        blit(source, resolveFramebuffer_.id(), width_, height_);
+        source = resolveFramebuffer_.id();
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    glViewport(0, 0, width, height);
+}
+
 void Framebuffer::bind() const {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glViewport(0, 0, width_, height_);

@@ -35,6 +35,8 @@ public:
     // Copies them, resolved the same way, into `target` (0: the window's back buffer) of the
     // same size, and leaves `target` bound for drawing.
     void blitTo(GLuint target) const;
+    // The same, stretched (bilinear) over `width` x `height` pixels of the target.
+    void blitScaledTo(GLuint target, int width, int height) const;
 
 private:
     Handle<detail::deleteFramebuffer> framebuffer_;

@@ -114,4 +114,14 @@ void Window::pollEvents() {
     glfwPollEvents();
 }
 
+void Window::waitEvents(double timeoutSeconds) {
+    if (timeoutSeconds < 0.0) {
+        glfwWaitEvents();
+    } else if (timeoutSeconds > 0.0) {
+        glfwWaitEventsTimeout(timeoutSeconds);
+    } else {
+        glfwPollEvents();
+    }
+}
+
 } // namespace shadelab::platform

@@ -46,6 +46,9 @@ public:
     void requestClose();
     void swapBuffers();
     void pollEvents();
+    // Sleeps until an event arrives, or at most `timeoutSeconds` (below 0: no limit), and
+    // handles what came; an idle viewer waits here instead of drawing.
+    void waitEvents(double timeoutSeconds);
 
 private:
     GLFWwindow* window_ = nullptr;

@@ -31,6 +31,8 @@ public:
     io::Image readBack() const;
     // Copies them (resolved) into the window's back buffer, of the same size, and binds it.
     void copyToWindow() const { framebuffer_.blitTo(0); }
+    // Stretched over a window of another size (the viewer's reduced moving frames).
+    void copyToWindow(int width, int height) const { framebuffer_.blitScaledTo(0, width, height); }
     int samples() const { return framebuffer_.samples(); }
 
 private:

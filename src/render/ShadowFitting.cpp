@@ -6,7 +6,9 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
@@ -19,27 +21,8 @@ glm::vec3 upFor(const glm::vec3& forward) {
                                                               : glm::vec3(1, 0, 0);
 }
 
-// The sphere around the camera's view frustum: its radius does not change when the camera
-// moves or turns, so a window of that size keeps its texel size from frame to frame.
-BoundingSphere frustumSphere(const scene::CameraState& camera) {
-    const glm::mat4 inverse = glm::inverse(camera.projection * camera.view);
-    glm::vec3 corners[8];
-    glm::vec3 centre(0.0f);
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec4 p = inverse * glm::vec4(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f,
-                                                i & 4 ? 1.0f : -1.0f, 1.0f);
-        corners[i] = glm::vec3(p) / p.w;
-        centre += corners[i] / 8.0f;
-    }
-    float radius = 0.0f;
-    for (const glm::vec3& corner : corners) {
-        radius = std::max(radius, glm::length(corner - centre));
-    }
-    return {centre, radius};
-}
-
 ShadowView fitDirectional(const scene::Light& light, const CasterBounds& casters,
-                          const scene::CameraState& camera, int mapSize, bool snap) {
+                          const glm::vec3& shift, int mapSize, bool snap) {
     const glm::vec3 forward = glm::normalize(light.direction);
     const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), forward, upFor(forward));
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-lo);
@@ -52,23 +35,19 @@ ShadowView fitDirectional(const scene::Light& light, const CasterBounds& casters
         lo = glm::vec3(-1.0f);
         hi = glm::vec3(1.0f);
     }
-    // The window's side: the casters' extent, or the view's where that is smaller (the
-    // casters the camera cannot see need no texels). Neither changes as the camera moves.
-    const BoundingSphere seen = frustumSphere(camera);
-    const float side =
-        std::max(std::min(std::max(hi.x - lo.x, hi.y - lo.y), 2.0f * seen.radius), 1e-3f);
+    // The window is the casters' extent across the light, whatever the camera does: a receiver
+    // outside it has no caster between it and the sun, so the map need not reach it, and a
+    // camera that moves or turns leaves the map as it is (drawn once for a still scene). The
+    // price is resolution where the casters spread far beyond the view: a scene keeps a wide
+    // ground out of the map with "castsShadows": false (docs/lighting.md, "Shadows").
+    const float side = std::max(std::max(hi.x - lo.x, hi.y - lo.y), 1e-3f);
     const float texel = side / static_cast<float>(mapSize);
-    // Centred on the view, kept over the casters, and moved only in whole texels.
-    glm::vec2 centre(glm::vec3(view * glm::vec4(seen.centre, 1.0f)));
-    const glm::vec2 casterLo(lo), casterHi(hi);
-    for (int a = 0; a < 2; ++a) {
-        const float half = 0.5f * side;
-        centre[a] = casterHi[a] - casterLo[a] <= side
-                        ? 0.5f * (casterLo[a] + casterHi[a])
-                        : std::clamp(centre[a], casterLo[a] + half, casterHi[a] - half);
-        if (snap) {
-            centre[a] = std::round(centre[a] / texel) * texel;
-        }
+    // Centred on the casters, moved in whole texels only, so a caster that moves a little
+    // moves its own shadow and nothing else's (the swimming pitfall shifts it by `shift`).
+    glm::vec2 centre = 0.5f * (glm::vec2(lo) + glm::vec2(hi)) +
+                       glm::vec2(glm::mat3(view) * shift);
+    if (snap) {
+        centre = glm::round(centre / texel) * texel;
     }
     // Depth covers the casters only: a receiver nearer the light than all of them is lit, one
     // beyond them all compares at the far plane (shadows.glsl clamps it there).
@@ -102,10 +81,10 @@ ShadowView perspectiveView(const glm::vec3& position, const glm::vec3& forward, 
 } // namespace
 
 std::vector<ShadowView> fitShadowViews(const scene::Light& light, const CasterBounds& casters,
-                                       const scene::CameraState& camera, int mapSize,
-                                       bool snapToTexels) {
+                                       int mapSize, bool snapToTexels,
+                                       const glm::vec3& fittingShift) {
     if (light.type == scene::LightType::Directional) {
-        return {fitDirectional(light, casters, camera, mapSize, snapToTexels)};
+        return {fitDirectional(light, casters, fittingShift, mapSize, snapToTexels)};
     }
     float near = 0.0f, far = 0.0f;
     depthRange(light.position, casters, near, far);

@@ -1,16 +1,16 @@
 #pragma once
 // Where each shadow map looks (no GL): the light's view and projection, fitted to the objects
-// that cast shadows. A directional light's orthographic map covers the casters that the
-// camera's view can reach, with its window snapped to whole texels so that the map stays
-// still while the camera moves (no "swimming"); a spot's perspective map covers its cone; a
-// point light's six 90-degree faces form a cube around it.
+// that cast shadows. A directional light's orthographic map covers the casters, whatever the
+// camera does, so a moving camera never redraws it, and its window moves in whole texels only
+// (no "swimming" when a caster moves); a spot's perspective map covers its cone; a point
+// light's six 90-degree faces form a cube around it.
 
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 
 #include "render/ViewFrustum.h"
-#include "scene/Camera.h"
 #include "scene/Lights.h"
 
 namespace shadelab::render {
@@ -29,9 +29,10 @@ using CasterBounds = std::vector<BoundingSphere>;
 
 // One view for a directional light or a spot (or the flashlight), six for a point light, in
 // the face order +x, -x, +y, -y, +z, -z that shaders/shadows.glsl picks from.
-// `snapToTexels` is off only for the swimming pitfall.
+// `snapToTexels` is off, and `fittingShift` (world units) other than 0, only for the swimming
+// pitfall: the sun's window fitted that far from where it belongs.
 std::vector<ShadowView> fitShadowViews(const scene::Light& light, const CasterBounds& casters,
-                                       const scene::CameraState& camera, int mapSize,
-                                       bool snapToTexels = true);
+                                       int mapSize, bool snapToTexels = true,
+                                       const glm::vec3& fittingShift = glm::vec3(0.0f));
 
 } // namespace shadelab::render

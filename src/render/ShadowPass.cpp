@@ -2,8 +2,6 @@
 
 #include <cstring>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "gl/Shader.h"
 #include "render/ShaderComposer.h"
 #include "render/TextureCache.h"
@@ -25,7 +23,6 @@ const ShadowBias& ShadowPass::biasFor(scene::LightType type) const {
 bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
                         const ShaderSources& sources, MeshCache& meshes, TextureCache& textures) {
     const std::vector<glm::mat4>& world = frame.world;
-    const scene::CameraState& camera = frame.camera;
     lastLayers_ = 0;
     if (!scene.castsShadows()) {
         return false;
@@ -47,9 +44,6 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
         bounds[i] = transformSphere(meshes.bounds(object.mesh), world[i]);
         casterBounds.push_back(bounds[i]);
     }
-    scene::CameraState fitted = camera;
-    fitted.view = glm::translate(camera.view, -tuning_.fittingShift);
-    fitted.eye += tuning_.fittingShift;
     // The slots: each enabled shadow-casting light with its fitted views.
     std::vector<ShadowSlot> slots;
     int lightIndex = 0, layers = 0;
@@ -61,8 +55,8 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
             ShadowSlot slot;
             slot.light = lightIndex;
             slot.firstLayer = layers;
-            slot.views = fitShadowViews(light, casterBounds, fitted, scene.shadowMaps.size,
-                                        tuning_.snapToTexels);
+            slot.views = fitShadowViews(light, casterBounds, scene.shadowMaps.size,
+                                        tuning_.snapToTexels, tuning_.fittingShift);
             slot.position = light.position;
             slot.type = light.type;
             slot.normalOffsetTexels = biasFor(light.type).normalOffsetTexels;
@@ -122,7 +116,11 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
     slots_ = slots;
     drawnTuning_ = tuning_;
 
-    const ShadowsBlock block = packShadows(slots, scene.shadowMaps);
+    scene::ShadowMaps maps = scene.shadowMaps;
+    if (oneTap_) {
+        maps.radius = 0.0f; // one bilinear comparison (shaders/shadows.glsl); no map changes
+    }
+    const ShadowsBlock block = packShadows(slots, maps);
     if (!block_) {
         block_.emplace(GL_UNIFORM_BUFFER, nullptr, sizeof(ShadowsBlock), GL_DYNAMIC_DRAW);
     }

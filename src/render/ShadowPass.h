@@ -4,8 +4,9 @@
 //
 // A map is drawn again only when something it shows changed: a caster moved (or was added,
 // removed or given another mesh), its light moved, its fitted view changed (a directional
-// map follows the camera in whole texels only), or the map settings changed. So a steady
-// frame costs no shadow pass at all. The light set's Observer would say when a light moved;
+// map is fitted to the casters, never to the camera; a spot's or a point light's to its
+// light), or the map settings changed. So a steady frame, and a frame whose camera alone
+// moved, costs no shadow pass at all (the flashlight's map aside, which the camera carries). The light set's Observer would say when a light moved;
 // comparing the fitted views says it too, and also catches a casting object that moved.
 
 #include <memory>
@@ -39,8 +40,8 @@ struct ShadowTuning {
     ShadowBias spot{1.0f, 1.5f, 2.0f};
     ShadowBias point{1.5f, 1.5f, 2.0f};
     bool snapToTexels = true; // off: the sun's map swims as the camera moves
-    // Teaching only (the swimming pitfall): the sun's map is fitted as if the camera stood
-    // this far from where it is, so two frames differ in the map's fitting alone.
+    // Teaching only (the swimming pitfall): the sun's map window is fitted this far (world
+    // units) from where it belongs, so two frames differ in the map's fitting alone.
     glm::vec3 fittingShift{0.0f};
     bool operator==(const ShadowTuning&) const = default;
 };
@@ -65,6 +66,10 @@ public:
         slots_.clear();
     }
     const ShadowTuning& tuning() const { return tuning_; }
+    // Every PCF map read with one bilinear comparison instead of the scene's radius: the
+    // viewer's cheaper moving frames (viewer/RestingDetail.h). Only the block changes; no map
+    // is drawn again for it.
+    void setOneTapFilter(bool on) { oneTap_ = on; }
 
     // Map layers drawn by the last update(), and in all.
     std::size_t layersDrawnLastUpdate() const { return lastLayers_; }
@@ -97,6 +102,7 @@ private:
     std::optional<ShadowsBlock> uploaded_;
     ShadowTuning tuning_;
     ShadowTuning drawnTuning_;
+    bool oneTap_ = false;
     std::size_t lastLayers_ = 0;
     std::size_t totalLayers_ = 0;
 };

@@ -4,7 +4,7 @@ add_library(shadelab_viewer STATIC
     SceneSession.cpp SceneInteraction.cpp LightEditor.cpp ImGuiLayer.cpp ViewerPanel.cpp Viewer.cpp
     ViewerCommands.cpp InputRouter.cpp FrameCapture.cpp MaterialPanel.cpp LightPanel.cpp ShadowPanel.cpp
     ViewCommand.cpp ViewerEdits.cpp EditHistory.cpp GizmoMath.cpp GizmoHandles.cpp ObjectGizmo.cpp
-    PanelLayout.cpp RestingDetail.cpp)
+    PanelLayout.cpp RestingDetail.cpp FramePacing.cpp)
 target_include_directories(shadelab_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # render and platform are PUBLIC: Viewer.h hands out the Renderer, the Window and images,
 # which the tests use.

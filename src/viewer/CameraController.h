@@ -44,6 +44,15 @@ public:
 
     void setHeld(Move move, bool held);
     void releaseAll() { held_.fill(false); }
+    // Whether a movement key is held, so that the next update moves the eye.
+    bool moving() const {
+        for (const bool held : held_) {
+            if (held) {
+                return true;
+            }
+        }
+        return false;
+    }
     // Mouse motion in pixels while a button is down: right turns right, down looks down.
     void drag(double dxPixels, double dyPixels);
     // Scroll-wheel offset: positive (away from the user) zooms in (fly: fovY; orbit: nearer).

@@ -23,9 +23,17 @@ InputRouter::InputRouter(platform::Window& window) : window_(window) {
     glfwSetMouseButtonCallback(handle, buttonCallback);
     glfwSetCursorPosCallback(handle, cursorCallback);
     glfwSetScrollCallback(handle, scrollCallback);
+    // Nothing to route, but the picture must be drawn again (an exposed or resized window),
+    // or ImGui's hover and focus change: they wake a waiting viewer (Viewer::waitForChange).
+    glfwSetWindowRefreshCallback(handle, [](GLFWwindow* w) { ++routerOf(w).received_; });
+    glfwSetFramebufferSizeCallback(handle,
+                                   [](GLFWwindow* w, int, int) { ++routerOf(w).received_; });
+    glfwSetWindowFocusCallback(handle, [](GLFWwindow* w, int) { ++routerOf(w).received_; });
+    glfwSetCursorEnterCallback(handle, [](GLFWwindow* w, int) { ++routerOf(w).received_; });
 }
 
 void InputRouter::keyCallback(GLFWwindow* window, int key, int, int action, int) {
+    ++routerOf(window).received_; // whoever takes it, the window may show something new
     if (action == GLFW_REPEAT) {
         return; // held keys are tracked as held; repeats would re-trigger Tab or R
     }
@@ -39,6 +47,7 @@ void InputRouter::keyCallback(GLFWwindow* window, int key, int, int action, int)
 }
 
 void InputRouter::buttonCallback(GLFWwindow* window, int button, int action, int) {
+    ++routerOf(window).received_;
     const bool pressed = action == GLFW_PRESS;
     if (pressed && ImGuiLayer::wantsMouse()) {
         return;
@@ -48,10 +57,12 @@ void InputRouter::buttonCallback(GLFWwindow* window, int button, int action, int
 }
 
 void InputRouter::cursorCallback(GLFWwindow* window, double x, double y) {
+    ++routerOf(window).received_;
     routerOf(window).pending_.push_back({.kind = InputKind::CursorMove, .x = x, .y = y});
 }
 
 void InputRouter::scrollCallback(GLFWwindow* window, double, double dy) {
+    ++routerOf(window).received_;
     if (ImGuiLayer::wantsMouse()) {
         return;
     }

@@ -5,6 +5,7 @@
 // grabs its light), and maps the cursor from screen coordinates to framebuffer pixels, which
 // differ on a HiDPI screen. It changes nothing itself: every command goes to `apply`.
 
+#include <cstddef>
 #include <deque>
 #include <functional>
 #include <optional>
@@ -40,6 +41,10 @@ public:
     // Whether the object gizmo is shown, which gives R, S and Esc its meanings (KeyBindings).
     void setGizmoShown(std::function<bool()> shown) { gizmoShown_ = std::move(shown); }
 
+    // Window events received so far, routed or not (the panel's own, a refresh, a resize): a
+    // waiting viewer draws again when this changes.
+    std::size_t eventsReceived() const { return received_; }
+
     // The pointer that ImGui sees in a replay (ImGuiLayer::Pointer); its wheel is per frame.
     ImGuiLayer::Pointer& replayedPointer() { return replayedPointer_; }
 
@@ -58,6 +63,7 @@ private:
 
     platform::Window& window_;
     std::deque<InputEvent> pending_; // from the callbacks, handled at frame start
+    std::size_t received_ = 0;       // every callback, counted
     ImGuiLayer::Pointer replayedPointer_;
     double cursorX_ = 0.0, cursorY_ = 0.0; // screen coordinates
     bool looking_ = false;                 // a left or right button down, not on a marker

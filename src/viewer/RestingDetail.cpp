@@ -1,5 +1,6 @@
 #include "viewer/RestingDetail.h"
 
+#include <algorithm>
 #include <variant>
 
 #include <imgui.h>
@@ -19,6 +20,29 @@ void RestingDetail::notePanel() {
     }
 }
 
+void RestingDetail::noteFrameSeconds(double seconds) {
+    if (moving_ && budgetMilliseconds_ > 0.0) {
+        stepMilliseconds_[static_cast<std::size_t>(drawnStep_)] = 1000.0 * seconds;
+    }
+}
+
+int RestingDetail::chooseStep() {
+    if (budgetMilliseconds_ <= 0.0) {
+        return 0;
+    }
+    // Once a second at 30 fps, the step above the one in use is measured again.
+    if (drawnStep_ > 0 && ++framesAtStep_ >= 30) {
+        framesAtStep_ = 0;
+        stepMilliseconds_[static_cast<std::size_t>(drawnStep_ - 1)] = 0.0;
+    }
+    for (int step = 0; step < steps - 1; ++step) {
+        if (stepMilliseconds_[static_cast<std::size_t>(step)] <= budgetMilliseconds_) {
+            return step;
+        }
+    }
+    return steps - 1;
+}
+
 void RestingDetail::render(render::Renderer& renderer, const scene::Scene& scene,
                            render::DefaultFramebufferTarget& window, double timeSeconds) {
     const scene::CameraState& camera = scene.camera.state();
@@ -28,8 +52,20 @@ void RestingDetail::render(render::Renderer& renderer, const scene::Scene& scene
               (edited_ || *lastView_ != camera.view || *lastProjection_ != camera.projection);
     edited_ = false;
     drewOffscreen_ = !moving_ && restingSamples_ > 1;
+    const int step = moving_ ? chooseStep() : 0;
+    if (moving_) {
+        drawnStep_ = step;
+    }
+    drewReduced_ = step >= 2;
     render::RenderTarget* target = &window;
-    if (drewOffscreen_) {
+    if (drewReduced_) {
+        const int width = std::max(1, window.width() / 2), height = std::max(1, window.height() / 2);
+        if (!reduced_ || reduced_->width() != width || reduced_->height() != height) {
+            reduced_.reset();
+            reduced_ = std::make_unique<render::FramebufferTarget>(width, height);
+        }
+        target = reduced_.get();
+    } else if (drewOffscreen_) {
         if (!offscreen_ || offscreen_->width() != window.width() ||
             offscreen_->height() != window.height()) {
             offscreen_.reset(); // the old buffers go before the new ones are allocated
@@ -44,20 +80,25 @@ void RestingDetail::render(render::Renderer& renderer, const scene::Scene& scene
     render::RendererOptions thisFrame = chosen;
     thisFrame.levelOfDetail = chosen.levelOfDetail && moving_;
     renderer.setOptions(thisFrame);
+    renderer.shadowPass().setOneTapFilter(step >= 1);
     try {
         renderer.render(scene, *target, timeSeconds);
     } catch (...) {
         renderer.setOptions(chosen);
+        renderer.shadowPass().setOneTapFilter(false);
         throw;
     }
     renderer.setOptions(chosen);
+    renderer.shadowPass().setOneTapFilter(false);
     // Taken after the render, which sets the projection's aspect ratio from the target.
     lastView_ = scene.camera.state().view;
     lastProjection_ = scene.camera.state().projection;
 }
 
 void RestingDetail::present(render::DefaultFramebufferTarget& window) {
-    if (drewOffscreen_) {
+    if (drewReduced_) {
+        reduced_->copyToWindow(window.width(), window.height());
+    } else if (drewOffscreen_) {
         offscreen_->copyToWindow();
     } else {
         window.bind();

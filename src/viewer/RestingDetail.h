@@ -6,7 +6,14 @@
 // drawn into a multisampled framebuffer and resolved into the window: a resting window shows
 // what `render --samples N` makes, and a drag through the forest costs what `--samples 1`
 // does.
+//
+// With a frame budget (`view --budget MS`, 33 ms by default in a window), moving frames that
+// take longer step down a ladder, each step measured: 0 as above, 1 also reads every shadow
+// map with one bilinear comparison, 2 also draws at half the resolution and stretches it over
+// the window. The cheapest step that fits is kept for the next motion too; the step above is
+// tried again now and then, so a machine that got faster gets the better frames back.
 
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -21,7 +28,10 @@ namespace shadelab::viewer {
 class RestingDetail {
 public:
     // `restingSamples`: MSAA at rest (1: none, the window's own pixels at every frame).
-    explicit RestingDetail(int restingSamples) : restingSamples_(restingSamples) {}
+    // `budgetMilliseconds` 0: no budget, every moving frame at step 0 (--frames runs, whose
+    // pictures must not depend on the machine's speed).
+    explicit RestingDetail(int restingSamples, double budgetMilliseconds = 0.0)
+        : restingSamples_(restingSamples), budgetMilliseconds_(budgetMilliseconds) {}
 
     // Something other than the camera is being changed continuously (a light dragged, a panel
     // slider held): the next frame moves.
@@ -42,16 +52,31 @@ public:
     // After the overlay: the resting frame resolved into the window, which is then bound.
     void present(render::DefaultFramebufferTarget& window);
 
+    // How long the last frame took, from its start to the next one's: measures the step it
+    // was drawn at, when it moved.
+    void noteFrameSeconds(double seconds);
+
     bool moving() const { return moving_; }
     int samplesLastFrame() const { return drewOffscreen_ ? restingSamples_ : 1; }
+    static constexpr int steps = 3;
+    int stepLastFrame() const { return moving_ ? drawnStep_ : 0; }
 
 private:
+    // The step of the next moving frame: the first whose last measured time fits the budget.
+    int chooseStep();
+
     int restingSamples_;
+    double budgetMilliseconds_;
+    std::array<double, steps> stepMilliseconds_{}; // 0: not measured (or to be tried again)
+    int drawnStep_ = 0;
+    int framesAtStep_ = 0; // moving frames drawn below step 0's quality in a row
     std::optional<glm::mat4> lastView_, lastProjection_; // after the last frame's render
     bool edited_ = false;
     bool moving_ = false;
     bool drewOffscreen_ = false;
     std::unique_ptr<render::FramebufferTarget> offscreen_; // at rest, the window's size
+    std::unique_ptr<render::FramebufferTarget> reduced_;   // step 2, half the window's size
+    bool drewReduced_ = false;
 };
 
 } // namespace shadelab::viewer

@@ -1,6 +1,6 @@
 // shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T] [--frames N]
 //               [--screenshot OUT.png] [--input FILE] [--shaders DIR] [--panel] [--preset]
-//               [--exposure EV] [--tonemap T] [--samples N] [--save FILE.json]
+//               [--exposure EV] [--tonemap T] [--samples N] [--budget MS] [--save FILE.json]
 // Arguments only; the loop is Viewer's.
 
 #include "viewer/ViewCommand.h"
@@ -20,7 +20,8 @@ namespace {
 
 const char* const viewHelp =
     "usage: shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T]\n"
-    "                     [--preset] [--exposure EV] [--tonemap T] [--samples N] [--save F.json]\n"
+    "                     [--preset] [--exposure EV] [--tonemap T] [--samples N] [--budget MS]\n"
+    "                     [--save F.json]\n"
     "                     [--frames N --screenshot OUT.png] [--input FILE] [--shaders DIR] "
     "[--panel]\n"
     "\n"
@@ -39,6 +40,8 @@ const char* const viewHelp =
     "  --shaders DIR      where R reloads the GLSL from; default: the source tree's shaders/\n"
     "  --panel            draw the panel in --frames runs and in screenshots\n"
     "  --samples N        MSAA samples per pixel, 1 to 16; default 4 (1: render's pixels)\n"
+    "  --budget MS        a moving frame's time: slower ones read shadows with one tap,\n"
+    "                     then draw at half resolution; default 33, 0 none (--frames: none)\n"
     "  --save FILE.json   where Ctrl+S saves the scene; default <scene name>-view.json\n"
     "\n"
     "keys: WASD/QE move, drag to look, scroll zooms, middle-drag pans, O orbit/fly, 1-8 model\n"
@@ -81,6 +84,7 @@ int viewCommand(const std::vector<std::string>& args) {
                                                        {"--input", ""},
                                                        {"--shaders", ""},
                                                        {"--samples", ""},
+                                                       {"--budget", ""},
                                                        {"--save", ""},
                                                        {"--panel", "", false}}),
                                 1);
@@ -111,6 +115,15 @@ int viewCommand(const std::vector<std::string>& args) {
     options.panel = parsed.has("--panel");
     options.overrides.preset = parsed.has("--preset");
     options.samples = cli::parseSamples(parsed.value("--samples"), 4);
+    if (const auto text = parsed.value("--budget")) {
+        const double budget = cli::parseNumber(*text, "--budget");
+        if (!(budget >= 0.0 && budget <= 10000.0)) {
+            throw cli::UsageError("view: --budget '" + *text +
+                                  "' should be milliseconds from 0 (no budget) to 10000, e.g. "
+                                  "--budget 33");
+        }
+        options.frameBudgetMilliseconds = budget;
+    }
     if (const auto text = parsed.value("--save")) {
         if (std::filesystem::path(*text).extension() != ".json") {
             throw cli::UsageError("view: --save '" + *text +

@@ -17,6 +17,12 @@ InputReplay loadReplay(const std::optional<std::filesystem::path>& file) {
     return file ? InputReplay::load(*file) : InputReplay();
 }
 
+// A window keeps its moving frames within 33 ms unless told otherwise; a --frames run only
+// when told, so that its pictures never depend on the machine's speed.
+double frameBudget(const ViewerOptions& options) {
+    return options.frameBudgetMilliseconds.value_or(options.frames > 0 ? 0.0 : 33.0);
+}
+
 } // namespace
 
 Viewer::Viewer(ViewerOptions options, scene::Scene scene)
@@ -24,7 +30,7 @@ Viewer::Viewer(ViewerOptions options, scene::Scene scene)
       replay_(loadReplay(options_.input)), capture_({.batch = options_.frames > 0,
                                                      .panel = options_.panel,
                                                      .screenshot = options_.screenshot}),
-      restingDetail_(options_.samples), time_(options_.startTimeSeconds) {
+      restingDetail_(options_.samples, frameBudget(options_)), time_(options_.startTimeSeconds) {
     const bool batch = options_.frames > 0;
     window_ = std::make_unique<platform::Window>(platform::Window::Options{
         .width = options_.windowSize.width,
@@ -56,9 +62,11 @@ void Viewer::handle(const InputEvent& event) {
 }
 
 void Viewer::frame() {
+    pacing_.frameBegins();
     const double now = glfwGetTime();
-    if (lastFrameClock_ >= 0.0) {
-        stats_.add(now - lastFrameClock_);
+    if (lastFrameClock_ >= 0.0 && !pacing_.sleptForEvent()) {
+        stats_.add(now - lastFrameClock_); // an interval spent asleep is no frame time
+        restingDetail_.noteFrameSeconds(now - lastFrameClock_);
     }
     // A replay or a --frames run steps time by a fixed amount, so it gives the same camera
     // path and the same pictures on any machine; a person gets the wall clock.
@@ -134,10 +142,34 @@ bool Viewer::wantsToQuit() const {
     return quit_ || window_->shouldClose();
 }
 
+bool Viewer::animated() const {
+    for (const scene::Object& object : session_->scene().objects) {
+        if (object.transform.isDynamic()) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void Viewer::waitForChange() {
+    // Busy: a held key moves the camera, and a motion that just stopped still owes the
+    // resting frame (viewer/RestingDetail.h); a slider held in the panel edits every frame.
+    // A replay in a window feeds events by frame number, so it keeps drawing until its last.
+    const bool panelHeld = imgui_ && ImGuiLayer::anyItemActive();
+    const bool replaying = frameIndex_ <= replay_.lastFrame();
+    const NextFrame next{.animated = animated(),
+                         .busy = controller_.moving() || restingDetail_.moving() || panelHeld ||
+                                 replaying};
+    pacing_.waitForNext(
+        next, [this](double timeout) { window_->waitEvents(timeout); },
+        [this] { return router_->eventsReceived(); }, [this] { return wantsToQuit(); });
+}
+
 int Viewer::run() {
     if (options_.frames <= 0) {
         while (!wantsToQuit()) {
             frame();
+            waitForChange(); // nothing is drawn while nothing changes
         }
         return 0;
     }

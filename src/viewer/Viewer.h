@@ -18,6 +18,7 @@
 #include "viewer/CameraController.h"
 #include "viewer/EditHistory.h"
 #include "viewer/FrameCapture.h"
+#include "viewer/FramePacing.h"
 #include "viewer/FrameStats.h"
 #include "viewer/ImGuiLayer.h"
 #include "viewer/InputEvent.h"
@@ -45,6 +46,9 @@ struct ViewerOptions {
     // --samples: MSAA of the window at rest (viewer/RestingDetail.h). `view` asks for 4; 1
     // here keeps the window's pixels those of `render`, which the window tests compare against.
     int samples = 1;
+    // --budget: the milliseconds a moving frame may take (viewer/RestingDetail.h); 0 none.
+    // Unset: 33 in a window, none in a --frames run.
+    std::optional<double> frameBudgetMilliseconds;
     // --save: where Ctrl+S writes the scene; default <scene name>-view.json.
     std::optional<std::filesystem::path> saveScene;
 };
@@ -105,6 +109,9 @@ private:
     void afterSceneChange(int generationBefore);
     void drawOverlay();
     void saveScene();
+    // Whether the scene moves by itself, and the wait of an interactive window between frames.
+    bool animated() const;
+    void waitForChange();
     std::filesystem::path savePath() const;
 
     ViewerOptions options_;
@@ -117,6 +124,7 @@ private:
     scene::CameraDesc sceneCamera_; // the scene's own camera, for the panel's reset
     InputReplay replay_;
     FrameStats stats_;
+    FramePacing pacing_; // interactive windows only: draw when something changed
     FrameCapture capture_;
     SceneInteraction interaction_;
     LightEditor lights_;

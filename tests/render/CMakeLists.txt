@@ -7,7 +7,7 @@ add_executable(render_gl_tests
     InstancingTest.cpp SmoothObjMatchTest.cpp MaterialBlockTest.cpp ShadowMatchTest.cpp ShadowScenes.cpp
     ShadowFailureTest.cpp ShadowPassTest.cpp WebPathsTest.cpp ObjQuirksMatchTest.cpp FrameTest.cpp
     ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
-    TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp)
+    TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp ForestWorkTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)

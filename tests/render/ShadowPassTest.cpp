@@ -1,7 +1,10 @@
 // The shadow pass's own promises: instanced and hard-filtered draws match the reference too,
 // so does the flashlight, and a map is drawn again only when something it shows changed.
 
+#include <cmath>
+
 #include <gtest/gtest.h>
+#include <glm/trigonometric.hpp>
 
 #include "GlTestEnvironment.h"
 #include "ReferenceCheck.h"
@@ -56,7 +59,8 @@ TEST(ShadowPass, TheFlashlightCastsShadowsFromTheEye) {
 }
 
 // A steady frame draws no map; a moved caster redraws every map; a camera move redraws the
-// flashlight's map and, once it moves by a texel or more, the sun's, never the spot's.
+// flashlight's map alone: the sun's is fitted to the casters, the spot's and the point
+// light's to their lights.
 TEST(ShadowPass, MapsAreDrawnOnlyWhenSomethingTheyShowChanged) {
     scene::Scene scene = parsed(R"({"camera": {"eye": [0, 4, 7], "target": [0, -0.5, 0]},
 "lights": [{"type": "directional", "direction": [-0.5, -1, -0.3], "castsShadows": true},
@@ -80,7 +84,7 @@ TEST(ShadowPass, MapsAreDrawnOnlyWhenSomethingTheyShowChanged) {
     scene::CameraDesc camera = scene.camera.desc();
     camera.eye += glm::vec3(0.0f, 0.0f, 1e-5f); // far less than a texel of the sun's map
     scene.camera.setDesc(camera);
-    EXPECT_EQ(layersDrawn(), 0u) << "the snapped sun map must not follow a sub-texel move";
+    EXPECT_EQ(layersDrawn(), 0u) << "no map follows a camera that carries no light";
 
     scene::Light flashlight = scene::Light::flashlight();
     flashlight.castsShadows = true;
@@ -88,9 +92,34 @@ TEST(ShadowPass, MapsAreDrawnOnlyWhenSomethingTheyShowChanged) {
     EXPECT_EQ(layersDrawn(), 9u); // one layer more: the texture grows, every map is drawn again
     camera.eye += glm::vec3(0.5f, 0.0f, 0.0f);
     scene.camera.setDesc(camera);
-    const std::size_t afterMove = layersDrawn();
-    EXPECT_GE(afterMove, 1u); // the flashlight follows the camera
-    EXPECT_LE(afterMove, 2u); // and the sun at most; the spot and the point light never
+    EXPECT_EQ(layersDrawn(), 1u); // the flashlight follows the camera, no other map does
+}
+
+// The forest's sun map is drawn once: a camera orbiting the forest for 120 frames, as the
+// viewer's orbit mode moves it, draws no map layer after the first frame.
+TEST(ShadowPass, TheForestsMapIsDrawnOnceOverACameraOrbit) {
+    scene::Scene scene = scene::loadScene("forest");
+    glContext();
+    render::Renderer renderer;
+    renderer.setOptions({.levelOfDetail = true, .instancing = true}); // as the moving viewer
+    render::FramebufferTarget target(64, 36);
+    renderer.render(scene, target);
+    EXPECT_EQ(renderer.lastFrameStats().shadowLayers, 1u);
+    const scene::CameraDesc start = scene.camera.desc();
+    const glm::vec3 offset = start.eye - start.target;
+    std::size_t layers = 0;
+    for (int i = 1; i <= 120; ++i) {
+        const float turn = glm::radians(3.0f * static_cast<float>(i)); // a whole turn
+        scene::CameraDesc camera = start;
+        camera.eye = start.target + glm::vec3(std::cos(turn) * offset.x + std::sin(turn) * offset.z,
+                                              offset.y + 0.02f * static_cast<float>(i),
+                                              -std::sin(turn) * offset.x + std::cos(turn) * offset.z);
+        scene.camera.setDesc(camera);
+        renderer.render(scene, target);
+        layers += renderer.lastFrameStats().shadowLayers;
+    }
+    EXPECT_EQ(layers, 0u) << "map layers drawn over the orbit";
+    EXPECT_EQ(renderer.shadowPass().layersDrawn(), 1u);
 }
 
 // Shadows switched off (the viewer's X) draw exactly the scene whose lights cast none, and a
