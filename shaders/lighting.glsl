@@ -74,6 +74,7 @@ float gAmbientOcclusion = 1.0;
 // the ambient term, in the part of the sum being formed (LIGHTING.md, "With shadows").
 float shadowWeight(int i, vec3 P, vec3 N, vec3 L, vec3 radiance);
 float ambientWeight();
+void shadowsAt(vec3 P, vec3 N); // Phong: the maps read once for every light below
 #endif
 
 // Linear colour in, unclamped: the lighting sum at world point P for material m.
@@ -97,6 +98,9 @@ vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
 #endif
 #if defined(SHADOWS)
     color *= ambientWeight();
+#if defined(SHADING_PHONG)
+    shadowsAt(P, N);
+#endif
 #endif
     for (int i = 0; i < uLightCount; ++i) {
         vec3 radiance = uLightColor[i];

@@ -63,37 +63,54 @@ float shadowVisibility(int s, vec3 P, vec3 N) {
     }
     // Nearer than every caster: lit; beyond them all: compared at the far plane.
     float depth = clamp(at.z, 0.0, 1.0);
-    if (uShadowSettings.y == 0) {
-        return texture(uShadowMaps, vec4(at.xy, float(layer), depth));
-    }
-    // PCF: a k x k grid of comparisons over [-radius, radius] texels, each tap at the centre of
-    // its cell and itself filtered over 2 x 2 texels by the hardware; k = max(2, ceil(radius)),
-    // so neighbouring taps are at most 2 texels apart and the bilinear footprints meet. At the
-    // default radius 1.5 that is 4 taps: on llvmpipe each costs about as much as the lighting.
-    float radius = uShadowFilter.x;
-    if (radius <= 0.0) {
-        return texture(uShadowMaps, vec4(at.xy, float(layer), depth));
-    }
-    int k = max(2, int(ceil(radius)));
+    // One bilinear comparison (a hard map is sampled nearest, so that one is hard), or PCF: a
+    // k x k grid of comparisons over [-radius, radius] texels, each tap at the centre of its
+    // cell and itself filtered over 2 x 2 texels by the hardware; k = max(2, ceil(radius)), so
+    // neighbouring taps are at most 2 texels apart and the bilinear footprints meet.
+    float radius = uShadowSettings.y == 0 ? 0.0 : uShadowFilter.x;
+    int k = radius > 0.0 ? max(2, int(ceil(radius))) : 1;
     float cell = 2.0 * radius / float(k) * uShadowFilter.y;
     vec2 corner = at.xy - vec2(radius * uShadowFilter.y) + 0.5 * vec2(cell);
+    // One loop and one texture call for every filter, since llvmpipe runs both sides of a
+    // branch: a path per filter cost the taps of all of them (docs/performance.md, "Cheaper
+    // lookups"). The cell by counting, not by t / k and t % k, which a SIMD rasteriser does
+    // in scalar divisions; zero gradients, since the map has one level and llvmpipe then
+    // spares the derivatives texture() takes (the same taps, the same filter).
     float sum = 0.0;
-    for (int y = 0; y < k; ++y) {
-        for (int x = 0; x < k; ++x) {
-            sum += texture(uShadowMaps, vec4(corner + vec2(float(x), float(y)) * cell,
-                                             float(layer), depth));
+    vec2 index = vec2(0.0);
+    float side = float(k);
+    do {
+        sum += textureGrad(uShadowMaps, vec4(corner + index * cell, float(layer), depth),
+                           vec2(0.0), vec2(0.0));
+        index.x += 1.0;
+        if (index.x >= side) {
+            index = vec2(0.0, index.y + 1.0);
         }
-    }
+    } while (index.y < side);
     return sum / float(k * k);
+}
+
+// Phong: every shadow slot's visibility at P, looked up once per fragment before the light
+// loop (shadeWith), not once per light: llvmpipe runs a skipped lookup all the same, so a
+// lookup inside the loop cost every light one (docs/performance.md).
+float gShadowVisibility[MAX_SHADOW_LIGHTS];
+
+void shadowsAt(vec3 P, vec3 N) {
+    int s = 0;
+    do {
+        int lightIndex = uShadowSlot[s].x;
+        vec3 L = uLightType[lightIndex] == LIGHT_DIRECTIONAL
+                     ? -normalize(uLightDirection[lightIndex])
+                     : normalize(uShadowLightPosition[s].xyz - P);
+        // Behind the surface the light gives nothing, and the weight cannot change the colour.
+        gShadowVisibility[s] = dot(N, L) <= 0.0 ? 1.0 : shadowVisibility(s, P, N);
+    } while (++s < uShadowSettings.x);
 }
 
 float shadowWeight(int i, vec3 P, vec3 N, vec3 L, vec3 radiance) {
     int s = uShadowOfLight[i].x;
     if (gShadowPart < 0) {
-        // Where the light gives nothing anyway (behind the surface, outside a cone), the map
-        // is not read: the weight cannot change the colour there.
-        bool dark = dot(N, L) <= 0.0 || radiance == vec3(0.0);
-        return s < 0 || dark ? 1.0 : shadowVisibility(s, P, N);
+        return s < 0 ? 1.0 : gShadowVisibility[s];
     }
     if (gShadowPart == 0) {
         return s < 0 ? 1.0 : 0.0;

@@ -35,6 +35,7 @@ void MedianCollector::ReportRuns(const std::vector<Run>& runs) {
         const std::string& name = run.run_name.function_name;
         if (run.aggregate_name == "median") {
             medians[name] = run.GetAdjustedRealTime();
+            cpuMedians[name] = run.GetAdjustedCPUTime();
         } else if (run.aggregate_name == "p10") {
             p10[name] = run.GetAdjustedRealTime();
         } else if (run.aggregate_name == "p90") {
@@ -50,6 +51,9 @@ void MedianCollector::ReportRuns(const std::vector<Run>& runs) {
 void configure(benchmark::internal::Benchmark* b) {
     b->Unit(benchmark::kMillisecond)
         ->UseRealTime()
+        // The process's CPU time, the rasteriser's threads included: on a shared machine the
+        // work a frame takes varies far less than its wall-clock time.
+        ->MeasureProcessCPUTime()
         ->ComputeStatistics("p10", p10)
         ->ComputeStatistics("p90", p90);
 }

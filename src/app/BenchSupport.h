@@ -17,9 +17,10 @@ public:
     MedianCollector() : ConsoleReporter(OO_None) {}
     void ReportRuns(const std::vector<Run>& runs) override;
 
-    std::map<std::string, double> medians;   // milliseconds
-    std::map<std::string, double> p10, p90;  // milliseconds, over the repetitions
-    std::map<std::string, double> variation; // coefficient of variation, 0.05 = 5%
+    std::map<std::string, double> medians;    // milliseconds
+    std::map<std::string, double> cpuMedians; // milliseconds of the process's CPU time
+    std::map<std::string, double> p10, p90;   // milliseconds, over the repetitions
+    std::map<std::string, double> variation;  // coefficient of variation, 0.05 = 5%
 };
 
 // Draws a few frames before timing starts, so that compiling the program and llvmpipe's

@@ -21,17 +21,19 @@ namespace shadelab::app {
 namespace {
 
 void printStats(std::FILE* out, const char* label, const render::FrameStats& s) {
-    std::fprintf(out, "%-9s per frame: %zu objects, %zu culled, %zu draw calls (%zu objects instanced), "
-                "%zu triangles, %zu program switches, %zu uniform + %zu buffer uploads, "
-                "%zu shadow-map layers\n",
-                label, s.objects, s.culled, s.drawCalls, s.instanced, s.triangles,
-                s.programSwitches, s.uniformUploads, s.bufferUploads, s.shadowLayers);
+    std::fprintf(out,
+                 "%-9s per frame: %zu objects, %zu culled, %zu draw calls (%zu objects instanced), "
+                 "%zu triangles, %zu program switches, %zu uniform + %zu buffer uploads, "
+                 "%zu shadow-map layers\n",
+                 label, s.objects, s.culled, s.drawCalls, s.instanced, s.triangles,
+                 s.programSwitches, s.uniformUploads, s.bufferUploads, s.shadowLayers);
 }
 
 void printTimes(std::FILE* out, const char* label, const std::string& name,
                 const MedianCollector& c) {
-    std::fprintf(out, "%-9s median %.2f ms, p10 %.2f ms, p90 %.2f ms, CV %.0f%%\n", label,
-                c.medians.at(name), c.p10.at(name), c.p90.at(name), 100.0 * c.variation.at(name));
+    std::fprintf(out, "%-9s median %.2f ms, p10 %.2f ms, p90 %.2f ms, CV %.0f%%; CPU %.2f ms\n",
+                 label, c.medians.at(name), c.p10.at(name), c.p90.at(name),
+                 100.0 * c.variation.at(name), c.cpuMedians.at(name));
 }
 
 // The fragment shader invocations of one frame, where the driver counts them
@@ -103,9 +105,9 @@ void benchScene(const SceneBenchRequest& request) {
     const scene::ImageSize size = request.size.value_or(paths[0]->scene->size);
     render::FramebufferTarget target(size.width, size.height);
     std::fprintf(out, "shadelab bench: %s at %dx%d on %s (GL %s), %d repetitions\n",
-                paths[0]->scene->name.c_str(), size.width, size.height,
-                context.info().renderer.c_str(), context.info().version.c_str(),
-                request.repetitions);
+                 paths[0]->scene->name.c_str(), size.width, size.height,
+                 context.info().renderer.c_str(), context.info().version.c_str(),
+                 request.repetitions);
 
     // Where the optimised path instances, the same path without instancing runs beside it, so
     // what instancing buys is measured in the same run.
@@ -170,8 +172,8 @@ void benchScene(const SceneBenchRequest& request) {
         printStats(out, path->name.c_str(), path->stats);
         if (path->fragments) {
             std::fprintf(out, "%-9s fragment shader invocations per frame: %llu (%.2f a pixel)\n",
-                        path->name.c_str(), static_cast<unsigned long long>(*path->fragments),
-                        static_cast<double>(*path->fragments) / pixels);
+                         path->name.c_str(), static_cast<unsigned long long>(*path->fragments),
+                         static_cast<double>(*path->fragments) / pixels);
         }
     }
     for (const auto& path : paths) {
@@ -188,35 +190,43 @@ void benchScene(const SceneBenchRequest& request) {
     };
     if (const Path* separatePath = named("separate")) {
         const double separate = collector.medians["separate"];
-        std::fprintf(out, "instancing: %zu objects in %zu calls instead of %zu, median %.1f ms against "
-                    "%.1f ms, separate/instanced %.2f\n",
-                    paths[0]->stats.instanced, paths[0]->stats.drawCalls,
-                    separatePath->stats.drawCalls, fast, separate,
-                    fast > 0 ? separate / fast : 0.0);
+        std::fprintf(out,
+                     "instancing: %zu objects in %zu calls instead of %zu, median %.1f ms against "
+                     "%.1f ms, separate/instanced %.2f\n",
+                     paths[0]->stats.instanced, paths[0]->stats.drawCalls,
+                     separatePath->stats.drawCalls, fast, separate,
+                     fast > 0 ? separate / fast : 0.0);
     }
     const double full = collector.medians["full"];
-    std::fprintf(out, "level of detail: %zu triangles instead of %zu, median %.1f ms against %.1f ms "
-                "at full detail, full/LOD %.2f\n",
-                paths[0]->stats.triangles, named("full")->stats.triangles, fast, full,
-                fast > 0 ? full / fast : 0.0);
+    std::fprintf(out,
+                 "level of detail: %zu triangles instead of %zu, median %.1f ms against %.1f ms "
+                 "at full detail, full/LOD %.2f\n",
+                 paths[0]->stats.triangles, named("full")->stats.triangles, fast, full,
+                 fast > 0 ? full / fast : 0.0);
     if (shadows) {
         const double without = collector.medians["unshadowed"];
         const double redrawn = collector.medians["redrawn"];
-        std::fprintf(out, "shadows: a steady frame draws %zu map layers; median %.1f ms with shadows, "
-                    "%.1f ms without (the lookups cost %.1f ms); every map redrawn each frame "
-                    "(%zu layers) %.1f ms, so the shadow pass itself costs %.1f ms\n",
-                    paths[0]->stats.shadowLayers, fast, without, fast - without,
-                    named("redrawn")->stats.shadowLayers, redrawn, redrawn - fast);
+        std::fprintf(out,
+                     "shadows: a steady frame draws %zu map layers; median %.1f ms with shadows, "
+                     "%.1f ms without (the lookups cost %.1f ms); every map redrawn each frame "
+                     "(%zu layers) %.1f ms, so the shadow pass itself costs %.1f ms\n",
+                     paths[0]->stats.shadowLayers, fast, without, fast - without,
+                     named("redrawn")->stats.shadowLayers, redrawn, redrawn - fast);
+        const double cpu = collector.cpuMedians["optimised"];
+        const double cpuWithout = collector.cpuMedians["unshadowed"];
+        std::fprintf(out, "shadows, CPU time: %.1f ms with, %.1f ms without, with/without %.2f\n",
+                     cpu, cpuWithout, cpuWithout > 0 ? cpu / cpuWithout : 0.0);
     }
     std::fprintf(out, "%s %dx%d: median %.1f ms, naive %.1f ms, naive/optimised %.1f\n",
-                paths[0]->scene->name.c_str(), size.width, size.height, fast, slow,
-                fast > 0 ? slow / fast : 0.0);
+                 paths[0]->scene->name.c_str(), size.width, size.height, fast, slow,
+                 fast > 0 ? slow / fast : 0.0);
     if (request.json) {
         BenchRun run{paths[0]->scene->name, size, context.info().renderer, request.repetitions, {}};
         for (const auto& path : paths) {
             const std::string& n = path->name;
             run.paths.push_back({n, path->stats, path->fragments, collector.medians[n],
-                                 collector.p10[n], collector.p90[n], collector.variation[n]});
+                                 collector.p10[n], collector.p90[n], collector.variation[n],
+                                 collector.cpuMedians[n]});
         }
         std::fputs(benchJson(run).c_str(), stdout);
     }

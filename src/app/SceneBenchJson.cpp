@@ -67,6 +67,7 @@ std::string benchJson(const BenchRun& run) {
         out << (i ? ",\n" : "\n") << "    {\"name\": " << quoted(p.name)
             << ", \"medianMs\": " << number(p.medianMs) << ", \"p10Ms\": " << number(p.p10Ms)
             << ", \"p90Ms\": " << number(p.p90Ms) << ", \"cv\": " << number(p.variation)
+            << ", \"cpuMedianMs\": " << number(p.cpuMedianMs)
             << ", \"fragments\": " << (p.fragments ? std::to_string(*p.fragments) : "null")
             << ", \"perFrame\": " << statsJson(p.stats) << "}";
     }

@@ -15,9 +15,10 @@ namespace shadelab::app {
 
 struct BenchPathResult {
     std::string name;
-    render::FrameStats stats;                // one steady frame
-    std::optional<std::uint64_t> fragments;  // fragment shader invocations, where counted
+    render::FrameStats stats;               // one steady frame
+    std::optional<std::uint64_t> fragments; // fragment shader invocations, where counted
     double medianMs = 0, p10Ms = 0, p90Ms = 0, variation = 0;
+    double cpuMedianMs = 0; // the process's CPU time, the rasteriser's threads included
 };
 
 struct BenchRun {

@@ -8,8 +8,8 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <glm/mat3x3.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
 namespace shadelab::render {
@@ -44,8 +44,7 @@ ShadowView fitDirectional(const scene::Light& light, const CasterBounds& casters
     const float texel = side / static_cast<float>(mapSize);
     // Centred on the casters, moved in whole texels only, so a caster that moves a little
     // moves its own shadow and nothing else's (the swimming pitfall shifts it by `shift`).
-    glm::vec2 centre = 0.5f * (glm::vec2(lo) + glm::vec2(hi)) +
-                       glm::vec2(glm::mat3(view) * shift);
+    glm::vec2 centre = 0.5f * (glm::vec2(lo) + glm::vec2(hi)) + glm::vec2(glm::mat3(view) * shift);
     if (snap) {
         centre = glm::round(centre / texel) * texel;
     }

@@ -6,8 +6,9 @@
 // removed or given another mesh), its light moved, its fitted view changed (a directional
 // map is fitted to the casters, never to the camera; a spot's or a point light's to its
 // light), or the map settings changed. So a steady frame, and a frame whose camera alone
-// moved, costs no shadow pass at all (the flashlight's map aside, which the camera carries). The light set's Observer would say when a light moved;
-// comparing the fitted views says it too, and also catches a casting object that moved.
+// moved, costs no shadow pass at all (the flashlight's map aside, which the camera carries). The
+// light set's Observer would say when a light moved; comparing the fitted views says it too, and
+// also catches a casting object that moved.
 
 #include <memory>
 #include <optional>

@@ -14,9 +14,8 @@ void FramePacing::waitForNext(const NextFrame& next, const Wait& wait, const Cou
     }
     // No faster than the frame rate, whatever moves; events that arrive meanwhile are handled
     // (queued for the next frame) and do not cut the wait short.
-    const Clock::time_point due =
-        lastFrame_ + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(period_));
+    const Clock::time_point due = lastFrame_ + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(period_));
     for (Clock::time_point now = Clock::now(); now < due && !quit(); now = Clock::now()) {
         wait(std::chrono::duration<double>(due - now).count());
     }

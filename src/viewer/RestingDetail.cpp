@@ -59,7 +59,8 @@ void RestingDetail::render(render::Renderer& renderer, const scene::Scene& scene
     drewReduced_ = step >= 2;
     render::RenderTarget* target = &window;
     if (drewReduced_) {
-        const int width = std::max(1, window.width() / 2), height = std::max(1, window.height() / 2);
+        const int width = std::max(1, window.width() / 2),
+                  height = std::max(1, window.height() / 2);
         if (!reduced_ || reduced_->width() != width || reduced_->height() != height) {
             reduced_.reset();
             reduced_ = std::make_unique<render::FramebufferTarget>(width, height);

@@ -22,7 +22,7 @@ struct Ceilings {
 };
 
 // Set by the landing of issue 30 (docs/performance.md has the run they come from).
-constexpr Ceilings forestSteadyFrame{0, 0, 0, 0, 0, 0, 0};
+constexpr Ceilings forestSteadyFrame{61, 45394, 10, 175, 0, 0, 2317408};
 
 std::uint64_t countFragments(render::Renderer& renderer, const scene::Scene& scene,
                              render::RenderTarget& target) {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include <gtest/gtest.h>
 #include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
 
 #include "GlTestEnvironment.h"
 #include "ReferenceCheck.h"
@@ -111,9 +111,10 @@ TEST(ShadowPass, TheForestsMapIsDrawnOnceOverACameraOrbit) {
     for (int i = 1; i <= 120; ++i) {
         const float turn = glm::radians(3.0f * static_cast<float>(i)); // a whole turn
         scene::CameraDesc camera = start;
-        camera.eye = start.target + glm::vec3(std::cos(turn) * offset.x + std::sin(turn) * offset.z,
-                                              offset.y + 0.02f * static_cast<float>(i),
-                                              -std::sin(turn) * offset.x + std::cos(turn) * offset.z);
+        camera.eye =
+            start.target + glm::vec3(std::cos(turn) * offset.x + std::sin(turn) * offset.z,
+                                     offset.y + 0.02f * static_cast<float>(i),
+                                     -std::sin(turn) * offset.x + std::cos(turn) * offset.z);
         scene.camera.setDesc(camera);
         renderer.render(scene, target);
         layers += renderer.lastFrameStats().shadowLayers;
