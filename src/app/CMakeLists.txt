@@ -3,7 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(shadelab
     main.cpp MemoryPolicy.cpp RenderCommand.cpp AnimateCommand.cpp AnimateFrames.cpp FrameFolder.cpp
     Ffmpeg.cpp Interrupt.cpp Progress.cpp ScenesCommand.cpp ModelsCommand.cpp BenchCommand.cpp BenchSupport.cpp
-    SceneBench.cpp SceneBenchJson.cpp PickCommand.cpp RawGlFrame.cpp)
+    SceneBench.cpp SceneBenchJson.cpp JsonText.cpp PickCommand.cpp RawGlFrame.cpp)
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(shadelab PRIVATE SHADELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shadelab PRIVATE

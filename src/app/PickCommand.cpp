@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/Commands.h"
+#include "app/JsonText.h"
 #include "cli/Arguments.h"
 #include "cli/SceneOptions.h"
 #include "platform/HeadlessContext.h"
@@ -79,24 +80,6 @@ void checkInside(const Pixel& p, scene::ImageSize size) {
     }
 }
 
-// A JSON string literal.
-std::string quoted(const std::string& text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char escape[8];
-            std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(c));
-            out += escape;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
 // The shortest text that reads back as the same float.
 std::string number(float value) {
     char buffer[32];
@@ -112,7 +95,7 @@ std::string pickLine(const Pixel& p, const std::optional<render::PickHit>& hit,
         return line + "null, \"index\": null}";
     }
     const std::string& name = scene.objects[static_cast<std::size_t>(hit->index)].name;
-    line += name.empty() ? "null" : quoted(name);
+    line += name.empty() ? "null" : jsonQuoted(name);
     line += ", \"index\": " + std::to_string(hit->index) + ", \"position\": [" +
             number(hit->position.x) + ", " + number(hit->position.y) + ", " +
             number(hit->position.z) + "]}";

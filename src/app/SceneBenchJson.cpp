@@ -7,26 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/JsonText.h"
+
 namespace shadelab::app {
 namespace {
-
-// JSON's string escapes for the few characters a scene or renderer name could hold.
-std::string quoted(const std::string& text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char escape[8];
-            std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(c));
-            out += escape;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
 
 std::string number(double value) {
     char text[32];
@@ -58,13 +42,13 @@ std::string statsJson(const render::FrameStats& s) {
 
 std::string benchJson(const BenchRun& run) {
     std::ostringstream out;
-    out << "{\n  \"scene\": " << quoted(run.scene) << ",\n  \"size\": [" << run.size.width << ", "
-        << run.size.height << "],\n  \"renderer\": " << quoted(run.renderer)
+    out << "{\n  \"scene\": " << jsonQuoted(run.scene) << ",\n  \"size\": [" << run.size.width
+        << ", " << run.size.height << "],\n  \"renderer\": " << jsonQuoted(run.renderer)
         << ",\n  \"repetitions\": " << run.repetitions << ",\n  \"loadAverage\": " << loadAverage()
         << ",\n  \"paths\": [";
     for (std::size_t i = 0; i < run.paths.size(); ++i) {
         const BenchPathResult& p = run.paths[i];
-        out << (i ? ",\n" : "\n") << "    {\"name\": " << quoted(p.name)
+        out << (i ? ",\n" : "\n") << "    {\"name\": " << jsonQuoted(p.name)
             << ", \"medianMs\": " << number(p.medianMs) << ", \"p10Ms\": " << number(p.p10Ms)
             << ", \"p90Ms\": " << number(p.p90Ms) << ", \"cv\": " << number(p.variation)
             << ", \"cpuMedianMs\": " << number(p.cpuMedianMs)
