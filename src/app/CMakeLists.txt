@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(shadelab
     main.cpp VersionCommand.cpp Completion.cpp MemoryPolicy.cpp RenderCommand.cpp AnimateCommand.cpp AnimateFrames.cpp FrameFolder.cpp
     Ffmpeg.cpp Interrupt.cpp Progress.cpp ScenesCommand.cpp ModelsCommand.cpp BenchCommand.cpp BenchSupport.cpp
-    SceneBench.cpp PickCommand.cpp RawGlFrame.cpp
+    SceneBench.cpp SceneBenchJson.cpp JsonText.cpp PickCommand.cpp RawGlFrame.cpp
     GradeCommand.cpp GradeBatch.cpp GradeCandidate.cpp GradeDiagnosis.cpp GradeFile.cpp
     GradeMistakes.cpp GradeProbes.cpp GradeResult.cpp GradeValues.cpp ExerciseCommand.cpp
     ExerciseText.cpp)
