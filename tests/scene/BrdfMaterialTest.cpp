@@ -16,7 +16,8 @@ namespace {
 const std::filesystem::path dir = SHADELAB_MODEL_FILE_DIR;
 
 std::string sceneWith(const std::string& material) {
-    return R"({"objects": [{"mesh": "sphere", "material": )" + material + "}]}";
+    return R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "objects": [{"mesh": "sphere", "material": )" +
+           material + "}]}";
 }
 
 TEST(BrdfMaterial, TheFilesParametersAreTheMaterialsKeys) {
@@ -32,7 +33,7 @@ TEST(BrdfMaterial, TheFilesParametersAreTheMaterialsKeys) {
 }
 
 TEST(BrdfMaterial, MaterialsNamingOneFileShareIt) {
-    const Scene s = parseScene(R"({"objects": [
+    const Scene s = parseScene(R"({"camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "objects": [
         {"mesh": "sphere", "material": {"model": "phong.brdf"}},
         {"mesh": "cube", "material": {"model": "phong.brdf", "h": 8}}]})",
                                "t.json", dir);
