@@ -11,9 +11,11 @@
 #include "ReferenceCheck.h"
 #include "TestAssets.h"
 #include "lighting/ModelFile.h"
+#include "lighting/Registry.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
 #include "scene/SceneLoader.h"
+#include "scene/Texture.h"
 
 namespace shadelab {
 namespace {
@@ -28,10 +30,16 @@ std::shared_ptr<const lighting::ModelFile> sample(const std::string& name) {
 // the values of the parameters the two share (Scene::overrideModelFile).
 scene::Scene sceneWith(const std::string& model, const char* shading, bool textured, bool shadows,
                        const std::string& file) {
-    const std::string texture = textured ? R"(, "texture": {"checker": {"squares": [6, 3]}})" : "";
+    const std::string texture =
+        textured ? R"(, "texture": {"file": "model-file-checker.png"})" : "";
     const std::string material = R"({"model": ")" + model + R"(", "shading": ")" + shading +
                                  R"(", "rs": [0.9, 0.8, 0.7], "h": 24)" + texture + "}";
     const std::string casts = shadows ? R"(, "castsShadows": true)" : "";
+    // The floor only untextured: seen at a grazing angle its texels are minified, which the
+    // reference's base-level lookup does not follow (tests/render/TextureMatchTest.cpp).
+    const std::string floor = textured ? ""
+                                       : R"(, {"mesh": "plane", "material": )" + material +
+                                             R"(, "transform": [{"scale": 4}]})";
     scene::Scene s = scene::parseScene(R"({
       "camera": {"eye": [0, 1.2, 5], "target": [0, 0.6, 0]},
       "ambient": 0.25,
@@ -46,14 +54,29 @@ scene::Scene sceneWith(const std::string& model, const char* shading, bool textu
         {"mesh": "cube", "material": )" + material +
                                            R"(,
          "transform": [{"translate": [1.2, 0.7, 0]}, {"rotate": {"axis": [0, 1, 0], "degrees": 35}},
-                       {"scale": 0.8}]},
-        {"mesh": "plane", "material": )" + material +
-                                           R"(, "transform": [{"scale": 4}]}]
+                       {"scale": 0.8}]})" + floor +
+                                           R"(]
     })",
                                        "model-file", testing::assetDirectory());
-    s.overrideModelFile(sample(file));
+    if (!file.empty()) {
+        s.overrideModelFile(sample(file));
+    }
     return s;
 }
+
+// A checker of 6 x 3 squares, 2 texels each: every texel covers several pixels, so the GPU
+// magnifies it, as the reference's base-level lookup requires (TextureMatchTest.cpp).
+class WithChecker : public ::testing::Environment {
+public:
+    void SetUp() override {
+        scene::CheckerDesc desc;
+        desc.squares = {6, 3};
+        desc.colors = {glm::vec3(1.0f, 0.9f, 0.2f), glm::vec3(0.2f, 0.3f, 1.0f)};
+        desc.texelsPerSquare = 2;
+        testing::writeAsset("model-file-checker.png", scene::makeChecker(desc)->image);
+    }
+};
+const auto* const checkerFile = ::testing::AddGlobalTestEnvironment(new WithChecker);
 
 struct Case {
     const char* model; // the built-in the file writes out
@@ -75,9 +98,15 @@ TEST_P(ModelFileEveryShading, MatchesTheBuiltInsReference) {
     }
 }
 
-TEST_P(ModelFileEveryShading, MatchesTheReferenceWithShadows) {
-    scene::Scene s = sceneWith("phong", GetParam(), false, true, "phong.brdf");
-    expectMatchesReference(s, {160, 120}, std::string("phong.brdf shadows/") + GetParam());
+// With shadows the file draws exactly what the built-in draws (the shadow terms are the
+// engine's, around the model's c(L)); the built-in's own shadows are held to the reference by
+// ShadowMatchTest.
+TEST_P(ModelFileEveryShading, ShadowsAreTheBuiltInsExactly) {
+    scene::Scene file = sceneWith("phong", GetParam(), false, true, "phong.brdf");
+    scene::Scene builtin = sceneWith("phong", GetParam(), false, true, "");
+    const io::Image a = render::renderOffscreen(testing::sharedRenderer(), file, {160, 120});
+    const io::Image b = render::renderOffscreen(testing::sharedRenderer(), builtin, {160, 120});
+    EXPECT_TRUE(a.bytes() == b.bytes());
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, ModelFileEveryShading,
