@@ -23,16 +23,9 @@ constexpr const char* entryPrototypes =
     "                          vec3 texel);\n"
     "vec3 shadelabFileAmbient(vec3 V, vec3 N, vec3 rd, vec3 ra, vec3 texel);\n";
 
+// A parameter's uniform type: a colour is a vec3, the others are named as the file names them.
 std::string glslType(ModelParameterType type) {
-    switch (type) {
-    case ModelParameterType::Float:
-        return "float";
-    case ModelParameterType::Bool:
-        return "bool";
-    case ModelParameterType::Colour:
-        return "vec3";
-    }
-    return "float";
+    return type == ModelParameterType::Colour ? "vec3" : std::string(lighting::typeName(type));
 }
 
 // Where the file's parameters and functions are named, to point a message at one of them.
