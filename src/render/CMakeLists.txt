@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The Renderer and what it draws with: programs per model x shading, GPU meshes, targets.
 file(GLOB SHADELAB_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
      ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.geom
@@ -8,7 +9,7 @@ add_library(shadelab_render STATIC
     RenderTarget.cpp Renderer.cpp MeshCache.cpp TextureCache.cpp SurfaceMaps.cpp SkyPass.cpp PickPass.cpp
     UniformBlocks.cpp SharedUniforms.cpp ViewFrustum.cpp Lod.cpp LodMeshes.cpp ClosedMeshes.cpp
     DrawList.cpp InstanceBuffer.cpp MaterialBlock.cpp ShadowFitting.cpp ShadowBlock.cpp ShadowPass.cpp
-    FacedMesh.cpp Transparency.cpp EnvironmentMaps.cpp ModelFileProgram.cpp)
+    FacedMesh.cpp Transparency.cpp EnvironmentMaps.cpp Pass.cpp ModelFileProgram.cpp)
 shadelab_embed(TARGET shadelab_render OUTPUT EmbeddedShaders.inc
                COMMENT "Embedding the GLSL sources" FILES ${SHADELAB_SHADER_FILES})
 # The viewer's wireframe outline needs glPolygonMode, which WebGL2 lacks: desktop only

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # GL tests: they render small images through headless EGL (llvmpipe here) and compare them
 # with the CPU reference renderer.
 add_executable(render_gl_tests
@@ -8,7 +9,7 @@ add_executable(render_gl_tests
     ShadowFailureTest.cpp ShadowPassTest.cpp WebPathsTest.cpp ObjQuirksMatchTest.cpp FrameTest.cpp
     ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
     TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp
-    ModelFileMatchTest.cpp ModelFileErrorsTest.cpp)
+    PassIsolationTest.cpp ModelFileMatchTest.cpp ModelFileErrorsTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)
