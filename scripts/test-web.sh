@@ -23,6 +23,11 @@ for model in $models; do
             --size 320x240 -o "$work/$model-$shading.png" >/dev/null
     done
 done
+# Flat shading with shadows, which the page draws without a geometry stage.
+for scene in forest lights; do
+    "$native/shadelab" render "$scene" --shading flat --size 320x240 -o "$work/$scene-flat.png" \
+        >/dev/null
+done
 "$native/shadelab" pick four-spheres --size 320x240 --at 100,120 --at 200,100 --at 5,5 \
     >"$work/pick.jsonl"
 

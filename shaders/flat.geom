@@ -5,33 +5,9 @@
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 
-in vec3 vWorldPosition[];
-in vec3 vWorldNormal[];
-in vec3 vWorldTangent[];
-
-#if defined(SURFACE_UVS)
-// The texture's and the maps' uvs, per vertex (SURFACE_UVS: TEXTURED or a map).
-in vec2 vUv[];
-out vec2 gUv;
-#endif
-
-#if defined(SHADOWS)
-// The face's parts (shadows.glsl), and where each fragment looks its visibility up.
-#if defined(TEXTURED)
-flat out vec3 gK[SHADOW_PARTS];
-flat out vec3 gS[SHADOW_PARTS];
-#else
-flat out vec3 gParts[SHADOW_PARTS];
-#endif
-out vec3 gWorldPosition;
-flat out vec3 gFaceNormal;
-#elif defined(TEXTURED)
-// The face's K and S of C = t (.) K + S; the texel is sampled per fragment at gUv.
-flat out vec3 gK;
-flat out vec3 gS;
-#else
-flat out vec3 gColor;
-#endif
+// The ins (each vertex's world-space frame and uvs) and the outs (the face's colour, or its K
+// and S, or its parts with SHADOWS) are declared above this file by the composer, from the one
+// table of them (render/StageInterface.cpp).
 
 void main() {
     vec3 p0 = vWorldPosition[0], p1 = vWorldPosition[1], p2 = vWorldPosition[2];

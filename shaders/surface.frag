@@ -3,56 +3,13 @@
 
 out vec4 fragColor;
 
-#if defined(SHADOWS) && defined(SHADING_GOURAUD)
-// The parts of C (shadows.glsl): each shadow-casting light's weighted by its visibility here;
-// vBack* are the back side's (docs/lighting.md, "Back faces").
-#if defined(TEXTURED)
-in vec3 vK[SHADOW_PARTS];
-in vec3 vS[SHADOW_PARTS];
-in vec3 vBackK[SHADOW_PARTS];
-in vec3 vBackS[SHADOW_PARTS];
-#else
-in vec3 vParts[SHADOW_PARTS];
-in vec3 vBackParts[SHADOW_PARTS];
-#endif
-in vec3 vWorldPosition;
-in vec3 vWorldNormal;
-#elif defined(SHADOWS) && defined(SHADING_FLAT)
-#if defined(TEXTURED)
-flat in vec3 gK[SHADOW_PARTS];
-flat in vec3 gS[SHADOW_PARTS];
-#else
-flat in vec3 gParts[SHADOW_PARTS];
-#endif
-in vec3 gWorldPosition;
-flat in vec3 gFaceNormal;
-#elif defined(SHADING_PHONG)
-in vec3 vWorldPosition;
-in vec3 vWorldNormal;
-in vec3 vWorldTangent;
-#elif defined(SHADING_GOURAUD) && defined(TEXTURED)
-in vec3 vK;
-in vec3 vS;
-in vec3 vBackK; // the back side's (docs/lighting.md, "Back faces")
-in vec3 vBackS;
-in vec3 vWorldPosition;
-in vec3 vWorldNormal;
-#elif defined(SHADING_GOURAUD)
-in vec3 vColor;
-in vec3 vBackColor;
-in vec3 vWorldPosition;
-in vec3 vWorldNormal;
-#elif defined(TEXTURED)
-flat in vec3 gK;
-flat in vec3 gS;
-#else
-flat in vec3 gColor;
-#endif
+// The ins are declared above this file by the composer, from the one table of them
+// (render/StageInterface.cpp): Phong's world-space frame; Gouraud's colours, K and S or
+// shadows.glsl's parts for both sides (vBack*, docs/lighting.md "Back faces"); flat's face
+// colour, K and S or parts. The uvs come from flat's face (gUv) or the vertex stage (vUv).
 #if defined(SURFACE_UVS) && defined(SHADING_FLAT)
-in vec2 gUv;
 #define SURFACE_UV gUv
 #elif defined(SURFACE_UVS)
-in vec2 vUv;
 #define SURFACE_UV vUv
 #endif
 #if defined(EMISSIVE_MAP)

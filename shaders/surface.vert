@@ -24,50 +24,9 @@ uniform mat3 uNormalMatrix; // transpose(inverse(mat3(uModel))), computed on the
 // Flat shading without a geometry stage (WebGL2): each vertex carries its face's normal, mean
 // tangent and centroid (render/FacedMesh.h), and does what flat.geom does for the face.
 layout(location = ATTRIB_FACE_CENTRE) in vec3 aFaceCentre;
-#if defined(TEXTURED)
-flat out vec3 gK;
-flat out vec3 gS;
-#else
-flat out vec3 gColor;
 #endif
-#if defined(SURFACE_UVS)
-out vec2 gUv; // the texture's and the maps' (SURFACE_UVS: TEXTURED or a map)
-#endif
-#elif defined(SHADING_GOURAUD) && defined(SHADOWS)
-// Each shadow-casting light's term travels apart from the rest (shadows.glsl), unclamped, and
-// so do the position and normal where the fragment looks its visibility up.
-#if defined(TEXTURED)
-out vec3 vK[SHADOW_PARTS];
-out vec3 vS[SHADOW_PARTS];
-out vec3 vBackK[SHADOW_PARTS];
-out vec3 vBackS[SHADOW_PARTS];
-#else
-out vec3 vParts[SHADOW_PARTS];
-out vec3 vBackParts[SHADOW_PARTS];
-#endif
-out vec3 vWorldPosition;
-out vec3 vWorldNormal;
-#elif defined(SHADING_GOURAUD) && defined(TEXTURED)
-// The texel is known only per fragment, so the two parts of C = t (.) K + S travel unclamped.
-out vec3 vK;
-out vec3 vS;
-out vec3 vBackK;
-out vec3 vBackS;
-out vec3 vWorldPosition;
-out vec3 vWorldNormal;
-#elif defined(SHADING_GOURAUD)
-out vec3 vColor;
-out vec3 vBackColor;
-out vec3 vWorldPosition;
-out vec3 vWorldNormal;
-#else
-out vec3 vWorldPosition;
-out vec3 vWorldNormal;
-out vec3 vWorldTangent;
-#endif
-#if defined(SURFACE_UVS) && !defined(FLAT_FACE_VERTICES)
-out vec2 vUv;
-#endif
+// The outs (into flat.geom or into the fragment stage) are declared above this file by the
+// composer, from the one table of them (render/StageInterface.cpp).
 
 void main() {
     vec4 world = MODEL_MATRIX * vec4(aPosition, 1.0);
@@ -90,7 +49,16 @@ void main() {
 #if defined(SURFACE_UVS)
     gUv = aUv * uUvScale;
 #endif
+#if defined(SHADOWS)
+    // As flat.geom: the face's parts, and where each fragment looks its visibility up.
+    gWorldPosition = world.xyz;
+    gFaceNormal = normal;
 #if defined(TEXTURED)
+    shadeAffineParts(centre, normal, tangent, gK, gS);
+#else
+    shadeParts(centre, normal, tangent, gParts);
+#endif
+#elif defined(TEXTURED)
     shadeAffine(centre, normal, tangent, gK, gS);
 #else
     gColor = shade(centre, normal, tangent);

@@ -8,6 +8,7 @@
 #include "lighting/Registry.h"
 #include "render/AttributeLocations.h"
 #include "render/MaterialBlock.h"
+#include "render/StageInterface.h"
 #include "render/SurfaceMaps.h"
 #include "render/Transparency.h"
 #include "render/UniformBlocks.h"
@@ -131,7 +132,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
          {std::string_view("models.glsl"), std::string_view("output.glsl"),
           std::string_view("environment.glsl"), std::string_view("lighting.glsl"),
           std::string_view("shadows.glsl"), std::string_view("maps.glsl"),
-          std::string_view("alpha.glsl"), stageFile(stage)}) {
+          std::string_view("alpha.glsl")}) {
         if ((file == "environment.glsl" && !environment) ||
             (file == "shadows.glsl" && !variant.shadows) ||
             (file == "maps.glsl" && !lightingMaps) ||
@@ -141,6 +142,15 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
         }
         appendFile(out, sources, file);
     }
+    // The stage's ins and outs, from the one declaration of them (render/StageInterface.h).
+    const InterfaceKey key{.shading = shading,
+                           .geometryStage = stagesFor(shading).size() == 3,
+                           .textured = variant.textured,
+                           .shadows = variant.shadows,
+                           .surfaceUvs = needsSurfaceUvs(variant.maps, shading, variant.textured)};
+    appendGenerated(out, "<stage interface from render/StageInterface.cpp>",
+                    stageInterfaceGlsl(stage, key));
+    appendFile(out, sources, stageFile(stage));
     return out;
 }
 

@@ -20,15 +20,24 @@ std::uint8_t mapBitsOf(const scene::Object& object) {
     return bits;
 }
 
+// The lighting maps act in Phong shading only.
+static std::uint8_t bitsIn(std::uint8_t bits, lighting::Shading shading) {
+    return shading == lighting::Shading::Phong
+               ? bits
+               : static_cast<std::uint8_t>(bits & ~mapBit::lighting);
+}
+
+bool needsSurfaceUvs(std::uint8_t bits, lighting::Shading shading, bool textured) {
+    return textured || (bitsIn(bits, shading) & (mapBit::lighting | mapBit::emissiveMap)) != 0;
+}
+
 std::string mapDefines(std::uint8_t bits, lighting::ModelId model, lighting::Shading shading,
                        bool textured) {
-    if (shading != lighting::Shading::Phong) {
-        bits &= static_cast<std::uint8_t>(~mapBit::lighting);
-    }
     std::string out;
-    if (textured || (bits & (mapBit::lighting | mapBit::emissiveMap)) != 0) {
+    if (needsSurfaceUvs(bits, shading, textured)) {
         out += "#define SURFACE_UVS\n";
     }
+    bits = bitsIn(bits, shading);
     if ((bits & mapBit::lighting) != 0) {
         out += "#define LIGHTING_MAPS\n";
     }

@@ -31,6 +31,9 @@ std::uint8_t mapBitsOf(const scene::Object& object);
 // bits a frame actually draws with.
 std::uint8_t mapBitsDrawn(const scene::Object& object, bool mapsOn);
 
+// Whether the program of `bits` in `shading` reads uvs (SURFACE_UVS): for its texture or a map.
+bool needsSurfaceUvs(std::uint8_t bits, lighting::Shading shading, bool textured);
+
 // The #defines of `bits` for `model` in `shading` (ShaderComposer): NORMAL_MAP, ...,
 // LIGHTING_MAPS, SURFACE_UVS, EMISSIVE, and the model's SPECULAR_MAP_F0 and
 // APPLY_ROUGHNESS_MAP (lighting/Maps.h).

@@ -1,7 +1,8 @@
 // The paths the browser takes (gl/Capabilities.h), run on the desktop: flat shading without a
 // geometry stage (faced meshes, render/FacedMesh.h) against the CPU reference with the bounds
-// of ReferenceCheck.h, for every model, with a texture and with instancing; and picking without
-// depth readback against picking with it. So `make test` proves the web paths without a browser.
+// of ReferenceCheck.h, for every model, with a texture, with instancing and with shadows; and
+// picking without depth readback against picking with it. So `make test` proves the web paths
+// without a browser.
 
 #include <cstdio>
 #include <string>
@@ -10,11 +11,14 @@
 
 #include "GlTestEnvironment.h"
 #include "ReferenceCheck.h"
+#include "ShadowScenes.h"
+#include "TestAssets.h"
 #include "gl/Capabilities.h"
 #include "lighting/Registry.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/PickPass.h"
 #include "render/ShaderComposer.h"
+#include "scene/SceneLoader.h"
 
 namespace shadelab {
 namespace {
@@ -85,6 +89,27 @@ TEST_F(WithoutGeometryShader, InstancedMatchesTheReference) {
     render::RendererOptions instanced;
     instanced.instancing = true;
     expectMatch(eight, "flat eight-lights instanced", instanced);
+}
+
+// Flat shading's face parts (shaders/shadows.glsl) from the vertex stage: shadows of a sun,
+// of a point light among spheres of which one casts none, and on a textured ground, against
+// the reference's shadow rays (ShadowMatchTest.cpp's scenes and bounds).
+TEST_F(WithoutGeometryShader, FlatWithShadowsMatchesTheReference) {
+    testing::writeAsset("shadow-quadrants.png", testing::quadrants(8));
+    const auto flat = [](const char* model) {
+        return std::string(R"({"model": ")") + model + R"(", "shading": "flat", "rd": 0.7})";
+    };
+    const auto parsed = [](const std::string& text) {
+        return scene::parseScene(text, "shadow.json", testing::assetDirectory());
+    };
+    for (const char* model : {"lambert", "phong", "cook-torrance"}) {
+        scene::Scene sun = parsed(testing::sunOverPlane(flat(model)));
+        expectMatch(sun, std::string("flat shadows sun ") + model);
+    }
+    scene::Scene point = parsed(testing::pointAmongFourSpheres(flat("blinn")));
+    expectMatch(point, "flat shadows point blinn");
+    scene::Scene ground = parsed(testing::texturedGround(flat("lambert"), "shadow-quadrants.png"));
+    expectMatch(ground, "flat shadows textured ground");
 }
 
 // The depth's bits through a second id pass give the same world point as the depth buffer.

@@ -1,7 +1,8 @@
 // make test-web: the page of build-web/ in Debian's headless chromium (puppeteer-core, the
 // system browser), against native renders that scripts/test-web.sh made with build/shadelab.
 //   node tests/web/test-web.mjs WEB_DIR NATIVE_DIR [SCREENSHOT_DIR]
-// NATIVE_DIR holds MODEL-SHADING.png (four-spheres, 320x240) and pick.jsonl.
+// NATIVE_DIR holds MODEL-SHADING.png (four-spheres, 320x240), forest-flat.png and
+// lights-flat.png (320x240) and pick.jsonl.
 import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {resolve, join} from 'node:path';
 import puppeteer from 'puppeteer-core';
@@ -39,10 +40,29 @@ async function open(query) {
   await page.waitForFunction(() => window.shadelabReady === true && window.shadelab, {timeout: 60000});
   return {page, firstFrameMs: Date.now() - started};
 }
-const pixels = (page) => page.evaluate(() => window.shadelab.pixels()).then((a) => Uint8Array.from(a));
+// Any text in the page's #error fails the test that reads the picture: a program that does
+// not link says so there and nowhere else. `errorExpected`: the one test that wants an error.
+const pixels = async (page, errorExpected = false) => {
+  const shown = errorExpected ? '' : await page.$eval('#error', (e) => e.textContent.trim());
+  if (shown) check(false, `the page shows an error: "${shown}"`);
+  return page.evaluate(() => window.shadelab.pixels()).then((a) => Uint8Array.from(a));
+};
 const apply = (page, changes) => page.evaluate((c) => window.shadelab.apply(c), changes);
 async function shot(page, name) {
   if (shotDir) await page.screenshot({path: join(shotDir, name + '.png'), fullPage: true});
+}
+
+// Flat shading with shadows on the page (no geometry stage: faced meshes, docs/web.md) against
+// `shadelab render SCENE --shading flat` (scripts/test-web.sh), with the bounds of the models.
+async function flatScenesAgainstNative() {
+  for (const scene of ['forest', 'lights']) {
+    const {page: flat} = await open(`?scene=${scene}&shading=flat&size=${W}x${H}`);
+    const c = compareInterior(readPng(join(nativeDir, `${scene}-flat.png`)).rgba, await pixels(flat), W, H);
+    check(c.interior > 2000 && c.fraction >= 0.995 && c.max <= 8,
+          `${scene}/flat against the native render: ${(100 * c.fraction).toFixed(2)} % of ${c.interior} interior pixels within 2/255, max ${c.max}`);
+    await shot(flat, `${scene}-flat`);
+    await flat.close();
+  }
 }
 
 try {
@@ -150,7 +170,8 @@ try {
   const bad = await page.evaluate(() => window.shadelab.open('bad.json',
     '{\n  "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},\n  "objects": [{"mesh": "spheer"}]\n}\n'));
   const shown = await page.$eval('#error', (e) => e.textContent);
-  const after = await pixels(page);
+  const after = await pixels(page, true);
+  await page.$eval('#error', (e) => { e.textContent = ''; }); // seen; the next tests want none
   check(/bad\.json:3:/.test(shown) && /spheer/.test(shown), `bad scene file: the page shows "${shown}"`);
   check(Buffer.compare(Buffer.from(before), Buffer.from(after)) === 0 && bad.error, 'bad scene file: the last good scene stays');
   await shot(page, 'bad-scene');
@@ -176,6 +197,8 @@ try {
           `pick ${expected.pixel}: ${got.object} #${got.index} ${got.position || ''} (native: ${expected.object} #${expected.index} ${expected.position || ''})`);
   }
   await page.close();
+
+  await flatScenesAgainstNative();
 
   // The URL restores the state, and follows it.
   const query = `?scene=forest&model=cook-torrance&shading=gouraud&preset=1&size=${W}x${H}`;
