@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gl/Texture.h"
 
 #include <algorithm>
@@ -55,14 +56,6 @@ float maxAnisotropy() {
     GLfloat most = 1.0f;
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &most);
     return std::max(most, 1.0f);
-#endif
-}
-
-void setSeamlessCubeMaps(bool seamless) {
-#if defined(__EMSCRIPTEN__)
-    (void)seamless;
-#else
-    seamless ? glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS) : glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 #endif
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A texture object: a 2D image or a cube map, sRGB-encoded 8-bit RGBA, so the driver decodes
 // each texel to linear before it filters (filtering in sRGB would darken every edge).
@@ -29,11 +30,6 @@ struct Filtering {
 // GL_MAX_TEXTURE_MAX_ANISOTROPY, or 1 where the driver has no anisotropic filtering (GL 4.6
 // core, or the ARB or EXT extension; WebGL2 leaves it out, gl/Capabilities.h).
 float maxAnisotropy();
-
-// Whether cube maps filter across their faces' edges (desktop GL's
-// GL_TEXTURE_CUBE_MAP_SEAMLESS; WebGL2 always does). The environment maps' small levels need
-// it; it is switched on only around the draws that read them, so no other picture changes.
-void setSeamlessCubeMaps(bool seamless);
 
 class Texture {
 public:
