@@ -34,14 +34,18 @@ add_test(NAME uml COMMAND ${PROJECT_SOURCE_DIR}/tests/docs/check-uml.sh
 # Every source file names its licence (scripts/spdx.sh says which files and prints the fix).
 add_test(NAME spdx COMMAND ${PROJECT_SOURCE_DIR}/scripts/spdx.sh ${PROJECT_SOURCE_DIR})
 
-# The libraries the binary links are those of THIRD-PARTY.md's table, none of them copyleft.
-add_test(NAME linked-libraries COMMAND ${PROJECT_SOURCE_DIR}/tests/licence/check-linked.sh
-                                       $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}/THIRD-PARTY.md)
+# What is released: the default build's binary, its install and its package. A sanitizer build
+# links the sanitizers' runtimes and is never installed, so it checks none of these.
+if(NOT SHADELAB_SANITIZE)
+    # The libraries the binary links are those of THIRD-PARTY.md's table, none of them copyleft.
+    add_test(NAME linked-libraries COMMAND ${PROJECT_SOURCE_DIR}/tests/licence/check-linked.sh
+                                           $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}/THIRD-PARTY.md)
 
-# `make install` into a staging folder, the staged binary run from an empty folder; `make deb`'s
-# package and its dependencies (dpkg-shlibdeps).
-add_test(NAME install-staged COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check-install.sh
-                                     ${PROJECT_BINARY_DIR})
-add_test(NAME deb-package COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check-deb.sh
-                                  ${PROJECT_BINARY_DIR})
-set_tests_properties(install-staged deb-package PROPERTIES RESOURCE_LOCK install LABELS install)
+    # `make install` into a staging folder, the staged binary run from an empty folder; `make deb`'s
+    # package and its dependencies (dpkg-shlibdeps).
+    add_test(NAME install-staged COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check-install.sh
+                                         ${PROJECT_BINARY_DIR})
+    add_test(NAME deb-package COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check-deb.sh
+                                      ${PROJECT_BINARY_DIR})
+    set_tests_properties(install-staged deb-package PROPERTIES RESOURCE_LOCK install LABELS install)
+endif()
