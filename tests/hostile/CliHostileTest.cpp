@@ -98,7 +98,7 @@ TEST(CliHostile, VersionIsPrintedNotSuggested) {
     Sandbox sandbox;
     const RunResult r = sandbox.run({"--version"});
     EXPECT_EQ(r.exitCode, 0);
-    EXPECT_EQ(r.out.rfind("shadelab 0.", 0), 0u) << r.out;
+    EXPECT_EQ(r.out.rfind("shadelab 1.", 0), 0u) << r.out; // the release of CHANGELOG.md
     EXPECT_EQ(r.err, "");
 }
 
