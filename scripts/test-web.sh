@@ -24,10 +24,13 @@ for model in $models; do
             --size 320x240 -o "$work/$model-$shading.png" >/dev/null
     done
 done
-# Flat shading with shadows, which the page draws without a geometry stage.
+# Flat shading with shadows, which the page draws without a geometry stage, and the same scenes
+# in Phong shading, which the page draws as the desktop does (what the flat ones are held to).
 for scene in forest lights; do
-    "$native/shadelab" render "$scene" --shading flat --size 320x240 -o "$work/$scene-flat.png" \
-        >/dev/null
+    for shading in flat phong; do
+        "$native/shadelab" render "$scene" --shading "$shading" --size 320x240 \
+            -o "$work/$scene-$shading.png" >/dev/null
+    done
 done
 "$native/shadelab" pick four-spheres --size 320x240 --at 100,120 --at 200,100 --at 5,5 \
     >"$work/pick.jsonl"

@@ -2,8 +2,8 @@
 // make test-web: the page of build-web/ in Debian's headless chromium (puppeteer-core, the
 // system browser), against native renders that scripts/test-web.sh made with build/shadelab.
 //   node tests/web/test-web.mjs WEB_DIR NATIVE_DIR [SCREENSHOT_DIR]
-// NATIVE_DIR holds MODEL-SHADING.png (four-spheres, 320x240), forest-flat.png and
-// lights-flat.png (320x240) and pick.jsonl.
+// NATIVE_DIR holds MODEL-SHADING.png (four-spheres, 320x240), forest-flat.png, forest-phong.png,
+// lights-flat.png and lights-phong.png (320x240) and pick.jsonl.
 import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {resolve, join} from 'node:path';
 import puppeteer from 'puppeteer-core';
@@ -55,15 +55,27 @@ async function shot(page, name) {
 }
 
 // Flat shading with shadows on the page (no geometry stage: faced meshes, docs/web.md) against
-// `shadelab render SCENE --shading flat` (scripts/test-web.sh), with the bounds of the models.
+// `shadelab render SCENE --shading flat` (scripts/test-web.sh).
+// The page's shadow maps come from SwiftShader, the native ones from llvmpipe, and they differ
+// at soft shadow edges and at cut-out leaves by more than 8/255 in a few dozen pixels, in every
+// shading mode (docs/web.md, "Flat shading with shadows"). So the flat picture, which the page
+// draws without a geometry stage, is held to the share bound of every comparison and to no
+// larger a difference than the same scene drawn in Phong shading on the page: the path of its
+// own adds no error.
 async function flatScenesAgainstNative() {
+  const against = async (scene, shading) => {
+    const {page} = await open(`?scene=${scene}&shading=${shading}&size=${W}x${H}`);
+    const c = compareInterior(readPng(join(nativeDir, `${scene}-${shading}.png`)).rgba, await pixels(page), W, H);
+    if (shading === 'flat') await shot(page, `${scene}-flat`);
+    await page.close();
+    return c;
+  };
   for (const scene of ['forest', 'lights']) {
-    const {page: flat} = await open(`?scene=${scene}&shading=flat&size=${W}x${H}`);
-    const c = compareInterior(readPng(join(nativeDir, `${scene}-flat.png`)).rgba, await pixels(flat), W, H);
-    check(c.interior > 2000 && c.fraction >= 0.995 && c.max <= 8,
-          `${scene}/flat against the native render: ${(100 * c.fraction).toFixed(2)} % of ${c.interior} interior pixels within 2/255, max ${c.max}`);
-    await shot(flat, `${scene}-flat`);
-    await flat.close();
+    const flat = await against(scene, 'flat');
+    const phong = await against(scene, 'phong');
+    check(flat.interior > 2000 && flat.fraction >= 0.995 && flat.max <= Math.max(8, phong.max),
+          `${scene}/flat against the native render: ${(100 * flat.fraction).toFixed(2)} % of ${flat.interior} interior pixels within 2/255, max ${flat.max}` +
+          ` (${scene}/phong on the page: ${(100 * phong.fraction).toFixed(2)} %, max ${phong.max})`);
   }
 }
 
