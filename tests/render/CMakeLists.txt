@@ -22,12 +22,17 @@ target_compile_definitions(render_gl_tests PRIVATE
 gtest_discover_tests(render_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)
 
 # Every surface program a scene can reach, composed and linked (render/StageInterface.h): a
-# binary of its own, so that ctest runs it beside the other GL tests.
-add_executable(variant_link_tests GlTestEnvironment.cpp VariantLinkTest.cpp)
-target_link_libraries(variant_link_tests PRIVATE
-    shadelab_render shadelab_platform shadelab_scene GTest::gtest GTest::gtest_main
-    shadelab_warnings)
-gtest_discover_tests(variant_link_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)
+# binary of its own, so that ctest runs it beside the other GL tests. Its time is the driver's
+# compiling, which a sanitizer does not instrument, and the composer it calls runs under the
+# sanitizers in every other GL test: so it runs once, in the default build (CI's time).
+if(NOT SHADELAB_SANITIZE)
+    add_executable(variant_link_tests GlTestEnvironment.cpp VariantLinkTest.cpp)
+    target_link_libraries(variant_link_tests PRIVATE
+        shadelab_render shadelab_platform shadelab_scene GTest::gtest GTest::gtest_main
+        shadelab_warnings)
+    gtest_discover_tests(variant_link_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)
+endif()
 
 # The reference's exact shadow rays, without GL.
 add_executable(reference_tests ShadowReferenceTest.cpp ShadowScenes.cpp SplitSumErrorTest.cpp)
