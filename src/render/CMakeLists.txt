@@ -18,7 +18,6 @@ if(NOT EMSCRIPTEN)
     target_sources(shadelab_render PRIVATE OverlayPass.cpp)
 endif()
 target_include_directories(shadelab_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(shadelab_render PUBLIC SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(shadelab_render
     PUBLIC shadelab_gl shadelab_scene shadelab_lighting shadelab_io
     PRIVATE shadelab_warnings)

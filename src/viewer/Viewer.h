@@ -34,13 +34,17 @@
 
 namespace shadelab::viewer {
 
+// The checkout's shaders/ folder, which F5 reloads from: defined in SourceShaderDirectory.cpp
+// alone, so that the absolute path reaches one object file and no other's compiler cache key.
+std::filesystem::path sourceShaderDirectory();
+
 struct ViewerOptions {
     scene::ImageSize windowSize; // screen coordinates; the picture follows the framebuffer
     SceneOverrides overrides;    // --model, --shading
     int frames = 0;              // --frames N: draw N frames, then stop; 0 = interactive
     std::optional<std::filesystem::path> screenshot; // --screenshot: the last frame's PNG
     std::optional<std::filesystem::path> input;      // --input: a replay file
-    std::filesystem::path shaderDirectory = SHADELAB_SOURCE_SHADER_DIR; // what F5 reloads
+    std::filesystem::path shaderDirectory = sourceShaderDirectory(); // what F5 reloads
     bool panel = false;                 // --panel: draw the panel in --frames mode and screenshots
     double startTimeSeconds = 0.0;      // --time: the scene time of frame 0
     double fixedDtSeconds = 1.0 / 60.0; // --frames mode's time step, for reproducible replays

@@ -18,7 +18,8 @@ target_compile_definitions(render_gl_tests PRIVATE
     SHADELAB_OBJ_QUIRKS_DIR="${PROJECT_SOURCE_DIR}/tests/data/obj-quirks"
     SHADELAB_OBJ_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/data/obj-models"
     SHADELAB_GLTF_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/data/gltf-models"
-    SHADELAB_MODEL_FILE_DIR="${PROJECT_SOURCE_DIR}/tests/data/model-files")
+    SHADELAB_MODEL_FILE_DIR="${PROJECT_SOURCE_DIR}/tests/data/model-files"
+    SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 gtest_discover_tests(render_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SHADELAB_GL_TEST_ENVIRONMENT}" LABELS gl)
 
 # Every surface program a scene can reach, composed and linked (render/StageInterface.h): a

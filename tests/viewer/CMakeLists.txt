@@ -15,6 +15,7 @@ target_link_libraries(viewer_tests PRIVATE
 target_compile_definitions(viewer_tests PRIVATE
     SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
     SHADELAB_SOURCE_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
+    SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
     SHADELAB_VIEWER_DOC="${PROJECT_SOURCE_DIR}/docs/viewer.md")
 # The CLI tests run the real binary (the no-display test must be a separate process).
 add_dependencies(viewer_tests shadelab)
