@@ -31,14 +31,23 @@ int gShadowPart = -1;
 
 float ambientWeight() { return gShadowPart > 0 ? 0.0 : 1.0; }
 
+// The composer compiles this file for the scene's shadow layout (render/ShadowLayout.h): the
+// number of slots, each slot's kind of map and the PCF grid's side are constants, so the loops
+// below unroll and each slot runs the code of its own kind alone (docs/performance.md).
+#define SHADOW_ORTHOGRAPHIC 0 // a directional light: one layer, w = 1
+#define SHADOW_PERSPECTIVE 1  // a spot: one layer
+#define SHADOW_CUBE 2         // a point light: six layers, +x, -x, +y, -y, +z, -z
+const int kShadowKind[MAX_SHADOW_LIGHTS] = int[MAX_SHADOW_LIGHTS](SHADOW_KINDS);
+
 // How much of shadow slot s's light reaches P: 1 lit, 0 blocked, between at a filtered edge.
+// s is a constant wherever this is called (an unrolled loop), so kShadowKind[s] is one too.
 float shadowVisibility(int s, vec3 P, vec3 N) {
-    int lightIndex = uShadowSlot[s].x;
+    int kind = kShadowKind[s];
     int layer = uShadowSlot[s].y;
     vec3 fromLight = P - uShadowLightPosition[s].xyz;
-    vec3 L = uLightType[lightIndex] == LIGHT_DIRECTIONAL ? -normalize(uLightDirection[lightIndex])
-                                                         : normalize(-fromLight);
-    if (uShadowSlot[s].z == 6) {
+    vec3 L = kind == SHADOW_ORTHOGRAPHIC ? -normalize(uLightDirection[uShadowSlot[s].x])
+                                         : normalize(-fromLight);
+    if (kind == SHADOW_CUBE) {
         vec3 a = abs(fromLight);
         int face = a.x >= a.y && a.x >= a.z ? (fromLight.x > 0.0 ? 0 : 1)
                    : a.y >= a.z             ? (fromLight.y > 0.0 ? 2 : 3)
@@ -47,18 +56,23 @@ float shadowVisibility(int s, vec3 P, vec3 N) {
     }
     // Normal-offset bias: look the map up from a point moved off the surface by a few texels,
     // more where the surface turns away from the light (where one texel spans more depth).
+    // A perspective map's texel grows with the distance from the light.
     float texel = uShadowBias[s].y;
-    if (uShadowBias[s].z > 0.5) {
+    if (kind != SHADOW_ORTHOGRAPHIC) {
         texel *= length(fromLight);
     }
     float cosine = clamp(dot(N, L), 0.0, 1.0);
     float offset = uShadowBias[s].x * max(1.0, uShadowFilter.x) * texel;
     vec3 moved = P + N * offset * sqrt(1.0 - cosine * cosine);
     vec4 clip = uShadowMatrix[layer] * vec4(moved, 1.0);
-    if (clip.w <= 0.0) {
-        return 1.0;
+    vec3 at = clip.xyz;
+    if (kind != SHADOW_ORTHOGRAPHIC) { // an orthographic map's w is 1
+        if (clip.w <= 0.0) {
+            return 1.0;
+        }
+        at /= clip.w;
     }
-    vec3 at = clip.xyz / clip.w * 0.5 + 0.5;
+    at = at * 0.5 + 0.5;
     if (any(lessThan(at.xy, vec2(0.0))) || any(greaterThan(at.xy, vec2(1.0)))) {
         return 1.0; // outside the map, which covers every caster: nothing blocks
     }
@@ -66,28 +80,21 @@ float shadowVisibility(int s, vec3 P, vec3 N) {
     float depth = clamp(at.z, 0.0, 1.0);
     // One bilinear comparison (a hard map is sampled nearest, so that one is hard), or PCF: a
     // k x k grid of comparisons over [-radius, radius] texels, each tap at the centre of its
-    // cell and itself filtered over 2 x 2 texels by the hardware; k = max(2, ceil(radius)), so
-    // neighbouring taps are at most 2 texels apart and the bilinear footprints meet.
-    float radius = uShadowSettings.y == 0 ? 0.0 : uShadowFilter.x;
-    int k = radius > 0.0 ? max(2, int(ceil(radius))) : 1;
+    // cell and itself filtered over 2 x 2 texels by the hardware (k = SHADOW_TAPS,
+    // render/ShadowLayout.h). Zero gradients, since the map has one level and llvmpipe then
+    // spares the derivatives texture() takes (the same taps, the same filter).
+    const int k = SHADOW_TAPS;
+    float radius = k == 1 ? 0.0 : uShadowFilter.x;
     float cell = 2.0 * radius / float(k) * uShadowFilter.y;
     vec2 corner = at.xy - vec2(radius * uShadowFilter.y) + 0.5 * vec2(cell);
-    // One loop and one texture call for every filter, since llvmpipe runs both sides of a
-    // branch: a path per filter cost the taps of all of them (docs/performance.md, "Cheaper
-    // lookups"). The cell by counting, not by t / k and t % k, which a SIMD rasteriser does
-    // in scalar divisions; zero gradients, since the map has one level and llvmpipe then
-    // spares the derivatives texture() takes (the same taps, the same filter).
     float sum = 0.0;
-    vec2 index = vec2(0.0);
-    float side = float(k);
-    do {
-        sum += textureGrad(uShadowMaps, vec4(corner + index * cell, float(layer), depth),
-                           vec2(0.0), vec2(0.0));
-        index.x += 1.0;
-        if (index.x >= side) {
-            index = vec2(0.0, index.y + 1.0);
+    for (int j = 0; j < k; ++j) {
+        for (int i = 0; i < k; ++i) {
+            sum += textureGrad(uShadowMaps,
+                               vec4(corner + vec2(float(i), float(j)) * cell, float(layer), depth),
+                               vec2(0.0), vec2(0.0));
         }
-    } while (index.y < side);
+    }
     return sum / float(k * k);
 }
 
@@ -97,15 +104,9 @@ float shadowVisibility(int s, vec3 P, vec3 N) {
 float gShadowVisibility[MAX_SHADOW_LIGHTS];
 
 void shadowsAt(vec3 P, vec3 N) {
-    int s = 0;
-    do {
-        int lightIndex = uShadowSlot[s].x;
-        vec3 L = uLightType[lightIndex] == LIGHT_DIRECTIONAL
-                     ? -normalize(uLightDirection[lightIndex])
-                     : normalize(uShadowLightPosition[s].xyz - P);
-        // Behind the surface the light gives nothing, and the weight cannot change the colour.
-        gShadowVisibility[s] = dot(N, L) <= 0.0 ? 1.0 : shadowVisibility(s, P, N);
-    } while (++s < uShadowSettings.x);
+    for (int s = 0; s < SHADOW_SLOT_COUNT; ++s) {
+        gShadowVisibility[s] = shadowVisibility(s, P, N);
+    }
 }
 
 float shadowWeight(int i, vec3 P, vec3 N, vec3 L, vec3 radiance) {
@@ -124,7 +125,7 @@ float shadowWeight(int i, vec3 P, vec3 N, vec3 L, vec3 radiance) {
 void shadeParts(vec3 P, vec3 N, vec3 tangent, out vec3 parts[SHADOW_PARTS]) {
     for (int p = 0; p < SHADOW_PARTS; ++p) {
         gShadowPart = p;
-        parts[p] = p <= uShadowSettings.x ? shadeUnclamped(P, N, tangent) : vec3(0.0);
+        parts[p] = p <= SHADOW_SLOT_COUNT ? shadeUnclamped(P, N, tangent) : vec3(0.0);
     }
     gShadowPart = -1;
 }
@@ -132,7 +133,7 @@ void shadeParts(vec3 P, vec3 N, vec3 tangent, out vec3 parts[SHADOW_PARTS]) {
 // The fragment's sum of the parts, each shadow-casting light's weighted by its visibility.
 vec3 sumParts(vec3 parts[SHADOW_PARTS], vec3 P, vec3 N) {
     vec3 color = parts[0];
-    for (int s = 0; s < uShadowSettings.x; ++s) {
+    for (int s = 0; s < SHADOW_SLOT_COUNT; ++s) {
         if (parts[s + 1] != vec3(0.0)) { // a light that gives nothing here needs no lookup
             color += shadowVisibility(s, P, N) * parts[s + 1];
         }
@@ -146,7 +147,7 @@ void shadeAffineParts(vec3 P, vec3 N, vec3 tangent, out vec3 K[SHADOW_PARTS],
                       out vec3 S[SHADOW_PARTS]) {
     for (int p = 0; p < SHADOW_PARTS; ++p) {
         gShadowPart = p;
-        if (p <= uShadowSettings.x) {
+        if (p <= SHADOW_SLOT_COUNT) {
             shadeAffine(P, N, tangent, K[p], S[p]);
         } else {
             K[p] = vec3(0.0);
@@ -158,7 +159,7 @@ void shadeAffineParts(vec3 P, vec3 N, vec3 tangent, out vec3 K[SHADOW_PARTS],
 
 vec3 sumAffineParts(vec3 texel, vec3 K[SHADOW_PARTS], vec3 S[SHADOW_PARTS], vec3 P, vec3 N) {
     vec3 k = K[0], s = S[0];
-    for (int i = 0; i < uShadowSettings.x; ++i) {
+    for (int i = 0; i < SHADOW_SLOT_COUNT; ++i) {
         if (K[i + 1] != vec3(0.0) || S[i + 1] != vec3(0.0)) {
             float v = shadowVisibility(i, P, N);
             k += v * K[i + 1];

@@ -20,6 +20,7 @@ struct FrameContext {
     lighting::DisplayTransform display; // exposure and tone curve
     bool srgb = true;                   // the scene's output encoding
     bool shadows = false;               // a light casts them and the options allow them
+    ShadowLayout shadowLayout;          // what the SHADOWS variant is compiled for, if shadows
     bool environment = false;           // the scene's environment light is on
     float environmentIntensity = 1.0f;
     FrameStats& stats;

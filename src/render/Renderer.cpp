@@ -70,6 +70,8 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
                    .rules = drawRules(options_, mistakes_),
                    .display = scene.display,
                    .srgb = scene.colorSpace == scene::ColorSpace::Srgb,
+                   .shadows = false,
+                   .shadowLayout = {},
                    .environment = scene.environmentLightOn(),
                    .stats = stats_};
     // The sky's light: its maps are made once per sky (EnvironmentMaps), each in a pass into
@@ -77,7 +79,7 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     if (f.environment) {
         std::vector<EnvironmentLobe> exact;
         for (const scene::Object& object : scene.objects) {
-            if (const auto lobe = EnvironmentMaps::exactLobeOf(object);
+            if (const auto lobe = exactLobeOf(object);
                 lobe && std::find(exact.begin(), exact.end(), *lobe) == exact.end()) {
                 exact.push_back(*lobe);
             }
@@ -89,6 +91,7 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     // light.
     f.shadows = options_.shadows &&
                 shadows_.update(scene, frame_, programs_.sources(), *meshes_, textures_);
+    f.shadowLayout = f.shadows ? shadows_.layout() : ShadowLayout{};
     stats_.shadowed = f.shadows;
     stats_.shadowLayers = f.shadows ? shadows_.layersDrawnLastUpdate() : 0;
 
@@ -173,12 +176,16 @@ void Renderer::drawBlended(RenderTarget& target, const std::vector<DrawItem>& bl
     }
 }
 
+std::optional<EnvironmentLobe> Renderer::exactLobeOf(const scene::Object& object) const {
+    return options_.exactEnvironmentLobes ? EnvironmentMaps::exactLobeOf(object) : std::nullopt;
+}
+
 LightingProgram& Renderer::programFor(const scene::Object& object, bool instanced,
                                       const FrameContext& f) {
     const bool textured = static_cast<bool>(object.texture);
     ShaderVariant variant = instanced ? instancedVariant(textured) : f.rules.variant;
     variant.textured = textured;
-    variant.shadows = f.shadows;
+    variant.shadows = f.shadowLayout;
     variant.maps = mapBitsDrawn(object, options_.surfaceMaps); // render/SurfaceMaps.h
     variant.alpha = alphaVariantOf(object.material);           // render/Transparency.h
     variant.environment = f.environment;
@@ -195,7 +202,7 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
     }
     bindSurfaceMaps(program, textures_, object, mapBitsDrawn(object, options_.surfaceMaps));
     if (f.environment) {
-        const std::optional<EnvironmentLobe> exact = EnvironmentMaps::exactLobeOf(object);
+        const std::optional<EnvironmentLobe> exact = exactLobeOf(object);
         program.setEnvironment(f.environmentIntensity,
                                exact ? &environment_.exactCube(*exact) : nullptr);
     }

@@ -77,6 +77,9 @@ private:
         BoundingSphere world;
     };
 
+    // The lobe `object` reads from a cube of its own (EnvironmentMaps::exactLobeOf), unless the
+    // options ask every lobe to read the prefiltered levels.
+    std::optional<EnvironmentLobe> exactLobeOf(const scene::Object& object) const;
     const GpuMesh& levelOfDetail(const scene::Object& object, const BoundingSphere& world,
                                  const FrameContext& f, int viewportHeight);
     // The program of a draw this frame: the object's model and shading, in the variant that

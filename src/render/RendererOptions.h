@@ -30,6 +30,12 @@ struct RendererOptions {
     // "Maps"). Off, every surface is drawn as if it had none, so the viewer's key and the page's
     // checkbox show what the maps add; the emissive colour, a material value, still glows.
     bool surfaceMaps = true;
+    // Under the environment light, a specular lobe narrower than the first prefiltered level
+    // reads a cube prefiltered at its own roughness (render/EnvironmentMaps.h), made when a
+    // material first asks for it. Off, every lobe reads the blend of two levels: the viewer's
+    // moving frames, so that a roughness slider dragged below 0.25 prefilters no cube per frame
+    // (the resting frame after it makes the one it stops at).
+    bool exactEnvironmentLobes = true;
 };
 
 } // namespace shadelab::render

@@ -115,8 +115,8 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
         out.text += "#define ATTRIB_INSTANCE_NORMAL_MATRIX " +
                     std::to_string(attribute::instanceNormalMatrix) + "\n";
     }
-    if (variant.shadows) {
-        out.text += "#define SHADOWS\n";
+    if (variant.shadows.any()) {
+        out.text += "#define SHADOWS\n" + shadowLayoutDefines(variant.shadows);
     }
     // The sky's light has a rule per built-in model only (docs/model-files.md).
     const bool environment = variant.environment && info.usesLights && file == nullptr;
@@ -143,7 +143,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
           std::string_view("shadows.glsl"), std::string_view("maps.glsl"),
           std::string_view("alpha.glsl")}) {
         if ((name == "environment.glsl" && !environment) ||
-            (name == "shadows.glsl" && !variant.shadows) ||
+            (name == "shadows.glsl" && !variant.shadows.any()) ||
             (name == "maps.glsl" && !lightingMaps) ||
             (name == "alpha.glsl" &&
              (variant.alpha == alphaVariant::opaque || stage != GL_FRAGMENT_SHADER))) {
@@ -158,7 +158,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     const InterfaceKey key{.shading = shading,
                            .geometryStage = stagesFor(shading).size() == 3,
                            .textured = variant.textured,
-                           .shadows = variant.shadows,
+                           .shadows = variant.shadows.any(),
                            .surfaceUvs = needsSurfaceUvs(variant.maps, shading, variant.textured)};
     appendGenerated(out, "<stage interface from render/StageInterface.cpp>",
                     stageInterfaceGlsl(stage, key));

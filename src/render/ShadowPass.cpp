@@ -115,6 +115,7 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
         maps.radius = 0.0f; // one bilinear comparison (shaders/shadows.glsl); no map changes
     }
     const ShadowsBlock block = packShadows(slots, maps);
+    layout_ = shadowLayoutOf(slots, maps);
     if (!block_) {
         block_.emplace(GL_UNIFORM_BUFFER, nullptr, sizeof(ShadowsBlock), GL_DYNAMIC_DRAW);
     }

@@ -21,6 +21,7 @@
 #include "render/MeshCache.h"
 #include "render/ShaderSources.h"
 #include "render/ShadowBlock.h"
+#include "render/ShadowLayout.h"
 #include "render/TextureCache.h"
 #include "scene/Frame.h"
 #include "scene/Scene.h"
@@ -73,6 +74,9 @@ public:
     // is drawn again for it.
     void setOneTapFilter(bool on) { oneTap_ = on; }
 
+    // What the lighting programs are compiled for after the last update() that returned true.
+    const ShadowLayout& layout() const { return layout_; }
+
     // Map layers drawn by the last update(), and in all.
     std::size_t layersDrawnLastUpdate() const { return lastLayers_; }
     std::size_t layersDrawn() const { return totalLayers_; }
@@ -105,6 +109,7 @@ private:
     ShadowTuning tuning_;
     ShadowTuning drawnTuning_;
     bool oneTap_ = false;
+    ShadowLayout layout_;
     std::size_t lastLayers_ = 0;
     std::size_t totalLayers_ = 0;
 };

@@ -9,6 +9,7 @@
 
 #include "render/GpuMesh.h"
 #include "render/RendererOptions.h"
+#include "render/ShadowLayout.h"
 
 namespace shadelab::render {
 
@@ -40,9 +41,10 @@ struct ShaderVariant {
     // Model and normal matrices come per instance, from vertex attributes, not uniforms
     // (render/InstanceBuffer.h); not a teaching path, but it changes the GLSL all the same.
     bool instanced = false;
-    // A light casts shadows: the SHADOWS variant reads the maps (shaders/shadows.glsl). A scene
-    // without one never compiles it, so it renders exactly as before shadows existed.
-    bool shadows = false;
+    // A light casts shadows: the SHADOWS variant reads the maps (shaders/shadows.glsl), compiled
+    // for the scene's slots and filter (render/ShadowLayout.h). A scene without one never
+    // compiles it, so it renders exactly as before shadows existed.
+    ShadowLayout shadows;
     // Any mistake at all: the back of a surface is lit as its front, as the course's code
     // does, so each pitfall shows only its own mistake (docs/lighting.md, "Back faces").
     bool oneSided = false;
@@ -62,6 +64,7 @@ inline ShaderVariant shaderVariantOf(const TeachingMistakes& m, bool textured = 
     return {.normalsByModelMatrixW1 = m.normalsByModelMatrixW1,
             .specularWithoutFacingGuard = m.specularWithoutFacingGuard,
             .textured = textured,
+            .shadows = {},
             .oneSided = m.any()};
 }
 

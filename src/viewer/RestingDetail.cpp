@@ -81,6 +81,7 @@ void RestingDetail::render(render::Renderer& renderer, const scene::Scene& scene
     const render::RendererOptions chosen = renderer.options();
     render::RendererOptions thisFrame = chosen;
     thisFrame.levelOfDetail = chosen.levelOfDetail && moving_;
+    thisFrame.exactEnvironmentLobes = chosen.exactEnvironmentLobes && !moving_;
     renderer.setOptions(thisFrame);
     renderer.shadowPass().setOneTapFilter(step >= 1);
     try {

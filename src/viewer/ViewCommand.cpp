@@ -24,7 +24,7 @@ namespace {
 const char* const viewHelp =
     "usage: shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T]\n"
     "                     [--preset] [--exposure EV] [--tonemap T] [--samples N] [--budget MS]\n"
-    "                     [--save F.json]\n"
+    "                     [--save F.json] [--frame-log FILE]\n"
     "                     [--frames N --screenshot OUT.png] [--input FILE] [--shaders DIR] "
     "[--panel]\n"
     "\n"
@@ -46,6 +46,8 @@ const char* const viewHelp =
     "  --budget MS        a moving frame's time: slower ones read shadows with one tap,\n"
     "                     then draw at half resolution; default 33, 0 none (--frames: none)\n"
     "  --save FILE.json   where Ctrl+S saves the scene; default <scene name>-view.json\n"
+    "  --frame-log FILE   when the viewer closes, each frame's milliseconds and how it was\n"
+    "                     drawn (moving or at rest, budget step, samples), with medians\n"
     "\n"
     "Needs a display; without one, `shadelab render` makes the same picture headless.\n"
     "\n"
@@ -88,6 +90,7 @@ int viewCommand(const std::vector<std::string>& args) {
                                                        {"--samples", ""},
                                                        {"--budget", ""},
                                                        {"--save", ""},
+                                                       {"--frame-log", ""},
                                                        {"--panel", "", false}}),
                                 1);
     if (parsed.wantsHelp()) {
@@ -139,6 +142,14 @@ int viewCommand(const std::vector<std::string>& args) {
                                   "' must end in .json; Ctrl+S writes a scene file");
         }
         options.saveScene = *text;
+    }
+    if (const auto text = parsed.value("--frame-log")) {
+        if (std::filesystem::is_directory(*text)) {
+            throw cli::UsageError(
+                "view: --frame-log '" + *text +
+                "' is a directory; give a file name, e.g. --frame-log frames.txt");
+        }
+        options.frameLog = *text;
     }
     cli::SceneRequest request = cli::parseSceneRequest(parsed);
     options.windowSize = request.size;

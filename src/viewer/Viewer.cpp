@@ -69,6 +69,13 @@ void Viewer::frame() {
     if (lastFrameClock_ >= 0.0 && !pacing_.sleptForEvent()) {
         stats_.add(now - lastFrameClock_); // an interval spent asleep is no frame time
         restingDetail_.noteFrameSeconds(now - lastFrameClock_);
+        if (options_.frameLog) { // the frame before this one, as RestingDetail drew it
+            frameLog_.add({.frame = frameIndex_ - 1,
+                           .milliseconds = 1000.0 * (now - lastFrameClock_),
+                           .moving = restingDetail_.moving(),
+                           .step = restingDetail_.stepLastFrame(),
+                           .samples = restingDetail_.samplesLastFrame()});
+        }
     }
     // A replay or a --frames run steps time by a fixed amount, so it gives the same camera
     // path and the same pictures on any machine; a person gets the wall clock.
@@ -167,17 +174,28 @@ void Viewer::waitForChange() {
         [this] { return router_->eventsReceived(); }, [this] { return wantsToQuit(); });
 }
 
+void Viewer::writeFrameLog() {
+    if (!options_.frameLog) {
+        return;
+    }
+    frameLog_.write(*options_.frameLog);
+    std::printf("shadelab view: %zu frame times -> %s\n", frameLog_.frames().size(),
+                options_.frameLog->string().c_str());
+}
+
 int Viewer::run() {
     if (options_.frames <= 0) {
         while (!wantsToQuit()) {
             frame();
             waitForChange(); // nothing is drawn while nothing changes
         }
+        writeFrameLog();
         return 0;
     }
     while (frameIndex_ < options_.frames && !wantsToQuit()) {
         frame();
     }
+    writeFrameLog();
     if (options_.screenshot) {
         if (frameIndex_ < options_.frames) {
             std::fprintf(stderr, "shadelab view: quit after %d of %d frames; no screenshot\n",

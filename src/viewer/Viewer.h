@@ -19,6 +19,7 @@
 #include "viewer/CameraController.h"
 #include "viewer/EditHistory.h"
 #include "viewer/FrameCapture.h"
+#include "viewer/FrameLog.h"
 #include "viewer/FramePacing.h"
 #include "viewer/FrameStats.h"
 #include "viewer/ImGuiLayer.h"
@@ -54,6 +55,8 @@ struct ViewerOptions {
     // --budget: the milliseconds a moving frame may take (viewer/RestingDetail.h); 0 none.
     // Unset: 33 in a window, none in a --frames run.
     std::optional<double> frameBudgetMilliseconds;
+    // --frame-log: every frame's time and kind, written when the viewer closes (FrameLog.h).
+    std::optional<std::filesystem::path> frameLog;
     // --save: where Ctrl+S writes the scene; default <scene name>-view.json.
     std::optional<std::filesystem::path> saveScene;
 };
@@ -119,6 +122,7 @@ private:
     // Whether the scene moves by itself, and the wait of an interactive window between frames.
     bool animated() const;
     void waitForChange();
+    void writeFrameLog(); // --frame-log's file, when the run ends
     std::filesystem::path savePath() const;
 
     ViewerOptions options_;
@@ -131,6 +135,7 @@ private:
     scene::CameraDesc sceneCamera_; // the scene's own camera, for the panel's reset
     InputReplay replay_;
     FrameStats stats_;
+    FrameLog frameLog_;  // kept only with --frame-log
     FramePacing pacing_; // interactive windows only: draw when something changed
     FrameCapture capture_;
     SceneInteraction interaction_;

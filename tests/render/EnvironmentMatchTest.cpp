@@ -137,5 +137,32 @@ TEST(EnvironmentLight, MapsAreMadeOncePerSky) {
     EXPECT_EQ(renderer.environmentMaps().builds(), 2);
 }
 
+// A roughness dragged below the first level (the viewer's moving frames turn the exact lobes
+// off, viewer/RestingDetail.h): no frame of the drag prefilters a cube, and the frame at rest
+// after it makes the one cube of the value it stopped at, and is the picture a renderer that
+// never moved draws.
+TEST(EnvironmentLight, ARoughnessDragBelowTheFirstLevelPrefiltersNothing) {
+    testing::glContext();
+    render::Renderer renderer;
+    scene::Scene scene = sphereUnder(gradientSky, cases[5].material); // GGX at 0.1
+    render::renderOffscreen(renderer, scene, {32, 32});
+    EXPECT_EQ(renderer.environmentMaps().builds(), 1);
+    render::RendererOptions moving = renderer.options();
+    moving.exactEnvironmentLobes = false;
+    renderer.setOptions(moving);
+    for (float roughness = 0.05f; roughness < 0.25f; roughness += 0.02f) {
+        scene.objects[0].material.roughness = roughness;
+        render::renderOffscreen(renderer, scene, {32, 32});
+    }
+    EXPECT_EQ(renderer.environmentMaps().builds(), 1) << "a moving frame prefiltered a cube";
+    moving.exactEnvironmentLobes = true;
+    renderer.setOptions(moving);
+    scene.objects[0].material.roughness = 0.15f;
+    const io::Image resting = render::renderOffscreen(renderer, scene, environmentTestSize);
+    EXPECT_EQ(renderer.environmentMaps().builds(), 2) << "the resting frame makes its lobe's cube";
+    render::Renderer fresh;
+    EXPECT_EQ(resting.bytes(), render::renderOffscreen(fresh, scene, environmentTestSize).bytes());
+}
+
 } // namespace
 } // namespace shadelab

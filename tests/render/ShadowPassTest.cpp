@@ -59,6 +59,29 @@ TEST(ShadowPass, TheFlashlightCastsShadowsFromTheEye) {
     expectMatchesReference(scene, referenceTestSize, "flashlight");
 }
 
+// The lighting programs are compiled for the scene's shadow layout (render/ShadowLayout.h):
+// one renderer, whose maps change their filter and grid from frame to frame, must draw each
+// frame with the program of its own layout. Each frame is held to a fresh renderer's picture
+// of the same scene, exactly (a stale grid moves edge pixels by a few levels, which the
+// reference's band alone would let through), and to the reference.
+TEST(ShadowPass, OneRendererFollowsTheLayoutFromFrameToFrame) {
+    glContext();
+    render::Renderer renderer;
+    for (const char* maps : {R"({"radius": 1.5})", R"({"filter": "hard"})",
+                             R"({"size": 512, "radius": 3})", R"({"radius": 1.5})"}) {
+        scene::Scene scene = parsed(sunOverPlane(lambert, maps));
+        const io::Image gpu = render::renderOffscreen(renderer, scene, referenceTestSize);
+        render::Renderer fresh;
+        const io::Image expected = render::renderOffscreen(fresh, scene, referenceTestSize);
+        EXPECT_TRUE(gpu.bytes() == expected.bytes())
+            << maps << ": not the fresh renderer's picture";
+        const reference::Comparison c =
+            reference::compareInterior(gpu, reference::renderReference(scene, referenceTestSize));
+        EXPECT_GE(c.fractionWithin(), minFractionWithin2) << maps << ": " << c.summary();
+        EXPECT_LE(c.maxDifference, maxAllowedDifference) << maps << ": " << c.summary();
+    }
+}
+
 // A steady frame draws no map; a moved caster redraws every map; a camera move redraws the
 // flashlight's map alone: the sun's is fitted to the casters, the spot's and the point
 // light's to their lights.

@@ -49,10 +49,18 @@ std::string describe(lighting::ModelId model, lighting::Shading shading,
                      const render::ShaderVariant& v, bool geometryStage) {
     return std::string(lighting::model(model).name) + "/" +
            std::string(lighting::shadingName(shading)) + (v.textured ? " textured" : "") +
-           (v.instanced ? " instanced" : "") + (v.shadows ? " shadows" : "") +
+           (v.instanced ? " instanced" : "") + (v.shadows.any() ? " shadows" : "") +
            " maps=" + std::to_string(v.maps) + " alpha=" + std::to_string(v.alpha) +
            (v.environment ? " environment" : "") + (geometryStage ? "" : " (no geometry stage)");
 }
+
+// Four slots, one of each kind and a second orthographic one, with a 2 x 2 grid: every kind's
+// code at once. ShadowLayoutsLink below links the other layouts for one model.
+constexpr render::ShadowLayout everyShadowKind{
+    .slots = 4,
+    .kinds = {render::ShadowKind::Orthographic, render::ShadowKind::Perspective,
+              render::ShadowKind::Cube, render::ShadowKind::Orthographic},
+    .taps = 2};
 
 // Every variant of one model, for the capabilities in force now.
 template <typename Visit> void forEachVariant(Visit visit) {
@@ -65,7 +73,7 @@ template <typename Visit> void forEachVariant(Visit visit) {
                         render::ShaderVariant v;
                         v.textured = (bits & 1) != 0;
                         v.instanced = (bits & 2) != 0;
-                        v.shadows = (bits & 4) != 0;
+                        v.shadows = (bits & 4) != 0 ? everyShadowKind : render::ShadowLayout{};
                         v.maps = maps;
                         v.alpha = alpha;
                         v.environment = environment;
@@ -181,6 +189,55 @@ INSTANTIATE_TEST_SUITE_P(
         std::replace(name.begin(), name.end(), '-', '_');
         return name + (std::get<1>(info.param) ? "" : "_without_geometry_stage");
     });
+
+// The shadow layouts (render/ShadowLayout.h) beside the one of the matrix above: each kind of
+// map in each of the four slots, with one tap, the default 2 x 2 grid and the widest (radius
+// 8), in every shading mode, with and without a geometry stage, for a model with lights.
+TEST(ShadowLayoutsLink, EveryKindInEverySlotWithEveryGrid) {
+    testing::glContext();
+    const auto sources = render::embeddedShaderSources();
+    std::set<std::vector<std::string>> seen;
+    Tally tally;
+    for (std::uint8_t slot = 0; slot < render::maxShadowLights; ++slot) {
+        for (render::ShadowKind kind :
+             {render::ShadowKind::Orthographic, render::ShadowKind::Perspective,
+              render::ShadowKind::Cube}) {
+            for (std::uint8_t taps : {1, 2, 8}) {
+                render::ShaderVariant v;
+                v.shadows.slots = static_cast<std::uint8_t>(slot + 1);
+                v.shadows.kinds[slot] = kind;
+                v.shadows.taps = taps;
+                for (lighting::Shading shading :
+                     {lighting::Shading::Flat, lighting::Shading::Gouraud,
+                      lighting::Shading::Phong}) {
+                    for (bool geometryStage : {true, false}) {
+                        gl::Capabilities capabilities = gl::capabilities();
+                        capabilities.geometryShaders = geometryStage;
+                        gl::overrideCapabilities(capabilities);
+                        const Stages stages =
+                            composed(*sources, lighting::defaultModel(), shading, v);
+                        gl::restoreCapabilities();
+                        ++tally.variants;
+                        if (seen.insert(stages.texts).second) {
+                            link(stages,
+                                 describe(lighting::defaultModel(), shading, v, geometryStage) +
+                                     " slots=" + std::to_string(v.shadows.slots) +
+                                     " kind=" + std::to_string(static_cast<int>(kind)) +
+                                     " taps=" + std::to_string(taps),
+                                 tally);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_EQ(tally.variants, 4u * 3u * 3u * 3u * 2u);
+    EXPECT_GT(tally.linked, 4u * 3u * 3u * 3u); // each layout composes differently in each mode
+    for (std::size_t i = 0; i < tally.failures.size() && i < 5; ++i) {
+        ADD_FAILURE() << tally.failures[i];
+    }
+    EXPECT_TRUE(tally.failures.empty()) << tally.failures.size() << " programs failed";
+}
 
 } // namespace
 } // namespace shadelab

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#include "render/ShadowLayout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadelab::render {
+
+int shadowTapsFor(const scene::ShadowMaps& maps) {
+    if (maps.filter != scene::ShadowFilter::Pcf || maps.radius <= 0.0f) {
+        return 1;
+    }
+    return std::max(2, static_cast<int>(std::ceil(maps.radius)));
+}
+
+ShadowLayout shadowLayoutOf(const std::vector<ShadowSlot>& slots, const scene::ShadowMaps& maps) {
+    ShadowLayout layout;
+    layout.slots = static_cast<std::uint8_t>(std::min(slots.size(), maxShadowLights));
+    for (std::size_t s = 0; s < layout.slots; ++s) {
+        const ShadowSlot& slot = slots[s];
+        layout.kinds[s] = slot.views.size() == 6           ? ShadowKind::Cube
+                          : slot.views.front().perspective ? ShadowKind::Perspective
+                                                           : ShadowKind::Orthographic;
+    }
+    layout.taps = static_cast<std::uint8_t>(shadowTapsFor(maps));
+    return layout;
+}
+
+std::string shadowLayoutDefines(const ShadowLayout& layout) {
+    std::string kinds;
+    for (std::size_t s = 0; s < maxShadowLights; ++s) {
+        kinds += (s == 0 ? "" : ", ") + std::to_string(static_cast<int>(layout.kinds[s]));
+    }
+    return "#define SHADOW_SLOT_COUNT " + std::to_string(layout.slots) + "\n" +
+           "#define SHADOW_KINDS " + kinds + "\n" + "#define SHADOW_TAPS " +
+           std::to_string(layout.taps) + "\n";
+}
+
+} // namespace shadelab::render
