@@ -18,7 +18,7 @@ layout(std140) uniform Shadows {
     ivec4 uShadowSlot[MAX_SHADOW_LIGHTS];      // x: light index, y: first layer, z: layers
     vec4 uShadowBias[MAX_SHADOW_LIGHTS];       // x: normal offset (texels), y: texel size,
                                                // z: 1 when y is per unit distance
-    vec4 uShadowLightPosition[MAX_SHADOW_LIGHTS];
+    vec4 uShadowLightPosition[MAX_SHADOW_LIGHTS]; // xyz: the place, or towards a sun
     ivec4 uShadowSettings;                     // x: slots in use, y: 1 for PCF
     vec4 uShadowFilter;                        // x: PCF radius (texels), y: 1 / map size
 };
@@ -39,14 +39,26 @@ float ambientWeight() { return gShadowPart > 0 ? 0.0 : 1.0; }
 #define SHADOW_CUBE 2         // a point light: six layers, +x, -x, +y, -y, +z, -z
 const int kShadowKind[MAX_SHADOW_LIGHTS] = int[MAX_SHADOW_LIGHTS](SHADOW_KINDS);
 
+// Slot s's first layer: the layers of the slots before it, in order (render/ShadowPass.cpp
+// assigns them so, and render/ShadowLayout.cpp checks it). A constant for a constant s, so
+// the matrix below is read at a fixed place, not through an index.
+int firstShadowLayer(int s) {
+    int layer = 0;
+    for (int t = 0; t < s; ++t) {
+        layer += kShadowKind[t] == SHADOW_CUBE ? 6 : 1;
+    }
+    return layer;
+}
+
 // How much of shadow slot s's light reaches P: 1 lit, 0 blocked, between at a filtered edge.
 // s is a constant wherever this is called (an unrolled loop), so kShadowKind[s] is one too.
 float shadowVisibility(int s, vec3 P, vec3 N) {
     int kind = kShadowKind[s];
-    int layer = uShadowSlot[s].y;
+    int layer = firstShadowLayer(s);
+    // A directional light's slot holds the unit vector towards the light, a positional one's
+    // its place (render/ShadowBlock.cpp).
     vec3 fromLight = P - uShadowLightPosition[s].xyz;
-    vec3 L = kind == SHADOW_ORTHOGRAPHIC ? -normalize(uLightDirection[uShadowSlot[s].x])
-                                         : normalize(-fromLight);
+    vec3 L = kind == SHADOW_ORTHOGRAPHIC ? uShadowLightPosition[s].xyz : normalize(-fromLight);
     if (kind == SHADOW_CUBE) {
         vec3 a = abs(fromLight);
         int face = a.x >= a.y && a.x >= a.z ? (fromLight.x > 0.0 ? 0 : 1)

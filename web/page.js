@@ -286,7 +286,13 @@ const page = (() => {
     fillSelect($('shading'), first.shadings, '(the scene’s own)');
     fillSelect($('tonemap'), first.tonemaps);
     $('scene').addEventListener('change', () => attempt({scene: $('scene').value}));
-    $('model').addEventListener('change', () => attempt({model: $('model').value || null}));
+    // A model chosen from the menu starts from its preset, as the viewer's keys 1-8 and
+    // `shadelab compare` do (the raw defaults hide Cook-Torrance's highlight, wash Strauss
+    // out and blacken Ashikhmin-Shirley); the preset box turns it off again.
+    $('model').addEventListener('change', () => {
+      const model = $('model').value || null;
+      attempt(model ? {model, preset: true} : {model: null});
+    });
     $('shading').addEventListener('change', () => attempt({shading: $('shading').value || null}));
     $('preset').addEventListener('change', () => attempt({preset: $('preset').checked}));
     $('lod').addEventListener('change', () => attempt({lod: $('lod').checked}));

@@ -25,7 +25,7 @@ namespace {
 
 const char* compareHelp =
     "usage: shadelab compare [SCENE] [-o FILE.png] [--models a,b,...] [--shadings x,y,...]\n"
-    "                        [--size WxH] [--time T] [--layout portrait|landscape] [--preset]\n"
+    "                        [--size WxH] [--time T] [--layout portrait|landscape] [--no-preset]\n"
     "                        [--h H --rs RS ...] [--labels names|params] [--theme dark|light]\n"
     "                        [--samples N]\n"
     "\n"
@@ -41,9 +41,11 @@ const char* compareHelp =
     "  --size WxH       the size of one cell in pixels; default 240x180; text grows with it\n"
     "  --time T         seconds, for the scene's spin steps; default 0\n"
     "  --layout L       portrait: a row per model (default); landscape: a column per model\n"
-    "  --preset         each model with its preset material (shadelab models lists them)\n"
+    "  --no-preset      each model with its raw defaults; without it, each model has its\n"
+    "                   preset material (shadelab models lists them), as the title says\n"
+    "  --preset         the default, accepted for scripts that name it\n"
     "{material options}"
-    "                   set that parameter of every material, after --preset\n"
+    "                   set that parameter of every material, after the preset\n"
     "  --labels L       names: each cell's model and mode (default); params: its parameters\n"
     "  --theme T        dark: the scene's background (default); light: white, for white slides\n"
     "  --samples N      MSAA samples per pixel, 1 to 16; default 4\n"
@@ -67,6 +69,7 @@ int compareCommand(const std::vector<std::string>& args) {
         }
         options.push_back({"--output", "-o", true});
         options.push_back({"--preset", "", false});
+        options.push_back({"--no-preset", "", false});
         const cli::Arguments parsed(command, args, options, 1);
         Parsed r;
         r.help = parsed.wantsHelp();
@@ -115,6 +118,13 @@ int compareCommand(const std::vector<std::string>& args) {
         r.request.theme = slide.theme;
         r.request.samples = slide.samples;
         r.request.materials = slide.materials;
+        // The first grid a student sees shows every model at its best: with the raw defaults
+        // Cook-Torrance has no visible highlight and Strauss is a washed-out disc.
+        if (parsed.has("--preset") && parsed.has("--no-preset")) {
+            throw cli::UsageError("--preset and --no-preset contradict each other; give one "
+                                  "(the preset is the default)");
+        }
+        r.request.materials.preset = !parsed.has("--no-preset");
         auto columns = static_cast<long long>(r.request.shadings.size());
         auto rows = static_cast<long long>(r.request.models.size());
         if (r.request.layout == Layout::Landscape) {

@@ -62,9 +62,10 @@ io::Image renderCompareFigure(scene::Scene& scene, const CompareRequest& request
     const bool landscape = request.layout == Layout::Landscape;
     const GridLayout layout = compareLayout(request, font);
     GridLabels labels;
-    labels.title =
-        scene.name + (landscape ? ": shading mode (rows) \u00d7 lighting model (columns)"
-                                : ": lighting model (rows) \u00d7 shading mode (columns)");
+    labels.title = scene.name +
+                   (landscape ? ": shading mode (rows) \u00d7 lighting model (columns)"
+                              : ": lighting model (rows) \u00d7 shading mode (columns)") +
+                   (request.materials.preset ? ", each model's preset" : ", raw defaults");
     labels.rows = rowNames(request);
     if (landscape) {
         for (std::size_t i = 0; i < request.models.size(); ++i) {

@@ -18,7 +18,9 @@ ShadowsBlock packShadows(const std::vector<ShadowSlot>& slots, const scene::Shad
         const ShadowView& first = slot.views.front();
         block.bias[s] = {slot.normalOffsetTexels, first.texelWorld, first.perspective ? 1.0f : 0.0f,
                          0.0f};
-        block.lightPosition[s] = glm::vec4(slot.position, 1.0f);
+        block.lightPosition[s] = slot.type == scene::LightType::Directional
+                                     ? glm::vec4(-glm::normalize(slot.direction), 0.0f)
+                                     : glm::vec4(slot.position, 1.0f);
     }
     block.settings = {static_cast<int>(std::min(slots.size(), maxShadowLights)),
                       maps.filter == scene::ShadowFilter::Pcf ? 1 : 0, 0, 0};

@@ -26,7 +26,8 @@ struct ShadowsBlock {
     glm::ivec4 slot[maxShadowLights];         // x: light index, y: first layer, z: layers (1 or 6)
     glm::vec4 bias[maxShadowLights];          // x: normal offset in texels, y: texel size, z: 1 if
                                               // perspective (y is then per unit distance)
-    glm::vec4 lightPosition[maxShadowLights]; // xyz: a positional light's place
+    glm::vec4 lightPosition[maxShadowLights]; // xyz: a positional light's place, or the unit
+                                              // vector towards a directional one
     glm::ivec4 settings{0};                   // x: slots, y: 1 for PCF, 0 for hard
     glm::vec4 filter{0.0f};                   // x: PCF radius in texels, y: 1 / map size
 };
@@ -39,6 +40,7 @@ struct ShadowSlot {
     int firstLayer = 0; // of the depth array texture
     std::vector<ShadowView> views;
     glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f}; // the way a directional light travels
     scene::LightType type = scene::LightType::Directional;
     float normalOffsetTexels = 1.0f;
 };

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace shadelab::render {
 
@@ -16,8 +17,15 @@ int shadowTapsFor(const scene::ShadowMaps& maps) {
 ShadowLayout shadowLayoutOf(const std::vector<ShadowSlot>& slots, const scene::ShadowMaps& maps) {
     ShadowLayout layout;
     layout.slots = static_cast<std::uint8_t>(std::min(slots.size(), maxShadowLights));
+    int layer = 0;
     for (std::size_t s = 0; s < layout.slots; ++s) {
         const ShadowSlot& slot = slots[s];
+        // shaders/shadows.glsl finds a slot's first layer by counting its kinds' layers.
+        if (slot.firstLayer != layer) {
+            throw std::logic_error("shadow slot " + std::to_string(s) +
+                                   " does not follow the layers of the slots before it");
+        }
+        layer += static_cast<int>(slot.views.size());
         layout.kinds[s] = slot.views.size() == 6           ? ShadowKind::Cube
                           : slot.views.front().perspective ? ShadowKind::Perspective
                                                            : ShadowKind::Orthographic;

@@ -60,6 +60,7 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
             slot.views = fitShadowViews(light, casterBounds, scene.shadowMaps.size,
                                         tuning_.snapToTexels, tuning_.fittingShift);
             slot.position = light.position;
+            slot.direction = light.direction;
             slot.type = light.type;
             slot.normalOffsetTexels = biasFor(light.type).normalOffsetTexels;
             layers += static_cast<int>(slot.views.size());

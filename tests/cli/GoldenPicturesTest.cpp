@@ -102,7 +102,8 @@ TEST_P(FigureGolden, DrawsAsBefore) {
 
 INSTANTIATE_TEST_SUITE_P(
     Slides, FigureGolden,
-    ::testing::Values(FigureCase{"compare", {"compare"}},
+    ::testing::Values(FigureCase{"compare", {"compare"}}, // each model's preset, the default
+                      FigureCase{"compare-raw-defaults", {"compare", "--no-preset"}},
                       FigureCase{"compare-four-spheres-presets",
                                  {"compare", "four-spheres", "--preset", "--labels", "params"}},
                       FigureCase{

@@ -143,6 +143,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "--distribution"},
         BadCase{{"plot", "lobe", "--model", "phong", "-o", "lobe.txt"}, "-o 'lobe.txt'"},
         BadCase{{"compare", "--layout", "wide"}, "--layout"},
+        BadCase{{"compare", "--preset", "--no-preset"}, "--no-preset"},
         BadCase{{"compare", "--labels", "all"}, "--labels"},
         BadCase{{"compare", "--theme", "white"}, "--theme"},
         BadCase{{"compare", "--samples", "0"}, "--samples"},

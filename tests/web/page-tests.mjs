@@ -67,6 +67,26 @@ export async function pageTests({browser, server, nativeDir, shotDir, check, mes
     await laptop.close();
   }
 
+  // A model chosen from the menu starts from its preset (the first change a student makes):
+  // the preset box is ticked and the picture is the one the preset draws.
+  {
+    const page = await open('?scene=four-spheres&size=160x120');
+    await page.select('#model', 'cook-torrance');
+    await hook(page, () => window.shadelab.drawn());
+    const s = await state(page);
+    const ticked = await page.$eval('#preset', (e) => e.checked);
+    const chosen = await pixels(page);
+    await apply(page, {model: 'cook-torrance', preset: true});
+    const preset = await pixels(page);
+    await apply(page, {preset: false});
+    const raw = await pixels(page);
+    check(s.preset === true && ticked && Buffer.compare(Buffer.from(chosen), Buffer.from(preset)) === 0 &&
+          Buffer.compare(Buffer.from(chosen), Buffer.from(raw)) !== 0,
+          `the model menu: cook-torrance chosen with its preset (state ${s.preset}, box ${ticked}), ` +
+          `the preset's picture, not the raw defaults'`);
+    await page.close();
+  }
+
   // 3. Time: the triangle turns in real time, stops when paused, and t= restores the moment.
   {
     const page = await open('?scene=triangle&size=160x120');
