@@ -2,6 +2,7 @@
 #include "gl/Program.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -21,7 +22,7 @@ static GLuint createProgram() {
 }
 
 Program::Program(std::span<const Shader* const> shaders, const std::string& label)
-    : handle_(createProgram()) {
+    : handle_(createProgram()), label_(label) {
     for (const Shader* shader : shaders) {
         glAttachShader(handle_.id(), shader->id());
     }
@@ -45,6 +46,19 @@ Program::Program(std::span<const Shader* const> shaders, const std::string& labe
 
 GLint Program::uniformLocation(const std::string& name) const {
     return glGetUniformLocation(handle_.id(), name.c_str());
+}
+
+GLint Program::requiredUniform(const std::string& name) const {
+    const GLint location = uniformLocation(name);
+#ifndef NDEBUG
+    if (location < 0) {
+        std::fprintf(stderr,
+                     "shadelab: warning: the program %s has no active uniform %s (misspelt, or "
+                     "no longer used by its shaders)\n",
+                     label_.c_str(), name.c_str());
+    }
+#endif
+    return location;
 }
 
 void Program::set(GLint location, const glm::vec2& value) {

@@ -34,6 +34,10 @@ public:
 
     // -1 for a uniform the driver optimised away; setting -1 is a harmless no-op in GL.
     GLint uniformLocation(const std::string& name) const;
+    // The same for a uniform the program always uses: in a debug build, -1 prints a warning
+    // naming the program and the uniform (a misspelt name, or a shader that stopped using it),
+    // which uniformLocation() cannot, since variants optimise uniforms away by design.
+    GLint requiredUniform(const std::string& name) const;
 
     // Typed setters; the program must be in use.
     static void set(GLint location, float value) { glUniform1f(location, value); }
@@ -45,6 +49,7 @@ public:
 
 private:
     Handle<detail::deleteProgram> handle_;
+    std::string label_; // for requiredUniform's warning
 };
 
 } // namespace shadelab::gl

@@ -7,10 +7,23 @@
 
 namespace shadelab::platform {
 
-static void GLAPIENTRY printMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
+namespace {
+std::size_t errors = 0;
+} // namespace
+
+std::size_t debugErrorCount() {
+    return errors;
+}
+
+static void GLAPIENTRY printMessage(GLenum source, GLenum type, GLuint, GLenum severity, GLsizei,
                                     const GLchar* message, const void*) {
     if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) {
         return; // the driver's chatter; errors and warnings are what a developer needs
+    }
+    // A shader that does not compile is reported through its info log, which gl::Shader reads
+    // and throws with; the count is of the API's errors, which nothing else reports.
+    if (type == GL_DEBUG_TYPE_ERROR && source != GL_DEBUG_SOURCE_SHADER_COMPILER) {
+        ++errors;
     }
     std::fprintf(stderr, "GL debug (%s): %s\n", type == GL_DEBUG_TYPE_ERROR ? "error" : "warning",
                  message);

@@ -24,8 +24,8 @@ OverlayPass::OverlayPass(std::shared_ptr<MeshCache> meshes)
     const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
     program_ = std::make_unique<gl::Program>(std::initializer_list<const gl::Shader*>{&vs, &fs},
                                              "overlay");
-    modelViewProjection_ = program_->uniformLocation("uModelViewProjection");
-    color_ = program_->uniformLocation("uColor");
+    modelViewProjection_ = program_->requiredUniform("uModelViewProjection");
+    color_ = program_->requiredUniform("uColor");
 }
 
 void OverlayPass::drawWireframe(const std::shared_ptr<const geometry::MeshData>& mesh,

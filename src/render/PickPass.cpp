@@ -25,9 +25,9 @@ PickPass::PickPass(std::shared_ptr<MeshCache> meshes, std::unique_ptr<ShaderSour
     const gl::Shader fs(GL_FRAGMENT_SHADER, fragment.text, fragment.sourceNames);
     program_ =
         std::make_unique<gl::Program>(std::initializer_list<const gl::Shader*>{&vs, &fs}, "pick");
-    modelViewProjection_ = program_->uniformLocation("uModelViewProjection");
-    objectId_ = program_->uniformLocation("uObjectId");
-    depthAsId_ = program_->uniformLocation("uDepthAsId");
+    modelViewProjection_ = program_->requiredUniform("uModelViewProjection");
+    objectId_ = program_->requiredUniform("uObjectId");
+    depthAsId_ = program_->requiredUniform("uDepthAsId");
 }
 
 void PickPass::draw(const scene::Scene& scene, const scene::Frame& frame, scene::ImageSize size) {

@@ -82,7 +82,7 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
         const gl::Shader fragment(GL_FRAGMENT_SHADER, fs.text, fs.sourceNames);
         depthProgram_.emplace(std::initializer_list<const gl::Shader*>{&vertex, &fragment},
                               "shadow depth");
-        lightMatrix_ = depthProgram_->uniformLocation("uLightMatrix");
+        lightMatrix_ = depthProgram_->requiredUniform("uLightMatrix");
     }
 
     // Only the layers whose view or casters changed are drawn.
@@ -169,12 +169,12 @@ void ShadowPass::useMaskProgram(const ShaderSources& sources) {
         const gl::Shader fragment(GL_FRAGMENT_SHADER, fs.text, fs.sourceNames);
         maskProgram_.emplace(std::initializer_list<const gl::Shader*>{&vertex, &fragment},
                              "shadow depth of masks");
-        maskLightMatrix_ = maskProgram_->uniformLocation("uLightMatrix");
-        maskUvScale_ = maskProgram_->uniformLocation("uUvScale");
-        maskOpacity_ = maskProgram_->uniformLocation("uOpacity");
-        maskCutoff_ = maskProgram_->uniformLocation("uAlphaCutoff");
+        maskLightMatrix_ = maskProgram_->requiredUniform("uLightMatrix");
+        maskUvScale_ = maskProgram_->requiredUniform("uUvScale");
+        maskOpacity_ = maskProgram_->requiredUniform("uOpacity");
+        maskCutoff_ = maskProgram_->requiredUniform("uAlphaCutoff");
         maskProgram_->use();
-        gl::Program::set(maskProgram_->uniformLocation("uTexture"), 0); // unit 0, set once
+        gl::Program::set(maskProgram_->requiredUniform("uTexture"), 0); // unit 0, set once
     }
     maskProgram_->use();
 }

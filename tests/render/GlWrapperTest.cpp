@@ -65,6 +65,32 @@ TEST(GlWrappers, CompileErrorNamesStageFileAndLine) {
     std::filesystem::remove_all(dir);
 }
 
+// A uniform the code always sets but the program lacks is named in a debug build (a sanitizer
+// build is one), and costs nothing in a release build.
+TEST(GlWrappers, AMissingRequiredUniformIsNamedInADebugBuild) {
+    testing::glContext();
+    const gl::Shader vertex(GL_VERTEX_SHADER,
+                            "#version 330 core\nuniform mat4 uUsed;\nvoid main() { gl_Position = "
+                            "uUsed * vec4(0.0, 0.0, 0.0, 1.0); }\n",
+                            {"tiny.vert"});
+    const gl::Shader fragment(GL_FRAGMENT_SHADER,
+                              "#version 330 core\nout vec4 c;\nvoid main() "
+                              "{ c = vec4(1.0); }\n",
+                              {"tiny.frag"});
+    const gl::Program program({&vertex, &fragment}, "tiny");
+    ::testing::internal::CaptureStderr();
+    EXPECT_GE(program.requiredUniform("uUsed"), 0);
+    EXPECT_EQ(program.requiredUniform("uMisspelt"), -1);
+    const std::string printed = ::testing::internal::GetCapturedStderr();
+#ifndef NDEBUG
+    EXPECT_NE(printed.find("the program tiny has no active uniform uMisspelt"), std::string::npos)
+        << printed;
+    EXPECT_EQ(printed.find("uUsed"), std::string::npos) << printed;
+#else
+    EXPECT_EQ(printed, "");
+#endif
+}
+
 TEST(GlWrappers, FramebufferOverTheLimitIsAClearError) {
     testing::glContext();
     EXPECT_THROW(gl::Framebuffer(1 << 20, 16), std::invalid_argument);
