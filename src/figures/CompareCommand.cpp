@@ -25,7 +25,8 @@ namespace {
 
 const char* compareHelp =
     "usage: shadelab compare [SCENE] [-o FILE.png] [--models a,b,...] [--shadings x,y,...]\n"
-    "                        [--size WxH] [--time T] [--layout portrait|landscape] [--no-preset]\n"
+    "                        [--size WxH] [--time T] [--layout portrait|landscape]\n"
+    "                        [--no-preset | --preset]\n"
     "                        [--h H --rs RS ...] [--labels names|params] [--theme dark|light]\n"
     "                        [--samples N]\n"
     "\n"
