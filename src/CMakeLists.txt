@@ -10,6 +10,7 @@ add_subdirectory(io)
 add_subdirectory(gl)
 add_subdirectory(platform)
 add_subdirectory(render)
+add_subdirectory(grade)
 # The browser build (cmake/Web.cmake) stops here: the page (web/) takes the place of the
 # command line, the viewer and the figures.
 if(EMSCRIPTEN)

@@ -244,6 +244,7 @@ function start() {
   page.build(description, context);
   files.install(context);
   input.install(context);
+  editor.install(context);
   observeSize();
   requestAnimationFrame(loop);
   const status = document.getElementById('status');
@@ -296,5 +297,6 @@ function testHooks() {
       return {intervals, frame: t.slice(1).map((f) => f.cpu)};
     },
     renderer: () => engine.renderer,
+    editor: editor.hooks,
   };
 }

@@ -5,9 +5,7 @@ add_executable(shadelab
     main.cpp VersionCommand.cpp Completion.cpp MemoryPolicy.cpp RenderCommand.cpp AnimateCommand.cpp AnimateFrames.cpp FrameFolder.cpp
     Ffmpeg.cpp Interrupt.cpp Progress.cpp ScenesCommand.cpp ModelsCommand.cpp BenchCommand.cpp BenchSupport.cpp
     SceneBench.cpp SceneBenchJson.cpp JsonText.cpp PickCommand.cpp RawGlFrame.cpp
-    GradeCommand.cpp GradeBatch.cpp GradeCandidate.cpp GradeDiagnosis.cpp GradeFile.cpp
-    GradeMistakes.cpp GradeProbes.cpp GradeResult.cpp GradeValues.cpp ExerciseCommand.cpp
-    ExerciseText.cpp)
+    GradeCommand.cpp GradeBatch.cpp GradeValues.cpp ExerciseCommand.cpp)
 set_target_properties(shadelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # app/Version.h: the version of project(VERSION), git's description of the commit and the linked
 # libraries' licences (cmake/Version.cmake), rewritten at every build only when it changes.
@@ -20,6 +18,6 @@ add_custom_target(shadelab_version
 add_dependencies(shadelab shadelab_version)
 target_include_directories(shadelab PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(shadelab PRIVATE
-    shadelab_cli shadelab_viewer shadelab_figures
+    shadelab_cli shadelab_viewer shadelab_figures shadelab_grade
     shadelab_render shadelab_platform shadelab_scene shadelab_lighting shadelab_io
     shadelab_reference nlohmann_json::nlohmann_json benchmark::benchmark shadelab_warnings)

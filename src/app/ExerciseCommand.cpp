@@ -7,13 +7,16 @@
 #include <filesystem>
 
 #include "app/Commands.h"
-#include "app/ExerciseText.h"
 #include "cli/Arguments.h"
+#include "grade/ExerciseText.h"
 #include "io/PngFile.h"
 #include "lighting/Registry.h"
 #include "scene/Text.h"
 
 namespace shadelab::app {
+
+// The grading core (grade/, docs/architecture.md) is this command's vocabulary.
+using namespace grade;
 namespace {
 
 const char* exerciseHelp =

@@ -24,6 +24,9 @@
 extern char** environ;
 
 namespace shadelab::app {
+
+// The grading core (grade/, docs/architecture.md) is this command's vocabulary.
+using namespace grade;
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/GradeResult.h"
+#include "grade/GradeResult.h"
 
 namespace shadelab::app {
 
@@ -22,7 +22,7 @@ struct BatchPlan {
 
 // Calls `report` once per file, in the order of `files`, as soon as it and those before it are
 // done; returns every result in that order.
-std::vector<FileResult> runBatch(const BatchPlan& plan,
-                                 const std::function<void(const FileResult&)>& report);
+std::vector<grade::FileResult>
+runBatch(const BatchPlan& plan, const std::function<void(const grade::FileResult&)>& report);
 
 } // namespace shadelab::app

@@ -15,17 +15,20 @@
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
-#include "app/GradeBatch.h"
-#include "app/GradeCandidate.h"
-#include "app/GradeFile.h"
 #include "app/GradeValues.h"
 #include "app/Progress.h"
 #include "cli/Arguments.h"
+#include "app/GradeBatch.h"
+#include "grade/GradeCandidate.h"
+#include "grade/GradeFile.h"
 #include "io/PngFile.h"
 #include "lighting/Registry.h"
 #include "platform/HeadlessContext.h"
 
 namespace shadelab::app {
+
+// The grading core (grade/, docs/architecture.md) is this command's vocabulary.
+using namespace grade;
 namespace {
 
 const char* gradeHelp =

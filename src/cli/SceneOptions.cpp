@@ -75,7 +75,6 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     SceneRequest request{scene::loadScene(name), {}, time, {}};
     request.size = size.value_or(request.scene.size);
     request.scene.display = display;
-    request.warnings = sceneWarnings(request.scene);
     if (model) {
         model->applyTo(request.scene);
     }
@@ -87,6 +86,8 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
         // After --model, so that the preset is the one of the model the picture shows.
         request.scene.applyPresets(request.scene.lights.ambient());
     }
+    // After --model, so that a warning speaks of the models the picture shows.
+    request.warnings = sceneWarnings(request.scene);
     return request;
 }
 

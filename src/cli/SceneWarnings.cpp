@@ -2,7 +2,9 @@
 #include "cli/SceneWarnings.h"
 
 #include <cstdio>
+#include <set>
 
+#include "lighting/ModelFile.h"
 #include "lighting/Registry.h"
 
 namespace shadelab::cli {
@@ -36,6 +38,18 @@ std::vector<std::string> sceneWarnings(const scene::Scene& scene) {
                            ": the scene has no lights, so every object shows only its ambient "
                            "term; add one to \"lights\", e.g. {\"type\": \"point\", "
                            "\"position\": [0, 5, 5]}");
+    }
+    // The environment light has a rule for each built-in model only (docs/model-files.md).
+    std::set<std::string> leftOut;
+    for (const scene::Object& object : scene.objects) {
+        const auto& file = object.material.file;
+        if (scene.environmentLight && object.mesh && file &&
+            leftOut.insert(file->fileName).second) {
+            warnings.push_back(where + ": the environment light leaves the model of " +
+                               file->fileName +
+                               " out (a model file is lit by the scene's lights and ambient "
+                               "only); use a built-in model to see the sky's light on it");
+        }
     }
     return warnings;
 }

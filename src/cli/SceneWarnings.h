@@ -13,7 +13,8 @@ namespace shadelab::cli {
 // One line per suspicion, without the program name: what the loader read past in the scene's
 // files (Scene::meshWarnings), the loader's located warnings (Scene::loadWarnings), a fovY under 5
 // degrees (radians given for degrees?), and no lights while every object's model is lit (only
-// ambient would show).
+// ambient would show), and an environment light beside an object whose model is a file
+// (one line per file: the sky's light leaves it out).
 std::vector<std::string> sceneWarnings(const scene::Scene& scene);
 
 // Prints each as "shadelab COMMAND: warning: ..." on stderr. Commands call it once they have

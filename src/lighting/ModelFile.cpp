@@ -264,7 +264,12 @@ std::shared_ptr<const ModelFile> loadModelFile(const std::filesystem::path& path
     if (!in && !in.eof()) {
         throw ModelFileError(name, 1, 1, "cannot read the model file");
     }
-    return std::make_shared<const ModelFile>(parseModelFile(text, name));
+    ModelFile file = parseModelFile(text, name);
+    file.path = std::filesystem::weakly_canonical(std::filesystem::absolute(path), error);
+    if (error) {
+        file.path = std::filesystem::absolute(path);
+    }
+    return std::make_shared<const ModelFile>(std::move(file));
 }
 
 bool isModelFileName(std::string_view model) {

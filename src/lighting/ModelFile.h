@@ -46,6 +46,9 @@ struct ModelFunction {
 
 struct ModelFile {
     std::string fileName; // as messages name it
+    // Where it was read from, so it can be reloaded and saved as the same file: an absolute
+    // path on disk, "builtin:NAME" for a file compiled into the binary, empty for bare text.
+    std::filesystem::path path;
     std::vector<ModelParameter> parameters;
     std::string shader;      // the shader section, verbatim
     int shaderFirstLine = 0; // the file's line number of the shader text's first line

@@ -12,8 +12,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
-#include "lighting/Parameters.h"
-#include "lighting/Registry.h"
+#include "lighting/ModelFile.h"
+#include "scene/MaterialJson.h"
 #include "scene/SceneLoader.h"
 #include "scene/loader/AssetReader.h"
 
@@ -21,26 +21,10 @@ namespace shadelab::scene {
 namespace {
 
 using nlohmann::ordered_json;
-
-// The shortest decimal that reads back as the same float: "0.385", not 0.38499999046325684.
-double shortest(float value) {
-    char text[32];
-    for (int digits = 6; digits <= 9; ++digits) {
-        std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(value));
-        if (std::strtof(text, nullptr) == value) {
-            break;
-        }
-    }
-    return std::strtod(text, nullptr);
-}
-
-ordered_json vec(const glm::vec3& v) {
-    return ordered_json::array({shortest(v.x), shortest(v.y), shortest(v.z)});
-}
-
-ordered_json colour(const glm::vec3& c) {
-    return c.r == c.g && c.g == c.b ? ordered_json(shortest(c.r)) : vec(c);
-}
+using writer::colour;
+using writer::material;
+using writer::shortest;
+using writer::vec;
 
 std::string sourceText(const Scene& scene) {
     if (scene.sourceFile) {
@@ -59,28 +43,6 @@ std::string sourceText(const Scene& scene) {
         }
     }
     throw SceneError("scene '" + scene.name + "' has neither a file nor a built-in source to save");
-}
-
-// Every parameter, whether or not the model reads it: the material then switches models in
-// the file exactly as it did in the viewer.
-ordered_json material(const lighting::Material& m) {
-    ordered_json out{{"model", std::string(lighting::model(m.model).name)},
-                     {"shading", std::string(lighting::shadingName(m.shading))}};
-    for (const lighting::Parameter& p : lighting::parameters()) {
-        const glm::vec3 value = lighting::valueOf(p, m);
-        switch (p.kind) {
-        case lighting::ParameterKind::Colour:
-            out[std::string(p.key)] = colour(value);
-            break;
-        case lighting::ParameterKind::Scalar:
-            out[std::string(p.key)] = shortest(value.x);
-            break;
-        case lighting::ParameterKind::Choice:
-            out[std::string(p.key)] = std::string(lighting::choiceName(p, m));
-            break;
-        }
-    }
-    return out;
 }
 
 // The fields this build's Light has, written over the file's light of the same index, so a
@@ -200,6 +162,10 @@ void makePathsAbsolute(ordered_json& node, const PathBases& base, Images images)
     for (auto& [key, value] : node.items()) {
         if (key == "file") {
             makeAbsolute(value, base, images);
+        } else if (key == "model" && value.is_string() &&
+                   lighting::isModelFileName(value.get<std::string>())) {
+            // A model file lies on disk beside the scene, even in a built-in scene's override.
+            makeAbsolute(value, base, Images::OnDisk);
         } else if (key == "cubemap" && value.is_object()) {
             for (auto& [face, path] : value.items()) {
                 makeAbsolute(path, base, images);
@@ -214,7 +180,7 @@ void makePathsAbsolute(ordered_json& node, const PathBases& base, Images images)
 // keeps the name, and the entry is written with that material's parameters (which --model or
 // --preset may have changed for every object that shares it). An edited object gets its own.
 bool keepsNamedMaterial(ordered_json& root, const Scene& scene, const ordered_json& object,
-                        const lighting::Material& current) {
+                        const lighting::Material& current, const std::filesystem::path& base) {
     if (!object.contains("material") || !object["material"].is_string() ||
         !root.contains("materials")) {
         return false;
@@ -225,7 +191,8 @@ bool keepsNamedMaterial(ordered_json& root, const Scene& scene, const ordered_js
         !root["materials"].contains(name)) {
         return false;
     }
-    const ordered_json fields = material(current);
+    const ordered_json fields = material(current, base);
+    writer::dropOtherModelsKeys(root["materials"][name], current);
     for (const auto& [key, value] : fields.items()) {
         root["materials"][name][key] = value;
     }
@@ -340,7 +307,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
             continue;
         }
         const lighting::Material& current = drawn.material;
-        if (keepsNamedMaterial(root, scene, object, current)) {
+        if (keepsNamedMaterial(root, scene, object, current, base)) {
             continue;
         }
         // Written over the material as the file had it (inline, or the named one it used), so a
@@ -353,7 +320,8 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
                    root["materials"].contains(before.get<std::string>())) {
             written = root["materials"][before.get<std::string>()];
         }
-        const ordered_json fields = material(current);
+        const ordered_json fields = material(current, base);
+        writer::dropOtherModelsKeys(written, current);
         for (const auto& [key, value] : fields.items()) {
             written[key] = value;
         }

@@ -5,7 +5,8 @@ add_library(shadelab_viewer STATIC
     SceneSession.cpp SceneInteraction.cpp LightEditor.cpp ImGuiLayer.cpp ViewerPanel.cpp Viewer.cpp
     ViewerCommands.cpp InputRouter.cpp FrameCapture.cpp MaterialPanel.cpp LightPanel.cpp ShadowPanel.cpp
     ViewCommand.cpp ViewerEdits.cpp EditHistory.cpp GizmoMath.cpp GizmoHandles.cpp ObjectGizmo.cpp
-    PanelLayout.cpp RestingDetail.cpp FramePacing.cpp SourceShaderDirectory.cpp)
+    PanelLayout.cpp RestingDetail.cpp FramePacing.cpp SourceShaderDirectory.cpp
+    ModelFileWatcher.cpp ViewerModelFiles.cpp)
 target_include_directories(shadelab_viewer PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # The checkout's absolute path, in one file only: a define on the whole target would differ
 # between checkouts and so miss the compiler cache for every file of every target above it.

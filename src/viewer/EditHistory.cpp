@@ -97,4 +97,21 @@ void EditHistory::clear() {
     open_ = false;
 }
 
+void EditHistory::changeMaterials(const std::function<void(lighting::Material&)>& change) {
+    const auto inSnapshot = [&change](SceneSnapshot& snapshot) {
+        for (scene::Object& object : snapshot.objects) {
+            change(object.material);
+        }
+        for (auto& [name, material] : snapshot.materials) {
+            change(material.params);
+        }
+    };
+    for (SceneSnapshot& snapshot : undo_) {
+        inSnapshot(snapshot);
+    }
+    for (SceneSnapshot& snapshot : redo_) {
+        inSnapshot(snapshot);
+    }
+}
+
 } // namespace shadelab::viewer

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -59,6 +60,10 @@ public:
     // none when there is nothing to undo (redo).
     std::optional<SceneSnapshot> undo(SceneSnapshot present);
     std::optional<SceneSnapshot> redo(SceneSnapshot present);
+
+    // Applies `change` to every material of every snapshot: a model file read again is put
+    // in each, so that undo brings back a value, never the file's old text.
+    void changeMaterials(const std::function<void(lighting::Material&)>& change);
 
     std::size_t undoCount() const { return undo_.size(); }
     std::size_t redoCount() const { return redo_.size(); }

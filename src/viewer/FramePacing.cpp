@@ -8,6 +8,7 @@ namespace shadelab::viewer {
 void FramePacing::waitForNext(const NextFrame& next, const Wait& wait, const Count& events,
                               const Quit& quit) {
     slept_ = false;
+    wokeToPoll_ = false;
     // Events handled in the frame just drawn: a few frames more for the panel to settle.
     if (events() != eventsSeen_) {
         settling_ = settleFrames;
@@ -24,10 +25,23 @@ void FramePacing::waitForNext(const NextFrame& next, const Wait& wait, const Cou
         eventsSeen_ = events();
         return;
     }
-    // At rest: nothing to draw until the window says something.
+    // At rest: nothing to draw until the window says something, or the poll is due.
     const std::size_t before = eventsSeen_;
+    const Clock::time_point pollDue =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(next.pollSeconds));
     while (events() == before && !quit()) {
-        wait(-1.0);
+        if (next.pollSeconds > 0.0) {
+            const double left = std::chrono::duration<double>(pollDue - Clock::now()).count();
+            if (left <= 0.0) {
+                wokeToPoll_ = true;
+                slept_ = true;
+                return; // settling_ and eventsSeen_ stay: no event came
+            }
+            wait(left);
+        } else {
+            wait(-1.0);
+        }
         slept_ = true;
     }
     eventsSeen_ = events();

@@ -21,6 +21,9 @@ struct NextFrame {
     bool animated = false; // the scene moves by itself (a spin, a path)
     bool busy = false;     // something else changes without an event: a held key, a motion
                            // that has just stopped (the resting frame is still to come)
+    // At rest, wake after this many seconds even without an event, to look at something
+    // outside the window (a model file being edited); 0: only an event wakes it.
+    double pollSeconds = 0.0;
 };
 
 class FramePacing {
@@ -42,6 +45,9 @@ public:
     // Whether the last wait slept for an event, so that the interval between the two frames
     // around it was no frame time (the panel's FPS leaves it out).
     bool sleptForEvent() const { return slept_; }
+    // Whether the last wait ended at NextFrame::pollSeconds with no event: the caller looks,
+    // and waits again if nothing changed, so no frame is drawn for a look.
+    bool wokeToPoll() const { return wokeToPoll_; }
     // Frames to draw after an event, however still the scene: ImGui shows hover and release a
     // frame after the input that caused them.
     static constexpr int settleFrames = 2;
@@ -52,6 +58,7 @@ private:
     int settling_ = 0;
     std::size_t eventsSeen_ = 0;
     bool slept_ = false;
+    bool wokeToPoll_ = false;
 };
 
 } // namespace shadelab::viewer

@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <imgui.h>
 
+#include "lighting/ModelFile.h"
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 #include "viewer/PanelSections.h"
@@ -53,10 +54,50 @@ void parameterWidget(const lighting::Parameter& p, lighting::Material& m) {
     }
 }
 
+// A model file's parameters, generated from its declarations (docs/model-files.md): a float
+// is a slider over its declared range, a bool a checkbox, a color a colour picker in [0, 1].
+void fileParameterWidget(std::size_t index, lighting::Material& m) {
+    const lighting::ModelParameter& p = m.file->parameters[index];
+    glm::vec3 value = lighting::modelFileValue(m, index);
+    bool changed = false;
+    switch (p.type) {
+    case lighting::ModelParameterType::Float: {
+        // A range over two orders of magnitude (an exponent) reads best on a log scale.
+        const bool logarithmic = p.min > 0.0f && p.max >= 100.0f * p.min;
+        changed = ImGui::SliderFloat(p.name.c_str(), &value.x, p.min, p.max,
+                                     logarithmic ? "%.1f" : "%.3f",
+                                     logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+        value = glm::vec3(value.x);
+        break;
+    }
+    case lighting::ModelParameterType::Bool: {
+        bool on = value.x != 0.0f;
+        changed = ImGui::Checkbox(p.name.c_str(), &on);
+        value = glm::vec3(on ? 1.0f : 0.0f);
+        break;
+    }
+    case lighting::ModelParameterType::Colour:
+        changed =
+            ImGui::ColorEdit3(p.name.c_str(), glm::value_ptr(value), ImGuiColorEditFlags_Float);
+        break;
+    }
+    // The range is the file's own: a typed value outside it is held to it, as the loader would.
+    if (changed && lighting::modelValueProblem(p, value).empty()) {
+        lighting::setModelFileValue(m, index, value);
+    }
+}
+
 void materialParameters(lighting::Material& m) {
-    for (const lighting::Parameter& p : lighting::parameters()) {
-        if (lighting::modelReads(m.model, p.key)) {
-            parameterWidget(p, m);
+    if (m.file) {
+        ImGui::TextDisabled("%s: saved changes reload it", m.file->fileName.c_str());
+        for (std::size_t i = 0; i < m.file->parameters.size(); ++i) {
+            fileParameterWidget(i, m);
+        }
+    } else {
+        for (const lighting::Parameter& p : lighting::parameters()) {
+            if (lighting::modelReads(m.model, p.key)) {
+                parameterWidget(p, m);
+            }
         }
     }
     // The surface rows after the model's own, from the same table: opacity and alphaMode
@@ -79,10 +120,12 @@ void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& request
     lighting::Material m = object.material;
     std::optional<lighting::ModelId> newModel;
     std::optional<lighting::Shading> newShading;
-    if (ImGui::BeginCombo("model", std::string(models[m.model].name).c_str())) {
+    // A model file shows as its file; choosing a built-in replaces it.
+    const std::string current = m.file ? m.file->fileName : std::string(models[m.model].name);
+    if (ImGui::BeginCombo("model", current.c_str())) {
         for (std::size_t k = 0; k < models.size(); ++k) {
             const std::string name = std::to_string(k + 1) + " " + std::string(models[k].name);
-            if (ImGui::Selectable(name.c_str(), m.model == k)) {
+            if (ImGui::Selectable(name.c_str(), !m.file && m.model == k)) {
                 newModel = static_cast<lighting::ModelId>(k);
             }
         }

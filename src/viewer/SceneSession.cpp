@@ -102,6 +102,7 @@ void SceneSession::notePresetAmbient() {
 
 Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
     if (Failure failure = changeEverywhere([model](lighting::Material& m) {
+            lighting::useModelFile(m, nullptr); // a built-in model replaces a file's
             m.model = model;
             m = lighting::withPreset(m);
         })) {
@@ -113,6 +114,7 @@ Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
 
 Failure SceneSession::setModel(std::size_t objectIndex, lighting::ModelId model) {
     lighting::Material material = scene_->objects.at(objectIndex).material;
+    lighting::useModelFile(material, nullptr);
     material.model = model;
     if (Failure failure = setMaterial(objectIndex, lighting::withPreset(material))) {
         return failure;
@@ -145,6 +147,70 @@ Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Mater
         return std::string(e.what());
     }
     scene_->objects.at(objectIndex).material = material;
+    return std::nullopt;
+}
+
+std::vector<std::shared_ptr<const lighting::ModelFile>> SceneSession::modelFiles() const {
+    std::vector<std::shared_ptr<const lighting::ModelFile>> files;
+    const auto note = [&files](const lighting::Material& m) {
+        if (m.file && std::find(files.begin(), files.end(), m.file) == files.end()) {
+            files.push_back(m.file);
+        }
+    };
+    for (const scene::Object& object : scene_->objects) {
+        note(object.material);
+    }
+    for (const auto& [name, material] : scene_->materials) {
+        note(material.params);
+    }
+    return files;
+}
+
+bool carryOver(lighting::Material& m, const lighting::ModelFile* old,
+               const std::shared_ptr<const lighting::ModelFile>& next) {
+    if (m.file.get() != old || old == nullptr) {
+        return false;
+    }
+    const lighting::Material before = m;
+    lighting::useModelFile(m, next);
+    for (std::size_t i = 0; i < next->parameters.size(); ++i) {
+        const lighting::ModelParameter& p = next->parameters[i];
+        const std::optional<std::size_t> j = old->indexOf(p.name);
+        if (!j || old->parameters[*j].type != p.type) {
+            continue;
+        }
+        const glm::vec3 value = lighting::modelFileValue(before, *j);
+        if (lighting::modelValueProblem(p, value).empty()) {
+            lighting::setModelFileValue(m, i, value);
+        }
+    }
+    return true;
+}
+
+Failure SceneSession::replaceModelFile(const lighting::ModelFile* old,
+                                       std::shared_ptr<const lighting::ModelFile> next) {
+    try {
+        for (const scene::Object& object : scene_->objects) {
+            lighting::Material material = object.material;
+            if (carryOver(material, old, next)) {
+                const bool textured = static_cast<bool>(object.texture);
+                renderer_->programs().get(
+                    material, render::shaderVariantOf(renderer_->teachingMistakes(), textured));
+            }
+        }
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    // Every program compiled: only now does anything on screen change.
+    for (scene::Object& object : scene_->objects) {
+        carryOver(object.material, old, next);
+    }
+    for (auto& [name, material] : scene_->materials) {
+        carryOver(material.params, old, next);
+    }
+    if (overrides_.modelFile.get() == old) {
+        overrides_.modelFile = next;
+    }
     return std::nullopt;
 }
 

@@ -31,6 +31,12 @@ struct SceneOverrides {
     void applyTo(scene::Scene& scene) const;
 };
 
+// `m` drawn with `next` (a model file read again) instead of `old`, each parameter's value
+// kept where `next` declares one of the same name and type whose range holds it; false, and
+// `m` untouched, when `m` does not draw with `old`.
+bool carryOver(lighting::Material& m, const lighting::ModelFile* old,
+               const std::shared_ptr<const lighting::ModelFile>& next);
+
 // A failed change's one-line message; empty when it worked.
 using Failure = std::optional<std::string>;
 
@@ -61,6 +67,15 @@ public:
     [[nodiscard]] Failure setModel(std::size_t objectIndex, lighting::ModelId model);
     [[nodiscard]] Failure setShadingEverywhere(lighting::Shading shading);
     [[nodiscard]] Failure setMaterial(std::size_t objectIndex, const lighting::Material& material);
+
+    // The model files that the objects' and named materials draw with, each once.
+    std::vector<std::shared_ptr<const lighting::ModelFile>> modelFiles() const;
+    // `next` (the file read again) in place of `old` on every material that draws with it,
+    // and on --model's: each parameter keeps its value where `next` declares one of the same
+    // name and type whose range holds it, else takes the new default. Every program is
+    // compiled first, so a GLSL error in `next` changes nothing and is the failure.
+    [[nodiscard]] Failure replaceModelFile(const lighting::ModelFile* old,
+                                           std::shared_ptr<const lighting::ModelFile> next);
 
     // A built-in scene's name or a scene file, as on the command line.
     [[nodiscard]] Failure load(const std::string& pathOrName);

@@ -82,6 +82,7 @@ void Viewer::frame() {
     interaction_.setMeshes(session_->renderer().meshes());
     router_->replay(replay_.take(frameIndex_), routeReplayToPanel_);
     router_->route([this](const ViewerCommand& c) { return apply(c); });
+    reloadChangedModelFiles();
     controller_.update(dt, session_->scene().camera);
     if (saveSceneRequested_) {
         saveSceneRequested_ = false;
@@ -159,12 +160,17 @@ void Viewer::waitForChange() {
     // A replay in a window feeds events by frame number, so it keeps drawing until its last.
     const bool panelHeld = imgui_ && ImGuiLayer::anyItemActive();
     const bool replaying = frameIndex_ <= replay_.lastFrame();
+    // A scene with model files looks at them at rest too, and draws only when one changed.
+    const bool watching = !session_->modelFiles().empty();
     const NextFrame next{.animated = animated(),
                          .busy = controller_.moving() || restingDetail_.moving() || panelHeld ||
-                                 replaying};
-    pacing_.waitForNext(
-        next, [this](double timeout) { window_->waitEvents(timeout); },
-        [this] { return router_->eventsReceived(); }, [this] { return wantsToQuit(); });
+                                 replaying,
+                         .pollSeconds = watching ? ModelFileWatcher::pollSeconds : 0.0};
+    do {
+        pacing_.waitForNext(
+            next, [this](double timeout) { window_->waitEvents(timeout); },
+            [this] { return router_->eventsReceived(); }, [this] { return wantsToQuit(); });
+    } while (pacing_.wokeToPoll() && !wantsToQuit() && !reloadChangedModelFiles());
 }
 
 int Viewer::run() {

@@ -26,6 +26,7 @@
 #include "viewer/InputReplay.h"
 #include "viewer/InputRouter.h"
 #include "viewer/LightEditor.h"
+#include "viewer/ModelFileWatcher.h"
 #include "viewer/ObjectGizmo.h"
 #include "viewer/RestingDetail.h"
 #include "viewer/SceneInteraction.h"
@@ -112,6 +113,10 @@ private:
     bool objectSelected() const;
     // F5's reload, which asks first (a second F5) when there are edits not yet saved.
     void reload();
+    // The model files changed on disk, read again and put in place (ViewerModelFiles.cpp);
+    // a file that does not parse or compile leaves the last good program and shows its
+    // located error. Whether any file changed.
+    bool reloadChangedModelFiles();
     void report(const Failure& failure);
     void afterSceneChange(int generationBefore);
     void drawOverlay();
@@ -137,6 +142,7 @@ private:
     LightEditor lights_;
     ObjectGizmo gizmo_;
     EditHistory history_;
+    ModelFileWatcher modelFiles_;
     bool panelEdits_ = false;     // the panel's requests being applied: they group by frame
     RestingDetail restingDetail_; // 1 sample and LOD while moving, full quality at rest
 

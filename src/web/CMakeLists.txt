@@ -4,15 +4,16 @@
 # hand-written index.html, style.css, page.js and app.js of web/, copied next to them.
 add_executable(shadelab_web
     WebApi.cpp WebSession.cpp Describe.cpp ParameterTable.cpp MovingFrame.cpp ModelScene.cpp
+    WebModelApi.cpp ModelEditor.cpp
     ${PROJECT_SOURCE_DIR}/src/viewer/CameraController.cpp)
 set_target_properties(shadelab_web PROPERTIES OUTPUT_NAME shadelab SUFFIX .js
                                               RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(shadelab_web PRIVATE
-    shadelab_render shadelab_platform shadelab_scene shadelab_lighting shadelab_io
+    shadelab_grade shadelab_render shadelab_platform shadelab_scene shadelab_lighting shadelab_io
     nlohmann_json::nlohmann_json glm::glm shadelab_warnings)
 target_link_options(shadelab_web PRIVATE
     -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
     -sENVIRONMENT=web -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8,FS -sFORCE_FILESYSTEM=1)
-foreach(file index.html app.js page.js input.js files.js style.css)
+foreach(file index.html app.js page.js input.js files.js editor.js style.css)
     configure_file(${PROJECT_SOURCE_DIR}/web/${file} ${PROJECT_BINARY_DIR}/${file} COPYONLY)
 endforeach()

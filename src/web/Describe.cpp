@@ -156,6 +156,7 @@ json describe(WebSession& session) {
         {"scene", session.sceneName()},
         {"model", c.model ? json(lighting::model(*c.model).name) : json(nullptr)},
         {"activeModel", active.name},
+        {"modelFile", c.modelFile ? json(c.modelFile->fileName) : json(nullptr)},
         {"shading", c.shading ? json(lighting::shadingName(*c.shading)) : json(nullptr)},
         {"preset", c.preset},
         {"values", values},

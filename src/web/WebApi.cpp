@@ -18,6 +18,7 @@
 #include "scene/SceneWriter.h"
 #include "scene/loader/AssetReader.h"
 #include "web/Describe.h"
+#include "web/ModelEditor.h"
 #include "web/WebSession.h"
 
 using nlohmann::json;
@@ -41,6 +42,12 @@ const char* errorReply(const std::string& message) {
 }
 
 } // namespace
+
+namespace shadelab::web {
+WebSession& currentSession() {
+    return *session();
+}
+} // namespace shadelab::web
 
 extern "C" {
 

@@ -90,6 +90,10 @@ void WebSession::rebuildMaterials() {
     if (choices_.model) {
         scene_->overrideModel(*choices_.model);
     }
+    if (choices_.modelFile) {
+        scene_->overrideModelFile(choices_.modelFile);
+        applyFileValues();
+    }
     if (choices_.shading) {
         scene_->overrideShading(*choices_.shading);
     }
@@ -99,8 +103,8 @@ void WebSession::rebuildMaterials() {
     const lighting::ModelId active = activeModel();
     const auto parameters = parametersOf(lighting::model(active));
     for (scene::Object& object : scene_->objects) {
-        if (object.material.model != active) {
-            continue;
+        if (object.material.model != active || object.material.file) {
+            continue; // a model file's parameters are the editor's (applyFileValues)
         }
         for (const lighting::Parameter* p : parameters) {
             const auto value = choices_.values.find(std::string(p->key));
@@ -113,6 +117,57 @@ void WebSession::rebuildMaterials() {
         }
     }
     scene_->display = choices_.display;
+}
+
+void WebSession::applyFileValues() {
+    const lighting::ModelFile& file = *choices_.modelFile;
+    const auto setAll = [&](lighting::Material& m) {
+        for (const auto& [name, value] : choices_.fileValues) {
+            if (const std::optional<std::size_t> i = file.indexOf(name); i && m.file) {
+                lighting::setModelFileValue(m, *i, value);
+            }
+        }
+    };
+    for (scene::Object& object : scene_->objects) {
+        setAll(object.material);
+    }
+    for (auto& [key, material] : scene_->materials) {
+        setAll(material.params);
+    }
+}
+
+void WebSession::useModelFile(std::shared_ptr<const lighting::ModelFile> file) {
+    const Choices before = choices_;
+    choices_.modelFile = file;
+    choices_.fileValues.clear();
+    for (const auto& [name, value] : before.fileValues) {
+        const lighting::ModelParameter* p = file ? file->find(name) : nullptr;
+        if (p && lighting::modelValueProblem(*p, value).empty()) {
+            choices_.fileValues[name] = value;
+        }
+    }
+    rebuildMaterials();
+    try {
+        // Every program the scene needs, in every variant a frame uses (shadows, textures).
+        render::renderOffscreen(*renderer_, *scene_, {16, 16}, clock_.time);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    } catch (...) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        choices_ = before;
+        rebuildMaterials();
+        throw;
+    }
+}
+
+bool WebSession::setModelFileValue(const std::string& name, const glm::vec3& value) {
+    const lighting::ModelParameter* p =
+        choices_.modelFile ? choices_.modelFile->find(name) : nullptr;
+    if (!p || !lighting::modelValueProblem(*p, value).empty()) {
+        return false;
+    }
+    choices_.fileValues[name] = value;
+    rebuildMaterials();
+    return true;
 }
 
 std::vector<float> WebSession::valueOf(const std::string& key) const {

@@ -13,6 +13,7 @@
 
 #include "io/Image.h"
 #include "lighting/Evaluate.h"
+#include "lighting/ModelFile.h"
 #include "platform/WebContext.h"
 #include "render/PickPass.h"
 #include "render/RenderTarget.h"
@@ -36,6 +37,10 @@ struct Choices {
     std::optional<lighting::Shading> shading;
     bool preset = false;
     std::map<std::string, std::vector<float>> values; // slider edits of the active model
+    // The model editor's file (docs/web.md, "The model editor"), over `model` on every object
+    // as --model PATH.brdf is, and its controls' values by parameter name.
+    std::shared_ptr<const lighting::ModelFile> modelFile;
+    std::map<std::string, glm::vec3> fileValues;
     lighting::DisplayTransform display;
 };
 
@@ -47,6 +52,15 @@ public:
     std::optional<std::string> load(const std::string& pathOrName);
     // An OBJ or glTF file alone: placed in a default scene (ModelScene.h), the camera framing it.
     std::optional<std::string> loadModel(const std::string& path);
+    // Every object drawn with `file`, the values of its parameters that it shares with the
+    // last file kept; its programs compiled and a small frame drawn first, so that on an error
+    // (lighting::ModelFileError, with the file's line) nothing changes and it is rethrown.
+    // Null goes back to the scene's own models.
+    void useModelFile(std::shared_ptr<const lighting::ModelFile> file);
+    // One parameter of the editor's file; false for a name it does not declare or a value
+    // out of its range.
+    bool setModelFileValue(const std::string& name, const glm::vec3& value);
+
     // Replaces the choices; the materials are rebuilt from the scene as loaded.
     void choose(const Choices& choices);
     const Choices& choices() const { return choices_; }
@@ -82,12 +96,14 @@ public:
     std::optional<render::PickHit> pick(int x, int y);
 
     scene::Scene& scene() { return *scene_; }
+    render::Renderer& renderer() { return *renderer_; } // the grader draws its probes with it
     const std::string& sceneName() const { return sceneName_; }
     const render::FrameStats& stats() const { return renderer_->lastFrameStats(); }
 
 private:
     void adopt(std::unique_ptr<scene::Scene> next, const std::string& name);
     void rebuildMaterials();
+    void applyFileValues(); // the editor's values onto every material that draws its file
 
     platform::WebContext context_;
     std::unique_ptr<render::Renderer> renderer_;

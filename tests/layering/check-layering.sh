@@ -14,11 +14,12 @@ declare -A allowed=(
     [scene]="scene geometry lighting io"
     [reference]="reference scene geometry lighting io"
     [render]="render gl scene geometry lighting io"
+    [grade]="grade render reference scene geometry lighting io"
     [cli]="cli scene geometry lighting"
     [viewer]="viewer cli render platform scene geometry lighting io"
     [figures]="figures cli render platform scene geometry lighting io"
-    [app]="app cli viewer figures render platform reference scene geometry lighting io gl"
-    [web]="web viewer render platform scene geometry lighting io gl"
+    [app]="app cli viewer figures grade render platform reference scene geometry lighting io gl"
+    [web]="web viewer grade render platform scene geometry lighting io gl"
 )
 
 status=0

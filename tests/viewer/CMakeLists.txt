@@ -8,7 +8,8 @@ add_executable(viewer_tests
     ViewerTestSupport.cpp ViewerGlTest.cpp ViewerKeysGlTest.cpp ViewerCliTest.cpp
     ViewerPickTest.cpp ViewerLightsTest.cpp GizmoMathTest.cpp EditHistoryTest.cpp
     ViewerUndoTest.cpp ViewerGizmoTest.cpp PanelLayoutTest.cpp ViewerEqualsRenderTest.cpp
-    ViewerSavedSceneTest.cpp RestingDetailTest.cpp ViewerSafeKeysTest.cpp FramePacingTest.cpp)
+    ViewerSavedSceneTest.cpp RestingDetailTest.cpp ViewerSafeKeysTest.cpp FramePacingTest.cpp
+    ViewerModelFileTest.cpp)
 target_link_libraries(viewer_tests PRIVATE
     shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
     GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)
@@ -22,7 +23,7 @@ add_dependencies(viewer_tests shadelab)
 
 set(SHADELAB_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/with-display.sh)
 add_test(NAME viewer_unit_tests
-         COMMAND $<TARGET_FILE:viewer_tests> --gtest_filter=InputReplay*:CameraController*:KeyBindings*:GizmoMath*:EditHistory*:PanelLayout*:FramePacing*)
+         COMMAND $<TARGET_FILE:viewer_tests> --gtest_filter=InputReplay*:CameraController*:KeyBindings*:GizmoMath*:EditHistory*:PanelLayout*:FramePacing*:ModelFileWatcher*)
 add_test(NAME viewer_gl_tests
          COMMAND ${SHADELAB_WITH_DISPLAY} $<TARGET_FILE:viewer_tests> --gtest_filter=ViewerGl*:ViewerCli*:ViewerKeys*)
 # The window against `render` at 320x240, 640x360 and 1280x720 for four scenes: its own entry,

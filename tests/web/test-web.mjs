@@ -8,6 +8,7 @@ import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {resolve, join} from 'node:path';
 import puppeteer from 'puppeteer-core';
 import {pageTests} from './page-tests.mjs';
+import {editorTests} from './editor.mjs';
 import {serve, readPng, compareInterior, brightness, distinctColours, coveredShare, median} from './support.mjs';
 
 const [webDir, nativeDir, shotDir = ''] = process.argv.slice(2).map((p) => p && resolve(p));
@@ -294,6 +295,8 @@ try {
 
   // The page as a user sees it: tests/web/page-tests.mjs.
   await pageTests({browser, server, nativeDir, shotDir, check, messages});
+  // The model editor: tests/web/editor.mjs.
+  await editorTests({browser, server, nativeDir, shotDir, check, messages});
 
   const unexpected = messages.filter((m) => !/GPU stall due to ReadPixels/.test(m));
   check(unexpected.length === 0, `no console error or warning${unexpected.length ? ': ' + unexpected.join(' | ') : ''}`);

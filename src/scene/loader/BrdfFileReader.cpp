@@ -16,13 +16,22 @@ std::shared_ptr<const lighting::ModelFile> TextureReader::readModelFile(const Va
         return it->second;
     }
     const AssetReader::Asset asset = assets_.read(check, fileNode, "model file");
+    // The key is "file:" and the canonical path, or "embedded:" and the built-in's name.
+    constexpr std::string_view onDisk = "file:";
+    const std::string_view rest = std::string_view(key).substr(key.find(':') + 1);
+    const std::filesystem::path path =
+        key.starts_with(onDisk)
+            ? std::filesystem::path(rest)
+            : std::filesystem::path(std::string(builtinPrefix) + std::string(rest));
     // The file's own lines are named by a path the user can open from here.
     const std::string name =
-        std::filesystem::path(key).lexically_proximate(std::filesystem::current_path()).string();
+        key.starts_with(onDisk) ? path.lexically_proximate(std::filesystem::current_path()).string()
+                                : path.string();
     try {
         const std::string text(asset.bytes.begin(), asset.bytes.end());
-        auto file =
-            std::make_shared<const lighting::ModelFile>(lighting::parseModelFile(text, name));
+        lighting::ModelFile parsed = lighting::parseModelFile(text, name);
+        parsed.path = path;
+        auto file = std::make_shared<const lighting::ModelFile>(std::move(parsed));
         modelFiles_.emplace(key, file);
         return file;
     } catch (const lighting::ModelFileError& e) {

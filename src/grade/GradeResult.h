@@ -8,7 +8,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 struct CaseResult {
     std::string probe, mode; // "light-behind", "phong"
@@ -38,4 +38,4 @@ const char* verdictName(Verdict v);
 nlohmann::json toJson(const FileResult& r);
 FileResult fileResultFromJson(const nlohmann::json& j);
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

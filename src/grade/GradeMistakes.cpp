@@ -3,7 +3,7 @@
 // writes it, from LIGHTING.md's formula with the one mistake in it; the engine's own mistakes
 // (attenuation, renormalisation) are flags of the reference itself.
 
-#include "app/GradeMistakes.h"
+#include "grade/GradeMistakes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "lighting/Models.h"
 #include "lighting/Registry.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 namespace {
 
 using glm::dvec3;
@@ -194,4 +194,4 @@ bool inCatalogueOf(const Mistake& mistake, std::string_view model) {
     return false;
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

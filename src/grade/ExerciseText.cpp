@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The starter files of `shadelab exercise` (ExerciseText.h).
 
-#include "app/ExerciseText.h"
+#include "grade/ExerciseText.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 namespace {
 
 struct Sheet {
@@ -149,4 +149,4 @@ std::string exerciseStarter(lighting::ModelId model) {
     return text;
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

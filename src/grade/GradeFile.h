@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "app/GradeProbes.h"
-#include "app/GradeResult.h"
+#include "grade/GradeProbes.h"
+#include "grade/GradeResult.h"
 #include "io/Image.h"
 #include "lighting/Material.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 // What is graded: a model file, or a built-in model (`builtin:NAME`, which checks the grader).
 struct Candidate {
@@ -49,4 +49,4 @@ bool withinBounds(const io::Image& gpu, const reference::ReferenceImage& referen
 FileResult gradeCandidate(render::Renderer& renderer, const Candidate& candidate,
                           const GradeRequest& request, const std::string& label);
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

@@ -8,8 +8,8 @@
 
 #include "lighting/Material.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 std::string exerciseStarter(lighting::ModelId model);
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The candidates of `shadelab grade` (GradeCandidate.h).
 
-#include "app/GradeCandidate.h"
+#include "grade/GradeCandidate.h"
 
 #include <memory>
 #include <stdexcept>
@@ -10,7 +10,7 @@
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 namespace {
 
 // The contract's values rule: a file parameter named as one of MODEL's takes the value the
@@ -58,4 +58,4 @@ Candidate loadCandidate(const std::string& file, const GradeRequest& request) {
     }};
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
 // Grading one model in this process (GradeFile.h).
 
-#include "app/GradeFile.h"
+#include "grade/GradeFile.h"
 
 #include <chrono>
 
-#include "app/GradeDiagnosis.h"
+#include "grade/GradeDiagnosis.h"
 #include "io/PngFile.h"
 #include "lighting/Registry.h"
 #include "reference/ImageCompare.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 namespace {
 
 // The difference, 8 times brighter, so that the 2/255 of the bound is visible: 32/255 grey.
@@ -103,4 +103,4 @@ FileResult gradeCandidate(render::Renderer& renderer, const Candidate& candidate
     return out;
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

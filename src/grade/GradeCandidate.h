@@ -5,11 +5,11 @@
 
 #include <string>
 
-#include "app/GradeFile.h"
+#include "grade/GradeFile.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 // Throws with the file's FILE:LINE:COL: message when it cannot be read.
 Candidate loadCandidate(const std::string& file, const GradeRequest& request);
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

@@ -9,7 +9,7 @@
 #include "lighting/Material.h"
 #include "scene/Scene.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 struct Probe {
     std::string_view name; // "light-behind"
@@ -25,4 +25,4 @@ inline constexpr scene::ImageSize probeSize{96, 96};
 scene::Scene probeScene(const Probe& probe, const lighting::Material& values,
                         lighting::Shading shading);
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

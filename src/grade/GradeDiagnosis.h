@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "app/GradeFile.h"
+#include "grade/GradeFile.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 // 'it matches the mistake "..."', or 'it matches no mistake of the catalogue; it differs in ...'.
 std::string diagnose(const std::vector<DrawnCase>& cases, const GradeRequest& request);
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

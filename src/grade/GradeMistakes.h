@@ -11,7 +11,7 @@
 #include "lighting/Material.h"
 #include "reference/ReferenceMistake.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 struct Mistake {
     std::string_view name;   // the verdict's words: "specular without the facing guard"
@@ -24,4 +24,4 @@ std::span<const Mistake> mistakeCatalogue();
 // The mistakes of `model`'s catalogue, in the catalogue's order.
 bool inCatalogueOf(const Mistake& mistake, std::string_view model);
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

@@ -1,18 +1,18 @@
 // SPDX-License-Identifier: MIT
 // The diagnosis of a failing file (GradeDiagnosis.h).
 
-#include "app/GradeDiagnosis.h"
+#include "grade/GradeDiagnosis.h"
 
 #include <algorithm>
 #include <cstdlib>
 #include <map>
 
-#include "app/GradeMistakes.h"
+#include "grade/GradeMistakes.h"
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 #include "reference/ImageCompare.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 namespace {
 
 bool matches(const std::vector<DrawnCase>& cases, const GradeRequest& request,
@@ -131,4 +131,4 @@ std::string diagnose(const std::vector<DrawnCase>& cases, const GradeRequest& re
     return text;
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The report's lines and the JSON of one file's result (GradeResult.h).
 
-#include "app/GradeResult.h"
+#include "grade/GradeResult.h"
 
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 int FileResult::passed() const {
     int n = 0;
@@ -92,4 +92,4 @@ FileResult fileResultFromJson(const nlohmann::json& j) {
     return r;
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::grade

@@ -2,12 +2,12 @@
 // The probes (GradeProbes.h). Each is small, 96 x 96 pixels, so that a file grades in a few
 // seconds on a software rasteriser, and each lights its objects so that its own mistakes show.
 
-#include "app/GradeProbes.h"
+#include "grade/GradeProbes.h"
 
 #include "lighting/Parameters.h"
 #include "scene/SceneLoader.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 namespace {
 
 constexpr Probe probeTable[] = {
@@ -79,4 +79,4 @@ scene::Scene probeScene(const Probe& probe, const lighting::Material& values,
     return scene;
 }
 
-} // namespace shadelab::app
+} // namespace shadelab::grade
