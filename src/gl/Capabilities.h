@@ -16,6 +16,10 @@ struct Capabilities {
     // GL_TEXTURE_MAX_ANISOTROPY where the driver has it; WebGL2 only through an extension
     // that the page does not enable, so there "anisotropic" is trilinear.
     bool anisotropicFiltering = true;
+    // Several shader objects of one stage in one program: a model file's unit beside the
+    // stage (render/ModelFileProgram.h). GLSL ES 3.00 links one per stage, so on the page the
+    // unit is composed into the stage's own source instead (render/ModelFileInline.h).
+    bool separateShaderUnits = true;
     // "#version 330 core", or "#version 300 es" with precision qualifiers.
     std::string_view glslHeader = "#version 330 core\n";
 };

@@ -12,6 +12,7 @@ Capabilities platformCapabilities() {
     web.geometryShaders = false;
     web.depthReadback = false;
     web.anisotropicFiltering = false;
+    web.separateShaderUnits = false;
     web.glslHeader = "#version 300 es\n"
                      "precision highp float;\n"
                      "precision highp int;\n"

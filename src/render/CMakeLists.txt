@@ -9,7 +9,7 @@ add_library(shadelab_render STATIC
     RenderTarget.cpp Renderer.cpp MeshCache.cpp TextureCache.cpp SurfaceMaps.cpp SkyPass.cpp PickPass.cpp
     UniformBlocks.cpp SharedUniforms.cpp ViewFrustum.cpp Lod.cpp LodMeshes.cpp ClosedMeshes.cpp
     DrawList.cpp InstanceBuffer.cpp MaterialBlock.cpp ShadowFitting.cpp ShadowBlock.cpp ShadowPass.cpp
-    FacedMesh.cpp Transparency.cpp EnvironmentMaps.cpp ModelFileProgram.cpp Pass.cpp StageInterface.cpp)
+    FacedMesh.cpp Transparency.cpp EnvironmentMaps.cpp ModelFileProgram.cpp ModelFileInline.cpp Pass.cpp StageInterface.cpp)
 shadelab_embed(TARGET shadelab_render OUTPUT EmbeddedShaders.inc
                COMMENT "Embedding the GLSL sources" FILES ${SHADELAB_SHADER_FILES})
 # The viewer's wireframe outline needs glPolygonMode, which WebGL2 lacks: desktop only

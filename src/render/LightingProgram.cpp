@@ -5,9 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "gl/Capabilities.h"
 #include "lighting/Registry.h"
 #include "render/EnvironmentMaps.h"
 #include "render/MaterialBlock.h"
+#include "render/ModelFileInline.h"
 #include "render/ModelFileProgram.h"
 #include "render/ShaderComposer.h"
 #include "render/SharedUniforms.h"
@@ -32,10 +34,18 @@ gl::Program link(const ShaderSources& sources, lighting::ModelId model, lighting
         checkModelFileNames(*file, texts);
     }
     const std::vector<GLenum> stages = stagesFor(shading);
+    const bool separate = gl::capabilities().separateShaderUnits;
     for (std::size_t i = 0; i < stages.size(); ++i) {
-        shaders.push_back(
-            std::make_unique<gl::Shader>(stages[i], composed[i].text, composed[i].sourceNames));
-        if (file != nullptr) {
+        try {
+            shaders.push_back(
+                std::make_unique<gl::Shader>(stages[i], composed[i].text, composed[i].sourceNames));
+        } catch (const gl::ShaderError& e) {
+            if (file != nullptr && !separate) {
+                throwInlinedModelFileError(*file, e); // the unit is in the stage's source
+            }
+            throw;
+        }
+        if (file != nullptr && separate) {
             // The file's unit beside each stage: each stage's lighting.glsl may call it.
             shaders.push_back(compileModelFileUnit(*file, stages[i]));
         }

@@ -69,8 +69,8 @@ std::string modelFileAdapterGlsl() {
            "}\n";
 }
 
-std::string composeModelFileUnit(const ModelFile& file) {
-    std::string out(gl::capabilities().glslHeader);
+std::string composeModelFileUnit(const ModelFile& file, const UnitNaming& naming) {
+    std::string out(naming.inlined ? "" : gl::capabilities().glslHeader);
     bool hasRd = false, hasRa = false;
     for (const ModelParameter& p : file.parameters) {
         if (lighting::isTexturedColour(p)) {
@@ -83,10 +83,11 @@ std::string composeModelFileUnit(const ModelFile& file) {
         }
     }
     out += "vec3 shadelabTexel;\n";
-    out += "#line " + std::to_string(file.shaderFirstLine) + "\n";
-    out += file.shader;
+    out += "#line " + std::to_string(file.shaderFirstLine) + naming.fileSource + "\n";
+    out += naming.shader.empty() ? file.shader : naming.shader;
     // Past any line of the file, so an error here is told apart (compileModelFileUnit).
-    out += "#line " + std::to_string(gl::lineBlock + 1) + "\n";
+    out += naming.inlined ? "#line 1" + naming.entrySource + "\n"
+                          : "#line " + std::to_string(gl::lineBlock + 1) + "\n";
     std::string set = std::string(hasRd ? "    rd = shadelabRd;\n" : "") +
                       (hasRa ? "    ra = shadelabRa;\n" : "") +
                       "    shadelabTexel = shadelabTexelIn;\n";
@@ -102,15 +103,18 @@ std::string composeModelFileUnit(const ModelFile& file) {
                "        return vec3(0.0);\n"
                "    }\n"
                "    return 3.14159265358979323846 * shadelabNdotL *\n"
-               "           BRDF(shadelabL, shadelabV, shadelabN, shadelabX, shadelabY);\n"
+               "           " +
+               naming.brdf +
+               "(shadelabL, shadelabV, shadelabN, shadelabX, shadelabY);\n"
                "}\n";
     } else {
-        out += "    return lighting(shadelabL, shadelabV, shadelabN, shadelabX, shadelabY);\n}\n";
+        out += "    return " + naming.lighting +
+               "(shadelabL, shadelabV, shadelabN, shadelabX, shadelabY);\n}\n";
     }
     out += "vec3 shadelabFileAmbient(vec3 shadelabV, vec3 shadelabN, vec3 shadelabRd,\n"
            "                         vec3 shadelabRa, vec3 shadelabTexelIn) {\n" +
            set +
-           (file.hasAmbient ? "    return ambient(shadelabV, shadelabN);\n}\n"
+           (file.hasAmbient ? "    return " + naming.ambient + "(shadelabV, shadelabN);\n}\n"
                             : "    return vec3(0.0);\n}\n");
     return out;
 }
@@ -144,9 +148,11 @@ std::unique_ptr<gl::Shader> compileModelFileUnit(const ModelFile& file, GLenum s
         return std::make_unique<gl::Shader>(stage, composeModelFileUnit(file),
                                             std::vector<std::string>{file.fileName});
     } catch (const gl::ShaderError& e) {
-        // Mesa: "0:LINE(COLUMN): error: message"; others "0(LINE) : error C0000: message".
+        // Mesa: "0:LINE(COLUMN): error: message"; others "0(LINE) : error C0000: message";
+        // ANGLE, the browsers' (the page): "ERROR: 0:LINE: message".
         static const std::regex mesa(R"(^\s*\d+:(\d+)\((\d+)\):\s*error:\s*(.*)$)");
         static const std::regex other(R"(^\s*\d+\((\d+)\)\s*:\s*error\s*\w*:\s*(.*)$)");
+        static const std::regex angle(R"(^\s*ERROR:\s*\d+:(\d+):\s*(.*)$)");
         std::istringstream lines(e.driverLog());
         std::string line;
         while (std::getline(lines, line)) {
@@ -157,7 +163,7 @@ std::unique_ptr<gl::Shader> compileModelFileUnit(const ModelFile& file, GLenum s
                 at = std::stoi(m[1]);
                 column = std::stoi(m[2]);
                 message = m[3];
-            } else if (std::regex_match(line, m, other)) {
+            } else if (std::regex_match(line, m, other) || std::regex_match(line, m, angle)) {
                 at = std::stoi(m[1]);
                 message = m[2];
             } else {

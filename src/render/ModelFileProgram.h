@@ -28,7 +28,16 @@ std::string modelFileAdapterGlsl();
 // The file's unit: its parameters as uniforms (a colour named rd or ra as a variable that
 // the entry point sets from the material, so the texture rule of docs/lighting.md holds), its
 // shader section under #line so the driver counts the file's lines, and the entry points.
-std::string composeModelFileUnit(const lighting::ModelFile& file);
+// `naming` is for the page, which composes the unit into a stage (ModelFileInline.h): the
+// file's code renamed, its functions called by their new names, and its lines under a
+// source-string number of their own.
+struct UnitNaming {
+    bool inlined = false;
+    std::string shader; // the shader section as composed; empty: as the file writes it
+    std::string brdf = "BRDF", lighting = "lighting", ambient = "ambient";
+    std::string fileSource, entrySource; // " S" after a #line's line, or nothing
+};
+std::string composeModelFileUnit(const lighting::ModelFile& file, const UnitNaming& naming = {});
 
 // Before compiling: a parameter or function of the file whose name one of the stages'
 // `stageTexts` uses as a global (a uniform, a varying, a function) would clash at link time.

@@ -9,6 +9,7 @@
 #include "lighting/Registry.h"
 #include "render/AttributeLocations.h"
 #include "render/MaterialBlock.h"
+#include "render/ModelFileInline.h"
 #include "render/ModelFileProgram.h"
 #include "render/StageInterface.h"
 #include "render/SurfaceMaps.h"
@@ -152,6 +153,10 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
         appendFile(out, sources, name);
         if (name == "models.glsl" && file != nullptr) {
             appendGenerated(out, "<the adapter of " + file->fileName + ">", modelFileAdapterGlsl());
+            if (!gl::capabilities().separateShaderUnits) {
+                // One shader per stage (GLSL ES): the file's unit in the stage itself.
+                out.text += inlinedModelFileUnit(*file);
+            }
         }
     }
     // The stage's ins and outs, from the one declaration of them (render/StageInterface.h).

@@ -179,8 +179,10 @@ bool carryOver(lighting::Material& m, const lighting::ModelFile* old,
         if (!j || old->parameters[*j].type != p.type) {
             continue;
         }
+        // A value still at the old default was never set: it follows the file's new default.
         const glm::vec3 value = lighting::modelFileValue(before, *j);
-        if (lighting::modelValueProblem(p, value).empty()) {
+        if (value != old->parameters[*j].defaultValue &&
+            lighting::modelValueProblem(p, value).empty()) {
             lighting::setModelFileValue(m, i, value);
         }
     }

@@ -32,7 +32,8 @@ struct SceneOverrides {
 };
 
 // `m` drawn with `next` (a model file read again) instead of `old`, each parameter's value
-// kept where `next` declares one of the same name and type whose range holds it; false, and
+// kept where it is not the old default and `next` declares one of the same name and type
+// whose range holds it (the others take the new defaults); false, and
 // `m` untouched, when `m` does not draw with `old`.
 bool carryOver(lighting::Material& m, const lighting::ModelFile* old,
                const std::shared_ptr<const lighting::ModelFile>& next);
@@ -71,8 +72,7 @@ public:
     // The model files that the objects' and named materials draw with, each once.
     std::vector<std::shared_ptr<const lighting::ModelFile>> modelFiles() const;
     // `next` (the file read again) in place of `old` on every material that draws with it,
-    // and on --model's: each parameter keeps its value where `next` declares one of the same
-    // name and type whose range holds it, else takes the new default. Every program is
+    // and on --model's, their values carried over as carryOver says. Every program is
     // compiled first, so a GLSL error in `next` changes nothing and is the failure.
     [[nodiscard]] Failure replaceModelFile(const lighting::ModelFile* old,
                                            std::shared_ptr<const lighting::ModelFile> next);

@@ -76,7 +76,7 @@ json modelParameters(const WebSession& session) {
         return out;
     }
     const lighting::Material* drawn = nullptr;
-    for (const scene::Object& object : const_cast<WebSession&>(session).scene().objects) {
+    for (const scene::Object& object : session.scene().objects) {
         if (object.material.file == file) {
             drawn = &object.material;
             break;

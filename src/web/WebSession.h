@@ -96,6 +96,7 @@ public:
     std::optional<render::PickHit> pick(int x, int y);
 
     scene::Scene& scene() { return *scene_; }
+    const scene::Scene& scene() const { return *scene_; }
     render::Renderer& renderer() { return *renderer_; } // the grader draws its probes with it
     const std::string& sceneName() const { return sceneName_; }
     const render::FrameStats& stats() const { return renderer_->lastFrameStats(); }

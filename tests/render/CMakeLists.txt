@@ -9,7 +9,7 @@ add_executable(render_gl_tests
     ShadowFailureTest.cpp ShadowPassTest.cpp WebPathsTest.cpp ObjQuirksMatchTest.cpp FrameTest.cpp
     ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
     TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp
-    ModelFileMatchTest.cpp ModelFileErrorsTest.cpp
+    ModelFileMatchTest.cpp ModelFileErrorsTest.cpp ModelFileInlineTest.cpp
     PassIsolationTest.cpp ForestWorkTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io

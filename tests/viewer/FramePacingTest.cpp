@@ -94,5 +94,28 @@ TEST(FramePacing, BusyFramesNeverSleepForAnEvent) {
     EXPECT_EQ(window.unlimitedWaits, 0);
 }
 
+// A scene with model files looks at them at rest (docs/viewer.md, "Model files"): the wait
+// ends after pollSeconds with no event and says so, and never sleeps without a limit.
+TEST(FramePacing, AtRestAPollWakesWithoutAnEvent) {
+    FramePacing pacing(0.001);
+    PretendWindow window;
+    for (int i = 0; i < FramePacing::settleFrames; ++i) {
+        waitOnce(pacing, window, {.pollSeconds = 0.02});
+    }
+    const auto start = std::chrono::steady_clock::now();
+    waitOnce(pacing, window, {.pollSeconds = 0.02});
+    const double waited =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(pacing.wokeToPoll());
+    EXPECT_EQ(window.unlimitedWaits, 0);
+    EXPECT_GE(waited, 0.02);
+    EXPECT_LT(waited, 0.5);
+    // Without a poll the same wait sleeps until an event, and no poll woke it.
+    window.eventAfterWaits = 1;
+    waitOnce(pacing, window, {});
+    EXPECT_FALSE(pacing.wokeToPoll());
+    EXPECT_EQ(window.unlimitedWaits, 1);
+}
+
 } // namespace
 } // namespace shadelab::viewer
