@@ -167,6 +167,9 @@ const editor = (() => {
   function picture(path, caption) {
     const figure = document.createElement('figure');
     const img = document.createElement('img');
+    // The engine writes its PNGs as a file of its own, without read permission in the page's
+    // memory file system (which checks them).
+    Module.FS.chmod(path, 0o644);
     img.src = URL.createObjectURL(new Blob([Module.FS.readFile(path)], {type: 'image/png'}));
     img.alt = caption;
     const text = document.createElement('figcaption');
@@ -210,6 +213,7 @@ const editor = (() => {
       el('editor-starter').add(new Option(name, name));
       el('editor-against').add(new Option(name, name));
     }
+    el('editor-against').value = 'phong';
     source.addEventListener('input', () => {
       numberLines();
       clearTimeout(timer);

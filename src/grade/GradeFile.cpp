@@ -75,7 +75,7 @@ FileResult gradeCandidate(render::Renderer& renderer, const Candidate& candidate
     out.file = label;
     std::vector<DrawnCase> cases;
     for (const Probe* probe : request.probes) {
-        for (const lighting::Shading shading : lighting::allShadings) {
+        for (const lighting::Shading shading : request.shadings) {
             scene::Scene reference = probeScene(*probe, request.values, shading);
             scene::Scene drawn = probeScene(*probe, request.values, shading);
             candidate.apply(drawn);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "grade/GradeResult.h"
 #include "io/Image.h"
 #include "lighting/Material.h"
+#include "lighting/Registry.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
 
@@ -31,6 +33,9 @@ struct GradeRequest {
     lighting::Material values;                     // MODEL's defaults with --values
     std::optional<std::filesystem::path> pictures; // -o DIR: each failing case's pictures
     std::vector<const Probe*> probes;              // every probe by default
+    // Every mode by default; the page leaves flat out (docs/web.md, "The model editor").
+    std::vector<lighting::Shading> shadings{std::begin(lighting::allShadings),
+                                            std::end(lighting::allShadings)};
 };
 
 // One case as drawn: the candidate's picture, the reference and their comparison.

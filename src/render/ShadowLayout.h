@@ -29,7 +29,19 @@ struct ShadowLayout {
     std::uint8_t taps = 1; // the side k of the k x k grid of bilinear comparisons
 
     bool any() const { return slots > 0; }
-    auto operator<=>(const ShadowLayout&) const = default;
+    bool operator==(const ShadowLayout&) const = default;
+    // Written out: the page's libc++ (emscripten's) has no <=> for std::array to default to.
+    std::strong_ordering operator<=>(const ShadowLayout& other) const {
+        if (const auto c = slots <=> other.slots; c != 0) {
+            return c;
+        }
+        for (std::size_t i = 0; i < kinds.size(); ++i) {
+            if (const auto c = kinds[i] <=> other.kinds[i]; c != 0) {
+                return c;
+            }
+        }
+        return taps <=> other.taps;
+    }
 };
 
 // The grid's side for a filter: 1 for a hard map or a radius of 0, else max(2, ceil(radius)),

@@ -149,6 +149,10 @@ json checkModel(WebSession& session, const std::string& model, const std::string
     request.against = *id;
     request.values.model = *id; // MODEL's defaults, as `shadelab grade` without --values
     request.pictures = gradeFolder;
+    // Gouraud and Phong: the page's flat shading (faced meshes, no geometry stage) differs
+    // from the CPU reference at the probes' 96 pixels by more than the bounds even for a right
+    // file (docs/web.md, "The model editor").
+    request.shadings = {lighting::Shading::Gouraud, lighting::Shading::Phong};
     for (const grade::Probe& p : grade::probes()) {
         if (probes.empty() ||
             ("," + probes + ",").find("," + std::string(p.name) + ",") != std::string::npos) {

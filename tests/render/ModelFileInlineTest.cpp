@@ -14,6 +14,7 @@
 #include "GlTestEnvironment.h"
 #include "gl/Capabilities.h"
 #include "lighting/ModelFile.h"
+#include "lighting/Registry.h"
 #include "render/ModelFileInline.h"
 #include "render/Renderer.h"
 #include "scene/SceneLoader.h"

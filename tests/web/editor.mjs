@@ -90,7 +90,7 @@ export async function editorTests({browser, server, nativeDir, shotDir, check, m
   const t0 = Date.now();
   const pass = await ed(([p]) => window.shadelab.editor.check('phong', p), [probes]);
   const passMs = Date.now() - t0;
-  check(pass.verdict === 'PASS' && pass.cases.length >= 21 && /PASS (\d+)\/\1/.test(pass.verdictLine),
+  check(pass.verdict === 'PASS' && pass.cases.length === 14 && /PASS (\d+)\/\1/.test(pass.verdictLine),
         `editor: check against phong: "${pass.verdictLine}" (${pass.cases.length} cases, ${passMs} ms)`);
   await ed(([t]) => window.shadelab.editor.setSource('phong-no-guard.brdf', t), [grade('phong-no-guard.brdf')]);
   const t1 = Date.now();
