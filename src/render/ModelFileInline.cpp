@@ -107,8 +107,10 @@ std::string inlinedModelFileUnit(const lighting::ModelFile& file) {
     naming.brdf = renamed("BRDF");
     naming.lighting = renamed("lighting");
     naming.ambient = renamed("ambient");
-    naming.fileSource = " " + std::to_string(inlinedFileSource);
-    naming.entrySource = " " + std::to_string(inlinedEntrySource);
+    naming.fileLine = "#line " + std::to_string(inlinedFileLines + file.shaderFirstLine) + " " +
+                      std::to_string(inlinedFileSource) + "\n";
+    naming.entryLine = "#line " + std::to_string(inlinedEntryLines + 1) + " " +
+                       std::to_string(inlinedEntrySource) + "\n";
     return composeModelFileUnit(file, naming);
 }
 
@@ -120,26 +122,26 @@ void throwInlinedModelFileError(const lighting::ModelFile& file, const gl::Shade
     std::string line;
     while (std::getline(lines, line)) {
         std::smatch m;
-        int source = 0, at = 0, column = 1;
+        long at = 0;
+        int column = 1;
         std::string message;
         if (std::regex_match(line, m, mesa)) {
-            source = std::stoi(m[1]);
-            at = std::stoi(m[2]);
+            at = std::stol(m[2]);
             column = std::stoi(m[3]);
             message = m[4];
         } else if (std::regex_match(line, m, angle)) {
-            source = std::stoi(m[1]);
-            at = std::stoi(m[2]);
+            at = std::stol(m[2]);
             message = m[3];
         } else {
             continue;
         }
         // The file's own names, not their prefixed form, in what the user reads.
         message = std::regex_replace(message, std::regex(prefix), "");
-        if (source == inlinedFileSource) {
-            throw lighting::ModelFileError(file.fileName, at, std::max(column, 1), message);
+        if (at > inlinedFileLines && at < inlinedEntryLines) {
+            throw lighting::ModelFileError(file.fileName, static_cast<int>(at - inlinedFileLines),
+                                           std::max(column, 1), message);
         }
-        if (source == inlinedEntrySource) {
+        if (at > inlinedEntryLines) {
             const lighting::ModelFunction& entry = file.entry();
             throw lighting::ModelFileError(file.fileName, entry.line, entry.column,
                                            "shadelab cannot call " + entry.name + "(): " + message);

@@ -16,10 +16,13 @@
 
 namespace shadelab::render {
 
-// The source-string numbers of the file's lines and of the entry points, past any index the
-// composer gives its own files.
+// The file's line L is numbered inlinedFileLines + L, the entry points from inlinedEntryLines,
+// past every block the composer gives its own files (gl::lineBlock each), and under source
+// strings of their own too: ANGLE reports both, Mesa the line alone.
 inline constexpr int inlinedFileSource = 9000;
 inline constexpr int inlinedEntrySource = 9001;
+inline constexpr long inlinedFileLines = inlinedFileSource * static_cast<long>(gl::lineBlock);
+inline constexpr long inlinedEntryLines = inlinedEntrySource * static_cast<long>(gl::lineBlock);
 
 // The names `shader` defines at its top level: functions, constants and structs.
 std::set<std::string> topLevelNames(const std::string& shader);

@@ -83,11 +83,12 @@ std::string composeModelFileUnit(const ModelFile& file, const UnitNaming& naming
         }
     }
     out += "vec3 shadelabTexel;\n";
-    out += "#line " + std::to_string(file.shaderFirstLine) + naming.fileSource + "\n";
+    out += naming.fileLine.empty() ? "#line " + std::to_string(file.shaderFirstLine) + "\n"
+                                   : naming.fileLine;
     out += naming.shader.empty() ? file.shader : naming.shader;
     // Past any line of the file, so an error here is told apart (compileModelFileUnit).
-    out += naming.inlined ? "#line 1" + naming.entrySource + "\n"
-                          : "#line " + std::to_string(gl::lineBlock + 1) + "\n";
+    out += naming.entryLine.empty() ? "#line " + std::to_string(gl::lineBlock + 1) + "\n"
+                                    : naming.entryLine;
     std::string set = std::string(hasRd ? "    rd = shadelabRd;\n" : "") +
                       (hasRa ? "    ra = shadelabRa;\n" : "") +
                       "    shadelabTexel = shadelabTexelIn;\n";

@@ -35,7 +35,7 @@ struct UnitNaming {
     bool inlined = false;
     std::string shader; // the shader section as composed; empty: as the file writes it
     std::string brdf = "BRDF", lighting = "lighting", ambient = "ambient";
-    std::string fileSource, entrySource; // " S" after a #line's line, or nothing
+    std::string fileLine, entryLine; // the #line before the file's lines and the entry points
 };
 std::string composeModelFileUnit(const lighting::ModelFile& file, const UnitNaming& naming = {});
 

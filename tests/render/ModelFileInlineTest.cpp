@@ -76,7 +76,7 @@ TEST_F(ModelFileInlined, AMistakeIsAtTheFilesOwnLine) {
     const std::string text = "analytic\n::begin parameters\nfloat k 0 1 0.5\n::end parameters\n"
                              "::begin shader\nconst float PI = 3.0;\n"
                              "vec3 lighting(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) {\n"
-                             "    return vec3(PI * kk);\n}\n::end shader\n";
+                             "    float a = PI * kk;\n    return vec3(a);\n}\n::end shader\n";
     const auto file =
         std::make_shared<const lighting::ModelFile>(lighting::parseModelFile(text, "t.brdf"));
     inlineUnits();
