@@ -6,18 +6,20 @@
 
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "app/GradeProbes.h"
-#include "app/GradeResult.h"
+#include "grade/GradeProbes.h"
+#include "grade/GradeResult.h"
 #include "io/Image.h"
 #include "lighting/Material.h"
+#include "lighting/Registry.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
 
-namespace shadelab::app {
+namespace shadelab::grade {
 
 // What is graded: a model file, or a built-in model (`builtin:NAME`, which checks the grader).
 struct Candidate {
@@ -31,6 +33,9 @@ struct GradeRequest {
     lighting::Material values;                     // MODEL's defaults with --values
     std::optional<std::filesystem::path> pictures; // -o DIR: each failing case's pictures
     std::vector<const Probe*> probes;              // every probe by default
+    // Every mode by default; the page leaves flat out (docs/web.md, "The model editor").
+    std::vector<lighting::Shading> shadings{std::begin(lighting::allShadings),
+                                            std::end(lighting::allShadings)};
 };
 
 // One case as drawn: the candidate's picture, the reference and their comparison.
@@ -49,4 +54,4 @@ bool withinBounds(const io::Image& gpu, const reference::ReferenceImage& referen
 FileResult gradeCandidate(render::Renderer& renderer, const Candidate& candidate,
                           const GradeRequest& request, const std::string& label);
 
-} // namespace shadelab::app
+} // namespace shadelab::grade
