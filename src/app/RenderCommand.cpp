@@ -20,6 +20,7 @@
 #include "render/Renderer.h"
 #include "scene/FiniteCheck.h"
 #include "scene/OutputName.h"
+#include "scene/SceneWriter.h"
 #include "scene/Text.h"
 
 namespace shadelab::app {
@@ -28,11 +29,13 @@ static const char* renderHelp =
     "usage: shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time "
     "T]\n"
     "                       [--preset] [--samples N] [--exposure EV] [--tonemap T] [--timings]\n"
+    "                       [--file-lights] [--save-scene S.json]\n"
     "\n"
     "Renders SCENE headless (EGL; no display or GPU needed) and writes an 8-bit RGBA PNG.\n"
     "\n"
-    "  SCENE          a scene file (.json) or a built-in scene name (see shadelab scenes);\n"
-    "                 default: four-spheres, the lecture's light among four spheres\n"
+    "  SCENE          a scene file (.json), a built-in scene name (see shadelab scenes), or a\n"
+    "                 model file (.obj, .gltf, .glb) in a default scene that frames and lights\n"
+    "                 it (docs/scene-format.md); default: four-spheres, the lecture's scene\n"
     "  -o OUT.png     output file; default: <scene name>.png in the working directory\n"
     "  --size WxH     image size in pixels; default: the scene's \"size\"\n"
     "  --model M      override every material's lighting model (see shadelab models)\n"
@@ -44,6 +47,8 @@ static const char* renderHelp =
     "  --tonemap T    none (default), reinhard x/(1+x) or aces (Narkowicz's fit), after\n"
     "                 --exposure and before the sRGB encode (docs/lighting.md)\n"
     "  --timings      also print where the time went: EGL start, compile, draw, read-back, PNG\n"
+    "  --file-lights  a glTF model alone: use its own lights and first camera where it has them\n"
+    "  --save-scene S.json  also write the scene drawn, to edit (paths relative to S.json)\n"
     "\n"
     "On an error it prints one line, exits non-zero, and writes no file.\n";
 
@@ -66,7 +71,10 @@ static void checkPngName(const std::string& output) {
 int renderCommand(const Args& args) {
     const cli::Arguments parsed(
         "render", args,
-        cli::withSceneOptions({{"--output", "-o"}, {"--samples", ""}, {"--timings", "", false}}),
+        cli::withSceneOptions({{"--output", "-o"},
+                               {"--samples", ""},
+                               {"--timings", "", false},
+                               {"--save-scene", ""}}),
         1);
     if (parsed.wantsHelp()) {
         std::fputs(renderHelp, stdout);
@@ -74,6 +82,8 @@ int renderCommand(const Args& args) {
     }
     // 1 sample by default: these are the pixels the reference tests hold to the CPU renderer.
     const int samples = cli::parseSamples(parsed.value("--samples"), 1);
+    const std::optional<std::filesystem::path> saveScene =
+        cli::parseSaveScene(parsed, "render");
     cli::SceneRequest request = cli::parseSceneRequest(parsed);
     // The scene's name is untrusted text; the default file name keeps only safe characters.
     const std::string output =
@@ -110,6 +120,10 @@ int renderCommand(const Args& args) {
     const double drawMs = phase();
     const io::Image image = target.readBack();
     const double readMs = phase();
+    if (saveScene) {
+        // The scene as drawn, at the size drawn, so `render` of it makes this picture again.
+        scene::writeSceneFile(request.scene, *saveScene, request.size);
+    }
     io::writePng(output, image);
     const double pngMs = phase();
     const auto elapsed =

@@ -15,6 +15,7 @@ std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra) {
         extra.push_back({name, "", true});
     }
     extra.push_back({"--preset", "", false});
+    extra.push_back({"--file-lights", "", false});
     return extra;
 }
 
@@ -72,7 +73,8 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     }
     const std::string name =
         parsed.positionals().empty() ? std::string("four-spheres") : parsed.positionals()[0];
-    SceneRequest request{scene::loadScene(name), {}, time, {}};
+    const scene::ModelSceneOptions modelOptions{.fileLights = parsed.has("--file-lights")};
+    SceneRequest request{scene::loadScene(name, modelOptions), {}, time, {}};
     request.size = size.value_or(request.scene.size);
     request.scene.display = display;
     request.warnings = sceneWarnings(request.scene);
@@ -88,6 +90,19 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
         request.scene.applyPresets(request.scene.lights.ambient());
     }
     return request;
+}
+
+std::optional<std::filesystem::path> parseSaveScene(const Arguments& parsed,
+                                                    const std::string& command) {
+    const auto text = parsed.value("--save-scene");
+    if (!text) {
+        return std::nullopt;
+    }
+    if (std::filesystem::path(*text).extension() != ".json") {
+        throw UsageError(command + ": --save-scene '" + *text +
+                         "' must end in .json; it writes a scene file");
+    }
+    return std::filesystem::path(*text);
 }
 
 } // namespace shadelab::cli

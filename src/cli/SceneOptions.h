@@ -3,6 +3,8 @@
 // The options that choose and adjust a scene, shared by render, view, compare and bench:
 // SCENE, --size, --model, --shading, --time, --preset, --exposure, --tonemap.
 
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,12 +21,18 @@ struct SceneRequest {
 };
 
 // `extra` plus --size, --model (a name or a .brdf file, cli/ModelChoice.h), --set, --shading,
-// --time, --exposure, --tonemap and --preset (a flag: lighting::Preset).
+// --time, --exposure, --tonemap, --preset (a flag: lighting::Preset) and --file-lights (a
+// flag: a glTF model opened alone brings its lights and camera, scene/ModelScene.h).
 std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra);
 
 // Loads positional SCENE (default four-spheres) and applies the options. Throws UsageError
 // for a bad option, scene::SceneError for a bad scene.
 SceneRequest parseSceneRequest(const Arguments& parsed);
+
+// "--save-scene PATH.json" (render, view: the scene drawn, written to be edited), checked
+// before anything is loaded.
+std::optional<std::filesystem::path> parseSaveScene(const Arguments& parsed,
+                                                    const std::string& command);
 
 // "--model M" -> id, with the list of models and a did-you-mean on error.
 lighting::ModelId parseModel(const std::string& name, const std::string& option);

@@ -3,7 +3,7 @@
 add_library(shadelab_scene STATIC
     Transform.cpp BezierPath.cpp Camera.cpp Frame.cpp Lights.cpp Scene.cpp Texture.cpp Suggestions.cpp
     Text.cpp Budget.cpp OutputName.cpp FiniteCheck.cpp Placement.cpp BlendOrder.cpp
-    SceneLoader.cpp SceneWriter.cpp BuiltinScenes.cpp SceneEdits.cpp
+    SceneLoader.cpp SceneWriter.cpp BuiltinScenes.cpp SceneEdits.cpp ModelScene.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Positions.cpp
     loader/LineMap.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp loader/BrdfMaterialReader.cpp

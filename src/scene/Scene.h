@@ -93,6 +93,16 @@ public:
     std::vector<Object> objects;
     ShadowMaps shadowMaps;
     std::optional<std::filesystem::path> sourceFile; // empty for a built-in scene
+    // A scene made rather than read (a model file opened alone, scene/ModelScene.h): its JSON
+    // text, which the writer starts from as it does from a file's, the folder its paths are
+    // relative to, and the model and option it was made from (what F5 makes it from again).
+    struct MadeSource {
+        std::string json;
+        std::filesystem::path folder;
+        std::filesystem::path model;
+        bool fileLights = false;
+    };
+    std::optional<MadeSource> madeSource;
     // Located lines for values that are valid but suspicious (a colour written 0-255, a dome
     // image not 2:1); the commands print them as warnings (cli/SceneWarnings.h).
     std::vector<std::string> loadWarnings;

@@ -11,6 +11,7 @@
 #include "scene/SceneLoader.h"
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <utility>
@@ -213,6 +214,19 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
     return scene;
 }
 
+// A file not named .json is read as a scene only when it starts like one ('{' after any
+// blank space), so a model in another format (an .fbx, an .stl) is named as such.
+bool looksLikeJson(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    char c = 0;
+    while (in.get(c)) {
+        if (c != ' ' && c != '\t' && c != '\r' && c != '\n') {
+            return c == '{';
+        }
+    }
+    return true; // empty or unreadable: the scene loader says so in its own words
+}
+
 } // namespace
 
 Scene parseScene(std::string_view json, const std::string& fileLabel,
@@ -261,13 +275,27 @@ Scene loadSceneFile(const std::filesystem::path& file) {
     return scene;
 }
 
-Scene loadScene(const std::string& pathOrName) {
+Scene loadScene(const std::string& pathOrName, const ModelSceneOptions& modelOptions) {
     std::error_code ec;
     const std::filesystem::path path(pathOrName);
+    if (isModelFile(path)) {
+        return loadModelScene(path, modelOptions);
+    }
     // An error other than "not found" (a symlink loop, a name too long) is the file's to
     // report, in its own words.
-    if (std::filesystem::exists(path, ec) || ec || path.extension() == ".json") {
+    const bool exists = std::filesystem::exists(path, ec) || ec;
+    if (exists || path.extension() == ".json") {
+        if (exists && !ec && path.extension() != ".json" && !looksLikeJson(path)) {
+            throw SceneError(printableWord(pathOrName, 256) +
+                             ": is neither a scene file (JSON) nor a model file shadelab reads; "
+                             "give a .json scene or an .obj, .gltf or .glb model");
+        }
         return loadSceneFile(path);
+    }
+    if (path.has_extension()) {
+        throw SceneError(printableWord(pathOrName, 256) +
+                         ": no such file; check the path (a scene .json, or a model .obj, .gltf "
+                         "or .glb)");
     }
     for (const BuiltinScene& builtin : builtinScenes()) {
         if (builtin.name == pathOrName) {

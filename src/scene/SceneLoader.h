@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scene/ModelScene.h"
 #include "scene/Scene.h"
 #include "scene/loader/AssetReader.h"
 
@@ -39,8 +40,9 @@ struct BuiltinScene {
 const std::vector<BuiltinScene>& builtinScenes();
 Scene loadBuiltinScene(std::string_view name); // throws SceneError for an unknown name
 
-// SCENE may be a path to a file or the name of a built-in scene (SCENE_FORMAT.md).
-Scene loadScene(const std::string& pathOrName);
+// SCENE may be a path to a scene file, a model file (.obj, .gltf, .glb: its default scene,
+// ModelScene.h) or the name of a built-in scene (docs/scene-format.md).
+Scene loadScene(const std::string& pathOrName, const ModelSceneOptions& modelOptions = {});
 
 // The largest texture or viewport size in pixels is checked by the renderer; the loader only
 // requires 1 <= size. This is the ceiling the loader applies before any GL exists.

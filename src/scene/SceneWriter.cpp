@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "io/PngFile.h"
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
@@ -43,6 +44,9 @@ ordered_json colour(const glm::vec3& c) {
 }
 
 std::string sourceText(const Scene& scene) {
+    if (scene.madeSource) {
+        return scene.madeSource->json;
+    }
     if (scene.sourceFile) {
         std::ifstream in(*scene.sourceFile, std::ios::binary);
         std::stringstream text;
@@ -280,7 +284,8 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
                         const std::optional<std::filesystem::path>& savedFile) {
     ordered_json root = ordered_json::parse(sourceText(scene));
     const std::filesystem::path base =
-        scene.sourceFile ? std::filesystem::absolute(*scene.sourceFile).parent_path()
+        scene.madeSource   ? std::filesystem::absolute(scene.madeSource->folder)
+        : scene.sourceFile ? std::filesystem::absolute(*scene.sourceFile).parent_path()
         : builtinFolder  ? std::filesystem::absolute(*builtinFolder)
                          : std::filesystem::current_path();
     root["format"] = 1;
@@ -370,8 +375,14 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     if (savedFile) {
         bases.savedIn = std::filesystem::absolute(*savedFile).parent_path().lexically_normal();
     }
-    makePathsAbsolute(root, bases, scene.sourceFile ? Images::OnDisk : Images::Builtin);
+    makePathsAbsolute(root, bases,
+                      scene.sourceFile || scene.madeSource ? Images::OnDisk : Images::Builtin);
     return compactNumberArrays(root.dump(2)) + "\n";
+}
+
+void writeSceneFile(const Scene& scene, const std::filesystem::path& file,
+                    std::optional<ImageSize> size) {
+    io::writeFileAtomically(file, sceneToJson(scene, size, std::nullopt, file));
 }
 
 } // namespace shadelab::scene

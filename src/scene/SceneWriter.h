@@ -29,4 +29,9 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size = std:
                         const std::optional<std::filesystem::path>& builtinFolder = std::nullopt,
                         const std::optional<std::filesystem::path>& savedFile = std::nullopt);
 
+// sceneToJson(scene, size, nullopt, file) written to `file` atomically (no partial file on a
+// failure; io::IoError names the file and why): render's and view's --save-scene.
+void writeSceneFile(const Scene& scene, const std::filesystem::path& file,
+                    std::optional<ImageSize> size = std::nullopt);
+
 } // namespace shadelab::scene

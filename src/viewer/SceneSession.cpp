@@ -202,6 +202,9 @@ std::filesystem::path SceneSession::reloadSource() const {
     if (scene_->sourceFile) {
         return *scene_->sourceFile;
     }
+    if (scene_->madeSource) {
+        return scene_->madeSource->model;
+    }
     // A built-in scene is compiled from the repository's scenes/NAME.json beside shaders/;
     // reading that file lets F5 show edits to it without rebuilding.
     const std::optional<std::filesystem::path> folder = builtinSceneFolder();
@@ -216,8 +219,10 @@ std::filesystem::path SceneSession::reloadSource() const {
 Failure SceneSession::reload() {
     try {
         const std::filesystem::path source = reloadSource();
-        scene::Scene next =
-            source.empty() ? scene::loadBuiltinScene(scene_->name) : scene::loadSceneFile(source);
+        const auto& made = scene_->madeSource; // a model file opened alone: made from it again
+        scene::Scene next = made ? scene::loadModelScene(made->model, {made->fileLights})
+                            : source.empty() ? scene::loadBuiltinScene(scene_->name)
+                                             : scene::loadSceneFile(source);
         const glm::vec3 ambient = next.lights.ambient();
         overrides_.applyTo(next);
         next.camera.setDesc(scene_->camera.desc());

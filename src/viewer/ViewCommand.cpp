@@ -14,6 +14,7 @@
 #include "cli/ModelChoice.h"
 #include "cli/SceneOptions.h"
 #include "cli/SceneWarnings.h"
+#include "scene/SceneWriter.h"
 #include "viewer/KeyBindings.h"
 #include "viewer/Viewer.h"
 
@@ -24,13 +25,15 @@ namespace {
 const char* const viewHelp =
     "usage: shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T]\n"
     "                     [--preset] [--exposure EV] [--tonemap T] [--samples N] [--budget MS]\n"
-    "                     [--save F.json]\n"
+    "                     [--save F.json] [--save-scene S.json] [--file-lights]\n"
     "                     [--frames N --screenshot OUT.png] [--input FILE] [--shaders DIR] "
     "[--panel]\n"
     "\n"
     "Opens SCENE in a window, drawn by the same renderer as `shadelab render` (docs/viewer.md).\n"
     "\n"
-    "  SCENE              a scene file or built-in scene name; default four-spheres\n"
+    "  SCENE              a scene file or built-in scene name; default four-spheres; or a\n"
+    "                     model (.obj, .gltf, .glb), framed and lit (docs/scene-format.md)\n"
+    "  --file-lights      a glTF model alone: its own lights and first camera, where it has them\n"
     "  --size WxH         window size; default: the scene's \"size\"\n"
     "  --model M          every material's lighting model (also for scenes loaded later)\n"
     "  --shading S        every material's shading: flat, gouraud or phong\n"
@@ -46,6 +49,7 @@ const char* const viewHelp =
     "  --budget MS        a moving frame's time: slower ones read shadows with one tap,\n"
     "                     then draw at half resolution; default 33, 0 none (--frames: none)\n"
     "  --save FILE.json   where Ctrl+S saves the scene; default <scene name>-view.json\n"
+    "  --save-scene S.json  write the scene as opened to S.json first (and Ctrl+S there too)\n"
     "\n"
     "Needs a display; without one, `shadelab render` makes the same picture headless.\n"
     "\n"
@@ -88,6 +92,7 @@ int viewCommand(const std::vector<std::string>& args) {
                                                        {"--samples", ""},
                                                        {"--budget", ""},
                                                        {"--save", ""},
+                                                       {"--save-scene", ""},
                                                        {"--panel", "", false}}),
                                 1);
     if (parsed.wantsHelp()) {
@@ -140,7 +145,15 @@ int viewCommand(const std::vector<std::string>& args) {
         }
         options.saveScene = *text;
     }
+    const std::optional<std::filesystem::path> saveScene = cli::parseSaveScene(parsed, "view");
+    if (saveScene && !options.saveScene) {
+        options.saveScene = *saveScene;
+    }
     cli::SceneRequest request = cli::parseSceneRequest(parsed);
+    if (saveScene) {
+        scene::writeSceneFile(request.scene, *saveScene, request.size);
+        std::printf("shadelab view: wrote the scene to %s\n", saveScene->string().c_str());
+    }
     options.windowSize = request.size;
     options.startTimeSeconds = request.timeSeconds;
 
