@@ -2,7 +2,7 @@
 add_library(shadelab_geometry STATIC
     Sphere.cpp Plane.cpp Cube.cpp Triangle.cpp Tangents.cpp ObjLoader.cpp SmoothNormals.cpp ObjText.cpp
     FloatText.cpp PolygonTriangulation.cpp RegularFile.cpp ObjParts.cpp MtlText.cpp TextLines.cpp
-    GltfModel.cpp GltfAccessors.cpp GltfNodes.cpp
+    GltfModel.cpp GltfAccessors.cpp GltfNodes.cpp GltfPreflight.cpp
     Frustum.cpp Cylinder.cpp Cone.cpp Torus.cpp SphericalSurface.cpp Icosphere.cpp
     TeapotPatches.cpp Teapot.cpp PlantParts.cpp Tree.cpp Bush.cpp MeshDistance.cpp)
 target_include_directories(shadelab_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -21,11 +21,13 @@ if(SHADELAB_FUZZ)
     target_link_libraries(shadelab_tinygltf PRIVATE shadelab_warnings nlohmann_json::nlohmann_json)
     target_link_libraries(shadelab_geometry PUBLIC glm::glm PRIVATE shadelab_warnings
                                                                     shadelab_tinyobjloader
-                                                                    shadelab_tinygltf)
+                                                                    shadelab_tinygltf
+                                                                    nlohmann_json::nlohmann_json)
 else()
     # The normal build links Debian's shared libraries (the browser's are compiled in
     # cmake/Web.cmake under the same names).
     target_link_libraries(shadelab_geometry PUBLIC glm::glm PRIVATE shadelab_warnings
                                                                     tinyobjloader::tinyobjloader
-                                                                    TinyGLTF::TinyGLTF)
+                                                                    TinyGLTF::TinyGLTF
+                                                                    nlohmann_json::nlohmann_json)
 endif()

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <set>
 #include <string_view>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,6 +19,7 @@
 
 #include "geometry/GltfAccessors.h"
 #include "geometry/GltfNodes.h"
+#include "geometry/GltfPreflight.h"
 #include "geometry/RegularFile.h"
 
 namespace shadelab::geometry {
@@ -102,7 +104,8 @@ std::string firstLine(const std::string& text) {
     return line.size() > 200 ? line.substr(0, 200) + "..." : line;
 }
 
-void copyBufferImages(const tinygltf::Model& in, Loading& loading, GltfModel& out) {
+void copyBufferImages(const tinygltf::Model& in, Loading& loading, const std::set<int>& skipped,
+                      GltfModel& out) {
     loading.images.resize(in.images.size());
     for (std::size_t i = 0; i < in.images.size(); ++i) {
         const tinygltf::Image& image = in.images[i];
@@ -128,7 +131,10 @@ void copyBufferImages(const tinygltf::Model& in, Loading& loading, GltfModel& ou
                               data.begin() + static_cast<std::ptrdiff_t>(end));
         } else {
             kept.bytes = std::move(loading.images[i]);
-            if (kept.bytes.empty()) {
+            if (skipped.count(static_cast<int>(i)) != 0) {
+                kept.bytes.clear(); // a type not decoded, which no texture draws from
+            }
+            if (kept.bytes.empty() && skipped.count(static_cast<int>(i)) == 0) {
                 out.warnings.push_back("the image \"" + kept.name +
                                        "\" is not in the model's folder; what uses it is drawn "
                                        "without it");
@@ -193,6 +199,11 @@ GltfModel loadGltf(const std::vector<std::uint8_t>& bytes, bool binary,
     if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
         throw GltfError("the file is larger than tinygltf can read (4 GiB)");
     }
+    // Before tinygltf, which would refuse some valid files and name the wrong cause for others.
+    const gltf::Preflight preflight = gltf::preflight(bytes, binary);
+    const std::vector<std::uint8_t> rewritten(preflight.rewrittenJson.begin(),
+                                              preflight.rewrittenJson.end());
+    const std::vector<std::uint8_t>& parsed = rewritten.empty() ? bytes : rewritten;
     Loading loading;
     loading.sources = &sources;
     tinygltf::TinyGLTF reader;
@@ -204,10 +215,10 @@ GltfModel loadGltf(const std::vector<std::uint8_t>& bytes, bool binary,
     std::string err, warn;
     bool ok = false;
     try {
-        const auto size = static_cast<unsigned int>(bytes.size());
-        ok = binary ? reader.LoadBinaryFromMemory(&in, &err, &warn, bytes.data(), size, "")
+        const auto size = static_cast<unsigned int>(parsed.size());
+        ok = binary ? reader.LoadBinaryFromMemory(&in, &err, &warn, parsed.data(), size, "")
                     : reader.LoadASCIIFromString(
-                          &in, &err, &warn, reinterpret_cast<const char*>(bytes.data()), size, "");
+                          &in, &err, &warn, reinterpret_cast<const char*>(parsed.data()), size, "");
     } catch (const std::exception& ex) {
         err = ex.what();
     }
@@ -219,14 +230,9 @@ GltfModel loadGltf(const std::vector<std::uint8_t>& bytes, bool binary,
                         "; check that it is a valid glTF 2.0 " + (binary ? ".glb" : ".gltf") +
                         " file");
     }
-    for (const std::string& required : in.extensionsRequired) {
-        if (required != "KHR_lights_punctual") {
-            throw GltfError("it requires the extension " + required +
-                            ", which shadelab does not read; export without it");
-        }
-    }
     GltfModel out;
-    copyBufferImages(in, loading, out);
+    out.warnings = preflight.warnings;
+    copyBufferImages(in, loading, preflight.skippedImages, out);
     gltf::readMaterials(in, out);
     gltf::readNodes(in, out); // checks the tree: every index, no node with two parents
     gltf::readMeshes(in, sources, out);

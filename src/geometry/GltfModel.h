@@ -65,10 +65,11 @@ struct GltfMesh {
     std::vector<GltfPrimitive> primitives; // triangles only; points and lines are left out
 };
 
-enum class GltfLightType { Directional, Point, Spot };
+enum class GltfLightType { Directional, Point, Spot, Unknown };
 struct GltfLight {
     std::string name;
     GltfLightType type = GltfLightType::Point;
+    std::string typeName; // Unknown's, as the file writes it
     glm::vec3 color{1.0f};
     float intensity = 1.0f; // candela (point, spot) or lux (directional), as the file says
     float range = 0.0f;     // 0: unlimited

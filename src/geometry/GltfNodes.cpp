@@ -30,7 +30,7 @@ float finiteOr(double value, float fallback) {
 // A texture slot: its image and its sampler's numbers, each index checked.
 template <typename Info>
 GltfTextureRef textureOf(const tinygltf::Model& in, const Info& info, float scale,
-                         const std::string& where) {
+                         const std::string& where, std::vector<std::string>& warnings) {
     GltfTextureRef ref;
     if (info.index < 0) {
         return ref;
@@ -40,7 +40,13 @@ GltfTextureRef textureOf(const tinygltf::Model& in, const Info& info, float scal
                         " does not exist; fix the index");
     }
     const tinygltf::Texture& texture = in.textures[static_cast<std::size_t>(info.index)];
-    if (texture.source < 0 || static_cast<std::size_t>(texture.source) >= in.images.size()) {
+    if (texture.source < 0) {
+        // glTF allows it: the image is an extension's (KTX2, WebP), none of which is read.
+        warnings.push_back(where + ": texture " + std::to_string(info.index) +
+                           " has no image source that shadelab reads; drawn without it");
+        return ref;
+    }
+    if (static_cast<std::size_t>(texture.source) >= in.images.size()) {
         throw GltfError(where + ": texture " + std::to_string(info.index) +
                         " has no image (source " + std::to_string(texture.source) +
                         "); fix its source");
@@ -132,11 +138,14 @@ void readMaterials(const tinygltf::Model& in, GltfModel& out) {
         if (m.emissiveFactor.size() == 3 && allFinite(m.emissiveFactor)) {
             g.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
         }
-        g.baseColorTexture = textureOf(in, pbr.baseColorTexture, 1.0, where);
-        g.metallicRoughnessTexture = textureOf(in, pbr.metallicRoughnessTexture, 1.0, where);
-        g.normalTexture = textureOf(in, m.normalTexture, m.normalTexture.scale, where);
-        g.occlusionTexture = textureOf(in, m.occlusionTexture, m.occlusionTexture.strength, where);
-        g.emissiveTexture = textureOf(in, m.emissiveTexture, 1.0, where);
+        g.baseColorTexture = textureOf(in, pbr.baseColorTexture, 1.0, where, out.warnings);
+        g.metallicRoughnessTexture =
+            textureOf(in, pbr.metallicRoughnessTexture, 1.0, where, out.warnings);
+        g.normalTexture =
+            textureOf(in, m.normalTexture, m.normalTexture.scale, where, out.warnings);
+        g.occlusionTexture =
+            textureOf(in, m.occlusionTexture, m.occlusionTexture.strength, where, out.warnings);
+        g.emissiveTexture = textureOf(in, m.emissiveTexture, 1.0, where, out.warnings);
         g.alphaMode = m.alphaMode;
         g.alphaCutoff = finiteOr(m.alphaCutoff, 0.5f);
         g.doubleSided = m.doubleSided;
@@ -183,10 +192,15 @@ void readNodes(const tinygltf::Model& in, GltfModel& out) {
                 ? static_cast<std::size_t>(in.defaultScene)
                 : 0;
         for (const int root : in.scenes[scene].nodes) {
-            if (root < 0 || static_cast<std::size_t>(root) >= in.nodes.size() ||
-                parents[static_cast<std::size_t>(root)]++ != 0) {
+            if (root < 0 || static_cast<std::size_t>(root) >= in.nodes.size()) {
                 throw GltfError(indexed("scenes", scene) + ": node " + std::to_string(root) +
-                                " is not a root node of the file; fix the scene's nodes");
+                                " does not exist (the file has " + std::to_string(in.nodes.size()) +
+                                " nodes); fix the scene's nodes");
+            }
+            if (parents[static_cast<std::size_t>(root)]++ != 0) {
+                throw GltfError(indexed("scenes", scene) + ": node " + std::to_string(root) +
+                                " is listed twice, or is another node's child, and a scene lists "
+                                "only root nodes; fix the scene's nodes");
             }
             out.roots.push_back(root);
         }
@@ -277,8 +291,9 @@ void readLightsAndCameras(const tinygltf::Model& in, GltfModel& out) {
         } else if (l.type == "spot") {
             g.type = GltfLightType::Spot;
         } else if (l.type != "point") {
-            throw GltfError(indexed("KHR_lights_punctual.lights", i) + ": type \"" + l.type +
-                            "\" is not directional, point or spot; fix the light");
+            // A later revision's type: an error only where a node carries it (GltfParts).
+            g.type = GltfLightType::Unknown;
+            g.typeName = l.type.substr(0, 64);
         }
         if (l.color.size() == 3 && allFinite(l.color)) {
             g.color = glm::vec3(l.color[0], l.color[1], l.color[2]);

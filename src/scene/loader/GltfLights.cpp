@@ -37,6 +37,7 @@ Light sceneLight(const geometry::GltfLight& g) {
         light = Light::directional(down, color);
         break;
     case geometry::GltfLightType::Point:
+    case geometry::GltfLightType::Unknown: // never placed (GltfParts leaves it out)
         light = Light::point(glm::vec3(0.0f), color, {0.0f, 0.0f, 1.0f});
         break;
     case geometry::GltfLightType::Spot: {

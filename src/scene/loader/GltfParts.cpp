@@ -5,6 +5,8 @@
 
 #include <map>
 
+#include <glm/matrix.hpp>
+
 #include "scene/Text.h"
 #include "scene/loader/GltfLights.h"
 #include "scene/loader/GltfMaterials.h"
@@ -60,11 +62,27 @@ struct TreeBuilder {
         const geometry::GltfModel& gltf = model.gltf->model;
         const geometry::GltfNode& node = gltf.nodes[static_cast<std::size_t>(index)];
         const std::string& label = labels[static_cast<std::size_t>(index)];
+        if (glm::determinant(node.matrix) == 0.0f) {
+            // A scale of 0 is valid glTF and the usual way to hide a node: its whole subtree
+            // draws nothing (and would have a normal matrix of infinities).
+            return;
+        }
         Object p = part(label, parent);
         p.transform.then<MatrixStep>(node.matrix);
         const int self = static_cast<int>(parts.size());
         parts.push_back(std::move(p));
-        if (lights != nullptr && node.light >= 0) {
+        const bool knownLight =
+            node.light >= 0 && gltf.lights[static_cast<std::size_t>(node.light)].type !=
+                                   geometry::GltfLightType::Unknown;
+        if (lights != nullptr && node.light >= 0 && !knownLight) {
+            check.warn(
+                meshNode,
+                "mesh file " + model.shownName + ": nodes[" + std::to_string(index) +
+                    "] carries a light of the type '" +
+                    printableWord(gltf.lights[static_cast<std::size_t>(node.light)].typeName) +
+                    "', which shadelab does not know; it is left out");
+        }
+        if (lights != nullptr && knownLight) {
             check.charge(meshNode, Resource::Lights, 1);
             lights->pending.push_back(
                 {sceneLight(gltf.lights[static_cast<std::size_t>(node.light)]), self});
