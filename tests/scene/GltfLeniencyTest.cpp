@@ -3,6 +3,7 @@
 // what shadelab refuses is named by its real cause, and what is read but not drawn is said.
 // Each file is a one-triangle model made here, changed in one way.
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -218,6 +219,44 @@ TEST(GltfLeniency, WhatIsReadButNotDrawnIsSaidOnce) {
                              "meshes[0].primitives[1] draws points or lines"}) {
         EXPECT_TRUE(warned(scene, text)) << text;
     }
+}
+
+} // namespace
+} // namespace shadelab::scene
+
+// Issue 31, point 6: the work a model costs is in proportion to its file. A count the file
+// cannot hold is refused from the count, before anything of that size is allocated.
+namespace shadelab::scene {
+namespace {
+
+long peakKilobytes() {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss;
+}
+
+TEST(ProportionalWork, AGltfAccessorOfABillionElementsInATinyFileIsRefusedUnallocated) {
+    const long before = peakKilobytes();
+    const std::string error = errorOf([](json& m) { m["accessors"][0]["count"] = 1000000000; });
+    EXPECT_EQ(error, "meshes[0].primitives[0], POSITION, accessors[0]: reads 1000000000 elements "
+                     "past the end of its bufferView (36 bytes); fix its count or byteOffset");
+    EXPECT_LT(peakKilobytes() - before, 64 * 1024); // 10^9 vertices would be 12 GB of floats
+}
+
+TEST(ProportionalWork, AnObjFaceNamingAVertexFarPastTheFileIsRefusedUnallocated) {
+    const Folder folder;
+    std::ofstream(folder.dir / "far.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999\n";
+    const long before = peakKilobytes();
+    try {
+        parseScene(R"({"camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+            "objects": [{"mesh": {"file": "far.obj"}, "material": {}}]})",
+                   "m.json", folder.dir);
+        ADD_FAILURE() << "loaded";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("line 4"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("99999999"), std::string::npos) << e.what();
+    }
+    EXPECT_LT(peakKilobytes() - before, 64 * 1024);
 }
 
 } // namespace
