@@ -71,6 +71,17 @@ void StateCache::apply(const RenderState& wanted) {
         setEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS, wanted.seamlessCubeMaps);
     }
 #endif
+    if (differs(&RenderState::stencil, wanted)) {
+        setEnabled(GL_STENCIL_TEST, wanted.stencil != Stencil::Off);
+        const bool mark = wanted.stencil == Stencil::Mark;
+        glStencilFunc(mark ? GL_ALWAYS : GL_NOTEQUAL, 1, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, mark ? GL_REPLACE : GL_KEEP);
+        glStencilMask(mark ? 0xFF : 0x00);
+    }
+    if (differs(&RenderState::colorWrite, wanted)) {
+        const GLboolean on = wanted.colorWrite ? GL_TRUE : GL_FALSE;
+        glColorMask(on, on, on, on);
+    }
     current_ = wanted;
     known_ = true;
 }

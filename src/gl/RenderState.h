@@ -16,8 +16,11 @@ enum class Winding : std::uint8_t { CounterClockwise, Clockwise };
 // Premultiplied: src + (1 - src.a) * dst, for fragments that carry their alpha in the colour
 // (shaders/alpha.glsl).
 enum class Blend : std::uint8_t { Off, Premultiplied };
-// Line draws the triangles' edges (the viewer's outline); desktop GL only, WebGL2 has none.
+// Line draws the triangles' edges; desktop GL only, WebGL2 has none.
 enum class PolygonMode : std::uint8_t { Fill, Line };
+// The stencil as the viewer's outline uses it (render/OverlayPass): Mark writes 1 wherever a
+// fragment lands, Outside passes only where no fragment was marked.
+enum class Stencil : std::uint8_t { Off, Mark, Outside };
 
 struct RenderState {
     bool depthTest = true;
@@ -33,6 +36,8 @@ struct RenderState {
     // Filtering across cube faces' edges. The environment maps' small levels need it; it is
     // on only in the passes that read them, so no other picture changes. WebGL2 always is.
     bool seamlessCubeMaps = false;
+    Stencil stencil = Stencil::Off;
+    bool colorWrite = true; // false: only depth and stencil are written
 
     bool hasOffset() const { return offsetSlope != 0.0f || offsetUnits != 0.0f; }
     bool operator==(const RenderState&) const = default;

@@ -41,6 +41,7 @@ GLFWwindow* createWindow(const Window::Options& options, int major, int minor) {
     glfwWindowHint(GLFW_GREEN_BITS, 8);
     glfwWindowHint(GLFW_BLUE_BITS, 8);
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_STENCIL_BITS, 8); // the selection's outline (render/OverlayPass)
     glfwWindowHint(GLFW_SAMPLES, options.samples > 1 ? options.samples : 0);
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
     return glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "render/OverlayPass.h"
 
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "gl/Buffer.h"
 #include "gl/Shader.h"
 #include "gl/VertexArray.h"
@@ -28,23 +32,43 @@ OverlayPass::OverlayPass(std::shared_ptr<MeshCache> meshes)
     color_ = program_->uniformLocation("uColor");
 }
 
-void OverlayPass::drawWireframe(const std::shared_ptr<const geometry::MeshData>& mesh,
-                                const glm::mat4& viewProjection, const glm::mat4& model,
-                                const glm::vec3& color) {
+void OverlayPass::drawOutline(const std::shared_ptr<const geometry::MeshData>& mesh,
+                              const glm::mat4& viewProjection, const glm::mat4& model,
+                              const glm::vec3& color, float widthPixels) {
     if (!mesh) {
         return;
     }
+    GLint viewport[4] = {0, 0, 1, 1};
+    glGetIntegerv(GL_VIEWPORT, viewport);
     program_->use();
-    gl::Program::set(modelViewProjection_, viewProjection * model);
     gl::Program::set(color_, color);
-    // Lines at the surface's own depth would fight it; pulled forwards they win.
-    gl::RenderState state;
-    state.depthFunc = gl::DepthFunc::LessEqual;
-    state.offsetSlope = -1.0f;
-    state.offsetUnits = -1.0f;
-    state.polygonMode = gl::PolygonMode::Line;
-    const Pass pass(drawnPicture, {}, state);
-    meshes_->of(mesh).draw();
+    const GpuMesh& drawn = meshes_->of(mesh);
+    const glm::mat4 modelViewProjection = viewProjection * model;
+    // The silhouette, into the stencil only; hidden parts too, so the outline is whole.
+    gl::RenderState mark;
+    mark.depthTest = false;
+    mark.depthWrite = false;
+    mark.colorWrite = false;
+    mark.stencil = gl::Stencil::Mark;
+    Pass pass(drawnPicture, {.color = std::nullopt, .depth = false, .stencil = true}, mark);
+    gl::Program::set(modelViewProjection_, modelViewProjection);
+    drawn.draw();
+    // The silhouette moved by the width in 12 directions, where it was not: a band around it.
+    gl::RenderState band = mark;
+    band.colorWrite = true;
+    band.stencil = gl::Stencil::Outside;
+    pass.setState(band);
+    constexpr int directions = 12;
+    for (int k = 0; k < directions; ++k) {
+        const float angle = 6.2831853f * static_cast<float>(k) / directions;
+        // A shift in clip space by (dx, dy) * w moves the picture by (dx, dy) in NDC.
+        const glm::vec3 shift(
+            2.0f * widthPixels * std::cos(angle) / static_cast<float>(viewport[2]),
+            2.0f * widthPixels * std::sin(angle) / static_cast<float>(viewport[3]), 0.0f);
+        gl::Program::set(modelViewProjection_,
+                         glm::translate(glm::mat4(1.0f), shift) * modelViewProjection);
+        drawn.draw();
+    }
 }
 
 void OverlayPass::drawPolyline(const std::vector<glm::vec3>& points,

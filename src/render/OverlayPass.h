@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The viewer's overlay, drawn over a finished frame: the selected object as a wireframe in one
-// colour (the outline that says what a click selected), and polylines such as a Bezier curve
-// and its control polygon. Its own small program, so the lighting programs stay as they are.
+// The viewer's overlay, drawn over a finished frame: an outline in one colour around the
+// selected object's silhouette (what a click selected, leaving its shading to be seen), and
+// polylines such as a Bezier curve and its control polygon. Its own small program, so the
+// lighting programs stay as they are.
 
 #include <memory>
 #include <vector>
@@ -23,11 +24,13 @@ public:
     // is the picture's own copy), with the GLSL compiled into the binary.
     explicit OverlayPass(std::shared_ptr<MeshCache> meshes = std::make_shared<MeshCache>());
 
-    // The mesh's triangle edges, with `model` under the camera's `viewProjection`; on top of
-    // the surface (depth test <=, pulled a little towards the eye) but hidden behind others.
-    void drawWireframe(const std::shared_ptr<const geometry::MeshData>& mesh,
-                       const glm::mat4& viewProjection, const glm::mat4& model,
-                       const glm::vec3& color);
+    // A band `widthPixels` wide just outside the silhouette of the mesh, with `model` under the
+    // camera's `viewProjection`, over everything, and never over the object itself: the mesh
+    // marks the stencil, then copies of it moved by the width in 12 directions are drawn where
+    // nothing was marked. Needs a stencil buffer in the target (the window's, an FBO's).
+    void drawOutline(const std::shared_ptr<const geometry::MeshData>& mesh,
+                     const glm::mat4& viewProjection, const glm::mat4& model,
+                     const glm::vec3& color, float widthPixels = 2.0f);
     // A polyline through world-space `points`, always on top.
     void drawPolyline(const std::vector<glm::vec3>& points, const glm::mat4& viewProjection,
                       const glm::vec3& color);

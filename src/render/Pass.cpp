@@ -33,14 +33,23 @@ void Pass::clear(const PassClear& clear) {
     if (clear.depth) {
         mask |= GL_DEPTH_BUFFER_BIT;
     }
+    if (clear.stencil) {
+        glClearStencil(0);
+        mask |= GL_STENCIL_BUFFER_BIT;
+    }
     if (mask == 0) {
         return;
     }
-    // glClear honours the depth mask: a pass that does not write depth still clears it.
+    // glClear honours the depth, stencil and colour masks: a pass that does not write them
+    // still clears them.
     const gl::RenderState drawn = state_;
-    if (clear.depth && !drawn.depthWrite) {
-        gl::RenderState writing = drawn;
-        writing.depthWrite = true;
+    gl::RenderState writing = drawn;
+    writing.depthWrite = writing.depthWrite || clear.depth;
+    writing.colorWrite = writing.colorWrite || clear.color.has_value();
+    if (clear.stencil) {
+        writing.stencil = gl::Stencil::Mark;
+    }
+    if (!(writing == drawn)) {
         cache_.apply(writing);
     }
     glClear(mask);

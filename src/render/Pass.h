@@ -18,6 +18,7 @@ namespace shadelab::render {
 struct PassClear {
     std::optional<glm::vec4> color; // glClear's colour; integer targets clear themselves
     bool depth = false;             // to 1, the far plane
+    bool stencil = false;           // to 0
 };
 
 class Pass {

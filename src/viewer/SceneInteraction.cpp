@@ -76,7 +76,7 @@ void SceneInteraction::drawOverlay(const scene::Scene& scene, const scene::Frame
     const auto index = static_cast<std::size_t>(selected_);
     const scene::Object& object = scene.objects[index];
     const glm::mat4 viewProjection = camera.projection * camera.view;
-    overlay_->drawWireframe(object.mesh, viewProjection, world[index], {1.0f, 0.55f, 0.1f});
+    overlay_->drawOutline(object.mesh, viewProjection, world[index], {1.0f, 0.55f, 0.1f});
     if (!showCurves_) {
         return;
     }

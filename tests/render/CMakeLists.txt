@@ -6,7 +6,7 @@ add_executable(render_gl_tests
     AcceptanceTest.cpp ObserverUploadTest.cpp GlWrapperTest.cpp SpotLightMatchTest.cpp TextureMatchTest.cpp
     SkyMatchTest.cpp ToneMapGlTest.cpp HierarchyMatchTest.cpp PickPassTest.cpp CullingLodTest.cpp
     InstancingTest.cpp SmoothObjMatchTest.cpp MaterialBlockTest.cpp ShadowMatchTest.cpp ShadowScenes.cpp
-    ShadowFailureTest.cpp ShadowPassTest.cpp WebPathsTest.cpp ObjQuirksMatchTest.cpp FrameTest.cpp
+    ShadowFailureTest.cpp ShadowPassTest.cpp WebPathsTest.cpp ObjQuirksMatchTest.cpp FrameTest.cpp OutlineTest.cpp
     ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
     TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp
     ModelFileMatchTest.cpp ModelFileErrorsTest.cpp
