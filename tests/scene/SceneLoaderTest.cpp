@@ -308,7 +308,9 @@ TEST(SceneLoader, DocumentationExamplesLoad) {
             inBlock = false;
             if (block.rfind("{", 0) == 0 && block.find("\"objects\"") != std::string::npos) {
                 ++scenes;
-                EXPECT_NO_THROW(parseScene(block, "doc example", ".")) << block;
+                // Beside the glTF test models, where the model-alone example's cube.glb is.
+                EXPECT_NO_THROW(parseScene(block, "doc example", SHADELAB_GLTF_MODELS_DIR))
+                    << block;
             }
         } else if (inBlock) {
             block += line + "\n";
