@@ -14,10 +14,15 @@ constexpr float minPlausibleFovYDegrees = 5.0f;
 
 std::vector<std::string> sceneWarnings(const scene::Scene& scene) {
     std::vector<std::string> warnings = scene.loadWarnings;
-    const std::string where =
-        scene.sourceFile ? scene.sourceFile->string() : "built-in scene " + scene.name;
+    const std::string where = scene.sourceFile   ? scene.sourceFile->string()
+                              : scene.madeSource ? scene.madeSource->model.string()
+                                                 : "built-in scene " + scene.name;
     for (const std::string& warning : scene.meshWarnings) {
-        warnings.push_back(where + ": " + warning);
+        // A model opened alone is the scene: "MODEL: ...", not "MODEL: mesh file MODEL: ...".
+        const std::string named = "mesh file ";
+        warnings.push_back(scene.madeSource && warning.rfind(named, 0) == 0
+                               ? warning.substr(named.size())
+                               : where + ": " + warning);
     }
     const float fovY = scene.camera.desc().fovYDegrees;
     if (fovY < minPlausibleFovYDegrees) {
