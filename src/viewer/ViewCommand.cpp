@@ -26,6 +26,7 @@ const char* const viewHelp =
     "usage: shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T]\n"
     "                     [--preset] [--exposure EV] [--tonemap T] [--samples N] [--budget MS]\n"
     "                     [--save F.json] [--save-scene S.json] [--file-lights]\n"
+    "                     [--frame-log FILE]\n"
     "                     [--frames N --screenshot OUT.png] [--input FILE] [--shaders DIR] "
     "[--panel]\n"
     "\n"
@@ -50,6 +51,8 @@ const char* const viewHelp =
     "                     then draw at half resolution; default 33, 0 none (--frames: none)\n"
     "  --save FILE.json   where Ctrl+S saves the scene; default <scene name>-view.json\n"
     "  --save-scene S.json  write the scene as opened to S.json first (and Ctrl+S there too)\n"
+    "  --frame-log FILE   when the viewer closes, each frame's milliseconds and how it was\n"
+    "                     drawn (moving or at rest, budget step, samples), with medians\n"
     "\n"
     "Needs a display; without one, `shadelab render` makes the same picture headless.\n"
     "\n"
@@ -93,6 +96,7 @@ int viewCommand(const std::vector<std::string>& args) {
                                                        {"--budget", ""},
                                                        {"--save", ""},
                                                        {"--save-scene", ""},
+                                                       {"--frame-log", ""},
                                                        {"--panel", "", false}}),
                                 1);
     if (parsed.wantsHelp()) {
@@ -148,6 +152,14 @@ int viewCommand(const std::vector<std::string>& args) {
     const std::optional<std::filesystem::path> saveScene = cli::parseSaveScene(parsed, "view");
     if (saveScene && !options.saveScene) {
         options.saveScene = *saveScene;
+    }
+    if (const auto text = parsed.value("--frame-log")) {
+        if (std::filesystem::is_directory(*text)) {
+            throw cli::UsageError(
+                "view: --frame-log '" + *text +
+                "' is a directory; give a file name, e.g. --frame-log frames.txt");
+        }
+        options.frameLog = *text;
     }
     cli::SceneRequest request = cli::parseSceneRequest(parsed);
     if (saveScene) {
