@@ -46,8 +46,7 @@ void OverlayPass::drawOutline(const std::shared_ptr<const geometry::MeshData>& m
     const glm::mat4 modelViewProjection = viewProjection * model;
     // The silhouette, into the stencil only; hidden parts too, so the outline is whole.
     gl::RenderState mark;
-    mark.depthTest = false;
-    mark.depthWrite = false;
+    mark.depthTest = false; // (which writes no depth either)
     mark.colorWrite = false;
     mark.stencil = gl::Stencil::Mark;
     Pass pass(drawnPicture, {.color = std::nullopt, .depth = false, .stencil = true}, mark);
@@ -69,6 +68,9 @@ void OverlayPass::drawOutline(const std::shared_ptr<const geometry::MeshData>& m
                          glm::translate(glm::mat4(1.0f), shift) * modelViewProjection);
         drawn.draw();
     }
+    // Whoever comes next may clear before its pass applies its state (the pick pass's
+    // framebuffer clears on binding), so nothing masked is left behind.
+    pass.setState(gl::RenderState{});
 }
 
 void OverlayPass::drawPolyline(const std::vector<glm::vec3>& points,

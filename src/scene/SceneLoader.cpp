@@ -217,9 +217,13 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
 // A file not named .json is read as a scene only when it starts like one ('{' after any
 // blank space), so a model in another format (an .fbx, an .stl) is named as such.
 bool looksLikeJson(const std::filesystem::path& path) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) {
+        return true; // a device, a FIFO: never read here; the loader refuses it in its words
+    }
     std::ifstream in(path, std::ios::binary);
     char c = 0;
-    while (in.get(c)) {
+    for (int read = 0; read < 4096 && in.get(c); ++read) {
         if (c != ' ' && c != '\t' && c != '\r' && c != '\n') {
             return c == '{';
         }
