@@ -56,18 +56,19 @@ static void checkSamples(int samples) {
     }
 }
 
-Framebuffer::Framebuffer(int width, int height, int samples)
+Framebuffer::Framebuffer(int width, int height, int samples, bool stencil)
     : framebuffer_(genFramebuffer()), width_(width), height_(height), samples_(samples) {
     checkImageSize(width, height);
     checkSamples(samples);
     color_ = Handle<detail::deleteRenderbuffer>(makeRenderbuffer(GL_RGBA8, width, height, samples));
-    // 24-bit depth with a stencil beside it, for the viewer's outline (render/OverlayPass).
-    depth_ = Handle<detail::deleteRenderbuffer>(
-        makeRenderbuffer(GL_DEPTH24_STENCIL8, width, height, samples));
+    // 24-bit depth, with a stencil beside it where asked (the viewer's outline).
+    depth_ = Handle<detail::deleteRenderbuffer>(makeRenderbuffer(
+        stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT24, width, height, samples));
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              depth_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER,
+                              stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                              GL_RENDERBUFFER, depth_.id());
     checkComplete(width, height);
     if (samples > 1) {
         resolveFramebuffer_ = Handle<detail::deleteFramebuffer>(genFramebuffer());

@@ -23,8 +23,10 @@ std::vector<std::uint8_t> readRgbaTopDown(GLuint framebuffer, int width, int hei
 class Framebuffer {
 public:
     // Throws when the size or the sample count is over the GL limits, or the driver cannot
-    // complete it.
-    Framebuffer(int width, int height, int samples = 1);
+    // complete it. `stencil`: a stencil beside the depth, for the viewer's selection outline
+    // (render/OverlayPass.h); only there, since on llvmpipe a packed depth-stencil buffer
+    // costs every frame about 6 % (docs/performance.md).
+    Framebuffer(int width, int height, int samples = 1, bool stencil = false);
 
     void bind() const;
     int width() const { return width_; }

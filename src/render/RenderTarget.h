@@ -21,9 +21,10 @@ public:
 class FramebufferTarget final : public RenderTarget {
 public:
     // Throws std::invalid_argument for a size or sample count over the GL limit. samples > 1
-    // is MSAA, for figures; what is compared with the CPU reference keeps 1.
-    FramebufferTarget(int width, int height, int samples = 1)
-        : framebuffer_(width, height, samples) {}
+    // is MSAA, for figures; what is compared with the CPU reference keeps 1. `stencil` for the
+    // viewer's selection outline (gl::Framebuffer).
+    FramebufferTarget(int width, int height, int samples = 1, bool stencil = false)
+        : framebuffer_(width, height, samples, stencil) {}
     int width() const override { return framebuffer_.width(); }
     int height() const override { return framebuffer_.height(); }
     void bind() override { framebuffer_.bind(); }

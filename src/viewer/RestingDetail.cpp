@@ -64,7 +64,8 @@ void RestingDetail::render(render::Renderer& renderer, const scene::Scene& scene
                   height = std::max(1, window.height() / 2);
         if (!reduced_ || reduced_->width() != width || reduced_->height() != height) {
             reduced_.reset();
-            reduced_ = std::make_unique<render::FramebufferTarget>(width, height);
+            // A stencil for the selection's outline (render/OverlayPass.h), as the window has.
+            reduced_ = std::make_unique<render::FramebufferTarget>(width, height, 1, true);
         }
         target = reduced_.get();
     } else if (drewOffscreen_) {
@@ -72,7 +73,7 @@ void RestingDetail::render(render::Renderer& renderer, const scene::Scene& scene
             offscreen_->height() != window.height()) {
             offscreen_.reset(); // the old buffers go before the new ones are allocated
             offscreen_ = std::make_unique<render::FramebufferTarget>(
-                window.width(), window.height(), restingSamples_);
+                window.width(), window.height(), restingSamples_, true);
         }
         target = offscreen_.get();
     }

@@ -26,7 +26,7 @@ TEST(Outline, ABandJustOutsideTheSilhouetteAndNothingOverTheObject) {
                           "outline.json", ".");
     const int width = 128, height = 96;
     render::Renderer renderer;
-    render::FramebufferTarget target(width, height);
+    render::FramebufferTarget target(width, height, 1, true); // the viewer's outline needs one
     renderer.render(scene, target, 0.0);
     const io::Image plain = target.readBack();
     render::OverlayPass overlay(renderer.meshes());
