@@ -66,7 +66,12 @@ std::set<std::string> topLevelNames(const std::string& shader) {
     }
     static const std::regex constant(R"(\bconst\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+))");
     static const std::regex structure(R"(\bstruct\s+(\w+))");
-    for (const std::regex* r : {&constant, &structure}) {
+    // A global that is not const, as BRDF Explorer's g_schlick.brdf declares its PI: a type at
+    // the start of a declaration, then a name that no '(' follows.
+    static const std::regex variable(
+        R"((?:^|[;}\n])\s*(?:(?:highp|mediump|lowp)\s+)?(?:float|int|uint|bool|[biu]?vec[234]|)"
+        R"(mat[234](?:x[234])?)\s+(\w+)\s*(?:=|;|\[|,))");
+    for (const std::regex* r : {&constant, &structure, &variable}) {
         for (auto it = std::sregex_iterator(outside.begin(), outside.end(), *r);
              it != std::sregex_iterator(); ++it) {
             names.insert((*it)[1].str());

@@ -57,6 +57,16 @@ TEST_F(ModelFileInlined, TheFilesOwnNamesAreRenamedAndNothingElse) {
         << renamed;
 }
 
+// A global that is not const is the file's own name too (BRDF Explorer's g_schlick.brdf has
+// `float PI = ...;`, which met the page's own PI); a function's parameters and locals are not.
+TEST_F(ModelFileInlined, AGlobalThatIsNotConstIsRenamedToo) {
+    const std::string shader = "float PI = 3.14;\nvec3 tint[2];\nhighp float scale, other;\n"
+                               "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) {\n"
+                               "    float local = PI; return vec3(local * scale);\n}\n";
+    EXPECT_EQ(render::topLevelNames(shader),
+              (std::set<std::string>{"BRDF", "PI", "scale", "tint"}));
+}
+
 TEST_F(ModelFileInlined, DrawsTheSamePixelsAsAUnitOfItsOwn) {
     // lambert.brdf defines its own PI (models.glsl has one), phong.brdf its own reflect().
     for (const char* name : {"lambert.brdf", "phong.brdf", "blinn.brdf"}) {
