@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
+#include "app/GradeBatch.h"
 #include "app/GradeValues.h"
 #include "app/Progress.h"
 #include "cli/Arguments.h"
-#include "app/GradeBatch.h"
 #include "grade/GradeCandidate.h"
 #include "grade/GradeFile.h"
 #include "io/PngFile.h"

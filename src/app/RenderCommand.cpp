@@ -69,21 +69,19 @@ static void checkPngName(const std::string& output) {
 }
 
 int renderCommand(const Args& args) {
-    const cli::Arguments parsed(
-        "render", args,
-        cli::withSceneOptions({{"--output", "-o"},
-                               {"--samples", ""},
-                               {"--timings", "", false},
-                               {"--save-scene", ""}}),
-        1);
+    const cli::Arguments parsed("render", args,
+                                cli::withSceneOptions({{"--output", "-o"},
+                                                       {"--samples", ""},
+                                                       {"--timings", "", false},
+                                                       {"--save-scene", ""}}),
+                                1);
     if (parsed.wantsHelp()) {
         std::fputs(renderHelp, stdout);
         return 0;
     }
     // 1 sample by default: these are the pixels the reference tests hold to the CPU renderer.
     const int samples = cli::parseSamples(parsed.value("--samples"), 1);
-    const std::optional<std::filesystem::path> saveScene =
-        cli::parseSaveScene(parsed, "render");
+    const std::optional<std::filesystem::path> saveScene = cli::parseSaveScene(parsed, "render");
     cli::SceneRequest request = cli::parseSceneRequest(parsed);
     // The scene's name is untrusted text; the default file name keeps only safe characters.
     const std::string output =

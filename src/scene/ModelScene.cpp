@@ -26,7 +26,9 @@ std::string lowerExtension(const std::filesystem::path& path) {
     return extension;
 }
 
-ordered_json vec(const glm::dvec3& v) { return ordered_json::array({v.x, v.y, v.z}); }
+ordered_json vec(const glm::dvec3& v) {
+    return ordered_json::array({v.x, v.y, v.z});
+}
 
 ordered_json directional(const glm::dvec3& direction, double color) {
     return {{"type", "directional"}, {"direction", vec(direction)}, {"color", color}};
@@ -44,7 +46,7 @@ ordered_json defaultScene(const std::filesystem::path& model, const ModelSceneOp
     ordered_json lights = ordered_json::array();
     if (withLights) {
         // Directions are the way the light travels; the camera looks along -(1, 1, 2).
-        lights.push_back(directional({1, -3, -3}, 0.9));   // key: above, left of the camera
+        lights.push_back(directional({1, -3, -3}, 0.9));     // key: above, left of the camera
         lights.push_back(directional({-3, -0.5, -1}, 0.35)); // fill: right, low
         lights.push_back(directional({1, -2, 2}, 0.6));      // rim: behind, above
     }
@@ -129,8 +131,7 @@ Framing frameBounds(const glm::dvec3& low, const glm::dvec3& high) {
     const double fovY = 40.0;
     const double distance = 1.1 * radius / std::sin(fovY / 2.0 * std::acos(-1.0) / 180.0);
     const glm::dvec3 direction = glm::normalize(glm::dvec3(1.0, 1.0, 2.0));
-    return {centre + distance * direction, centre, fovY, 0.01 * distance,
-            distance + 4.0 * radius};
+    return {centre + distance * direction, centre, fovY, 0.01 * distance, distance + 4.0 * radius};
 }
 
 Scene loadModelScene(const std::filesystem::path& model, const ModelSceneOptions& options) {

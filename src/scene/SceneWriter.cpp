@@ -253,8 +253,8 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     const std::filesystem::path base =
         scene.madeSource   ? std::filesystem::absolute(scene.madeSource->folder)
         : scene.sourceFile ? std::filesystem::absolute(*scene.sourceFile).parent_path()
-        : builtinFolder  ? std::filesystem::absolute(*builtinFolder)
-                         : std::filesystem::current_path();
+        : builtinFolder    ? std::filesystem::absolute(*builtinFolder)
+                           : std::filesystem::current_path();
     root["format"] = 1;
     // A saved scene is named after its file, so `render` of it writes its own picture and not
     // over the picture of the scene it came from.

@@ -3,6 +3,8 @@
 
 namespace shadelab::viewer {
 
-std::filesystem::path sourceShaderDirectory() { return SHADELAB_SOURCE_SHADER_DIR; }
+std::filesystem::path sourceShaderDirectory() {
+    return SHADELAB_SOURCE_SHADER_DIR;
+}
 
 } // namespace shadelab::viewer

@@ -46,8 +46,8 @@ std::string documentedDefault(const std::filesystem::path& model, const double l
   "colorSpace": "srgb", "ambient": 0.15,
   "camera": {"eye": )" +
            vec(c[0] + d, c[1] + d, c[2] + 2 * d) + R"(, "target": )" + vec(c[0], c[1], c[2]) +
-           R"(, "up": [0, 1, 0], "fovY": 40, "near": )" + number(0.01 * distance) +
-           R"(, "far": )" + number(distance + 4 * r) + R"(},
+           R"(, "up": [0, 1, 0], "fovY": 40, "near": )" + number(0.01 * distance) + R"(, "far": )" +
+           number(distance + 4 * r) + R"(},
   "lights": [{"type": "directional", "direction": [1, -3, -3], "color": 0.9},
              {"type": "directional", "direction": [-3, -0.5, -1], "color": 0.35},
              {"type": "directional", "direction": [1, -2, 2], "color": 0.6}],
@@ -84,8 +84,8 @@ TEST(ModelAlone, AGlbAndAnObjAloneDrawTheDocumentedDefaultScene) {
         EXPECT_EQ(alone.bytes(), byHand.bytes()) << c.model;
         // Not an empty picture: the model covers a good part of the frame.
         int covered = 0;
-        const io::Image background = renderOf(sandbox, {c.model.string(), "--model", "constant",
-                                                        "--set", "rd=0"}, "dark.png");
+        const io::Image background = renderOf(
+            sandbox, {c.model.string(), "--model", "constant", "--set", "rd=0"}, "dark.png");
         for (std::size_t i = 0; i + 3 < background.bytes().size(); i += 4) {
             covered += background.bytes()[i] < 10 ? 1 : 0; // black model on the blue-grey
         }
@@ -147,8 +147,8 @@ TEST(ModelAlone, SaveSceneWritesAnEditableSceneOfTheSamePicture) {
 TEST(ModelAlone, FileLightsUseTheModelsLightsInsteadOfTheDefaultOnes) {
     Sandbox sandbox;
     const std::filesystem::path model = data / "gltf-models/lights.gltf";
-    const RunResult r = sandbox.run({"render", model.string(), "--file-lights", "--size",
-                                     "64x48", "--save-scene", "lit.json", "-o", "lit.png"});
+    const RunResult r = sandbox.run({"render", model.string(), "--file-lights", "--size", "64x48",
+                                     "--save-scene", "lit.json", "-o", "lit.png"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string saved = sandbox.read("lit.json");
     EXPECT_NE(saved.find(R"("useFileLights": true)"), std::string::npos) << saved;

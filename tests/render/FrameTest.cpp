@@ -88,7 +88,7 @@ TEST(Frame, ThePickPassAndTheOverlayDrawTheRenderersMeshes) {
     target.bind();
     const scene::Frame& frame = renderer.lastFrame();
     overlay.drawOutline(scene.objects[2].mesh, frame.camera.projection * frame.camera.view,
-                          frame.world[2], {1.0f, 0.5f, 0.1f});
+                        frame.world[2], {1.0f, 0.5f, 0.1f});
     EXPECT_EQ(renderer.meshes()->size(), meshes) << "the outline uploads no mesh of its own";
 }
 
