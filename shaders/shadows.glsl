@@ -15,11 +15,9 @@
 layout(std140) uniform Shadows {
     mat4 uShadowMatrix[MAX_SHADOW_LAYERS];
     ivec4 uShadowOfLight[MAX_LIGHTS];          // x: the light's slot, -1 when it casts none
-    ivec4 uShadowSlot[MAX_SHADOW_LIGHTS];      // x: light index, y: first layer, z: layers
-    vec4 uShadowBias[MAX_SHADOW_LIGHTS];       // x: normal offset (texels), y: texel size,
-                                               // z: 1 when y is per unit distance
+    vec4 uShadowBias[MAX_SHADOW_LIGHTS];       // x: normal offset (texels), y: texel size
+                                               // (per unit distance for a perspective map)
     vec4 uShadowLightPosition[MAX_SHADOW_LIGHTS]; // xyz: the place, or towards a sun
-    ivec4 uShadowSettings;                     // x: slots in use, y: 1 for PCF
     vec4 uShadowFilter;                        // x: PCF radius (texels), y: 1 / map size
 };
 uniform sampler2DArrayShadow uShadowMaps;

@@ -14,16 +14,12 @@ ShadowsBlock packShadows(const std::vector<ShadowSlot>& slots, const scene::Shad
             block.matrix[static_cast<std::size_t>(slot.firstLayer) + v] = slot.views[v].matrix;
         }
         block.ofLight[static_cast<std::size_t>(slot.light)].x = static_cast<int>(s);
-        block.slot[s] = {slot.light, slot.firstLayer, static_cast<int>(slot.views.size()), 0};
         const ShadowView& first = slot.views.front();
-        block.bias[s] = {slot.normalOffsetTexels, first.texelWorld, first.perspective ? 1.0f : 0.0f,
-                         0.0f};
+        block.bias[s] = {slot.normalOffsetTexels, first.texelWorld, 0.0f, 0.0f};
         block.lightPosition[s] = slot.type == scene::LightType::Directional
                                      ? glm::vec4(-glm::normalize(slot.direction), 0.0f)
                                      : glm::vec4(slot.position, 1.0f);
     }
-    block.settings = {static_cast<int>(std::min(slots.size(), maxShadowLights)),
-                      maps.filter == scene::ShadowFilter::Pcf ? 1 : 0, 0, 0};
     block.filter = {maps.radius, 1.0f / static_cast<float>(maps.size), 0.0f, 0.0f};
     return block;
 }

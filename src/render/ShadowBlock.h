@@ -21,18 +21,17 @@ inline constexpr std::size_t maxShadowLayers = 6 * maxShadowLights;    // MAX_SH
 inline constexpr int shadowTextureUnit = 5;
 
 struct ShadowsBlock {
-    glm::mat4 matrix[maxShadowLayers];        // world -> a layer's clip space
-    glm::ivec4 ofLight[maxShaderLights];      // x: the light's shadow slot, -1 for none
-    glm::ivec4 slot[maxShadowLights];         // x: light index, y: first layer, z: layers (1 or 6)
-    glm::vec4 bias[maxShadowLights];          // x: normal offset in texels, y: texel size, z: 1 if
-                                              // perspective (y is then per unit distance)
+    glm::mat4 matrix[maxShadowLayers];   // world -> a layer's clip space
+    glm::ivec4 ofLight[maxShaderLights]; // x: the light's shadow slot, -1 for none
+    // x: normal offset in texels, y: texel size (per unit distance for a perspective map).
+    // The slots' count, kinds and layers are compiled in (render/ShadowLayout.h).
+    glm::vec4 bias[maxShadowLights];
     glm::vec4 lightPosition[maxShadowLights]; // xyz: a positional light's place, or the unit
                                               // vector towards a directional one
-    glm::ivec4 settings{0};                   // x: slots, y: 1 for PCF, 0 for hard
     glm::vec4 filter{0.0f};                   // x: PCF radius in texels, y: 1 / map size
 };
 static_assert(sizeof(ShadowsBlock) ==
-              64 * maxShadowLayers + 16 * maxShaderLights + 3 * 16 * maxShadowLights + 32);
+              64 * maxShadowLayers + 16 * maxShaderLights + 2 * 16 * maxShadowLights + 16);
 
 // One shadow-casting light as the maps hold it.
 struct ShadowSlot {
