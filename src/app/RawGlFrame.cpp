@@ -64,7 +64,7 @@ RawGlFrame::RawGlFrame(const scene::Scene& scene, int width, int height)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s.depth);
 
     // The identical shader: the engine's composed GLSL for the first object's model/shading.
-    const lighting::Material& first = scene.objects.at(0).material;
+    const lighting::Material& first = scene.materialOf(0);
     const auto sources = render::embeddedShaderSources();
     s.program = glCreateProgram();
     std::vector<GLuint> shaders;
@@ -133,7 +133,7 @@ RawGlFrame::RawGlFrame(const scene::Scene& scene, int width, int height)
         d.count = static_cast<GLsizei>(object.mesh->indices.size());
         d.model = object.transform.matrix(0.0);
         d.normalMatrix = scene::normalMatrix(d.model);
-        d.material = object.material;
+        d.material = scene.materialOf(object);
         s.draws.push_back(d);
     }
 }

@@ -106,9 +106,10 @@ int renderCommand(const Args& args) {
     // Every program the scene needs, linked before the frame, so compile and draw time apart.
     for (const scene::Object& object : request.scene.objects) {
         if (object.mesh) {
-            renderer.programs().get(object.material.model, object.material.shading,
+            const scene::SurfaceMaterial& surface = request.scene.surfaceOf(object);
+            renderer.programs().get(surface.params.model, surface.params.shading,
                                     render::shaderVariantOf(renderer.teachingMistakes(),
-                                                            static_cast<bool>(object.texture)));
+                                                            static_cast<bool>(surface.texture)));
         }
     }
     glFinish();

@@ -107,16 +107,18 @@ void applySetOptions(const std::vector<std::string>& sets, scene::Scene& scene) 
         const SetOption set = parseSet(text);
         bool used = false;
         std::vector<std::string> names;
-        for (scene::Object& object : scene.objects) {
-            used = setOn(object.material, set) || used;
-            if (object.material.file) {
-                for (const lighting::ModelParameter& p : object.material.file->parameters) {
+        // Every material the scene holds once, named or an object's own.
+        for (const scene::MaterialId id : scene.materialsHeld()) {
+            lighting::Material m = scene.materials[id].params;
+            if (setOn(m, set)) {
+                scene.materials.edit(id).params = m;
+                used = true;
+            }
+            if (m.file) {
+                for (const lighting::ModelParameter& p : m.file->parameters) {
                     names.push_back(p.name);
                 }
             }
-        }
-        for (auto& [name, material] : scene.materials) {
-            used = setOn(material.params, set) || used;
         }
         if (!used) {
             throw UsageError("--set " + text + ": no material of the scene has a parameter '" +

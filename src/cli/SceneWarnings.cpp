@@ -36,7 +36,7 @@ std::vector<std::string> sceneWarnings(const scene::Scene& scene) {
     }
     bool everyModelLit = !scene.objects.empty();
     for (const scene::Object& object : scene.objects) {
-        everyModelLit = everyModelLit && lighting::model(object.material.model).usesLights;
+        everyModelLit = everyModelLit && lighting::model(scene.materialOf(object).model).usesLights;
     }
     if (scene.lights.lights().empty() && everyModelLit) {
         warnings.push_back(where +
@@ -47,7 +47,7 @@ std::vector<std::string> sceneWarnings(const scene::Scene& scene) {
     // The environment light has a rule for each built-in model only (docs/model-files.md).
     std::set<std::string> leftOut;
     for (const scene::Object& object : scene.objects) {
-        const auto& file = object.material.file;
+        const auto& file = scene.materialOf(object).file;
         if (scene.environmentLight && object.mesh && file &&
             leftOut.insert(file->fileName).second) {
             warnings.push_back(where + ": the environment light leaves the model of " +

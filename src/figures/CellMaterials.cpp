@@ -6,22 +6,17 @@
 namespace shadelab::figures {
 
 CellMaterials::CellMaterials(const scene::Scene& scene)
-    : named_(scene.materials), ambient_(scene.lights.ambient()) {
-    for (const scene::Object& object : scene.objects) {
-        objects_.push_back(object.material);
-    }
-}
+    : materials_(scene.materials), objects_(scene.objects.size()),
+      ambient_(scene.lights.ambient()) {}
 
 void CellMaterials::prepare(scene::Scene& scene, lighting::ModelId model, lighting::Shading shading,
                             const MaterialRecipe& recipe,
                             const std::shared_ptr<const lighting::ModelFile>& file) const {
-    if (scene.objects.size() != objects_.size()) {
+    if (scene.objects.size() != objects_) {
         throw std::logic_error("CellMaterials: the scene's objects changed since it was made");
     }
-    for (std::size_t i = 0; i < objects_.size(); ++i) {
-        scene.objects[i].material = objects_[i];
-    }
-    scene.materials = named_;
+    // The table as the scene was made, every entry and so every object's material at once.
+    scene.materials = materials_;
     scene.overrideModel(model);
     if (file) {
         scene.overrideModelFile(file);
@@ -33,12 +28,7 @@ void CellMaterials::prepare(scene::Scene& scene, lighting::ModelId model, lighti
         scene.lights.setAmbient(ambient_);
     }
     if (recipe.edit) {
-        for (scene::Object& object : scene.objects) {
-            recipe.edit(object.material);
-        }
-        for (auto& [name, material] : scene.materials) {
-            recipe.edit(material.params);
-        }
+        scene.changeEveryMaterial(recipe.edit);
     }
 }
 

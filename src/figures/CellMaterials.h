@@ -35,8 +35,8 @@ public:
                  const std::shared_ptr<const lighting::ModelFile>& file = nullptr) const;
 
 private:
-    std::vector<lighting::Material> objects_;
-    std::map<std::string, scene::SurfaceMaterial> named_;
+    scene::MaterialTable materials_;
+    std::size_t objects_; // the scene's count, which prepare() checks
     glm::vec3 ambient_;
 };
 

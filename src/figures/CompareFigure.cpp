@@ -94,13 +94,13 @@ io::Image renderCompareFigure(scene::Scene& scene, const CompareRequest& request
             std::string caption = modelLabel(request, modelIndex) + " \u00b7 " +
                                   std::string(lighting::shadingName(s));
             if (request.parameterLabels && !scene.objects.empty() && !file) {
-                caption = describeKeyParameters(id, scene.objects.front().material);
+                caption = describeKeyParameters(id, scene.materialOf(0));
                 if (lighting::model(id).preset.ambient && request.materials.preset) {
                     caption += (caption.empty() ? "" : ", ") + std::string("Ia ") +
                                describeColour(scene.lights.ambient());
                 }
                 if (caption.empty()) {
-                    caption = "rd " + describeColour(scene.objects.front().material.rd);
+                    caption = "rd " + describeColour(scene.materialOf(0).rd);
                 }
             }
             labels.captions.push_back(caption);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "figures/PitfallScenes.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::figures {
 namespace {
@@ -42,7 +43,7 @@ PitfallFigure renderFilterPitfall(render::Renderer& renderer, const Font& font,
         // pixels, at the horizon hundreds of texels fall into one, which is where filters part.
         scene::Scene scene = pitfallScene("grazing-checker");
         scene.name = figure.slug;
-        scene.objects.at(0).texture.sampling = panel.sampling;
+        scene::ownSurface(scene, 0).texture.sampling = panel.sampling;
         figure.panels.push_back(
             {panel.role, panel.label,
              render::renderOffscreen(renderer, scene, panelSize, 0.0, samples)});

@@ -9,6 +9,7 @@
 #include "figures/ContactSheet.h"
 #include "figures/FilterPitfall.h"
 #include "figures/PitfallScenes.h"
+#include "scene/SceneEdits.h"
 #include "figures/Raster.h"
 #include "figures/ShadowPitfalls.h"
 #include "lighting/Registry.h"
@@ -69,7 +70,7 @@ private:
 // (g)'s panels: the highlight scene's sphere with this model and exponent.
 std::function<void(scene::Scene&)> highlightOf(const char* model, float h) {
     return [model, h](scene::Scene& scene) {
-        lighting::Material& material = scene.objects.front().material;
+        lighting::Material& material = scene::ownSurface(scene, 0).params;
         material.model = *lighting::findModel(model);
         material.h = h;
     };

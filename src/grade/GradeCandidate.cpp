@@ -43,18 +43,16 @@ Candidate loadCandidate(const std::string& file, const GradeRequest& request) {
             throw std::runtime_error(file + ": no built-in model of that name");
         }
         return {[id = *id](scene::Scene& scene) {
-            for (scene::Object& object : scene.objects) {
-                object.material.model = id;
-            }
+            scene.changeEveryMaterial([id](lighting::Material& m) { m.model = id; });
         }};
     }
     const std::shared_ptr<const lighting::ModelFile> model = lighting::loadModelFile(file, file);
     return {[model, against = request.against](scene::Scene& scene) {
-        for (scene::Object& object : scene.objects) {
-            const lighting::Material shared = object.material;
-            lighting::useModelFile(object.material, model);
-            shareValues(object.material, shared, against);
-        }
+        scene.changeEveryMaterial([&](lighting::Material& m) {
+            const lighting::Material shared = m;
+            lighting::useModelFile(m, model);
+            shareValues(m, shared, against);
+        });
     }};
 }
 

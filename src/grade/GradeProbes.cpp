@@ -69,13 +69,13 @@ scene::Scene probeScene(const Probe& probe, const lighting::Material& values,
                         lighting::Shading shading) {
     scene::Scene scene = scene::parseScene(probe.json, std::string(probe.name), ".");
     scene.name = probe.name;
-    for (scene::Object& object : scene.objects) {
-        object.material = values;
-        object.material.shading = shading;
+    scene.changeEveryMaterial([&](lighting::Material& m) {
+        m = values;
+        m.shading = shading;
         if (probe.fixedH > 0.0f) {
-            object.material.h = probe.fixedH;
+            m.h = probe.fixedH;
         }
-    }
+    });
     return scene;
 }
 

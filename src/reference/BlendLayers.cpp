@@ -41,17 +41,17 @@ std::uint64_t addLayer(std::uint64_t key, std::size_t object) {
 
 } // namespace
 
-double surfaceAlpha(const scene::Object& object, const glm::dvec2& uv) {
-    double a = object.material.opacity;
-    if (object.texture) {
-        a *= sampleAlpha(object.texture.texture->image, uv, object.texture.sampling);
+double surfaceAlpha(const scene::SurfaceMaterial& surface, const glm::dvec2& uv) {
+    double a = surface.params.opacity;
+    if (surface.texture) {
+        a *= sampleAlpha(surface.texture.texture->image, uv, surface.texture.sampling);
     }
     return std::clamp(a, 0.0, 1.0);
 }
 
-bool isCutOut(const scene::Object& object, const glm::dvec2& uv) {
-    return object.material.alphaMode == lighting::AlphaMode::Mask &&
-           surfaceAlpha(object, uv) < static_cast<double>(object.material.alphaCutoff);
+bool isCutOut(const scene::SurfaceMaterial& surface, const glm::dvec2& uv) {
+    return surface.params.alphaMode == lighting::AlphaMode::Mask &&
+           surfaceAlpha(surface, uv) < static_cast<double>(surface.params.alphaCutoff);
 }
 
 glm::dvec3 shownColor(const ShadedPixel& shaded, bool srgb) {
@@ -71,6 +71,7 @@ void blendLayers(const BlendFrame& frame, ReferenceImage& out) {
     out.layerKeys.assign(out.objectIds.size(), 0);
     for (const std::size_t o : scene::blendOrder(frame.scene, frame.models, frame.view)) {
         const scene::Object& object = frame.scene.objects[o];
+        const scene::SurfaceMaterial& surface = frame.scene.surfaceOf(object);
         const glm::mat4& model = frame.models[o];
         const bool mirrored = glm::determinant(glm::mat3(model)) < 0.0f;
         const auto& verts = frame.worldVertices[o];
@@ -100,12 +101,12 @@ void blendLayers(const BlendFrame& frame, ReferenceImage& out) {
                     }
                     const glm::dvec2 uv = f.barycentric[0] * v[0]->uv +
                                           f.barycentric[1] * v[1]->uv + f.barycentric[2] * v[2]->uv;
-                    const ShadedPixel shaded = shadePixel(frame.ctx, object, v, f.barycentric);
+                    const ShadedPixel shaded = shadePixel(frame.ctx, surface, v, f.barycentric);
                     const int x = static_cast<int>(f.pixel % static_cast<std::size_t>(width));
                     const int y = static_cast<int>(f.pixel / static_cast<std::size_t>(width));
                     out.image.set(x, y,
                                   over(out.image.at(x, y), shownColor(shaded, frame.srgb),
-                                       surfaceAlpha(object, uv), transmittance(object.material)));
+                                       surfaceAlpha(surface, uv), transmittance(surface.params)));
                     out.objectIds[f.pixel] = static_cast<int>(o);
                     out.layerKeys[f.pixel] = addLayer(out.layerKeys[f.pixel], o);
                 };

@@ -29,9 +29,9 @@
 namespace shadelab::reference {
 
 // The surface's alpha a at uv: opacity times the colour texture's alpha, in [0, 1].
-double surfaceAlpha(const scene::Object& object, const glm::dvec2& uv);
+double surfaceAlpha(const scene::SurfaceMaterial& surface, const glm::dvec2& uv);
 // Whether a mask object is cut out at uv (a < alphaCutoff); false for every other mode.
-bool isCutOut(const scene::Object& object, const glm::dvec2& uv);
+bool isCutOut(const scene::SurfaceMaterial& surface, const glm::dvec2& uv);
 
 // The displayed colour of a shaded pixel: the lit colour clamped, plus emission, clamped, then
 // the output transform (as shaders/surface.frag does before it writes).

@@ -23,16 +23,16 @@ double uvHandedness(const WorldVertex* const v[3], const dvec3& N) {
 
 } // namespace
 
-bool hasLightingMaps(const scene::Object& object) {
-    const scene::SurfaceMaps& m = object.maps;
-    return object.material.shading == lighting::Shading::Phong &&
+bool hasLightingMaps(const scene::SurfaceMaterial& surface) {
+    const scene::SurfaceMaps& m = surface.maps;
+    return surface.params.shading == lighting::Shading::Phong &&
            (m.normal || m.specular || m.roughness || m.occlusion);
 }
 
-MappedPoint applyLightingMaps(const scene::Object& object, const WorldVertex* const v[3],
+MappedPoint applyLightingMaps(const scene::SurfaceMaterial& surface, const WorldVertex* const v[3],
                               const glm::dvec2& uv, const dvec3& N, const dvec3& T) {
-    const scene::SurfaceMaps& maps = object.maps;
-    MappedPoint out{object.material, N, 1.0};
+    const scene::SurfaceMaps& maps = surface.maps;
+    MappedPoint out{surface.params, N, 1.0};
     if (maps.specular) {
         lighting::applySpecularMap(
             out.material, sampleSurface(maps.specular.texture->image, uv, maps.specular.sampling));
@@ -46,8 +46,8 @@ MappedPoint applyLightingMaps(const scene::Object& object, const WorldVertex* co
     }
     if (maps.normal) {
         dvec3 n = sampleData(maps.normal.texture->image, uv, maps.normal.sampling) * 2.0 - 1.0;
-        n.x *= object.material.normalStrength;
-        n.y *= object.material.normalStrength;
+        n.x *= surface.params.normalStrength;
+        n.y *= surface.params.normalStrength;
         // The frame of makeSurfacePoint: T orthogonalised against N, B = cross(N, T).
         const lighting::SurfacePoint frame = lighting::makeSurfacePoint(N, T, N);
         out.N = glm::normalize(frame.T * n.x + uvHandedness(v, N) * frame.B * n.y + N * n.z);
@@ -55,9 +55,9 @@ MappedPoint applyLightingMaps(const scene::Object& object, const WorldVertex* co
     return out;
 }
 
-dvec3 emittedAt(const scene::Object& object, const glm::dvec2& uv) {
-    const dvec3 emissive(object.material.emissive);
-    const scene::SurfaceTexture& map = object.maps.emissive;
+dvec3 emittedAt(const scene::SurfaceMaterial& surface, const glm::dvec2& uv) {
+    const dvec3 emissive(surface.params.emissive);
+    const scene::SurfaceTexture& map = surface.maps.emissive;
     return map ? emissive * sampleSurface(map.texture->image, uv, map.sampling) : emissive;
 }
 

@@ -21,14 +21,14 @@ struct MappedPoint {
 
 // Whether the object's maps change its lighting here: Phong shading with a normal, specular,
 // roughness or occlusion map (Gouraud and flat light with the geometric normal only).
-bool hasLightingMaps(const scene::Object& object);
+bool hasLightingMaps(const scene::SurfaceMaterial& surface);
 
 // The maps applied at uv of triangle v, whose interpolated normal is N and tangent T.
-MappedPoint applyLightingMaps(const scene::Object& object, const WorldVertex* const v[3],
+MappedPoint applyLightingMaps(const scene::SurfaceMaterial& surface, const WorldVertex* const v[3],
                               const glm::dvec2& uv, const glm::dvec3& N, const glm::dvec3& T);
 
 // What the surface emits at uv (the emissive colour, times the emissive map's texel), added
 // to the displayed colour after exposure and the tone curve.
-glm::dvec3 emittedAt(const scene::Object& object, const glm::dvec2& uv);
+glm::dvec3 emittedAt(const scene::SurfaceMaterial& surface, const glm::dvec2& uv);
 
 } // namespace shadelab::reference

@@ -112,7 +112,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         }
         const glm::dmat4 model(models[o]);
         const glm::dmat3 normalMatrix(scene::normalMatrix(models[o]));
-        const glm::dvec2 uvScale(object.texture.uvScale);
+        const glm::dvec2 uvScale(scene.surfaceOf(object).texture.uvScale);
         for (const geometry::Vertex& v : object.mesh->vertices) {
             worldVertices[o].push_back({dvec3(model * glm::dvec4(dvec3(v.position), 1.0)),
                                         glm::normalize(normalMatrix * dvec3(v.normal)),
@@ -128,8 +128,8 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
     bool anyBlended = false;
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const scene::Object& object = scene.objects[o];
-        if (!object.mesh || scene::isBlended(object)) {
-            anyBlended = anyBlended || scene::isBlended(object);
+        if (!object.mesh || scene::isBlended(scene, object)) {
+            anyBlended = anyBlended || scene::isBlended(scene, object);
             continue;
         }
         const glm::mat4& model = models[o];
@@ -141,7 +141,8 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
         }
         const auto& indices = object.mesh->indices;
         const auto& verts = worldVertices[o];
-        const bool masked = object.material.alphaMode == lighting::AlphaMode::Mask;
+        const scene::SurfaceMaterial& surface = scene.surfaceOf(object);
+        const bool masked = surface.params.alphaMode == lighting::AlphaMode::Mask;
         for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
             const auto take = [&](const Fragment& f) {
                 PixelHit& hit = hits[f.pixel];
@@ -153,7 +154,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                     const glm::dvec2 uv = b[0] * verts[indices[i]].uv +
                                           b[1] * verts[indices[i + 1]].uv +
                                           b[2] * verts[indices[i + 2]].uv;
-                    if (isCutOut(object, uv)) {
+                    if (isCutOut(surface, uv)) {
                         return; // discarded: neither colour nor depth is written
                     }
                 }
@@ -201,7 +202,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                                        &verts[indices[hit.triangle + 1]],
                                        &verts[indices[hit.triangle + 2]]};
             const dvec3& b = hit.barycentric;
-            const ShadedPixel shaded = shadePixel(ctx, object, v, b);
+            const ShadedPixel shaded = shadePixel(ctx, scene.surfaceOf(object), v, b);
             out.image.set(x, y, quantise(shownColor(shaded, srgb)));
             out.shadowed[static_cast<std::size_t>(y * width + x)] = shaded.blocked;
             out.objectIds[static_cast<std::size_t>(y * width + x)] = hit.object;
@@ -210,7 +211,7 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
             // clipping and 1/256-pixel snapping favour, which no reference predicts exactly,
             // so it is not compared.
             out.edgeAmbiguous[static_cast<std::size_t>(y * width + x)] =
-                object.material.shading == lighting::Shading::Flat &&
+                scene.materialOf(object).shading == lighting::Shading::Flat &&
                 hit.edgeDistance < flatEdgeMargin;
         }
     }

@@ -185,10 +185,10 @@ std::vector<PlacedLight> placeLights(const scene::Scene& scene,
     return placed;
 }
 
-ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
+ShadedPixel shadePixel(const LightingContext& ctx, const scene::SurfaceMaterial& surface,
                        const WorldVertex* const v[3], const dvec3& b) {
-    const lighting::Material& material = object.material;
-    const bool textured = static_cast<bool>(object.texture);
+    const lighting::Material& material = surface.params;
+    const bool textured = static_cast<bool>(surface.texture);
     const dvec3 P = b[0] * v[0]->position + b[1] * v[1]->position + b[2] * v[2]->position;
     ShadedPixel out;
     if (ctx.shadows) {
@@ -196,7 +196,7 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
     }
     Selection lit{-1, out.blocked};
     const glm::dvec2 uv = b[0] * v[0]->uv + b[1] * v[1]->uv + b[2] * v[2]->uv;
-    out.emitted = emittedAt(object, uv); // every mode: unlit, after the display transform
+    out.emitted = emittedAt(surface, uv); // every mode: unlit, after the display transform
     // docs/lighting.md, "Back faces": where the interpolated normal points away from the eye's
     // side of the triangle's plane, the back is seen, and every normal used is flipped (the
     // fragment stage asks the same of the derivatives of P; flat.geom of the face, below).
@@ -213,9 +213,9 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
             side * (ctx.mistake.unnormalisedNormal ? interpolated : glm::normalize(interpolated));
         const dvec3 T = b[0] * v[0]->tangent + b[1] * v[1]->tangent + b[2] * v[2]->tangent;
         lighting::Material mapped = material;
-        if (hasLightingMaps(object)) {
+        if (hasLightingMaps(surface)) {
             // The maps act per pixel in Phong shading only (docs/lighting.md, "Maps").
-            const MappedPoint point = applyLightingMaps(object, v, uv, N, T);
+            const MappedPoint point = applyLightingMaps(surface, v, uv, N, T);
             mapped = point.material;
             N = point.N;
             lit.occlusion = point.occlusion;
@@ -283,7 +283,7 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
         out.color = affine.S; // with shadows, the untextured parts sum in S
         return out;
     }
-    const dvec3 texel = sampleSurface(object.texture.texture->image, uv, object.texture.sampling);
+    const dvec3 texel = sampleSurface(surface.texture.texture->image, uv, surface.texture.sampling);
     out.color = texel * affine.K + affine.S;
     return out;
 }

@@ -61,7 +61,7 @@ struct ShadedPixel {
 };
 
 // `b` holds the perspective-correct barycentrics of the pixel centre in triangle v.
-ShadedPixel shadePixel(const LightingContext& ctx, const scene::Object& object,
+ShadedPixel shadePixel(const LightingContext& ctx, const scene::SurfaceMaterial& surface,
                        const WorldVertex* const v[3], const glm::dvec3& b);
 
 } // namespace shadelab::reference

@@ -13,8 +13,8 @@
 namespace shadelab::reference {
 namespace {
 
-bool isMasked(const scene::Object& object) {
-    return object.material.alphaMode == lighting::AlphaMode::Mask;
+bool isMasked(const scene::Scene& scene, const scene::Object& object) {
+    return scene.materialOf(object).alphaMode == lighting::AlphaMode::Mask;
 }
 
 // The triangles of the casters that are not masks (`masked` false), or of those that are.
@@ -24,7 +24,7 @@ std::vector<WorldTriangle> casterTriangles(const scene::Scene& scene,
     std::vector<WorldTriangle> triangles;
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         const scene::Object& object = scene.objects[o];
-        if (!object.mesh || !object.castsShadows || isMasked(object) != masked) {
+        if (!object.mesh || !object.castsShadows || isMasked(scene, object) != masked) {
             continue;
         }
         // The same double-precision world positions the reference shades at.
@@ -56,10 +56,11 @@ ShadowRays::ShadowRays(const scene::Scene& scene, const std::vector<glm::mat4>& 
     const std::vector<WorldTriangle> world = casterTriangles(scene, models, true);
     std::size_t next = 0;
     for (const scene::Object& object : scene.objects) {
-        if (!object.mesh || !object.castsShadows || !isMasked(object)) {
+        if (!object.mesh || !object.castsShadows || !isMasked(scene, object)) {
             continue;
         }
-        const glm::dvec2 scale(object.texture.uvScale);
+        const scene::SurfaceMaterial& surface = scene.surfaceOf(object);
+        const glm::dvec2 scale(surface.texture.uvScale);
         const auto& indices = object.mesh->indices;
         const auto& vertices = object.mesh->vertices;
         for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
@@ -67,7 +68,7 @@ ShadowRays::ShadowRays(const scene::Scene& scene, const std::vector<glm::mat4>& 
                                {glm::dvec2(vertices[indices[i]].uv) * scale,
                                 glm::dvec2(vertices[indices[i + 1]].uv) * scale,
                                 glm::dvec2(vertices[indices[i + 2]].uv) * scale},
-                               &object});
+                               &surface});
         }
     }
 }
@@ -78,7 +79,7 @@ bool ShadowRays::maskedHit(const glm::dvec3& P, const glm::dvec3& direction, dou
         double t = 0.0;
         glm::dvec3 b;
         if (intersectTriangle(P, direction, m.world, t, b) && t > tMin && t < tMax &&
-            !isCutOut(*m.object, b[0] * m.uv[0] + b[1] * m.uv[1] + b[2] * m.uv[2])) {
+            !isCutOut(*m.surface, b[0] * m.uv[0] + b[1] * m.uv[1] + b[2] * m.uv[2])) {
             return true;
         }
     }

@@ -34,7 +34,7 @@ private:
     struct MaskedTriangle {
         WorldTriangle world;
         glm::dvec2 uv[3];
-        const scene::Object* object;
+        const scene::SurfaceMaterial* surface;
     };
     bool maskedHit(const glm::dvec3& P, const glm::dvec3& direction, double tMin,
                    double tMax) const;

@@ -8,7 +8,7 @@ add_library(shadelab_render STATIC
     ShaderSources.cpp ShaderComposer.cpp LightingProgram.cpp ProgramLibrary.cpp GpuMesh.cpp
     RenderTarget.cpp Renderer.cpp MeshCache.cpp TextureCache.cpp SurfaceMaps.cpp SkyPass.cpp PickPass.cpp
     UniformBlocks.cpp SharedUniforms.cpp ViewFrustum.cpp Lod.cpp LodMeshes.cpp ClosedMeshes.cpp
-    DrawList.cpp InstanceBuffer.cpp MaterialBlock.cpp ShadowFitting.cpp ShadowBlock.cpp ShadowPass.cpp
+    DrawList.cpp InstanceBuffer.cpp MaterialBlock.cpp MaterialBuffers.cpp ShadowFitting.cpp ShadowBlock.cpp ShadowPass.cpp
     FacedMesh.cpp Transparency.cpp EnvironmentMaps.cpp ModelFileProgram.cpp ModelFileInline.cpp Pass.cpp StageInterface.cpp
     ShadowLayout.cpp)
 shadelab_embed(TARGET shadelab_render OUTPUT EmbeddedShaders.inc

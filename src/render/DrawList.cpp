@@ -1,12 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/DrawList.h"
 
-#include <cstdint>
-
 #include <algorithm>
 #include <tuple>
-
-#include "render/MaterialBlock.h"
 
 namespace shadelab::render {
 
@@ -20,29 +16,9 @@ void sortDrawItems(std::vector<DrawItem>& items) {
     });
 }
 
-bool drawTogether(const DrawItem& a, const DrawItem& b, const std::vector<scene::Object>& objects) {
+bool drawTogether(const DrawItem& a, const DrawItem& b) {
     return a.program == b.program && a.material == b.material && a.texture == b.texture &&
-           a.mesh == b.mesh && a.cullBackFaces == b.cullBackFaces &&
-           objects[a.object].texture.uvScale == objects[b.object].texture.uvScale &&
-           objects[a.object].maps == objects[b.object].maps;
-}
-
-int MaterialIds::of(const lighting::Material& m) {
-    // The bytes the shader would receive, so two materials share an id exactly when they would
-    // draw alike; the table (lighting/Parameters.h) decides what those bytes are.
-    const std::vector<std::byte> block = packMaterial(m);
-    Key key(reinterpret_cast<const char*>(block.data()), block.size());
-    key += static_cast<char>(m.model);
-    key += static_cast<char>(m.shading);
-    if (m.file) {
-        // A model file's values reach the shader as uniforms, beside the block.
-        const auto address = reinterpret_cast<std::uintptr_t>(m.file.get());
-        key.append(reinterpret_cast<const char*>(&address), sizeof address);
-        key.append(reinterpret_cast<const char*>(m.fileValues.data()),
-                   m.fileValues.size() * sizeof(glm::vec3));
-    }
-    const auto [it, added] = ids_.emplace(std::move(key), static_cast<int>(ids_.size()));
-    return it->second;
+           a.mesh == b.mesh && a.cullBackFaces == b.cullBackFaces;
 }
 
 } // namespace shadelab::render

@@ -124,14 +124,14 @@ bool EnvironmentMaps::sameSky(const scene::Sky& sky) const {
            sky_->dome == sky.dome;
 }
 
-std::optional<EnvironmentLobe> EnvironmentMaps::exactLobeOf(const scene::Object& object) {
-    if (!object.mesh || object.maps.roughness) {
+std::optional<EnvironmentLobe> EnvironmentMaps::exactLobeOf(const scene::SurfaceMaterial& surface) {
+    if (surface.maps.roughness) {
         return std::nullopt;
     }
     // The lobe's roughness and distribution depend on the material only, not on the frame.
     const lighting::Frame facing{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}};
     const lighting::EnvironmentLobes lobes =
-        lighting::environmentRule(object.material.model).lobes(object.material, facing);
+        lighting::environmentRule(surface.params.model).lobes(surface.params, facing);
     if (lobes.specular == glm::dvec3(0.0) || lobes.roughness >= exactBelowRoughness) {
         return std::nullopt;
     }

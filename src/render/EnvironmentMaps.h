@@ -58,7 +58,7 @@ public:
 
     // The lobe a material's draws read from a cube of its own, if any: a specular lobe below
     // exactBelowRoughness, and no roughness map (whose m varies over the surface).
-    static std::optional<EnvironmentLobe> exactLobeOf(const scene::Object& object);
+    static std::optional<EnvironmentLobe> exactLobeOf(const scene::SurfaceMaterial& surface);
 
     // Makes the maps of `sky` unless they are already made (the same sky, and GGX when
     // `needsGgx`), then binds them to their units. Leaves no framebuffer, program or texture

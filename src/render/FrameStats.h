@@ -14,7 +14,8 @@ struct FrameStats {
     std::size_t instanced = 0;       // objects drawn by instanced calls (a call draws several)
     std::size_t triangles = 0;       // triangles submitted by those calls
     std::size_t programSwitches = 0; // glUseProgram calls
-    std::size_t uniformUploads = 0;  // glUniform* calls of the lighting programs
+    std::size_t uniformUploads = 0;  // glUniform* calls of the lighting programs, and the next
+    std::size_t materialUploads = 0; // MaterialBlock uploads (render/MaterialBuffers.h)
     std::size_t bufferUploads = 0;   // glBufferSubData of the shared camera and light buffers
     std::size_t shadowLayers = 0;    // shadow-map layers drawn (0 in a frame where none changed)
     std::size_t stateChanges = 0;    // render-state GL calls of the opaque, sky and blended passes

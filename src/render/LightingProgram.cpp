@@ -73,9 +73,7 @@ LightingProgram::LightingProgram(const ShaderSources& sources, lighting::ModelId
                                  lighting::Shading shading, ShaderVariant variant,
                                  std::shared_ptr<const lighting::ModelFile> file)
     : program_(link(sources, model, shading, variant, file.get())), model_(model),
-      shading_(shading), textured_(variant.textured),
-      materialBlock_(GL_UNIFORM_BUFFER, nullptr, materialBlockLayout().sizeInBytes,
-                     GL_DYNAMIC_DRAW) {
+      shading_(shading), textured_(variant.textured) {
     const auto at = [this](const std::string& name) { return program_.uniformLocation(name); };
     modelMatrix_ = at("uModel");
     normalMatrix_ = at("uNormalMatrix");
@@ -148,11 +146,7 @@ void LightingProgram::setEnvironment(float intensity, const gl::Texture* exactLo
     }
 }
 
-void LightingProgram::use() {
-    program_.use();
-    // The binding point is shared by every program; each reads its own material from it.
-    glBindBufferBase(GL_UNIFORM_BUFFER, materialBlockBinding, materialBlock_.id());
-}
+void LightingProgram::use() { program_.use(); }
 
 void LightingProgram::setOutputSrgb(bool srgb) {
     if (currentSrgb_ != srgb) {
@@ -174,19 +168,13 @@ void LightingProgram::setModelMatrix(const glm::mat4& model) {
     upload(normalMatrix_, scene::normalMatrix(model));
 }
 
-void LightingProgram::setMaterial(const lighting::Material& m) {
-    // Sorted draws give a program runs of one material; only the first of a run uploads.
-    if (currentMaterial_ == m) {
+void LightingProgram::setModelFileValues(const lighting::Material& m, std::uint64_t version) {
+    // Versions are unique in the process (scene/MaterialTable.h): an equal one is equal values.
+    if (!file_ || currentFileValues_ == version) {
         return;
     }
-    currentMaterial_ = m;
-    const std::vector<std::byte> block = packMaterial(m);
-    // Fresh storage, so draws still queued with the old material need not be waited for.
-    materialBlock_.replace(block.data(), block.size(), GL_DYNAMIC_DRAW);
-    ++uniformUploads_;
-    if (file_) {
-        uniformUploads_ += fileUniforms_.upload(m);
-    }
+    currentFileValues_ = version;
+    uniformUploads_ += fileUniforms_.upload(m);
 }
 
 void LightingProgram::setTexture(const gl::Texture& texture, const glm::vec2& uvScale) {

@@ -4,17 +4,17 @@
 // that are looked up once, after linking.
 //
 // The camera and the lights are not its business: they live in the uniform buffers of
-// SharedUniforms, which every program reads. What it sets is per draw: the model matrix and
-// the material, the program's own MaterialBlock buffer (render/MaterialBlock.h), uploaded in
-// one piece and skipped when the material is the one it already holds.
+// SharedUniforms, which every program reads, and so is the material: each has a MaterialBlock
+// buffer of its own (render/MaterialBuffers.h), bound before the draw. What a program sets is
+// per draw: the model matrix and, for a model file's program, the file's parameter values.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 
 #include <glm/mat4x4.hpp>
 
-#include "gl/Buffer.h"
 #include "gl/Program.h"
 #include "gl/Texture.h"
 #include "lighting/Evaluate.h"
@@ -43,7 +43,9 @@ public:
     void setOutputSrgb(bool srgb);
     void setDisplayTransform(const lighting::DisplayTransform& transform);
     void setModelMatrix(const glm::mat4& model);
-    void setMaterial(const lighting::Material& material);
+    // A model file's program: the file's parameter values of `material`, uploaded unless the
+    // values of that version (MaterialTable::version) are the ones it holds.
+    void setModelFileValues(const lighting::Material& material, std::uint64_t version);
     // Textured programs only: binds `texture` to the program's own unit, and the uv scale.
     void setTexture(const gl::Texture& texture, const glm::vec2& uvScale);
     bool isTextured() const { return textured_; }
@@ -59,7 +61,7 @@ public:
     // The unit a textured program samples its surface texture from (set once, after linking).
     static constexpr GLuint textureUnit = 0;
 
-    // glUniform calls and material block uploads so far (FrameStats counts them per frame).
+    // glUniform calls so far (FrameStats counts them per frame).
     std::size_t uniformUploads() const { return uniformUploads_; }
 
 private:
@@ -75,7 +77,6 @@ private:
 
     GLint modelMatrix_, normalMatrix_, srgb_, uvScale_;
     GLint exposureEv_, toneMap_;
-    gl::Buffer materialBlock_;
     GLint environmentIntensity_ = -1, environmentUsesExact_ = -1;
     std::optional<float> currentEnvironmentIntensity_;
     std::optional<bool> currentUsesExact_;
@@ -83,7 +84,7 @@ private:
 
     std::optional<bool> currentSrgb_;
     std::optional<lighting::DisplayTransform> currentTransform_;
-    std::optional<lighting::Material> currentMaterial_;
+    std::uint64_t currentFileValues_ = 0; // the version whose file values are uploaded
     std::shared_ptr<const lighting::ModelFile> file_;
     ModelFileUniforms fileUniforms_;
     std::size_t uniformUploads_ = 0;

@@ -26,6 +26,7 @@ Renderer::Renderer(std::unique_ptr<ShaderSources> sources) : programs_(std::move
 
 const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const BoundingSphere& world,
                                        const FrameContext& f, int viewportHeight) {
+    const lighting::Shading shading = f.scene.materialOf(object).shading;
     const auto& levels = meshes_->coarserLevels(object.mesh, object.meshLabel);
     const std::vector<float>& relative = meshes_->levelErrors(object.mesh, object.meshLabel);
     // The coarsest level whose measured distance from full detail projects under half a pixel
@@ -39,15 +40,15 @@ const GpuMesh& Renderer::levelOfDetail(const scene::Object& object, const Boundi
     }
     const int level = chooseLevel(std::span<const float>(errorPixels, count));
     const auto& mesh = level == 0 ? object.mesh : levels[static_cast<std::size_t>(level - 1)];
-    return meshes_->of(mesh, object.material.shading, f.rules.layout);
+    return meshes_->of(mesh, shading, f.rules.layout);
 }
 
 // Whether a material of the scene needs the GGX-prefiltered sky (cook-torrance with GGX).
 static bool needsGgx(const scene::Scene& scene) {
     const std::optional<lighting::ModelId> cookTorrance = lighting::findModel("cook-torrance");
     return std::any_of(scene.objects.begin(), scene.objects.end(), [&](const scene::Object& o) {
-        return o.mesh && o.material.model == cookTorrance &&
-               o.material.distribution == lighting::Distribution::Ggx;
+        const lighting::Material& m = scene.materialOf(o);
+        return o.mesh && m.model == cookTorrance && m.distribution == lighting::Distribution::Ggx;
     });
 }
 
@@ -79,7 +80,7 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     if (f.environment) {
         std::vector<EnvironmentLobe> exact;
         for (const scene::Object& object : scene.objects) {
-            if (const auto lobe = exactLobeOf(object);
+            if (const auto lobe = object.mesh ? exactLobeOf(scene.surfaceOf(object)) : std::nullopt;
                 lobe && std::find(exact.begin(), exact.end(), *lobe) == exact.end()) {
                 exact.push_back(*lobe);
             }
@@ -97,6 +98,7 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
 
     std::size_t uniformsBefore = 0;
     programs_.forEach([&](LightingProgram& p) { uniformsBefore += p.uniformUploads(); });
+    const std::size_t materialsBefore = materials_.uploads();
     const std::size_t buffersBefore = shared_.cameraUploads() + shared_.lightUploads();
 
     // One upload per change for every program, before any of them draws.
@@ -111,7 +113,9 @@ void Renderer::render(const scene::Scene& scene, RenderTarget& target, double ti
     drawOpaque(target, f, blended);
     std::size_t uniformsAfter = 0;
     programs_.forEach([&](LightingProgram& p) { uniformsAfter += p.uniformUploads(); });
-    stats_.uniformUploads = uniformsAfter - uniformsBefore;
+    // A material block upload is counted with the uniforms, as when each program had its own.
+    stats_.materialUploads = materials_.uploads() - materialsBefore;
+    stats_.uniformUploads = uniformsAfter - uniformsBefore + stats_.materialUploads;
     stats_.bufferUploads = shared_.cameraUploads() + shared_.lightUploads() - buffersBefore;
 
     // Last, so the sky costs only the pixels that no object covered.
@@ -136,7 +140,7 @@ void Renderer::drawOpaque(RenderTarget& target, const FrameContext& f,
     std::vector<DrawItem> items = buildDrawList(f, target.height());
     const auto firstBlended =
         std::stable_partition(items.begin(), items.end(), [&](const DrawItem& item) {
-            return !scene::isBlended(f.scene.objects[item.object]);
+            return !scene::isBlended(f.scene, f.scene.objects[item.object]);
         });
     blended.assign(firstBlended, items.end());
     items.erase(firstBlended, items.end());
@@ -176,33 +180,36 @@ void Renderer::drawBlended(RenderTarget& target, const std::vector<DrawItem>& bl
     }
 }
 
-std::optional<EnvironmentLobe> Renderer::exactLobeOf(const scene::Object& object) const {
-    return options_.exactEnvironmentLobes ? EnvironmentMaps::exactLobeOf(object) : std::nullopt;
+std::optional<EnvironmentLobe> Renderer::exactLobeOf(const scene::SurfaceMaterial& surface) const {
+    return options_.exactEnvironmentLobes ? EnvironmentMaps::exactLobeOf(surface) : std::nullopt;
 }
 
 LightingProgram& Renderer::programFor(const scene::Object& object, bool instanced,
                                       const FrameContext& f) {
-    const bool textured = static_cast<bool>(object.texture);
+    const scene::SurfaceMaterial& surface = f.scene.surfaceOf(object);
+    const bool textured = static_cast<bool>(surface.texture);
     ShaderVariant variant = instanced ? instancedVariant(textured) : f.rules.variant;
     variant.textured = textured;
     variant.shadows = f.shadowLayout;
-    variant.maps = mapBitsDrawn(object, options_.surfaceMaps); // render/SurfaceMaps.h
-    variant.alpha = alphaVariantOf(object.material);           // render/Transparency.h
+    variant.maps = mapBitsDrawn(surface, options_.surfaceMaps); // render/SurfaceMaps.h
+    variant.alpha = alphaVariantOf(surface.params);             // render/Transparency.h
     variant.environment = f.environment;
-    return programs_.get(object.material, variant);
+    return programs_.get(surface.params, variant);
 }
 
 void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
                           const FrameContext& f) {
     program.setOutputSrgb(f.srgb);
     program.setDisplayTransform(f.display);
-    program.setMaterial(object.material);
-    if (object.texture) {
-        program.setTexture(textures_.surface(object.texture), object.texture.uvScale);
+    const scene::SurfaceMaterial& surface = f.scene.surfaceOf(object);
+    materials_.bind(f.scene.materials, object.material);
+    program.setModelFileValues(surface.params, f.scene.materials.version(object.material));
+    if (surface.texture) {
+        program.setTexture(textures_.surface(surface.texture), surface.texture.uvScale);
     }
-    bindSurfaceMaps(program, textures_, object, mapBitsDrawn(object, options_.surfaceMaps));
+    bindSurfaceMaps(program, textures_, surface, mapBitsDrawn(surface, options_.surfaceMaps));
     if (f.environment) {
-        const std::optional<EnvironmentLobe> exact = exactLobeOf(object);
+        const std::optional<EnvironmentLobe> exact = exactLobeOf(surface);
         program.setEnvironment(f.environmentIntensity,
                                exact ? &environment_.exactCube(*exact) : nullptr);
     }
@@ -226,8 +233,9 @@ void Renderer::drawNaive(const FrameContext& f, std::vector<DrawItem>& blended) 
         }
         ++f.stats.objects;
         LightingProgram& program = programFor(object, false, f);
-        const GpuMesh& mesh = meshes_->of(object.mesh, object.material.shading, f.rules.layout);
-        if (scene::isBlended(object)) {
+        const GpuMesh& mesh =
+            meshes_->of(object.mesh, f.scene.materialOf(object).shading, f.rules.layout);
+        if (scene::isBlended(f.scene, object)) {
             DrawItem item;
             item.program = &program;
             item.mesh = &mesh;
@@ -245,7 +253,6 @@ std::vector<DrawItem> Renderer::buildDrawList(const FrameContext& f, int viewpor
     const scene::CameraState& camera = f.frame.camera;
     const ViewFrustum frustum(camera.projection * camera.view);
     bounds_.resize(f.scene.objects.size());
-    MaterialIds materials;
     std::vector<DrawItem> items;
     items.reserve(f.scene.objects.size());
     for (std::size_t i = 0; i < f.scene.objects.size(); ++i) {
@@ -267,11 +274,12 @@ std::vector<DrawItem> Renderer::buildDrawList(const FrameContext& f, int viewpor
         }
         DrawItem item;
         item.program = &programFor(object, false, f);
-        item.material = materials.of(object.material);
-        item.texture = object.texture ? &textures_.surface(object.texture) : nullptr;
+        const scene::SurfaceMaterial& surface = f.scene.surfaceOf(object);
+        item.material = object.material;
+        item.texture = surface.texture ? &textures_.surface(surface.texture) : nullptr;
         item.mesh = options_.levelOfDetail
                         ? &levelOfDetail(object, bounds.world, f, viewportHeight)
-                        : &meshes_->of(object.mesh, object.material.shading, f.rules.layout);
+                        : &meshes_->of(object.mesh, surface.params.shading, f.rules.layout);
         item.distance = glm::length(bounds.world.centre - camera.eye);
         // A mirroring transform turns the winding round, and from inside a closed solid its
         // back faces are what shows: both are drawn two-sided.
@@ -291,7 +299,7 @@ void Renderer::submit(const std::vector<DrawItem>& items, const FrameContext& f,
     for (std::size_t first = 0; first < items.size();) {
         std::size_t end = first + 1; // one past the run of draws that can be one instanced draw
         while (f.rules.instancing && end < items.size() &&
-               drawTogether(items[first], items[end], f.scene.objects)) {
+               drawTogether(items[first], items[end])) {
             ++end;
         }
         const DrawItem& item = items[first];

@@ -12,6 +12,7 @@
 #include "render/FrameStats.h"
 #include "render/GpuMesh.h"
 #include "render/InstanceBuffer.h"
+#include "render/MaterialBuffers.h"
 #include "render/MeshCache.h"
 #include "render/Pass.h"
 #include "render/ProgramLibrary.h"
@@ -61,6 +62,8 @@ public:
     const SkyAnchor& skyAnchor() const { return skyAnchor_; }
 
     const TextureCache& textures() const { return textures_; }
+    // The materials' uniform buffers (their upload count, for the tests).
+    const MaterialBuffers& materialBuffers() const { return materials_; }
 
     // The shadow maps (render/ShadowPass.h): their tuning for the pitfalls, their counters.
     ShadowPass& shadowPass() { return shadows_; }
@@ -79,7 +82,7 @@ private:
 
     // The lobe `object` reads from a cube of its own (EnvironmentMaps::exactLobeOf), unless the
     // options ask every lobe to read the prefiltered levels.
-    std::optional<EnvironmentLobe> exactLobeOf(const scene::Object& object) const;
+    std::optional<EnvironmentLobe> exactLobeOf(const scene::SurfaceMaterial& surface) const;
     const GpuMesh& levelOfDetail(const scene::Object& object, const BoundingSphere& world,
                                  const FrameContext& f, int viewportHeight);
     // The program of a draw this frame: the object's model and shading, in the variant that
@@ -99,7 +102,7 @@ private:
     std::vector<DrawItem> buildDrawList(const FrameContext& f, int viewportHeight);
     void submit(const std::vector<DrawItem>& items, const FrameContext& f, Pass& pass);
     // What every draw of `object` sets before it draws: output, display transform, material
-    // and texture (each skipped by the program when unchanged).
+    // (its buffer bound, uploaded only when its version changed) and texture.
     void setSurface(LightingProgram& program, const scene::Object& object, const FrameContext& f);
     // Draws items [first, end), which drawTogether() grouped, as one instanced draw.
     void drawInstanced(LightingProgram& program, const std::vector<DrawItem>& items,
@@ -118,6 +121,7 @@ private:
     std::shared_ptr<MeshCache> meshes_ = std::make_shared<MeshCache>();
     std::vector<CachedBounds> bounds_; // by object index
     TextureCache textures_;
+    MaterialBuffers materials_; // one MaterialBlock per material of the scene, by id
     SkyPass sky_;
     InstanceBuffer instances_;
     std::vector<InstanceData> instanceData_; // one run's matrices, reused frame to frame

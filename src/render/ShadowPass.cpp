@@ -38,11 +38,12 @@ bool ShadowPass::update(const scene::Scene& scene, const scene::Frame& frame,
         if (!object.mesh || !object.castsShadows) {
             continue;
         }
-        const bool masked = object.material.alphaMode == lighting::AlphaMode::Mask;
+        const scene::SurfaceMaterial& surface = scene.surfaceOf(object);
+        const bool masked = surface.params.alphaMode == lighting::AlphaMode::Mask;
         casters.push_back({object.mesh.get(), world[i],
-                           masked && object.texture ? object.texture.texture.get() : nullptr,
-                           masked ? object.material.opacity : 1.0f,
-                           masked ? object.material.alphaCutoff : 0.0f});
+                           masked && surface.texture ? surface.texture.texture.get() : nullptr,
+                           masked ? surface.params.opacity : 1.0f,
+                           masked ? surface.params.alphaCutoff : 0.0f});
         bounds[i] = transformSphere(meshes.bounds(object.mesh), world[i]);
         casterBounds.push_back(bounds[i]);
     }
@@ -137,17 +138,18 @@ void ShadowPass::drawLayer(const ShadowView& view, const scene::Scene& scene,
         if (!object.mesh || !object.castsShadows || !frustum.intersects(bounds[i])) {
             continue;
         }
-        const lighting::Material& m = object.material;
+        const scene::SurfaceMaterial& surface = scene.surfaceOf(object);
+        const lighting::Material& m = surface.params;
         if (m.alphaMode == lighting::AlphaMode::Mask) {
-            if (!object.texture) {
+            if (!surface.texture) {
                 if (m.opacity < m.alphaCutoff) {
                     continue; // cut out everywhere: no shadow at all
                 }
             } else {
                 // Its cut-outs are discarded (shadow-depth.frag), then back to the plain program.
                 useMaskProgram(sources);
-                textures.surface(object.texture).bind(0);
-                gl::Program::set(maskUvScale_, object.texture.uvScale);
+                textures.surface(surface.texture).bind(0);
+                gl::Program::set(maskUvScale_, surface.texture.uvScale);
                 gl::Program::set(maskOpacity_, m.opacity);
                 gl::Program::set(maskCutoff_, m.alphaCutoff);
                 gl::Program::set(maskLightMatrix_, view.matrix * world[i]);

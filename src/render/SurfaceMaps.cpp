@@ -7,17 +7,17 @@
 
 namespace shadelab::render {
 
-std::uint8_t mapBitsOf(const scene::Object& object) {
-    const scene::SurfaceMaps& maps = object.maps;
+std::uint8_t mapBitsOf(const scene::SurfaceMaterial& surface) {
+    const scene::SurfaceMaps& maps = surface.maps;
     std::uint8_t bits = 0;
-    if (object.material.shading == lighting::Shading::Phong) {
+    if (surface.params.shading == lighting::Shading::Phong) {
         bits |= maps.normal ? mapBit::normal : 0;
         bits |= maps.specular ? mapBit::specular : 0;
         bits |= maps.roughness ? mapBit::roughness : 0;
         bits |= maps.occlusion ? mapBit::occlusion : 0;
     }
     bits |= maps.emissive ? mapBit::emissiveMap : 0;
-    bits |= object.material.emissive != glm::vec3(0.0f) ? mapBit::emission : 0;
+    bits |= surface.params.emissive != glm::vec3(0.0f) ? mapBit::emission : 0;
     return bits;
 }
 
@@ -76,14 +76,15 @@ std::string mapDefines(std::uint8_t bits, lighting::ModelId model, lighting::Sha
     return out;
 }
 
-std::uint8_t mapBitsDrawn(const scene::Object& object, bool mapsOn) {
-    const std::uint8_t bits = mapBitsOf(object);
+std::uint8_t mapBitsDrawn(const scene::SurfaceMaterial& surface, bool mapsOn) {
+    const std::uint8_t bits = mapBitsOf(surface);
     return mapsOn ? bits : static_cast<std::uint8_t>(bits & mapBit::emission);
 }
 
-void bindSurfaceMaps(LightingProgram& program, TextureCache& textures, const scene::Object& object,
+void bindSurfaceMaps(LightingProgram& program, TextureCache& textures,
+                     const scene::SurfaceMaterial& surface,
                      std::uint8_t bits) {
-    const scene::SurfaceMaps& maps = object.maps;
+    const scene::SurfaceMaps& maps = surface.maps;
     if ((bits & mapBit::normal) != 0) {
         program.bindMap(mapUnit::normal, textures.data(maps.normal));
     }
@@ -100,7 +101,7 @@ void bindSurfaceMaps(LightingProgram& program, TextureCache& textures, const sce
         program.bindMap(mapUnit::emissive, textures.surface(maps.emissive));
     }
     const bool mapUvs = (bits & (mapBit::lighting | mapBit::emissiveMap)) != 0;
-    if (mapUvs && !object.texture) {
+    if (mapUvs && !surface.texture) {
         // The loader gives every map the material's one uvScale.
         const scene::SurfaceTexture& any = maps.normal      ? maps.normal
                                            : maps.specular  ? maps.specular

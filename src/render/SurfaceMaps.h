@@ -26,11 +26,11 @@ inline constexpr std::uint8_t emission = 32; // the EMISSIVE sum: a non-zero emi
 
 // The bits of an object's program: its maps (the lighting ones only in Phong shading) and
 // whether it emits.
-std::uint8_t mapBitsOf(const scene::Object& object);
+std::uint8_t mapBitsOf(const scene::SurfaceMaterial& surface);
 
 // mapBitsOf, or with `mapsOn` false (RendererOptions::surfaceMaps) only the emission bit: the
 // bits a frame actually draws with.
-std::uint8_t mapBitsDrawn(const scene::Object& object, bool mapsOn);
+std::uint8_t mapBitsDrawn(const scene::SurfaceMaterial& surface, bool mapsOn);
 
 // Whether the program of `bits` in `shading` reads uvs (SURFACE_UVS): for its texture or a map.
 bool needsSurfaceUvs(std::uint8_t bits, lighting::Shading shading, bool textured);
@@ -55,7 +55,8 @@ class TextureCache;
 
 // Binds the object's maps of `bits` (those its program compiled in, mapBitsDrawn), and the uv
 // scale where only maps (no colour texture) need uvs.
-void bindSurfaceMaps(LightingProgram& program, TextureCache& textures, const scene::Object& object,
+void bindSurfaceMaps(LightingProgram& program, TextureCache& textures,
+                     const scene::SurfaceMaterial& surface,
                      std::uint8_t bits);
 
 } // namespace shadelab::render

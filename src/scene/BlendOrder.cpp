@@ -22,8 +22,8 @@ glm::vec3 boxCentre(const geometry::MeshData& mesh) {
 
 } // namespace
 
-bool isBlended(const Object& object) {
-    return object.mesh && object.material.alphaMode == lighting::AlphaMode::Blend;
+bool isBlended(const Scene& scene, const Object& object) {
+    return object.mesh && scene.materialOf(object).alphaMode == lighting::AlphaMode::Blend;
 }
 
 std::vector<std::size_t> blendOrder(const Scene& scene, const std::vector<glm::mat4>& world,
@@ -34,7 +34,7 @@ std::vector<std::size_t> blendOrder(const Scene& scene, const std::vector<glm::m
     };
     std::vector<Entry> entries;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        if (isBlended(scene.objects[i])) {
+        if (isBlended(scene, scene.objects[i])) {
             const glm::vec4 centre = world[i] * glm::vec4(boxCentre(*scene.objects[i].mesh), 1.0f);
             entries.push_back({-(view * centre).z, i});
         }

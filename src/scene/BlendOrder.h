@@ -14,7 +14,7 @@
 namespace shadelab::scene {
 
 // Whether the object is drawn in the blended pass: a mesh whose alphaMode is blend.
-bool isBlended(const Object& object);
+bool isBlended(const Scene& scene, const Object& object);
 
 // The blended objects' indices, farthest first. An object's depth is that of its mesh's
 // bounding-box centre, carried by its world matrix, along the view (-z in view space); equal

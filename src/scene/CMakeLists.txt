@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # Transform, Camera, Light, Scene and the scene-file loader. No GL at all.
 add_library(shadelab_scene STATIC
-    Transform.cpp BezierPath.cpp Camera.cpp Frame.cpp Lights.cpp Scene.cpp Texture.cpp Suggestions.cpp
+    Transform.cpp BezierPath.cpp Camera.cpp Frame.cpp Lights.cpp Scene.cpp MaterialTable.cpp Texture.cpp
+    Suggestions.cpp
     Text.cpp Budget.cpp OutputName.cpp FiniteCheck.cpp Placement.cpp BlendOrder.cpp
     SceneLoader.cpp SceneWriter.cpp MaterialJson.cpp BuiltinScenes.cpp SceneEdits.cpp ModelScene.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Positions.cpp

@@ -22,6 +22,23 @@ std::vector<glm::mat4> Scene::worldMatrices(double timeSeconds) const {
     return world;
 }
 
+std::vector<MaterialId> Scene::materialsHeld() const {
+    std::vector<bool> held(materials.size(), false);
+    for (const MaterialId id : materials.namedIds()) {
+        held[id] = true;
+    }
+    for (const Object& object : objects) {
+        held[object.material] = true;
+    }
+    std::vector<MaterialId> ids;
+    for (MaterialId id = 0; id < materials.size(); ++id) {
+        if (held[id]) {
+            ids.push_back(id);
+        }
+    }
+    return ids;
+}
+
 bool Scene::castsShadows() const {
     for (const Light& light : lights.lights()) {
         if (light.enabled && light.castsShadows) {
@@ -40,43 +57,28 @@ int Scene::objectIndex(const std::string& objectName) const {
     return -1;
 }
 
+void Scene::changeEveryMaterial(const std::function<void(lighting::Material&)>& change) {
+    materials.changeEach(change);
+}
+
 void Scene::overrideModel(lighting::ModelId model) {
     // A built-in model replaces a model file's too.
-    for (Object& object : objects) {
-        lighting::useModelFile(object.material, nullptr);
-        object.material.model = model;
-    }
-    for (auto& [name, material] : materials) {
-        lighting::useModelFile(material.params, nullptr);
-        material.params.model = model;
-    }
+    changeEveryMaterial([model](lighting::Material& m) {
+        lighting::useModelFile(m, nullptr);
+        m.model = model;
+    });
 }
 
 void Scene::overrideModelFile(const std::shared_ptr<const lighting::ModelFile>& file) {
-    for (Object& object : objects) {
-        lighting::useModelFileKeeping(object.material, file);
-    }
-    for (auto& [name, material] : materials) {
-        lighting::useModelFileKeeping(material.params, file);
-    }
+    changeEveryMaterial([&file](lighting::Material& m) { lighting::useModelFileKeeping(m, file); });
 }
 
 void Scene::overrideShading(lighting::Shading shading) {
-    for (Object& object : objects) {
-        object.material.shading = shading;
-    }
-    for (auto& [name, material] : materials) {
-        material.params.shading = shading;
-    }
+    changeEveryMaterial([shading](lighting::Material& m) { m.shading = shading; });
 }
 
 void Scene::applyPresets(const glm::vec3& ambientOtherwise) {
-    for (Object& object : objects) {
-        object.material = lighting::withPreset(object.material);
-    }
-    for (auto& [name, material] : materials) {
-        material.params = lighting::withPreset(material.params);
-    }
+    changeEveryMaterial([](lighting::Material& m) { m = lighting::withPreset(m); });
     const std::optional<float> shared = sharedPresetAmbient();
     lights.setAmbient(shared ? glm::vec3(*shared) : ambientOtherwise);
 }
@@ -84,7 +86,7 @@ void Scene::applyPresets(const glm::vec3& ambientOtherwise) {
 std::optional<float> Scene::sharedPresetAmbient() const {
     std::optional<float> shared;
     for (const Object& object : objects) {
-        const std::optional<float> own = lighting::model(object.material.model).preset.ambient;
+        const std::optional<float> own = lighting::model(materialOf(object).model).preset.ambient;
         if (!own || (shared && *shared != *own)) {
             return std::nullopt;
         }

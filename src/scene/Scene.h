@@ -3,6 +3,7 @@
 // Scene: what to draw, as plain data plus the two subjects (camera, lights) that programs observe.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "lighting/Material.h"
 #include "scene/Camera.h"
 #include "scene/Lights.h"
+#include "scene/MaterialTable.h"
 #include "scene/Placement.h"
 #include "scene/Texture.h"
 #include "scene/Transform.h"
@@ -33,22 +35,15 @@ struct Object {
     int parent = -1;         // index into Scene::objects, -1 for none
     std::string meshLabel;   // e.g. "sphere 48x31", for the UI
     std::shared_ptr<const geometry::MeshData> mesh; // shared between objects; empty for a group
-    lighting::Material material;
-    SurfaceTexture texture; // optional: the texel multiplies rd and ra
-    SurfaceMaps maps;       // optional: normal, specular, roughness, emissive, occlusion
+    // Its entry in Scene::materials: shared with every object that names the same material
+    // (MaterialTable.h); a group's is the default and is never drawn.
+    MaterialId material = defaultMaterial;
     Transform transform;
     Placement placement;      // the viewer's gizmo edits, around the transform (Placement.h)
     bool castsShadows = true; // false: receives shadows but blocks no light (a sun sphere)
     // A part of its parent's model file (an OBJ's `o`/`g`/`usemtl` run): made by the loader,
     // not written in the scene file, so the writer skips it (docs/scene-format.md).
     bool filePart = false;
-};
-
-// A named material of the file: the lighting parameters and, optionally, a texture.
-struct SurfaceMaterial {
-    lighting::Material params;
-    SurfaceTexture texture;
-    SurfaceMaps maps;
 };
 
 // How the rasteriser approximates the exact shadow rule ("shadowMaps" of the scene file).
@@ -89,7 +84,7 @@ public:
     LightSet lights;
     std::optional<Sky> sky; // drawn where no object is, instead of the background
     std::optional<EnvironmentLight> environmentLight; // needs a sky, which is the environment
-    std::map<std::string, SurfaceMaterial> materials; // the named materials of the file
+    MaterialTable materials; // every material, named and inline, by id (MaterialTable.h)
     std::vector<Object> objects;
     ShadowMaps shadowMaps;
     std::optional<std::filesystem::path> sourceFile; // empty for a built-in scene
@@ -133,10 +128,27 @@ public:
     // Whether any light that is switched on casts shadows (the renderer then draws maps).
     bool castsShadows() const;
 
+    // What object `o` is drawn with: its entry of the material table.
+    const SurfaceMaterial& surfaceOf(const Object& o) const { return materials[o.material]; }
+    const SurfaceMaterial& surfaceOf(std::size_t index) const {
+        return surfaceOf(objects.at(index));
+    }
+    const lighting::Material& materialOf(const Object& o) const { return surfaceOf(o).params; }
+    const lighting::Material& materialOf(std::size_t index) const {
+        return surfaceOf(index).params;
+    }
+
+    // The ids of the named materials and of every object's material, each once, in id order.
+    std::vector<MaterialId> materialsHeld() const;
+
     // The index of the object called `name`, or -1 (names are unique in a scene).
     int objectIndex(const std::string& name) const;
 
-    // --model / --shading: override every material.
+    // Applies `change` to every material of the table, each once, so objects that share one
+    // share the change; the changed ones get new versions.
+    void changeEveryMaterial(const std::function<void(lighting::Material&)>& change);
+
+    // --model / --shading: override every material (each entry of the table once).
     void overrideModel(lighting::ModelId model);
     // Every material drawn with a model file's model (--model PATH.brdf): each keeps its
     // shading and surface rows, and the file's parameters that share a built-in row's name

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "scene/SceneEdits.h"
 
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "geometry/Plants.h"
@@ -24,13 +26,13 @@ std::size_t plantAt(Scene& scene, const glm::vec3& ground, std::uint32_t seed) {
     plant.name = "planted-" + std::to_string(number);
     plant.mesh = std::make_shared<const geometry::MeshData>(geometry::makeTree({treeSeed}));
     plant.meshLabel = "tree seed " + std::to_string(treeSeed);
-    if (const auto it = scene.materials.find("plant"); it != scene.materials.end()) {
-        plant.material = it->second.params;
-        plant.texture = it->second.texture;
-        plant.maps = it->second.maps;
+    if (const std::optional<MaterialId> named = scene.materials.find("plant")) {
+        plant.material = *named; // shared, so an edit of "plant" reaches the new tree too
     } else {
-        plant.material.model = lighting::findModel("lambert").value_or(plant.material.model);
-        plant.material.rd = {0.2f, 0.45f, 0.15f};
+        SurfaceMaterial leaf;
+        leaf.params.model = lighting::findModel("lambert").value_or(leaf.params.model);
+        leaf.params.rd = {0.2f, 0.45f, 0.15f};
+        plant.material = scene.materials.add(std::move(leaf));
     }
     // The tree stands on y = -1 of its own space: lift it by its scale to stand on `ground`.
     plant.transform.add(std::make_unique<Translate>(ground + glm::vec3(0.0f, size, 0.0f)));
@@ -38,6 +40,40 @@ std::size_t plantAt(Scene& scene, const glm::vec3& ground, std::uint32_t seed) {
     plant.transform.add(std::make_unique<Scale>(glm::vec3(size)));
     scene.objects.push_back(std::move(plant));
     return scene.objects.size() - 1;
+}
+
+std::size_t usersOf(const Scene& scene, MaterialId id) {
+    return static_cast<std::size_t>(
+        std::count_if(scene.objects.begin(), scene.objects.end(),
+                      [id](const Object& object) { return object.material == id; }));
+}
+
+MaterialId ownMaterial(Scene& scene, std::size_t index) {
+    Object& object = scene.objects.at(index);
+    const MaterialId held = object.material;
+    if (held != defaultMaterial && !scene.materials.isNamed(held) && usersOf(scene, held) == 1) {
+        return held;
+    }
+    object.material = scene.materials.add(scene.materials[held]);
+    return object.material;
+}
+
+SurfaceMaterial& ownSurface(Scene& scene, std::size_t index) {
+    return scene.materials.edit(ownMaterial(scene, index));
+}
+
+void setObjectMaterial(Scene& scene, std::size_t index, const lighting::Material& material) {
+    if (scene.materialOf(index) == material) {
+        return;
+    }
+    scene.materials.edit(ownMaterial(scene, index)).params = material;
+}
+
+void setSharedMaterial(Scene& scene, MaterialId id, const lighting::Material& material) {
+    if (scene.materials[id].params == material) {
+        return;
+    }
+    scene.materials.edit(id).params = material;
 }
 
 std::size_t subtreeSize(const Scene& scene, std::size_t index) {

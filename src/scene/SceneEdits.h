@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's edits of a loaded scene, kept here (no GL) so they are tested without a window:
-// planting a tree on a clicked point, and deleting an object with everything it carries. Both
-// keep the flat, depth-first object list consistent: parent indices and attachedTo lights.
+// planting a tree on a clicked point, deleting an object with everything it carries (both keep
+// the flat, depth-first object list consistent: parent indices and attachedTo lights), and
+// the two edits of a material (docs/architecture.md, "Materials"): one object's, which makes
+// the material its own first (copy on write), and a named material's, which all its users see.
 
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +24,24 @@ std::size_t plantAt(Scene& scene, const glm::vec3& ground, std::uint32_t seed);
 // Removes object `index` and its descendants. Lights carried by a removed object stay where
 // they were last placed, no longer attached; later objects and their lights are renumbered.
 void removeObject(Scene& scene, std::size_t index);
+
+// How many objects hold material `id`.
+std::size_t usersOf(const Scene& scene, MaterialId id);
+
+// Copy on write: the id of a material that object `index` alone holds, made for it (a copy of
+// the one it holds, inline) when that one is named, the default, or shared with another object.
+MaterialId ownMaterial(Scene& scene, std::size_t index);
+
+// The material object `index` alone holds (ownMaterial), to change in place.
+SurfaceMaterial& ownSurface(Scene& scene, std::size_t index);
+
+// Object `index` drawn with `material`: the parameters of its own material (ownMaterial) set;
+// nothing changes, and no copy is made, when they are already its parameters.
+void setObjectMaterial(Scene& scene, std::size_t index, const lighting::Material& material);
+
+// The entry `id` (a named material, mostly) takes `material`'s parameters, for every object
+// that holds it; nothing changes when they are already its parameters.
+void setSharedMaterial(Scene& scene, MaterialId id, const lighting::Material& material);
 
 // The number of objects in the subtree rooted at `index` (the object itself included): in
 // depth-first order they are objects[index] to objects[index + count - 1].

@@ -171,9 +171,9 @@ Scene readScene(const Validator& check, Readers& readers, const Node& root,
         check.requireObject(materials,
                             "an object of named materials, e.g. {\"blue\": {\"rd\": [0, 0, 1]}}");
         for (const auto& item : materials.value.items()) {
-            scene.materials.emplace(
-                item.key(),
-                readMaterial(check, check.member(materials, item.key()), readers.textures));
+            scene.materials.add(
+                readMaterial(check, check.member(materials, item.key()), readers.textures),
+                item.key());
         }
     }
     const Node objects = check.require(

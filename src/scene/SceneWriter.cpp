@@ -180,27 +180,30 @@ void makePathsAbsolute(ordered_json& node, const PathBases& base, Images images)
     }
 }
 
-// Named materials stay named: an object that still has the named material it was loaded with
-// keeps the name, and the entry is written with that material's parameters (which --model or
-// --preset may have changed for every object that shares it). An edited object gets its own.
-bool keepsNamedMaterial(ordered_json& root, const Scene& scene, const ordered_json& object,
-                        const lighting::Material& current, const std::filesystem::path& base) {
-    if (!object.contains("material") || !object["material"].is_string() ||
-        !root.contains("materials")) {
-        return false;
+// Each named material as the scene holds it now (an edit in the viewer, --model or --preset
+// may have changed it for every object that names it), written over the file's entry so that
+// a key this writer does not know (a texture) stays.
+void writeNamedMaterials(ordered_json& root, const Scene& scene, const std::filesystem::path& base) {
+    for (const MaterialId id : scene.materials.namedIds()) {
+        const std::string& name = scene.materials.name(id);
+        if (!root.contains("materials") || !root["materials"].contains(name)) {
+            continue;
+        }
+        const lighting::Material& current = scene.materials[id].params;
+        const ordered_json fields = material(current, base);
+        writer::dropOtherModelsKeys(root["materials"][name], current);
+        for (const auto& [key, value] : fields.items()) {
+            root["materials"][name][key] = value;
+        }
     }
-    const std::string name = object["material"].get<std::string>();
-    const auto named = scene.materials.find(name);
-    if (named == scene.materials.end() || !(named->second.params == current) ||
-        !root["materials"].contains(name)) {
-        return false;
+}
+
+void writeCastsShadows(ordered_json& object, const Object& drawn) {
+    if (drawn.castsShadows) {
+        object.erase("castsShadows");
+    } else {
+        object["castsShadows"] = false;
     }
-    const ordered_json fields = material(current, base);
-    writer::dropOtherModelsKeys(root["materials"][name], current);
-    for (const auto& [key, value] : fields.items()) {
-        root["materials"][name][key] = value;
-    }
-    return true;
 }
 
 // Pointers to every object of `list` and its children, depth first: the loader's numbering.
@@ -288,6 +291,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
     }
     root["lights"] = lightsJson;
 
+    writeNamedMaterials(root, scene, base);
     // The file's objects depth first, as the loader numbered them, less the parts it made
     // from model files (Object::filePart), which the file does not list.
     std::vector<ordered_json*> fileObjects;
@@ -311,10 +315,13 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
         if (!object.contains("mesh") || !object.contains("material")) {
             continue;
         }
-        const lighting::Material& current = drawn.material;
-        if (keepsNamedMaterial(root, scene, object, current, base)) {
+        // The object names a material exactly when it holds a named entry of the table.
+        if (scene.materials.isNamed(drawn.material)) {
+            object["material"] = scene.materials.name(drawn.material);
+            writeCastsShadows(object, drawn);
             continue;
         }
+        const lighting::Material& current = scene.materialOf(drawn);
         // Written over the material as the file had it (inline, or the named one it used), so a
         // key this writer does not know (a texture) stays with the object.
         ordered_json written = ordered_json::object();
@@ -331,11 +338,7 @@ std::string sceneToJson(const Scene& scene, std::optional<ImageSize> size,
             written[key] = value;
         }
         object["material"] = written;
-        if (drawn.castsShadows) {
-            object.erase("castsShadows");
-        } else {
-            object["castsShadows"] = false;
-        }
+        writeCastsShadows(object, drawn);
     }
     writeShadowMaps(root, scene.shadowMaps);
     writeEnvironmentLight(root, scene.environmentLight);

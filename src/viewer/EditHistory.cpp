@@ -9,8 +9,7 @@ namespace {
 bool sameObject(const scene::Object& a, const scene::Object& b) {
     // The transform steps are the file's and never edited; the gizmo edits the placement.
     return a.name == b.name && a.parent == b.parent && a.mesh == b.mesh &&
-           a.material == b.material && a.texture.texture == b.texture.texture &&
-           a.placement == b.placement && a.castsShadows == b.castsShadows;
+           a.material == b.material && a.placement == b.placement && a.castsShadows == b.castsShadows;
 }
 
 // Undo and redo are one move: the newest state of `from` comes back, and the present goes
@@ -50,7 +49,7 @@ void restoreSnapshot(scene::Scene& scene, const SceneSnapshot& snapshot) {
 
 bool changedSince(const SceneSnapshot& before, const scene::Scene& scene) {
     if (before.objects.size() != scene.objects.size() ||
-        before.materials.size() != scene.materials.size() ||
+        !before.materials.sameContents(scene.materials) ||
         !(before.lights.lights == scene.lights.lights()) ||
         before.lights.ambient != scene.lights.ambient() ||
         !(before.shadowMaps == scene.shadowMaps) ||
@@ -59,12 +58,6 @@ bool changedSince(const SceneSnapshot& before, const scene::Scene& scene) {
     }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         if (!sameObject(before.objects[i], scene.objects[i])) {
-            return true;
-        }
-    }
-    for (const auto& [name, material] : scene.materials) {
-        const auto it = before.materials.find(name);
-        if (it == before.materials.end() || !(it->second.params == material.params)) {
             return true;
         }
     }
@@ -99,12 +92,7 @@ void EditHistory::clear() {
 
 void EditHistory::changeMaterials(const std::function<void(lighting::Material&)>& change) {
     const auto inSnapshot = [&change](SceneSnapshot& snapshot) {
-        for (scene::Object& object : snapshot.objects) {
-            change(object.material);
-        }
-        for (auto& [name, material] : snapshot.materials) {
-            change(material.params);
-        }
+        snapshot.materials.changeEach(change);
     };
     for (SceneSnapshot& snapshot : undo_) {
         inSnapshot(snapshot);

@@ -4,7 +4,8 @@
 // edit. Every edit is a ViewerCommand carried out by Viewer::apply, which takes a snapshot of
 // the editable scene first and records it here when the command changed something; undo puts
 // the snapshot back and keeps the present for redo. A snapshot holds every object (meshes are
-// shared, so a copy is small), the named materials, the lights and the shadow-map settings: a
+// shared, so a copy is small), the material table (so which objects share a material comes
+// back with their values), the lights and the shadow-map settings: a
 // delete comes back with its children, a plant goes away, a moved light or object returns.
 //
 // Continuous edits (a light or gizmo drag, a slider held in the panel) are one entry: the
@@ -25,7 +26,7 @@ namespace shadelab::viewer {
 
 struct SceneSnapshot {
     std::vector<scene::Object> objects;
-    std::map<std::string, scene::SurfaceMaterial> materials;
+    scene::MaterialTable materials;
     scene::LightsState lights;
     scene::ShadowMaps shadowMaps;
     std::optional<scene::EnvironmentLight> environmentLight;

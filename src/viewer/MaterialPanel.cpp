@@ -12,6 +12,7 @@
 #include "lighting/ModelFile.h"
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
+#include "scene/SceneEdits.h"
 #include "viewer/PanelSections.h"
 
 namespace shadelab::viewer {
@@ -111,22 +112,25 @@ void materialParameters(lighting::Material& m) {
     }
 }
 
-// One object's material: model, shading and the parameters its model reads.
+// A material's model, shading and the parameters its model reads, edited on a copy: what
+// changed comes back, so the caller asks for it as a command and undo sees every change.
+struct MaterialEdits {
+    lighting::Material edited;
+    std::optional<lighting::ModelId> model;
+    std::optional<lighting::Shading> shading;
+};
 
-void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& requests) {
+MaterialEdits editMaterial(const lighting::Material& current) {
     const auto models = lighting::models();
-    const scene::Object& object = view.scene.objects[i];
-    // Edited on a copy and asked for as a SetMaterial, so undo sees every change.
-    lighting::Material m = object.material;
-    std::optional<lighting::ModelId> newModel;
-    std::optional<lighting::Shading> newShading;
+    MaterialEdits out{current, std::nullopt, std::nullopt};
+    lighting::Material& m = out.edited;
     // A model file shows as its file; choosing a built-in replaces it.
-    const std::string current = m.file ? m.file->fileName : std::string(models[m.model].name);
-    if (ImGui::BeginCombo("model", current.c_str())) {
+    const std::string shown = m.file ? m.file->fileName : std::string(models[m.model].name);
+    if (ImGui::BeginCombo("model", shown.c_str())) {
         for (std::size_t k = 0; k < models.size(); ++k) {
             const std::string name = std::to_string(k + 1) + " " + std::string(models[k].name);
             if (ImGui::Selectable(name.c_str(), !m.file && m.model == k)) {
-                newModel = static_cast<lighting::ModelId>(k);
+                out.model = static_cast<lighting::ModelId>(k);
             }
         }
         ImGui::EndCombo();
@@ -138,26 +142,65 @@ void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& request
         }
         if (ImGui::RadioButton(std::string(lighting::shadingName(s)).c_str(), &shading,
                                static_cast<int>(s))) {
-            newShading = s;
+            out.shading = s;
         }
     }
     materialParameters(m);
-    if (!(m == object.material)) {
-        requests.emplace_back(SetMaterial{i, m});
+    return out;
+}
+
+// One object's material. An edit makes it the object's own (copy on write), so an object that
+// names a material, or shares one, says so: the named material itself is edited below.
+void objectMaterial(const PanelView& view, std::size_t i, PanelRequests& requests) {
+    const scene::Object& object = view.scene.objects[i];
+    const scene::MaterialId id = object.material;
+    const std::size_t users = scene::usersOf(view.scene, id);
+    if (view.scene.materials.isNamed(id)) {
+        ImGui::TextDisabled("material \"%s\" (%zu objects): an edit here makes it this "
+                            "object's own",
+                            view.scene.materials.name(id).c_str(), users);
+    } else if (users > 1) {
+        ImGui::TextDisabled("material shared by %zu objects: an edit here makes it this "
+                            "object's own",
+                            users);
+    }
+    const lighting::Material& current = view.scene.materialOf(object);
+    const MaterialEdits edits = editMaterial(current);
+    if (!(edits.edited == current)) {
+        requests.emplace_back(SetMaterial{i, edits.edited});
     }
     if (ImGui::SmallButton("apply to every object")) {
         for (std::size_t k = 0; k < view.scene.objects.size(); ++k) {
-            requests.emplace_back(SetMaterial{k, m});
+            requests.emplace_back(SetMaterial{k, edits.edited});
         }
     }
     // A new model goes through the session as the model keys do, so it takes its preset.
-    if (newModel) {
-        requests.emplace_back(SetObjectModel{i, *newModel});
+    if (edits.model) {
+        requests.emplace_back(SetObjectModel{i, *edits.model});
     }
-    if (newShading) {
-        lighting::Material wanted = m;
-        wanted.shading = *newShading;
+    if (edits.shading) {
+        lighting::Material wanted = edits.edited;
+        wanted.shading = *edits.shading;
         requests.emplace_back(SetMaterial{i, wanted});
+    }
+}
+
+// A named material of the file: an edit reaches every object that names it.
+void namedMaterial(const PanelView& view, scene::MaterialId id, PanelRequests& requests) {
+    const lighting::Material& current = view.scene.materials[id].params;
+    const MaterialEdits edits = editMaterial(current);
+    lighting::Material wanted = edits.edited;
+    if (edits.model) {
+        // As the model keys switch a model: the built-in replaces a file's, with its preset.
+        lighting::useModelFile(wanted, nullptr);
+        wanted.model = *edits.model;
+        wanted = lighting::withPreset(wanted);
+    }
+    if (edits.shading) {
+        wanted.shading = *edits.shading;
+    }
+    if (!(wanted == current)) {
+        requests.emplace_back(SetSharedMaterial{id, wanted});
     }
 }
 
@@ -198,6 +241,17 @@ void selectionSection(const PanelView& view, PanelRequests& requests) {
 void materialsSection(const PanelView& view, PanelRequests& requests) {
     if (!ImGui::CollapsingHeader("Materials", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
+    }
+    // The file's named materials first: each is one material, however many objects name it.
+    for (const scene::MaterialId id : view.scene.materials.namedIds()) {
+        ImGui::PushID(-1 - static_cast<int>(id));
+        if (ImGui::TreeNodeEx("named", 0, "material \"%s\" (%zu objects)",
+                              view.scene.materials.name(id).c_str(),
+                              scene::usersOf(view.scene, id))) {
+            namedMaterial(view, id, requests);
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
     }
     for (std::size_t i = 0; i < view.scene.objects.size(); ++i) {
         scene::Object& object = view.scene.objects[i];

@@ -11,6 +11,7 @@
 
 #include "lighting/Registry.h"
 #include "render/ShaderSources.h"
+#include "scene/SceneEdits.h"
 #include "scene/SceneLoader.h"
 
 namespace shadelab::viewer {
@@ -53,27 +54,37 @@ void SceneSession::prepare(render::Renderer& renderer, const scene::Scene& scene
     std::set<std::tuple<lighting::ModelId, lighting::Shading, bool, const lighting::ModelFile*>>
         needed;
     for (const scene::Object& object : scene.objects) {
-        const bool textured = static_cast<bool>(object.texture);
-        if (needed
-                .emplace(object.material.model, object.material.shading, textured,
-                         object.material.file.get())
-                .second) {
-            renderer.programs().get(object.material,
+        const scene::SurfaceMaterial& surface = scene.surfaceOf(object);
+        const lighting::Material& m = surface.params;
+        const bool textured = static_cast<bool>(surface.texture);
+        if (needed.emplace(m.model, m.shading, textured, m.file.get()).second) {
+            renderer.programs().get(m,
                                     render::shaderVariantOf(renderer.teachingMistakes(), textured));
         }
     }
 }
 
 Failure SceneSession::changeEverywhere(const std::function<void(lighting::Material&)>& change) {
-    for (std::size_t i = 0; i < scene_->objects.size(); ++i) {
-        lighting::Material material = scene_->objects[i].material;
+    for (const scene::Object& object : scene_->objects) {
+        lighting::Material material = scene_->materialOf(object);
         change(material);
-        if (Failure failure = setMaterial(i, material)) {
+        if (Failure failure = compiles(material, object)) {
             return failure;
         }
     }
-    for (auto& [name, material] : scene_->materials) {
-        change(material.params);
+    // Every program compiled: each material of the table changes once, shared ones for all.
+    scene_->changeEveryMaterial(change);
+    return std::nullopt;
+}
+
+Failure SceneSession::compiles(const lighting::Material& material, const scene::Object& object) {
+    try {
+        // After a reload the programs come from disk, where a model's GLSL may not compile.
+        const bool textured = static_cast<bool>(scene_->surfaceOf(object).texture);
+        renderer_->programs().get(material,
+                                  render::shaderVariantOf(renderer_->teachingMistakes(), textured));
+    } catch (const std::exception& e) {
+        return std::string(e.what());
     }
     return std::nullopt;
 }
@@ -113,7 +124,7 @@ Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
 }
 
 Failure SceneSession::setModel(std::size_t objectIndex, lighting::ModelId model) {
-    lighting::Material material = scene_->objects.at(objectIndex).material;
+    lighting::Material material = scene_->materialOf(objectIndex);
     lighting::useModelFile(material, nullptr);
     material.model = model;
     if (Failure failure = setMaterial(objectIndex, lighting::withPreset(material))) {
@@ -138,15 +149,26 @@ Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {
 }
 
 Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Material& material) {
-    try {
-        // After a reload the programs come from disk, where a model's GLSL may not compile.
-        const bool textured = static_cast<bool>(scene_->objects.at(objectIndex).texture);
-        renderer_->programs().get(material,
-                                  render::shaderVariantOf(renderer_->teachingMistakes(), textured));
-    } catch (const std::exception& e) {
-        return std::string(e.what());
+    if (Failure failure = compiles(material, scene_->objects.at(objectIndex))) {
+        return failure;
     }
-    scene_->objects.at(objectIndex).material = material;
+    scene::setObjectMaterial(*scene_, objectIndex, material); // its own copy, if it shared one
+    return std::nullopt;
+}
+
+Failure SceneSession::setSharedMaterial(scene::MaterialId id, const lighting::Material& material) {
+    if (id >= scene_->materials.size()) {
+        return "there is no material " + std::to_string(id);
+    }
+    for (const scene::Object& object : scene_->objects) {
+        if (object.material != id) {
+            continue;
+        }
+        if (Failure failure = compiles(material, object)) {
+            return failure;
+        }
+    }
+    scene::setSharedMaterial(*scene_, id, material);
     return std::nullopt;
 }
 
@@ -157,11 +179,8 @@ std::vector<std::shared_ptr<const lighting::ModelFile>> SceneSession::modelFiles
             files.push_back(m.file);
         }
     };
-    for (const scene::Object& object : scene_->objects) {
-        note(object.material);
-    }
-    for (const auto& [name, material] : scene_->materials) {
-        note(material.params);
+    for (const scene::MaterialId id : scene_->materialsHeld()) {
+        note(scene_->materials[id].params);
     }
     return files;
 }
@@ -193,9 +212,10 @@ Failure SceneSession::replaceModelFile(const lighting::ModelFile* old,
                                        std::shared_ptr<const lighting::ModelFile> next) {
     try {
         for (const scene::Object& object : scene_->objects) {
-            lighting::Material material = object.material;
+            const scene::SurfaceMaterial& surface = scene_->surfaceOf(object);
+            lighting::Material material = surface.params;
             if (carryOver(material, old, next)) {
-                const bool textured = static_cast<bool>(object.texture);
+                const bool textured = static_cast<bool>(surface.texture);
                 renderer_->programs().get(
                     material, render::shaderVariantOf(renderer_->teachingMistakes(), textured));
             }
@@ -204,12 +224,7 @@ Failure SceneSession::replaceModelFile(const lighting::ModelFile* old,
         return std::string(e.what());
     }
     // Every program compiled: only now does anything on screen change.
-    for (scene::Object& object : scene_->objects) {
-        carryOver(object.material, old, next);
-    }
-    for (auto& [name, material] : scene_->materials) {
-        carryOver(material.params, old, next);
-    }
+    scene_->changeEveryMaterial([&](lighting::Material& m) { carryOver(m, old, next); });
     if (overrides_.modelFile.get() == old) {
         overrides_.modelFile = next;
     }

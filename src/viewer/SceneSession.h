@@ -67,7 +67,12 @@ public:
     // preset's once every object's model agrees on one, the file's back when they no longer do.
     [[nodiscard]] Failure setModel(std::size_t objectIndex, lighting::ModelId model);
     [[nodiscard]] Failure setShadingEverywhere(lighting::Shading shading);
+    // One object's material: made its own first (copy on write, scene/SceneEdits.h), so the
+    // objects that shared it keep theirs.
     [[nodiscard]] Failure setMaterial(std::size_t objectIndex, const lighting::Material& material);
+    // A material of the table in place, for every object that holds it (a named material).
+    [[nodiscard]] Failure setSharedMaterial(scene::MaterialId id,
+                                            const lighting::Material& material);
 
     // The model files that the objects' and named materials draw with, each once.
     std::vector<std::shared_ptr<const lighting::ModelFile>> modelFiles() const;
@@ -92,8 +97,10 @@ public:
     const std::vector<std::string>& sceneNames() const { return sceneNames_; }
 
 private:
-    // Applies `change` to every object's material (through setMaterial) and every named one.
+    // Applies `change` to every material of the table, once every program it needs compiled.
     [[nodiscard]] Failure changeEverywhere(const std::function<void(lighting::Material&)>& change);
+    // Whether `material` compiles for `object` (its texture), as the renderer would ask.
+    [[nodiscard]] Failure compiles(const lighting::Material& material, const scene::Object& object);
     // Compiles every program the scene needs, so drawing it cannot fail later.
     static void prepare(render::Renderer& renderer, const scene::Scene& scene);
     [[nodiscard]] Failure adopt(scene::Scene next);

@@ -44,6 +44,12 @@ struct SetMaterial {
     std::size_t object = 0;
     lighting::Material material;
 };
+// A material of the scene's table from the panel (a named one): every object that holds it
+// changes, where SetMaterial gives one object a material of its own.
+struct SetSharedMaterial {
+    scene::MaterialId material = scene::defaultMaterial;
+    lighting::Material value;
+};
 // One object's model from the panel's combo, with the model's preset as keys 1-8 give it.
 struct SetObjectModel {
     std::size_t object = 0;
@@ -137,7 +143,7 @@ struct Quit {}; // Esc
 
 using ViewerCommand =
     std::variant<HoldMove, Look, Pan, Zoom, ToggleCameraMode, ResetCamera, ChooseModel,
-                 ChooseShading, SetMaterial, SetObjectModel, NextScene, LoadScene, Reload,
+                 ChooseShading, SetMaterial, SetSharedMaterial, SetObjectModel, NextScene, LoadScene, Reload,
                  SaveScene, Screenshot, Click, GrabLight, DragLight, ReleaseLight, DeleteSelected,
                  ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, ToggleShadows,
                  ToggleSurfaceMaps, TogglePanel, DismissError, ResizeWindow, Quit, SetLight,

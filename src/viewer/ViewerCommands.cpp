@@ -35,6 +35,9 @@ bool Viewer::applyToScene(const ViewerCommand& command) {
             [&](const ChooseModel& c) { return done(session_->setModelEverywhere(c.model)); },
             [&](const ChooseShading& c) { return done(session_->setShadingEverywhere(c.shading)); },
             [&](const SetMaterial& c) { return done(session_->setMaterial(c.object, c.material)); },
+            [&](const SetSharedMaterial& c) {
+                return done(session_->setSharedMaterial(c.material, c.value));
+            },
             [&](const SetObjectModel& c) { return done(session_->setModel(c.object, c.model)); },
             [&](const NextScene&) {
                 const int before = session_->sceneGeneration();

@@ -38,6 +38,9 @@ std::optional<EditGroup> editGroupOf(const ViewerCommand& command, bool fromPane
             [](const SetMaterial&) -> Edit {
                 return EditGroup{"", "material edit"};
             },
+            [](const SetSharedMaterial&) -> Edit {
+                return EditGroup{"", "named material edit"};
+            },
             [](const Click& c) -> Edit {
                 return c.left ? Edit{} : EditGroup{"", "plant"}; // a left click only selects
             },

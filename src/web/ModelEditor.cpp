@@ -77,8 +77,8 @@ json modelParameters(const WebSession& session) {
     }
     const lighting::Material* drawn = nullptr;
     for (const scene::Object& object : session.scene().objects) {
-        if (object.material.file == file) {
-            drawn = &object.material;
+        if (session.scene().materialOf(object).file == file) {
+            drawn = &session.scene().materialOf(object);
             break;
         }
     }

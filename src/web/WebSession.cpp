@@ -46,14 +46,7 @@ void WebSession::adopt(std::unique_ptr<scene::Scene> next, const std::string& na
         animated_ = animated_ || object.transform.isDynamic();
     }
     clock_.time = 0.0;
-    loadedObjects_.clear();
-    for (const scene::Object& object : scene_->objects) {
-        loadedObjects_.push_back(object.material);
-    }
-    loadedNamed_.clear();
-    for (const auto& [key, material] : scene_->materials) {
-        loadedNamed_[key] = material.params;
-    }
+    loadedMaterials_ = scene_->materials;
     loadedAmbient_ = scene_->lights.ambient();
     controller_.reset(scene_->camera.desc());
     pick_.reset();
@@ -66,7 +59,7 @@ lighting::ModelId WebSession::activeModel() const {
     }
     for (const scene::Object& object : scene_->objects) {
         if (object.mesh) {
-            return object.material.model;
+            return scene_->materialOf(object).model;
         }
     }
     return lighting::defaultModel();
@@ -80,12 +73,8 @@ void WebSession::choose(const Choices& choices) {
 // From the materials as loaded, in `render`'s order: --model, --shading, --preset; then the
 // sliders, on every material of the active model.
 void WebSession::rebuildMaterials() {
-    for (std::size_t i = 0; i < scene_->objects.size(); ++i) {
-        scene_->objects[i].material = loadedObjects_[i];
-    }
-    for (auto& [key, material] : scene_->materials) {
-        material.params = loadedNamed_[key];
-    }
+    // The table as loaded: every object's material, and which objects share one, at once.
+    scene_->materials = loadedMaterials_;
     scene_->lights.setAmbient(loadedAmbient_);
     if (choices_.model) {
         scene_->overrideModel(*choices_.model);
@@ -102,9 +91,10 @@ void WebSession::rebuildMaterials() {
     }
     const lighting::ModelId active = activeModel();
     const auto parameters = parametersOf(lighting::model(active));
-    for (scene::Object& object : scene_->objects) {
-        if (object.material.model != active || object.material.file) {
-            continue; // a model file's parameters are the editor's (applyFileValues)
+    // Each material of the table once, so a shared one is one upload (render/MaterialBuffers.h).
+    scene_->changeEveryMaterial([&](lighting::Material& m) {
+        if (m.model != active || m.file) {
+            return; // a model file's parameters are the editor's (applyFileValues)
         }
         for (const lighting::Parameter* p : parameters) {
             const auto value = choices_.values.find(std::string(p->key));
@@ -112,10 +102,10 @@ void WebSession::rebuildMaterials() {
                 continue;
             }
             const std::vector<float>& v = value->second;
-            lighting::setValue(*p, object.material,
+            lighting::setValue(*p, m,
                                v.size() >= 3 ? glm::vec3(v[0], v[1], v[2]) : glm::vec3(v[0]));
         }
-    }
+    });
     scene_->display = choices_.display;
 }
 
@@ -128,12 +118,7 @@ void WebSession::applyFileValues() {
             }
         }
     };
-    for (scene::Object& object : scene_->objects) {
-        setAll(object.material);
-    }
-    for (auto& [key, material] : scene_->materials) {
-        setAll(material.params);
-    }
+    scene_->changeEveryMaterial(setAll);
 }
 
 void WebSession::useModelFile(std::shared_ptr<const lighting::ModelFile> file) {
@@ -173,14 +158,14 @@ bool WebSession::setModelFileValue(const std::string& name, const glm::vec3& val
 std::vector<float> WebSession::valueOf(const std::string& key) const {
     const lighting::ModelId active = activeModel();
     for (const scene::Object& object : scene_->objects) {
-        if (!object.mesh || object.material.model != active) {
+        if (!object.mesh || scene_->materialOf(object).model != active) {
             continue;
         }
         for (const lighting::Parameter* p : parametersOf(lighting::model(active))) {
             if (p->key != key) {
                 continue;
             }
-            const glm::vec3 v = lighting::valueOf(*p, object.material);
+            const glm::vec3 v = lighting::valueOf(*p, scene_->materialOf(object));
             if (p->kind == lighting::ParameterKind::Colour) {
                 return {v.r, v.g, v.b};
             }

@@ -111,8 +111,7 @@ private:
     render::DefaultFramebufferTarget target_;
     std::unique_ptr<scene::Scene> scene_;
     std::string sceneName_;
-    std::vector<lighting::Material> loadedObjects_;         // as the file gives them
-    std::map<std::string, lighting::Material> loadedNamed_; // its named materials
+    scene::MaterialTable loadedMaterials_; // as the file gives them
     glm::vec3 loadedAmbient_{1.0f};
     Choices choices_;
     viewer::CameraController controller_;

@@ -104,13 +104,13 @@ TEST(SlideFigures, EachCellStartsFromTheScenesOwnMaterials) {
     const MaterialRecipe preset{.preset = true, .edit = {}};
     cells.prepare(scene, id("strauss"), lighting::Shading::Phong, preset);
     EXPECT_EQ(scene.lights.ambient(), glm::vec3(0.2f));
-    EXPECT_FLOAT_EQ(scene.objects[0].material.smoothness, 0.8f);
+    EXPECT_FLOAT_EQ(scene.materialOf(0).smoothness, 0.8f);
     cells.prepare(scene, id("phong"), lighting::Shading::Flat, preset);
     EXPECT_EQ(scene.lights.ambient(), glm::vec3(1.0f)) << "Strauss's Ia does not leak";
-    EXPECT_FLOAT_EQ(scene.objects[0].material.smoothness, 0.5f);
+    EXPECT_FLOAT_EQ(scene.materialOf(0).smoothness, 0.5f);
     MaterialRecipe options{.preset = true, .edit = [](lighting::Material& m) { m.rs = {}; }};
     cells.prepare(scene, id("ashikhmin-shirley"), lighting::Shading::Phong, options);
-    EXPECT_EQ(scene.objects[0].material.rs, glm::vec3(0.0f)) << "options come after the preset";
+    EXPECT_EQ(scene.materialOf(0).rs, glm::vec3(0.0f)) << "options come after the preset";
 }
 
 TEST(SlideFigures, ParameterLabelsNameWhatThePresetSet) {

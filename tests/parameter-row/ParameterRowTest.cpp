@@ -20,6 +20,7 @@
 #include "render/MaterialBlock.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab {
 namespace {
@@ -34,9 +35,9 @@ std::string sceneWith(const std::string& material) {
 TEST(ParameterRow, TheLoaderReadsTheNewRow) {
     const scene::Scene scene =
         scene::parseScene(sceneWith(R"({"model": "phong", "testGloss": 0.75})"), "row.json", ".");
-    EXPECT_FLOAT_EQ(scene.objects.at(0).material.testGloss, 0.75f);
+    EXPECT_FLOAT_EQ(scene.materialOf(0).testGloss, 0.75f);
     const scene::Scene defaults = scene::parseScene(sceneWith("{}"), "row.json", ".");
-    EXPECT_FLOAT_EQ(defaults.objects.at(0).material.testGloss, 0.25f);
+    EXPECT_FLOAT_EQ(defaults.materialOf(0).testGloss, 0.25f);
 }
 
 TEST(ParameterRow, TheLoaderChecksTheNewRowsRange) {
@@ -55,12 +56,12 @@ TEST(ParameterRow, TheWriterSavesItAndItReadsBack) {
     const std::string path = ::testing::TempDir() + "parameter-row.json";
     std::ofstream(path) << sceneWith(R"({"testGloss": 0.5})");
     scene::Scene scene = scene::loadSceneFile(path);
-    scene.objects[0].material.testGloss = 0.625f;
+    scene::ownSurface(scene, 0).params.testGloss = 0.625f;
     const std::string saved = scene::sceneToJson(scene);
     const auto json = nlohmann::json::parse(saved);
     EXPECT_DOUBLE_EQ(json["objects"][0]["material"]["testGloss"].get<double>(), 0.625);
     const scene::Scene again = scene::parseScene(saved, "saved.json", ".");
-    EXPECT_FLOAT_EQ(again.objects.at(0).material.testGloss, 0.625f);
+    EXPECT_FLOAT_EQ(again.materialOf(0).testGloss, 0.625f);
 }
 
 TEST(ParameterRow, ModelsListsIt) {

@@ -14,6 +14,7 @@
 #include "lighting/Registry.h"
 #include "reference/ImageCompare.h"
 #include "scene/SceneLoader.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab {
 namespace {
@@ -25,7 +26,7 @@ int maxChannel(io::Rgba c) {
 TEST(LectureTest1, EverySphereShowsAmbientDiffuseAndSpecular) {
     scene::Scene scene = testing::builtin("four-spheres");
     ASSERT_EQ(scene.objects.size(), 4u);
-    ASSERT_FLOAT_EQ(scene.objects[0].material.h, 40.0f);
+    ASSERT_FLOAT_EQ(scene.materialOf(0).h, 40.0f);
     const scene::ImageSize size{256, 256};
     const io::Image gpu = render::renderOffscreen(testing::sharedRenderer(), scene, size);
     const reference::ReferenceImage cpu = reference::renderReference(scene, size);
@@ -33,7 +34,7 @@ TEST(LectureTest1, EverySphereShowsAmbientDiffuseAndSpecular) {
     // ra = 0.1 (grey), Ia = 1: an ambient-only pixel is round(255 * 0.1) = 26 in every channel.
     // rd = (0.385, 0.647, 0.812): diffuse light can lift red to at most 0.1 + 0.385, 124/255,
     // so red above 200 can only come from the white specular highlight.
-    const lighting::Material& m = scene.objects[0].material;
+    const lighting::Material& m = scene.materialOf(0);
     const int ambientBlue = static_cast<int>(std::lround(255.0 * m.ra.b));
     for (int object = 0; object < 4; ++object) {
         int ambientOnly = 0, diffuse = 0, specular = 0;

@@ -11,6 +11,7 @@
 #include "GlTestEnvironment.h"
 #include "ReferenceCheck.h"
 #include "scene/SceneLoader.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab {
 namespace {
@@ -151,13 +152,13 @@ TEST(EnvironmentLight, ARoughnessDragBelowTheFirstLevelPrefiltersNothing) {
     moving.exactEnvironmentLobes = false;
     renderer.setOptions(moving);
     for (float roughness = 0.05f; roughness < 0.25f; roughness += 0.02f) {
-        scene.objects[0].material.roughness = roughness;
+        scene::ownSurface(scene, 0).params.roughness = roughness;
         render::renderOffscreen(renderer, scene, {32, 32});
     }
     EXPECT_EQ(renderer.environmentMaps().builds(), 1) << "a moving frame prefiltered a cube";
     moving.exactEnvironmentLobes = true;
     renderer.setOptions(moving);
-    scene.objects[0].material.roughness = 0.15f;
+    scene::ownSurface(scene, 0).params.roughness = 0.15f;
     const io::Image resting = render::renderOffscreen(renderer, scene, environmentTestSize);
     EXPECT_EQ(renderer.environmentMaps().builds(), 2) << "the resting frame makes its lobe's cube";
     render::Renderer fresh;

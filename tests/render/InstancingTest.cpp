@@ -17,6 +17,7 @@
 #include "lighting/Registry.h"
 #include "reference/ReferenceRenderer.h"
 #include "render/Renderer.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab {
 namespace {
@@ -98,11 +99,10 @@ TEST(Instancing, TexturedRunsSplitWhereTheUvScaleDiffers) {
     for (lighting::Shading shading : lighting::allShadings) {
         const auto texturedSpheres = [&](bool oneScaled) {
             scene::Scene scene = testing::builtin("four-spheres");
-            for (scene::Object& o : scene.objects) {
-                o.texture = earth->texture;
-            }
+            // Every sphere names one material: giving it the texture textures all four.
+            scene.materials.edit(scene.objects[0].material).texture = textures.surfaceOf(*earth).texture;
             if (oneScaled) {
-                scene.objects[1].texture.uvScale = glm::vec2(2.0f, 1.0f);
+                scene::ownSurface(scene, 1).texture.uvScale = glm::vec2(2.0f, 1.0f);
             }
             scene.overrideShading(shading);
             return scene;

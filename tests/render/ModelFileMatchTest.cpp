@@ -91,7 +91,7 @@ TEST_P(ModelFileEveryShading, MatchesTheBuiltInsReference) {
     for (const Case& c : cases) {
         for (const bool textured : {false, true}) {
             scene::Scene s = sceneWith(c.model, GetParam(), textured, false, c.file);
-            ASSERT_TRUE(s.objects[0].material.file);
+            ASSERT_TRUE(s.materialOf(0).file);
             expectMatchesReference(
                 s, {160, 120}, std::string(c.file) + (textured ? " textured/" : "/") + GetParam());
         }

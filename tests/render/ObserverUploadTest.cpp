@@ -7,6 +7,7 @@
 
 #include "GlTestEnvironment.h"
 #include "lighting/Registry.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab {
 namespace {
@@ -24,8 +25,8 @@ TEST(ObserverUploads, CountsFollowChangesNotFrames) {
     render::Renderer renderer; // its own programs, so the counts start at zero
     scene::Scene scene = testing::builtin("four-spheres");
     // Two programs: two spheres use Blinn, two keep Phong.
-    scene.objects[0].material.model = *lighting::findModel("blinn");
-    scene.objects[1].material.model = *lighting::findModel("blinn");
+    scene::ownSurface(scene, 0).params.model = *lighting::findModel("blinn");
+    scene::ownSurface(scene, 1).params.model = *lighting::findModel("blinn");
     render::FramebufferTarget target(64, 48);
 
     renderer.render(scene, target);

@@ -204,8 +204,8 @@ TEST(TextureSharing, OneGlTexturePerFile) {
                   {"mesh": "plane", "material": {"texture": {"file": "quadrants.png"}}}]
     })",
                                          "sharing");
-    EXPECT_EQ(scene.objects[0].texture.texture, scene.objects[1].texture.texture);
-    EXPECT_EQ(scene.objects[0].texture.texture, scene.objects[2].texture.texture);
+    EXPECT_EQ(scene.surfaceOf(0).texture.texture, scene.surfaceOf(1).texture.texture);
+    EXPECT_EQ(scene.surfaceOf(0).texture.texture, scene.surfaceOf(2).texture.texture);
     testing::glContext(); // a fresh renderer, so its cache holds only this scene's textures
     render::Renderer renderer;
     render::renderOffscreen(renderer, scene, {64, 64});

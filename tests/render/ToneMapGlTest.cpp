@@ -13,6 +13,7 @@
 #include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
 #include "render/Renderer.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::testing {
 namespace {
@@ -33,7 +34,7 @@ TEST(ToneMapGl, TheMiddlePixelIsTheCpusTransformOfRd) {
         for (const DisplayTransform& t : cases) {
             scene::Scene scene = builtin("compare-sphere");
             scene.overrideModel(*lighting::findModel("constant"));
-            scene.objects[0].material.rd = glm::vec3(0.2f, 0.45f, 0.7f);
+            scene::ownSurface(scene, 0).params.rd = glm::vec3(0.2f, 0.45f, 0.7f);
             scene.colorSpace = srgb ? scene::ColorSpace::Srgb : scene::ColorSpace::Linear;
             scene.display = t;
             const io::Image image = render::renderOffscreen(sharedRenderer(), scene, {64, 48});

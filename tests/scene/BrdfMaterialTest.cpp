@@ -9,6 +9,7 @@
 
 #include "ErrorTestSupport.h"
 #include "lighting/ModelFile.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::scene {
 namespace {
@@ -24,7 +25,7 @@ TEST(BrdfMaterial, TheFilesParametersAreTheMaterialsKeys) {
     const Scene s = parseScene(
         sceneWith(R"({"model": "phong.brdf", "h": 40, "rd": [0.8, 0.2, 0.2], "shading": "flat"})"),
         "t.json", dir);
-    const lighting::Material& m = s.objects[0].material;
+    const lighting::Material& m = s.materialOf(0);
     ASSERT_TRUE(m.file);
     EXPECT_EQ(m.shading, lighting::Shading::Flat);
     EXPECT_EQ(lighting::modelFileValue(m, *m.file->indexOf("h")).x, 40.0f);
@@ -37,15 +38,15 @@ TEST(BrdfMaterial, MaterialsNamingOneFileShareIt) {
         {"mesh": "sphere", "material": {"model": "phong.brdf"}},
         {"mesh": "cube", "material": {"model": "phong.brdf", "h": 8}}]})",
                                "t.json", dir);
-    EXPECT_EQ(s.objects[0].material.file, s.objects[1].material.file);
+    EXPECT_EQ(s.materialOf(0).file, s.materialOf(1).file);
 }
 
 TEST(BrdfMaterial, ATextureSetsTheFilesRdToOne) {
     const Scene s = parseScene(
         sceneWith(R"({"model": "lambert.brdf", "texture": {"checker": {"squares": [4, 2]}}})"),
         "t.json", dir);
-    EXPECT_EQ(s.objects[0].material.rd, glm::vec3(1.0f));
-    EXPECT_EQ(lighting::modelFileValue(s.objects[0].material, 0), glm::vec3(1.0f));
+    EXPECT_EQ(s.materialOf(0).rd, glm::vec3(1.0f));
+    EXPECT_EQ(lighting::modelFileValue(s.materialOf(0), 0), glm::vec3(1.0f));
 }
 
 TEST(BrdfMaterial, AKeyTheFileDoesNotDeclareIsLocatedWithADidYouMean) {

@@ -15,6 +15,7 @@
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::scene {
 namespace {
@@ -53,7 +54,7 @@ TEST(BrdfSceneWriter, AFileModelIsWrittenAsTheFileRelativeToTheSavedScene) {
     const std::filesystem::path dir =
         sceneFolder("file", R"({"model": "models/phong.brdf", "h": 40, "shading": "flat"})");
     Scene scene = loadSceneFile(dir / "scene.json");
-    lighting::Material& m = scene.objects[0].material;
+    lighting::Material& m = scene::ownSurface(scene, 0).params;
     ASSERT_TRUE(m.file);
     // Messages name the file by a path that opens from here, not by the loader's cache key.
     EXPECT_EQ(m.file->fileName.rfind("file:", 0), std::string::npos) << m.file->fileName;
@@ -67,7 +68,7 @@ TEST(BrdfSceneWriter, AFileModelIsWrittenAsTheFileRelativeToTheSavedScene) {
     EXPECT_EQ(written["h"], 40) << text;
     EXPECT_EQ(written["shading"], "flat");
     EXPECT_FALSE(written.contains("roughness")) << "a built-in row the file does not declare";
-    const lighting::Material& b = back.objects[0].material;
+    const lighting::Material& b = back.materialOf(0);
     ASSERT_TRUE(b.file) << "read back as a built-in model";
     EXPECT_EQ(b.file->path, std::filesystem::canonical(dir / "models" / "phong.brdf"));
     EXPECT_EQ(b.fileValues, m.fileValues);
@@ -78,19 +79,19 @@ TEST(BrdfSceneWriter, SwitchingBetweenAFileAndABuiltInLeavesNoStaleKey) {
     const std::filesystem::path dir =
         sceneFolder("switch", R"({"model": "phong", "roughness": 0.3, "h": 20})");
     Scene scene = loadSceneFile(dir / "scene.json");
-    lighting::useModelFile(scene.objects[0].material,
+    lighting::useModelFile(scene::ownSurface(scene, 0).params,
                            lighting::loadModelFile(dir / "models" / "lambert.brdf"));
     std::string text;
     Scene back = saveAndLoad(scene, dir / "saved" / "to-file.json", &text);
-    ASSERT_TRUE(back.objects[0].material.file) << text;
+    ASSERT_TRUE(back.materialOf(0).file) << text;
     EXPECT_EQ(savedMaterial(text)["model"], "../models/lambert.brdf");
     EXPECT_FALSE(savedMaterial(text).contains("roughness")) << text;
 
     // And back to a built-in: the file's keys go, the built-in's rows come.
-    lighting::useModelFile(back.objects[0].material, nullptr);
-    back.objects[0].material.model = *lighting::findModel("blinn");
+    lighting::useModelFile(scene::ownSurface(back, 0).params, nullptr);
+    scene::ownSurface(back, 0).params.model = *lighting::findModel("blinn");
     const Scene again = saveAndLoad(back, dir / "saved" / "to-builtin.json", &text);
-    EXPECT_FALSE(again.objects[0].material.file);
+    EXPECT_FALSE(again.materialOf(0).file);
     EXPECT_EQ(savedMaterial(text)["model"], "blinn") << text;
 }
 

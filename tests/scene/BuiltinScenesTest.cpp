@@ -42,8 +42,8 @@ TEST(BuiltinScenes, TheForestHasFiftyTreesFiftyBushesASunTheFlashlightAndASky) {
     }
     EXPECT_TRUE(sun);
     EXPECT_TRUE(flashlight);
-    EXPECT_TRUE(forest.objects[0].texture) << "a textured ground";
-    EXPECT_NE(forest.objects[0].texture.uvScale, glm::vec2(1.0f)) << "that repeats";
+    EXPECT_TRUE(forest.surfaceOf(0).texture) << "a textured ground";
+    EXPECT_NE(forest.surfaceOf(0).texture.uvScale, glm::vec2(1.0f)) << "that repeats";
 }
 
 TEST(BuiltinScenes, TheNightForestsFirefliesCarryTheirLightsAlongClosedPaths) {
@@ -55,7 +55,7 @@ TEST(BuiltinScenes, TheNightForestsFirefliesCarryTheirLightsAlongClosedPaths) {
         }
         ++fireflies;
         const Object& firefly = night.objects[static_cast<std::size_t>(light.attachedTo)];
-        EXPECT_EQ(firefly.material.model, *lighting::findModel("constant")) << "it glows";
+        EXPECT_EQ(night.materialOf(firefly).model, *lighting::findModel("constant")) << "it glows";
         const Transform::BezierPlacement path = firefly.transform.bezier(0.0);
         ASSERT_TRUE(path.path) << firefly.name;
         EXPECT_EQ(path.path->points().front(), path.path->points().back()) << "closed";
@@ -101,7 +101,7 @@ TEST(BuiltinScenes, TheShowcaseUsesEveryModelTwiceOnTwentyObjects) {
     std::map<lighting::ModelId, int> uses;
     int spinning = 0;
     for (const Object& object : showcase.objects) {
-        ++uses[object.material.model];
+        ++uses[showcase.materialOf(object).model];
         spinning += object.transform.isDynamic() ? 1 : 0;
     }
     for (std::size_t m = 0; m < lighting::models().size(); ++m) {

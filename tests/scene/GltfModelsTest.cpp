@@ -84,13 +84,13 @@ TEST(GltfModels, TheCubeIsOnePartWithItsTexturedCookTorranceMaterial) {
         ASSERT_NE(cube.mesh, nullptr);
         EXPECT_EQ(cube.mesh->triangleCount(), 12u);
         EXPECT_EQ(cube.mesh->vertices.size(), 24u);
-        EXPECT_EQ(cube.material.model, *lighting::findModel("cook-torrance"));
-        EXPECT_EQ(cube.material.distribution, lighting::Distribution::Ggx);
-        EXPECT_FLOAT_EQ(cube.material.roughness, 0.25f) << "m = r^2 with r = 0.5";
-        expectNear(cube.material.rd, glm::vec3(1.0f));
-        expectNear(cube.material.f0, glm::vec3(0.04f));
-        ASSERT_TRUE(cube.texture);
-        EXPECT_EQ(cube.texture.texture->image.width(), 16);
+        EXPECT_EQ(scene.materialOf(cube).model, *lighting::findModel("cook-torrance"));
+        EXPECT_EQ(scene.materialOf(cube).distribution, lighting::Distribution::Ggx);
+        EXPECT_FLOAT_EQ(scene.materialOf(cube).roughness, 0.25f) << "m = r^2 with r = 0.5";
+        expectNear(scene.materialOf(cube).rd, glm::vec3(1.0f));
+        expectNear(scene.materialOf(cube).f0, glm::vec3(0.04f));
+        ASSERT_TRUE(scene.surfaceOf(cube).texture);
+        EXPECT_EQ(scene.surfaceOf(cube).texture.texture->image.width(), 16);
         // glTF's uv (0, 0) is the top-left corner; shadelab's is the bottom-left.
         EXPECT_FLOAT_EQ(cube.mesh->vertices[0].uv.y, 0.0f);
         EXPECT_FLOAT_EQ(cube.mesh->vertices[2].uv.y, 1.0f);
@@ -106,8 +106,8 @@ TEST(GltfModels, TheNodeTreeBecomesChildrenWithTheirMatrices) {
     EXPECT_EQ(top.name, "model/top");
     EXPECT_EQ(base.parent, 0);
     EXPECT_EQ(top.parent, 1);
-    expectNear(base.material.rd, glm::vec3(0.8f, 0.15f, 0.1f));
-    expectNear(top.material.rd, glm::vec3(0.1f, 0.3f, 0.8f));
+    expectNear(scene.materialOf(base).rd, glm::vec3(0.8f, 0.15f, 0.1f));
+    expectNear(scene.materialOf(top).rd, glm::vec3(0.1f, 0.3f, 0.8f));
     // base: scale 0.5, then (-0.6, -0.3, 0); top: T * R * S in base's space.
     const glm::mat4 baseMatrix =
         glm::scale(glm::translate(glm::mat4(1.0f), {-0.6f, -0.3f, 0.0f}), glm::vec3(0.5f));
@@ -122,30 +122,32 @@ TEST(GltfModels, TheNodeTreeBecomesChildrenWithTheirMatrices) {
 }
 
 TEST(GltfModels, MetallicRoughnessMapsOntoCookTorranceGgx) {
-    const Object metal = load("metal-sphere.gltf").objects[1];
+    const Scene metalScene = load("metal-sphere.gltf");
+    const Object& metal = metalScene.objects[1];
     // a metal has no diffuse term
-    expectNear(metal.material.rd, glm::vec3(0.0f));
+    expectNear(metalScene.materialOf(metal).rd, glm::vec3(0.0f));
     // f0 = its base colour
-    expectNear(metal.material.f0, glm::vec3(1.0f, 0.78f, 0.34f));
-    EXPECT_NEAR(metal.material.roughness, 0.35f * 0.35f, 1e-6f);
-    const Object rough = load("rough-sphere.gltf").objects[1];
-    expectNear(rough.material.rd, glm::vec3(0.8f, 0.2f, 0.15f));
-    expectNear(rough.material.f0, glm::vec3(0.04f));
-    EXPECT_NEAR(rough.material.roughness, 0.81f, 1e-6f);
+    expectNear(metalScene.materialOf(metal).f0, glm::vec3(1.0f, 0.78f, 0.34f));
+    EXPECT_NEAR(metalScene.materialOf(metal).roughness, 0.35f * 0.35f, 1e-6f);
+    const Scene roughScene = load("rough-sphere.gltf");
+    const Object& rough = roughScene.objects[1];
+    expectNear(roughScene.materialOf(rough).rd, glm::vec3(0.8f, 0.2f, 0.15f));
+    expectNear(roughScene.materialOf(rough).f0, glm::vec3(0.04f));
+    EXPECT_NEAR(roughScene.materialOf(rough).roughness, 0.81f, 1e-6f);
     EXPECT_EQ(rough.mesh->triangleCount(), 2u * 32u * 15u);
 }
 
 // The base colour's alpha is the opacity, and the three alpha modes are shadelab's three
 // (docs/lighting.md, "Transparency"); an opaque material ignores its alpha.
 TEST(GltfModels, AlphaModesAndTheBaseColoursAlphaBecomeTheTransparencyKeys) {
-    const lighting::Material glass = load("glass-sphere.gltf").objects[1].material;
+    const lighting::Material glass = load("glass-sphere.gltf").materialOf(1);
     EXPECT_EQ(glass.alphaMode, lighting::AlphaMode::Blend);
     EXPECT_NEAR(glass.opacity, 0.4f, 1e-6f);
-    const lighting::Material mask = load("mask-sphere.gltf").objects[1].material;
+    const lighting::Material mask = load("mask-sphere.gltf").materialOf(1);
     EXPECT_EQ(mask.alphaMode, lighting::AlphaMode::Mask);
     EXPECT_NEAR(mask.opacity, 0.4f, 1e-6f);
     EXPECT_NEAR(mask.alphaCutoff, 0.3f, 1e-6f);
-    const lighting::Material opaque = load("opaque-alpha-sphere.gltf").objects[1].material;
+    const lighting::Material opaque = load("opaque-alpha-sphere.gltf").materialOf(1);
     EXPECT_EQ(opaque.alphaMode, lighting::AlphaMode::Opaque);
     EXPECT_EQ(opaque.opacity, 1.0f);
 }
@@ -154,8 +156,8 @@ TEST(GltfModels, MaterialsSceneDrawsEveryPrimitiveWithTheScenesMaterial) {
     const Scene scene =
         load("hierarchy.gltf", R"(, "materials": "scene"}, "material": {"rd": 0.5)");
     for (std::size_t i = 1; i < scene.objects.size(); ++i) {
-        EXPECT_EQ(scene.objects[i].material.rd, glm::vec3(0.5f));
-        EXPECT_EQ(scene.objects[i].material.model, lighting::defaultModel());
+        EXPECT_EQ(scene.materialOf(i).rd, glm::vec3(0.5f));
+        EXPECT_EQ(scene.materialOf(i).model, lighting::defaultModel());
     }
 }
 
@@ -256,7 +258,7 @@ TEST(GltfModels, AMissingImageIsAWarningAndTheCubeIsDrawnUntextured) {
     }
     const Scene scene = load("cube.gltf", "", folder);
     std::filesystem::remove_all(folder);
-    EXPECT_FALSE(scene.objects[1].texture);
+    EXPECT_FALSE(scene.surfaceOf(1).texture);
     bool warned = false;
     for (const std::string& line : scene.meshWarnings) {
         warned = warned ||

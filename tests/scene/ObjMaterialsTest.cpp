@@ -17,6 +17,7 @@
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::scene {
 namespace {
@@ -54,17 +55,17 @@ TEST(ObjMaterials, TwoMaterialsBecomeTwoNamedPartsWithTheFilesMaterials) {
     EXPECT_EQ(left.meshLabel, "two-materials.obj: left");
     EXPECT_EQ(left.mesh->triangleCount(), 2u);
     // paint: Kd -> rd, Ka -> ra, Ks -> rs, Ns -> h; the model is the default (phong).
-    EXPECT_EQ(left.material.rd, glm::vec3(0.8f, 0.25f, 0.2f));
-    EXPECT_EQ(left.material.ra, glm::vec3(0.1f, 0.05f, 0.05f));
-    EXPECT_EQ(left.material.rs, glm::vec3(0.4f));
-    EXPECT_EQ(left.material.h, 24.0f);
-    EXPECT_EQ(left.material.model, lighting::defaultModel());
-    EXPECT_EQ(left.texture.texture, nullptr);
+    EXPECT_EQ(scene.materialOf(left).rd, glm::vec3(0.8f, 0.25f, 0.2f));
+    EXPECT_EQ(scene.materialOf(left).ra, glm::vec3(0.1f, 0.05f, 0.05f));
+    EXPECT_EQ(scene.materialOf(left).rs, glm::vec3(0.4f));
+    EXPECT_EQ(scene.materialOf(left).h, 24.0f);
+    EXPECT_EQ(scene.materialOf(left).model, lighting::defaultModel());
+    EXPECT_EQ(scene.surfaceOf(left).texture.texture, nullptr);
     // tiles: map_Kd with no Kd, so rd is 1 and the texture shows as it is.
-    ASSERT_NE(right.texture.texture, nullptr);
-    EXPECT_EQ(right.texture.texture->image.width(), 16);
-    EXPECT_EQ(right.material.rd, glm::vec3(1.0f));
-    EXPECT_EQ(right.material.h, 8.0f);
+    ASSERT_NE(scene.surfaceOf(right).texture.texture, nullptr);
+    EXPECT_EQ(scene.surfaceOf(right).texture.texture->image.width(), 16);
+    EXPECT_EQ(scene.materialOf(right).rd, glm::vec3(1.0f));
+    EXPECT_EQ(scene.materialOf(right).h, 8.0f);
     EXPECT_EQ(scene.objectIndex("panel/right"), 2);
     EXPECT_TRUE(scene.meshWarnings.empty()) << scene.meshWarnings[0];
 }
@@ -73,15 +74,15 @@ TEST(ObjMaterials, TheObjectsMaterialIsTheBaseAndTheSceneChoiceIgnoresTheFile) {
     const Scene based =
         load(R"({"file": "two-materials.obj"})",
              R"(, "material": {"model": "blinn", "shading": "gouraud", "rd": 0.3})");
-    EXPECT_EQ(based.objects[1].material.model, *lighting::findModel("blinn"));
-    EXPECT_EQ(based.objects[1].material.shading, lighting::Shading::Gouraud);
-    EXPECT_EQ(based.objects[1].material.rd, glm::vec3(0.8f, 0.25f, 0.2f));
+    EXPECT_EQ(based.materialOf(1).model, *lighting::findModel("blinn"));
+    EXPECT_EQ(based.materialOf(1).shading, lighting::Shading::Gouraud);
+    EXPECT_EQ(based.materialOf(1).rd, glm::vec3(0.8f, 0.25f, 0.2f));
     const Scene scene = load(R"({"file": "two-materials.obj", "materials": "scene"})",
                              R"(, "material": {"rd": 0.3})");
     ASSERT_EQ(scene.objects.size(), 3u) << "the parts stay, each pickable";
     for (std::size_t i = 1; i < 3; ++i) {
-        EXPECT_EQ(scene.objects[i].material.rd, glm::vec3(0.3f));
-        EXPECT_EQ(scene.objects[i].texture.texture, nullptr);
+        EXPECT_EQ(scene.materialOf(i).rd, glm::vec3(0.3f));
+        EXPECT_EQ(scene.surfaceOf(i).texture.texture, nullptr);
     }
     EXPECT_NE(
         errorOf(R"({"file": "two-materials.obj", "materials": "scene"})").find("add \"material\""),
@@ -90,8 +91,8 @@ TEST(ObjMaterials, TheObjectsMaterialIsTheBaseAndTheSceneChoiceIgnoresTheFile) {
 
 TEST(ObjMaterials, IllumZeroIsConstantAndOneIsLambert) {
     const Scene scene = load(R"({"file": "illum.obj"})", "");
-    EXPECT_EQ(scene.objects[1].material.model, *lighting::findModel("constant"));
-    EXPECT_EQ(scene.objects[2].material.model, *lighting::findModel("lambert"));
+    EXPECT_EQ(scene.materialOf(1).model, *lighting::findModel("constant"));
+    EXPECT_EQ(scene.materialOf(2).model, *lighting::findModel("lambert"));
 }
 
 TEST(ObjMaterials, GroupsWithoutMaterialsAreNamedPartsWithTheScenesMaterial) {
@@ -99,7 +100,7 @@ TEST(ObjMaterials, GroupsWithoutMaterialsAreNamedPartsWithTheScenesMaterial) {
     ASSERT_EQ(scene.objects.size(), 3u);
     EXPECT_EQ(scene.objects[1].name, "panel/top");
     EXPECT_EQ(scene.objects[2].name, "panel/bottom");
-    EXPECT_EQ(scene.objects[2].material.rd, glm::vec3(0.5f));
+    EXPECT_EQ(scene.materialOf(2).rd, glm::vec3(0.5f));
     EXPECT_NE(errorOf(R"({"file": "groups.obj", "materials": "file"})", R"(, "material": {})")
                   .find("materials: the model names no material library"),
               std::string::npos);
@@ -115,7 +116,7 @@ TEST(ObjMaterials, WhatMainstreamLoadersReadPastIsAWarning) {
     const Scene undefined = load(R"({"file": "undefined-usemtl.obj"})");
     ASSERT_EQ(undefined.meshWarnings.size(), 1u);
     EXPECT_NE(undefined.meshWarnings[0].find("usemtl 'lacquer' is in none"), std::string::npos);
-    EXPECT_EQ(undefined.objects[2].material.rd, glm::vec3(0.5f));
+    EXPECT_EQ(undefined.materialOf(2).rd, glm::vec3(0.5f));
     const Scene unused = load(R"({"file": "unused-maps.obj"})");
     ASSERT_EQ(unused.meshWarnings.size(), 1u); // d 0.5 is drawn now, so only map_Bump is said
     EXPECT_NE(unused.meshWarnings[0].find("has map_Bump, which shadelab does not draw yet"),
@@ -127,8 +128,8 @@ TEST(ObjMaterials, DOrTrBelowOneIsABlendedPart) {
     const Scene glass = load(R"({"file": "glass.obj"})");
     EXPECT_TRUE(glass.meshWarnings.empty());
     ASSERT_EQ(glass.objects.size(), 3u);
-    const lighting::Material& clear = glass.objects[1].material;  // d 0.25
-    const lighting::Material& smoked = glass.objects[2].material; // Tr 0.5: d = 1 - Tr
+    const lighting::Material& clear = glass.materialOf(1);  // d 0.25
+    const lighting::Material& smoked = glass.materialOf(2); // Tr 0.5: d = 1 - Tr
     EXPECT_EQ(clear.opacity, 0.25f);
     EXPECT_EQ(clear.alphaMode, lighting::AlphaMode::Blend);
     EXPECT_EQ(smoked.opacity, 0.5f);
@@ -136,7 +137,7 @@ TEST(ObjMaterials, DOrTrBelowOneIsABlendedPart) {
     // d 1 (or no d) leaves the scene material's mode: the crate-like parts stay opaque.
     const Scene paint = load(R"({"file": "two-materials.obj"})");
     for (const scene::Object& part : paint.objects) {
-        EXPECT_EQ(part.material.alphaMode, lighting::AlphaMode::Opaque) << part.name;
+        EXPECT_EQ(paint.materialOf(part).alphaMode, lighting::AlphaMode::Opaque) << part.name;
     }
 }
 
@@ -164,9 +165,9 @@ TEST(ObjMaterials, BuiltinNamesABuiltinModelFromAnyFolder) {
     const Scene scene = load(R"({"file": "builtin:models/crate.obj"})", "");
     ASSERT_EQ(scene.objects.size(), 3u);
     EXPECT_EQ(scene.objects[1].name, "panel/sides");
-    ASSERT_NE(scene.objects[1].texture.texture, nullptr);
+    ASSERT_NE(scene.surfaceOf(1).texture.texture, nullptr);
     EXPECT_EQ(scene.objects[2].name, "panel/lid");
-    EXPECT_EQ(scene.objects[2].material.h, 90.0f);
+    EXPECT_EQ(scene.materialOf(2).h, 90.0f);
     const std::string wrong = errorOf(R"({"file": "builtin:models/crat.obj"})");
     EXPECT_NE(wrong.find("is not a built-in file; did you mean 'builtin:models/crate.obj'?"),
               std::string::npos)
@@ -186,7 +187,7 @@ TEST(ObjMaterials, SavingSkipsThePartsAndKeepsTheFilesMaterials) {
                     {"name": "ball", "mesh": "sphere", "material": {}}]})";
     Scene scene = loadSceneFile(dir / "s.json");
     ASSERT_EQ(scene.objects.size(), 4u);
-    scene.objects[3].material.rd = glm::vec3(0.9f, 0.1f, 0.2f);
+    scene::ownSurface(scene, 3).params.rd = glm::vec3(0.9f, 0.1f, 0.2f);
     const nlohmann::json saved = nlohmann::json::parse(sceneToJson(scene));
     ASSERT_EQ(saved["objects"].size(), 2u);
     EXPECT_FALSE(saved["objects"][0].contains("children"));
@@ -195,8 +196,8 @@ TEST(ObjMaterials, SavingSkipsThePartsAndKeepsTheFilesMaterials) {
     EXPECT_EQ(saved["objects"][1]["material"]["rd"], nlohmann::json::array({0.9, 0.1, 0.2}));
     const Scene back = parseScene(sceneToJson(scene), "saved.json", ".");
     ASSERT_EQ(back.objects.size(), 4u);
-    EXPECT_EQ(back.objects[2].material.rd, glm::vec3(1.0f));
-    EXPECT_EQ(back.objects[3].material.rd, glm::vec3(0.9f, 0.1f, 0.2f));
+    EXPECT_EQ(back.materialOf(2).rd, glm::vec3(1.0f));
+    EXPECT_EQ(back.materialOf(3).rd, glm::vec3(0.9f, 0.1f, 0.2f));
     std::filesystem::remove_all(dir);
 }
 

@@ -81,7 +81,7 @@ TEST(Placement, ASavedSceneWithChildrenKeepsItsHierarchy) {
     ASSERT_EQ(back.objects.size(), scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         EXPECT_EQ(back.objects[i].parent, scene.objects[i].parent) << i;
-        EXPECT_EQ(back.objects[i].material, scene.objects[i].material) << i;
+        EXPECT_EQ(back.materialOf(i), scene.materialOf(i)) << i;
     }
     expectNear(back.worldMatrices(2.0)[last], scene.worldMatrices(2.0)[last], 1e-4f);
 }

@@ -6,6 +6,7 @@
 
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::scene {
 namespace {
@@ -18,7 +19,7 @@ TEST(ScenePresets, StraussEverywhereTakesItsAmbientAndOthersGiveItBack) {
     scene.applyPresets(fileAmbient);
     EXPECT_EQ(scene.lights.ambient(), glm::vec3(0.2f));
     for (const Object& object : scene.objects) {
-        EXPECT_FLOAT_EQ(object.material.smoothness, 0.8f) << object.name;
+        EXPECT_FLOAT_EQ(scene.materialOf(object).smoothness, 0.8f) << object.name;
     }
     scene.overrideModel(*lighting::findModel("phong"));
     scene.applyPresets(fileAmbient);
@@ -28,11 +29,11 @@ TEST(ScenePresets, StraussEverywhereTakesItsAmbientAndOthersGiveItBack) {
 TEST(ScenePresets, MixedModelsKeepTheFilesAmbient) {
     Scene scene = loadBuiltinScene("four-spheres");
     scene.overrideModel(*lighting::findModel("strauss"));
-    scene.objects[0].material.model = *lighting::findModel("ashikhmin-shirley");
+    scene::ownSurface(scene, 0).params.model = *lighting::findModel("ashikhmin-shirley");
     scene.applyPresets(glm::vec3(0.7f));
     EXPECT_EQ(scene.lights.ambient(), glm::vec3(0.7f));
-    EXPECT_EQ(scene.objects[0].material.rs, glm::vec3(0.05f));
-    EXPECT_FLOAT_EQ(scene.objects[1].material.smoothness, 0.8f);
+    EXPECT_EQ(scene.materialOf(0).rs, glm::vec3(0.05f));
+    EXPECT_FLOAT_EQ(scene.materialOf(1).smoothness, 0.8f);
 }
 
 TEST(ScenePresets, CompareSphereIsABuiltinScene) {

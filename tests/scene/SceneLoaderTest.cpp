@@ -10,6 +10,7 @@
 
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::scene {
 namespace {
@@ -52,7 +53,8 @@ TEST(SceneLoader, FourSpheresFile) {
     EXPECT_EQ(light.attenuation, glm::vec3(1, 0, 0));
     EXPECT_EQ(scene.lights.ambient(), glm::vec3(1.0f));
 
-    ASSERT_EQ(scene.materials.count("lecture-blue"), 1u);
+    const std::optional<MaterialId> named = scene.materials.find("lecture-blue");
+    ASSERT_TRUE(named.has_value());
     ASSERT_EQ(scene.objects.size(), 4u);
     const char* names[] = {"east", "west", "south", "north"};
     const glm::vec3 offsets[] = {{2, 0, 0}, {-2, 0, 0}, {0, 0, 2}, {0, 0, -2}};
@@ -61,12 +63,13 @@ TEST(SceneLoader, FourSpheresFile) {
         EXPECT_EQ(object.name, names[i]);
         EXPECT_EQ(object.mesh, scene.objects[0].mesh) << "one mesh shared by all four spheres";
         EXPECT_EQ(object.meshLabel, "sphere 48x31");
-        EXPECT_FLOAT_EQ(object.material.h, 40.0f);
-        EXPECT_EQ(object.material.model, *lighting::findModel("phong"));
-        EXPECT_EQ(object.material.shading, lighting::Shading::Phong);
-        EXPECT_EQ(object.material.ra, glm::vec3(0.1f));
-        EXPECT_EQ(object.material.rd, glm::vec3(0.385f, 0.647f, 0.812f));
-        EXPECT_EQ(object.material.rs, glm::vec3(1.0f));
+        EXPECT_EQ(object.material, *named) << "each sphere holds the named material itself";
+        EXPECT_FLOAT_EQ(scene.materialOf(object).h, 40.0f);
+        EXPECT_EQ(scene.materialOf(object).model, *lighting::findModel("phong"));
+        EXPECT_EQ(scene.materialOf(object).shading, lighting::Shading::Phong);
+        EXPECT_EQ(scene.materialOf(object).ra, glm::vec3(0.1f));
+        EXPECT_EQ(scene.materialOf(object).rd, glm::vec3(0.385f, 0.647f, 0.812f));
+        EXPECT_EQ(scene.materialOf(object).rs, glm::vec3(1.0f));
         expectNear(object.transform.matrix(0.0), glm::translate(glm::mat4(1.0f), offsets[i]));
     }
     ASSERT_NE(scene.objects[0].mesh, nullptr);
@@ -87,8 +90,8 @@ TEST(SceneLoader, TriangleBuiltin) {
     EXPECT_EQ(scene.lights.lights()[0].color, glm::vec3(1.0f));
     ASSERT_EQ(scene.objects.size(), 1u);
     EXPECT_EQ(scene.objects[0].meshLabel, "triangle");
-    EXPECT_EQ(scene.objects[0].material.model, *lighting::findModel("constant"));
-    EXPECT_EQ(scene.objects[0].material.rd, glm::vec3(1, 0.5f, 0));
+    EXPECT_EQ(scene.materialOf(0).model, *lighting::findModel("constant"));
+    EXPECT_EQ(scene.materialOf(0).rd, glm::vec3(1, 0.5f, 0));
     EXPECT_EQ(scene.objects[0].mesh->triangleCount(), 1u);
 }
 
@@ -118,7 +121,7 @@ TEST(SceneLoader, DefaultsWhenKeysAreLeftOut) {
     EXPECT_FLOAT_EQ(scene.camera.desc().fovYDegrees, 60.0f);
     EXPECT_FLOAT_EQ(scene.camera.desc().near, 0.1f);
     EXPECT_FLOAT_EQ(scene.camera.desc().far, 100.0f);
-    const lighting::Material& m = scene.objects[0].material;
+    const lighting::Material& m = scene.materialOf(0);
     const lighting::Material defaults;
     EXPECT_EQ(m.model, lighting::defaultModel());
     EXPECT_EQ(m.shading, lighting::Shading::Phong);
@@ -139,7 +142,7 @@ TEST(SceneLoader, EveryParameterOfEveryModelIsAccepted) {
         material += "}";
         const Scene scene = parseScene(
             minimal(R"([{"mesh": "sphere", "material": )" + material + "}]"), "m.json", ".");
-        EXPECT_EQ(scene.objects[0].material.model, *lighting::findModel(info.name));
+        EXPECT_EQ(scene.materialOf(0).model, *lighting::findModel(info.name));
     }
 }
 
@@ -150,7 +153,7 @@ TEST(SceneLoader, AllMaterialParameters) {
         "smoothness": 0.1, "metalness": 0.2, "transparency": 0.3,
         "alphaX": 0.05, "alphaY": 0.6, "nu": 0, "nv": 1000}}])"),
                                    "m.json", ".");
-    const lighting::Material& m = scene.objects[0].material;
+    const lighting::Material& m = scene.materialOf(0);
     EXPECT_EQ(m.model, *lighting::findModel("ward"));
     EXPECT_EQ(m.shading, lighting::Shading::Gouraud);
     EXPECT_EQ(m.ra, glm::vec3(0.1f, 0.2f, 0.3f));

@@ -16,16 +16,17 @@
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
 #include "scene/loader/AssetReader.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::scene {
 namespace {
 
 TEST(SceneWriter, ATunedSceneReadsBackAsItWas) {
     Scene scene = loadBuiltinScene("four-spheres");
-    scene.objects[1].material.model = *lighting::findModel("strauss");
-    scene.objects[1].material.smoothness = 0.7f;
-    scene.objects[2].material.rd = glm::vec3(0.9f, 0.1f, 0.2f);
-    scene.objects[3].material.shading = lighting::Shading::Flat;
+    scene::ownSurface(scene, 1).params.model = *lighting::findModel("strauss");
+    scene::ownSurface(scene, 1).params.smoothness = 0.7f;
+    scene::ownSurface(scene, 2).params.rd = glm::vec3(0.9f, 0.1f, 0.2f);
+    scene::ownSurface(scene, 3).params.shading = lighting::Shading::Flat;
     CameraDesc camera = scene.camera.desc();
     camera.eye = {1.5f, 7.0f, 0.25f};
     camera.target = {0.1f, 0.0f, -0.2f};
@@ -45,7 +46,7 @@ TEST(SceneWriter, ATunedSceneReadsBackAsItWas) {
     EXPECT_EQ(back.camera.desc().fovYDegrees, 47.5f);
     ASSERT_EQ(back.objects.size(), scene.objects.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const lighting::Material &a = scene.objects[i].material, &b = back.objects[i].material;
+        const lighting::Material &a = scene.materialOf(i), &b = back.materialOf(i);
         EXPECT_EQ(a.model, b.model) << i;
         EXPECT_EQ(a.shading, b.shading) << i;
         EXPECT_EQ(a.rd, b.rd) << i;
@@ -71,9 +72,9 @@ TEST(SceneWriter, ATunedSceneReadsBackAsItWas) {
 // material unused, so editing it afterwards changed nothing.
 TEST(SceneWriter, NamedMaterialsStayNamedAndOnlyAnEditedObjectGetsItsOwn) {
     Scene scene = loadBuiltinScene("four-spheres");
-    ASSERT_FALSE(scene.materials.empty());
-    const std::string name = scene.materials.begin()->first;
-    scene.objects[2].material.rd = glm::vec3(0.9f, 0.1f, 0.2f);
+    ASSERT_FALSE(scene.materials.namedIds().empty());
+    const std::string name = scene.materials.name(scene.materials.namedIds().front());
+    scene::ownSurface(scene, 2).params.rd = glm::vec3(0.9f, 0.1f, 0.2f);
 
     const auto json = nlohmann::json::parse(sceneToJson(scene));
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -87,8 +88,8 @@ TEST(SceneWriter, NamedMaterialsStayNamedAndOnlyAnEditedObjectGetsItsOwn) {
     }
     EXPECT_TRUE(json["materials"][name].contains("h"));
     const Scene back = parseScene(json.dump(), "saved.json", ".");
-    EXPECT_EQ(back.objects[0].material, scene.objects[0].material);
-    EXPECT_EQ(back.objects[2].material, scene.objects[2].material);
+    EXPECT_EQ(back.materialOf(0), scene.materialOf(0));
+    EXPECT_EQ(back.materialOf(2), scene.materialOf(2));
 }
 
 // --preset changes a named material for every object that shares it; the saved entry has the
@@ -100,7 +101,7 @@ TEST(SceneWriter, ANamedMaterialChangedForEveryObjectIsSavedInItsEntry) {
     const auto json = nlohmann::json::parse(sceneToJson(scene));
     const Scene back = parseScene(json.dump(), "saved.json", ".");
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        EXPECT_EQ(back.objects[i].material, scene.objects[i].material) << "object " << i;
+        EXPECT_EQ(back.materialOf(i), scene.materialOf(i)) << "object " << i;
     }
 }
 
@@ -144,7 +145,7 @@ TEST(SceneWriter, KeysItDoesNotKnowStayWithTheirObjects) {
     };
     write("");
     Scene scene = loadSceneFile(file);
-    scene.objects[0].material.h = 12.0f;
+    scene::ownSurface(scene, 0).params.h = 12.0f;
     // The source gains a key this build does not know (as a later one's "texture" would be):
     // the writer reads the source again and must carry the key along.
     write(R"(, "texture": "wood.png")");

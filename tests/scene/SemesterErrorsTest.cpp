@@ -133,8 +133,8 @@ TEST(SemesterErrors, CheckerWithZeroSquares) {
 TEST(SemesterLoading, ABuiltinTextureLoadsFromAnywhere) {
     const Scene scene = parseScene(withTexture(R"({"file": "builtin:textures/ground.png"})"),
                                    "x.json", "/nonexistent");
-    ASSERT_TRUE(scene.objects[0].texture);
-    EXPECT_GT(scene.objects[0].texture.texture->image.width(), 0);
+    ASSERT_TRUE(scene.surfaceOf(0).texture);
+    EXPECT_GT(scene.surfaceOf(0).texture.texture->image.width(), 0);
 }
 
 TEST(SemesterErrors, AnUnknownBuiltinTextureListsTheBuiltinFiles) {
@@ -222,11 +222,11 @@ TEST(SemesterLoading, Defaults) {
         "t.json", ".");
     EXPECT_EQ(scene.lights.lights()[0].innerDegrees, 15.0f);
     EXPECT_EQ(scene.lights.lights()[0].outerDegrees, 20.0f);
-    EXPECT_EQ(scene.objects[0].material.rd, glm::vec3(1.0f));
-    EXPECT_EQ(scene.objects[1].material.rd, glm::vec3(0.5f));
-    EXPECT_EQ(scene.objects[1].texture.uvScale, glm::vec2(3, 2));
-    ASSERT_TRUE(scene.objects[0].texture);
-    EXPECT_EQ(scene.objects[0].texture.texture->image.width(), 64); // 8 squares of 8 texels
+    EXPECT_EQ(scene.materialOf(0).rd, glm::vec3(1.0f));
+    EXPECT_EQ(scene.materialOf(1).rd, glm::vec3(0.5f));
+    EXPECT_EQ(scene.surfaceOf(1).texture.uvScale, glm::vec2(3, 2));
+    ASSERT_TRUE(scene.surfaceOf(0).texture);
+    EXPECT_EQ(scene.surfaceOf(0).texture.texture->image.width(), 64); // 8 squares of 8 texels
 }
 
 } // namespace

@@ -17,7 +17,7 @@ std::string withTexture(const std::string& texture) {
 
 Sampling samplingOf(const std::string& texture) {
     const Scene scene = parseScene(withTexture(texture), "t.json", ".");
-    return scene.objects.at(0).texture.sampling;
+    return scene.surfaceOf(0).texture.sampling;
 }
 
 TEST(TextureSampling, DefaultsAreTrilinearAndRepeat) {
@@ -94,9 +94,9 @@ TEST(MaterialMaps, EveryMapIsReadWithItsOwnSamplingAndTheMaterialsUvScale) {
       "emissiveMap": {"checker": {}}, "uvScale": [3, 2], "normalStrength": 0.5})"),
                                    "t.json", ".");
     const Object& object = scene.objects.at(0);
-    const SurfaceMaps& maps = object.maps;
+    const SurfaceMaps& maps = scene.surfaceOf(object).maps;
     ASSERT_TRUE(maps.normal && maps.specular && maps.roughness && maps.occlusion && maps.emissive);
-    EXPECT_FALSE(object.texture);
+    EXPECT_FALSE(scene.surfaceOf(object).texture);
     EXPECT_EQ(maps.normal.sampling.filter, TextureFilter::Nearest);
     EXPECT_EQ(maps.roughness.sampling.wrap, TextureWrap::Clamp);
     EXPECT_EQ(maps.specular.sampling, Sampling{});
@@ -104,20 +104,20 @@ TEST(MaterialMaps, EveryMapIsReadWithItsOwnSamplingAndTheMaterialsUvScale) {
          {&maps.normal, &maps.specular, &maps.roughness, &maps.occlusion, &maps.emissive}) {
         EXPECT_EQ(map->uvScale, glm::vec2(3.0f, 2.0f));
     }
-    EXPECT_EQ(object.material.normalStrength, 0.5f);
+    EXPECT_EQ(scene.materialOf(object).normalStrength, 0.5f);
     // An emissive map shows as it is: emissive defaults to 1 beside it, as rd does beside a
     // texture; without one it is 0, and a material without maps has none.
-    EXPECT_EQ(object.material.emissive, glm::vec3(1.0f));
+    EXPECT_EQ(scene.materialOf(object).emissive, glm::vec3(1.0f));
 }
 
 TEST(MaterialMaps, EmissiveIsZeroWithoutAMapAndKeptWhenGiven) {
     const Scene plain = parseScene(withMaterial("{}"), "t.json", ".");
-    EXPECT_EQ(plain.objects[0].material.emissive, glm::vec3(0.0f));
-    EXPECT_FALSE(plain.objects[0].maps.any());
+    EXPECT_EQ(plain.materialOf(0).emissive, glm::vec3(0.0f));
+    EXPECT_FALSE(plain.surfaceOf(0).maps.any());
     const Scene given =
         parseScene(withMaterial(R"({"emissiveMap": {"checker": {}}, "emissive": [0.5, 0.25, 0]})"),
                    "t.json", ".");
-    EXPECT_EQ(given.objects[0].material.emissive, glm::vec3(0.5f, 0.25f, 0.0f));
+    EXPECT_EQ(given.materialOf(0).emissive, glm::vec3(0.5f, 0.25f, 0.0f));
 }
 
 TEST(MaterialMaps, ANamedMaterialCarriesItsMaps) {
@@ -125,7 +125,7 @@ TEST(MaterialMaps, ANamedMaterialCarriesItsMaps) {
       "materials": {"bumpy": {"normalMap": {"checker": {}}}},
       "objects": [{"mesh": "plane", "material": "bumpy"}]})",
                                    "t.json", ".");
-    EXPECT_TRUE(scene.objects[0].maps.normal);
+    EXPECT_TRUE(scene.surfaceOf(0).maps.normal);
 }
 
 TEST(MaterialMaps, AMisspeltMapSuggestsTheKey) {

@@ -47,7 +47,7 @@ TEST(EditHistory, WhatCountsAsAChange) {
     scene.objects[0].placement.offset.x = 0.5f;
     EXPECT_TRUE(changedSince(before, scene)) << "a gizmo move";
     scene.objects[0].placement = {};
-    scene.objects[2].material.h = 7.0f;
+    scene::ownSurface(scene, 2).params.h = 7.0f;
     EXPECT_TRUE(changedSince(before, scene)) << "a parameter";
     restoreSnapshot(scene, before);
     EXPECT_FALSE(changedSince(before, scene));
@@ -59,7 +59,7 @@ TEST(EditHistory, WhatCountsAsAChange) {
     scene.lights.setAmbient(glm::vec3(0.25f));
     EXPECT_TRUE(changedSince(before, scene)) << "the ambient";
     restoreSnapshot(scene, before);
-    scene.materials.begin()->second.params.h = 3.0f;
+    scene.materials.edit(scene.materials.namedIds().front()).params.h = 3.0f;
     EXPECT_TRUE(changedSince(before, scene)) << "a named material";
     restoreSnapshot(scene, before);
     scene.shadowMaps.size = 512;
@@ -72,7 +72,7 @@ TEST(EditHistory, IsBoundedAndANewEditDropsRedo) {
     for (int i = 0; i < 8; ++i) {
         SceneSnapshot before = snapshotOf(scene, -1, -1);
         before.label = "edit " + std::to_string(i);
-        scene.objects[0].material.h = static_cast<float>(i + 1);
+        scene::ownSurface(scene, 0).params.h = static_cast<float>(i + 1);
         history.record(std::move(before), "");
     }
     EXPECT_EQ(history.undoCount(), 5u) << "the oldest three are gone";
@@ -83,7 +83,7 @@ TEST(EditHistory, IsBoundedAndANewEditDropsRedo) {
         restoreSnapshot(scene, *back);
     }
     EXPECT_FALSE(history.undo(snapshotOf(scene, -1, -1)));
-    EXPECT_FLOAT_EQ(scene.objects[0].material.h, 3.0f) << "as edit 3 found it";
+    EXPECT_FLOAT_EQ(scene.materialOf(0).h, 3.0f) << "as edit 3 found it";
     EXPECT_EQ(history.redoCount(), 5u);
     history.record(snapshotOf(scene, -1, -1), "");
     EXPECT_EQ(history.redoCount(), 0u);

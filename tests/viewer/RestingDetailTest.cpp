@@ -27,7 +27,7 @@ TEST(ViewerGlResting, MovingFramesTakeOneSampleAndRestingFramesAll) {
     EXPECT_EQ(v->restingDetail().samplesLastFrame(), 4);
     // A discrete edit (a material set, as a key or the panel's button does) is drawn at rest:
     // one frame, the full picture.
-    lighting::Material m = v->scene().objects[0].material;
+    lighting::Material m = v->scene().materialOf(0);
     m.rd = glm::vec3(0.9f, 0.1f, 0.1f);
     v->apply(viewer::SetMaterial{0, m});
     v->frame();

@@ -21,6 +21,7 @@
 #include "reference/ImageCompare.h"
 #include "reference/ReferenceRenderer.h"
 #include "scene/SceneLoader.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab {
 namespace {
@@ -199,7 +200,7 @@ TEST(ViewerGl, SwitchingTheModelWithAKeyChangesThePicture) {
     viewer->handle(key(GLFW_KEY_2, false));
     const io::Image lambert = viewer->captureFrame();
     for (const scene::Object& object : viewer->scene().objects) {
-        EXPECT_EQ(lighting::model(object.material.model).name, "lambert");
+        EXPECT_EQ(lighting::model(viewer->scene().materialOf(object).model).name, "lambert");
     }
     const std::size_t changed = testing::countDifferent(phong, lambert, 2);
     std::printf("[ measured ] phong -> lambert (key 2): %zu pixels changed by more than 2/255, "
@@ -211,7 +212,7 @@ TEST(ViewerGl, SwitchingTheModelWithAKeyChangesThePicture) {
 
     viewer->handle(key(GLFW_KEY_F, true)); // flat shading: facets
     const io::Image flat = viewer->captureFrame();
-    EXPECT_EQ(viewer->scene().objects[0].material.shading, lighting::Shading::Flat);
+    EXPECT_EQ(viewer->scene().materialOf(0).shading, lighting::Shading::Flat);
     EXPECT_GT(testing::countDifferent(lambert, flat, 2), 200u);
 }
 
@@ -246,7 +247,7 @@ TEST(ViewerGl, TheCameraIsUploadedOncePerChange) {
     EXPECT_EQ(cameraUploads(viewer->renderer()), first + 3) << "one upload per moving frame";
 
     // Two programs (half the spheres on Blinn): a move still uploads once, for both.
-    auto material = viewer->scene().objects[0].material;
+    auto material = viewer->scene().materialOf(0);
     material.model = *lighting::findModel("blinn");
     ASSERT_FALSE(viewer->session().setMaterial(0, material));
     viewer->frame();
@@ -354,7 +355,7 @@ TEST(ViewerGl, ReloadShowsEditsAndKeepsTheLastGoodStateOnAnError) {
     viewer->frame();
     EXPECT_TRUE(viewer->error().empty()) << viewer->error();
     EXPECT_TRUE(viewer->session().usesDiskShaders());
-    EXPECT_FLOAT_EQ(viewer->scene().objects[0].material.h, 4.0f);
+    EXPECT_FLOAT_EQ(viewer->scene().materialOf(0).h, 4.0f);
     EXPECT_EQ(viewer->scene().camera.desc().eye, flownEye);
     (void)good;
     (void)afterError;
@@ -456,11 +457,11 @@ TEST(ViewerGl, ModelKeysUsePresetsAndGiveTheAmbientBack) {
         viewer->handle(key(code, false));
     };
     press(GLFW_KEY_8); // ashikhmin-shirley: rs 0.05, Ia untouched
-    EXPECT_EQ(viewer->scene().objects[0].material.rs, glm::vec3(0.05f));
+    EXPECT_EQ(viewer->scene().materialOf(0).rs, glm::vec3(0.05f));
     EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(1.0f));
     press(GLFW_KEY_6); // strauss: Ia 0.2 with it
     EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(0.2f));
-    EXPECT_FLOAT_EQ(viewer->scene().objects[2].material.smoothness, 0.8f);
+    EXPECT_FLOAT_EQ(viewer->scene().materialOf(2).smoothness, 0.8f);
     press(GLFW_KEY_3); // phong: the scene's own Ia comes back
     EXPECT_EQ(viewer->scene().lights.ambient(), glm::vec3(1.0f));
     viewer->scene().lights.setAmbient(glm::vec3(0.5f)); // as the panel would
@@ -479,16 +480,16 @@ TEST(ViewerGl, TheModelComboAppliesPresetsAsTheModelKeysDo) {
         byKey->handle(key(GLFW_KEY_6, true));
         byKey->handle(key(GLFW_KEY_6, false));
         for (const scene::Object& object : byKey->scene().objects) {
-            keyed.push_back(object.material);
+            keyed.push_back(byKey->scene().materialOf(object));
         }
         keyedAmbient = byKey->scene().lights.ambient();
     }
     auto byCombo = openViewer("four-spheres");
     viewer::SceneSession& session = byCombo->session();
     const lighting::ModelId strauss = *lighting::findModel("strauss");
-    const glm::vec3 rd = session.scene().objects[0].material.rd;
+    const glm::vec3 rd = session.scene().materialOf(0).rd;
     ASSERT_FALSE(session.setModel(0, strauss));
-    const lighting::Material& first = session.scene().objects[0].material;
+    const lighting::Material& first = session.scene().materialOf(0);
     EXPECT_EQ(first.model, strauss);
     EXPECT_FLOAT_EQ(first.smoothness, 0.8f) << "the preset, not the defaults";
     EXPECT_EQ(first.rd, rd) << "its colour stays";
@@ -500,12 +501,12 @@ TEST(ViewerGl, TheModelComboAppliesPresetsAsTheModelKeysDo) {
     }
     ASSERT_EQ(keyed.size(), session.scene().objects.size());
     for (std::size_t i = 0; i < keyed.size(); ++i) {
-        EXPECT_EQ(session.scene().objects[i].material, keyed[i]) << i;
+        EXPECT_EQ(session.scene().materialOf(i), keyed[i]) << i;
     }
     EXPECT_EQ(session.scene().lights.ambient(), keyedAmbient);
     EXPECT_EQ(session.scene().lights.ambient(), glm::vec3(0.2f));
     ASSERT_FALSE(session.setModel(2, *lighting::findModel("ashikhmin-shirley")));
-    EXPECT_EQ(session.scene().objects[2].material.rs, glm::vec3(0.05f));
+    EXPECT_EQ(session.scene().materialOf(2).rs, glm::vec3(0.05f));
     EXPECT_EQ(session.scene().lights.ambient(), glm::vec3(1.0f)) << "the file's Ia comes back";
 }
 

@@ -15,6 +15,7 @@
 #include "ViewerTestSupport.h"
 #include "lighting/ModelFile.h"
 #include "viewer/ModelFileWatcher.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab {
 namespace {
@@ -72,7 +73,7 @@ TEST(ViewerGlModelFile, AChangedFileIsReadAgainAndAMistakeKeepsTheLastGoodPictur
     const io::Image red = viewer->captureFrame();
 
     // A panel edit of a file's parameter is an edit like any other.
-    lighting::Material tuned = viewer->scene().objects[0].material;
+    lighting::Material tuned = viewer->scene().materialOf(0);
     lighting::setModelFileValue(tuned, *tuned.file->indexOf("k"), glm::vec3(2.0f));
     ASSERT_TRUE(viewer->apply(viewer::SetMaterial{0, tuned}));
     EXPECT_EQ(viewer->history().undoCount(), 1u);
@@ -83,7 +84,7 @@ TEST(ViewerGlModelFile, AChangedFileIsReadAgainAndAMistakeKeepsTheLastGoodPictur
     save(file, modelText("0.2 0.8 0.2", lit));
     const io::Image green = viewer->captureFrame();
     EXPECT_TRUE(viewer->error().empty()) << viewer->error();
-    const lighting::Material& now = viewer->scene().objects[0].material;
+    const lighting::Material& now = viewer->scene().materialOf(0);
     ASSERT_TRUE(now.file);
     EXPECT_EQ(lighting::modelFileValue(now, *now.file->indexOf("k")), glm::vec3(2.0f));
     EXPECT_EQ(lighting::modelFileValue(now, *now.file->indexOf("rd")), glm::vec3(0.2f, 0.8f, 0.2f))
@@ -108,7 +109,7 @@ TEST(ViewerGlModelFile, AChangedFileIsReadAgainAndAMistakeKeepsTheLastGoodPictur
     viewer->captureFrame();
     EXPECT_TRUE(viewer->error().empty()) << viewer->error();
     ASSERT_TRUE(viewer->apply(viewer::Undo{}));
-    const lighting::Material& undone = viewer->scene().objects[0].material;
+    const lighting::Material& undone = viewer->scene().materialOf(0);
     EXPECT_EQ(lighting::modelFileValue(undone, *undone.file->indexOf("k")), glm::vec3(1.0f));
     EXPECT_EQ(lighting::modelFileValue(undone, *undone.file->indexOf("rd")),
               glm::vec3(0.2f, 0.8f, 0.2f));

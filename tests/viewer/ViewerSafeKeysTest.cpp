@@ -42,14 +42,14 @@ TEST(ViewerGlSafeKeys, RAfterAClickTurnsTheSelectionAndKeepsTheUndoHistory) {
     // The issue's replay: 5, click, R, Ctrl+Z. R once reloaded the scene and cleared the
     // history, so Ctrl+Z found nothing to undo.
     const lighting::ModelId before =
-        scene::loadBuiltinScene("four-spheres").objects[0].material.model;
+        scene::loadBuiltinScene("four-spheres").materialOf(0).model;
     const std::string input = press(1, "5") + "2 click " + std::to_string(eastX) + " 96\n" +
                               press(3, "R") + "4 key CTRL down\n" + press(4, "Z") +
                               "4 key CTRL up\n";
     const auto viewer = replayed("safe-r", "four-spheres", input, 6);
     // R chose the rings (undo then put back the selection of before the 5: none).
     EXPECT_EQ(viewer->gizmo().mode(), viewer::GizmoMode::Rotate);
-    EXPECT_EQ(viewer->scene().objects[0].material.model, before) << "Ctrl+Z undid the 5";
+    EXPECT_EQ(viewer->scene().materialOf(0).model, before) << "Ctrl+Z undid the 5";
     EXPECT_EQ(viewer->history().redoCount(), 1u);
 }
 
@@ -73,8 +73,8 @@ TEST(ViewerGlSafeKeys, F5AsksBeforeItDiscardsEditsAndReloadsOnTheSecondPress) {
         const auto reloaded = replayed("safe-f5-twice", "four-spheres",
                                        press(1, "5") + press(2, "F5") + press(3, "F5"), 5);
         EXPECT_EQ(reloaded->history().undoCount(), 0u) << "the second F5 reloaded";
-        EXPECT_EQ(reloaded->scene().objects[0].material.model,
-                  scene::loadBuiltinScene("four-spheres").objects[0].material.model);
+        EXPECT_EQ(reloaded->scene().materialOf(0).model,
+                  scene::loadBuiltinScene("four-spheres").materialOf(0).model);
     }
     // Nothing to lose: one Ctrl+R reloads, and asks nothing.
     const auto clean = replayed("safe-ctrl-r", "four-spheres",

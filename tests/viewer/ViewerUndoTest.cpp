@@ -106,14 +106,14 @@ TEST(ViewerGlUndo, TheHistoryKeepsTheLast100Edits) {
     frames(*viewer, 60);
     EXPECT_EQ(viewer->history().undoCount(), viewer::EditHistory::defaultLimit);
     EXPECT_EQ(viewer->history().limit(), 100u);
-    EXPECT_EQ(viewer->scene().objects[0].material.shading, lighting::Shading::Gouraud);
+    EXPECT_EQ(viewer->scene().materialOf(0).shading, lighting::Shading::Gouraud);
     frames(*viewer, 1);
     EXPECT_EQ(viewer->history().undoCount(), 0u);
     EXPECT_EQ(viewer->history().redoCount(), 100u);
     // What 100 undos leave: the 20 oldest edits done, the 20th a G; redo does the 21st, an F.
-    EXPECT_EQ(viewer->scene().objects[0].material.shading, lighting::Shading::Gouraud);
+    EXPECT_EQ(viewer->scene().materialOf(0).shading, lighting::Shading::Gouraud);
     EXPECT_TRUE(viewer->apply(viewer::Redo{}));
-    EXPECT_EQ(viewer->scene().objects[0].material.shading, lighting::Shading::Flat);
+    EXPECT_EQ(viewer->scene().materialOf(0).shading, lighting::Shading::Flat);
 }
 
 TEST(ViewerGlUndo, ALightDragIsOneStepAndAPlantAndAModelKeyComeOffToo) {
@@ -125,7 +125,7 @@ TEST(ViewerGlUndo, ALightDragIsOneStepAndAPlantAndAModelKeyComeOffToo) {
                                "6 mouse up left\n" +
                                undoAt(7) + redoAt(8) + "9 key 5 down\n9 key 5 up\n" + undoAt(10);
     auto viewer = openViewer("four-spheres", replaying(dir, replay));
-    const lighting::Material before = viewer->scene().objects[0].material;
+    const lighting::Material before = viewer->scene().materialOf(0);
     frames(*viewer, 7);
     const glm::vec3 moved = viewer->scene().lights.lights()[0].position;
     EXPECT_GT(moved.x, 1.9f);
@@ -135,9 +135,9 @@ TEST(ViewerGlUndo, ALightDragIsOneStepAndAPlantAndAModelKeyComeOffToo) {
     frames(*viewer, 1);
     EXPECT_EQ(viewer->scene().lights.lights()[0].position, moved);
     frames(*viewer, 1);
-    EXPECT_NE(viewer->scene().objects[0].material.model, before.model);
+    EXPECT_NE(viewer->scene().materialOf(0).model, before.model);
     frames(*viewer, 1);
-    EXPECT_EQ(viewer->scene().objects[0].material, before) << "the model and its preset undone";
+    EXPECT_EQ(viewer->scene().materialOf(0), before) << "the model and its preset undone";
     EXPECT_EQ(viewer->scene().lights.lights()[0].position, moved) << "the drag stays";
 }
 

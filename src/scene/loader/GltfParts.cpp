@@ -33,8 +33,8 @@ struct TreeBuilder {
     ModelLights* lights; // null: the file's lights and cameras are not used
     const FileModel& model;
     const Object& object;
-    const std::vector<SurfaceMaterial>& materials; // empty: `base` for every primitive
-    const SurfaceMaterial& base;
+    const std::vector<MaterialId>& materials; // the file's, as entries; empty: `base` for all
+    MaterialId base;
     std::vector<std::string> labels;
     std::vector<Object> parts;
 
@@ -49,13 +49,10 @@ struct TreeBuilder {
 
     void draw(Object& p, const geometry::GltfPrimitive& primitive,
               std::shared_ptr<const geometry::MeshData> mesh) const {
-        const SurfaceMaterial& m = primitive.material >= 0 && !materials.empty()
-                                       ? materials[static_cast<std::size_t>(primitive.material)]
-                                       : base;
         p.mesh = std::move(mesh);
-        p.material = m.params;
-        p.texture = m.texture;
-        p.maps = m.maps;
+        p.material = primitive.material >= 0 && !materials.empty()
+                         ? materials[static_cast<std::size_t>(primitive.material)]
+                         : base;
     }
 
     void add(int index, int parent) {
@@ -136,19 +133,20 @@ bool usesGltfMaterials(const Validator& check, const Node& meshNode, const MeshC
 }
 
 std::vector<Object> readGltfParts(const Validator& check, const Node& meshNode,
-                                  const MeshChoice& choice, const SurfaceMaterial& base,
+                                  const MeshChoice& choice, MaterialId base,
                                   ModelReaders readers, Object& object) {
     const FileModel& model = *choice.model;
     const Node fileNode = check.member(meshNode, "file");
     object.mesh = nullptr; // the object is the group of the model's root nodes
-    object.material = base.params;
-    object.texture = base.texture;
-    object.maps = base.maps;
-    std::vector<SurfaceMaterial> materials;
+    object.material = base;
+    // One entry per material of the file, which its primitives share.
+    std::vector<MaterialId> materials;
     if (usesGltfMaterials(check, meshNode, choice)) {
-        materials =
-            readGltfMaterials(check, fileNode, model, base, readers.textures,
-                              [&](const std::string& line) { readers.materials.warnOnce(line); });
+        for (SurfaceMaterial& surface : readGltfMaterials(
+                 check, fileNode, model, readers.table[base], readers.textures,
+                 [&](const std::string& line) { readers.materials.warnOnce(line); })) {
+            materials.push_back(readers.table.add(std::move(surface)));
+        }
     }
     TreeBuilder tree{check,
                      meshNode,

@@ -60,11 +60,9 @@ bool usesFileMaterials(const Validator& check, const Node& meshNode, const MeshC
 }
 
 std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
-                                   const MeshChoice& choice, const SurfaceMaterial& base,
+                                   const MeshChoice& choice, MaterialId base,
                                    ModelReaders readers, Object& object) {
-    object.material = base.params;
-    object.texture = base.texture;
-    object.maps = base.maps;
+    object.material = base;
     if (!choice.model) {
         object.mesh = choice.mesh;
         return {};
@@ -75,13 +73,20 @@ std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
     const Node fileNode = check.member(meshNode, "file");
     const bool fromFile = usesFileMaterials(check, meshNode, choice, readers);
     const FileModel& model = *choice.model;
-    const auto materialOf = [&](const std::string& usemtl) -> SurfaceMaterial {
+    // One entry per material of the library that the parts use, shared by those parts.
+    std::map<std::string, MaterialId> entries;
+    const auto materialOf = [&](const std::string& usemtl) -> MaterialId {
         if (!fromFile) {
             return base;
         }
         const auto& library = readers.materials.read(check, fileNode, model, readers.textures);
         if (const auto it = library.find(usemtl); it != library.end()) {
-            return readers.materials.apply(check, fileNode, it->second, base);
+            if (const auto entry = entries.find(usemtl); entry != entries.end()) {
+                return entry->second;
+            }
+            const SurfaceMaterial surface =
+                readers.materials.apply(check, fileNode, it->second, readers.table[base]);
+            return entries[usemtl] = readers.table.add(surface);
         }
         if (!usemtl.empty()) {
             readers.materials.warnOnce("mesh file " + model.shownName + ": usemtl " +
@@ -92,11 +97,8 @@ std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
         return base;
     };
     if (model.parts.size() == 1) {
-        const SurfaceMaterial material = materialOf(model.parts.front().key.material);
         object.mesh = model.parts.front().mesh;
-        object.material = material.params;
-        object.texture = material.texture;
-        object.maps = material.maps;
+        object.material = materialOf(model.parts.front().key.material);
         return {};
     }
     // Several parts: the object becomes their group, and each part an object of its own.
@@ -110,10 +112,7 @@ std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
         part.name = object.name.empty() ? std::string() : object.name + "/" + labels[i];
         part.meshLabel = object.meshLabel + ": " + labels[i];
         part.mesh = model.parts[i].mesh;
-        const SurfaceMaterial material = materialOf(model.parts[i].key.material);
-        part.material = material.params;
-        part.texture = material.texture;
-        part.maps = material.maps;
+        part.material = materialOf(model.parts[i].key.material);
         part.filePart = true;
         parts.push_back(std::move(part));
     }

@@ -21,6 +21,7 @@ struct ModelReaders {
     TextureReader& textures;
     ModelMaterials& materials;
     ModelLights& lights; // a glTF model's, with "useFileLights" (GltfLights.h)
+    MaterialTable& table; // the scene's: the parts' materials become entries of it
 };
 
 // Whether the object's own "material" may be left out: when the model's file materials are
@@ -29,12 +30,13 @@ bool usesFileMaterials(const Validator& check, const Node& meshNode, const MeshC
                        ModelReaders readers);
 
 // Sets `object`'s mesh and material from `choice` (`base` is the object's own material, or the
-// default), and returns the objects of its parts, without their parent index, which the caller
+// default; a part drawn with it holds that entry, and the parts that share one material of the
+// file share one new entry), and returns the objects of its parts, without their parent index, which the caller
 // sets: -1 for `object`, else the index of the part's parent among the returned parts (a glTF
 // model's node tree, GltfParts.h); empty for a model of one part. The parts are charged to the
 // objects budget.
 std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
-                                   const MeshChoice& choice, const SurfaceMaterial& base,
+                                   const MeshChoice& choice, MaterialId base,
                                    ModelReaders readers, Object& object);
 
 } // namespace shadelab::scene::loader

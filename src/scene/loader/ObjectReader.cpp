@@ -12,31 +12,31 @@
 namespace shadelab::scene::loader {
 namespace {
 
-SurfaceMaterial readNamedMaterial(const Validator& check, const Node& materialNode,
-                                  const std::map<std::string, SurfaceMaterial>& named) {
+MaterialId readNamedMaterial(const Validator& check, const Node& materialNode,
+                             const MaterialTable& table) {
     const std::string name = materialNode.value.get<std::string>();
-    const auto it = named.find(name);
-    if (it == named.end()) {
+    const std::optional<MaterialId> id = table.find(name);
+    if (!id) {
+        const std::vector<MaterialId> named = table.namedIds();
         if (named.empty()) {
             check.fail(materialNode, "unknown material " + inQuotes(name) +
                                          "; the scene defines no named materials: define it in "
                                          "\"materials\" or write the material inline");
         }
         std::vector<std::string> names;
-        for (const auto& entry : named) {
-            names.push_back(entry.first);
+        for (const MaterialId n : named) {
+            names.push_back(table.name(n));
         }
         check.fail(materialNode, "unknown material " + inQuotes(name) + "; " +
                                      suggestion(name, names, "the named materials"));
     }
-    return it->second;
+    return *id;
 }
 
 // The mesh and material of a drawn object; a group (children, no mesh) has neither. An OBJ
 // model of several parts becomes a group of its parts, which are returned (ModelParts.h).
 std::vector<Object> readSurface(const Validator& check, Readers& readers, const Node& node,
-                                const std::map<std::string, SurfaceMaterial>& named,
-                                Object& object) {
+                                MaterialTable& table, Object& object) {
     const bool hasChildren = check.has(node, "children");
     if (!check.has(node, "mesh") && hasChildren) {
         if (check.has(node, "material")) {
@@ -51,15 +51,18 @@ std::vector<Object> readSurface(const Validator& check, Readers& readers, const 
                       "add \"mesh\": \"sphere\" (or plane, cube, triangle, a parametric "
                       "or a file form), or \"children\" to make it a group");
     const MeshChoice choice = readers.meshes.read(check, meshNode, object.meshLabel);
-    const ModelReaders model{readers.textures, readers.models, readers.modelLights};
+    const ModelReaders model{readers.textures, readers.models, readers.modelLights, table};
     // A model drawn with its file's materials needs no "material"; one given is the base that
     // the file's values are written over.
-    SurfaceMaterial base{lighting::Material{}, {}, {}};
+    // A named material is the table's entry itself, so every object that names it shares it;
+    // an inline one is an entry of its own.
+    MaterialId base = defaultMaterial;
     if (check.has(node, "material") || !usesFileMaterials(check, meshNode, choice, model)) {
         const Node materialNode = check.require(
             node, "material", "add \"material\": the name of a material or an inline one");
-        base = materialNode.value.is_string() ? readNamedMaterial(check, materialNode, named)
-                                              : readMaterial(check, materialNode, readers.textures);
+        base = materialNode.value.is_string()
+                   ? readNamedMaterial(check, materialNode, table)
+                   : table.add(readMaterial(check, materialNode, readers.textures));
     }
     return readModelParts(check, meshNode, choice, base, model, object);
 }
@@ -77,8 +80,7 @@ void checkUniqueName(const Validator& check, const Node& nameNode, const std::st
 }
 
 void readObject(const Validator& check, Readers& readers, const Node& node,
-                const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
-                int parent) {
+                MaterialTable& table, std::vector<Object>& objects, int parent) {
     check.requireObject(node, "an object with a \"mesh\" and a \"material\"");
     check.checkKeys(
         node, {"name", "description", "mesh", "material", "transform", "children", "castsShadows"},
@@ -103,7 +105,7 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
                                  "\"children\" or give the object a \"mesh\"");
         }
     }
-    std::vector<Object> parts = readSurface(check, readers, node, named, object);
+    std::vector<Object> parts = readSurface(check, readers, node, table, object);
     if (check.has(node, "transform")) {
         object.transform = readTransform(check, check.member(node, "transform"));
     }
@@ -131,17 +133,16 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
         objects.push_back(std::move(part));
     }
     if (check.has(node, "children")) {
-        readObjects(check, readers, check.member(node, "children"), named, objects, index);
+        readObjects(check, readers, check.member(node, "children"), table, objects, index);
     }
 }
 
 } // namespace
 
 void readObjects(const Validator& check, Readers& readers, const Node& list,
-                 const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
-                 int parent) {
+                 MaterialTable& table, std::vector<Object>& objects, int parent) {
     for (std::size_t i = 0; i < list.value.size(); ++i) {
-        readObject(check, readers, check.element(list, i), named, objects, parent);
+        readObject(check, readers, check.element(list, i), table, objects, parent);
     }
 }
 

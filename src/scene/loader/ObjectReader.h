@@ -26,9 +26,9 @@ struct Readers {
 };
 
 // Appends the objects of the list `list` (and all their children) to `objects`, in depth-first
-// order; `parent` is the index their parent has there, -1 for the top level.
+// order; `parent` is the index their parent has there, -1 for the top level. Their materials
+// go into `table`, which holds the file's named materials already.
 void readObjects(const Validator& check, Readers& readers, const Node& list,
-                 const std::map<std::string, SurfaceMaterial>& named, std::vector<Object>& objects,
-                 int parent = -1);
+                 MaterialTable& table, std::vector<Object>& objects, int parent = -1);
 
 } // namespace shadelab::scene::loader
