@@ -9,10 +9,10 @@
 #include "figures/ContactSheet.h"
 #include "figures/FilterPitfall.h"
 #include "figures/PitfallScenes.h"
-#include "scene/SceneEdits.h"
 #include "figures/Raster.h"
 #include "figures/ShadowPitfalls.h"
 #include "lighting/Registry.h"
+#include "scene/SceneEdits.h"
 
 namespace shadelab::figures {
 namespace {

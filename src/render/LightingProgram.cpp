@@ -146,7 +146,9 @@ void LightingProgram::setEnvironment(float intensity, const gl::Texture* exactLo
     }
 }
 
-void LightingProgram::use() { program_.use(); }
+void LightingProgram::use() {
+    program_.use();
+}
 
 void LightingProgram::setOutputSrgb(bool srgb) {
     if (currentSrgb_ != srgb) {

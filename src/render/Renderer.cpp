@@ -298,8 +298,7 @@ void Renderer::submit(const std::vector<DrawItem>& items, const FrameContext& f,
     gl::RenderState state = pass.state();
     for (std::size_t first = 0; first < items.size();) {
         std::size_t end = first + 1; // one past the run of draws that can be one instanced draw
-        while (f.rules.instancing && end < items.size() &&
-               drawTogether(items[first], items[end])) {
+        while (f.rules.instancing && end < items.size() && drawTogether(items[first], items[end])) {
             ++end;
         }
         const DrawItem& item = items[first];

@@ -82,8 +82,7 @@ std::uint8_t mapBitsDrawn(const scene::SurfaceMaterial& surface, bool mapsOn) {
 }
 
 void bindSurfaceMaps(LightingProgram& program, TextureCache& textures,
-                     const scene::SurfaceMaterial& surface,
-                     std::uint8_t bits) {
+                     const scene::SurfaceMaterial& surface, std::uint8_t bits) {
     const scene::SurfaceMaps& maps = surface.maps;
     if ((bits & mapBit::normal) != 0) {
         program.bindMap(mapUnit::normal, textures.data(maps.normal));

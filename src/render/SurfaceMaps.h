@@ -56,7 +56,6 @@ class TextureCache;
 // Binds the object's maps of `bits` (those its program compiled in, mapBitsDrawn), and the uv
 // scale where only maps (no colour texture) need uvs.
 void bindSurfaceMaps(LightingProgram& program, TextureCache& textures,
-                     const scene::SurfaceMaterial& surface,
-                     std::uint8_t bits);
+                     const scene::SurfaceMaterial& surface, std::uint8_t bits);
 
 } // namespace shadelab::render

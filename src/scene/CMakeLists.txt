@@ -12,7 +12,8 @@ add_library(shadelab_scene STATIC
     loader/MeshReader.cpp loader/MeshFileReader.cpp loader/ModelFiles.cpp
     loader/ModelMaterials.cpp loader/ModelParts.cpp
     loader/GltfFileReader.cpp loader/GltfMaterials.cpp loader/GltfParts.cpp loader/GltfLights.cpp loader/TransformReader.cpp loader/AssetReader.cpp
-    loader/TextureReader.cpp loader/ObjectReader.cpp loader/ShadowReader.cpp)
+    loader/TextureReader.cpp loader/ObjectReader.cpp loader/ShadowReader.cpp
+    loader/InlineMaterials.cpp)
 target_include_directories(shadelab_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(shadelab_scene
     PUBLIC shadelab_lighting shadelab_geometry shadelab_io glm::glm

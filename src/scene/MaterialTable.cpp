@@ -15,7 +15,9 @@ std::uint64_t nextVersion() {
 
 } // namespace
 
-MaterialTable::MaterialTable() { add(SurfaceMaterial{}); }
+MaterialTable::MaterialTable() {
+    add(SurfaceMaterial{});
+}
 
 MaterialId MaterialTable::add(SurfaceMaterial material, std::string name) {
     entries_.push_back({std::move(name), std::move(material), nextVersion()});

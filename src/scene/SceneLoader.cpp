@@ -250,6 +250,7 @@ Scene parseScene(std::string_view json, const std::string& fileLabel,
     Readers readers{MeshReader(baseDirectory, assets),
                     TextureReader(AssetReader(baseDirectory, assets)),
                     {},
+                    {},
                     {}};
     const Node root{parsed.document, "", loader::Positions::root};
     try {

@@ -183,7 +183,8 @@ void makePathsAbsolute(ordered_json& node, const PathBases& base, Images images)
 // Each named material as the scene holds it now (an edit in the viewer, --model or --preset
 // may have changed it for every object that names it), written over the file's entry so that
 // a key this writer does not know (a texture) stays.
-void writeNamedMaterials(ordered_json& root, const Scene& scene, const std::filesystem::path& base) {
+void writeNamedMaterials(ordered_json& root, const Scene& scene,
+                         const std::filesystem::path& base) {
     for (const MaterialId id : scene.materials.namedIds()) {
         const std::string& name = scene.materials.name(id);
         if (!root.contains("materials") || !root["materials"].contains(name)) {

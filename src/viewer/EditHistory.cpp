@@ -9,7 +9,8 @@ namespace {
 bool sameObject(const scene::Object& a, const scene::Object& b) {
     // The transform steps are the file's and never edited; the gizmo edits the placement.
     return a.name == b.name && a.parent == b.parent && a.mesh == b.mesh &&
-           a.material == b.material && a.placement == b.placement && a.castsShadows == b.castsShadows;
+           a.material == b.material && a.placement == b.placement &&
+           a.castsShadows == b.castsShadows;
 }
 
 // Undo and redo are one move: the newest state of `from` comes back, and the present goes

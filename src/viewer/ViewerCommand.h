@@ -143,12 +143,12 @@ struct Quit {}; // Esc
 
 using ViewerCommand =
     std::variant<HoldMove, Look, Pan, Zoom, ToggleCameraMode, ResetCamera, ChooseModel,
-                 ChooseShading, SetMaterial, SetSharedMaterial, SetObjectModel, NextScene, LoadScene, Reload,
-                 SaveScene, Screenshot, Click, GrabLight, DragLight, ReleaseLight, DeleteSelected,
-                 ToggleCurves, ToggleLightMarkers, ToggleFlashlight, ToggleSkyAnchor, ToggleShadows,
-                 ToggleSurfaceMaps, TogglePanel, DismissError, ResizeWindow, Quit, SetLight,
-                 MoveLight, TurnLight, SetAmbient, SetShadowMaps, SetEnvironmentLight,
-                 ToggleEnvironmentLight, Undo, Redo, ChooseGizmo, GrabGizmo, DragGizmo,
-                 ReleaseGizmo>;
+                 ChooseShading, SetMaterial, SetSharedMaterial, SetObjectModel, NextScene,
+                 LoadScene, Reload, SaveScene, Screenshot, Click, GrabLight, DragLight,
+                 ReleaseLight, DeleteSelected, ToggleCurves, ToggleLightMarkers, ToggleFlashlight,
+                 ToggleSkyAnchor, ToggleShadows, ToggleSurfaceMaps, TogglePanel, DismissError,
+                 ResizeWindow, Quit, SetLight, MoveLight, TurnLight, SetAmbient, SetShadowMaps,
+                 SetEnvironmentLight, ToggleEnvironmentLight, Undo, Redo, ChooseGizmo, GrabGizmo,
+                 DragGizmo, ReleaseGizmo>;
 
 } // namespace shadelab::viewer

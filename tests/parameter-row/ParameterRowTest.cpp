@@ -18,9 +18,9 @@
 #include "lighting/Registry.h"
 #include "platform/HeadlessContext.h"
 #include "render/MaterialBlock.h"
+#include "scene/SceneEdits.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
-#include "scene/SceneEdits.h"
 
 namespace shadelab {
 namespace {

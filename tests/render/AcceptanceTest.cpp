@@ -13,8 +13,8 @@
 #include "GlTestEnvironment.h"
 #include "lighting/Registry.h"
 #include "reference/ImageCompare.h"
-#include "scene/SceneLoader.h"
 #include "scene/SceneEdits.h"
+#include "scene/SceneLoader.h"
 
 namespace shadelab {
 namespace {

@@ -10,8 +10,8 @@
 
 #include "GlTestEnvironment.h"
 #include "ReferenceCheck.h"
-#include "scene/SceneLoader.h"
 #include "scene/SceneEdits.h"
+#include "scene/SceneLoader.h"
 
 namespace shadelab {
 namespace {

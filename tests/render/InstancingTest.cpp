@@ -100,7 +100,8 @@ TEST(Instancing, TexturedRunsSplitWhereTheUvScaleDiffers) {
         const auto texturedSpheres = [&](bool oneScaled) {
             scene::Scene scene = testing::builtin("four-spheres");
             // Every sphere names one material: giving it the texture textures all four.
-            scene.materials.edit(scene.objects[0].material).texture = textures.surfaceOf(*earth).texture;
+            scene.materials.edit(scene.objects[0].material).texture =
+                textures.surfaceOf(*earth).texture;
             if (oneScaled) {
                 scene::ownSurface(scene, 1).texture.uvScale = glm::vec2(2.0f, 1.0f);
             }

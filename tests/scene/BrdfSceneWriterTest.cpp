@@ -13,9 +13,9 @@
 
 #include "lighting/ModelFile.h"
 #include "lighting/Registry.h"
+#include "scene/SceneEdits.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
-#include "scene/SceneEdits.h"
 
 namespace shadelab::scene {
 namespace {

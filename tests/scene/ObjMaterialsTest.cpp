@@ -15,9 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include "lighting/Registry.h"
+#include "scene/SceneEdits.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneWriter.h"
-#include "scene/SceneEdits.h"
 
 namespace shadelab::scene {
 namespace {

@@ -56,7 +56,8 @@ TEST(SceneEdits, APlantStandsUprightOnThePointAtASeededSize) {
     const Object& plant = scene.objects[index];
     EXPECT_EQ(plant.name, "planted-1");
     EXPECT_EQ(plant.parent, -1);
-    EXPECT_EQ(scene.materialOf(plant).rd, glm::vec3(0.1f, 0.2f, 0.3f)) << "the scene's plant material";
+    EXPECT_EQ(scene.materialOf(plant).rd, glm::vec3(0.1f, 0.2f, 0.3f))
+        << "the scene's plant material";
     const glm::mat4 m = scene.worldMatrices(0.0)[index];
     // The base of the trunk (0, -1, 0) lands on the point, and the trunk's axis stays +y.
     const glm::vec3 base(m * glm::vec4(0, -1, 0, 1));

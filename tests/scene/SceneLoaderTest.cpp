@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "lighting/Registry.h"
-#include "scene/SceneLoader.h"
 #include "scene/SceneEdits.h"
+#include "scene/SceneLoader.h"
 
 namespace shadelab::scene {
 namespace {

@@ -9,10 +9,10 @@ add_executable(viewer_tests
     ViewerPickTest.cpp ViewerLightsTest.cpp GizmoMathTest.cpp EditHistoryTest.cpp
     ViewerUndoTest.cpp ViewerGizmoTest.cpp PanelLayoutTest.cpp ViewerEqualsRenderTest.cpp
     ViewerSavedSceneTest.cpp RestingDetailTest.cpp ViewerSafeKeysTest.cpp FramePacingTest.cpp FrameLogTest.cpp
-    ViewerModelFileTest.cpp)
+    ViewerModelFileTest.cpp ViewerMaterialsTest.cpp)
 target_link_libraries(viewer_tests PRIVATE
     shadelab_viewer shadelab_reference shadelab_scene shadelab_lighting shadelab_io
-    GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)
+    nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS} shadelab_warnings)
 target_compile_definitions(viewer_tests PRIVATE
     SHADELAB_BINARY="$<TARGET_FILE:shadelab>"
     SHADELAB_SOURCE_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"

@@ -20,8 +20,8 @@
 #include "lighting/Registry.h"
 #include "reference/ImageCompare.h"
 #include "reference/ReferenceRenderer.h"
-#include "scene/SceneLoader.h"
 #include "scene/SceneEdits.h"
+#include "scene/SceneLoader.h"
 
 namespace shadelab {
 namespace {

@@ -14,8 +14,8 @@
 
 #include "ViewerTestSupport.h"
 #include "lighting/ModelFile.h"
-#include "viewer/ModelFileWatcher.h"
 #include "scene/SceneEdits.h"
+#include "viewer/ModelFileWatcher.h"
 
 namespace shadelab {
 namespace {

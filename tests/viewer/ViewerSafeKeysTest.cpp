@@ -41,8 +41,7 @@ std::string press(int frame, const std::string& key) {
 TEST(ViewerGlSafeKeys, RAfterAClickTurnsTheSelectionAndKeepsTheUndoHistory) {
     // The issue's replay: 5, click, R, Ctrl+Z. R once reloaded the scene and cleared the
     // history, so Ctrl+Z found nothing to undo.
-    const lighting::ModelId before =
-        scene::loadBuiltinScene("four-spheres").materialOf(0).model;
+    const lighting::ModelId before = scene::loadBuiltinScene("four-spheres").materialOf(0).model;
     const std::string input = press(1, "5") + "2 click " + std::to_string(eastX) + " 96\n" +
                               press(3, "R") + "4 key CTRL down\n" + press(4, "Z") +
                               "4 key CTRL up\n";

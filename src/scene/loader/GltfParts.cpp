@@ -133,8 +133,8 @@ bool usesGltfMaterials(const Validator& check, const Node& meshNode, const MeshC
 }
 
 std::vector<Object> readGltfParts(const Validator& check, const Node& meshNode,
-                                  const MeshChoice& choice, MaterialId base,
-                                  ModelReaders readers, Object& object) {
+                                  const MeshChoice& choice, MaterialId base, ModelReaders readers,
+                                  Object& object) {
     const FileModel& model = *choice.model;
     const Node fileNode = check.member(meshNode, "file");
     object.mesh = nullptr; // the object is the group of the model's root nodes
@@ -145,7 +145,7 @@ std::vector<Object> readGltfParts(const Validator& check, const Node& meshNode,
         for (SurfaceMaterial& surface : readGltfMaterials(
                  check, fileNode, model, readers.table[base], readers.textures,
                  [&](const std::string& line) { readers.materials.warnOnce(line); })) {
-            materials.push_back(readers.table.add(std::move(surface)));
+            materials.push_back(readers.inlineMaterials.add(readers.table, std::move(surface)));
         }
     }
     TreeBuilder tree{check,

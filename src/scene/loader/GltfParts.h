@@ -20,7 +20,7 @@ bool usesGltfMaterials(const Validator& check, const Node& meshNode, const MeshC
 // else the index of its parent among the returned parts (the caller makes them absolute).
 // Charged to the objects budget.
 std::vector<Object> readGltfParts(const Validator& check, const Node& meshNode,
-                                  const MeshChoice& choice, MaterialId base,
-                                  ModelReaders readers, Object& object);
+                                  const MeshChoice& choice, MaterialId base, ModelReaders readers,
+                                  Object& object);
 
 } // namespace shadelab::scene::loader

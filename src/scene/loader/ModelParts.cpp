@@ -60,8 +60,8 @@ bool usesFileMaterials(const Validator& check, const Node& meshNode, const MeshC
 }
 
 std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
-                                   const MeshChoice& choice, MaterialId base,
-                                   ModelReaders readers, Object& object) {
+                                   const MeshChoice& choice, MaterialId base, ModelReaders readers,
+                                   Object& object) {
     object.material = base;
     if (!choice.model) {
         object.mesh = choice.mesh;
@@ -74,19 +74,15 @@ std::vector<Object> readModelParts(const Validator& check, const Node& meshNode,
     const bool fromFile = usesFileMaterials(check, meshNode, choice, readers);
     const FileModel& model = *choice.model;
     // One entry per material of the library that the parts use, shared by those parts.
-    std::map<std::string, MaterialId> entries;
     const auto materialOf = [&](const std::string& usemtl) -> MaterialId {
         if (!fromFile) {
             return base;
         }
         const auto& library = readers.materials.read(check, fileNode, model, readers.textures);
         if (const auto it = library.find(usemtl); it != library.end()) {
-            if (const auto entry = entries.find(usemtl); entry != entries.end()) {
-                return entry->second;
-            }
-            const SurfaceMaterial surface =
-                readers.materials.apply(check, fileNode, it->second, readers.table[base]);
-            return entries[usemtl] = readers.table.add(surface);
+            return readers.inlineMaterials.add(
+                readers.table,
+                readers.materials.apply(check, fileNode, it->second, readers.table[base]));
         }
         if (!usemtl.empty()) {
             readers.materials.warnOnce("mesh file " + model.shownName + ": usemtl " +

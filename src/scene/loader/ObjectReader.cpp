@@ -51,18 +51,20 @@ std::vector<Object> readSurface(const Validator& check, Readers& readers, const 
                       "add \"mesh\": \"sphere\" (or plane, cube, triangle, a parametric "
                       "or a file form), or \"children\" to make it a group");
     const MeshChoice choice = readers.meshes.read(check, meshNode, object.meshLabel);
-    const ModelReaders model{readers.textures, readers.models, readers.modelLights, table};
+    const ModelReaders model{readers.textures, readers.models, readers.modelLights, table,
+                             readers.inlineMaterials};
     // A model drawn with its file's materials needs no "material"; one given is the base that
     // the file's values are written over.
     // A named material is the table's entry itself, so every object that names it shares it;
-    // an inline one is an entry of its own.
+    // an inline one is unnamed, one entry with the inline ones written alike (InlineMaterials.h).
     MaterialId base = defaultMaterial;
     if (check.has(node, "material") || !usesFileMaterials(check, meshNode, choice, model)) {
         const Node materialNode = check.require(
             node, "material", "add \"material\": the name of a material or an inline one");
         base = materialNode.value.is_string()
                    ? readNamedMaterial(check, materialNode, table)
-                   : table.add(readMaterial(check, materialNode, readers.textures));
+                   : readers.inlineMaterials.add(
+                         table, readMaterial(check, materialNode, readers.textures));
     }
     return readModelParts(check, meshNode, choice, base, model, object);
 }
@@ -79,8 +81,8 @@ void checkUniqueName(const Validator& check, const Node& nameNode, const std::st
     }
 }
 
-void readObject(const Validator& check, Readers& readers, const Node& node,
-                MaterialTable& table, std::vector<Object>& objects, int parent) {
+void readObject(const Validator& check, Readers& readers, const Node& node, MaterialTable& table,
+                std::vector<Object>& objects, int parent) {
     check.requireObject(node, "an object with a \"mesh\" and a \"material\"");
     check.checkKeys(
         node, {"name", "description", "mesh", "material", "transform", "children", "castsShadows"},
@@ -139,8 +141,8 @@ void readObject(const Validator& check, Readers& readers, const Node& node,
 
 } // namespace
 
-void readObjects(const Validator& check, Readers& readers, const Node& list,
-                 MaterialTable& table, std::vector<Object>& objects, int parent) {
+void readObjects(const Validator& check, Readers& readers, const Node& list, MaterialTable& table,
+                 std::vector<Object>& objects, int parent) {
     for (std::size_t i = 0; i < list.value.size(); ++i) {
         readObject(check, readers, check.element(list, i), table, objects, parent);
     }

@@ -10,6 +10,7 @@
 
 #include "scene/Scene.h"
 #include "scene/loader/GltfLights.h"
+#include "scene/loader/InlineMaterials.h"
 #include "scene/loader/MeshReader.h"
 #include "scene/loader/ModelMaterials.h"
 #include "scene/loader/TextureReader.h"
@@ -21,14 +22,15 @@ namespace shadelab::scene::loader {
 struct Readers {
     MeshReader meshes;
     TextureReader textures;
-    ModelMaterials models;   // the materials of OBJ models' own libraries
-    ModelLights modelLights; // glTF models' lights and camera ("useFileLights")
+    ModelMaterials models;           // the materials of OBJ models' own libraries
+    ModelLights modelLights;         // glTF models' lights and camera ("useFileLights")
+    InlineMaterials inlineMaterials; // the unnamed materials, each once
 };
 
 // Appends the objects of the list `list` (and all their children) to `objects`, in depth-first
 // order; `parent` is the index their parent has there, -1 for the top level. Their materials
 // go into `table`, which holds the file's named materials already.
-void readObjects(const Validator& check, Readers& readers, const Node& list,
-                 MaterialTable& table, std::vector<Object>& objects, int parent = -1);
+void readObjects(const Validator& check, Readers& readers, const Node& list, MaterialTable& table,
+                 std::vector<Object>& objects, int parent = -1);
 
 } // namespace shadelab::scene::loader
