@@ -105,6 +105,11 @@ vec2 environmentBrdf(float nv, float roughness, int distribution) {
 vec3 environmentLight(MaterialParams m, Frame f) {
     EnvironmentLobes lobes = ENVIRONMENT(m, f);
     vec3 color = lobes.diffuse * textureLod(uEnvironmentIrradiance, f.N, 0.0).rgb;
+#if !ENVIRONMENT_SPECULAR
+    // The rule's specular lobe is 0 (Lambert): its lookup would add exactly nothing, and on a
+    // software rasteriser a cube map's filtered lookup is a good part of the fragment's cost.
+    return uEnvironmentIntensity * color;
+#else
     float nDotV = dot(f.N, f.V);
     vec3 specular = lobes.specular;
     if (lobes.splitSum) {
@@ -117,5 +122,6 @@ vec3 environmentLight(MaterialParams m, Frame f) {
                        : lobes.distribution == 1 ? textureLod(uEnvironmentGgx, R, level).rgb
                                                  : textureLod(uEnvironmentBeckmann, R, level).rgb;
     return uEnvironmentIntensity * (color + specular * prefiltered);
+#endif
 }
 // ---- end of the environment light -----------------------------------------------------------

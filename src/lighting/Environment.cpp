@@ -105,8 +105,8 @@ EnvironmentLobes environmentAshikhminShirley(const Material& m, const Frame& f) 
 
 const EnvironmentRule& environmentRule(ModelId model) {
     static const EnvironmentRule rules[] = {
-        {"constant", environmentNone, "environmentNone"},
-        {"lambert", environmentLambert, "environmentLambert"},
+        {"constant", environmentNone, "environmentNone", false},
+        {"lambert", environmentLambert, "environmentLambert", false},
         {"phong", environmentPhong, "environmentPhong"},
         {"blinn", environmentBlinn, "environmentBlinn"},
         {"cook-torrance", environmentCookTorrance, "environmentCookTorrance"},

@@ -51,6 +51,9 @@ struct EnvironmentRule {
     std::string_view model;
     EnvironmentFunction lobes;
     std::string_view glslFunction;
+    // False where the rule's specular lobe is always 0 (constant, Lambert): the shader then
+    // skips the prefiltered sky's lookup, which would be multiplied by 0 (render/ShaderComposer).
+    bool specular = true;
 };
 const EnvironmentRule& environmentRule(ModelId model);
 

@@ -122,8 +122,10 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     // The sky's light has a rule per built-in model only (docs/model-files.md).
     const bool environment = variant.environment && info.usesLights && file == nullptr;
     if (environment) {
+        const lighting::EnvironmentRule& rule = lighting::environmentRule(model);
         out.text += "#define ENVIRONMENT_LIGHT\n#define ENVIRONMENT " +
-                    std::string(lighting::environmentRule(model).glslFunction) + "\n";
+                    std::string(rule.glslFunction) + "\n";
+        out.text += std::string("#define ENVIRONMENT_SPECULAR ") + (rule.specular ? "1" : "0") + "\n";
     }
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
