@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// One frame's draws in the order that costs least: by program (few glUseProgram), then
-// material (few uploads; LightingProgram skips an equal one) and texture, then front to back,
-// so the depth test rejects hidden fragments before they are shaded; equal distances by mesh.
+// One frame's draws in the order that costs least: in groups of one program, material and
+// texture (few glUseProgram and uploads; LightingProgram skips an equal one), the groups and
+// the draws in each front to back, so the depth test rejects hidden fragments before they are
+// shaded; equal distances by mesh.
 
 #include <cstddef>
 #include <map>
@@ -23,8 +24,9 @@ struct DrawItem {
     const gl::Texture* texture = nullptr; // textured programs only
     const GpuMesh* mesh = nullptr;        // the level of detail chosen
     float distance = 0.0f;                // from the eye to the bounding sphere's centre
-    bool cullBackFaces = false;           // a closed solid seen from outside
-    std::size_t object = 0;               // index into Scene::objects
+    float farDistance = 0.0f;   // from the eye to the sphere's far side: distance + radius
+    bool cullBackFaces = false; // a closed solid seen from outside
+    std::size_t object = 0;     // index into Scene::objects
 };
 
 void sortDrawItems(std::vector<DrawItem>& items);

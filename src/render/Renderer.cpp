@@ -273,6 +273,7 @@ std::vector<DrawItem> Renderer::buildDrawList(const FrameContext& f, int viewpor
                         ? &levelOfDetail(object, bounds.world, f, viewportHeight)
                         : &meshes_->of(object.mesh, object.material.shading, f.rules.layout);
         item.distance = glm::length(bounds.world.centre - camera.eye);
+        item.farDistance = item.distance + bounds.world.radius;
         // A mirroring transform turns the winding round, and from inside a closed solid its
         // back faces are what shows: both are drawn two-sided.
         item.cullBackFaces = f.rules.cullBackFaces && item.distance > bounds.world.radius &&

@@ -10,7 +10,7 @@ add_executable(render_gl_tests
     ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
     TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp
     ModelFileMatchTest.cpp ModelFileErrorsTest.cpp ModelFileInlineTest.cpp
-    PassIsolationTest.cpp ForestWorkTest.cpp)
+    PassIsolationTest.cpp ForestWorkTest.cpp DrawOrderTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)
