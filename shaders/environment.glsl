@@ -42,6 +42,13 @@ EnvironmentLobes diffuseAndBeckmann(vec3 diffuse, vec3 specular, float roughness
 
 float blinnEquivalentRoughness(float h) { return sqrt(2.0 / (max(h, 0.0) + 2.0)); }
 float phongEquivalentRoughness(float h) { return blinnEquivalentRoughness(4.0 * max(h, 0.0)); }
+// The share of a white sky each lobe reflects (lighting/Environment.h): 2 / (h + 1) for
+// Phong's, 8 (1 - 2^(-(h + 2) / 2)) / (h + 2) for Blinn's.
+float phongSkyAlbedo(float h) { return 2.0 / (max(h, 0.0) + 1.0); }
+float blinnSkyAlbedo(float h) {
+    float n = max(h, 0.0) + 2.0;
+    return 8.0 * (1.0 - exp2(-0.5 * n)) / n;
+}
 
 EnvironmentLobes environmentNone(MaterialParams m, Frame f) {
     return diffuseAndBeckmann(vec3(0.0), vec3(0.0), 1.0, f);
@@ -52,11 +59,11 @@ EnvironmentLobes environmentLambert(MaterialParams m, Frame f) {
 }
 
 EnvironmentLobes environmentPhong(MaterialParams m, Frame f) {
-    return diffuseAndBeckmann(m.rd, m.rs, phongEquivalentRoughness(m.h), f);
+    return diffuseAndBeckmann(m.rd, m.rs * phongSkyAlbedo(m.h), phongEquivalentRoughness(m.h), f);
 }
 
 EnvironmentLobes environmentBlinn(MaterialParams m, Frame f) {
-    return diffuseAndBeckmann(m.rd, m.rs, blinnEquivalentRoughness(m.h), f);
+    return diffuseAndBeckmann(m.rd, m.rs * blinnSkyAlbedo(m.h), blinnEquivalentRoughness(m.h), f);
 }
 
 EnvironmentLobes environmentCookTorrance(MaterialParams m, Frame f) {

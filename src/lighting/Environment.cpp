@@ -51,11 +51,13 @@ EnvironmentLobes environmentLambert(const Material& m, const Frame& f) {
 }
 
 EnvironmentLobes environmentPhong(const Material& m, const Frame& f) {
-    return diffuseAndBeckmann(d(m.rd), d(m.rs), phongEquivalentRoughness(m.h), f);
+    return diffuseAndBeckmann(d(m.rd), d(m.rs) * phongSkyAlbedo(m.h), phongEquivalentRoughness(m.h),
+                              f);
 }
 
 EnvironmentLobes environmentBlinn(const Material& m, const Frame& f) {
-    return diffuseAndBeckmann(d(m.rd), d(m.rs), blinnEquivalentRoughness(m.h), f);
+    return diffuseAndBeckmann(d(m.rd), d(m.rs) * blinnSkyAlbedo(m.h), blinnEquivalentRoughness(m.h),
+                              f);
 }
 
 EnvironmentLobes environmentCookTorrance(const Material& m, const Frame& f) {
@@ -129,6 +131,15 @@ double blinnEquivalentRoughness(double h) {
 
 double phongEquivalentRoughness(double h) {
     return blinnEquivalentRoughness(4.0 * std::max(h, 0.0));
+}
+
+double phongSkyAlbedo(double h) {
+    return 2.0 / (std::max(h, 0.0) + 1.0);
+}
+
+double blinnSkyAlbedo(double h) {
+    const double n = std::max(h, 0.0) + 2.0;
+    return 8.0 * (1.0 - std::pow(2.0, -0.5 * n)) / n;
 }
 
 glm::dvec2 hammersley(unsigned i, unsigned n) {

@@ -63,6 +63,15 @@ const EnvironmentRule& environmentRule(ModelId model);
 double blinnEquivalentRoughness(double h);
 double phongEquivalentRoughness(double h);
 
+// The share of a white sky that Phong's and Blinn's specular lobes reflect, (1/pi) times the
+// lobe integrated over the lit hemisphere, taken where the eye looks along N, as the split sum
+// takes Cook-Torrance's (docs/lighting.md, "Environment light"): Phong's (R.l)^h gives
+// 2 / (h + 1), Blinn's (N.H)^h gives 8 (1 - 2^(-(h + 2) / 2)) / (h + 2). It weighs the
+// prefiltered sky, so that a lobe reflects the sky as much as it reflects lights of the same
+// strength, instead of mirroring all of it (rs = 1 made every default material white).
+double phongSkyAlbedo(double h);
+double blinnSkyAlbedo(double h);
+
 // The i-th of n points of the Hammersley set in [0, 1)^2 (radical inverse base 2).
 glm::dvec2 hammersley(unsigned i, unsigned n);
 // A half vector drawn from D(h) (N.h), in the frame with N = +z, from a point of [0, 1)^2.

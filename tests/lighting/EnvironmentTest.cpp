@@ -63,6 +63,45 @@ TEST(Environment, EquivalentRoughnessOfPhongAndBlinn) {
     EXPECT_NEAR(blinn, beckmann, 2e-3);
 }
 
+// (1/pi) times the lobe integrated over the lit hemisphere, the eye along N, by the midpoint
+// rule in theta (the lobes do not depend on phi there): the integral the sky albedos claim.
+double lobeIntegral(double h, bool blinn) {
+    constexpr int steps = 200000;
+    constexpr double pi = 3.14159265358979323846;
+    double sum = 0.0;
+    for (int i = 0; i < steps; ++i) {
+        const double theta = (i + 0.5) * (pi / 2.0) / steps; // l's angle to N (= R = V)
+        const double lobe =
+            blinn ? std::pow(std::cos(theta / 2.0), h) : std::pow(std::cos(theta), h);
+        sum += lobe * std::sin(theta);
+    }
+    return 2.0 * pi * sum * (pi / 2.0) / steps / pi;
+}
+
+TEST(Environment, PhongsAndBlinnsSkyAlbedoIsTheirLobesIntegral) {
+    for (const double h : {0.0, 1.0, 8.0, 32.0, 200.0}) {
+        EXPECT_NEAR(phongSkyAlbedo(h), lobeIntegral(h, false), 1e-6) << "phong, h = " << h;
+        EXPECT_NEAR(blinnSkyAlbedo(h), lobeIntegral(h, true), 1e-6) << "blinn, h = " << h;
+    }
+    // h = 0: a lobe of 1 everywhere reflects the hemisphere's 2 pi / pi = 2.
+    EXPECT_NEAR(phongSkyAlbedo(0.0), 2.0, 1e-12);
+    EXPECT_NEAR(blinnSkyAlbedo(0.0), 2.0, 1e-12);
+}
+
+TEST(Environment, ADefaultPhongOrBlinnMaterialNoLongerMirrorsAllOfTheSky) {
+    // rs = 1 used to weigh the prefiltered sky by 1, so under a bright sky every default
+    // material went white; the weight is now the lobe's share of a white sky.
+    for (const char* name : {"phong", "blinn"}) {
+        Material m;
+        m.model = *findModel(name);
+        const EnvironmentLobes lobes = environmentRule(m.model).lobes(m, facing());
+        const double albedo =
+            std::string(name) == "phong" ? phongSkyAlbedo(m.h) : blinnSkyAlbedo(m.h);
+        EXPECT_NEAR(lobes.specular.x, m.rs.x * albedo, 1e-12) << name;
+        EXPECT_LT(lobes.specular.x, 0.25) << name << " at the default h = " << m.h;
+    }
+}
+
 // A mirror at normal incidence reflects all of f0: A = 1, B = 0. At grazing incidence
 // Schlick's F is 1 whatever f0, so A + B counts everything and A vanishes.
 TEST(Environment, SplitSumTableAtItsLimits) {
