@@ -81,16 +81,19 @@ shown; rerun it after changing a model or a shader and commit what changes.
 
 `shadelab compare --size 160x120 -o compare-grid.png`: the built-in compare-sphere (a coarse
 24 × 16 sphere lit from the upper left), one row per lighting model, one column per shading
-mode. Flat shading shows the facets; Gouraud smears the Phong and Blinn highlights across
-whole triangles; per-fragment Phong shading keeps them round. `constant` ignores normals, so
-its three cells are identical.
+mode, each model with its preset material (docs/lighting.md, "Presets"; the title says so, and
+`--no-preset` draws the raw defaults instead, where Cook-Torrance shows no highlight, Strauss a
+washed-out disc and Ashikhmin-Shirley a black body). Flat shading shows the facets; Gouraud
+smears the highlights across whole triangles; per-fragment Phong shading keeps them round.
+`constant` ignores normals, so its three cells are identical.
 
 ![Every lighting model in flat, Gouraud and Phong shading](images/compare-grid.png)
 
 `shadelab compare four-spheres --size 240x135 -o models.png`: the same 24 combinations on the
 lecture's scene, a light at the origin among four spheres seen from above. Each sphere is lit
-on the side that faces the light; the rest shows only the ambient term (Strauss's ambient term
-is rd·(1 − s³)(1 − t), so with the scene's ambient intensity 1 it is bright). The GL tests
+on the side that faces the light; the rest shows only the ambient term (Strauss's preset brings
+the scene's ambient intensity down to 0.2, since its ambient term rd·(1 − s³)(1 − t) would
+otherwise light the dark side brightly). The GL tests
 compare every one of these 24 pictures with the CPU reference.
 
 ![The four-spheres scene under every lighting model and shading mode](images/models.png)
@@ -101,9 +104,10 @@ renders the tests compare with the CPU reference keep 1).
 ## For a slide: landscape, presets and parameter labels
 
 `shadelab compare --layout landscape --preset --labels params --size 200x150 -o compare-slide.png`:
-one column per model, each with its preset material (docs/lighting.md), and each cell's
-parameters under it. With the presets Cook-Torrance has a visible highlight, Strauss a shadow
-side, and Ashikhmin-Shirley its diffuse colour. Text grows with `--size` above 180 pixels a
+one column per model, each with its preset material (docs/lighting.md; the default, named here
+for scripts written before it was), and each cell's parameters under it. With the presets
+Cook-Torrance has a visible highlight, Strauss a shadow side, and Ashikhmin-Shirley its
+diffuse colour. Text grows with `--size` above 180 pixels a
 cell; `--theme light` renders on white for white slides.
 
 ![Every model with its preset, in landscape, with parameter labels](images/compare-slide.png)

@@ -44,11 +44,17 @@ float blinnEquivalentRoughness(float h) { return sqrt(2.0 / (max(h, 0.0) + 2.0))
 float phongEquivalentRoughness(float h) { return blinnEquivalentRoughness(4.0 * max(h, 0.0)); }
 // The share of a white sky each lobe reflects (lighting/Environment.h): 2 / (h + 1) for
 // Phong's, 8 (1 - 2^(-(h + 2) / 2)) / (h + 2) for Blinn's.
+#if defined(TEACHING_SKY_BY_RS_ALONE)
+// Teaching path (n), the mistake: the lobe weighed by rs alone mirrors all of the sky.
+float phongSkyAlbedo(float h) { return 1.0; }
+float blinnSkyAlbedo(float h) { return 1.0; }
+#else
 float phongSkyAlbedo(float h) { return 2.0 / (max(h, 0.0) + 1.0); }
 float blinnSkyAlbedo(float h) {
     float n = max(h, 0.0) + 2.0;
     return 8.0 * (1.0 - exp2(-0.5 * n)) / n;
 }
+#endif
 
 EnvironmentLobes environmentNone(MaterialParams m, Frame f) {
     return diffuseAndBeckmann(vec3(0.0), vec3(0.0), 1.0, f);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "figures/Pitfalls.h"
 
+#include <algorithm>
 #include <functional>
 #include <optional>
 
@@ -174,6 +175,14 @@ const std::vector<PitfallSpec>& pitfallSpecs() {
            {},
            0,
            highlightOf("phong", 32)}}},
+        {'n',
+         "n-sky-mirrored-in-full",
+         "(n) The sky's reflection weighed by rs alone",
+         "Under a sky that lights the scene, rs = 1 times the prefiltered sky mirrors all of it on "
+         "top of the diffuse colour, and the sphere goes white. The lobe (R\u00b7l)^h reflects "
+         "only 2/(h+1) of a white sky (0.06 at h = 32), as much as it reflects lights.",
+         {{PanelRole::Mistake, "Ks = rs", "sky-sphere", {.skyWeighedByRsAlone = true}},
+          {PanelRole::Fix, "Ks = rs \u00b7 2/(h+1), the lobe's share", "sky-sphere"}}},
     };
     return specs;
 }
@@ -301,6 +310,10 @@ std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font
     }
     // (m), texture filtering, has its own file too.
     figures.push_back(renderFilterPitfall(renderer, font, panelSize, samples));
+    // In the order of their letters, whichever file made them.
+    std::stable_sort(
+        figures.begin(), figures.end(),
+        [](const PitfallFigure& a, const PitfallFigure& b) { return a.letter < b.letter; });
     return figures;
 }
 

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The lecture's classic mistakes (a)-(g), the shadow maps' (h)-(l) and texture filtering's (m),
-// each rendered for real with the mistake in place (render/Teaching.h,
-// Camera::setProjectionOverride, a texture's "filter") beside the same scene done right.
+// The lecture's classic mistakes (a)-(g), the shadow maps' (h)-(l), texture filtering's (m)
+// and the sky light's (n), each rendered for real with the mistake in place
+// (render/Teaching.h, Camera::setProjectionOverride, a texture's "filter") beside the same
+// scene done right.
 
 #include <string>
 #include <vector>
@@ -23,7 +24,7 @@ struct PitfallPanel {
 };
 
 struct PitfallFigure {
-    char letter;         // 'a' .. 'm', as in the issues and the lecture notes
+    char letter;         // 'a' .. 'n', as in the issues and the lecture notes
     std::string slug;    // file name stem, e.g. "a-no-depth-test"
     std::string title;   // e.g. "(a) The depth test is off"
     std::string caption; // one line for index.html and under the figure
@@ -33,8 +34,8 @@ struct PitfallFigure {
 
 inline constexpr scene::ImageSize defaultPanelSize{300, 210};
 
-// Renders all thirteen, with `samples` MSAA samples per pixel. The renderer's teaching mistakes
-// are back to none afterwards, also when a render throws.
+// Renders all fourteen, (a) to (n), with `samples` MSAA samples per pixel. The renderer's teaching
+// mistakes are back to none afterwards, also when a render throws.
 std::vector<PitfallFigure> renderPitfalls(render::Renderer& renderer, const Font& font,
                                           scene::ImageSize panelSize = defaultPanelSize,
                                           int samples = 4);

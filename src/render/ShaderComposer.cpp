@@ -125,11 +125,15 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
         const lighting::EnvironmentRule& rule = lighting::environmentRule(model);
         out.text += "#define ENVIRONMENT_LIGHT\n#define ENVIRONMENT " +
                     std::string(rule.glslFunction) + "\n";
-        out.text += std::string("#define ENVIRONMENT_SPECULAR ") + (rule.specular ? "1" : "0") + "\n";
+        out.text +=
+            std::string("#define ENVIRONMENT_SPECULAR ") + (rule.specular ? "1" : "0") + "\n";
     }
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
         out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
+    }
+    if (variant.skyWeighedByRsAlone) {
+        out.text += "#define TEACHING_SKY_BY_RS_ALONE\n";
     }
     if (variant.specularWithoutFacingGuard) {
         out.text += "#define TEACHING_NO_FACING_GUARD\n";

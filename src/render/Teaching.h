@@ -24,11 +24,14 @@ struct TeachingMistakes {
     bool normalOffsetThreeBytes = false;
     // (d) specular added without the [N.L > 0] facing guard: highlights shine through from behind.
     bool specularWithoutFacingGuard = false;
+    // (n) Phong's and Blinn's sky reflection weighed by rs alone, as if the lobe reflected all
+    //     of the sky: with rs = 1, the default, every material under a bright sky goes white.
+    bool skyWeighedByRsAlone = false;
 
     bool operator==(const TeachingMistakes&) const = default;
     bool any() const {
         return depthTestDisabled || normalsByModelMatrixW1 || normalOffsetThreeBytes ||
-               specularWithoutFacingGuard;
+               specularWithoutFacingGuard || skyWeighedByRsAlone;
     }
 };
 
@@ -37,6 +40,7 @@ struct TeachingMistakes {
 struct ShaderVariant {
     bool normalsByModelMatrixW1 = false;
     bool specularWithoutFacingGuard = false;
+    bool skyWeighedByRsAlone = false;
     bool textured = false;
     // Model and normal matrices come per instance, from vertex attributes, not uniforms
     // (render/InstanceBuffer.h); not a teaching path, but it changes the GLSL all the same.
@@ -63,6 +67,7 @@ struct ShaderVariant {
 inline ShaderVariant shaderVariantOf(const TeachingMistakes& m, bool textured = false) {
     return {.normalsByModelMatrixW1 = m.normalsByModelMatrixW1,
             .specularWithoutFacingGuard = m.specularWithoutFacingGuard,
+            .skyWeighedByRsAlone = m.skyWeighedByRsAlone,
             .textured = textured,
             .shadows = {},
             .oneSided = m.any()};

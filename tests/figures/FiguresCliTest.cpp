@@ -279,7 +279,8 @@ TEST(FigureCommands, PitfallsWritesThirteenFiguresAndAnIndex) {
                                             "out/pitfalls/j-map-resolution.png",
                                             "out/pitfalls/k-hard-versus-pcf.png",
                                             "out/pitfalls/l-shadow-swimming.png",
-                                            "out/pitfalls/m-texture-filtering.png"};
+                                            "out/pitfalls/m-texture-filtering.png",
+                                            "out/pitfalls/n-sky-mirrored-in-full.png"};
     EXPECT_EQ(box.entries(), expected);
     const std::string html = readFile(box.work() / "out/pitfalls/index.html");
     for (std::size_t i = 2; i < expected.size(); ++i) {

@@ -139,7 +139,7 @@ TEST_F(CompareFigureTest, CellsHoldTheRenderersPixels) {
 
 TEST(PitfallsTest, EveryMistakeVisiblyDiffersFromItsFix) {
     const std::vector<PitfallFigure> figures = renderPitfalls(gl().renderer, gl().font, {160, 112});
-    ASSERT_EQ(figures.size(), 13u);
+    ASSERT_EQ(figures.size(), 14u);
     EXPECT_EQ(gl().renderer.teachingMistakes(), render::TeachingMistakes{});
     char letter = 'a';
     for (const PitfallFigure& f : figures) {
