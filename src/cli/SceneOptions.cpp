@@ -37,8 +37,12 @@ lighting::Shading parseShading(const std::string& name, const std::string& optio
     if (const auto shading = lighting::findShading(name)) {
         return *shading;
     }
+    std::string list;
+    for (const std::string& shading : lighting::shadingNames()) {
+        list += (list.empty() ? "" : ", ") + shading;
+    }
     throw UsageError(option + " '" + name + "' is not a shading mode" +
-                     didYouMean(name, {"flat", "gouraud", "phong"}) + " (flat, gouraud, phong)");
+                     didYouMean(name, lighting::shadingNames()) + " (" + list + ")");
 }
 
 SceneRequest parseSceneRequest(const Arguments& parsed) {
@@ -69,7 +73,7 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
     }
     if (const auto text = parsed.value("--tonemap")) {
         display.toneMap =
-            *lighting::findToneMap(choice(*text, "--tonemap", {"none", "reinhard", "aces"}));
+            *lighting::findToneMap(choice(*text, "--tonemap", lighting::toneMapNames()));
     }
     const std::string name =
         parsed.positionals().empty() ? std::string("four-spheres") : parsed.positionals()[0];

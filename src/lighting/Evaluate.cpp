@@ -80,8 +80,16 @@ std::string_view toneMapName(ToneMap toneMap) {
     return "none";
 }
 
+std::vector<std::string> toneMapNames() {
+    std::vector<std::string> names;
+    for (const ToneMap t : allToneMaps) {
+        names.emplace_back(toneMapName(t));
+    }
+    return names;
+}
+
 std::optional<ToneMap> findToneMap(std::string_view name) {
-    for (const ToneMap t : {ToneMap::None, ToneMap::Reinhard, ToneMap::Aces}) {
+    for (const ToneMap t : allToneMaps) {
         if (toneMapName(t) == name) {
             return t;
         }

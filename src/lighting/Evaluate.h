@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "lighting/Frame.h"
 #include "lighting/Material.h"
@@ -44,7 +46,10 @@ struct DisplayTransform {
 };
 // 2^EV * C, then the tone curve, per channel; unclamped.
 glm::dvec3 exposeAndToneMap(const glm::dvec3& color, const DisplayTransform& transform);
+inline constexpr ToneMap allToneMaps[] = {ToneMap::None, ToneMap::Reinhard, ToneMap::Aces};
 std::string_view toneMapName(ToneMap toneMap);
+// Their names in that order (the enum's), for the command line, the viewer's menu and the page.
+std::vector<std::string> toneMapNames();
 std::optional<ToneMap> findToneMap(std::string_view name);
 
 // exposeAndToneMap, clamp(C, 0, 1), then optionally the sRGB transfer function.

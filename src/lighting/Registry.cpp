@@ -127,6 +127,14 @@ std::string_view shadingName(Shading shading) {
     return "phong";
 }
 
+std::vector<std::string> shadingNames() {
+    std::vector<std::string> names;
+    for (const Shading s : allShadings) {
+        names.emplace_back(shadingName(s));
+    }
+    return names;
+}
+
 std::optional<Shading> findShading(std::string_view name) {
     for (Shading s : allShadings) {
         if (shadingName(s) == name) {

@@ -6,7 +6,9 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -60,6 +62,8 @@ Material withPreset(const Material& material);
 std::string_view shadingName(Shading shading);
 std::optional<Shading> findShading(std::string_view name);
 inline constexpr Shading allShadings[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+// Their names in that order, for the command line's checks, the viewer's menu and the page.
+std::vector<std::string> shadingNames();
 
 std::string_view distributionName(Distribution distribution);
 std::optional<Distribution> findDistribution(std::string_view name);

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -10,6 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <imgui.h>
 
+#include "lighting/Evaluate.h"
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
 #include "viewer/KeyBindings.h"
@@ -93,10 +96,16 @@ void displaySection(const PanelView& view, PanelRequests& requests) {
     if (ImGui::SliderFloat("exposure", &ev, -4.0f, 4.0f, "%.2f EV")) {
         display.exposureEv = ev;
     }
-    int toneMap = static_cast<int>(display.toneMap);
-    const char* names[] = {"none", "reinhard", "aces"};
-    if (ImGui::Combo("tone map", &toneMap, names, 3)) {
-        display.toneMap = static_cast<lighting::ToneMap>(toneMap);
+    // The menu lists lighting::allToneMaps in their order, so an index is an entry of it.
+    int toneMap = static_cast<int>(std::find(std::begin(lighting::allToneMaps),
+                                             std::end(lighting::allToneMaps), display.toneMap) -
+                                   std::begin(lighting::allToneMaps));
+    std::string items;
+    for (const std::string& name : lighting::toneMapNames()) {
+        items += name + '\0';
+    }
+    if (ImGui::Combo("tone map", &toneMap, items.c_str())) {
+        display.toneMap = lighting::allToneMaps[toneMap];
     }
     // The panel's own text: larger on a large or HiDPI window (it starts at the screen's
     // content scale), smaller to see more of the scene.

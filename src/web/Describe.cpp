@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 #include "web/ParameterTable.h"
@@ -178,8 +179,8 @@ json describe(WebSession& session) {
     };
     return {{"scenes", scenes},
             {"models", models},
-            {"shadings", {"flat", "gouraud", "phong"}},
-            {"tonemaps", {"none", "reinhard", "aces"}},
+            {"shadings", lighting::shadingNames()},
+            {"tonemaps", lighting::toneMapNames()},
             {"state", state}};
 }
 

@@ -2,6 +2,10 @@
 // The transfer functions of --exposure and --tonemap (docs/lighting.md), at values worked by
 // hand. The default transform must be no transform at all: LIGHTING.md's output rule.
 
+#include <iterator>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "lighting/Evaluate.h"
@@ -46,6 +50,17 @@ TEST(ToneMap, NamesRoundTrip) {
         EXPECT_EQ(findToneMap(toneMapName(t)), t);
     }
     EXPECT_FALSE(findToneMap("filmic"));
+}
+
+// The one list that the command line, the viewer's menu and the page show: every tone map, in
+// the enum's order, by the names findToneMap reads.
+TEST(ToneMap, TheNameListIsTheEnumsInOrder) {
+    const std::vector<std::string> names = toneMapNames();
+    ASSERT_EQ(names.size(), std::size(allToneMaps));
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        EXPECT_EQ(findToneMap(names[i]), allToneMaps[i]);
+    }
+    EXPECT_EQ(names, (std::vector<std::string>{"none", "reinhard", "aces"}));
 }
 
 } // namespace
