@@ -67,11 +67,11 @@ web:
 	NODE_PATH=/usr/share/nodejs emcmake cmake -S . -B $(WEB_DIR) -DCMAKE_BUILD_TYPE=Release
 	NODE_PATH=/usr/share/nodejs cmake --build $(WEB_DIR) -j$(JOBS)
 
-# Serves build-web/ on 127.0.0.1 only (PORT=8000 by default), for a browser on this machine.
+# Serves build-web/ on 127.0.0.1 only (PORT=8000 by default), for a browser on this machine,
+# with the gzipped copies of its files where the browser accepts them (node, from deps web).
 PORT ?= 8000
 serve-web:
-	@echo "shadelab: open http://127.0.0.1:$(PORT)/ (Ctrl+C stops)"
-	python3 -m http.server $(PORT) --bind 127.0.0.1 --directory $(WEB_DIR)
+	node tests/web/serve.mjs $(WEB_DIR) $(PORT)
 
 # The page in headless Chromium (puppeteer-core), against native renders of build/shadelab.
 test-web: web build

@@ -4,15 +4,17 @@
 # includes INC from its own binary folder. Text files go through cmake/Embed.cmake as
 # {"name", R"(contents)"}; with BINARY, through cmake/EmbedBinary.cmake as byte arrays named
 # by their path below DIR. The built-in scenes, their images and models, the pitfalls' scenes
-# and the GLSL sources are all embedded this one way.
+# and the GLSL sources are all embedded this one way. LAZY FILES... (with BINARY) are only
+# named in INC: built-in files the build leaves out, for its user to fetch when first needed.
 function(shadelab_embed)
-    cmake_parse_arguments(EMBED "BINARY" "TARGET;OUTPUT;BASE;COMMENT" "FILES" ${ARGN})
+    cmake_parse_arguments(EMBED "BINARY" "TARGET;OUTPUT;BASE;COMMENT" "FILES;LAZY" ${ARGN})
     set(output ${CMAKE_CURRENT_BINARY_DIR}/${EMBED_OUTPUT})
     set(script ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake)
     set(extra "")
     if(EMBED_BINARY)
         set(script ${PROJECT_SOURCE_DIR}/cmake/EmbedBinary.cmake)
-        set(extra -DBASE=${EMBED_BASE})
+        string(REPLACE ";" "|" lazy "${EMBED_LAZY}")
+        set(extra -DBASE=${EMBED_BASE} "-DLAZY=${lazy}")
     endif()
     # A CMake list would be split by the shell; pass it joined with "|".
     string(REPLACE ";" "|" joined "${EMBED_FILES}")

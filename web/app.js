@@ -17,6 +17,7 @@ const engine = {
   // each side, adjusted so that the time between frames stays under `budgetMs`.
   movingUntil: 0, wasMoving: false, scale: 0.5, budgetMs: 50, lastMovingAt: 0,
   state: null, devicePixels: null, file: null, sizeLog: [],
+  fetching: 0, // changes waiting for built-in images (fetchBuiltins)
 };
 
 var Module = {
@@ -30,7 +31,7 @@ function call(name, types, args) {
   return Module.ccall(name, types.ret, types.args, args);
 }
 const api = {
-  start: (w, h) => call('shadelab_start', {ret: 'string', args: ['number', 'number']}, [w, h]),
+  start: (w, h, scene) => call('shadelab_start', {ret: 'string', args: ['number', 'number', 'string']}, [w, h, scene]),
   describe: () => JSON.parse(call('shadelab_describe', {ret: 'string', args: []}, [])),
   apply: (changes) => JSON.parse(call('shadelab_apply', {ret: 'string', args: ['string']}, [JSON.stringify(changes)])),
   open: (name, text) => JSON.parse(call('shadelab_open', {ret: 'string', args: ['string', 'string']}, [name, text])),
@@ -136,7 +137,9 @@ function loop(now) {
   const isMoving = now < engine.movingUntil || engine.held > 0 || playingAnimation();
   // The first frame at rest after moving is the full picture.
   if (engine.wasMoving && !isMoving) engine.dirty = true;
-  if (engine.dirty || isMoving || engine.continuous) {
+  // Until the URL's scene has its images, nothing is drawn (not the scene it replaces).
+  const waitingFirst = engine.fetching > 0 && engine.frames === 0;
+  if (!waitingFirst && (engine.dirty || isMoving || engine.continuous)) {
     if (isMoving && !engine.continuous) adjustScale(now);
     const scale = isMoving && !engine.continuous ? engine.scale : 1;
     const t0 = performance.now();
@@ -153,7 +156,8 @@ function loop(now) {
     if (engine.sizeLog.length < 1000) engine.sizeLog.push(engine.drawn);
     engine.dirty = false;
     if (playingAnimation()) page.clockTick();
-    window.shadelabReady = !isMoving || playingAnimation();
+    // A scene waiting for its images is not drawn yet: the old picture is not the new state's.
+    window.shadelabReady = (!isMoving || playingAnimation()) && engine.fetching === 0;
     if (window.shadelabReady) engine.waiters.splice(0).forEach((resolve) => resolve());
   }
   if (!isMoving) engine.lastMovingAt = 0;
@@ -201,13 +205,60 @@ function readUrl() {
   return changes;
 }
 
-// Applies changes to the engine; returns its description, or throws its one-line error.
+// Applies changes to the engine; returns its description, or throws its one-line error. A
+// scene that waits for built-in images throws an error with `needs`: applyFetching() fetches.
 function applyChanges(changes) {
   const result = api.apply(changes);
-  if (result.error) throw new Error(result.error);
+  if (result.error) throw Object.assign(new Error(result.error), {needs: result.needs});
   adopted(result);
   return result;
 }
+
+// The large built-in images (the Earth, the sky's faces) are not in the .wasm: they lie beside
+// the page as assets/PATH and are fetched the first time a scene names them, into the memory
+// file system's /builtin/, where the engine reads them (docs/web.md, Size and speed).
+const fetches = new Map(); // path -> the promise of its fetch
+function fetchBuiltins(names) {
+  return Promise.all(names.map((name) => {
+    if (!fetches.has(name)) {
+      fetches.set(name, fetch('assets/' + name).then(async (response) => {
+        if (!response.ok) throw new Error(`HTTP ${response.status} ${response.statusText}`);
+        const bytes = new Uint8Array(await response.arrayBuffer());
+        Module.FS.mkdirTree('/builtin/' + name.slice(0, name.lastIndexOf('/')));
+        Module.FS.writeFile('/builtin/' + name, bytes);
+      }).catch((error) => {
+        fetches.delete(name); // a later try fetches it again
+        throw new Error(`could not fetch the built-in image assets/${name} (${error.message}); ` +
+                        'the scene needs it: serve the folder assets/ of the build beside the page');
+      }));
+    }
+    return fetches.get(name);
+  }));
+}
+
+// Runs `attempt` (a function that throws an error with `needs`, as applyChanges does) again
+// once the images it waits for are fetched; the picture stays the last one until then.
+async function withFetching(attempt) {
+  for (let round = 0; ; ++round) {
+    try {
+      return attempt();
+    } catch (error) {
+      if (!error.needs || round > 2) throw error;
+      const status = document.getElementById('status');
+      status.textContent = `fetching ${error.needs.join(', ')}…`;
+      engine.fetching += 1;
+      window.shadelabReady = false;
+      try {
+        await fetchBuiltins(error.needs);
+      } finally {
+        engine.fetching -= 1;
+        changed();
+      }
+      status.textContent = 'ready';
+    }
+  }
+}
+const applyFetching = (changes) => withFetching(() => applyChanges(changes));
 
 // A new state from the engine (a change, or a file opened): the loop and the URL follow it.
 function adopted(result) {
@@ -219,7 +270,7 @@ function adopted(result) {
 
 function start() {
   const [w, h] = bufferSize();
-  const failure = api.start(w, h);
+  const failure = api.start(w, h, params.get('scene') || 'four-spheres');
   if (failure) {
     page.showError(failure);
     document.getElementById('status').textContent = 'no picture: ' + failure;
@@ -227,8 +278,14 @@ function start() {
   }
   fitCanvas();
   let description;
+  const changes = readUrl();
+  // The engine opened with the URL's scene where it could (one load for the first picture);
+  // one that waits for its images is applied once they are fetched.
+  if (changes.scene === api.describe().state.scene) delete changes.scene;
+  const later = changes.scene;
+  delete changes.scene;
   try {
-    description = applyChanges(readUrl());
+    description = applyChanges(changes);
   } catch (error) {
     page.showError(error.message);
     description = api.describe();
@@ -240,7 +297,8 @@ function start() {
   engine.pixel = new Uint8Array(4);
   engine.renderer = !gl ? 'no WebGL2'
     : gl.getParameter(gl.VERSION) + ', ' + gl.getParameter(unmasked ? unmasked.UNMASKED_RENDERER_WEBGL : gl.RENDERER);
-  const context = {apply: applyChanges, adopted, api, changed, moving, engine};
+  engine.lazy = description.lazyAssets;
+  const context = {apply: applyChanges, applyFetching, withFetching, fetchBuiltins, adopted, api, changed, moving, engine};
   page.build(description, context);
   files.install(context);
   input.install(context);
@@ -251,6 +309,12 @@ function start() {
   status.textContent = params.get('file') && !params.get('scene')
     ? `ready: ${params.get('file')} was opened from disk; open it again to see it` : 'ready';
   window.shadelab = testHooks();
+  if (later) {
+    const urlChanges = readUrl();
+    delete urlChanges.scene;
+    // The scene first, then the URL's other choices again (a new scene clears the sliders).
+    page.attemptFetching({scene: later}).then(() => page.attempt(urlChanges));
+  }
 }
 
 // For any test tool: the state, changes that resolve once drawn, and the canvas's pixels.
@@ -258,7 +322,7 @@ function testHooks() {
   return {
     describe: () => api.describe(),
     apply: async (changes) => {
-      const result = applyChanges(changes);
+      const result = await applyFetching(changes);
       page.refresh(result);
       await drawn();
       return result;
@@ -270,7 +334,7 @@ function testHooks() {
     },
     pick: (x, y) => api.pick(x, y),
     open: async (name, text) => {
-      const result = page.openText(name, text);
+      const result = await page.openText(name, text);
       changed(); // a failed open changes nothing, but the promise still waits for a frame
       await drawn();
       return result;

@@ -90,14 +90,34 @@ const files = (() => {
     return notes;
   }
 
+  // The large built-in images (app.js's fetchBuiltins) a scene file names and the files given
+  // do not hold, fetched before the fallback below copies them.
+  function lazyNamed(text, given) {
+    try {
+      const names = new Set(given.map((g) => baseName(g.path)));
+      return [...new Set(namedPaths(JSON.parse(text)).map(normalise))]
+        .filter((n) => n && ctx.engine.lazy.includes(n) && !names.has(baseName(n)));
+    } catch (error) {
+      return []; // the loader names the line
+    }
+  }
+
   // entries: [{path, bytes}], paths relative to the folder (or just names).
-  function openEntries(entries) {
+  async function openEntries(entries) {
     const paths = entries.map((e) => e.path);
     const main = chooseMain(paths);
     if (!main) {
       page.showError(`none of ${paths.join(', ')} is a scene (.json) or a model (.obj, .gltf, .glb); ` +
                      'open a scene file with the files it names, or a model');
       return {error: 'nothing to open'};
+    }
+    if (/\.json$/i.test(main)) {
+      try {
+        await ctx.fetchBuiltins(lazyNamed(new TextDecoder().decode(entries[paths.indexOf(main)].bytes), entries));
+      } catch (error) {
+        page.showError(error.message);
+        return {error: error.message};
+      }
     }
     const root = `/files/${++opened}`;
     entries.forEach((e) => write(`${root}/${e.path}`, e.bytes));
@@ -110,7 +130,17 @@ const files = (() => {
       notes.push(`opened ${main}, the first of ${others.length + 1} scene and model files here; ` +
                  'open one alone (with the files it names) for another');
     }
-    const result = ctx.api.openPath(mainPath);
+    // A "builtin:" path to a large image waits for it as a built-in scene does.
+    let result;
+    try {
+      result = await ctx.withFetching(() => {
+        const r = ctx.api.openPath(mainPath);
+        if (r.needs) throw Object.assign(new Error(r.error), {needs: r.needs});
+        return r;
+      });
+    } catch (error) {
+      result = {error: error.message};
+    }
     if (result.error) {
       page.showError(result.error.split(root + '/').join(''));
       return result;

@@ -22,10 +22,26 @@ const page = (() => {
     $('note').hidden = !message;
   }
 
-  // Runs a change; a failure shows its one line and leaves the state as it was.
+  // Runs a change; a failure shows its one line and leaves the state as it was. A scene that
+  // waits for built-in images is loaded once they are fetched (attemptFetching).
   function attempt(changes) {
     try {
       const result = ctx.apply(changes);
+      showError('');
+      refresh(result);
+      return result;
+    } catch (error) {
+      if (error.needs) {
+        attemptFetching(changes);
+        return {pending: true};
+      }
+      showError(error.message);
+      return {error: error.message};
+    }
+  }
+  async function attemptFetching(changes) {
+    try {
+      const result = await ctx.applyFetching(changes);
       showError('');
       refresh(result);
       return result;
@@ -213,8 +229,18 @@ const page = (() => {
   }
 
   // A scene file from disk; a bad one shows the loader's located error and keeps the last.
-  function openText(name, text) {
-    const result = ctx.api.open(name, text);
+  // One that names a built-in image not fetched yet ("builtin:textures/earth.png") waits for it.
+  async function openText(name, text) {
+    let result;
+    try {
+      result = await ctx.withFetching(() => {
+        const r = ctx.api.open(name, text);
+        if (r.needs) throw Object.assign(new Error(r.error), {needs: r.needs});
+        return r;
+      });
+    } catch (error) {
+      result = {error: error.message};
+    }
     if (result.error) {
       showError(result.error);
       return result;
@@ -320,5 +346,5 @@ const page = (() => {
     refresh(first);
   }
 
-  return {build, refresh, showError, showNote, openText, pickAt, key, clockTick};
+  return {build, refresh, showError, showNote, openText, pickAt, key, clockTick, attempt, attemptFetching};
 })();

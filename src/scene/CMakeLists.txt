@@ -30,5 +30,23 @@ file(GLOB SHADELAB_ASSET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/te
      ${PROJECT_SOURCE_DIR}/scenes/models/*.mtl ${PROJECT_SOURCE_DIR}/scenes/models/*.png
      ${PROJECT_SOURCE_DIR}/scenes/models/*.gltf ${PROJECT_SOURCE_DIR}/scenes/models/*.glb
      ${PROJECT_SOURCE_DIR}/scenes/models/*.bin)
+# The page leaves the large images (the Earth, the sky's faces: over 64 KiB each) out of its
+# .wasm, so that a first picture does not wait for them: they are copied beside the page as
+# assets/PATH and fetched when a scene first names them (docs/web.md, "Size and speed").
+set(SHADELAB_LAZY_ASSET_FILES "")
+if(EMSCRIPTEN)
+    foreach(asset IN LISTS SHADELAB_ASSET_FILES)
+        file(SIZE ${asset} bytes)
+        if(bytes GREATER 65536)
+            list(APPEND SHADELAB_LAZY_ASSET_FILES ${asset})
+            file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR}/scenes ${asset})
+            configure_file(${asset} ${PROJECT_BINARY_DIR}/assets/${relative} COPYONLY)
+        endif()
+    endforeach()
+    if(SHADELAB_LAZY_ASSET_FILES)
+        list(REMOVE_ITEM SHADELAB_ASSET_FILES ${SHADELAB_LAZY_ASSET_FILES})
+    endif()
+endif()
 shadelab_embed(TARGET shadelab_scene OUTPUT EmbeddedAssets.inc BINARY BASE ${PROJECT_SOURCE_DIR}/scenes
-               COMMENT "Embedding the built-in scenes' images" FILES ${SHADELAB_ASSET_FILES})
+               COMMENT "Embedding the built-in scenes' images" FILES ${SHADELAB_ASSET_FILES}
+               LAZY ${SHADELAB_LAZY_ASSET_FILES})

@@ -17,3 +17,17 @@ target_link_options(shadelab_web PRIVATE
 foreach(file index.html app.js page.js input.js files.js editor.js style.css)
     configure_file(${PROJECT_SOURCE_DIR}/web/${file} ${PROJECT_BINARY_DIR}/${file} COPYONLY)
 endforeach()
+# Each file of the page also gzipped beside it (FILE.gz), for a server that sends a file's
+# precompressed copy to a browser that accepts it (docs/web.md, "Serving it"): the .wasm
+# goes over the wire at about 60 % of its size. -n: no name or time inside, the same bytes
+# every build.
+find_program(SHADELAB_GZIP gzip REQUIRED)
+set(SHADELAB_WEB_COMPRESSED "")
+foreach(file index.html app.js page.js input.js files.js editor.js style.css shadelab.js
+             shadelab.wasm)
+    add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/${file}.gz
+                       COMMAND ${SHADELAB_GZIP} -9 -n -k -f ${PROJECT_BINARY_DIR}/${file}
+                       DEPENDS ${PROJECT_BINARY_DIR}/${file} shadelab_web VERBATIM)
+    list(APPEND SHADELAB_WEB_COMPRESSED ${PROJECT_BINARY_DIR}/${file}.gz)
+endforeach()
+add_custom_target(shadelab_web_compressed ALL DEPENDS ${SHADELAB_WEB_COMPRESSED})

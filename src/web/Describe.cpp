@@ -7,6 +7,7 @@
 
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
+#include "scene/loader/AssetReader.h"
 #include "web/ParameterTable.h"
 
 namespace shadelab::web {
@@ -177,6 +178,9 @@ json describe(WebSession& session) {
         {"speed", session.clock().speed},
     };
     return {{"scenes", scenes},
+            // The built-in images fetched when a scene first names them (files.js fetches
+            // them for a file from disk that names one).
+            {"lazyAssets", scene::loader::lazyAssetNames()},
             {"models", models},
             {"shadings", {"flat", "gouraud", "phong"}},
             {"tonemaps", {"none", "reinhard", "aces"}},

@@ -37,8 +37,16 @@ const char* reply(std::string text) {
     return last.c_str();
 }
 
+// An error, and the built-in images a scene waits for where that is why ("needs": the page
+// fetches them and asks again, docs/web.md).
 const char* errorReply(const std::string& message) {
-    return reply(json{{"error", message}}.dump());
+    json answer{{"error", message}};
+    if (session()) {
+        if (const std::vector<std::string> needed = session()->takeNeeded(); !needed.empty()) {
+            answer["needs"] = needed;
+        }
+    }
+    return reply(answer.dump());
 }
 
 } // namespace
@@ -51,10 +59,11 @@ WebSession& currentSession() {
 
 extern "C" {
 
-// Makes the WebGL2 context on #canvas at WxH and loads four-spheres; "" or the error.
-EMSCRIPTEN_KEEPALIVE const char* shadelab_start(int width, int height) {
+// Makes the WebGL2 context on #canvas at WxH and loads `scene` (the URL's, so the first
+// picture loads one scene only), else four-spheres; "" or the error.
+EMSCRIPTEN_KEEPALIVE const char* shadelab_start(int width, int height, const char* scene) {
     try {
-        session() = std::make_unique<WebSession>(width, height);
+        session() = std::make_unique<WebSession>(width, height, scene);
         return reply("");
     } catch (const std::exception& error) {
         return reply(error.what());
@@ -108,7 +117,12 @@ EMSCRIPTEN_KEEPALIVE const char* shadelab_open_path(const char* path) {
 // Copies the built-in file `relative` (a path under scenes/, "textures/bricks.png") to
 // `destination`: for a scene opened from disk without a file it names. 0: no such built-in.
 EMSCRIPTEN_KEEPALIVE int shadelab_builtin_copy(const char* relative, const char* destination) {
-    const std::vector<std::uint8_t>* bytes = shadelab::scene::loader::embeddedAsset(relative);
+    const std::vector<std::uint8_t>* bytes = nullptr;
+    try {
+        bytes = shadelab::scene::loader::embeddedAsset(relative);
+    } catch (const shadelab::scene::loader::AssetNotFetched&) {
+        return 0; // the page fetches the large images first (files.js)
+    }
     if (bytes == nullptr) {
         return 0;
     }

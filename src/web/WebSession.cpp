@@ -1,32 +1,71 @@
 // SPDX-License-Identifier: MIT
 #include "web/WebSession.h"
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
 #include "gl/Api.h"
 #include "scene/SceneLoader.h"
+#include "scene/loader/AssetReader.h"
 #include "web/ModelScene.h"
 #include "web/ParameterTable.h"
 
 namespace shadelab::web {
 
-WebSession::WebSession(int width, int height)
+WebSession::WebSession(int width, int height, const std::string& initial)
     : context_(width, height), renderer_(std::make_unique<render::Renderer>()),
       controller_(scene::CameraDesc{}) {
     // Full detail, as `shadelab render` draws (LOD would change the triangles the comparison
     // with the native picture sees); instancing changes no pixel and saves draw calls.
     renderer_->setOptions({.instancing = true});
     target_.resize(width, height);
+    // The scene the page opens with is loaded once; one that waits for an image, or is not
+    // a built-in, leaves four-spheres for the page to go on from.
+    if (initial != "four-spheres" && !load(initial)) {
+        return;
+    }
+    needed_.clear();
     if (const auto failure = load("four-spheres")) {
         throw std::runtime_error(*failure);
     }
 }
 
 std::optional<std::string> WebSession::load(const std::string& pathOrName) {
+    needed_.clear();
     try {
         adopt(std::make_unique<scene::Scene>(scene::loadScene(pathOrName)), pathOrName);
         return std::nullopt;
+    } catch (const scene::loader::AssetNotFetched& missing) {
+        return waitFor(pathOrName, missing.path());
     } catch (const std::exception& error) {
         return std::string(error.what());
     }
+}
+
+// A scene that names a built-in image not fetched yet: every such image its file names is
+// asked for at once, so the page fetches them together and loads it once more.
+std::optional<std::string> WebSession::waitFor(const std::string& pathOrName,
+                                               const std::string& first) {
+    std::string text;
+    for (const scene::BuiltinScene& builtin : scene::builtinScenes()) {
+        if (builtin.name == pathOrName) {
+            text = builtin.json;
+        }
+    }
+    if (text.empty()) {
+        std::ifstream in(pathOrName, std::ios::binary);
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    needed_ = scene::loader::lazyAssetsMissing(text);
+    if (std::find(needed_.begin(), needed_.end(), first) == needed_.end()) {
+        needed_.push_back(first);
+    }
+    std::string names;
+    for (const std::string& name : needed_) {
+        names += (names.empty() ? "" : ", ") + name;
+    }
+    return "the scene waits for the built-in images " + names;
 }
 
 std::optional<std::string> WebSession::loadModel(const std::string& path) {

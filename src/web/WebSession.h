@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/Image.h"
@@ -46,10 +47,14 @@ struct Choices {
 
 class WebSession {
 public:
-    WebSession(int width, int height); // makes the WebGL2 context; loads four-spheres
+    // Makes the WebGL2 context; loads `initial` (a built-in's name), else four-spheres.
+    WebSession(int width, int height, const std::string& initial = "four-spheres");
     // A built-in scene's name or a file in the page's memory file system. On an error the
     // last good scene stays, and the loader's one-line message is returned.
     std::optional<std::string> load(const std::string& pathOrName);
+    // The built-in files the last failed load waited for (images the page fetches when a scene
+    // first names them, scene/loader/AssetReader.h), emptied as it is taken.
+    std::vector<std::string> takeNeeded() { return std::exchange(needed_, {}); }
     // An OBJ or glTF file alone: placed in a default scene (ModelScene.h), the camera framing it.
     std::optional<std::string> loadModel(const std::string& path);
     // Every object drawn with `file`, the values of its parameters that it shares with the
@@ -103,6 +108,7 @@ public:
 
 private:
     void adopt(std::unique_ptr<scene::Scene> next, const std::string& name);
+    std::optional<std::string> waitFor(const std::string& pathOrName, const std::string& first);
     void rebuildMaterials();
     void applyFileValues(); // the editor's values onto every material that draws its file
 
@@ -121,6 +127,7 @@ private:
     bool animated_ = false;
     MovingFrame moving_;
     int drawnWidth_ = 0, drawnHeight_ = 0;
+    std::vector<std::string> needed_;
 };
 
 } // namespace shadelab::web

@@ -10,8 +10,10 @@ import {inflateSync} from 'node:zlib';
 const types = {'.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
                '.css': 'text/css', '.json': 'application/json', '.png': 'image/png'};
 
-// Serves `root` on 127.0.0.1 at a free port (the system picks it); resolves to {url, close}.
-export function serve(root) {
+// Serves `root` on 127.0.0.1 at `port` (0: a free one the system picks); resolves to
+// {url, close}. A file with a gzipped copy beside it (FILE.gz, which `make web` writes) goes as
+// that copy to a browser that accepts gzip, as docs/web.md advises a server to do.
+export function serve(root, port = 0) {
   const server = createServer((request, response) => {
     const path = normalize(decodeURIComponent(new URL(request.url, 'http://x').pathname));
     let file = join(root, path);
@@ -20,10 +22,15 @@ export function serve(root) {
       response.writeHead(404).end();
       return;
     }
-    response.writeHead(200, {'Content-Type': types[extname(file)] || 'application/octet-stream'});
-    response.end(readFileSync(file));
+    const headers = {'Content-Type': types[extname(file)] || 'application/octet-stream', 'Vary': 'Accept-Encoding'};
+    // Only a copy at least as new as its file: never a stale one.
+    const gzipped = /\bgzip\b/.test(request.headers['accept-encoding'] || '') && existsSync(file + '.gz') &&
+                    statSync(file + '.gz').mtimeMs >= statSync(file).mtimeMs;
+    if (gzipped) headers['Content-Encoding'] = 'gzip';
+    response.writeHead(200, headers);
+    response.end(readFileSync(gzipped ? file + '.gz' : file));
   });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve({
+  return new Promise((resolve) => server.listen(port, '127.0.0.1', () => resolve({
     url: `http://127.0.0.1:${server.address().port}/`,
     close: () => server.close(),
   })));

@@ -3,6 +3,7 @@
 
 #include "scene/loader/AssetReader.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -42,18 +43,85 @@ bool isBuiltin(const std::string& name) {
     return name.rfind(builtinPrefix, 0) == 0;
 }
 
+std::filesystem::path& lazyFolder() {
+    static std::filesystem::path folder = "/builtin";
+    return folder;
+}
+
+// The lazy files read so far: read once, kept as the embedded ones are.
+std::map<std::string, std::vector<std::uint8_t>>& fetched() {
+    static std::map<std::string, std::vector<std::uint8_t>> files;
+    return files;
+}
+
+bool isLazy(const std::string& relativePath) {
+    const std::vector<std::string>& names = lazyAssetNames();
+    return std::find(names.begin(), names.end(), relativePath) != names.end();
+}
+
 } // namespace
 
+AssetNotFetched::AssetNotFetched(const std::string& relativePath)
+    : std::runtime_error("the built-in file " + relativePath + " is not fetched yet"),
+      path_(relativePath) {}
+
+const std::vector<std::string>& lazyAssetNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> list;
+        for (const char* name : lazyAssets) {
+            if (*name != '\0') {
+                list.emplace_back(name);
+            }
+        }
+        return list;
+    }();
+    return names;
+}
+
+void setLazyAssetFolder(std::filesystem::path folder) {
+    lazyFolder() = std::move(folder);
+    fetched().clear();
+}
+
+std::vector<std::string> lazyAssetsMissing(std::string_view text) {
+    std::vector<std::string> missing;
+    for (const std::string& name : lazyAssetNames()) {
+        std::error_code ec;
+        if (text.find(name) != std::string_view::npos &&
+            !std::filesystem::is_regular_file(lazyFolder() / name, ec)) {
+            missing.push_back(name);
+        }
+    }
+    return missing;
+}
+
 const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath) {
-    const auto it = allEmbedded().find(relativePath);
-    return it == allEmbedded().end() ? nullptr : &it->second;
+    if (const auto it = allEmbedded().find(relativePath); it != allEmbedded().end()) {
+        return &it->second;
+    }
+    if (!isLazy(relativePath)) {
+        return nullptr;
+    }
+    if (const auto it = fetched().find(relativePath); it != fetched().end()) {
+        return &it->second;
+    }
+    try {
+        const std::string bytes =
+            geometry::readRegularFile(lazyFolder() / relativePath, maxAssetBytes);
+        auto& kept = fetched()[relativePath];
+        kept.assign(bytes.begin(), bytes.end());
+        return &kept;
+    } catch (const geometry::FileReadError&) {
+        throw AssetNotFetched(relativePath);
+    }
 }
 
 std::vector<std::string> embeddedAssetNames() {
-    std::vector<std::string> names;
+    std::vector<std::string> names = lazyAssetNames();
     for (const auto& [name, bytes] : allEmbedded()) {
         names.push_back(name);
     }
+    std::sort(names.begin(), names.end());
     return names;
 }
 

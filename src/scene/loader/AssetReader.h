@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,8 +51,29 @@ private:
 };
 
 // The files compiled into the binary, by their path relative to scenes/ ("textures/x.png").
+// A built-in file that this build fetches when first needed (lazyAssetNames()) is read from
+// the lazy folder; one not there yet throws AssetNotFetched.
 const std::vector<std::uint8_t>* embeddedAsset(const std::string& relativePath);
 // Their paths, sorted, for messages.
 std::vector<std::string> embeddedAssetNames();
+
+// The built-in files a build leaves out of itself, fetched when a scene first names them: the
+// page's large images (docs/web.md, "Size and speed"). None on the desktop.
+const std::vector<std::string>& lazyAssetNames();
+// Where the fetched ones lie, each as FOLDER/PATH ("/builtin/textures/earth.png").
+void setLazyAssetFolder(std::filesystem::path folder);
+// Those of lazyAssetNames() that `text` (a scene file) names and the lazy folder lacks.
+std::vector<std::string> lazyAssetsMissing(std::string_view text);
+
+// A built-in file of lazyAssetNames() was asked for before it was fetched: its user (the page)
+// fetches it into the lazy folder and loads the scene again.
+class AssetNotFetched : public std::runtime_error {
+public:
+    explicit AssetNotFetched(const std::string& relativePath);
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
 
 } // namespace shadelab::scene::loader
