@@ -32,6 +32,9 @@ for scene in forest lights; do
             -o "$work/$scene-$shading.png" >/dev/null
     done
 done
+# A scene of the large images the page fetches when first needed (the Earth, the sky's faces).
+"$native/shadelab" render tests/data/web/lazy-earth.json --size 320x240 \
+    -o "$work/lazy-earth.png" >/dev/null
 "$native/shadelab" pick four-spheres --size 320x240 --at 100,120 --at 200,100 --at 5,5 \
     >"$work/pick.jsonl"
 

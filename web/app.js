@@ -268,6 +268,15 @@ function adopted(result) {
   writeUrl(result.state);
 }
 
+// The WebGL2 context is made as soon as the page is parsed, while shadelab.wasm still downloads
+// and compiles off the main thread: making one takes 0.3 s to 1 s in SwiftShader, which the
+// first picture would otherwise wait for after the engine (docs/web.md, Size and speed). The
+// attributes are those emscripten's GLFW then asks for (platform/WebContext.cpp), so it takes
+// this same context.
+document.addEventListener('DOMContentLoaded', () => {
+  canvas.getContext('webgl2', {alpha: false, depth: true, stencil: true, antialias: false});
+}, {once: true});
+
 function start() {
   const [w, h] = bufferSize();
   const failure = api.start(w, h, params.get('scene') || 'four-spheres');
@@ -281,8 +290,7 @@ function start() {
   const changes = readUrl();
   // The engine opened with the URL's scene where it could (one load for the first picture);
   // one that waits for its images is applied once they are fetched.
-  if (changes.scene === api.describe().state.scene) delete changes.scene;
-  const later = changes.scene;
+  const wanted = changes.scene;
   delete changes.scene;
   try {
     description = applyChanges(changes);
@@ -291,6 +299,7 @@ function start() {
     description = api.describe();
     engine.state = description.state;
   }
+  const later = wanted && wanted !== description.state.scene ? wanted : null;
   const gl = canvas.getContext('webgl2');
   const unmasked = gl && gl.getExtension('WEBGL_debug_renderer_info');
   engine.gl = gl;

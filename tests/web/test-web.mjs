@@ -9,6 +9,7 @@ import {resolve, join} from 'node:path';
 import puppeteer from 'puppeteer-core';
 import {pageTests} from './page-tests.mjs';
 import {editorTests} from './editor.mjs';
+import {lazyTests} from './lazy-tests.mjs';
 import {serve, readPng, compareInterior, brightness, distinctColours, coveredShare, median} from './support.mjs';
 
 const [webDir, nativeDir, shotDir = ''] = process.argv.slice(2).map((p) => p && resolve(p));
@@ -295,6 +296,8 @@ try {
 
   // The page as a user sees it: tests/web/page-tests.mjs.
   await pageTests({browser, server, nativeDir, shotDir, check, messages});
+  // The first frame and the images fetched when first needed: tests/web/lazy-tests.mjs.
+  await lazyTests({browser, server, nativeDir, shotDir, check, messages});
   // The model editor: tests/web/editor.mjs.
   await editorTests({browser, server, nativeDir, shotDir, check, messages});
 
