@@ -310,6 +310,7 @@ function start() {
   const context = {apply: applyChanges, applyFetching, withFetching, fetchBuiltins, adopted, api, changed, moving, engine};
   page.build(description, context);
   files.install(context);
+  controls.install(context);
   input.install(context);
   editor.install(context);
   observeSize();

@@ -16,8 +16,8 @@ const input = (() => {
   const hints = {
     mouse: 'drag: look (orbit: O) · middle drag: pan · wheel: zoom · W A S D Q E: fly · 1–8: model · ' +
            'F G P: shading · [ ]: previous / next scene · Space: play / pause · L: flashlight · K: sky · ' +
-           'N: maps · I: sky light · click: pick · Tab, Esc: leave the picture',
-    touch: 'one finger: look · pinch: zoom · two fingers: pan · tap: pick · the panel: everything else',
+           'N: maps · I: sky light · click: select · Ctrl+Z, Ctrl+Y: undo, redo · Tab, Esc: leave the picture',
+    touch: 'one finger: look · pinch: zoom · two fingers: pan · tap: select · the panel: everything else',
   };
   // The hint names the keys of the device in hand: a touch screen has no wheel or WASD.
   function showHint(kind) {

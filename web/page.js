@@ -193,6 +193,7 @@ const page = (() => {
     buildParameters(state);
     buildLight(state);
     refreshClock(state);
+    controls.refresh(state);
   }
 
   // The time row: play or pause, the scene time, the speed; only for a scene that moves.
@@ -264,6 +265,8 @@ const page = (() => {
       ? `pixel ${x}, ${y}: nothing (sky or background)`
       : `pixel ${x}, ${y}: ${hit.object || '(unnamed)'} #${hit.index}` +
         (hit.position ? ` at ${hit.position.map((v) => v.toFixed(3)).join(', ')}` : '');
+    // A left click selects what it hit, as in the viewer (nothing: every object again).
+    if (!hit.error) attempt({select: hit.index === null ? null : hit.index});
     ctx.changed();
   }
 
@@ -346,5 +349,5 @@ const page = (() => {
     refresh(first);
   }
 
-  return {build, refresh, showError, showNote, openText, pickAt, key, clockTick, attempt, attemptFetching};
+  return {build, refresh, showError, showNote, openText, pickAt, key, clockTick, attempt, attemptFetching, rangeInput};
 })();

@@ -2,10 +2,18 @@
 #include "scene/SceneEdits.h"
 
 #include <memory>
+#include <optional>
 #include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+#include <glm/vec4.hpp>
 
 #include "geometry/Plants.h"
 #include "geometry/Random.h"
+#include "lighting/ModelFile.h"
 #include "lighting/Registry.h"
 
 namespace shadelab::scene {
@@ -69,6 +77,62 @@ void removeObject(Scene& scene, std::size_t index) {
             continue;
         }
         scene.lights.set(i, light);
+    }
+}
+
+void setObjectMaterial(Scene& scene, std::size_t index, const lighting::Material& material) {
+    scene.objects.at(index).material = material;
+}
+
+lighting::Material withModel(const lighting::Material& material, lighting::ModelId model) {
+    lighting::Material changed = material;
+    lighting::useModelFile(changed, nullptr);
+    changed.model = model;
+    return lighting::withPreset(changed);
+}
+
+namespace {
+
+// The world matrix of the object that carries `light`, if one does.
+std::optional<glm::mat4> carrier(const Scene& scene, const Light& light, double timeSeconds) {
+    if (light.attachedTo < 0 ||
+        static_cast<std::size_t>(light.attachedTo) >= scene.objects.size()) {
+        return std::nullopt;
+    }
+    return scene.worldMatrices(timeSeconds)[static_cast<std::size_t>(light.attachedTo)];
+}
+
+} // namespace
+
+void moveLight(Scene& scene, double timeSeconds, std::size_t index, const glm::vec3& position) {
+    Light light = scene.lights.lights().at(index);
+    if (light.type != LightType::Point && light.type != LightType::Spot) {
+        return;
+    }
+    light.position = position;
+    if (const std::optional<glm::mat4> world = carrier(scene, light, timeSeconds)) {
+        // Its object carries it on from there: the same place in the object's own space.
+        light.localPosition = glm::vec3(glm::inverse(*world) * glm::vec4(position, 1.0f));
+    }
+    scene.lights.set(index, light);
+}
+
+void turnLight(Scene& scene, double timeSeconds, std::size_t index, const glm::vec3& direction) {
+    Light light = scene.lights.lights().at(index);
+    const bool turns = light.type == LightType::Directional || light.type == LightType::Spot;
+    if (!turns || glm::length(direction) == 0.0f) {
+        return;
+    }
+    light.direction = direction;
+    if (const std::optional<glm::mat4> world = carrier(scene, light, timeSeconds)) {
+        light.localDirection = glm::normalize(glm::inverse(glm::mat3(*world)) * direction);
+    }
+    scene.lights.set(index, light);
+}
+
+void setEnvironmentLight(Scene& scene, const EnvironmentLight& light) {
+    if (scene.sky) {
+        scene.environmentLight = light;
     }
 }
 

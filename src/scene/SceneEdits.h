@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The viewer's edits of a loaded scene, kept here (no GL) so they are tested without a window:
-// planting a tree on a clicked point, and deleting an object with everything it carries. Both
-// keep the flat, depth-first object list consistent: parent indices and attachedTo lights.
+// The viewer's edits of a loaded scene, kept here (no GL) so they are tested without a window
+// and the page makes them through the same functions (docs/web.md, "The viewer's controls"):
+// planting a tree on a clicked point and deleting an object with everything it carries (both
+// keep the flat, depth-first object list consistent: parent indices and attachedTo lights), an
+// object's own material, a light's place and direction, the sky's light.
 
 #include <cstddef>
 #include <cstdint>
@@ -26,5 +28,19 @@ void removeObject(Scene& scene, std::size_t index);
 // The number of objects in the subtree rooted at `index` (the object itself included): in
 // depth-first order they are objects[index] to objects[index + count - 1].
 std::size_t subtreeSize(const Scene& scene, std::size_t index);
+
+// Object `index` wears `material` from now on: an edit of that object alone.
+void setObjectMaterial(Scene& scene, std::size_t index, const lighting::Material& material);
+// `material` with built-in model `model` and its preset (the viewer's keys 1-8 and its panel's
+// model choice); a built-in model replaces a model file's.
+lighting::Material withModel(const lighting::Material& material, lighting::ModelId model);
+
+// Puts light `index` at world-space `position` (a point or spot light; an attached light keeps
+// riding its object: its object-space position is changed to match). Through LightSet::set.
+void moveLight(Scene& scene, double timeSeconds, std::size_t index, const glm::vec3& position);
+// Points a directional or spot light along world-space `direction` (not zero), likewise.
+void turnLight(Scene& scene, double timeSeconds, std::size_t index, const glm::vec3& direction);
+// The sky's light: none without a sky, which is the light.
+void setEnvironmentLight(Scene& scene, const EnvironmentLight& light);
 
 } // namespace shadelab::scene

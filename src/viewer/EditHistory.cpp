@@ -37,7 +37,8 @@ SceneSnapshot snapshotOf(const scene::Scene& scene, int selectedObject, int sele
             .environmentLight = scene.environmentLight,
             .selectedObject = selectedObject,
             .selectedLight = selectedLight,
-            .label = {}};
+            .label = {},
+            .beside = {}};
 }
 
 void restoreSnapshot(scene::Scene& scene, const SceneSnapshot& snapshot) {

@@ -11,6 +11,7 @@
 // edits of one open group after the first need no snapshot, and close() ends the group.
 // No GL here, so it is tested without a window.
 
+#include <any>
 #include <cstddef>
 #include <deque>
 #include <functional>
@@ -32,6 +33,9 @@ struct SceneSnapshot {
     int selectedObject = -1; // what was selected comes back with it
     int selectedLight = -1;
     std::string label; // what the edit after it did, for the console: "delete", "plant"
+    // What a front end keeps beside the scene and restores with it: the page's own choices
+    // (web/WebSession.h); the viewer keeps none. Not compared by changedSince.
+    std::any beside;
 };
 
 SceneSnapshot snapshotOf(const scene::Scene& scene, int selectedObject, int selectedLight);

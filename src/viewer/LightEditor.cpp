@@ -13,6 +13,8 @@
 #include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
+#include "scene/SceneEdits.h"
+
 namespace shadelab::viewer {
 namespace {
 
@@ -96,50 +98,7 @@ void LightEditor::dragTo(scene::Scene& scene, scene::ImageSize size, double time
                            static_cast<float>(size.height - (y + drag_->offsetY)),
                            static_cast<float>(drag_->depth));
     const glm::vec3 world = glm::unProject(window, camera.view, camera.projection, viewport(size));
-    moveLight(scene, timeSeconds, drag_->light, world);
-}
-
-namespace {
-
-// The world matrix of the object that carries `light`, if one does.
-std::optional<glm::mat4> carrier(const scene::Scene& scene, const scene::Light& light,
-                                 double timeSeconds) {
-    if (light.attachedTo < 0 ||
-        static_cast<std::size_t>(light.attachedTo) >= scene.objects.size()) {
-        return std::nullopt;
-    }
-    return scene.worldMatrices(timeSeconds)[static_cast<std::size_t>(light.attachedTo)];
-}
-
-} // namespace
-
-void LightEditor::moveLight(scene::Scene& scene, double timeSeconds, std::size_t index,
-                            const glm::vec3& position) {
-    scene::Light light = scene.lights.lights().at(index);
-    if (!hasPlace(light)) {
-        return;
-    }
-    light.position = position;
-    if (const std::optional<glm::mat4> world = carrier(scene, light, timeSeconds)) {
-        // Its object carries it on from there: the same place in the object's own space.
-        light.localPosition = glm::vec3(glm::inverse(*world) * glm::vec4(position, 1.0f));
-    }
-    scene.lights.set(index, light);
-}
-
-void LightEditor::turnLight(scene::Scene& scene, double timeSeconds, std::size_t index,
-                            const glm::vec3& direction) {
-    scene::Light light = scene.lights.lights().at(index);
-    const bool turns =
-        light.type == scene::LightType::Directional || light.type == scene::LightType::Spot;
-    if (!turns || glm::length(direction) == 0.0f) {
-        return;
-    }
-    light.direction = direction;
-    if (const std::optional<glm::mat4> world = carrier(scene, light, timeSeconds)) {
-        light.localDirection = glm::normalize(glm::inverse(glm::mat3(*world)) * direction);
-    }
-    scene.lights.set(index, light);
+    scene::moveLight(scene, timeSeconds, drag_->light, world);
 }
 
 void LightEditor::drawMarkers(const scene::Scene& scene, scene::ImageSize size) {

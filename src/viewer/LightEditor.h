@@ -4,8 +4,9 @@
 // a small marker at each point and spot light (M shows them), and dragging a marker so that
 // the light stays under the cursor, in the plane through it that faces the camera.
 //
-// Every edit goes through LightSet::set, so the Observer uploads the moved light once, and
-// Ctrl+S writes it like any other light. The flashlight is the camera's and is never moved here.
+// Every edit goes through scene::moveLight (scene/SceneEdits.h) and LightSet::set, so the Observer
+// uploads the moved light once, and Ctrl+S writes it like any other light. The flashlight is the
+// camera's and is never moved here.
 
 #include <cstddef>
 #include <optional>
@@ -54,14 +55,6 @@ public:
     // Moves the grabbed light to stay under the cursor at (x, y).
     void dragTo(scene::Scene& scene, scene::ImageSize size, double timeSeconds, double x, double y);
     void release() { drag_.reset(); }
-
-    // Puts light `index` at world-space `position` (an attached light keeps riding its
-    // object: its object-space position is changed to match). Through LightSet::set.
-    static void moveLight(scene::Scene& scene, double timeSeconds, std::size_t index,
-                          const glm::vec3& position);
-    // Points a directional or spot light along world-space `direction` (not zero), likewise.
-    static void turnLight(scene::Scene& scene, double timeSeconds, std::size_t index,
-                          const glm::vec3& direction);
 
     void drawMarkers(const scene::Scene& scene, scene::ImageSize size);
 

@@ -11,6 +11,7 @@
 
 #include "lighting/Registry.h"
 #include "render/ShaderSources.h"
+#include "scene/SceneEdits.h"
 #include "scene/SceneLoader.h"
 
 namespace shadelab::viewer {
@@ -101,11 +102,8 @@ void SceneSession::notePresetAmbient() {
 }
 
 Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
-    if (Failure failure = changeEverywhere([model](lighting::Material& m) {
-            lighting::useModelFile(m, nullptr); // a built-in model replaces a file's
-            m.model = model;
-            m = lighting::withPreset(m);
-        })) {
+    if (Failure failure =
+            changeEverywhere([model](lighting::Material& m) { m = scene::withModel(m, model); })) {
         return failure;
     }
     settleAmbient();
@@ -113,10 +111,9 @@ Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
 }
 
 Failure SceneSession::setModel(std::size_t objectIndex, lighting::ModelId model) {
-    lighting::Material material = scene_->objects.at(objectIndex).material;
-    lighting::useModelFile(material, nullptr);
-    material.model = model;
-    if (Failure failure = setMaterial(objectIndex, lighting::withPreset(material))) {
+    const lighting::Material material =
+        scene::withModel(scene_->objects.at(objectIndex).material, model);
+    if (Failure failure = setMaterial(objectIndex, material)) {
         return failure;
     }
     settleAmbient();
@@ -146,7 +143,7 @@ Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Mater
     } catch (const std::exception& e) {
         return std::string(e.what());
     }
-    scene_->objects.at(objectIndex).material = material;
+    scene::setObjectMaterial(*scene_, objectIndex, material);
     return std::nullopt;
 }
 

@@ -9,6 +9,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "scene/SceneEdits.h"
 #include "viewer/ImGuiLayer.h"
 #include "viewer/Overloaded.h"
 #include "viewer/Viewer.h"
@@ -137,11 +138,11 @@ bool Viewer::applyEdit(const ViewerCommand& command) {
                               return true;
                           },
                           [&](const MoveLight& c) {
-                              LightEditor::moveLight(scene, time_, c.light, c.position);
+                              scene::moveLight(scene, time_, c.light, c.position);
                               return true;
                           },
                           [&](const TurnLight& c) {
-                              LightEditor::turnLight(scene, time_, c.light, c.direction);
+                              scene::turnLight(scene, time_, c.light, c.direction);
                               return true;
                           },
                           [&](const SetAmbient& c) {
@@ -153,9 +154,7 @@ bool Viewer::applyEdit(const ViewerCommand& command) {
                               return true;
                           },
                           [&](const SetEnvironmentLight& c) {
-                              if (scene.sky) { // the sky is the light: none without one
-                                  scene.environmentLight = c.light;
-                              }
+                              scene::setEnvironmentLight(scene, c.light);
                               return true;
                           },
                           [&](const ToggleEnvironmentLight&) {

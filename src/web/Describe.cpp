@@ -8,6 +8,7 @@
 #include "lighting/Registry.h"
 #include "scene/SceneLoader.h"
 #include "scene/loader/AssetReader.h"
+#include "web/EditJson.h"
 #include "web/ParameterTable.h"
 
 namespace shadelab::web {
@@ -63,7 +64,8 @@ json modelJson(const lighting::ModelInfo& info) {
     return {{"name", info.name}, {"summary", info.summary}, {"parameters", parameters}};
 }
 
-// A slider's value as the page sends it, held to the row's range, as a scene file's would be.
+} // namespace
+
 std::vector<float> checkedValue(const std::string& key, const std::vector<float>& value) {
     const lighting::Parameter* p = lighting::findParameter(key);
     if (p == nullptr) {
@@ -89,6 +91,8 @@ std::vector<float> checkedValue(const std::string& key, const std::vector<float>
     }
     return value;
 }
+
+namespace {
 
 template <typename Find>
 auto byName(const json& value, const char* key, Find find, const std::string& accepted) {
@@ -176,6 +180,7 @@ json describe(WebSession& session) {
         {"time", session.clock().time},
         {"playing", session.clock().playing},
         {"speed", session.clock().speed},
+        {"edit", editState(session)},
     };
     return {{"scenes", scenes},
             // The built-in images fetched when a scene first names them (files.js fetches
@@ -187,13 +192,19 @@ json describe(WebSession& session) {
             {"state", state}};
 }
 
-void apply(WebSession& session, const json& changes) {
-    Choices next = session.choices();
-    if (changes.contains("scene")) {
-        const std::string name = changes["scene"].get<std::string>();
+void apply(WebSession& session, const json& asked) {
+    const bool loads = asked.contains("scene");
+    if (loads) {
+        const std::string name = asked["scene"].get<std::string>();
         if (const auto failure = session.load(name)) {
             throw std::invalid_argument(*failure);
         }
+    }
+    // The viewer's controls first (EditJson.h): the selection, an object's own edits, lights,
+    // shadows, undo; what they leave are the page's choices for every object.
+    const json changes = applyEdits(session, asked);
+    Choices next = session.choices();
+    if (loads) {
         next.values.clear();
     }
     if (changes.contains("model")) {
@@ -233,7 +244,12 @@ void apply(WebSession& session, const json& changes) {
             changes["tonemap"], "tonemap",
             [](const std::string& n) { return lighting::findToneMap(n); }, "none, reinhard, aces");
     }
-    session.choose(next);
+    if (loads) {
+        session.choose(next); // a new scene starts its history here
+    } else {
+        // A slider held is one entry (closeEdit ends it); a model or shading each its own.
+        session.chooseRecorded(next, changes.contains("values") ? "values" : "");
+    }
     if (changes.contains("light")) {
         const auto v = changes["light"].get<std::vector<float>>();
         if (v.size() == 3) {
@@ -248,13 +264,6 @@ void apply(WebSession& session, const json& changes) {
     }
     if (changes.contains("maps")) {
         session.setSurfaceMaps(changes["maps"].get<bool>());
-    }
-    if (changes.contains("environmentLight") && session.scene().sky) {
-        scene::Scene& scene = session.scene();
-        if (!scene.environmentLight) {
-            scene.environmentLight = scene::EnvironmentLight{};
-        }
-        scene.environmentLight->on = changes["environmentLight"].get<bool>();
     }
     if (changes.value("skyAnchor", false)) {
         session.toggleSkyAnchor();

@@ -10,6 +10,9 @@
 // "skyAnchor" (true toggles), "lod" (bool: coarser meshes far away), "time" (seconds), "playing"
 // (bool), "speed" (times real time). An unknown name throws, naming the key and what it accepts.
 
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "web/WebSession.h"
@@ -17,6 +20,8 @@
 namespace shadelab::web {
 
 nlohmann::json describe(WebSession& session);
+// A slider's value as the page sends it, held to the row's range, as a scene file's would be.
+std::vector<float> checkedValue(const std::string& key, const std::vector<float>& value);
 void apply(WebSession& session, const nlohmann::json& changes);
 // {"pixel", "object", "index", "position"}, as a line of `shadelab pick`.
 nlohmann::json pickJson(WebSession& session, int x, int y);

@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "gl/Api.h"
+#include "scene/SceneEdits.h"
 #include "scene/SceneLoader.h"
 #include "scene/loader/AssetReader.h"
 #include "web/ModelScene.h"
@@ -96,10 +97,21 @@ void WebSession::adopt(std::unique_ptr<scene::Scene> next, const std::string& na
     loadedAmbient_ = scene_->lights.ambient();
     controller_.reset(scene_->camera.desc());
     pick_.reset();
+    // Another scene's objects: nothing selected, nothing of its own, nothing to undo.
+    selected_ = -1;
+    own_.clear();
+    history_.clear();
     rebuildMaterials();
 }
 
 lighting::ModelId WebSession::activeModel() const {
+    if (selected_ >= 0) {
+        return scene_->objects[static_cast<std::size_t>(selected_)].material.model;
+    }
+    return sceneModel();
+}
+
+lighting::ModelId WebSession::sceneModel() const {
     if (choices_.model) {
         return *choices_.model;
     }
@@ -139,11 +151,14 @@ void WebSession::rebuildMaterials() {
     if (choices_.preset) {
         scene_->applyPresets(loadedAmbient_);
     }
-    const lighting::ModelId active = activeModel();
+    const lighting::ModelId active = sceneModel();
     const auto parameters = parametersOf(lighting::model(active));
     for (scene::Object& object : scene_->objects) {
         if (object.material.model != active || object.material.file) {
             continue; // a model file's parameters are the editor's (applyFileValues)
+        }
+        if (own_.count(static_cast<std::size_t>(&object - scene_->objects.data())) != 0) {
+            continue; // edited alone: its own values
         }
         for (const lighting::Parameter* p : parameters) {
             const auto value = choices_.values.find(std::string(p->key));
@@ -154,6 +169,10 @@ void WebSession::rebuildMaterials() {
             lighting::setValue(*p, object.material,
                                v.size() >= 3 ? glm::vec3(v[0], v[1], v[2]) : glm::vec3(v[0]));
         }
+    }
+    // An object edited alone keeps its own material through every choice above.
+    for (const auto& [index, material] : own_) {
+        scene::setObjectMaterial(*scene_, index, material);
     }
     scene_->display = choices_.display;
 }
@@ -212,6 +231,10 @@ bool WebSession::setModelFileValue(const std::string& name, const glm::vec3& val
 std::vector<float> WebSession::valueOf(const std::string& key) const {
     const lighting::ModelId active = activeModel();
     for (const scene::Object& object : scene_->objects) {
+        // The selected object's own values, else the first object's of the active model.
+        if (selected_ >= 0 && &object != &scene_->objects[static_cast<std::size_t>(selected_)]) {
+            continue;
+        }
         if (!object.mesh || object.material.model != active) {
             continue;
         }
@@ -242,9 +265,11 @@ void WebSession::setLightVector(const glm::vec3& value) {
     if (scene_->lights.lights().empty()) {
         return;
     }
-    scene::Light light = scene_->lights.lights().front();
-    (light.type == scene::LightType::Directional ? light.direction : light.position) = value;
-    scene_->lights.set(0, light);
+    if (scene_->lights.lights().front().type == scene::LightType::Directional) {
+        turnLight(0, value, "light 0 direction");
+    } else {
+        moveLight(0, value, "light 0 position");
+    }
 }
 
 void WebSession::toggleFlashlight() {

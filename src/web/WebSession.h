@@ -5,6 +5,7 @@
 // Renderer that draws it into the canvas. Every choice is applied as `shadelab render`
 // applies --model, --shading and --preset, so a picture of the page equals the native one.
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "render/Renderer.h"
 #include "scene/Scene.h"
 #include "viewer/CameraController.h"
+#include "viewer/EditHistory.h"
 #include "web/MovingFrame.h"
 
 namespace shadelab::web {
@@ -69,6 +71,8 @@ public:
     // Replaces the choices; the materials are rebuilt from the scene as loaded.
     void choose(const Choices& choices);
     const Choices& choices() const { return choices_; }
+    // The selected object's model, else the one the sliders edit on every object (the
+    // chosen model, or the first drawn object's).
     lighting::ModelId activeModel() const;
     std::vector<float> valueOf(const std::string& key) const;
 
@@ -100,6 +104,32 @@ public:
     io::Image readBack() const { return target_.readBack(); }
     std::optional<render::PickHit> pick(int x, int y);
 
+    // -- the viewer's controls (docs/web.md, "The viewer's controls"): each edit goes through
+    // the scene edit the viewer makes (scene/SceneEdits.h, LightSet) and into the viewer's
+    // EditHistory; edits of one `group` in a row are one entry until closeEdit().
+    int selected() const { return selected_; }
+    void select(int object); // -1: none; an index past the objects selects none
+    // The selected object's material, changed by `change`: that object's own from now on (it
+    // keeps it through the page's model, shading and preset choices). False: none selected.
+    bool editSelected(const std::function<void(lighting::Material&)>& change,
+                      const std::string& group);
+    bool ownMaterial(std::size_t object) const { return own_.count(object) != 0; }
+    // The named material object `object` wore as loaded, "" for none.
+    std::string loadedMaterialName(std::size_t object) const;
+    void setLight(std::size_t index, const scene::Light& light, const std::string& group);
+    void moveLight(std::size_t index, const glm::vec3& position, const std::string& group);
+    void turnLight(std::size_t index, const glm::vec3& direction, const std::string& group);
+    void setAmbient(const glm::vec3& ambient, const std::string& group);
+    glm::vec3 ambient() const { return loadedAmbient_; }
+    void setShadowMaps(const scene::ShadowMaps& maps, const std::string& group);
+    void setEnvironmentLight(const scene::EnvironmentLight& light, const std::string& group);
+    // The page's own choices as an edit (the viewer's keys 1-8 and F G P are undone too).
+    void chooseRecorded(const Choices& choices, const std::string& group);
+    bool undo();
+    bool redo();
+    void closeEdit() { history_.close(); }
+    const viewer::EditHistory& history() const { return history_; }
+
     scene::Scene& scene() { return *scene_; }
     const scene::Scene& scene() const { return *scene_; }
     render::Renderer& renderer() { return *renderer_; } // the grader draws its probes with it
@@ -110,6 +140,12 @@ private:
     void adopt(std::unique_ptr<scene::Scene> next, const std::string& name);
     std::optional<std::string> waitFor(const std::string& pathOrName, const std::string& first);
     void rebuildMaterials();
+    lighting::ModelId sceneModel() const; // activeModel() with nothing selected
+    // Carries out `change` between a snapshot and the check of what it changed, as the
+    // viewer's apply() does, and records the snapshot when something changed.
+    void recorded(const std::string& group, const std::function<void()>& change);
+    viewer::SceneSnapshot snapshot() const;
+    bool step(bool back);
     void applyFileValues(); // the editor's values onto every material that draws its file
 
     platform::WebContext context_;
@@ -128,6 +164,16 @@ private:
     MovingFrame moving_;
     int drawnWidth_ = 0, drawnHeight_ = 0;
     std::vector<std::string> needed_;
+    int selected_ = -1;
+    std::map<std::size_t, lighting::Material> own_; // objects edited alone, by index
+    viewer::EditHistory history_;
+};
+
+// What the page keeps beside the scene in each undo entry (SceneSnapshot::beside).
+struct PageState {
+    Choices choices;
+    std::map<std::size_t, lighting::Material> own;
+    glm::vec3 ambient{1.0f};
 };
 
 } // namespace shadelab::web

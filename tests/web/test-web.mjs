@@ -10,6 +10,7 @@ import puppeteer from 'puppeteer-core';
 import {pageTests} from './page-tests.mjs';
 import {editorTests} from './editor.mjs';
 import {lazyTests} from './lazy-tests.mjs';
+import {controlsTests} from './controls-tests.mjs';
 import {serve, readPng, compareInterior, brightness, distinctColours, coveredShare, median} from './support.mjs';
 
 const [webDir, nativeDir, shotDir = ''] = process.argv.slice(2).map((p) => p && resolve(p));
@@ -298,6 +299,8 @@ try {
   await pageTests({browser, server, nativeDir, shotDir, check, messages});
   // The first frame and the images fetched when first needed: tests/web/lazy-tests.mjs.
   await lazyTests({browser, server, nativeDir, shotDir, check, messages});
+  // The viewer's controls (selection, lights, shadows, undo): tests/web/controls-tests.mjs.
+  await controlsTests({browser, server, nativeDir, shotDir, check, messages});
   // The model editor: tests/web/editor.mjs.
   await editorTests({browser, server, nativeDir, shotDir, check, messages});
 
