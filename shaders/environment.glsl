@@ -42,6 +42,19 @@ EnvironmentLobes diffuseAndBeckmann(vec3 diffuse, vec3 specular, float roughness
 
 float blinnEquivalentRoughness(float h) { return sqrt(2.0 / (max(h, 0.0) + 2.0)); }
 float phongEquivalentRoughness(float h) { return blinnEquivalentRoughness(4.0 * max(h, 0.0)); }
+// The share of a white sky each lobe reflects (lighting/Environment.h): 2 / (h + 1) for
+// Phong's, 8 (1 - 2^(-(h + 2) / 2)) / (h + 2) for Blinn's.
+#if defined(TEACHING_SKY_BY_RS_ALONE)
+// Teaching path (n), the mistake: the lobe weighed by rs alone mirrors all of the sky.
+float phongSkyAlbedo(float h) { return 1.0; }
+float blinnSkyAlbedo(float h) { return 1.0; }
+#else
+float phongSkyAlbedo(float h) { return 2.0 / (max(h, 0.0) + 1.0); }
+float blinnSkyAlbedo(float h) {
+    float n = max(h, 0.0) + 2.0;
+    return 8.0 * (1.0 - exp2(-0.5 * n)) / n;
+}
+#endif
 
 EnvironmentLobes environmentNone(MaterialParams m, Frame f) {
     return diffuseAndBeckmann(vec3(0.0), vec3(0.0), 1.0, f);
@@ -52,11 +65,11 @@ EnvironmentLobes environmentLambert(MaterialParams m, Frame f) {
 }
 
 EnvironmentLobes environmentPhong(MaterialParams m, Frame f) {
-    return diffuseAndBeckmann(m.rd, m.rs, phongEquivalentRoughness(m.h), f);
+    return diffuseAndBeckmann(m.rd, m.rs * phongSkyAlbedo(m.h), phongEquivalentRoughness(m.h), f);
 }
 
 EnvironmentLobes environmentBlinn(MaterialParams m, Frame f) {
-    return diffuseAndBeckmann(m.rd, m.rs, blinnEquivalentRoughness(m.h), f);
+    return diffuseAndBeckmann(m.rd, m.rs * blinnSkyAlbedo(m.h), blinnEquivalentRoughness(m.h), f);
 }
 
 EnvironmentLobes environmentCookTorrance(MaterialParams m, Frame f) {
@@ -105,6 +118,11 @@ vec2 environmentBrdf(float nv, float roughness, int distribution) {
 vec3 environmentLight(MaterialParams m, Frame f) {
     EnvironmentLobes lobes = ENVIRONMENT(m, f);
     vec3 color = lobes.diffuse * textureLod(uEnvironmentIrradiance, f.N, 0.0).rgb;
+#if !ENVIRONMENT_SPECULAR
+    // The rule's specular lobe is 0 (Lambert): its lookup would add exactly nothing, and on a
+    // software rasteriser a cube map's filtered lookup is a good part of the fragment's cost.
+    return uEnvironmentIntensity * color;
+#else
     float nDotV = dot(f.N, f.V);
     vec3 specular = lobes.specular;
     if (lobes.splitSum) {
@@ -117,5 +135,6 @@ vec3 environmentLight(MaterialParams m, Frame f) {
                        : lobes.distribution == 1 ? textureLod(uEnvironmentGgx, R, level).rgb
                                                  : textureLod(uEnvironmentBeckmann, R, level).rgb;
     return uEnvironmentIntensity * (color + specular * prefiltered);
+#endif
 }
 // ---- end of the environment light -----------------------------------------------------------

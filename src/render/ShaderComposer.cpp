@@ -122,12 +122,18 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     // The sky's light has a rule per built-in model only (docs/model-files.md).
     const bool environment = variant.environment && info.usesLights && file == nullptr;
     if (environment) {
+        const lighting::EnvironmentRule& rule = lighting::environmentRule(model);
         out.text += "#define ENVIRONMENT_LIGHT\n#define ENVIRONMENT " +
-                    std::string(lighting::environmentRule(model).glslFunction) + "\n";
+                    std::string(rule.glslFunction) + "\n";
+        out.text +=
+            std::string("#define ENVIRONMENT_SPECULAR ") + (rule.specular ? "1" : "0") + "\n";
     }
     // Teaching paths (render/Teaching.h); never set outside `shadelab pitfalls`.
     if (variant.normalsByModelMatrixW1) {
         out.text += "#define TEACHING_NORMALS_BY_MODEL_MATRIX_W1\n";
+    }
+    if (variant.skyWeighedByRsAlone) {
+        out.text += "#define TEACHING_SKY_BY_RS_ALONE\n";
     }
     if (variant.specularWithoutFacingGuard) {
         out.text += "#define TEACHING_NO_FACING_GUARD\n";
