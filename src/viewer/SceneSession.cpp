@@ -112,11 +112,8 @@ void SceneSession::notePresetAmbient() {
 }
 
 Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
-    if (Failure failure = changeEverywhere([model](lighting::Material& m) {
-            lighting::useModelFile(m, nullptr); // a built-in model replaces a file's
-            m.model = model;
-            m = lighting::withPreset(m);
-        })) {
+    if (Failure failure =
+            changeEverywhere([model](lighting::Material& m) { m = scene::withModel(m, model); })) {
         return failure;
     }
     settleAmbient();
@@ -124,10 +121,8 @@ Failure SceneSession::setModelEverywhere(lighting::ModelId model) {
 }
 
 Failure SceneSession::setModel(std::size_t objectIndex, lighting::ModelId model) {
-    lighting::Material material = scene_->materialOf(objectIndex);
-    lighting::useModelFile(material, nullptr);
-    material.model = model;
-    if (Failure failure = setMaterial(objectIndex, lighting::withPreset(material))) {
+    const lighting::Material material = scene::withModel(scene_->materialOf(objectIndex), model);
+    if (Failure failure = setMaterial(objectIndex, material)) {
         return failure;
     }
     settleAmbient();

@@ -1,32 +1,72 @@
 // SPDX-License-Identifier: MIT
 #include "web/WebSession.h"
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
 #include "gl/Api.h"
+#include "scene/SceneEdits.h"
 #include "scene/SceneLoader.h"
+#include "scene/loader/AssetReader.h"
 #include "web/ModelScene.h"
 #include "web/ParameterTable.h"
 
 namespace shadelab::web {
 
-WebSession::WebSession(int width, int height)
+WebSession::WebSession(int width, int height, const std::string& initial)
     : context_(width, height), renderer_(std::make_unique<render::Renderer>()),
       controller_(scene::CameraDesc{}) {
     // Full detail, as `shadelab render` draws (LOD would change the triangles the comparison
     // with the native picture sees); instancing changes no pixel and saves draw calls.
     renderer_->setOptions({.instancing = true});
     target_.resize(width, height);
+    // The scene the page opens with is loaded once; one that waits for an image, or is not
+    // a built-in, leaves four-spheres for the page to go on from.
+    if (initial != "four-spheres" && !load(initial)) {
+        return;
+    }
+    needed_.clear();
     if (const auto failure = load("four-spheres")) {
         throw std::runtime_error(*failure);
     }
 }
 
 std::optional<std::string> WebSession::load(const std::string& pathOrName) {
+    needed_.clear();
     try {
         adopt(std::make_unique<scene::Scene>(scene::loadScene(pathOrName)), pathOrName);
         return std::nullopt;
+    } catch (const scene::loader::AssetNotFetched& missing) {
+        return waitFor(pathOrName, missing.path());
     } catch (const std::exception& error) {
         return std::string(error.what());
     }
+}
+
+// A scene that names a built-in image not fetched yet: every such image its file names is
+// asked for at once, so the page fetches them together and loads it once more.
+std::optional<std::string> WebSession::waitFor(const std::string& pathOrName,
+                                               const std::string& first) {
+    std::string text;
+    for (const scene::BuiltinScene& builtin : scene::builtinScenes()) {
+        if (builtin.name == pathOrName) {
+            text = builtin.json;
+        }
+    }
+    if (text.empty()) {
+        std::ifstream in(pathOrName, std::ios::binary);
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    needed_ = scene::loader::lazyAssetsMissing(text);
+    if (std::find(needed_.begin(), needed_.end(), first) == needed_.end()) {
+        needed_.push_back(first);
+    }
+    std::string names;
+    for (const std::string& name : needed_) {
+        names += (names.empty() ? "" : ", ") + name;
+    }
+    return "the scene waits for the built-in images " + names;
 }
 
 std::optional<std::string> WebSession::loadModel(const std::string& path) {
@@ -50,10 +90,21 @@ void WebSession::adopt(std::unique_ptr<scene::Scene> next, const std::string& na
     loadedAmbient_ = scene_->lights.ambient();
     controller_.reset(scene_->camera.desc());
     pick_.reset();
+    // Another scene's objects: nothing selected, nothing of its own, nothing to undo.
+    selected_ = -1;
+    own_.clear();
+    history_.clear();
     rebuildMaterials();
 }
 
 lighting::ModelId WebSession::activeModel() const {
+    if (selected_ >= 0) {
+        return scene_->materialOf(static_cast<std::size_t>(selected_)).model;
+    }
+    return sceneModel();
+}
+
+lighting::ModelId WebSession::sceneModel() const {
     if (choices_.model) {
         return *choices_.model;
     }
@@ -89,7 +140,7 @@ void WebSession::rebuildMaterials() {
     if (choices_.preset) {
         scene_->applyPresets(loadedAmbient_);
     }
-    const lighting::ModelId active = activeModel();
+    const lighting::ModelId active = sceneModel();
     const auto parameters = parametersOf(lighting::model(active));
     // Each material of the table once, so a shared one is one upload (render/MaterialBuffers.h).
     scene_->changeEveryMaterial([&](lighting::Material& m) {
@@ -106,6 +157,10 @@ void WebSession::rebuildMaterials() {
                                v.size() >= 3 ? glm::vec3(v[0], v[1], v[2]) : glm::vec3(v[0]));
         }
     });
+    // An object edited alone keeps its own material through every choice above.
+    for (const auto& [index, material] : own_) {
+        scene::setObjectMaterial(*scene_, index, material);
+    }
     scene_->display = choices_.display;
 }
 
@@ -158,6 +213,10 @@ bool WebSession::setModelFileValue(const std::string& name, const glm::vec3& val
 std::vector<float> WebSession::valueOf(const std::string& key) const {
     const lighting::ModelId active = activeModel();
     for (const scene::Object& object : scene_->objects) {
+        // The selected object's own values, else the first object's of the active model.
+        if (selected_ >= 0 && &object != &scene_->objects[static_cast<std::size_t>(selected_)]) {
+            continue;
+        }
         if (!object.mesh || scene_->materialOf(object).model != active) {
             continue;
         }
@@ -188,9 +247,11 @@ void WebSession::setLightVector(const glm::vec3& value) {
     if (scene_->lights.lights().empty()) {
         return;
     }
-    scene::Light light = scene_->lights.lights().front();
-    (light.type == scene::LightType::Directional ? light.direction : light.position) = value;
-    scene_->lights.set(0, light);
+    if (scene_->lights.lights().front().type == scene::LightType::Directional) {
+        turnLight(0, value, "light 0 direction");
+    } else {
+        moveLight(0, value, "light 0 position");
+    }
 }
 
 void WebSession::toggleFlashlight() {
