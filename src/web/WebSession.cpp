@@ -87,6 +87,10 @@ void WebSession::adopt(std::unique_ptr<scene::Scene> next, const std::string& na
     }
     clock_.time = 0.0;
     loadedMaterials_ = scene_->materials;
+    loadedObjectMaterials_.clear();
+    for (const scene::Object& object : scene_->objects) {
+        loadedObjectMaterials_.push_back(object.material);
+    }
     loadedAmbient_ = scene_->lights.ambient();
     controller_.reset(scene_->camera.desc());
     pick_.reset();
@@ -126,6 +130,9 @@ void WebSession::choose(const Choices& choices) {
 void WebSession::rebuildMaterials() {
     // The table as loaded: every object's material, and which objects share one, at once.
     scene_->materials = loadedMaterials_;
+    for (std::size_t i = 0; i < scene_->objects.size() && i < loadedObjectMaterials_.size(); ++i) {
+        scene_->objects[i].material = loadedObjectMaterials_[i];
+    }
     scene_->lights.setAmbient(loadedAmbient_);
     if (choices_.model) {
         scene_->overrideModel(*choices_.model);

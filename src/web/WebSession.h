@@ -154,6 +154,9 @@ private:
     std::unique_ptr<scene::Scene> scene_;
     std::string sceneName_;
     scene::MaterialTable loadedMaterials_; // as the file gives them
+    // The entry each object held as loaded: an object edited alone holds a copy that the
+    // table as loaded does not have, so both are put back together (rebuildMaterials).
+    std::vector<scene::MaterialId> loadedObjectMaterials_;
     glm::vec3 loadedAmbient_{1.0f};
     Choices choices_;
     viewer::CameraController controller_;
