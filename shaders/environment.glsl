@@ -117,14 +117,15 @@ vec2 environmentBrdf(float nv, float roughness, int distribution) {
 // intensity * (diffuse (.) E(N) + specular (.) S(R)), unclamped, like the rest of the sum.
 vec3 environmentLight(MaterialParams m, Frame f) {
     EnvironmentLobes lobes = ENVIRONMENT(m, f);
-    vec3 color = lobes.diffuse * textureLod(uEnvironmentIrradiance, f.N, 0.0).rgb;
+    // A term view's parts (models.glsl): the diffuse lobe is diffuse light, the specular specular.
+    vec3 color = DIFFUSE_PART(lobes.diffuse) * textureLod(uEnvironmentIrradiance, f.N, 0.0).rgb;
 #if !ENVIRONMENT_SPECULAR
     // The rule's specular lobe is 0 (Lambert): its lookup would add exactly nothing, and on a
     // software rasteriser a cube map's filtered lookup is a good part of the fragment's cost.
     return uEnvironmentIntensity * color;
 #else
     float nDotV = dot(f.N, f.V);
-    vec3 specular = lobes.specular;
+    vec3 specular = SPECULAR_PART(lobes.specular);
     if (lobes.splitSum) {
         vec2 ab = environmentBrdf(environmentClamp(nDotV), lobes.roughness, lobes.distribution);
         specular *= m.f0 * ab.x + ab.y;

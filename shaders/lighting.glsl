@@ -86,12 +86,12 @@ vec3 shadeWith(MaterialParams m, vec3 P, vec3 N, vec3 tangent) {
     // constant/phong measured about 1.3x slower than phong/phong on llvmpipe: the early
     // return did not spare it the light loop. Compiled out, it is the cheapest program.
 #if defined(SHADOWS)
-    return REFLECT(m, f) * ambientWeight(); // all of it in the part without lights
+    return EMISSIVE_PART(REFLECT(m, f)) * ambientWeight(); // all in the part without lights
 #else
-    return REFLECT(m, f);
+    return EMISSIVE_PART(REFLECT(m, f)); // an unlit colour is the emissive part
 #endif
 #else
-    vec3 color = AMBIENT(m, AMBIENT_LIGHT); // uAmbient, times an occlusion map's value
+    vec3 color = AMBIENT_PART(AMBIENT(m, AMBIENT_LIGHT)); // uAmbient, times an occlusion map's value
 #if defined(ENVIRONMENT_LIGHT)
     // The sky's light (environment.glsl) is ambient light as Ia is: an occlusion map scales
     // it, and with shadows it is in the part without lights.

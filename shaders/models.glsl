@@ -7,6 +7,32 @@
 // MaterialParams, the material's parameters, is declared before this file by the composer,
 // from the parameter table (src/render/MaterialBlock.cpp): one field per row, named by its key.
 
+// ---- Term views (docs/lighting.md, "Term views"): the composer #defines TERM_VIEW and one
+// TERM_<PART> for a picture of one part of C. Each model marks its diffuse and specular parts
+// with these; a part not drawn is replaced by 0, not multiplied by it, so it cannot bring a NaN
+// into the part drawn. Without TERM_VIEW they change nothing. Twins: lighting/Models.cpp.
+#if defined(TERM_VIEW) && !defined(TERM_DIFFUSE)
+#define DIFFUSE_PART(c) vec3(0.0)
+#else
+#define DIFFUSE_PART(c) (c)
+#endif
+#if defined(TERM_VIEW) && !defined(TERM_SPECULAR)
+#define SPECULAR_PART(c) vec3(0.0)
+#else
+#define SPECULAR_PART(c) (c)
+#endif
+#if defined(TERM_VIEW) && !defined(TERM_AMBIENT)
+#define AMBIENT_PART(c) vec3(0.0)
+#else
+#define AMBIENT_PART(c) (c)
+#endif
+#if defined(TERM_VIEW) && !defined(TERM_EMISSIVE)
+#define EMISSIVE_PART(c) vec3(0.0)
+#else
+#define EMISSIVE_PART(c) (c)
+#endif
+// ---- end of the term views section ----
+
 // Unit vectors in world space at the shaded point.
 struct Frame {
     vec3 N;
@@ -96,30 +122,30 @@ vec3 ambientStrauss(MaterialParams m, vec3 Ia) {
 
 vec3 reflectConstant(MaterialParams m, Frame f) { return m.rd; }
 
-vec3 reflectLambert(MaterialParams m, Frame f) { return m.rd * max(dot(f.N, f.L), 0.0); }
+vec3 reflectLambert(MaterialParams m, Frame f) { return DIFFUSE_PART(m.rd * max(dot(f.N, f.L), 0.0)); }
 
 vec3 reflectPhong(MaterialParams m, Frame f) {
     float nDotL = dot(f.N, f.L);
-    vec3 c = m.rd * max(nDotL, 0.0);
+    vec3 c = DIFFUSE_PART(m.rd * max(nDotL, 0.0));
     if (isLit(f)) {
         vec3 R = 2.0 * nDotL * f.N - f.L;
-        c += m.rs * guardedPow(clamp(dot(R, f.V), 0.0, 1.0), m.h);
+        c += SPECULAR_PART(m.rs * guardedPow(clamp(dot(R, f.V), 0.0, 1.0), m.h));
     }
     return c;
 }
 
 vec3 reflectBlinn(MaterialParams m, Frame f) {
-    vec3 c = m.rd * max(dot(f.N, f.L), 0.0);
+    vec3 c = DIFFUSE_PART(m.rd * max(dot(f.N, f.L), 0.0));
     if (isLit(f)) {
         vec3 H = halfVector(f);
-        c += m.rs * guardedPow(clamp(dot(f.N, H), 0.0, 1.0), m.h);
+        c += SPECULAR_PART(m.rs * guardedPow(clamp(dot(f.N, H), 0.0, 1.0), m.h));
     }
     return c;
 }
 
 vec3 reflectCookTorrance(MaterialParams m, Frame f) {
     float nDotL = dot(f.N, f.L);
-    vec3 c = m.rd * max(nDotL, 0.0);
+    vec3 c = DIFFUSE_PART(m.rd * max(nDotL, 0.0));
     if (!(isLit(f) && isSeen(f))) {
         return c;
     }
@@ -145,7 +171,7 @@ vec3 reflectCookTorrance(MaterialParams m, Frame f) {
     vec3 F = schlick(m.f0, vh);
     // pi F D G / (4 N.V) is written as N.L * pi F D G / (4 N.L N.V) with both cosines floored:
     // equal above the floor, finite below it, and c / (N.L) stays symmetric in L and V there too.
-    c += m.rs * F * (PI * D * G * nl / (4.0 * floorCosine(nl) * floorCosine(nv)));
+    c += SPECULAR_PART(m.rs * F * (PI * D * G * nl / (4.0 * floorCosine(nl) * floorCosine(nv))));
     return c;
 }
 
@@ -162,7 +188,7 @@ vec3 reflectStrauss(MaterialParams m, Frame f) {
     float hs = 3.0 / (1.0 - s);
     float rn = (1.0 - t) - rdS;
     vec3 color = m.rd;
-    vec3 c = color * (max(nDotL, 0.0) * diffuseScale * rdS);
+    vec3 c = DIFFUSE_PART(color * (max(nDotL, 0.0) * diffuseScale * rdS));
     if (!isLit(f)) {
         return c;
     }
@@ -174,13 +200,13 @@ vec3 reflectStrauss(MaterialParams m, Frame f) {
     float rj = min(1.0, rn + (rn + STRAUSS_KJ) * j);
     vec3 specularColor = 1.0 + metal * (1.0 - fAlpha) * (color - 1.0);
     vec3 R = 2.0 * nDotL * f.N - f.L;
-    c += specularColor * (guardedPow(clampCosine(dot(R, f.V)), hs) * rj);
+    c += SPECULAR_PART(specularColor * (guardedPow(clampCosine(dot(R, f.V)), hs) * rj));
     return c;
 }
 
 vec3 reflectWard(MaterialParams m, Frame f) {
     float nDotL = dot(f.N, f.L);
-    vec3 c = m.rd * max(nDotL, 0.0);
+    vec3 c = DIFFUSE_PART(m.rd * max(nDotL, 0.0));
     if (!(isLit(f) && isSeen(f))) {
         return c;
     }
@@ -197,7 +223,7 @@ vec3 reflectWard(MaterialParams m, Frame f) {
     float hy = dot(H, f.B) / ay;
     float lobe = exp(-(hx * hx + hy * hy) / (nh * nh));
     // Floored cosines under the root: the product of two small float cosines would underflow.
-    c += m.rs * (lobe * nl / (4.0 * ax * ay * sqrt(floorCosine(nl) * floorCosine(nv))));
+    c += SPECULAR_PART(m.rs * (lobe * nl / (4.0 * ax * ay * sqrt(floorCosine(nl) * floorCosine(nv)))));
     return c;
 }
 
@@ -229,5 +255,5 @@ vec3 reflectAshikhminShirley(MaterialParams m, Frame f) {
         F * (norm * guardedPow(nh, exponent) / (vh * max(floorCosine(nl), floorCosine(nv))));
     vec3 rhoD = (28.0 / (23.0 * PI)) * m.rd * (1.0 - rs) *
                 ((1.0 - pow5(1.0 - 0.5 * nl)) * (1.0 - pow5(1.0 - 0.5 * nv)));
-    return PI * nl * (rhoD + rhoS);
+    return PI * nl * (DIFFUSE_PART(rhoD) + SPECULAR_PART(rhoS));
 }

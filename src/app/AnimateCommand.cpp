@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 const char* animateHelp =
     "usage: shadelab animate [SCENE] --to T1 [--from T0] [--fps N] [-o OUT] [--orbit DEG_PER_S]\n"
     "                        [--size WxH] [--samples N] [--preset] [--model M] [--shading S]\n"
-    "                        [--exposure EV] [--tonemap T] [--quiet]\n"
+    "                        [--exposure EV] [--tonemap T] [--term T] [--quiet]\n"
     "\n"
     "Renders SCENE headless at the times T0, T0 + 1/N, T0 + 2/N, ... before T1 (the pictures\n"
     "that `shadelab render --time` gives) and writes them as numbered PNGs, a GIF or an MP4.\n"
@@ -58,6 +58,8 @@ const char* animateHelp =
     "  --shading S        override every material's shading: flat, gouraud or phong\n"
     "  --exposure EV      scale the lit colour by 2^EV before the clamp; default 0\n"
     "  --tonemap T        none (default), reinhard or aces (docs/lighting.md)\n"
+    "  --term T           all (default), ambient, diffuse, specular or emissive: draw only that\n"
+    "                     part of the colour, before the clamp (docs/lighting.md, Term views)\n"
     "  --quiet            no progress bar and no summary line (also -q); the bar is drawn\n"
     "                     only on a terminal anyway\n"
     "\n"
@@ -103,7 +105,7 @@ FrameSettings frameSettings(const cli::Arguments& parsed, const cli::SceneReques
         {"--fps", exact(plan.fps)},
         {"--orbit", exact(plan.orbitDegreesPerSecond)},
         {"--preset", parsed.has("--preset") ? "yes" : "no"}};
-    for (const char* option : {"--model", "--shading", "--exposure", "--tonemap"}) {
+    for (const char* option : {"--model", "--shading", "--exposure", "--tonemap", "--term"}) {
         settings.emplace_back(option, parsed.value(option).value_or("-"));
     }
     return settings;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time T]
-//                 [--preset] [--samples N] [--exposure EV] [--tonemap T]
+//                 [--preset] [--samples N] [--exposure EV] [--tonemap T] [--term T]
 // The contract is SCENE_FORMAT.md's: on any error, one line on stderr, a non-zero exit,
 // and no output file (an existing one is left as it was).
 
@@ -29,7 +29,7 @@ static const char* renderHelp =
     "usage: shadelab render [SCENE] [-o OUT.png] [--size WxH] [--model M] [--shading S] [--time "
     "T]\n"
     "                       [--preset] [--samples N] [--exposure EV] [--tonemap T] [--timings]\n"
-    "                       [--file-lights] [--save-scene S.json]\n"
+    "                       [--term T] [--file-lights] [--save-scene S.json]\n"
     "\n"
     "Renders SCENE headless (EGL; no display or GPU needed) and writes an 8-bit RGBA PNG.\n"
     "\n"
@@ -46,6 +46,8 @@ static const char* renderHelp =
     "  --exposure EV  scale the lit colour by 2^EV before the clamp; default 0\n"
     "  --tonemap T    none (default), reinhard x/(1+x) or aces (Narkowicz's fit), after\n"
     "                 --exposure and before the sRGB encode (docs/lighting.md)\n"
+    "  --term T       all (default), ambient, diffuse, specular or emissive: draw only that\n"
+    "                 part of the colour, before the clamp (docs/lighting.md, Term views)\n"
     "  --timings      also print where the time went: EGL start, compile, draw, read-back, PNG\n"
     "  --file-lights  a glTF model alone: use its own lights and first camera where it has them\n"
     "  --save-scene S.json  also write the scene drawn, to edit (paths relative to S.json)\n"

@@ -4,14 +4,16 @@
 #include "cli/ModelChoice.h"
 #include "cli/SceneWarnings.h"
 #include "lighting/Evaluate.h"
+#include "lighting/ModelFile.h"
 #include "lighting/Registry.h"
+#include "lighting/Terms.h"
 #include "scene/SceneLoader.h"
 
 namespace shadelab::cli {
 
 std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra) {
-    for (const char* name :
-         {"--size", "--model", "--shading", "--time", "--exposure", "--tonemap", "--set"}) {
+    for (const char* name : {"--size", "--model", "--shading", "--time", "--exposure", "--tonemap",
+                             "--set", "--term"}) {
         extra.push_back({name, "", true});
     }
     extra.push_back({"--preset", "", false});
@@ -45,6 +47,29 @@ lighting::Shading parseShading(const std::string& name, const std::string& optio
                      didYouMean(name, lighting::shadingNames()) + " (" + list + ")");
 }
 
+lighting::Term parseTerm(const Arguments& parsed) {
+    const auto text = parsed.value("--term");
+    return text ? *lighting::findTerm(choice(*text, "--term", lighting::termNames()))
+                : lighting::Term::All;
+}
+
+void checkTermForModelFile(const lighting::ModelFile& file, lighting::Term term) {
+    if (term == lighting::Term::Diffuse || term == lighting::Term::Specular) {
+        throw UsageError("--term " + std::string(lighting::termName(term)) + ": model file '" +
+                         file.fileName +
+                         "' does not split its lighting into diffuse and specular; use "
+                         "--term all, ambient or emissive with it");
+    }
+}
+
+static void checkTermFor(const scene::Scene& scene, lighting::Term term) {
+    for (const scene::Object& object : scene.objects) {
+        if (const auto& file = scene.surfaceOf(object).params.file) {
+            checkTermForModelFile(*file, term);
+        }
+    }
+}
+
 SceneRequest parseSceneRequest(const Arguments& parsed) {
     // Options are checked before the scene is loaded, so a typo costs no loading time.
     std::optional<scene::ImageSize> size;
@@ -75,12 +100,14 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
         display.toneMap =
             *lighting::findToneMap(choice(*text, "--tonemap", lighting::toneMapNames()));
     }
+    const lighting::Term term = parseTerm(parsed);
     const std::string name =
         parsed.positionals().empty() ? std::string("four-spheres") : parsed.positionals()[0];
     const scene::ModelSceneOptions modelOptions{.fileLights = parsed.has("--file-lights")};
     SceneRequest request{scene::loadScene(name, modelOptions), {}, time, {}};
     request.size = size.value_or(request.scene.size);
     request.scene.display = display;
+    request.scene.term = term;
     if (model) {
         model->applyTo(request.scene);
     }
@@ -92,6 +119,7 @@ SceneRequest parseSceneRequest(const Arguments& parsed) {
         // After --model, so that the preset is the one of the model the picture shows.
         request.scene.applyPresets(request.scene.lights.ambient());
     }
+    checkTermFor(request.scene, term); // after --model, which may bring a model file
     // After --model, so that a warning speaks of the models the picture shows.
     request.warnings = sceneWarnings(request.scene);
     return request;

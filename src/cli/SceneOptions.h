@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The options that choose and adjust a scene, shared by render, view, compare and bench:
-// SCENE, --size, --model, --shading, --time, --preset, --exposure, --tonemap.
+// SCENE, --size, --model, --shading, --time, --preset, --exposure, --tonemap, --term.
 
 #include <filesystem>
 #include <optional>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/Arguments.h"
+#include "lighting/ModelFile.h"
 #include "scene/Scene.h"
 
 namespace shadelab::cli {
@@ -28,6 +29,13 @@ std::vector<OptionSpec> withSceneOptions(std::vector<OptionSpec> extra);
 // Loads positional SCENE (default four-spheres) and applies the options. Throws UsageError
 // for a bad option, scene::SceneError for a bad scene.
 SceneRequest parseSceneRequest(const Arguments& parsed);
+
+// "--term all|ambient|diffuse|specular|emissive" (docs/lighting.md, "Term views"); all when
+// absent.
+lighting::Term parseTerm(const Arguments& parsed);
+// A model file's c(L) is one whole, not split into diffuse and specular, so those two views of
+// it are refused (UsageError) rather than drawn wrong; all, ambient and emissive are exact.
+void checkTermForModelFile(const lighting::ModelFile& file, lighting::Term term);
 
 // "--save-scene PATH.json" (render, view: the scene drawn, written to be edited), checked
 // before anything is loaded.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // shadelab compare [SCENE] [-o grid.png] [--models a,b] [--shadings x,y] [--size WxH] [--time T]
 //                  [--layout L] [--preset] [--h 40 ...] [--labels params] [--theme T] [--samples N]
+//                  [--term T]
 
 #include <chrono>
 #include <cstdio>
@@ -28,7 +29,7 @@ const char* compareHelp =
     "                        [--size WxH] [--time T] [--layout portrait|landscape]\n"
     "                        [--no-preset | --preset]\n"
     "                        [--h H --rs RS ...] [--labels names|params] [--theme dark|light]\n"
-    "                        [--samples N]\n"
+    "                        [--samples N] [--term T]\n"
     "\n"
     "Renders SCENE headless under each lighting model in each shading mode and writes one\n"
     "labelled PNG grid.\n"
@@ -50,6 +51,8 @@ const char* compareHelp =
     "  --labels L       names: each cell's model and mode (default); params: its parameters\n"
     "  --theme T        dark: the scene's background (default); light: white, for white slides\n"
     "  --samples N      MSAA samples per pixel, 1 to 16; default 4\n"
+    "  --term T         all (default), ambient, diffuse, specular or emissive: every cell\n"
+    "                   shows only that part of the colour (docs/lighting.md, Term views)\n"
     "\n"
     "On an error it prints one line, exits non-zero, and writes no file.\n";
 
@@ -65,7 +68,7 @@ int compareCommand(const std::vector<std::string>& args) {
     const Parsed p = checkArguments(command, [&] {
         std::vector<cli::OptionSpec> options = materialOptions();
         for (const char* name : {"--models", "--shadings", "--size", "--time", "--layout",
-                                 "--labels", "--theme", "--samples"}) {
+                                 "--labels", "--theme", "--samples", "--term"}) {
             options.push_back({name, "", true});
         }
         options.push_back({"--output", "-o", true});
@@ -114,6 +117,12 @@ int compareCommand(const std::vector<std::string>& args) {
         if (const auto text = parsed.value("--labels")) {
             r.request.parameterLabels =
                 cli::choice(*text, "--labels", {"names", "params"}) == "params";
+        }
+        r.request.term = cli::parseTerm(parsed);
+        for (const auto& file : r.request.modelFiles) {
+            if (file) {
+                cli::checkTermForModelFile(*file, r.request.term);
+            }
         }
         const SlideOptions slide = parseSlideOptions(parsed);
         r.request.theme = slide.theme;

@@ -65,7 +65,10 @@ io::Image renderCompareFigure(scene::Scene& scene, const CompareRequest& request
     labels.title = scene.name +
                    (landscape ? ": shading mode (rows) \u00d7 lighting model (columns)"
                               : ": lighting model (rows) \u00d7 shading mode (columns)") +
-                   (request.materials.preset ? ", each model's preset" : ", raw defaults");
+                   (request.materials.preset ? ", each model's preset" : ", raw defaults") +
+                   (request.term == lighting::Term::All
+                        ? std::string()
+                        : ", " + std::string(lighting::termName(request.term)) + " term only");
     labels.rows = rowNames(request);
     if (landscape) {
         for (std::size_t i = 0; i < request.models.size(); ++i) {
@@ -79,6 +82,7 @@ io::Image renderCompareFigure(scene::Scene& scene, const CompareRequest& request
     if (themeOverridesBackground(request.theme)) {
         scene.background = glm::vec3(lightThemeBackground);
     }
+    scene.term = request.term;
     const CellMaterials materials(scene);
     std::vector<io::Image> cells;
     for (int r = 0; r < layout.rows; ++r) {

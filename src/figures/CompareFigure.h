@@ -15,6 +15,7 @@
 #include "io/Image.h"
 #include "lighting/Material.h"
 #include "lighting/ModelFile.h"
+#include "lighting/Terms.h"
 #include "render/Renderer.h"
 #include "scene/Scene.h"
 
@@ -40,6 +41,7 @@ struct CompareRequest {
     bool parameterLabels = false; // --labels params: each caption lists the cell's parameters
     Theme theme = Theme::Dark;
     int samples = 4; // MSAA; 1 gives exactly the renderer's single-sample pixels
+    lighting::Term term = lighting::Term::All; // --term: every cell shows that part of C
 };
 
 // The layout the figure will have, for tests and for sizing checks before rendering.

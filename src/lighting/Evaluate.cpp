@@ -33,12 +33,17 @@ glm::dvec3 evaluate(const Material& material, const SurfacePoint& point,
                     ReflectOverride reflectOverride) {
     const ModelInfo& info = model(material.model);
     const ReflectFunction reflect = reflectOverride ? reflectOverride : info.reflect;
-    glm::dvec3 color = info.ambient(material, ambientIntensity);
     if (!info.usesLights) {
-        return reflect(material, Frame{point.N, point.T, point.B, point.V, point.N});
+        // An unlit colour is light the surface gives off: the emissive part (docs/lighting.md).
+        return drawsTerm(point.term, Term::Emissive)
+                   ? reflect(material, Frame{point.N, point.T, point.B, point.V, point.N})
+                   : glm::dvec3(0.0);
     }
+    glm::dvec3 color = drawsTerm(point.term, Term::Ambient)
+                           ? info.ambient(material, ambientIntensity)
+                           : glm::dvec3(0.0);
     for (const LightSample& light : lights) {
-        const Frame frame{point.N, point.T, point.B, point.V, light.L};
+        const Frame frame{point.N, point.T, point.B, point.V, light.L, point.term};
         color += light.radiance * reflect(material, frame);
     }
     return color;

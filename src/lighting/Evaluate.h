@@ -17,6 +17,7 @@ namespace shadelab::lighting {
 // Everything but L of a Frame; `lights` gives one L and att * Li per light.
 struct SurfacePoint {
     glm::dvec3 N, T, B, V;
+    Term term = Term::All; // the part of C evaluated (lighting/Terms.h); passed on to c(L)
 };
 
 // The tangent frame of SCENE_FORMAT.md at a point with unit normal N: the tangent
@@ -24,7 +25,8 @@ struct SurfacePoint {
 // B = cross(N, T). Mirrors makeFrame() in shaders/lighting.glsl.
 SurfacePoint makeSurfacePoint(const glm::dvec3& N, const glm::dvec3& tangent, const glm::dvec3& V);
 
-// Unclamped C. `constant` returns rd and ignores lights and ambient.
+// Unclamped C, or its part point.term. `constant` returns rd, its emissive part, and ignores
+// lights and ambient.
 glm::dvec3 evaluate(const Material& material, const SurfacePoint& point,
                     std::span<const LightSample> lights, const glm::dvec3& ambientIntensity);
 

@@ -4,6 +4,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "lighting/Terms.h"
+
 namespace shadelab::lighting {
 
 // Unit vectors at the shaded point P, all in world space.
@@ -13,6 +15,8 @@ struct Frame {
     glm::dvec3 B; // bitangent, cross(N, T)
     glm::dvec3 V; // towards the eye
     glm::dvec3 L; // towards the light
+    // The part of C drawn (lighting/Terms.h): a model's c(L) returns only its parts of it.
+    Term term = Term::All;
 };
 
 // A light as seen from P: direction, colour and attenuation already resolved.

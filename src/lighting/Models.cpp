@@ -76,6 +76,16 @@ glm::dvec3 halfVector(const Frame& f) {
     return length2 > kMinHalfLength2 ? v * (1.0 / std::sqrt(length2)) : f.N;
 }
 
+// A term view (lighting/Terms.h) keeps only the parts it draws; the GLSL twins are the
+// DIFFUSE_PART and SPECULAR_PART macros. The part is chosen, not multiplied by 0, so that a
+// part left out cannot bring a NaN or an infinity into the one drawn.
+glm::dvec3 diffusePart(const Frame& f, const glm::dvec3& c) {
+    return drawsTerm(f.term, Term::Diffuse) ? c : glm::dvec3(0.0);
+}
+glm::dvec3 specularPart(const Frame& f, const glm::dvec3& c) {
+    return drawsTerm(f.term, Term::Specular) ? c : glm::dvec3(0.0);
+}
+
 } // namespace
 
 // F and G of Strauss. x is a normalised angle in [0, 1]; x - k never vanishes there because
@@ -100,31 +110,31 @@ glm::dvec3 reflectConstant(const Material& m, const Frame&) {
 }
 
 glm::dvec3 reflectLambert(const Material& m, const Frame& f) {
-    return d(m.rd) * positive(glm::dot(f.N, f.L));
+    return diffusePart(f, d(m.rd) * positive(glm::dot(f.N, f.L)));
 }
 
 glm::dvec3 reflectPhong(const Material& m, const Frame& f) {
     const double nDotL = glm::dot(f.N, f.L);
-    glm::dvec3 c = d(m.rd) * positive(nDotL);
+    glm::dvec3 c = diffusePart(f, d(m.rd) * positive(nDotL));
     if (isLit(f)) {
         const glm::dvec3 r = 2.0 * nDotL * f.N - f.L;
-        c += d(m.rs) * guardedPow(std::min(positive(glm::dot(r, f.V)), 1.0), m.h);
+        c += specularPart(f, d(m.rs) * guardedPow(std::min(positive(glm::dot(r, f.V)), 1.0), m.h));
     }
     return c;
 }
 
 glm::dvec3 reflectBlinn(const Material& m, const Frame& f) {
-    glm::dvec3 c = d(m.rd) * positive(glm::dot(f.N, f.L));
+    glm::dvec3 c = diffusePart(f, d(m.rd) * positive(glm::dot(f.N, f.L)));
     if (isLit(f)) {
         const glm::dvec3 h = halfVector(f);
-        c += d(m.rs) * guardedPow(std::min(positive(glm::dot(f.N, h)), 1.0), m.h);
+        c += specularPart(f, d(m.rs) * guardedPow(std::min(positive(glm::dot(f.N, h)), 1.0), m.h));
     }
     return c;
 }
 
 glm::dvec3 reflectCookTorrance(const Material& m, const Frame& f) {
     const double nDotL = glm::dot(f.N, f.L);
-    glm::dvec3 c = d(m.rd) * positive(nDotL);
+    glm::dvec3 c = diffusePart(f, d(m.rd) * positive(nDotL));
     if (!(isLit(f) && isSeen(f))) {
         return c;
     }
@@ -150,7 +160,8 @@ glm::dvec3 reflectCookTorrance(const Material& m, const Frame& f) {
     const glm::dvec3 F = schlick(d(m.f0), vh);
     // pi F D G / (4 N.V) is written as N.L * pi F D G / (4 N.L N.V) with both cosines floored:
     // equal above the floor, finite below it, and c / (N.L) stays symmetric in L and V there too.
-    c += d(m.rs) * F * (kPi * D * G * nl / (4.0 * floorCosine(nl) * floorCosine(nv)));
+    c += specularPart(f,
+                      d(m.rs) * F * (kPi * D * G * nl / (4.0 * floorCosine(nl) * floorCosine(nv))));
     return c;
 }
 
@@ -167,7 +178,7 @@ glm::dvec3 reflectStrauss(const Material& m, const Frame& f) {
     const double hs = 3.0 / (1.0 - s);
     const double rn = (1.0 - t) - rdS;
     const glm::dvec3 color = d(m.rd);
-    glm::dvec3 c = color * (positive(nDotL) * diffuseScale * rdS);
+    glm::dvec3 c = diffusePart(f, color * (positive(nDotL) * diffuseScale * rdS));
     if (!isLit(f)) {
         return c;
     }
@@ -179,13 +190,13 @@ glm::dvec3 reflectStrauss(const Material& m, const Frame& f) {
     const double rj = std::min(1.0, rn + (rn + kStraussKj) * j);
     const glm::dvec3 specularColor = 1.0 + metal * (1.0 - fAlpha) * (color - 1.0);
     const glm::dvec3 r = 2.0 * nDotL * f.N - f.L;
-    c += specularColor * (guardedPow(clampCosine(glm::dot(r, f.V)), hs) * rj);
+    c += specularPart(f, specularColor * (guardedPow(clampCosine(glm::dot(r, f.V)), hs) * rj));
     return c;
 }
 
 glm::dvec3 reflectWard(const Material& m, const Frame& f) {
     const double nDotL = glm::dot(f.N, f.L);
-    glm::dvec3 c = d(m.rd) * positive(nDotL);
+    glm::dvec3 c = diffusePart(f, d(m.rd) * positive(nDotL));
     if (!(isLit(f) && isSeen(f))) {
         return c;
     }
@@ -202,7 +213,8 @@ glm::dvec3 reflectWard(const Material& m, const Frame& f) {
     const double hy = glm::dot(h, f.B) / ay;
     const double lobe = std::exp(-(hx * hx + hy * hy) / (nh * nh));
     // Floored cosines under the root: the product of two small float cosines would underflow.
-    c += d(m.rs) * (lobe * nl / (4.0 * ax * ay * std::sqrt(floorCosine(nl) * floorCosine(nv))));
+    c += specularPart(
+        f, d(m.rs) * (lobe * nl / (4.0 * ax * ay * std::sqrt(floorCosine(nl) * floorCosine(nv)))));
     return c;
 }
 
@@ -235,7 +247,7 @@ glm::dvec3 reflectAshikhminShirley(const Material& m, const Frame& f) {
         F * (norm * guardedPow(nh, exponent) / (vh * std::max(floorCosine(nl), floorCosine(nv))));
     const glm::dvec3 rhoD = (28.0 / (23.0 * kPi)) * d(m.rd) * (1.0 - rs) *
                             ((1.0 - pow5(1.0 - 0.5 * nl)) * (1.0 - pow5(1.0 - 0.5 * nv)));
-    return kPi * nl * (rhoD + rhoS);
+    return kPi * nl * (diffusePart(f, rhoD) + specularPart(f, rhoS));
 }
 
 glm::dvec3 ambientStandard(const Material& m, const glm::dvec3& ia) {

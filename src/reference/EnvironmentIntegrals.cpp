@@ -56,8 +56,16 @@ glm::dvec2 EnvironmentIntegrals::brdf(double nv, double roughness,
 dvec3 EnvironmentIntegrals::term(const lighting::Material& material,
                                  const lighting::SurfacePoint& point) const {
     const lighting::Frame frame{point.N, point.T, point.B, point.V, point.N};
-    const lighting::EnvironmentLobes lobes =
+    lighting::EnvironmentLobes lobes =
         lighting::environmentRule(material.model).lobes(material, frame);
+    // A term view draws the sky's diffuse lobe as diffuse light and its specular lobe as
+    // specular (docs/lighting.md, "Term views"); environment.glsl chooses the same.
+    if (!lighting::drawsTerm(point.term, lighting::Term::Diffuse)) {
+        lobes.diffuse = dvec3(0.0);
+    }
+    if (!lighting::drawsTerm(point.term, lighting::Term::Specular)) {
+        lobes.specular = dvec3(0.0);
+    }
     dvec3 color = lobes.diffuse * irradiance(point.N);
     if (lobes.specular != dvec3(0.0)) {
         const double nv = std::clamp(glm::dot(point.N, point.V), 0.0, 1.0);

@@ -90,7 +90,8 @@ ReferenceImage renderReference(const scene::Scene& scene, scene::ImageSize size,
                               dvec3(scene.lights.ambient()),
                               shadows ? &*shadows : nullptr,
                               environment ? &*environment : nullptr,
-                              mistake};
+                              mistake,
+                              scene.term};
     const bool srgb = scene.colorSpace == scene::ColorSpace::Srgb;
 
     // Rays through pixel centres; row 0 is the top of the image.

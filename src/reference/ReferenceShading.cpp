@@ -44,8 +44,9 @@ dvec3 shadeAt(const LightingContext& ctx, const lighting::Material& material, co
     if (selection.part > 0 && !lighting::model(material.model).usesLights) {
         return dvec3(0.0); // `constant` is all in part 0
     }
-    const lighting::SurfacePoint point =
+    lighting::SurfacePoint point =
         lighting::makeSurfacePoint(N, tangent, glm::normalize(ctx.eye - P));
+    point.term = ctx.term;
     std::vector<lighting::LightSample> samples;
     samples.reserve(ctx.lights.size());
     for (const PlacedLight& light : ctx.lights) {
@@ -196,7 +197,10 @@ ShadedPixel shadePixel(const LightingContext& ctx, const scene::SurfaceMaterial&
     }
     Selection lit{-1, out.blocked};
     const glm::dvec2 uv = b[0] * v[0]->uv + b[1] * v[1]->uv + b[2] * v[2]->uv;
-    out.emitted = emittedAt(surface, uv); // every mode: unlit, after the display transform
+    // Every mode: unlit, after the display transform; the emissive part of a term view.
+    if (lighting::drawsTerm(ctx.term, lighting::Term::Emissive)) {
+        out.emitted = emittedAt(surface, uv);
+    }
     // docs/lighting.md, "Back faces": where the interpolated normal points away from the eye's
     // side of the triangle's plane, the back is seen, and every normal used is flipped (the
     // fragment stage asks the same of the derivatives of P; flat.geom of the face, below).

@@ -45,6 +45,9 @@ struct LightingContext {
     // where the scene has none switched on.
     const EnvironmentIntegrals* environment = nullptr;
     ReferenceMistake mistake{}; // none but for `shadelab grade`'s catalogue
+    // The part of C drawn (lighting/Terms.h, docs/lighting.md "Term views"); emission is
+    // the emissive part, and the unlit `constant` model's colour too.
+    lighting::Term term = lighting::Term::All;
 };
 
 // The scene's lights with every flashlight placed at the camera: at the eye, pointing at the

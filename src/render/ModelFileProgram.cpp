@@ -64,8 +64,14 @@ std::string modelFileAdapterGlsl() {
            "// The texel of the fragment being shaded (shadeTextured), else 1.\n"
            "vec3 shadelabTexelNow = vec3(1.0);\n"
            "vec3 shadelabFileReflect(MaterialParams m, Frame f) {\n"
+           // A file's c(L) is not split into diffuse and specular: a term view other than
+           // `all` draws none of it (docs/model-files.md, "Term views").
+           "#if defined(TERM_VIEW)\n"
+           "    return vec3(0.0);\n"
+           "#else\n"
            "    return shadelabFileLighting(f.L, f.V, f.N, f.T, f.B, m.rd, m.ra, "
            "shadelabTexelNow);\n"
+           "#endif\n"
            "}\n";
 }
 

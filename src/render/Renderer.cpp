@@ -191,9 +191,10 @@ LightingProgram& Renderer::programFor(const scene::Object& object, bool instance
     ShaderVariant variant = instanced ? instancedVariant(textured) : f.rules.variant;
     variant.textured = textured;
     variant.shadows = f.shadowLayout;
-    variant.maps = mapBitsDrawn(surface, options_.surfaceMaps); // render/SurfaceMaps.h
-    variant.alpha = alphaVariantOf(surface.params);             // render/Transparency.h
+    variant.maps = mapBitsDrawn(surface, options_.surfaceMaps, f.scene.term); // SurfaceMaps.h
+    variant.alpha = alphaVariantOf(surface.params); // render/Transparency.h
     variant.environment = f.environment;
+    variant.term = f.scene.term; // docs/lighting.md, "Term views"
     return programs_.get(surface.params, variant);
 }
 
@@ -207,7 +208,8 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
     if (surface.texture) {
         program.setTexture(textures_.surface(surface.texture), surface.texture.uvScale);
     }
-    bindSurfaceMaps(program, textures_, surface, mapBitsDrawn(surface, options_.surfaceMaps));
+    bindSurfaceMaps(program, textures_, surface,
+                    mapBitsDrawn(surface, options_.surfaceMaps, f.scene.term));
     if (f.environment) {
         const std::optional<EnvironmentLobe> exact = exactLobeOf(surface);
         program.setEnvironment(f.environmentIntensity,

@@ -104,6 +104,7 @@ ComposedSource composeStage(const ShaderSources& sources, lighting::ModelId mode
     if (variant.textured) {
         out.text += "#define TEXTURED\n";
     }
+    out.text += lighting::termDefines(variant.term); // shaders/models.glsl; none for `all`
     // Maps and emission (render/SurfaceMaps.h); nothing at all for a material without them.
     out.text += mapDefines(variant.maps, model, shading, variant.textured);
     out.text += alphaDefines(variant.alpha, model); // render/Transparency.h; none when opaque

@@ -76,9 +76,13 @@ std::string mapDefines(std::uint8_t bits, lighting::ModelId model, lighting::Sha
     return out;
 }
 
-std::uint8_t mapBitsDrawn(const scene::SurfaceMaterial& surface, bool mapsOn) {
-    const std::uint8_t bits = mapBitsOf(surface);
-    return mapsOn ? bits : static_cast<std::uint8_t>(bits & mapBit::emission);
+std::uint8_t mapBitsDrawn(const scene::SurfaceMaterial& surface, bool mapsOn, lighting::Term term) {
+    std::uint8_t bits = mapBitsOf(surface);
+    bits = mapsOn ? bits : static_cast<std::uint8_t>(bits & mapBit::emission);
+    if (!lighting::drawsTerm(term, lighting::Term::Emissive)) {
+        bits &= static_cast<std::uint8_t>(~(mapBit::emission | mapBit::emissiveMap));
+    }
+    return bits;
 }
 
 void bindSurfaceMaps(LightingProgram& program, TextureCache& textures,

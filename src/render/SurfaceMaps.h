@@ -29,8 +29,10 @@ inline constexpr std::uint8_t emission = 32; // the EMISSIVE sum: a non-zero emi
 std::uint8_t mapBitsOf(const scene::SurfaceMaterial& surface);
 
 // mapBitsOf, or with `mapsOn` false (RendererOptions::surfaceMaps) only the emission bit: the
-// bits a frame actually draws with.
-std::uint8_t mapBitsDrawn(const scene::SurfaceMaterial& surface, bool mapsOn);
+// bits a frame actually draws with. A term view without the emissive part (lighting/Terms.h)
+// draws no emission, so its programs compile none.
+std::uint8_t mapBitsDrawn(const scene::SurfaceMaterial& surface, bool mapsOn,
+                          lighting::Term term = lighting::Term::All);
 
 // Whether the program of `bits` in `shading` reads uvs (SURFACE_UVS): for its texture or a map.
 bool needsSurfaceUvs(std::uint8_t bits, lighting::Shading shading, bool textured);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "lighting/Terms.h"
 #include "render/GpuMesh.h"
 #include "render/RendererOptions.h"
 #include "render/ShadowLayout.h"
@@ -61,6 +62,9 @@ struct ShaderVariant {
     // The sky lights the scene (shaders/environment.glsl, render/EnvironmentMaps.h); a scene
     // without an environment light never compiles it.
     bool environment = false;
+    // A term view (docs/lighting.md, "Term views"): which part of C the program draws. `all`
+    // compiles exactly what it did before term views existed.
+    lighting::Term term = lighting::Term::All;
     auto operator<=>(const ShaderVariant&) const = default;
 };
 

@@ -80,6 +80,8 @@ public:
     glm::vec3 background{0.0f};
     ColorSpace colorSpace = ColorSpace::Linear;
     lighting::DisplayTransform display; // --exposure, --tonemap; not in scene files (yet)
+    // --term: the part of C drawn (docs/lighting.md, "Term views"); not in scene files.
+    lighting::Term term = lighting::Term::All;
     Camera camera;
     LightSet lights;
     std::optional<Sky> sky; // drawn where no object is, instead of the background

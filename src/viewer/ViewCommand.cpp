@@ -25,7 +25,7 @@ namespace {
 const char* const viewHelp =
     "usage: shadelab view [SCENE] [--size WxH] [--model M] [--shading S] [--time T]\n"
     "                     [--preset] [--exposure EV] [--tonemap T] [--samples N] [--budget MS]\n"
-    "                     [--save F.json] [--save-scene S.json] [--file-lights]\n"
+    "                     [--save F.json] [--save-scene S.json] [--file-lights] [--term T]\n"
     "                     [--frame-log FILE]\n"
     "                     [--frames N --screenshot OUT.png] [--input FILE] [--shaders DIR] "
     "[--panel]\n"
@@ -41,6 +41,9 @@ const char* const viewHelp =
     "  --time T           scene time of the first frame, seconds (spin steps)\n"
     "  --preset           each material takes its model's preset (as keys 1-8 do)\n"
     "  --exposure EV      scale the lit colour by 2^EV; --tonemap none|reinhard|aces\n"
+    "  --term T           all (default), ambient, diffuse, specular or emissive: draw only that\n"
+    "                     part of the colour, before the clamp (docs/lighting.md, Term views)\n"
+    "                     (key U cycles it)\n"
     "  --frames N         draw N frames (fixed 1/60 s steps), then exit\n"
     "  --screenshot OUT   with --frames: save the last frame as a PNG; without: F12's file\n"
     "  --input FILE       replay timed key and mouse events, e.g. '12 key W down'\n"

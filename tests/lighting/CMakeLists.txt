@@ -10,7 +10,8 @@ add_executable(lighting_tests
     ToneMapTest.cpp
     LightFalloffTest.cpp
     EnvironmentTest.cpp
-    ModelFileTest.cpp)
+    ModelFileTest.cpp
+    TermsTest.cpp)
 target_link_libraries(lighting_tests PRIVATE shadelab_lighting GTest::gtest_main shadelab_warnings)
 # The shader source is read at run time from the source tree, not copied, so the test always sees
 # the file that the composer includes.
