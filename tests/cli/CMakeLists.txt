@@ -2,7 +2,8 @@
 # The command line as a user meets it: the built binary run as a subprocess.
 add_executable(cli_tests RunShadelab.cpp RenderErrorsTest.cpp RenderCliTest.cpp PickCliTest.cpp
     MessageRulesCliTest.cpp AnimateCliTest.cpp AnimateErrorsTest.cpp GifFrames.cpp
-    GradeCliTest.cpp ModelFileWarningCliTest.cpp ModelAloneCliTest.cpp DocsMatchCliTest.cpp)
+    GradeCliTest.cpp ModelFileWarningCliTest.cpp ModelAloneCliTest.cpp DocsMatchCliTest.cpp
+    TermCliTest.cpp)
 # giflib's decoder reads animate's GIFs back, as a viewer would.
 target_link_libraries(cli_tests PRIVATE shadelab_io GTest::gtest_main shadelab_warnings
     PkgConfig::GIF)

@@ -10,7 +10,8 @@ add_executable(render_gl_tests
     ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
     TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp
     ModelFileMatchTest.cpp ModelFileErrorsTest.cpp ModelFileInlineTest.cpp
-    PassIsolationTest.cpp ForestWorkTest.cpp DrawOrderTest.cpp MaterialBuffersTest.cpp)
+    PassIsolationTest.cpp ForestWorkTest.cpp DrawOrderTest.cpp MaterialBuffersTest.cpp
+    TermViewMatchTest.cpp)
 target_link_libraries(render_gl_tests PRIVATE
     shadelab_render shadelab_platform shadelab_reference shadelab_scene shadelab_io
     GTest::gtest GTest::gtest_main shadelab_warnings)
@@ -36,7 +37,8 @@ if(NOT SHADELAB_SANITIZE)
 endif()
 
 # The reference's exact shadow rays, without GL.
-add_executable(reference_tests ShadowReferenceTest.cpp ShadowScenes.cpp SplitSumErrorTest.cpp)
+add_executable(reference_tests ShadowReferenceTest.cpp ShadowScenes.cpp SplitSumErrorTest.cpp
+    TermSumReferenceTest.cpp)
 target_link_libraries(reference_tests PRIVATE shadelab_reference shadelab_scene
     GTest::gtest_main shadelab_warnings)
 gtest_discover_tests(reference_tests)
