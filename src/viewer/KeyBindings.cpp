@@ -90,6 +90,10 @@ std::vector<Binding> makeBindings() {
          "materials' normal, specular, roughness, occlusion and emissive maps off and on, to see "
          "what they add (see [Maps](lighting.md#maps))",
          Chords{{GLFW_KEY_N}}, Commands{ToggleSurfaceMaps{}}},
+        {"U", "U term",
+         "the term view: all, ambient, diffuse, specular and emissive in turn, each part of the "
+         "colour alone (see [Term views](lighting.md#term-views))",
+         Chords{{GLFW_KEY_U}}, Commands{CycleTerm{}}},
         {"left click",
          "click selects",
          "select the object under the cursor (see [Mouse](#mouse)); on the background, select "

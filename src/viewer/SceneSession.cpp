@@ -29,6 +29,7 @@ void SceneOverrides::applyTo(scene::Scene& scene) const {
     if (preset) {
         scene.applyPresets(scene.lights.ambient());
     }
+    scene.term = term;
 }
 
 SceneSession::SceneSession(scene::Scene initial, SceneOverrides overrides,
@@ -141,6 +142,11 @@ void SceneSession::settleAmbient() {
 
 Failure SceneSession::setShadingEverywhere(lighting::Shading shading) {
     return changeEverywhere([shading](lighting::Material& m) { m.shading = shading; });
+}
+
+void SceneSession::setTerm(lighting::Term term) {
+    overrides_.term = term;
+    scene_->term = term;
 }
 
 Failure SceneSession::setMaterial(std::size_t objectIndex, const lighting::Material& material) {

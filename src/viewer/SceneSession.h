@@ -28,6 +28,7 @@ struct SceneOverrides {
     std::shared_ptr<const lighting::ModelFile> modelFile; // --model PATH.brdf, over `model`
     std::optional<lighting::Shading> shading;
     bool preset = false;
+    lighting::Term term = lighting::Term::All; // --term and key U: kept for scenes loaded later
     void applyTo(scene::Scene& scene) const;
 };
 
@@ -67,6 +68,9 @@ public:
     // preset's once every object's model agrees on one, the file's back when they no longer do.
     [[nodiscard]] Failure setModel(std::size_t objectIndex, lighting::ModelId model);
     [[nodiscard]] Failure setShadingEverywhere(lighting::Shading shading);
+    // The term view (docs/lighting.md, "Term views"), for this scene and those loaded later.
+    void setTerm(lighting::Term term);
+    lighting::Term term() const { return overrides_.term; }
     // One object's material: made its own first (copy on write, scene/SceneEdits.h), so the
     // objects that shared it keep theirs.
     [[nodiscard]] Failure setMaterial(std::size_t objectIndex, const lighting::Material& material);

@@ -135,6 +135,7 @@ int viewCommand(const std::vector<std::string>& args) {
     }
     options.panel = parsed.has("--panel");
     options.overrides.preset = parsed.has("--preset");
+    options.overrides.term = cli::parseTerm(parsed); // parseSceneRequest checks a model file
     options.samples = cli::parseSamples(parsed.value("--samples"), 4);
     if (const auto text = parsed.value("--budget")) {
         const double budget = cli::parseNumber(*text, "--budget");

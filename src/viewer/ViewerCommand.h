@@ -134,8 +134,12 @@ struct ToggleFlashlight {};  // L: the camera's flashlight on and off (F is flat
 struct ToggleSkyAnchor {};   // K: the sky stops following the camera and shows as a cube
 struct ToggleShadows {};     // X: shadow maps off and on (render::RendererOptions::shadows)
 struct ToggleSurfaceMaps {}; // N: materials' maps off and on (RendererOptions::surfaceMaps)
-struct TogglePanel {};       // H
-struct DismissError {};      // the panel's "dismiss"
+struct CycleTerm {};         // U: the next term view (docs/lighting.md, "Term views")
+struct ChooseTerm {          // the panel's term menu
+    lighting::Term term = lighting::Term::All;
+};
+struct TogglePanel {};  // H
+struct DismissError {}; // the panel's "dismiss"
 struct ResizeWindow {
     int width = 0, height = 0; // screen coordinates, from a replay
 };
@@ -146,9 +150,9 @@ using ViewerCommand =
                  ChooseShading, SetMaterial, SetSharedMaterial, SetObjectModel, NextScene,
                  LoadScene, Reload, SaveScene, Screenshot, Click, GrabLight, DragLight,
                  ReleaseLight, DeleteSelected, ToggleCurves, ToggleLightMarkers, ToggleFlashlight,
-                 ToggleSkyAnchor, ToggleShadows, ToggleSurfaceMaps, TogglePanel, DismissError,
-                 ResizeWindow, Quit, SetLight, MoveLight, TurnLight, SetAmbient, SetShadowMaps,
-                 SetEnvironmentLight, ToggleEnvironmentLight, Undo, Redo, ChooseGizmo, GrabGizmo,
-                 DragGizmo, ReleaseGizmo>;
+                 ToggleSkyAnchor, ToggleShadows, ToggleSurfaceMaps, CycleTerm, ChooseTerm,
+                 TogglePanel, DismissError, ResizeWindow, Quit, SetLight, MoveLight, TurnLight,
+                 SetAmbient, SetShadowMaps, SetEnvironmentLight, ToggleEnvironmentLight, Undo, Redo,
+                 ChooseGizmo, GrabGizmo, DragGizmo, ReleaseGizmo>;
 
 } // namespace shadelab::viewer

@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include "io/PngFile.h"
+#include "lighting/Terms.h"
 #include "scene/SceneWriter.h"
 #include "viewer/Overloaded.h"
 #include "viewer/ShadowPanel.h"
@@ -39,6 +40,16 @@ bool Viewer::applyToScene(const ViewerCommand& command) {
                 return done(session_->setSharedMaterial(c.material, c.value));
             },
             [&](const SetObjectModel& c) { return done(session_->setModel(c.object, c.model)); },
+            [&](const CycleTerm&) {
+                const auto next = (static_cast<std::size_t>(session_->term()) + 1) %
+                                  std::size(lighting::allTerms);
+                session_->setTerm(lighting::allTerms[next]);
+                return print("term view: " + std::string(lighting::termName(session_->term())));
+            },
+            [&](const ChooseTerm& c) {
+                session_->setTerm(c.term);
+                return true;
+            },
             [&](const NextScene&) {
                 const int before = session_->sceneGeneration();
                 report(session_->loadNextBuiltin());

@@ -107,6 +107,15 @@ void displaySection(const PanelView& view, PanelRequests& requests) {
     if (ImGui::Combo("tone map", &toneMap, items.c_str())) {
         display.toneMap = lighting::allToneMaps[toneMap];
     }
+    // docs/lighting.md, "Term views": a command, so the session keeps it for later scenes.
+    int term = static_cast<int>(view.scene.term);
+    std::string terms;
+    for (const std::string& name : lighting::termNames()) {
+        terms += name + '\0';
+    }
+    if (ImGui::Combo("term (U)", &term, terms.c_str())) {
+        requests.push_back(ChooseTerm{lighting::allTerms[term]});
+    }
     // The panel's own text: larger on a large or HiDPI window (it starts at the screen's
     // content scale), smaller to see more of the scene.
     ImGui::SliderFloat("text size", &ImGui::GetIO().FontGlobalScale, 0.75f, 2.5f, "%.2f x");
