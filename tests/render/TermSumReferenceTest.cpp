@@ -26,7 +26,7 @@ constexpr scene::ImageSize sumTestSize{96, 72};
 constexpr int maxQuantisationError = 2;
 constexpr Term parts[] = {Term::Ambient, Term::Diffuse, Term::Specular, Term::Emissive};
 
-void expectPartsSumToAll(scene::Scene scene, const std::string& label) {
+void expectPartsSumToAll(scene::Scene& scene, const std::string& label) {
     scene.term = Term::All;
     const reference::ReferenceImage all = reference::renderReference(scene, sumTestSize);
     std::vector<io::Image> views;
@@ -66,11 +66,12 @@ const char* dimFourSpheres = R"({
   "background": [0, 0, 0], "colorSpace": "linear", "ambient": 1,
   "camera": {"eye": [0, 8, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fovY": 60},
   "lights": [{"type": "point", "position": [0, 0, 0], "color": 0.3}],
+  "materials": {"dim": {"model": "phong"}},
   "objects": [
-    {"mesh": "sphere", "transform": [{"translate": [2, 0, 0]}]},
-    {"mesh": "sphere", "transform": [{"translate": [-2, 0, 0]}]},
-    {"mesh": "sphere", "transform": [{"translate": [0, 0, 2]}]},
-    {"mesh": "sphere", "transform": [{"translate": [0, 0, -2]}]}
+    {"mesh": "sphere", "material": "dim", "transform": [{"translate": [2, 0, 0]}]},
+    {"mesh": "sphere", "material": "dim", "transform": [{"translate": [-2, 0, 0]}]},
+    {"mesh": "sphere", "material": "dim", "transform": [{"translate": [0, 0, 2]}]},
+    {"mesh": "sphere", "material": "dim", "transform": [{"translate": [0, 0, -2]}]}
   ]
 })";
 // Four spheres with the lecture's light, dimmed so that no model's highlight clips.
@@ -97,8 +98,8 @@ TEST(TermSum, ShadowsEveryMode) {
     for (const char* shading : {"phong", "gouraud", "flat"}) {
         const std::string material = R"({"model": "blinn", "shading": ")" + std::string(shading) +
                                      R"(", "rd": 0.35, "rs": 0.25, "ra": 0.5})";
-        expectPartsSumToAll(scene::parseScene(pointAmongFourSpheres(material), "terms.json", "."),
-                            std::string("shadowed ") + shading);
+        scene::Scene scene = scene::parseScene(pointAmongFourSpheres(material), "terms.json", ".");
+        expectPartsSumToAll(scene, std::string("shadowed ") + shading);
     }
 }
 

@@ -42,7 +42,7 @@ int brightestOnObjects(const io::Image& image, const reference::ReferenceImage& 
 }
 
 // The view matches the reference's same view, and shows at least `atLeast` somewhere.
-void expectTermMatches(scene::Scene scene, Term term, const std::string& label, int atLeast) {
+void expectTermMatches(scene::Scene& scene, Term term, const std::string& label, int atLeast) {
     scene.term = term;
     const std::string name = label + " " + std::string(lighting::termName(term));
     expectMatchesReference(scene, termTestSize, name);
@@ -66,7 +66,8 @@ TEST_P(TermViewsEveryShading, FourSpheresEveryLitModel) {
         const std::string label = "terms " + std::string(model.name) + "/" + GetParam();
         expectTermMatches(scene, Term::Ambient, label, 5);
         expectTermMatches(scene, Term::Diffuse, label, 40);
-        expectTermMatches(scene, Term::Specular, label, 20);
+        // Lambert has no specular part: its view is black, as the reference's.
+        expectTermMatches(scene, Term::Specular, label, model.name == "lambert" ? 0 : 20);
         // No emission in four-spheres: the emissive view is black, as the reference's.
         expectTermMatches(scene, Term::Emissive, label, 0);
     }
