@@ -188,6 +188,7 @@ const page = (() => {
     $('environment').checked = state.environmentLight === true;
     $('environment').disabled = state.environmentLight === null; // no sky to light with
     $('tonemap').value = state.tonemap;
+    $('term').value = state.term;
     $('exposure').value = state.exposure;
     $('exposure-value').textContent = Number(state.exposure).toFixed(2) + ' EV';
     buildParameters(state);
@@ -314,6 +315,7 @@ const page = (() => {
     fillSelect($('model'), first.models.map((m) => m.name), '(the scene’s own)');
     fillSelect($('shading'), first.shadings, '(the scene’s own)');
     fillSelect($('tonemap'), first.tonemaps);
+    fillSelect($('term'), first.terms);
     $('scene').addEventListener('change', () => attempt({scene: $('scene').value}));
     // A model chosen from the menu starts from its preset, as the viewer's keys 1-8 and
     // `shadelab compare` do (the raw defaults hide Cook-Torrance's highlight, wash Strauss
@@ -329,6 +331,7 @@ const page = (() => {
     $('environment').addEventListener('change',
                                       () => attempt({environmentLight: $('environment').checked}));
     $('tonemap').addEventListener('change', () => attempt({tonemap: $('tonemap').value}));
+    $('term').addEventListener('change', () => attempt({term: $('term').value}));
     $('exposure').addEventListener('input', () => attempt({exposure: Number($('exposure').value)}));
     $('save-png').addEventListener('click', () => {
       ctx.api.frame(0); // drawn in this task, so the canvas still holds it for toBlob

@@ -7,6 +7,7 @@
 
 #include "lighting/Evaluate.h"
 #include "lighting/Registry.h"
+#include "lighting/Terms.h"
 #include "scene/SceneLoader.h"
 #include "scene/loader/AssetReader.h"
 #include "web/EditJson.h"
@@ -172,6 +173,7 @@ json describe(WebSession& session) {
                                      : "position"},
         {"exposure", c.display.exposureEv},
         {"tonemap", lighting::toneMapName(c.display.toneMap)},
+        {"term", lighting::termName(c.term)},
         {"lod", session.levelOfDetail()},
         {"maps", session.surfaceMaps()},
         // The sky's light: null where the scene has no sky to light with.
@@ -190,6 +192,7 @@ json describe(WebSession& session) {
             {"models", models},
             {"shadings", lighting::shadingNames()},
             {"tonemaps", lighting::toneMapNames()},
+            {"terms", lighting::termNames()},
             {"state", state}};
 }
 
@@ -244,6 +247,11 @@ void apply(WebSession& session, const json& asked) {
         next.display.toneMap = byName(
             changes["tonemap"], "tonemap",
             [](const std::string& n) { return lighting::findToneMap(n); }, "none, reinhard, aces");
+    }
+    if (changes.contains("term")) {
+        next.term = byName(
+            changes["term"], "term", [](const std::string& n) { return lighting::findTerm(n); },
+            "all, ambient, diffuse, specular, emissive");
     }
     if (loads) {
         session.choose(next); // a new scene starts its history here

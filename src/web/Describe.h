@@ -6,7 +6,8 @@
 //
 // apply() keys, each optional: "scene" (a built-in's name), "model" and "shading" (a name, or
 // null for the scene's own), "preset" (bool), "values" ({key: [numbers]}, merged; a new model
-// clears them), "light" ([x, y, z]), "exposure" (EV), "tonemap" (a name), "flashlight" and
+// clears them), "light" ([x, y, z]), "exposure" (EV), "tonemap" (a name), "term" (a name,
+// docs/lighting.md "Term views"), "flashlight" and
 // "skyAnchor" (true toggles), "lod" (bool: coarser meshes far away), "time" (seconds), "playing"
 // (bool), "speed" (times real time). An unknown name throws, naming the key and what it accepts.
 

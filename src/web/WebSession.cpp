@@ -169,6 +169,7 @@ void WebSession::rebuildMaterials() {
         scene::setObjectMaterial(*scene_, index, material);
     }
     scene_->display = choices_.display;
+    scene_->term = choices_.term;
 }
 
 void WebSession::applyFileValues() {

@@ -45,6 +45,7 @@ struct Choices {
     std::shared_ptr<const lighting::ModelFile> modelFile;
     std::map<std::string, glm::vec3> fileValues;
     lighting::DisplayTransform display;
+    lighting::Term term = lighting::Term::All; // docs/lighting.md, "Term views"
 };
 
 class WebSession {

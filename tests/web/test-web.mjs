@@ -3,7 +3,8 @@
 // system browser), against native renders that scripts/test-web.sh made with build/shadelab.
 //   node tests/web/test-web.mjs WEB_DIR NATIVE_DIR [SCREENSHOT_DIR]
 // NATIVE_DIR holds MODEL-SHADING.png (four-spheres, 320x240), forest-flat.png, forest-phong.png,
-// lights-flat.png and lights-phong.png (320x240) and pick.jsonl.
+// lights-flat.png and lights-phong.png (320x240), term-ambient.png, term-diffuse.png and
+// term-specular.png (four-spheres --term, 320x240) and pick.jsonl.
 import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {resolve, join} from 'node:path';
 import puppeteer from 'puppeteer-core';
@@ -80,6 +81,23 @@ async function flatScenesAgainstNative() {
           `${scene}/flat against the native render: ${(100 * flat.fraction).toFixed(2)} % of ${flat.interior} interior pixels within 2/255, max ${flat.max}` +
           ` (${scene}/phong on the page: ${(100 * phong.fraction).toFixed(2)} %, max ${phong.max})`);
   }
+}
+
+// The term menu (docs/lighting.md, "Term views") against `shadelab render --term` (scripts/
+// test-web.sh): each part alone, with the usual bounds; the specular view has few interior
+// pixels (its highlights), the others thousands.
+async function termViewsAgainstNative() {
+  const {page} = await open(`?scene=four-spheres&size=${W}x${H}`);
+  const offered = await page.$$eval('#term option', (o) => o.map((e) => e.value));
+  check(offered.join() === 'all,ambient,diffuse,specular,emissive', `the term menu offers ${offered.join(', ')}`);
+  for (const [term, least] of [['ambient', 2000], ['diffuse', 500], ['specular', 10]]) {
+    await apply(page, {term});
+    const c = compareInterior(readPng(join(nativeDir, `term-${term}.png`)).rgba, await pixels(page), W, H);
+    check(c.interior > least && c.fraction >= 0.995 && c.max <= 8,
+          `term ${term} against shadelab render --term: ${(100 * c.fraction).toFixed(2)} % of ${c.interior} interior pixels within 2/255, max ${c.max}`);
+    await shot(page, `term-${term}`);
+  }
+  await page.close();
 }
 
 try {
@@ -216,6 +234,7 @@ try {
   await page.close();
 
   await flatScenesAgainstNative();
+  await termViewsAgainstNative();
 
   // The URL restores the state, and follows it.
   const query = `?scene=forest&model=cook-torrance&shading=gouraud&preset=1&size=${W}x${H}`;
