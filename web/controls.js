@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The desktop viewer's controls on the page (docs/web.md, "The viewer's controls"): which
-// object a click selected and whose material the panel edits, every light, the ambient light,
+// object a click selected and whose material the panel edits (it alone, or the named material
+// it wears for every object that wears it), every light, the ambient light,
 // the sky's light and its intensity, the shadow maps, and undo and redo. Each asks the engine
 // through app.js's apply() for the edit the viewer makes (src/web/EditJson.cpp).
 'use strict';
@@ -45,16 +46,26 @@ const controls = (() => {
     return s;
   }
 
-  // The material fieldset's legend says what the rows edit: every object, or one object and
-  // the material it wears.
+  // The material fieldset's legend says what the rows edit: every object, one object and the
+  // material it wears, or that named material for every object that wears it (the scope
+  // chooser, shown where the object wears a named material).
   function showSelection(edit) {
     const s = edit.selected;
     const legend = $('material-legend');
+    const named = s && s.users > 0;
     legend.textContent = !s ? 'material: every object'
       : `material of ${s.name || '(unnamed)'} #${s.index}: ` + (s.own || !s.material ? 'its own' : `"${s.material}"`);
     legend.title = !s ? 'the rows edit every object (click an object to edit it alone)'
-      : 'the rows edit this object alone: an edit makes the material its own';
+      : named && s.scope === 'material' ? `the rows edit "${s.material}" for the ${s.users} objects that wear it`
+        : 'the rows edit this object alone: an edit makes the material its own';
     $('deselect').hidden = !s;
+    $('edit-scope-row').hidden = !named;
+    if (named) {
+      const scope = $('edit-scope');
+      scope.replaceChildren(new Option('this object alone', 'object'),
+                            new Option(`"${s.material}" (${s.users} objects)`, 'material'));
+      scope.value = s.scope;
+    }
   }
 
   function buildLights(state) {
@@ -139,6 +150,7 @@ const controls = (() => {
     $('undo').addEventListener('click', () => page.attempt({undo: true}));
     $('redo').addEventListener('click', () => page.attempt({redo: true}));
     $('deselect').addEventListener('click', () => page.attempt({select: null}));
+    $('edit-scope').addEventListener('change', () => page.attempt({scope: $('edit-scope').value}));
     window.addEventListener('keydown', key);
   }
 

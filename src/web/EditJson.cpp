@@ -6,6 +6,8 @@
 #include "web/EditJson.h"
 
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -137,16 +139,32 @@ json applyEdits(WebSession& session, json changes) {
         session.select(changes["select"].is_null() ? -1 : changes["select"].get<int>());
         changes.erase("select");
     }
+    if (changes.contains("scope")) {
+        const std::string scope = changes["scope"].get<std::string>();
+        if (scope != "object" && scope != "material") {
+            throw std::invalid_argument("scope: \"" + scope +
+                                        "\" is not \"object\" or \"material\"");
+        }
+        session.setNamedScope(scope == "material");
+        session.closeEdit(); // the other scope's edits are other entries
+        changes.erase("scope");
+    }
     if (session.selected() >= 0) {
-        // The material rows edit the selected object alone, as the viewer's panel does.
+        // The material rows edit the selected object alone, as the viewer's "Selected" section
+        // does, or the named material it wears for every object that wears it, as the viewer's
+        // "Materials" section does (docs/web.md, "The viewer's controls").
+        const bool named = session.namedScope() && session.selectedNamedMaterial();
+        const auto edit = [&](const std::function<void(lighting::Material&)>& change,
+                              const std::string& group) {
+            named ? session.editNamed(change, group) : session.editSelected(change, group);
+        };
         if (changes.contains("model") && !changes["model"].is_null()) {
             const auto model = lighting::findModel(changes["model"].get<std::string>());
             if (!model) {
                 throw std::invalid_argument("model: unknown \"" +
                                             changes["model"].get<std::string>() + "\"");
             }
-            session.editSelected([&](lighting::Material& m) { m = scene::withModel(m, *model); },
-                                 "");
+            edit([&](lighting::Material& m) { m = scene::withModel(m, *model); }, "");
             changes.erase("model");
             changes.erase("preset");
         }
@@ -155,14 +173,14 @@ json applyEdits(WebSession& session, json changes) {
             if (!shading) {
                 throw std::invalid_argument("shading: one of flat, gouraud, phong");
             }
-            session.editSelected([&](lighting::Material& m) { m.shading = *shading; }, "");
+            edit([&](lighting::Material& m) { m.shading = *shading; }, "");
             changes.erase("shading");
         }
         if (changes.contains("values")) {
             for (const auto& [key, value] : changes["values"].items()) {
                 const std::vector<float> v = checkedValue(key, value.get<std::vector<float>>());
                 const lighting::Parameter* p = lighting::findParameter(key);
-                session.editSelected(
+                edit(
                     [&](lighting::Material& m) {
                         lighting::setValue(
                             *p, m, v.size() >= 3 ? glm::vec3(v[0], v[1], v[2]) : glm::vec3(v[0]));
@@ -224,12 +242,16 @@ json editState(const WebSession& session) {
     if (session.selected() >= 0) {
         const auto i = static_cast<std::size_t>(session.selected());
         const std::string named = session.loadedMaterialName(i);
+        const std::optional<scene::MaterialId> shared = session.selectedNamedMaterial();
         selected = {
             {"index", i},
             {"name", scene.objects[i].name},
             {"model", lighting::model(scene.materialOf(i).model).name},
             {"material", session.ownMaterial(i) || named.empty() ? json(nullptr) : json(named)},
-            {"own", session.ownMaterial(i)}};
+            {"own", session.ownMaterial(i)},
+            // How many objects an edit of the named material reaches; 0: it wears none.
+            {"users", shared ? scene::usersOf(scene, *shared) : 0},
+            {"scope", shared && session.namedScope() ? "material" : "object"}};
     }
     const glm::vec3 ambient = session.ambient();
     return {{"selected", selected},

@@ -97,6 +97,7 @@ void WebSession::adopt(std::unique_ptr<scene::Scene> next, const std::string& na
     // Another scene's objects: nothing selected, nothing of its own, nothing to undo.
     selected_ = -1;
     own_.clear();
+    named_.clear();
     history_.clear();
     rebuildMaterials();
 }
@@ -164,7 +165,12 @@ void WebSession::rebuildMaterials() {
                                v.size() >= 3 ? glm::vec3(v[0], v[1], v[2]) : glm::vec3(v[0]));
         }
     });
-    // An object edited alone keeps its own material through every choice above.
+    // A named material edited for all who wear it keeps its values through the choices above
+    // (its id is the loaded table's, so it names the same entry), and an object edited alone
+    // keeps its own material through all of them.
+    for (const auto& [id, material] : named_) {
+        scene::setSharedMaterial(*scene_, id, material);
+    }
     for (const auto& [index, material] : own_) {
         scene::setObjectMaterial(*scene_, index, material);
     }

@@ -114,6 +114,17 @@ public:
     bool editSelected(const std::function<void(lighting::Material&)>& change,
                       const std::string& group);
     bool ownMaterial(std::size_t object) const { return own_.count(object) != 0; }
+    // The named material the selected object wears, changed by `change`: every object that
+    // names it changes, as the viewer's "Materials" section edits it; an object edited alone
+    // keeps its own. False: none selected, or it wears no named material (or one of its own).
+    bool editNamed(const std::function<void(lighting::Material&)>& change,
+                   const std::string& group);
+    // Whether the material rows edit the selected object's named material for every object
+    // that wears it (true) or the selected object alone (false, the default).
+    void setNamedScope(bool named) { namedScope_ = named; }
+    bool namedScope() const { return namedScope_; }
+    // The named material the selected object wears and that editNamed would change.
+    std::optional<scene::MaterialId> selectedNamedMaterial() const;
     // The named material object `object` wore as loaded, "" for none.
     std::string loadedMaterialName(std::size_t object) const;
     void setLight(std::size_t index, const scene::Light& light, const std::string& group);
@@ -167,7 +178,9 @@ private:
     int drawnWidth_ = 0, drawnHeight_ = 0;
     std::vector<std::string> needed_;
     int selected_ = -1;
-    std::map<std::size_t, lighting::Material> own_; // objects edited alone, by index
+    std::map<std::size_t, lighting::Material> own_;         // objects edited alone, by index
+    std::map<scene::MaterialId, lighting::Material> named_; // named materials edited, by id
+    bool namedScope_ = false;
     viewer::EditHistory history_;
 };
 
@@ -175,6 +188,7 @@ private:
 struct PageState {
     Choices choices;
     std::map<std::size_t, lighting::Material> own;
+    std::map<scene::MaterialId, lighting::Material> named;
     glm::vec3 ambient{1.0f};
 };
 

@@ -15,7 +15,7 @@ namespace shadelab::web {
 
 viewer::SceneSnapshot WebSession::snapshot() const {
     viewer::SceneSnapshot shot = viewer::snapshotOf(*scene_, selected_, -1);
-    shot.beside = PageState{choices_, own_, loadedAmbient_};
+    shot.beside = PageState{choices_, own_, named_, loadedAmbient_};
     return shot;
 }
 
@@ -57,6 +57,29 @@ bool WebSession::editSelected(const std::function<void(lighting::Material&)>& ch
         change(material);
         scene::setObjectMaterial(*scene_, index, material);
         own_[index] = material;
+    });
+    return true;
+}
+
+std::optional<scene::MaterialId> WebSession::selectedNamedMaterial() const {
+    if (selected_ < 0 || ownMaterial(static_cast<std::size_t>(selected_))) {
+        return std::nullopt;
+    }
+    const scene::MaterialId id = scene_->objects[static_cast<std::size_t>(selected_)].material;
+    return scene_->materials.isNamed(id) ? std::optional(id) : std::nullopt;
+}
+
+bool WebSession::editNamed(const std::function<void(lighting::Material&)>& change,
+                           const std::string& group) {
+    const std::optional<scene::MaterialId> id = selectedNamedMaterial();
+    if (!id) {
+        return false;
+    }
+    recorded(group, [&] {
+        lighting::Material material = scene_->materials[*id].params;
+        change(material);
+        scene::setSharedMaterial(*scene_, *id, material);
+        named_[*id] = material;
     });
     return true;
 }
@@ -109,6 +132,7 @@ bool WebSession::step(bool back) {
         choices.fileValues = choices_.fileValues;
         choices_ = std::move(choices);
         own_ = page->own;
+        named_ = page->named;
         loadedAmbient_ = page->ambient;
         rebuildMaterials();
     }

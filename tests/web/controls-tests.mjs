@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // make test-web, the viewer's controls on the page (docs/web.md, "The viewer's controls"): a
 // click selects an object and the panel names it and its material; an edit then changes that
-// object alone; a light edit, the shadow maps, the sky's intensity; undo and redo by keys and
-// buttons give back the pictures before and after, pixel for pixel. Called by test-web.mjs.
+// object alone, or the named material it wears for every object that wears it; a light edit,
+// the shadow maps, the sky's intensity; undo and redo by keys and buttons give back the
+// pictures before and after, pixel for pixel. Called by test-web.mjs.
 import {join} from 'node:path';
 import {brightness} from './support.mjs';
 
@@ -113,6 +114,7 @@ export async function controlsTests({browser, server, shotDir, check, messages})
   await apply(page, {closeEdit: true});
   check((await state(page)).edit.undo === undos + 1, 'a slider held (three ambient moves) is one undo entry');
   await page.close();
+  await namedMaterialTests();
 
   // The forest: one tree's material edited alone; the shadow maps' filter; every change named.
   const forest = await open(`?scene=forest&size=${W}x${H}`);
@@ -169,4 +171,71 @@ export async function controlsTests({browser, server, shotDir, check, messages})
         `sky intensity 4: brighter (${brightness(once, W, H).mean.toFixed(1)} -> ${brightness(bright, W, H).mean.toFixed(1)})`);
   await shot(sky, 'controls-lights-panel');
   await sky.close();
+
+  // A named material edited for every object that wears it: four-spheres' four spheres all
+  // wear "lecture-blue". The scope chooser sends the rows to it; an object edited alone first
+  // keeps its own material through a later edit of the named one; undo gives the picture back.
+  async function namedMaterialTests() {
+    const spheres = await open(`?scene=four-spheres&size=${W}x${H}`);
+    // The objects a spread of (at most 80) changed pixels show, as a sorted list of indices.
+    const shownBy = async (changed) => {
+      const step = Math.max(1, Math.floor(changed.length / 80));
+      const seen = new Set();
+      await spheres.evaluate(() => window.shadelab.pick(0, 0));
+      for (let k = 0; k < changed.length; k += step) {
+        seen.add((await spheres.evaluate((p) => window.shadelab.pick(p[0], p[1]), changed[k])).index);
+      }
+      return [...seen].sort();
+    };
+    const plain = await pixels(spheres);
+    await clickAt(spheres, 100, 120); // west #1
+    const scopeShown = !(await spheres.$eval('#edit-scope-row', (e) => e.hidden));
+    await spheres.select('#edit-scope', 'material');
+    await spheres.evaluate(() => window.shadelab.drawn());
+    const scoped = (await state(spheres)).edit.selected;
+    const legendTitle = await spheres.$eval('#material-legend', (e) => e.title);
+    check(scopeShown && scoped.scope === 'material' && scoped.users === 4 && scoped.material === 'lecture-blue' &&
+          /lecture-blue.*4 objects/.test(legendTitle),
+          `the scope chooser offers "lecture-blue" on its 4 wearers: scope ${scoped.scope}, users ${scoped.users}, "${legendTitle}"`);
+    await apply(spheres, {values: {rd: [0.9, 0.1, 0.05]}});
+    const red = await pixels(spheres);
+    const redChanged = changedPixels(plain, red);
+    const redOn = await shownBy(redChanged);
+    const after = (await state(spheres)).edit.selected;
+    check(redChanged.length > 4 * 300 && redOn.length === 4 && !redOn.includes(null) && !after.own &&
+          after.material === 'lecture-blue',
+          `"lecture-blue" edited: ${redChanged.length} pixels change, on objects ${redOn.join(', ')} (the four spheres); ` +
+          `west still wears it (own ${after.own})`);
+    await shot(spheres, 'controls-named-material');
+    // Another sphere edited alone, then the named material again: that sphere keeps its own.
+    const other = redOn.find((i) => i !== 1);
+    const [ox, oy] = await spheres.evaluate((i) => {
+      for (let y = 4; y < 240; y += 8) for (let x = 4; x < 320; x += 8) if (window.shadelab.pick(x, y).index === i) return [x, y];
+      return [0, 0];
+    }, other);
+    await clickAt(spheres, ox, oy);
+    await apply(spheres, {scope: 'object', values: {rd: [0.1, 0.8, 0.1]}});
+    const green = await pixels(spheres);
+    const greenOn = await shownBy(changedPixels(red, green));
+    await clickAt(spheres, 100, 120);
+    await apply(spheres, {scope: 'material', values: {rd: [0.1, 0.1, 0.9]}});
+    const blue = await pixels(spheres);
+    const blueOn = await shownBy(changedPixels(green, blue));
+    check(greenOn.length === 1 && greenOn[0] === other && blueOn.length === 3 && !blueOn.includes(other),
+          `#${other} edited alone changes only ${greenOn.join(', ')}; "lecture-blue" again changes ${blueOn.join(', ')}, not #${other}`);
+    await apply(spheres, {undo: true});
+    const undone = await pixels(spheres);
+    await apply(spheres, {undo: true});
+    await apply(spheres, {undo: true});
+    const first = await pixels(spheres);
+    check(undone.equals(green) && first.equals(plain), 'undo gives back each picture before the named and the own edits, exactly');
+    let refused = '';
+    try {
+      await apply(spheres, {scope: 'everything'});
+    } catch (e) {
+      refused = String(e.message || e);
+    }
+    check(/scope: "everything" is not "object" or "material"/.test(refused), `a bad scope refused: "${refused}"`);
+    await spheres.close();
+  }
 }
