@@ -28,6 +28,7 @@
 #include "gl/Program.h"
 #include "gl/Shader.h"
 #include "lighting/Registry.h"
+#include "lighting/Terms.h"
 #include "render/ShaderComposer.h"
 #include "render/SurfaceMaps.h"
 #include "render/Transparency.h"
@@ -233,6 +234,50 @@ TEST(ShadowLayoutsLink, EveryKindInEverySlotWithEveryGrid) {
     }
     EXPECT_EQ(tally.variants, 4u * 3u * 3u * 3u * 2u);
     EXPECT_GT(tally.linked, 4u * 3u * 3u * 3u); // each layout composes differently in each mode
+    for (std::size_t i = 0; i < tally.failures.size() && i < 5; ++i) {
+        ADD_FAILURE() << tally.failures[i];
+    }
+    EXPECT_TRUE(tally.failures.empty()) << tally.failures.size() << " programs failed";
+}
+
+// Term views (docs/lighting.md, "Term views") beside the matrix above, which is all `all`: each
+// part alone, for every model in every mode, with and without a geometry stage, textured, with
+// shadows, the sky's light and emission, where the most of the parts' code is at once. A term
+// view is a program of its own, and `all` composes none of its defines.
+TEST(TermViewsLink, EveryPartOfEveryModel) {
+    testing::glContext();
+    const auto sources = render::embeddedShaderSources();
+    Tally tally;
+    for (const lighting::Term term : lighting::allTerms) {
+        for (std::size_t m = 0; m < lighting::models().size(); ++m) {
+            const auto model = static_cast<lighting::ModelId>(m);
+            for (lighting::Shading shading :
+                 {lighting::Shading::Flat, lighting::Shading::Gouraud, lighting::Shading::Phong}) {
+                for (bool geometryStage : {true, false}) {
+                    render::ShaderVariant v;
+                    v.textured = true;
+                    v.shadows = everyShadowKind;
+                    v.environment = true;
+                    v.maps = render::mapBit::emission;
+                    v.term = term;
+                    gl::Capabilities capabilities = gl::capabilities();
+                    capabilities.geometryShaders = geometryStage;
+                    gl::overrideCapabilities(capabilities);
+                    const Stages stages = composed(*sources, model, shading, v);
+                    gl::restoreCapabilities();
+                    ++tally.variants;
+                    const bool defines =
+                        stages.texts.front().find("TERM_VIEW") != std::string::npos;
+                    EXPECT_EQ(defines, term != lighting::Term::All);
+                    link(stages,
+                         describe(model, shading, v, geometryStage) +
+                             " term=" + std::string(lighting::termName(term)),
+                         tally);
+                }
+            }
+        }
+    }
+    EXPECT_EQ(tally.variants, std::size(lighting::allTerms) * lighting::models().size() * 3u * 2u);
     for (std::size_t i = 0; i < tally.failures.size() && i < 5; ++i) {
         ADD_FAILURE() << tally.failures[i];
     }
