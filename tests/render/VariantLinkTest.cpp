@@ -267,7 +267,7 @@ TEST(TermViewsLink, EveryPartOfEveryModel) {
                     gl::restoreCapabilities();
                     ++tally.variants;
                     const bool defines =
-                        stages.texts.front().find("TERM_VIEW") != std::string::npos;
+                        stages.texts.front().find("#define TERM_VIEW") != std::string::npos;
                     EXPECT_EQ(defines, term != lighting::Term::All);
                     link(stages,
                          describe(model, shading, v, geometryStage) +
