@@ -33,10 +33,12 @@ for scene in forest lights; do
     done
 done
 # Term views (docs/lighting.md): the page's term menu against render --term.
-for term in ambient diffuse specular; do
+for term in ambient diffuse; do
     "$native/shadelab" render four-spheres --term "$term" --size 320x240 \
         -o "$work/term-$term.png" >/dev/null
 done
+"$native/shadelab" render four-spheres --term specular --model ward --size 320x240 \
+    -o "$work/term-specular.png" >/dev/null
 # A scene of the large images the page fetches when first needed (the Earth, the sky's faces).
 "$native/shadelab" render tests/data/web/lazy-earth.json --size 320x240 \
     -o "$work/lazy-earth.png" >/dev/null

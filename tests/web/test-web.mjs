@@ -4,7 +4,7 @@
 //   node tests/web/test-web.mjs WEB_DIR NATIVE_DIR [SCREENSHOT_DIR]
 // NATIVE_DIR holds MODEL-SHADING.png (four-spheres, 320x240), forest-flat.png, forest-phong.png,
 // lights-flat.png and lights-phong.png (320x240), term-ambient.png, term-diffuse.png and
-// term-specular.png (four-spheres --term, 320x240) and pick.jsonl.
+// term-specular.png (four-spheres --term, the last with --model ward; 320x240) and pick.jsonl.
 import {mkdirSync, readFileSync, writeFileSync} from 'node:fs';
 import {resolve, join} from 'node:path';
 import puppeteer from 'puppeteer-core';
@@ -84,14 +84,14 @@ async function flatScenesAgainstNative() {
 }
 
 // The term menu (docs/lighting.md, "Term views") against `shadelab render --term` (scripts/
-// test-web.sh): each part alone, with the usual bounds; the specular view has few interior
-// pixels (its highlights), the others thousands.
+// test-web.sh): each part alone, with the usual bounds. The specular view is Ward's, whose
+// broader lobe has some interior pixels (56 at 320x240; the lecture's Phong highlight has none).
 async function termViewsAgainstNative() {
   const {page} = await open(`?scene=four-spheres&size=${W}x${H}`);
   const offered = await page.$$eval('#term option', (o) => o.map((e) => e.value));
   check(offered.join() === 'all,ambient,diffuse,specular,emissive', `the term menu offers ${offered.join(', ')}`);
-  for (const [term, least] of [['ambient', 2000], ['diffuse', 500], ['specular', 10]]) {
-    await apply(page, {term});
+  for (const [term, model, least] of [['ambient', null, 2000], ['diffuse', null, 500], ['specular', 'ward', 40]]) {
+    await apply(page, {term, model});
     const c = compareInterior(readPng(join(nativeDir, `term-${term}.png`)).rgba, await pixels(page), W, H);
     check(c.interior > least && c.fraction >= 0.995 && c.max <= 8,
           `term ${term} against shadelab render --term: ${(100 * c.fraction).toFixed(2)} % of ${c.interior} interior pixels within 2/255, max ${c.max}`);
