@@ -8,16 +8,17 @@
 // roughness m at mipmap level m * uEnvironmentMaxLevel), its irradiance, and the split sum's
 // table. Only textureLod: the vertex and geometry stages (Gouraud, flat) light here too.
 
-uniform samplerCube uEnvironmentBeckmann;  // S(R, m, beckmann)
-uniform samplerCube uEnvironmentGgx;       // S(R, m, ggx)
+// S(R, m, the material's distribution), bound for each draw (EnvironmentMaps::specularCubeOf):
+// one sampler, so a fragment makes one lookup, not one for each cube and a choice among them.
+uniform samplerCube uEnvironmentSpecular;
 uniform samplerCube uEnvironmentIrradiance; // E(N)
 uniform sampler2D uEnvironmentBrdf;         // (A, B) at (N.V, m): rg beckmann, ba ggx
 uniform float uEnvironmentIntensity;
 uniform float uEnvironmentMaxLevel;         // the mipmap level of roughness 1
 uniform float uEnvironmentBrdfSize;         // the table's side in texels
-// A narrow lobe's own cube, prefiltered at the material's exact roughness: below the first
-// level a blend of two levels is too far from the integral (EnvironmentMaps).
-uniform samplerCube uEnvironmentExact;
+// Whether uEnvironmentSpecular is a narrow lobe's own cube, prefiltered at the material's exact
+// roughness and read at level 0: below the first level a blend of two levels is too far from
+// the integral (EnvironmentMaps).
 uniform bool uEnvironmentUsesExact;
 
 struct EnvironmentLobes {
@@ -130,10 +131,8 @@ vec3 environmentLight(MaterialParams m, Frame f) {
         specular *= m.f0 * ab.x + ab.y;
     }
     vec3 R = normalize(2.0 * nDotV * f.N - f.V);
-    float level = lobes.roughness * uEnvironmentMaxLevel;
-    vec3 prefiltered = uEnvironmentUsesExact ? textureLod(uEnvironmentExact, R, 0.0).rgb
-                       : lobes.distribution == 1 ? textureLod(uEnvironmentGgx, R, level).rgb
-                                                 : textureLod(uEnvironmentBeckmann, R, level).rgb;
+    float level = uEnvironmentUsesExact ? 0.0 : lobes.roughness * uEnvironmentMaxLevel;
+    vec3 prefiltered = textureLod(uEnvironmentSpecular, R, level).rgb;
     return uEnvironmentIntensity * (color + specular * prefiltered);
 #endif
 }

@@ -124,18 +124,37 @@ bool EnvironmentMaps::sameSky(const scene::Sky& sky) const {
            sky_->dome == sky.dome;
 }
 
+namespace {
+
+// The lobes of a material seen head on: their roughness and distribution depend on the
+// material only, not on the frame (shaders/environment.glsl's rules are their twins).
+lighting::EnvironmentLobes headOnLobes(const scene::SurfaceMaterial& surface) {
+    const lighting::Frame facing{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}};
+    return lighting::environmentRule(surface.params.model).lobes(surface.params, facing);
+}
+
+} // namespace
+
 std::optional<EnvironmentLobe> EnvironmentMaps::exactLobeOf(const scene::SurfaceMaterial& surface) {
     if (surface.maps.roughness) {
         return std::nullopt;
     }
-    // The lobe's roughness and distribution depend on the material only, not on the frame.
-    const lighting::Frame facing{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}};
-    const lighting::EnvironmentLobes lobes =
-        lighting::environmentRule(surface.params.model).lobes(surface.params, facing);
+    const lighting::EnvironmentLobes lobes = headOnLobes(surface);
     if (lobes.specular == glm::dvec3(0.0) || lobes.roughness >= exactBelowRoughness) {
         return std::nullopt;
     }
     return EnvironmentLobe{static_cast<float>(lobes.roughness), lobes.distribution};
+}
+
+EnvironmentMaps::SpecularCube
+EnvironmentMaps::specularCubeOf(const scene::SurfaceMaterial& surface,
+                                const std::optional<EnvironmentLobe>& exact) const {
+    if (exact) {
+        return {&exactCube(*exact), true};
+    }
+    // prepare() makes the GGX cube whenever a material of the scene draws with GGX.
+    const bool ggx = headOnLobes(surface).distribution == lighting::Distribution::Ggx && ggx_;
+    return {ggx ? ggx_.get() : beckmann_.get(), false};
 }
 
 void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sky, bool needsGgx,
@@ -186,11 +205,9 @@ void EnvironmentMaps::prepare(const ShaderSources& sources, const scene::Sky& sk
         brdf_ = std::make_unique<gl::Texture>(
             gl::Texture::halfFloat2D(brdfSide, brdfSide, brdfTable(brdfSide).data()));
     }
-    beckmann_->bind(environmentUnit::beckmann);
-    (ggx_ ? *ggx_ : *beckmann_).bind(environmentUnit::ggx); // never an unbound unit
     irradiance_->bind(environmentUnit::irradiance);
     brdf_->bind(environmentUnit::brdf);
-    beckmann_->bind(environmentUnit::exactLobe); // until a draw binds its own
+    beckmann_->bind(environmentUnit::specularLobe); // never an unbound unit, until a draw binds
     glActiveTexture(GL_TEXTURE0);
 }
 

@@ -29,11 +29,10 @@ namespace shadelab::render {
 
 // The units the lighting programs read the maps from (render/SurfaceMaps.h has 0 to 6).
 namespace environmentUnit {
-inline constexpr GLuint beckmann = 7;
-inline constexpr GLuint ggx = 8;
 inline constexpr GLuint irradiance = 9;
 inline constexpr GLuint brdf = 10;
-inline constexpr GLuint exactLobe = 11; // a material's own lobe, below exactBelowRoughness
+// The draw's specular lobe (EnvironmentMaps::specularCubeOf), bound before each draw.
+inline constexpr GLuint specularLobe = 11;
 } // namespace environmentUnit
 
 // One specular lobe of a material: its roughness and distribution (lighting::EnvironmentLobes).
@@ -68,6 +67,19 @@ public:
                  const std::vector<EnvironmentLobe>& exact, TextureCache& textures);
     // The cube of one of the lobes prepare() was given.
     const gl::Texture& exactCube(const EnvironmentLobe& lobe) const { return *exact_.at(lobe); }
+
+    // The cube a material's draws read their specular lobe from: the cube of its own lobe
+    // `exact` (one prepare() was given; read at level 0), else the sky prefiltered for its
+    // distribution (roughness m at mipmap level m * (levels - 1)). The renderer binds it to
+    // environmentUnit::specularLobe for each draw, so that a fragment makes one cube lookup instead
+    // of one for each cube and a choice among them: a software rasteriser pays for every lookup a
+    // shader names.
+    struct SpecularCube {
+        const gl::Texture* cube;
+        bool exact;
+    };
+    SpecularCube specularCubeOf(const scene::SurfaceMaterial& surface,
+                                const std::optional<EnvironmentLobe>& exact) const;
 
     // How many times a map set was drawn, for the bench and the tests.
     int builds() const { return builds_; }

@@ -115,11 +115,9 @@ void LightingProgram::bindEnvironmentSamplers() {
     environmentIntensity_ = at("uEnvironmentIntensity");
     environmentUsesExact_ = at("uEnvironmentUsesExact");
     const std::pair<const char*, GLuint> samplers[] = {
-        {"uEnvironmentBeckmann", environmentUnit::beckmann},
-        {"uEnvironmentGgx", environmentUnit::ggx},
         {"uEnvironmentIrradiance", environmentUnit::irradiance},
         {"uEnvironmentBrdf", environmentUnit::brdf},
-        {"uEnvironmentExact", environmentUnit::exactLobe}};
+        {"uEnvironmentSpecular", environmentUnit::specularLobe}};
     program_.use();
     for (const auto& [name, unit] : samplers) {
         if (const GLint location = at(name); location >= 0) {
@@ -131,15 +129,14 @@ void LightingProgram::bindEnvironmentSamplers() {
     gl::Program::set(at("uEnvironmentBrdfSize"), static_cast<float>(EnvironmentMaps::brdfSide));
 }
 
-void LightingProgram::setEnvironment(float intensity, const gl::Texture* exactLobe) {
+void LightingProgram::setEnvironment(float intensity, const gl::Texture& specularLobe,
+                                     bool usesExact) {
     if (environmentIntensity_ >= 0 && currentEnvironmentIntensity_ != intensity) {
         upload(environmentIntensity_, intensity);
         currentEnvironmentIntensity_ = intensity;
     }
-    if (exactLobe) {
-        exactLobe->bind(environmentUnit::exactLobe);
-    }
-    const bool usesExact = exactLobe != nullptr;
+    // The unit is shared by every program, so it is bound for each draw.
+    specularLobe.bind(environmentUnit::specularLobe);
     if (environmentUsesExact_ >= 0 && currentUsesExact_ != usesExact) {
         upload(environmentUsesExact_, usesExact ? 1 : 0);
         currentUsesExact_ = usesExact;

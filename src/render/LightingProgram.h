@@ -54,9 +54,10 @@ public:
     void bindMap(GLuint unit, const gl::Texture& texture);
     void setUvScale(const glm::vec2& uvScale);
     // Programs lit by the sky (ShaderVariant::environment): the environment light's intensity,
-    // and the cube of the material's own lobe where it has one (EnvironmentMaps::exactLobeOf).
+    // and the cube its specular lobe reads (EnvironmentMaps::specularCubeOf), `usesExact` where
+    // that is the cube of the material's own lobe.
     // The shared maps are bound to their units once a frame (render/EnvironmentMaps.h).
-    void setEnvironment(float intensity, const gl::Texture* exactLobe);
+    void setEnvironment(float intensity, const gl::Texture& specularLobe, bool usesExact);
 
     // The unit a textured program samples its surface texture from (set once, after linking).
     static constexpr GLuint textureUnit = 0;

@@ -209,9 +209,9 @@ void Renderer::setSurface(LightingProgram& program, const scene::Object& object,
     }
     bindSurfaceMaps(program, textures_, surface, mapBitsDrawn(surface, options_.surfaceMaps));
     if (f.environment) {
-        const std::optional<EnvironmentLobe> exact = exactLobeOf(surface);
-        program.setEnvironment(f.environmentIntensity,
-                               exact ? &environment_.exactCube(*exact) : nullptr);
+        const EnvironmentMaps::SpecularCube lobe =
+            environment_.specularCubeOf(surface, exactLobeOf(surface));
+        program.setEnvironment(f.environmentIntensity, *lobe.cube, lobe.exact);
     }
 }
 
