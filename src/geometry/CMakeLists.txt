@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_library(shadelab_geometry STATIC
     Sphere.cpp Plane.cpp Cube.cpp Triangle.cpp Tangents.cpp ObjLoader.cpp SmoothNormals.cpp ObjText.cpp
-    FloatText.cpp PolygonTriangulation.cpp RegularFile.cpp ObjParts.cpp MtlText.cpp TextLines.cpp
+    FloatText.cpp PolygonTriangulation.cpp RegularFile.cpp ObjParts.cpp MtlText.cpp MtlMapText.cpp TextLines.cpp
     GltfModel.cpp GltfAccessors.cpp GltfNodes.cpp GltfPreflight.cpp
     Frustum.cpp Cylinder.cpp Cone.cpp Torus.cpp SphericalSurface.cpp Icosphere.cpp
     TeapotPatches.cpp Teapot.cpp PlantParts.cpp Tree.cpp Bush.cpp MeshDistance.cpp)

@@ -4,11 +4,9 @@
 #include "geometry/MtlText.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
-#include "geometry/FloatText.h"
 #include "geometry/TextLines.h"
 
 namespace shadelab::geometry {
@@ -18,30 +16,8 @@ namespace {
     throw std::runtime_error("line " + std::to_string(line) + ": " + what);
 }
 
-// MTL keys are written in mixed case by different exporters (map_Kd, map_kd, Map_Kd).
-std::string lower(std::string_view word) {
-    std::string out(word);
-    std::transform(out.begin(), out.end(), out.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return out;
-}
-
-std::optional<float> number(std::string_view word) {
-    const char* first = word.data();
-    const char* last = word.data() + word.size();
-    if (!word.empty() && word.front() == '+') {
-        ++first;
-    }
-    const ParsedDouble parsed = parseDouble(first, last);
-    if (parsed.error != std::errc() || parsed.end != last || !std::isfinite(parsed.value) ||
-        std::abs(parsed.value) > 3.0e38) {
-        return std::nullopt;
-    }
-    return static_cast<float>(parsed.value);
-}
-
 float scalar(const std::vector<std::string_view>& words, std::size_t line) {
-    const std::optional<float> value = words.size() == 2 ? number(words[1]) : std::nullopt;
+    const std::optional<float> value = words.size() == 2 ? mtlNumber(words[1]) : std::nullopt;
     if (!value) {
         fail(line, "'" + std::string(words[0]) + "' needs one finite number");
     }
@@ -51,7 +27,7 @@ float scalar(const std::vector<std::string_view>& words, std::size_t line) {
 // "Kd r g b", or "Kd r" for a grey, as the format allows.
 glm::vec3 colour(const std::vector<std::string_view>& words, std::size_t line) {
     const std::string what = "'" + std::string(words[0]) + "'";
-    if (words.size() >= 2 && (lower(words[1]) == "spectral" || lower(words[1]) == "xyz")) {
+    if (words.size() >= 2 && (lowerWord(words[1]) == "spectral" || lowerWord(words[1]) == "xyz")) {
         fail(line,
              what + " " + shownWord(words[1]) + " colours are not read; write the colour as r g b");
     }
@@ -60,7 +36,7 @@ glm::vec3 colour(const std::vector<std::string_view>& words, std::size_t line) {
     }
     glm::vec3 out{0.0f};
     for (std::size_t i = 1; i < words.size(); ++i) {
-        const std::optional<float> value = number(words[i]);
+        const std::optional<float> value = mtlNumber(words[i]);
         if (!value) {
             fail(line, what + ": " + shownWord(words[i]) + " is not a finite number");
         }
@@ -69,43 +45,17 @@ glm::vec3 colour(const std::vector<std::string_view>& words, std::size_t line) {
     return words.size() == 2 ? glm::vec3(out.x) : out;
 }
 
-// The file a map statement names, after its options ("-s 2 2 1 -bm 0.5 wood.png"): each option
-// takes a fixed number of values, except -o, -s and -t, which take one to three numbers.
-std::string mapFile(std::string_view line, const std::vector<std::string_view>& words,
-                    std::size_t lineNumber) {
-    std::size_t i = 1;
-    while (i < words.size() && words[i].size() > 1 && words[i][0] == '-') {
-        const std::string option = lower(words[i]);
-        ++i;
-        if (option == "-o" || option == "-s" || option == "-t") {
-            for (int k = 0; k < 3 && i < words.size() && number(words[i]); ++k) {
-                ++i;
-            }
-        } else if (option == "-mm") {
-            i += 2;
-        } else if (option == "-blendu" || option == "-blendv" || option == "-bm" ||
-                   option == "-boost" || option == "-cc" || option == "-clamp" ||
-                   option == "-imfchan" || option == "-texres" || option == "-type") {
-            i += 1;
-        } else {
-            fail(lineNumber,
-                 "unknown option " + shownWord(option) + " of '" + std::string(words[0]) + "'");
-        }
+// Keeps `map` in `slot`; a map it replaces that names another file is listed as not drawn.
+void keep(MtlMap map, MtlMap& slot, std::vector<MtlMap>& replaced) {
+    if (slot && slot.file != map.file) {
+        replaced.push_back(std::move(slot));
     }
-    if (i >= words.size()) {
-        fail(lineNumber, "'" + std::string(words[0]) + "' needs the name of an image file");
-    }
-    // The rest of the line, spaces included: file names may hold them.
-    const auto at = static_cast<std::size_t>(words[i].data() - line.data());
-    // afterFirstWord drops the statement itself, and the comment and spaces around the name.
-    std::string file(afterFirstWord("map " + std::string(line.substr(at))));
-    // Windows exporters write "textures\wood.png"; mainstream loaders read it as a folder.
-    std::replace(file.begin(), file.end(), '\\', '/');
-    return file;
+    slot = std::move(map);
 }
 
 bool isUnusedMap(const std::string& key) {
-    return (key.rfind("map_", 0) == 0 && key != "map_kd") || key == "bump" || key == "norm" ||
+    return (key.rfind("map_", 0) == 0 && key != "map_kd" && key != "map_ks" && key != "map_ns" &&
+            key != "map_d" && key != "map_bump") ||
            key == "disp" || key == "decal" || key == "refl";
 }
 
@@ -122,7 +72,7 @@ std::vector<MtlMaterial> parseMtl(std::string_view text) {
         if (words.empty()) {
             return;
         }
-        const std::string key = lower(words[0]);
+        const std::string key = lowerWord(words[0]);
         if (key == "newmtl") {
             materials.push_back({});
             materials.back().name = std::string(afterFirstWord(line));
@@ -153,8 +103,25 @@ std::vector<MtlMaterial> parseMtl(std::string_view text) {
             }
             m.illum = static_cast<int>(illum);
         } else if (key == "map_kd") {
-            m.mapKd = mapFile(line, words, number);
-            m.mapKdLine = number;
+            keep(parseMtlMap(line, words, number), m.mapKd, m.replaced);
+        } else if (key == "map_ks") {
+            keep(parseMtlMap(line, words, number), m.mapKs, m.replaced);
+        } else if (key == "map_ns") {
+            keep(parseMtlMap(line, words, number), m.mapNs, m.replaced);
+        } else if (key == "map_d") {
+            keep(parseMtlMap(line, words, number), m.mapD, m.replaced);
+        } else if (key == "norm") {
+            keep(parseMtlMap(line, words, number), m.bump, m.replaced);
+        } else if (key == "map_bump" || key == "bump") {
+            // `norm` names a normal map for certain; a bump map beside it is not drawn.
+            MtlMap map = parseMtlMap(line, words, number);
+            if (lowerWord(m.bump.statement) == "norm") {
+                if (map.file != m.bump.file) {
+                    m.replaced.push_back(std::move(map));
+                }
+            } else {
+                keep(std::move(map), m.bump, m.replaced);
+            }
         } else if (isUnusedMap(key) && std::find(m.unusedMaps.begin(), m.unusedMaps.end(),
                                                  std::string(words[0])) == m.unusedMaps.end()) {
             m.unusedMaps.emplace_back(words[0]);

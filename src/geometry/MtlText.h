@@ -2,9 +2,9 @@
 #pragma once
 // A Wavefront material library (.mtl) read as plain data, with no file access: the caller
 // reads the file through its confined access (scene/loader/ModelFiles.h) and maps the values
-// onto the lighting parameters (scene/loader/ObjMaterials.h, docs/scene-format.md). Only what
-// shadelab uses is kept; the texture maps it does not draw yet are listed, so the caller can
-// say so once.
+// onto the lighting parameters and maps (scene/loader/ModelMaterials.h, docs/scene-format.md,
+// "OBJ maps"). Only what shadelab uses is kept; the texture maps it does not draw yet are
+// listed, so the caller can say so once.
 
 #include <cstddef>
 #include <optional>
@@ -13,6 +13,8 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+
+#include "geometry/MtlMapText.h"
 
 namespace shadelab::geometry {
 
@@ -26,9 +28,16 @@ struct MtlMaterial {
     std::optional<float> ns;      // the specular exponent
     std::optional<float> opacity; // `d`, or 1 - `Tr` (the last one written wins)
     std::optional<int> illum;     // the illumination model, 0 to 10
-    std::string mapKd;            // the diffuse texture's file, as written ('\' read as '/')
-    std::size_t mapKdLine = 0;
-    std::vector<std::string> unusedMaps; // e.g. "map_Bump", "norm": not drawn (yet)
+    // Each map: the last statement of its kind wins, as the last `d` or `Tr` does.
+    MtlMap mapKd; // the diffuse texture
+    MtlMap mapKs; // the specular colour's
+    MtlMap mapNs; // the specular exponent's (a scalar map)
+    MtlMap mapD;  // the dissolve's, that is opacity's (a scalar map)
+    MtlMap bump;  // `norm`, else `map_Bump` or `bump`: a normal map, or a height map
+    // Maps that a later statement of their kind replaced (or a map_Bump beside a norm), each
+    // naming a file other than the one drawn: the caller says they are not drawn.
+    std::vector<MtlMap> replaced;
+    std::vector<std::string> unusedMaps; // e.g. "map_Ka", "disp": not drawn (yet)
 };
 
 // Throws std::runtime_error "line N: what is wrong" for a colour or number that is not finite

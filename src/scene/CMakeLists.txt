@@ -10,7 +10,7 @@ add_library(shadelab_scene STATIC
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp loader/BrdfMaterialReader.cpp
     loader/BrdfFileReader.cpp
     loader/MeshReader.cpp loader/MeshFileReader.cpp loader/ModelFiles.cpp
-    loader/ModelMaterials.cpp loader/ModelParts.cpp
+    loader/ModelMaterials.cpp loader/ModelMaps.cpp loader/MtlImages.cpp loader/ModelParts.cpp
     loader/GltfFileReader.cpp loader/GltfMaterials.cpp loader/GltfParts.cpp loader/GltfLights.cpp loader/TransformReader.cpp loader/AssetReader.cpp
     loader/TextureReader.cpp loader/ObjectReader.cpp loader/ShadowReader.cpp
     loader/InlineMaterials.cpp)

@@ -99,11 +99,69 @@ TEST(MtlText, ReadsWhatShadelabUsesAndListsTheMapsItDoesNot) {
     EXPECT_EQ(*m.ns, 24.0f);
     EXPECT_FLOAT_EQ(*m.opacity, 0.75f);
     EXPECT_EQ(*m.illum, 2);
-    EXPECT_EQ(m.mapKd, "tex/wood grain.png");
-    EXPECT_EQ(m.mapKdLine, 9u);
-    EXPECT_EQ(m.unusedMaps, (std::vector<std::string>{"map_bump", "norm"}));
+    EXPECT_EQ(m.mapKd.file, "tex/wood grain.png");
+    EXPECT_EQ(m.mapKd.line, 9u);
+    EXPECT_EQ(m.mapKd.ignored, (std::vector<std::string>{"-s 2 2 1"}));
+    EXPECT_EQ(m.mapKd.bumpMultiplier, 1.0f); // kept: the caller says it is for bump maps only
+    // norm names a normal map for certain: the map_bump before it is replaced, and said so.
+    EXPECT_EQ(m.bump.statement, "norm");
+    EXPECT_EQ(m.bump.file, "n.png");
+    ASSERT_EQ(m.replaced.size(), 1u);
+    EXPECT_EQ(m.replaced[0].statement, "map_bump");
+    EXPECT_TRUE(m.unusedMaps.empty());
     EXPECT_FLOAT_EQ(*materials[1].opacity, 0.5f);
     EXPECT_FALSE(materials[1].kd.has_value());
+}
+
+// docs/scene-format.md, "OBJ maps": each map statement and the options shadelab reads; options
+// whose values change nothing are not listed as left out.
+TEST(MtlText, MapStatementsAndTheirOptions) {
+    const std::vector<MtlMaterial> materials =
+        parseMtl("newmtl a\nmap_Ks -clamp on -s 1 1 1 -o 0 0 0 shine.png\n"
+                 "map_Ns -imfchan G -mm 0 1 ns.png\nmap_d -o 0.5 -mm 0.1 0.9 -blendu off a.png\n"
+                 "bump -bm 0.25 h.png\nmap_Bump h.png\nmap_Kd x.png\nmap_Kd y.png\n"
+                 "map_Ka a.png\ndisp d.png\n");
+    ASSERT_EQ(materials.size(), 1u);
+    const MtlMaterial& m = materials[0];
+    EXPECT_EQ(m.mapKs.file, "shine.png");
+    EXPECT_EQ(m.mapKs.clamp, true);
+    EXPECT_TRUE(m.mapKs.ignored.empty()) << "-s 1 1 1 and -o 0 0 0 change nothing";
+    EXPECT_EQ(m.mapNs.channel, 'g');
+    EXPECT_TRUE(m.mapNs.ignored.empty());
+    EXPECT_EQ(m.mapD.ignored, (std::vector<std::string>{"-o 0.5", "-mm 0.1 0.9", "-blendu off"}));
+    // The last map of a kind wins; the same file again replaces nothing worth saying.
+    EXPECT_EQ(m.bump.statement, "map_Bump");
+    EXPECT_FALSE(m.bump.bumpMultiplier);
+    EXPECT_EQ(m.mapKd.file, "y.png");
+    ASSERT_EQ(m.replaced.size(), 1u);
+    EXPECT_EQ(m.replaced[0].file, "x.png");
+    EXPECT_EQ(m.unusedMaps, (std::vector<std::string>{"map_Ka", "disp"}));
+}
+
+TEST(MtlText, MalformedMapOptionsAreRefusedWithTheLine) {
+    const auto message = [](const std::string& text) {
+        try {
+            parseMtl("newmtl a\n" + text);
+        } catch (const std::runtime_error& error) {
+            return std::string(error.what());
+        }
+        return std::string("loaded");
+    };
+    EXPECT_EQ(message("norm -bm x n.png\n"),
+              "line 2: option '-bm' of 'norm' needs a number, not 'x'");
+    EXPECT_EQ(message("norm -bm n.png\n"),
+              "line 2: option '-bm' of 'norm' needs a number before the file name");
+    EXPECT_EQ(message("map_Ks -clamp yes s.png\n"),
+              "line 2: option '-clamp' of 'map_Ks' is on or off, not 'yes'");
+    EXPECT_EQ(message("map_d -imfchan q a.png\n"),
+              "line 2: option '-imfchan' of 'map_d' is one of r, g, b, m, l and z, not 'q'");
+    EXPECT_EQ(message("map_Kd -o x.png\n"),
+              "line 2: option '-o' of 'map_Kd' needs 1 to 3 numbers (u [v [w]])");
+    EXPECT_EQ(message("map_Kd -mm 0 x.png\n"),
+              "line 2: option '-mm' of 'map_Kd' needs a number before the file name");
+    EXPECT_EQ(message("map_Kd -mm 0 gain x.png\n"),
+              "line 2: option '-mm' of 'map_Kd' needs a number, not 'gain'");
+    EXPECT_EQ(message("map_Bump -halo 1 h.png\n"), "line 2: unknown option '-halo' of 'map_Bump'");
 }
 
 TEST(MtlText, MalformedValuesAreRefusedWithTheLine) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 
@@ -60,34 +61,6 @@ void ModelMaterials::warnOnce(const std::string& line) {
     }
 }
 
-std::shared_ptr<const Texture>
-ModelMaterials::readImage(const Validator& check, const Node& fileNode, const FileModel& model,
-                          const std::string& library, const geometry::MtlMaterial& mtl,
-                          TextureReader& textures) {
-    // An MTL's image is relative to the MTL, which lies inside the model's folder.
-    const std::filesystem::path relative =
-        std::filesystem::path(library).parent_path() / std::filesystem::path(mtl.mapKd);
-    const std::string where = "mesh file " + model.shownName + ": material library " +
-                              nameInQuotes(library) + ", line " + std::to_string(mtl.mapKdLine) +
-                              ": the image " + nameInQuotes(mtl.mapKd) + " of map_Kd";
-    ModelFile file;
-    try {
-        file = readModelFile(model.folder, model.embedded,
-                             std::filesystem::path(mtl.mapKd).has_root_path()
-                                 ? std::filesystem::path(mtl.mapKd)
-                                 : relative,
-                             maxAssetBytes);
-    } catch (const geometry::FileReadError& error) {
-        if (error.reason() == Reason::NotFound) {
-            warnOnce(where + " is not in the model's folder; the part is drawn untextured");
-            return nullptr;
-        }
-        check.fail(fileNode, where + " " + error.what());
-    }
-    return textures.decodeNamed(check, fileNode, file.key, file.bytes,
-                                printableWord(file.path.generic_string()), where);
-}
-
 void ModelMaterials::readLibrary(const Validator& check, const Node& fileNode,
                                  const FileModel& model, const geometry::ObjLibrary& library,
                                  TextureReader& textures,
@@ -138,12 +111,12 @@ void ModelMaterials::readLibrary(const Validator& check, const Node& fileNode,
                 warnOnce(where + ": material " + nameInQuotes(mtl.name) + " has " + maps +
                          ", which shadelab does not draw yet; the part is drawn without them");
             }
-            std::shared_ptr<const Texture> texture;
-            if (!mtl.mapKd.empty()) {
-                texture = readImage(check, fileNode, model, candidate, mtl, textures);
-            }
+            const std::function<void(const std::string&)> warn = [this](const std::string& line) {
+                warnOnce(line);
+            };
+            FileMaps maps = readModelMaps({check, fileNode, model, candidate, textures, warn}, mtl);
             std::string name = mtl.name;
-            out.emplace(std::move(name), FileMaterial{std::move(mtl), texture, candidate});
+            out.emplace(std::move(name), FileMaterial{std::move(mtl), std::move(maps), candidate});
         }
         if (candidate == library.file) {
             break; // the whole name was the file
@@ -173,8 +146,19 @@ SurfaceMaterial ModelMaterials::apply(const Validator& check, const Node& fileNo
     const geometry::MtlMaterial& mtl = file.mtl;
     const std::string where = "material library " + nameInQuotes(file.library) + ", material " +
                               nameInQuotes(mtl.name) + " (line " + std::to_string(mtl.line) + ")";
-    SurfaceMaterial out{base.params, {}, base.maps}; // the file gives no maps yet
+    // The file's maps replace the object's maps of their kinds; the others are kept.
+    SurfaceMaterial out{base.params, file.maps.texture, base.maps};
     out.texture.uvScale = base.texture.uvScale;
+    for (auto [from, to] : {std::pair{&file.maps.maps.normal, &out.maps.normal},
+                            std::pair{&file.maps.maps.specular, &out.maps.specular},
+                            std::pair{&file.maps.maps.roughness, &out.maps.roughness}}) {
+        if (*from) {
+            *to = *from;
+        }
+    }
+    if (file.maps.maps.normal) {
+        out.params.normalStrength = file.maps.normalStrength.value_or(1.0f);
+    }
     for (const MtlRow& row : rowsOf(mtl)) {
         if (!row.value) {
             continue;
@@ -191,21 +175,21 @@ SurfaceMaterial ModelMaterials::apply(const Validator& check, const Node& fileNo
         }
         lighting::setValue(*p, out.params, *row.value);
     }
-    // A `d` (or `Tr`) below 1 asks for a see-through part: it is blended over what is behind
-    // (docs/lighting.md, "Transparency"); d 1 keeps the scene material's own alpha mode.
-    if (mtl.opacity && *mtl.opacity < 1.0f) {
-        out.params.alphaMode = lighting::AlphaMode::Blend;
+    // A `d` (or `Tr`) below 1, or a map_d, asks for a see-through part: it is blended over
+    // what is behind (docs/lighting.md, "Transparency"), or cut out where the object's own
+    // material asks for a mask; d 1 without map_d keeps the scene material's alpha mode.
+    if ((mtl.opacity && *mtl.opacity < 1.0f) || file.maps.alphaMap) {
+        if (out.params.alphaMode != lighting::AlphaMode::Mask) {
+            out.params.alphaMode = lighting::AlphaMode::Blend;
+        }
     }
     // illum 0 is "colour on, ambient off" and 1 "diffuse only"; 2 and above keep the model.
     if (mtl.illum == 0 || mtl.illum == 1) {
         out.params.model = *lighting::findModel(mtl.illum == 0 ? "constant" : "lambert");
     }
-    if (file.texture) {
-        out.texture.texture = file.texture;
-        // Kd multiplies the map, as in every renderer; without a Kd the map shows as it is.
-        if (!mtl.kd) {
-            out.params.rd = glm::vec3(1.0f);
-        }
+    // Kd multiplies map_Kd, as in every renderer; without a Kd the image shows as it is.
+    if (file.maps.colourImage && !mtl.kd) {
+        out.params.rd = glm::vec3(1.0f);
     }
     return out;
 }

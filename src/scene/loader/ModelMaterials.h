@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The materials of an OBJ model's own libraries (`mtllib`), read once per model through the
-// confined file access of ModelFiles.h, with the images their `map_Kd` name; and the mapping
-// of an MTL material onto the lighting parameters, which goes through the parameter table
+// confined file access of ModelFiles.h, with the images their maps name (ModelMaps.h); and the
+// mapping of an MTL material onto the lighting parameters, which goes through the parameter table
 // (lighting/Parameters.h) by key, so every value is range-checked as a scene file's is.
 // docs/scene-format.md ("Materials from the file") gives the mapping, `illum` included.
 
@@ -14,16 +14,17 @@
 #include "geometry/MtlText.h"
 #include "scene/Scene.h"
 #include "scene/loader/MeshReader.h"
+#include "scene/loader/ModelMaps.h"
 #include "scene/loader/TextureReader.h"
 #include "scene/loader/Validator.h"
 
 namespace shadelab::scene::loader {
 
-// One material of a library, as the file gives it, with its decoded diffuse texture.
+// One material of a library, as the file gives it, with its decoded maps.
 struct FileMaterial {
     geometry::MtlMaterial mtl;
-    std::shared_ptr<const Texture> texture; // map_Kd; empty when none or not found
-    std::string library;                    // the .mtl it came from, for messages
+    FileMaps maps;       // empty where none are given or found
+    std::string library; // the .mtl it came from, for messages
 };
 
 class ModelMaterials {
@@ -51,10 +52,6 @@ private:
     void readLibrary(const Validator& check, const Node& fileNode, const FileModel& model,
                      const geometry::ObjLibrary& library, TextureReader& textures,
                      std::map<std::string, FileMaterial>& out);
-    std::shared_ptr<const Texture> readImage(const Validator& check, const Node& fileNode,
-                                             const FileModel& model, const std::string& library,
-                                             const geometry::MtlMaterial& mtl,
-                                             TextureReader& textures);
 
     std::map<std::string, std::map<std::string, FileMaterial>> byModel_; // by FileModel::key
     std::vector<std::string> warnings_;
