@@ -7,7 +7,7 @@ add_executable(render_gl_tests
     SkyMatchTest.cpp ToneMapGlTest.cpp HierarchyMatchTest.cpp PickPassTest.cpp CullingLodTest.cpp
     InstancingTest.cpp SmoothObjMatchTest.cpp MaterialBlockTest.cpp ShadowMatchTest.cpp ShadowScenes.cpp
     ShadowFailureTest.cpp ShadowPassTest.cpp WebPathsTest.cpp ObjQuirksMatchTest.cpp FrameTest.cpp OutlineTest.cpp
-    ObjModelMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
+    ObjModelMatchTest.cpp ObjMapsMatchTest.cpp BackFaceMatchTest.cpp TextureFilterMatchTest.cpp MapsMatchTest.cpp
     TransparencyMatchTest.cpp GltfMatchTest.cpp EnvironmentMatchTest.cpp
     ModelFileMatchTest.cpp ModelFileErrorsTest.cpp ModelFileInlineTest.cpp
     PassIsolationTest.cpp ForestWorkTest.cpp DrawOrderTest.cpp MaterialBuffersTest.cpp)

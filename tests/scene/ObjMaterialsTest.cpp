@@ -118,8 +118,8 @@ TEST(ObjMaterials, WhatMainstreamLoadersReadPastIsAWarning) {
     EXPECT_NE(undefined.meshWarnings[0].find("usemtl 'lacquer' is in none"), std::string::npos);
     EXPECT_EQ(undefined.materialOf(2).rd, glm::vec3(0.5f));
     const Scene unused = load(R"({"file": "unused-maps.obj"})");
-    ASSERT_EQ(unused.meshWarnings.size(), 1u); // d 0.5 is drawn now, so only map_Bump is said
-    EXPECT_NE(unused.meshWarnings[0].find("has map_Bump, which shadelab does not draw yet"),
+    ASSERT_EQ(unused.meshWarnings.size(), 1u); // d 0.5 is drawn, so only the two maps are said
+    EXPECT_NE(unused.meshWarnings[0].find("has map_Ka, disp, which shadelab does not draw yet"),
               std::string::npos)
         << unused.meshWarnings[0];
 }
