@@ -55,19 +55,22 @@ io::Image image(const char* name) {
     return io::readPng(models / name);
 }
 
+// Whether `t` is the image file `name` as it is.
+bool holds(const SurfaceTexture& t, const char* name) {
+    return t && t.texture->image.bytes() == image(name).bytes();
+}
+
 TEST(ObjMaps, NormAndAColourMapBumpAreTheNormalMapAndBmItsStrength) {
     const Scene scene = load(models, "maps.obj");
     const SurfaceMaterial& m = part(scene, "normals");
-    ASSERT_TRUE(m.maps.normal);
-    EXPECT_EQ(m.maps.normal.texture->image.bytes(), image("tilt.png").bytes());
+    EXPECT_TRUE(holds(m.maps.normal, "tilt.png"));
     EXPECT_EQ(m.params.normalStrength, 0.5f);
-    ASSERT_TRUE(m.texture);
-    EXPECT_EQ(m.texture.texture->image.bytes(), image("checker.png").bytes());
+    EXPECT_TRUE(holds(m.texture, "checker.png"));
     EXPECT_EQ(m.params.rd, glm::vec3(0.8f)) << "Kd multiplies map_Kd";
     EXPECT_EQ(m.params.alphaMode, lighting::AlphaMode::Opaque);
     // norm wins over the map_Bump before it, which is said not to be drawn.
     const SurfaceMaterial& r = part(scene, "replaced");
-    EXPECT_EQ(r.maps.normal.texture->image.bytes(), image("tilt.png").bytes());
+    EXPECT_TRUE(holds(r.maps.normal, "tilt.png"));
     EXPECT_EQ(r.params.normalStrength, 1.0f) << "no -bm: the map's own tilt";
     EXPECT_NE(warningWith(scene, "map_Bump 'heights.png' is not drawn").find("line 36"),
               std::string::npos)
@@ -104,8 +107,7 @@ TEST(ObjMaps, AGreyBumpMapIsMadeIntoNormals) {
 TEST(ObjMaps, MapKsIsTheSpecularMapAndMapNsTheRoughnessMap) {
     const Scene scene = load(models, "maps.obj");
     const SurfaceMaterial& shiny = part(scene, "shiny");
-    ASSERT_TRUE(shiny.maps.specular);
-    EXPECT_EQ(shiny.maps.specular.texture->image.bytes(), image("spec.png").bytes());
+    EXPECT_TRUE(holds(shiny.maps.specular, "spec.png"));
     EXPECT_EQ(shiny.params.h, 40.0f);
     // -imfchan g: the roughness map's red is spec.png's green, which multiplies h.
     ASSERT_TRUE(shiny.maps.roughness);
@@ -115,8 +117,7 @@ TEST(ObjMaps, MapKsIsTheSpecularMapAndMapNsTheRoughnessMap) {
     }
     // A grey map_Ns is the roughness map as it is (the luminance of a grey is the grey).
     const SurfaceMaterial& grey = part(scene, "grey-exponent");
-    ASSERT_TRUE(grey.maps.roughness);
-    EXPECT_EQ(grey.maps.roughness.texture->image.bytes(), image("ramp.png").bytes());
+    EXPECT_TRUE(holds(grey.maps.roughness, "ramp.png"));
 }
 
 TEST(ObjMaps, MapDIsTheTexturesAlphaAndMakesThePartSeeThrough) {
