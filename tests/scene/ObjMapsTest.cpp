@@ -18,6 +18,7 @@
 
 #include "io/PngFile.h"
 #include "scene/SceneLoader.h"
+#include "scene/loader/MtlImages.h"
 
 namespace shadelab::scene {
 namespace {
@@ -175,6 +176,48 @@ TEST(ObjMaps, OptionsNotDrawnAndAMissingImageAreOneLineEach) {
     for (const std::string& line : scene.meshWarnings) {
         EXPECT_EQ(line.find('\n'), std::string::npos) << line;
     }
+}
+
+// The image rules themselves, on images small enough to work out by hand.
+TEST(MtlImages, ChannelsHeightsAndAlphaOfAnotherSize) {
+    using namespace loader;
+    const io::Rgba texel{200, 100, 50, 30};
+    EXPECT_EQ(channelOf(texel, 'r'), 200);
+    EXPECT_EQ(channelOf(texel, 'g'), 100);
+    EXPECT_EQ(channelOf(texel, 'b'), 50);
+    EXPECT_EQ(channelOf(texel, 'm'), 30);
+    EXPECT_EQ(channelOf(texel, 'l'), 118); // 0.2126 * 200 + 0.7152 * 100 + 0.0722 * 50 = 117.66
+    // A ramp 0, 51, 102, 153 (h = 0, 0.2, 0.4, 0.6) repeating: at x = 1, dh/dx = 0.2, so
+    // n = (-0.2, 0, 1) / |.|; at x = 0 the repeat makes the left neighbour 0.6: dh/dx = -0.2.
+    io::Image ramp(4, 1);
+    for (int x = 0; x < 4; ++x) {
+        const auto v = static_cast<std::uint8_t>(51 * x);
+        ramp.set(x, 0, {v, v, v, 255});
+    }
+    const double n = 1.0 / std::sqrt(1.04);
+    const io::Image normals = normalsFromHeights(ramp, 'l', false);
+    EXPECT_EQ(normals.at(1, 0),
+              (io::Rgba{static_cast<std::uint8_t>(std::lround(127.5 * (1 - 0.2 * n))), 128,
+                        static_cast<std::uint8_t>(std::lround(127.5 * (1 + n))), 255}));
+    EXPECT_EQ(normals.at(0, 0).r, std::lround(127.5 * (1 + 0.2 * n)));
+    EXPECT_EQ(normalsFromHeights(ramp, 'l', true).at(0, 0).r,
+              std::lround(127.5 * (1 - 0.1 * 1 / std::sqrt(1.01))))
+        << "clamped: the left neighbour is the edge texel itself";
+    // A 2 x 1 alpha (0 and 255) under a 4 x 1 colour: texel centres 0.5 / 4 ... read at
+    // x = -0.25, 0.25, 0.75, 1.25 of the alpha's texels, repeating.
+    const io::Image colour(4, 1, io::Rgba{10, 20, 30, 255});
+    io::Image alpha(2, 1);
+    alpha.set(0, 0, {0, 0, 0, 255});
+    alpha.set(1, 0, {255, 255, 255, 255});
+    const io::Image mixed = withAlpha(colour, alpha, 'l', false);
+    EXPECT_EQ(mixed.at(0, 0), (io::Rgba{10, 20, 30, 64})); // 0.75 * 0 + 0.25 * 255, repeated
+    EXPECT_EQ(mixed.at(1, 0).a, 64);                       // 0.75 * 0 + 0.25 * 255
+    EXPECT_EQ(mixed.at(2, 0).a, 191);
+    EXPECT_EQ(withAlpha(colour, alpha, 'l', true).at(0, 0).a, 0) << "clamped at the edge";
+    EXPECT_TRUE(isGrey(ramp));
+    EXPECT_FALSE(isGrey(colour));
+    EXPECT_FALSE(hasAlpha(colour));
+    EXPECT_TRUE(hasAlpha(io::Image(1, 1, texel)));
 }
 
 class ObjMapErrors : public ::testing::Test {
