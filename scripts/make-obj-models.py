@@ -18,6 +18,8 @@
                              map_Ks), "cut" on the right (map_Kd, map_d, map_Ns); and
     plain-panel.obj/.mtl     the same panel and materials without the maps
     tilt.png, heights.png, spec.png, mask.png, leaf.png, ramp.png   their images
+    bad-bm.obj/.mtl, bad-option.obj/.mtl, escape-map.obj/.mtl   a -bm out of range, a
+                             malformed option and a map outside the folder: refused
     glass.obj/.mtl           "clear" (d 0.25) on the left, "smoked" (Tr 0.5) on the right:
                              both blended (alphaMode blend, docs/lighting.md "Transparency")
     bad-kd.obj/.mtl          Kd -0.5: out of rd's range (an error naming the .mtl)
@@ -290,6 +292,12 @@ def files():
         TESTS / "plain-panel.obj": panel(("left", "bumped"), ("right", "cut"), "plain-panel.mtl"),
         TESTS / "plain-panel.mtl": HEADER + "".join(
             line + "\n" for line in MAPS_PANEL_MTL.splitlines()[1:] if "map_" not in line),
+        TESTS / "bad-bm.obj": panel(("left", "a"), ("right", "a"), "bad-bm.mtl"),
+        TESTS / "bad-bm.mtl": HEADER + "newmtl a\nKd 1\nnorm -bm 9 tilt.png\n",
+        TESTS / "bad-option.obj": panel(("left", "a"), ("right", "a"), "bad-option.mtl"),
+        TESTS / "bad-option.mtl": HEADER + "newmtl a\nmap_Ks -clamp maybe spec.png\n",
+        TESTS / "escape-map.obj": panel(("left", "a"), ("right", "a"), "escape-map.mtl"),
+        TESTS / "escape-map.mtl": HEADER + "newmtl a\nmap_Ns ../outside.png\n",
         TESTS / "tilt.png": png(8, 8, tilt),
         TESTS / "heights.png": png(16, 16, heights),
         TESTS / "spec.png": png(8, 8, spec),
