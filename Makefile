@@ -5,6 +5,10 @@
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
+# ccache, where it is installed (scripts/deps.sh installs it): a second build of the same
+# sources, in this folder or in another clone, compiles only what changed (CI's builds, the
+# sanitizer's and the fuzzers' among them; docs/performance.md, "CI, stage by stage").
+LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 PREFIX ?= /usr/local
 
@@ -16,7 +20,7 @@ deps:
 	@scripts/deps.sh
 
 $(BUILD_DIR)/CMakeCache.txt:
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) $(CMAKE_FLAGS)
 
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j$(JOBS)
@@ -80,14 +84,14 @@ test-web: web build
 
 # The tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSHADELAB_SANITIZE=ON
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DSHADELAB_SANITIZE=ON $(LAUNCHER)
 	cmake --build build-asan -j$(JOBS)
 	scripts/run-tests.sh build-asan
 
 # The libFuzzer targets of tests/fuzz (clang, ASan + UBSan), each for FUZZ_SECONDS seconds.
 FUZZ_SECONDS ?= 300
 fuzz: deps
-	JOBS=$(JOBS) scripts/fuzz.sh $(FUZZ_SECONDS)
+	JOBS=$(JOBS) LAUNCHER="$(LAUNCHER)" scripts/fuzz.sh $(FUZZ_SECONDS)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')

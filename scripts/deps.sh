@@ -13,6 +13,9 @@ set -euo pipefail
 
 packages=(
     build-essential cmake pkg-config make
+    # ccache: a rebuild of the same sources (another clone's, CI's next run) compiles only what
+    # changed (the Makefile uses it where it is installed).
+    ccache
     libegl-dev libegl-mesa0 libgl1-mesa-dri libgl1 libglx-mesa0 libepoxy-dev
     libglfw3-dev libimgui-dev libglm-dev libstb-dev libpng-dev libjpeg62-turbo-dev nlohmann-json3-dev libtinyobjloader-dev
     # glTF 2.0 models (geometry/GltfModel.h): tinygltf's header and Debian's shared library.

@@ -18,8 +18,9 @@ if ! command -v clang++ >/dev/null; then
 fi
 # Configured every time, not only the first: a target added since the last run (a new
 # corpus folder) is unknown to the generated build files until CMake runs again.
+# shellcheck disable=SC2086 # LAUNCHER is the Makefile's ccache flags, or nothing
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DSHADELAB_FUZZ=ON >/dev/null
+    -DSHADELAB_FUZZ=ON ${LAUNCHER:-} >/dev/null
 targets=()
 for dir in tests/fuzz/corpus/*/; do
     targets+=("$(basename "$dir")")
