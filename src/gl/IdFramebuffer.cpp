@@ -45,9 +45,12 @@ IdFramebuffer::IdFramebuffer(int width, int height)
     }
 }
 
-void IdFramebuffer::bindAndClear() const {
+void IdFramebuffer::bind() const {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glViewport(0, 0, width_, height_);
+}
+
+void IdFramebuffer::clear() const {
     // An integer attachment is cleared with the integer call; glClear's colour is a float.
     const GLuint none[4] = {0, 0, 0, 0};
     glClearBufferuiv(GL_COLOR, 0, none);

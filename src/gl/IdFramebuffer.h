@@ -20,8 +20,11 @@ public:
     // Throws when the size is over the GL limits or the driver cannot complete it.
     IdFramebuffer(int width, int height);
 
-    // Binds it, sets the viewport, and clears the ids to 0 and the depth to 1.
-    void bindAndClear() const;
+    // Binds it and sets the viewport.
+    void bind() const;
+    // Clears the bound target's ids to 0 and its depth to 1. The clear honours the depth and
+    // colour write masks, as glClear does: call it with both on (render::Pass's state).
+    void clear() const;
     int width() const { return width_; }
     int height() const { return height_; }
 

@@ -57,7 +57,11 @@ void PickPass::drawIds(const gl::IdFramebuffer& target, const scene::Scene& scen
                        const std::vector<glm::mat4>& world, bool depthAsId) {
     // The nearest surface wins, both faces of everything: a pick sees what the picture shows,
     // open planes and leaf cards included, whatever the last frame culled.
-    const Pass pass([&target] { target.bindAndClear(); }, {}, gl::RenderState{});
+    const Pass pass([&target] { target.bind(); }, {}, gl::RenderState{});
+    // Cleared under the pass's state, not before it: a clear honours the write masks, and the
+    // last frame's sky or blended pass left depth writes off, which kept the last pick's depth
+    // and hid every surface from the next pick (the page's first pick after a frame).
+    target.clear();
     const glm::mat4 viewProjection = projection_ * view_;
     program_->use();
     glUniform1i(depthAsId_, depthAsId ? 1 : 0);

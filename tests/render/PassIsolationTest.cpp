@@ -91,5 +91,21 @@ TEST(PassIsolation, OptimisedFrameAfterAPickEqualsItAlone) {
     EXPECT_EQ(after.bytes(), render::renderOffscreen(alone, scene, size).bytes());
 }
 
+// A frame whose last pass writes no depth (the sky's), between two picks of one pick pass:
+// its target holds the first pick's depth, which the second must clear before it draws.
+TEST(PassIsolation, APickAfterAFrameWithASkyEqualsThePickBeforeIt) {
+    testing::glContext();
+    scene::Scene scene = planeSeenFromBehind();
+    scene.sky = scene::Sky{}; // the default gradient, drawn last with depth writes off
+    render::Renderer renderer;
+    render::renderOffscreen(renderer, scene, size);
+    render::PickPass pick(renderer.meshes());
+    const std::vector<int> before = pickAll(pick, scene, renderer.lastFrame());
+    render::renderOffscreen(renderer, scene, size);
+    const std::vector<int> after = pickAll(pick, scene, renderer.lastFrame());
+    EXPECT_EQ(after, before) << "a pick after a frame with a sky";
+    EXPECT_NE(std::count(before.begin(), before.end(), 0), 0) << "plane hit by the pick";
+}
+
 } // namespace
 } // namespace shadelab

@@ -49,7 +49,6 @@ export async function controlsTests({browser, server, shotDir, check, messages})
   // Whether every one of (at most 60, spread evenly) changed pixels shows object `index`.
   const allOn = async (page, changed, index) => {
     const step = Math.max(1, Math.floor(changed.length / 60));
-    await page.evaluate(() => window.shadelab.pick(0, 0)); // see the forest's note below
     for (let k = 0; k < changed.length; k += step) {
       const hit = await page.evaluate((p) => window.shadelab.pick(p[0], p[1]), changed[k]);
       if (hit.index !== index) return `pixel ${changed[k]} shows #${hit.index}`;
@@ -127,9 +126,6 @@ export async function controlsTests({browser, server, shotDir, check, messages})
   });
   if (trees) {
     const plain = await pixels(forest);
-    // The first pick after pixels() sees nothing in the forest (so on main too, not
-    // understood yet; docs/web.md says so): one is thrown away first.
-    await forest.evaluate(() => window.shadelab.pick(0, 0));
     await clickAt(forest, trees[0], trees[1]);
     const picked = await forest.$eval('#pick', (e) => e.textContent);
     const legendTree = await forest.$eval('#material-legend', (e) => e.textContent);
@@ -181,7 +177,6 @@ export async function controlsTests({browser, server, shotDir, check, messages})
     const shownBy = async (changed) => {
       const step = Math.max(1, Math.floor(changed.length / 80));
       const seen = new Set();
-      await spheres.evaluate(() => window.shadelab.pick(0, 0));
       for (let k = 0; k < changed.length; k += step) {
         seen.add((await spheres.evaluate((p) => window.shadelab.pick(p[0], p[1]), changed[k])).index);
       }
