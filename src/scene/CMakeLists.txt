@@ -4,7 +4,7 @@ add_library(shadelab_scene STATIC
     Transform.cpp BezierPath.cpp Camera.cpp Frame.cpp Lights.cpp Scene.cpp MaterialTable.cpp Texture.cpp
     Suggestions.cpp
     Text.cpp Budget.cpp OutputName.cpp FiniteCheck.cpp Placement.cpp BlendOrder.cpp
-    SceneLoader.cpp SceneWriter.cpp MaterialJson.cpp BuiltinScenes.cpp SceneEdits.cpp ModelScene.cpp
+    SceneLoader.cpp SceneWriter.cpp MaterialJson.cpp BuiltinScenes.cpp SceneEdits.cpp ModelScene.cpp LightTypeNames.cpp
     loader/JsonPaths.cpp loader/Messages.cpp loader/PositionedJson.cpp loader/Positions.cpp
     loader/LineMap.cpp loader/Validator.cpp
     loader/CameraReader.cpp loader/LightReader.cpp loader/MaterialReader.cpp loader/BrdfMaterialReader.cpp

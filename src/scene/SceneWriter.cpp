@@ -14,6 +14,7 @@
 
 #include "io/PngFile.h"
 #include "lighting/ModelFile.h"
+#include "scene/LightTypeNames.h"
 #include "scene/MaterialJson.h"
 #include "scene/SceneLoader.h"
 #include "scene/loader/AssetReader.h"
@@ -56,19 +57,17 @@ void writeLight(ordered_json& out, const Light& light) {
     const bool attached = light.attachedTo >= 0;
     const glm::vec3& position = attached ? light.localPosition : light.position;
     const glm::vec3& direction = attached ? light.localDirection : light.direction;
+    out["type"] = std::string(lightTypeName(light.type));
     if (light.type == LightType::Point) {
-        out["type"] = "point";
         out["position"] = vec(position);
         out["attenuation"] = vec(light.attenuation);
         out.erase("direction");
     } else if (light.type == LightType::Directional) {
-        out["type"] = "directional";
         out["direction"] = vec(light.direction);
         out.erase("position");
         out.erase("attenuation");
     } else if (light.type == LightType::Spot) {
         // The viewer moves and turns spots too (LightEditor).
-        out["type"] = "spot";
         out["position"] = vec(position);
         out["direction"] = vec(direction);
         out["attenuation"] = vec(light.attenuation);

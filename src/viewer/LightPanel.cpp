@@ -6,24 +6,11 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <imgui.h>
 
+#include "scene/LightTypeNames.h"
 #include "viewer/PanelSections.h"
 
 namespace shadelab::viewer {
 namespace {
-
-std::string_view lightTypeName(scene::LightType type) {
-    switch (type) {
-    case scene::LightType::Point:
-        return "point";
-    case scene::LightType::Directional:
-        return "directional";
-    case scene::LightType::Spot:
-        return "spot";
-    case scene::LightType::Flashlight:
-        return "flashlight";
-    }
-    return "light";
-}
 
 // One light: where it is and where it points, as its type has them, its colour and fall-off.
 
@@ -98,8 +85,8 @@ void lightsSection(const PanelView& view, PanelRequests& requests) {
             view.lights.select(static_cast<int>(i));
         }
         ImGui::SameLine();
-        std::string label =
-            "light " + std::to_string(i) + " (" + std::string(lightTypeName(light.type)) + ")";
+        std::string label = "light " + std::to_string(i) + " (" +
+                            std::string(scene::lightTypeName(light.type)) + ")";
         if (light.attachedTo >= 0 &&
             static_cast<std::size_t>(light.attachedTo) < view.scene.objects.size()) {
             label +=

@@ -13,6 +13,7 @@
 
 #include "lighting/Parameters.h"
 #include "lighting/Registry.h"
+#include "scene/LightTypeNames.h"
 #include "scene/Lights.h"
 #include "scene/SceneEdits.h"
 #include "web/Describe.h"
@@ -32,20 +33,6 @@ glm::vec3 vec3Of(const json& value, const std::string& key, float low) {
     return {v[0], v[1], v[2]};
 }
 
-std::string typeName(scene::LightType type) {
-    switch (type) {
-    case scene::LightType::Point:
-        return "point";
-    case scene::LightType::Directional:
-        return "directional";
-    case scene::LightType::Spot:
-        return "spot";
-    case scene::LightType::Flashlight:
-        return "flashlight";
-    }
-    return "point";
-}
-
 // {"index", then any of "type", "color", "attenuation", "inner", "outer", "castsShadows",
 // "position", "direction"}: the viewer's light panel and its shadow panel's checkboxes.
 void editLight(WebSession& session, const json& edit) {
@@ -62,14 +49,14 @@ void editLight(WebSession& session, const json& edit) {
         if (light.type == scene::LightType::Flashlight && name != "flashlight") {
             throw std::invalid_argument("lightEdit.type: the flashlight is the camera's");
         }
-        light.type = name == "point"         ? scene::LightType::Point
-                     : name == "directional" ? scene::LightType::Directional
-                     : name == "spot"        ? scene::LightType::Spot
-                                             : light.type;
-        if (typeName(light.type) != name) {
+        const std::optional<scene::LightType> type = scene::findLightType(name);
+        // The flashlight stays the camera's (checked above): no other light becomes one.
+        if (!type || (*type == scene::LightType::Flashlight) !=
+                         (light.type == scene::LightType::Flashlight)) {
             throw std::invalid_argument("lightEdit.type: \"" + name +
                                         "\" is not one of point, directional, spot");
         }
+        light.type = *type;
     }
     if (edit.contains("color")) {
         light.color = vec3Of(edit["color"], "lightEdit.color", 0.0f);
@@ -229,7 +216,7 @@ json editState(const WebSession& session) {
     json lights = json::array();
     for (const scene::Light& light : scene.lights.lights()) {
         lights.push_back(
-            {{"type", typeName(light.type)},
+            {{"type", std::string(scene::lightTypeName(light.type))},
              {"color", {light.color.r, light.color.g, light.color.b}},
              {"position", {light.position.x, light.position.y, light.position.z}},
              {"direction", {light.direction.x, light.direction.y, light.direction.z}},

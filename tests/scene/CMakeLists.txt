@@ -3,7 +3,7 @@
 add_executable(scene_tests SceneLoaderTest.cpp SceneErrorsTest.cpp SemesterErrorsTest.cpp
     BezierPathTest.cpp MeshAndBezierReaderTest.cpp PresetSceneTest.cpp SceneWriterTest.cpp
     HierarchyTest.cpp SceneEditsTest.cpp BuiltinScenesTest.cpp ShadowKeysTest.cpp EnvironmentKeysTest.cpp MessageRulesTest.cpp
-    ObjMaterialsTest.cpp ObjMapsTest.cpp PlacementTest.cpp TextureSamplingTest.cpp GltfModelsTest.cpp
+    ObjMaterialsTest.cpp ObjMapsTest.cpp LightTypeNamesTest.cpp PlacementTest.cpp TextureSamplingTest.cpp GltfModelsTest.cpp
     BrdfMaterialTest.cpp BrdfSceneWriterTest.cpp GltfLeniencyTest.cpp MaterialTableTest.cpp)
 find_package(ZLIB REQUIRED) # MessageRulesTest writes a huge PNG
 target_link_libraries(scene_tests PRIVATE shadelab_scene GTest::gtest_main shadelab_warnings

@@ -231,6 +231,21 @@ export async function controlsTests({browser, server, shotDir, check, messages})
       refused = String(e.message || e);
     }
     check(/scope: "everything" is not "object" or "material"/.test(refused), `a bad scope refused: "${refused}"`);
+    // A light's type by its name (scene/LightTypeNames.h); no name the file lacks, and no
+    // light but the camera's is a flashlight.
+    await apply(spheres, {lightEdit: {index: 0, type: 'spot'}});
+    const spot = (await state(spheres)).edit.lights[0].type;
+    const refusedType = async (type) => {
+      try {
+        await apply(spheres, {lightEdit: {index: 0, type}});
+      } catch (e) {
+        return String(e.message || e);
+      }
+      return '';
+    };
+    const sun = await refusedType('sun'), flash = await refusedType('flashlight');
+    check(spot === 'spot' && /"sun" is not one of point, directional, spot/.test(sun) && /"flashlight" is not one of/.test(flash),
+          `a light's type set by name: ${spot}; "sun" refused ("${sun}"), and "flashlight" ("${flash}")`);
     await spheres.close();
   }
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <string_view>
 
+#include "scene/LightTypeNames.h"
 #include "scene/loader/JsonPaths.h"
 #include "scene/loader/Messages.h"
 
@@ -20,15 +21,17 @@ struct LightKind {
 
 const std::vector<LightKind>& lightKinds() {
     static const std::vector<LightKind> kinds{
-        {"point",
+        {lightTypeName(LightType::Point),
          LightType::Point,
          {"type", "position", "color", "attenuation", "attachedTo", "castsShadows"}},
-        {"directional", LightType::Directional, {"type", "direction", "color", "castsShadows"}},
-        {"spot",
+        {lightTypeName(LightType::Directional),
+         LightType::Directional,
+         {"type", "direction", "color", "castsShadows"}},
+        {lightTypeName(LightType::Spot),
          LightType::Spot,
          {"type", "position", "direction", "color", "attenuation", "innerDegrees", "outerDegrees",
           "attachedTo", "castsShadows"}},
-        {"flashlight",
+        {lightTypeName(LightType::Flashlight),
          LightType::Flashlight,
          {"type", "color", "attenuation", "innerDegrees", "outerDegrees", "castsShadows"}},
     };
