@@ -63,8 +63,9 @@ const controls = (() => {
     if (named) {
       const scope = $('edit-scope');
       scope.replaceChildren(new Option('this object alone', 'object'),
-                            new Option(`"${s.material}" (${s.users} objects)`, 'material'));
+                            new Option(`all ${s.users}: "${s.material}"`, 'material'));
       scope.value = s.scope;
+      scope.title = `this object alone, or "${s.material}" on all ${s.users} objects that wear it`;
     }
   }
 

@@ -96,21 +96,28 @@ std::vector<float> checkedValue(const std::string& key, const std::vector<float>
 
 namespace {
 
+// The value a name finds, else an error that lists the `accepted` names (from their
+// registries, so a new model, shading, tone map or term is listed without an edit here).
 template <typename Find>
-auto byName(const json& value, const char* key, Find find, const std::string& accepted) {
+auto byName(const json& value, const char* key, Find find,
+            const std::vector<std::string>& accepted) {
     const std::string name = value.get<std::string>();
     const auto found = find(name);
     if (!found) {
+        std::string list;
+        for (const std::string& each : accepted) {
+            list += (list.empty() ? "" : ", ") + each;
+        }
         throw std::invalid_argument(std::string(key) + ": unknown \"" + name + "\"; one of " +
-                                    accepted);
+                                    list);
     }
     return *found;
 }
 
-std::string modelNames() {
-    std::string names;
+std::vector<std::string> modelNames() {
+    std::vector<std::string> names;
     for (const lighting::ModelInfo& info : lighting::models()) {
-        names += (names.empty() ? "" : ", ") + std::string(info.name);
+        names.emplace_back(info.name);
     }
     return names;
 }
@@ -229,7 +236,7 @@ void apply(WebSession& session, const json& asked) {
                            : std::optional(byName(
                                  changes["shading"], "shading",
                                  [](const std::string& n) { return lighting::findShading(n); },
-                                 "flat, gouraud, phong"));
+                                 lighting::shadingNames()));
     }
     if (changes.contains("preset")) {
         next.preset = changes["preset"].get<bool>();
@@ -246,12 +253,13 @@ void apply(WebSession& session, const json& asked) {
     if (changes.contains("tonemap")) {
         next.display.toneMap = byName(
             changes["tonemap"], "tonemap",
-            [](const std::string& n) { return lighting::findToneMap(n); }, "none, reinhard, aces");
+            [](const std::string& n) { return lighting::findToneMap(n); },
+            lighting::toneMapNames());
     }
     if (changes.contains("term")) {
         next.term = byName(
             changes["term"], "term", [](const std::string& n) { return lighting::findTerm(n); },
-            "all, ambient, diffuse, specular, emissive");
+            lighting::termNames());
     }
     if (loads) {
         session.choose(next); // a new scene starts its history here
